@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package that building, testing and running phong-demo need.
+# Idempotent: does nothing when all are present. Runs apt-get as root, or through sudo.
+set -euo pipefail
+
+packages=(
+  # build
+  build-essential cmake pkg-config python3-glad
+  # libraries
+  libglfw3-dev libglm-dev libosmesa6-dev libtinygltf-dev libstb-dev nlohmann-json3-dev
+  libimgui-dev libgtest-dev libbenchmark-dev
+  # tests: a display for the viewer's window tests, real X key events, GL for GLX
+  xvfb xauth xdotool libgl1-mesa-dri x11-utils
+  # formatting checks
+  clang-format
+)
+
+missing=()
+for package in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" ||
+    missing+=("$package")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+if [ "$(id -u)" -eq 0 ]; then
+  as_root=()
+elif command -v sudo >/dev/null; then
+  as_root=(sudo)
+else
+  echo "install-deps: need root (or sudo) to install: ${missing[*]}" >&2
+  exit 1
+fi
+echo "install-deps: installing ${missing[*]}" >&2
+export DEBIAN_FRONTEND=noninteractive
+"${as_root[@]}" apt-get update -qq
+"${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

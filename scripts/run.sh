@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Installs what is needed, builds, and runs phong-demo on its default scene (the README's first
+# command): in a window when there is a display, else headless to out/default.png.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build_dir=${BUILD_DIR:-build}
+
+scripts/install-deps.sh
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DPHONG_BUILD_TESTS=OFF >/dev/null
+cmake --build "$build_dir" -j"$(nproc)" --target phong-demo
+
+if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
+  exec "$build_dir/phong-demo" view "$@"
+fi
+mkdir -p out
+echo "phong-demo: no display found (DISPLAY is not set); rendering the default scene headless." >&2
+"$build_dir/phong-demo" render assets/scenes/default.json -o out/default.png "$@"
+echo "phong-demo: wrote $(pwd)/out/default.png" >&2

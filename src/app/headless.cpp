@@ -1,0 +1,94 @@
+#include "app/headless.h"
+
+#include <chrono>
+
+#include "assets/gltf_loader.h"
+#include "platform/osmesa_context.h"
+#include "render/gl.h"
+#include "render/read_pixels.h"
+#include "render/renderer.h"
+#include "scene/default_view.h"
+#include "scene/scene_json.h"
+#include "util/error.h"
+#include "util/paths.h"
+
+namespace phong {
+namespace {
+
+class Stopwatch {
+ public:
+  double lapMs() {
+    const auto now = std::chrono::steady_clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(now - start_).count();
+    start_ = now;
+    return ms;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+bool isModelFile(const std::string& path) {
+  const std::string ext = fileExtensionLower(path);
+  return ext == ".gltf" || ext == ".glb";
+}
+
+}  // namespace
+
+Scene loadSceneOrModel(const std::string& path, ModelData* model) {
+  if (isModelFile(path)) {
+    *model = loadGltf(path);
+    return defaultSceneForModel(path, model->bounds.center(), model->bounds.radius());
+  }
+  return loadScene(path);
+}
+
+void HeadlessRenderer::adoptModel(const std::string& mesh_path, ModelData model) {
+  models_[mesh_path] = std::move(model);
+}
+
+HeadlessRenderer::HeadlessRenderer(int width, int height) {
+  Stopwatch watch;
+  context_ = std::make_unique<OsMesaContext>(width, height);
+  times_.context_ms = watch.lapMs();
+  renderer_ = std::make_unique<Renderer>(shaderDirectory());
+  times_.shader_compile_ms = watch.lapMs();
+}
+
+HeadlessRenderer::~HeadlessRenderer() {
+  renderer_.reset();  // GL objects go before their context
+}
+
+ImageRGBA8 HeadlessRenderer::render(const Scene& scene) {
+  const int width = scene.render.width, height = scene.render.height;
+  if (width > context_->maxWidth() || height > context_->maxHeight()) {
+    throw Error("OSMesa", std::to_string(width) + "x" + std::to_string(height) +
+                              " is beyond what this context can render (at most " +
+                              std::to_string(context_->maxWidth()) + "x" +
+                              std::to_string(context_->maxHeight()) + ")");
+  }
+  Stopwatch watch;
+  auto model = models_.find(scene.mesh_path);
+  if (model == models_.end()) {
+    model = models_.emplace(scene.mesh_path, loadGltf(scene.mesh_path)).first;
+  }
+  times_.mesh_load_ms = watch.lapMs();
+  if (uploaded_mesh_ != scene.mesh_path) {
+    renderer_->setModel(model->second);
+    uploaded_mesh_ = scene.mesh_path;
+  }
+  times_.upload_ms = watch.lapMs();
+  if (width != context_->width() || height != context_->height()) context_->resize(width, height);
+  renderer_->draw(scene, width, height);
+  glFinish();
+  times_.draw_ms = watch.lapMs();
+  ImageRGBA8 image = readPixels(width, height);
+  checkGlError("drawing the frame");
+  times_.readback_ms = watch.lapMs();
+  return image;
+}
+
+std::string HeadlessRenderer::glRenderer() const { return glRendererName(); }
+std::string HeadlessRenderer::glVersion() const { return glVersionName(); }
+
+}  // namespace phong

@@ -1,0 +1,50 @@
+// Headless rendering: an OSMesa context, the renderer, and a cache of loaded models, so that one
+// process can render many scenes (the frame suite) paying for the context and shaders once.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "assets/image.h"
+#include "assets/model_data.h"
+#include "scene/scene.h"
+
+namespace phong {
+
+class OsMesaContext;
+class Renderer;
+
+// A scene file, or a bare model framed by the default view (scene/default_view.h). For a model,
+// the loaded ModelData is handed over through `model` so that it is not parsed twice.
+Scene loadSceneOrModel(const std::string& path, ModelData* model);
+
+struct StageTimes {
+  double context_ms = 0, shader_compile_ms = 0, mesh_load_ms = 0, upload_ms = 0, draw_ms = 0,
+         readback_ms = 0;
+};
+
+class HeadlessRenderer {
+ public:
+  HeadlessRenderer(int width, int height);  // context + shaders; throws phong::Error
+  ~HeadlessRenderer();
+
+  // Gives the renderer a model already loaded for `mesh_path`.
+  void adoptModel(const std::string& mesh_path, ModelData model);
+
+  // Renders at scene.render.width × height; throws phong::Error on bad meshes or GL errors.
+  ImageRGBA8 render(const Scene& scene);
+
+  const StageTimes& times() const { return times_; }
+  std::string glRenderer() const;
+  std::string glVersion() const;
+
+ private:
+  std::unique_ptr<OsMesaContext> context_;
+  std::unique_ptr<Renderer> renderer_;
+  std::string uploaded_mesh_;  // mesh_path of the model the renderer holds
+  std::map<std::string, ModelData> models_;
+  StageTimes times_;
+};
+
+}  // namespace phong

@@ -1,0 +1,140 @@
+// `phong-demo render`: scenes or models to PNG, headless through OSMesa.
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include "app/cli.h"
+#include "app/headless.h"
+#include "scene/scene_json.h"
+#include "util/error.h"
+#include "util/paths.h"
+
+namespace phong {
+namespace {
+
+const char kRenderHelp[] =
+    "usage: phong-demo render INPUT -o OUT.png [options]\n"
+    "       phong-demo render INPUT... --out-dir DIR [options]\n"
+    "\n"
+    "Renders headless through OSMesa (no display needed) to 8-bit RGBA PNG, written atomically.\n"
+    "INPUT is a scene file (.json, see docs/scene-format.md) or a model (.gltf, .glb), which is\n"
+    "framed by the default camera and lights. With several inputs, each goes to DIR/<name>.png,\n"
+    "all rendered in one process (one context, one shader compile).\n"
+    "\n"
+    "options:\n"
+    "  -o, --output OUT.png      the PNG to write (one input)\n"
+    "  --out-dir DIR             the folder for the PNGs (any number of inputs)\n"
+    "  --width W, --height H     override the scene's render size (1..16384)\n"
+    "  --lighting-model M        corrected (default) or report-exact (the report's code as written)\n"
+    "  --verbose                 print GL_RENDERER, GL_VERSION and the time of each stage\n"
+    "  -h, --help                this text\n";
+
+struct RenderOptions {
+  std::vector<std::string> inputs;
+  std::string output;
+  std::string out_dir;
+  int width = 0, height = 0;  // 0: the scene's
+  std::string lighting_model;
+  bool verbose = false;
+};
+
+RenderOptions parseOptions(ArgumentList& args) {
+  RenderOptions options;
+  while (!args.done()) {
+    const std::string arg = args.take();
+    if (arg == "-h" || arg == "--help") {
+      std::cout << kRenderHelp;
+      std::exit(kExitOk);
+    } else if (arg == "-o" || arg == "--output") {
+      options.output = args.value(arg);
+    } else if (arg == "--out-dir") {
+      options.out_dir = args.value(arg);
+    } else if (arg == "--width") {
+      options.width = args.intValue(arg, 1, kMaxRenderEdge);
+    } else if (arg == "--height") {
+      options.height = args.intValue(arg, 1, kMaxRenderEdge);
+    } else if (arg == "--lighting-model") {
+      options.lighting_model = args.value(arg);
+      if (options.lighting_model != "corrected" && options.lighting_model != "report-exact") {
+        args.fail("--lighting-model must be corrected or report-exact");
+      }
+    } else if (arg == "--verbose") {
+      options.verbose = true;
+    } else if (!arg.empty() && arg[0] == '-') {
+      args.fail("unknown option '" + arg + "'");
+    } else {
+      options.inputs.push_back(arg);
+    }
+  }
+  if (options.inputs.empty()) args.fail("no input scene or model");
+  if (options.output.empty() == options.out_dir.empty()) {
+    args.fail("give either -o OUT.png (one input) or --out-dir DIR");
+  }
+  if (!options.output.empty() && options.inputs.size() != 1) {
+    args.fail("-o takes one input; use --out-dir DIR for several");
+  }
+  return options;
+}
+
+std::string outputPath(const RenderOptions& options, const std::string& input) {
+  if (!options.output.empty()) return options.output;
+  std::string name = input.substr(input.find_last_of('/') + 1);
+  name = name.substr(0, name.find_last_of('.'));
+  return options.out_dir + "/" + name + ".png";
+}
+
+double msSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+}  // namespace
+
+int runRender(ArgumentList& args) {
+  const RenderOptions options = parseOptions(args);
+  // Every input is read and checked before the context exists: bad input costs nothing and
+  // writes nothing.
+  std::vector<Scene> scenes;
+  std::vector<ModelData> models(options.inputs.size());
+  for (std::size_t i = 0; i < options.inputs.size(); ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    Scene scene = loadSceneOrModel(options.inputs[i], &models[i]);
+    if (options.width > 0) scene.render.width = options.width;
+    if (options.height > 0) scene.render.height = options.height;
+    if (options.lighting_model == "report-exact") scene.lighting_model = LightingModel::ReportExact;
+    if (options.lighting_model == "corrected") scene.lighting_model = LightingModel::Corrected;
+    if (options.verbose) {
+      std::fprintf(stderr, "%s: scene read in %.1f ms\n", options.inputs[i].c_str(),
+                   msSince(start));
+    }
+    scenes.push_back(std::move(scene));
+  }
+
+  HeadlessRenderer headless(scenes.front().render.width, scenes.front().render.height);
+  if (options.verbose) {
+    std::fprintf(stderr, "GL_RENDERER: %s\nGL_VERSION: %s\n", headless.glRenderer().c_str(),
+                 headless.glVersion().c_str());
+    std::fprintf(stderr, "context: %.1f ms\nshader compile: %.1f ms\n",
+                 headless.times().context_ms, headless.times().shader_compile_ms);
+  }
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    if (!models[i].primitives.empty()) {
+      headless.adoptModel(scenes[i].mesh_path, std::move(models[i]));
+    }
+    const ImageRGBA8 image = headless.render(scenes[i]);
+    const auto start = std::chrono::steady_clock::now();
+    const std::string output = outputPath(options, options.inputs[i]);
+    writePngAtomic(image, output);
+    if (options.verbose) {
+      const StageTimes& t = headless.times();
+      std::fprintf(stderr,
+                   "%s: mesh load %.1f ms, upload %.1f ms, draw %.1f ms, readback %.1f ms, "
+                   "PNG encode+write %.1f ms -> %s\n",
+                   options.inputs[i].c_str(), t.mesh_load_ms, t.upload_ms, t.draw_ms,
+                   t.readback_ms, msSince(start), output.c_str());
+    }
+  }
+  return kExitOk;
+}
+
+}  // namespace phong

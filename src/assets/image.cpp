@@ -1,0 +1,105 @@
+#include "assets/image.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <random>
+
+#include <unistd.h>
+
+#include <stb_image.h>
+#include <stb_image_write.h>
+
+#include "util/error.h"
+
+namespace phong {
+
+ImageRGBA8 decodeImage(const std::uint8_t* bytes, std::size_t size, const std::string& source) {
+  if (bytes == nullptr || size == 0) throw Error(source, "image data is empty");
+  if (size > std::size_t(INT32_MAX)) throw Error(source, "image data is larger than 2 GiB");
+  int width = 0, height = 0, channels = 0;
+  // Check the header first: a huge declared size must be refused before anything is allocated.
+  if (!stbi_info_from_memory(bytes, int(size), &width, &height, &channels)) {
+    throw Error(source, std::string("not a readable image (") + stbi_failure_reason() + ")");
+  }
+  if (width <= 0 || height <= 0 || width > kMaxImageEdge || height > kMaxImageEdge) {
+    throw Error(source, "image size " + std::to_string(width) + "x" + std::to_string(height) +
+                            " is outside 1.." + std::to_string(kMaxImageEdge));
+  }
+  stbi_uc* decoded = stbi_load_from_memory(bytes, int(size), &width, &height, &channels, 4);
+  if (decoded == nullptr) {
+    throw Error(source, std::string("cannot decode image (") + stbi_failure_reason() + ")");
+  }
+  ImageRGBA8 image;
+  image.width = width;
+  image.height = height;
+  image.pixels.assign(decoded, decoded + std::size_t(width) * height * 4);
+  stbi_image_free(decoded);
+  return image;
+}
+
+static std::vector<std::uint8_t> readFileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path, std::string("cannot open: ") + std::strerror(errno));
+  return std::vector<std::uint8_t>(std::istreambuf_iterator<char>(in), {});
+}
+
+ImageRGBA8 readPng(const std::string& path) {
+  const std::vector<std::uint8_t> bytes = readFileBytes(path);
+  static const std::uint8_t kPngSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (bytes.size() < 8 || std::memcmp(bytes.data(), kPngSignature, 8) != 0) {
+    throw Error(path, "not a PNG file");
+  }
+  return decodeImage(bytes.data(), bytes.size(), path);
+}
+
+std::vector<std::uint8_t> encodePng(const ImageRGBA8& image) {
+  std::vector<std::uint8_t> out;
+  auto append = [](void* context, void* data, int size) {
+    auto* bytes = static_cast<std::vector<std::uint8_t>*>(context);
+    const auto* begin = static_cast<const std::uint8_t*>(data);
+    bytes->insert(bytes->end(), begin, begin + size);
+  };
+  // Level 1: PNG is lossless at any level; the default (8) costs several times the encode time
+  // for a few percent of size, and render's budget is tight.
+  stbi_write_png_compression_level = 1;
+  if (!stbi_write_png_to_func(append, &out, image.width, image.height, 4, image.pixels.data(),
+                              image.width * 4)) {
+    out.clear();
+  }
+  return out;
+}
+
+void writeFileAtomic(const std::string& path, const std::vector<std::uint8_t>& bytes) {
+  // The temporary lives beside the target so that rename() stays within one filesystem.
+  std::random_device random;
+  const std::string temporary = path + ".tmp-" + std::to_string(::getpid()) + "-" +
+                                std::to_string(random() & 0xffffff);
+  std::FILE* file = std::fopen(temporary.c_str(), "wb");
+  if (file == nullptr) throw Error(path, std::string("cannot write: ") + std::strerror(errno));
+  const bool written = std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size();
+  const int saved_errno = errno;
+  const bool closed = std::fclose(file) == 0;
+  if (!written || !closed) {
+    std::remove(temporary.c_str());
+    throw Error(path, std::string("cannot write: ") + std::strerror(saved_errno));
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    const int rename_errno = errno;
+    std::remove(temporary.c_str());
+    throw Error(path, std::string("cannot write: ") + std::strerror(rename_errno));
+  }
+}
+
+void writePngAtomic(const ImageRGBA8& image, const std::string& path) {
+  if (image.empty() || image.pixels.size() != std::size_t(image.width) * image.height * 4) {
+    throw Error(path, "refusing to write an empty or inconsistent image");
+  }
+  const std::vector<std::uint8_t> png = encodePng(image);
+  if (png.empty()) throw Error(path, "PNG encoding failed");
+  writeFileAtomic(path, png);
+}
+
+}  // namespace phong

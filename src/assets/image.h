@@ -1,0 +1,40 @@
+// CPU-side 8-bit RGBA images, PNG in and out (stb). No GL.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace phong {
+
+struct ImageRGBA8 {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> pixels;  // width * height * 4 bytes, top row first
+
+  bool empty() const { return width == 0 || height == 0; }
+  const std::uint8_t* pixel(int x, int y) const { return &pixels[(std::size_t(y) * width + x) * 4]; }
+  std::uint8_t* pixel(int x, int y) { return &pixels[(std::size_t(y) * width + x) * 4]; }
+};
+
+// Largest texture or frame edge the project accepts anywhere (files, scenes, CLI).
+constexpr int kMaxImageEdge = 16384;
+
+// Decodes PNG/JPEG bytes to RGBA8. Throws phong::Error naming `source` when the data is not an
+// image, or its size is 0 or beyond kMaxImageEdge.
+ImageRGBA8 decodeImage(const std::uint8_t* bytes, std::size_t size, const std::string& source);
+
+// Reads a PNG file. Throws phong::Error naming the file.
+ImageRGBA8 readPng(const std::string& path);
+
+// Encodes to PNG bytes (8-bit RGBA).
+std::vector<std::uint8_t> encodePng(const ImageRGBA8& image);
+
+// Writes atomically: a temporary file beside `path`, then rename(). On any failure no file is left
+// at `path` (nor a temporary) and phong::Error names the path.
+void writePngAtomic(const ImageRGBA8& image, const std::string& path);
+
+// Writes bytes atomically (same guarantees as writePngAtomic).
+void writeFileAtomic(const std::string& path, const std::vector<std::uint8_t>& bytes);
+
+}  // namespace phong

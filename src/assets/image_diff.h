@@ -1,0 +1,37 @@
+// Comparing two frames: which pixels changed and by how much (no GL).
+#pragma once
+
+#include <string>
+
+#include "assets/image.h"
+
+namespace phong {
+
+struct ImageDiff {
+  bool same_size = true;
+  int max_channel_diff = 0;   // over all pixels and RGBA channels, out of 255
+  long long bad_pixels = 0;   // pixels with some channel differing by more than the tolerance
+  long long total_pixels = 0;
+  double bad_percent = 0.0;
+  double rmse = 0.0;          // over all RGB channels, out of 255
+  double psnr_db = 0.0;       // infinite when identical
+  // Bounding box of the pixels over the tolerance, inclusive; empty when bad_pixels == 0.
+  int box_x0 = 0, box_y0 = 0, box_x1 = -1, box_y1 = -1;
+
+  bool passes(double max_bad_percent) const {
+    return same_size && bad_percent <= max_bad_percent;
+  }
+};
+
+ImageDiff compareImages(const ImageRGBA8& expected, const ImageRGBA8& actual, int tolerance);
+
+// A heat map of the per-pixel difference (black → red → yellow → white, scaled so that the
+// largest difference is full scale and small ones stay visible), over a dimmed grey copy of
+// `expected`. Pixels within the tolerance show only the dimmed copy.
+ImageRGBA8 diffHeatMap(const ImageRGBA8& expected, const ImageRGBA8& actual, int tolerance);
+
+// Human-readable report lines and a JSON object of the same figures.
+std::string formatDiffText(const ImageDiff& diff, int tolerance);
+std::string formatDiffJson(const ImageDiff& diff, int tolerance, double max_bad_percent);
+
+}  // namespace phong

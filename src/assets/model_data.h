@@ -1,0 +1,65 @@
+// CPU-side meshes and materials, as the glTF loader returns them and the renderer uploads them.
+// Plain data: no GL, no tinygltf.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "assets/image.h"
+
+namespace phong {
+
+struct Vertex {
+  glm::vec3 position{0.0f};  // model space, node transforms already applied
+  glm::vec3 normal{0.0f, 0.0f, 1.0f};
+  glm::vec2 texcoord{0.0f};
+};
+
+// The glTF sampler enums are GL's own numbers; keeping them as plain ints keeps GL out of here.
+struct SamplerData {
+  int wrap_s = 10497;      // GL_REPEAT
+  int wrap_t = 10497;      // GL_REPEAT
+  int min_filter = 9987;   // GL_LINEAR_MIPMAP_LINEAR
+  int mag_filter = 9729;   // GL_LINEAR
+};
+
+struct TextureData {
+  ImageRGBA8 image;
+  SamplerData sampler;
+  std::string name;  // for messages
+};
+
+struct MaterialData {
+  glm::vec4 base_color_factor{1.0f};  // multiplies the base-colour texture: Kd
+  int base_color_texture = -1;        // index into ModelData::textures, -1 none
+  glm::vec3 emissive_factor{0.0f};    // multiplies the emissive texture: Ke
+  int emissive_texture = -1;
+  std::string name;
+};
+
+struct PrimitiveData {
+  std::vector<Vertex> vertices;
+  std::vector<std::uint32_t> indices;  // triangle list; every value < vertices.size()
+  int material = -1;                   // index into ModelData::materials, -1 = glTF default
+  bool has_texcoords = true;           // false: textures are not sampled (factor alone)
+};
+
+struct Bounds {
+  glm::vec3 min{0.0f};
+  glm::vec3 max{0.0f};
+  glm::vec3 center() const { return 0.5f * (min + max); }
+  float radius() const { return 0.5f * glm::length(max - min); }
+};
+
+struct ModelData {
+  std::vector<PrimitiveData> primitives;
+  std::vector<MaterialData> materials;
+  std::vector<TextureData> textures;
+  Bounds bounds;                      // over all vertex positions
+  std::vector<std::string> warnings;  // e.g. skipped non-triangle primitives
+};
+
+}  // namespace phong

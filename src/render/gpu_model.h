@@ -1,0 +1,32 @@
+// A ModelData uploaded: one vertex array per primitive, one texture per glTF texture.
+#pragma once
+
+#include <vector>
+
+#include "assets/model_data.h"
+#include "render/gl_objects.h"
+
+namespace phong {
+
+struct GpuPrimitive {
+  GlVertexArray vertex_array;
+  GlBuffer vertex_buffer;
+  GlBuffer index_buffer;
+  GLsizei index_count = 0;
+  MaterialData material;
+  GLuint color_texture = 0;     // a texture of GpuModel, or its white texture
+  GLuint emissive_texture = 0;  // idem
+};
+
+class GpuModel {
+ public:
+  explicit GpuModel(const ModelData& model);
+  const std::vector<GpuPrimitive>& primitives() const { return primitives_; }
+
+ private:
+  GlTexture white_texture_;
+  std::vector<GlTexture> textures_;
+  std::vector<GpuPrimitive> primitives_;
+};
+
+}  // namespace phong

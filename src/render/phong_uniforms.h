@@ -1,0 +1,45 @@
+// Uniform locations of shaders/phong.frag and .vert, looked up once per link, and the code that
+// sets them from a Scene. Names live here and in the GLSL only; a GL test checks that every
+// active uniform of the program is one this table knows.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "render/gl.h"
+#include "scene/scene.h"
+
+namespace phong {
+
+struct PhongUniforms {
+  struct PointLocations {
+    GLint enabled, position, diffuse, specular, attenuation;
+  };
+  struct DirectionalLocations {
+    GLint enabled, direction, diffuse, specular;
+  };
+  struct SpotLocations {
+    GLint enabled, position, direction, diffuse, specular, attenuation, cos_cutoff, exponent;
+  };
+
+  GLint model = -1, view = -1, projection = -1, normal_matrix = -1;
+  GLint ambient = -1, ks = -1, shininess = -1;
+  GLint base_color_factor = -1, emissive_factor = -1, color_tex = -1, emissive_tex = -1;
+  GLint use_ambient = -1, use_diffuse = -1, use_specular = -1, use_emissive = -1;
+  GLint lighting_model = -1;
+  GLint point_count = -1, directional_count = -1, spot_count = -1;
+  std::array<PointLocations, kMaxLightsPerType> point{};
+  std::array<DirectionalLocations, kMaxLightsPerType> directional{};
+  std::array<SpotLocations, kMaxLightsPerType> spot{};
+
+  // Every name looked up, for the agreement test.
+  std::vector<std::string> names;
+
+  static PhongUniforms lookUp(GLuint program);
+
+  // Lights, camera, ambient, material, switches: everything but the per-primitive material.
+  void setScene(const Scene& scene, const glm::mat4& model_matrix, float aspect) const;
+};
+
+}  // namespace phong

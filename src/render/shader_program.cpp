@@ -1,0 +1,137 @@
+#include "render/shader_program.h"
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "scene/scene.h"
+#include "util/error.h"
+
+namespace phong {
+namespace {
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path, "cannot open shader file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// "shaders/phong.frag" rather than the absolute path: what the user edits and recognises.
+std::string displayName(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  const auto parent = slash == std::string::npos ? std::string::npos : path.rfind('/', slash - 1);
+  return parent == std::string::npos ? path : path.substr(parent + 1);
+}
+
+std::string infoLog(GLuint object, bool is_program) {
+  GLint length = 0;
+  if (is_program) {
+    glGetProgramiv(object, GL_INFO_LOG_LENGTH, &length);
+  } else {
+    glGetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
+  }
+  std::string log(std::size_t(length > 0 ? length : 0), '\0');
+  if (length > 0) {
+    if (is_program) {
+      glGetProgramInfoLog(object, length, nullptr, log.data());
+    } else {
+      glGetShaderInfoLog(object, length, nullptr, log.data());
+    }
+  }
+  while (!log.empty() && (log.back() == '\0' || log.back() == '\n')) log.pop_back();
+  return log;
+}
+
+[[noreturn]] void throwCompileError(const std::string& path, const std::string& log) {
+  std::istringstream lines(log);
+  std::string line_text;
+  while (std::getline(lines, line_text)) {
+    int line = 0;
+    std::string message;
+    if (parseShaderLogLine(line_text, &line, &message)) {
+      throw Error(displayName(path) + ":" + std::to_string(line), message);
+    }
+  }
+  const auto newline = log.find('\n');
+  throw Error(displayName(path), log.empty() ? "does not compile" : log.substr(0, newline));
+}
+
+GlShader compileStage(GLenum stage, const std::string& path) {
+  const std::string source = shaderPreamble() + readText(path);
+  GlShader shader(glCreateShader(stage));
+  const char* text = source.c_str();
+  glShaderSource(shader.get(), 1, &text, nullptr);
+  glCompileShader(shader.get());
+  GLint ok = GL_FALSE;
+  glGetShaderiv(shader.get(), GL_COMPILE_STATUS, &ok);
+  if (ok != GL_TRUE) throwCompileError(path, infoLog(shader.get(), false));
+  return shader;
+}
+
+}  // namespace
+
+ShaderFiles phongShaderFiles(const std::string& shader_dir) {
+  return {shader_dir + "/phong.vert", shader_dir + "/phong.frag"};
+}
+
+std::string shaderPreamble() {
+  const std::string count = std::to_string(kMaxLightsPerType);
+  return "#version 330 core\n"
+         "#define MAX_POINT_LIGHTS " + count + "\n"
+         "#define MAX_DIRECTIONAL_LIGHTS " + count + "\n"
+         "#define MAX_SPOT_LIGHTS " + count + "\n"
+         "#line 1\n";
+}
+
+GlProgram buildProgram(const ShaderFiles& files) {
+  const GlShader vertex = compileStage(GL_VERTEX_SHADER, files.vertex_path);
+  const GlShader fragment = compileStage(GL_FRAGMENT_SHADER, files.fragment_path);
+  GlProgram program(glCreateProgram());
+  glAttachShader(program.get(), vertex.get());
+  glAttachShader(program.get(), fragment.get());
+  glLinkProgram(program.get());
+  GLint ok = GL_FALSE;
+  glGetProgramiv(program.get(), GL_LINK_STATUS, &ok);
+  if (ok != GL_TRUE) {
+    const std::string log = infoLog(program.get(), true);
+    throw Error(displayName(files.fragment_path),
+                "does not link: " + log.substr(0, log.find('\n')));
+  }
+  glDetachShader(program.get(), vertex.get());
+  glDetachShader(program.get(), fragment.get());
+  return program;
+}
+
+std::vector<std::string> activeUniformNames(GLuint program) {
+  GLint count = 0;
+  glGetProgramiv(program, GL_ACTIVE_UNIFORMS, &count);
+  std::vector<std::string> names;
+  for (GLint i = 0; i < count; ++i) {
+    char name[256];
+    GLsizei length = 0;
+    GLint size = 0;
+    GLenum type = 0;
+    glGetActiveUniform(program, GLuint(i), sizeof name, &length, &size, &type, name);
+    names.emplace_back(name, std::size_t(length));
+  }
+  return names;
+}
+
+bool parseShaderLogLine(const std::string& log_line, int* line, std::string* message) {
+  // Mesa: "0:12(5): error: ..."; NVIDIA: "0(12) : error C0000: ..."; others: "ERROR: 0:12: ...".
+  static const std::regex mesa(R"(^\s*\d+:(\d+)\(\d+\):\s*(.*)$)");
+  static const std::regex nvidia(R"(^\s*\d+\((\d+)\)\s*:\s*(.*)$)");
+  static const std::regex generic(R"(^\s*(?:ERROR|WARNING):\s*\d+:(\d+):\s*(.*)$)");
+  std::smatch match;
+  if (std::regex_match(log_line, match, mesa) || std::regex_match(log_line, match, nvidia) ||
+      std::regex_match(log_line, match, generic)) {
+    *line = std::stoi(match[1]);
+    *message = match[2];
+    return true;
+  }
+  return false;
+}
+
+}  // namespace phong

@@ -1,0 +1,35 @@
+// Building the Phong program from the GLSL files in shaders/, read at run time (the viewer
+// reloads them). C++ prepends the version line and the light-count #defines, then `#line 1` so
+// that compile errors name the line of the file as the user sees it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "render/gl_objects.h"
+
+namespace phong {
+
+struct ShaderFiles {
+  std::string vertex_path;    // e.g. <data>/shaders/phong.vert
+  std::string fragment_path;  // e.g. <data>/shaders/phong.frag
+};
+
+ShaderFiles phongShaderFiles(const std::string& shader_dir);
+
+// The text prepended to every stage.
+std::string shaderPreamble();
+
+// Compiles and links. On failure throws phong::Error whose file is "<shaders/phong.frag>:LINE"
+// (the first error line of the driver's log) and whose message is the driver's message.
+GlProgram buildProgram(const ShaderFiles& files);
+
+// The names of the active uniforms of a linked program (arrays as "name[0]"). Used by tests to
+// check that the C++ side sets every uniform the shader declares.
+std::vector<std::string> activeUniformNames(GLuint program);
+
+// "0:12(5): error: `foo' undeclared" (Mesa) or "ERROR: 0:12: ..." → ("12", "error: `foo' ...").
+// Returns false when the line has no recognisable line number.
+bool parseShaderLogLine(const std::string& log_line, int* line, std::string* message);
+
+}  // namespace phong

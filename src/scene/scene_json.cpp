@@ -1,0 +1,244 @@
+// Strict scene-file reading: every key known, every type and length checked, each error naming the
+// field by its JSON path. Value ranges are checked by validateScene (scene_validate.cpp), which the
+// viewer also uses after edits.
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "scene/scene_json.h"
+#include "util/error.h"
+#include "util/paths.h"
+
+namespace phong {
+namespace {
+
+using nlohmann::json;
+
+class SceneReader {
+ public:
+  explicit SceneReader(const std::string& file) : file_(file) {}
+
+  [[noreturn]] void fail(const std::string& path, const std::string& what) const {
+    throw Error(file_, path + ": " + what);
+  }
+
+  void expectObject(const json& value, const std::string& path,
+                    std::initializer_list<const char*> allowed) const {
+    if (!value.is_object()) fail(path, "must be an object");
+    for (const auto& item : value.items()) {
+      bool known = false;
+      for (const char* key : allowed) known = known || item.key() == key;
+      if (!known) fail(join(path, item.key()), "unknown key");
+    }
+  }
+
+  float number(const json& value, const std::string& path) const {
+    if (!value.is_number()) fail(path, "must be a number");
+    const double number = value.get<double>();
+    if (!std::isfinite(number) || std::fabs(number) > 3.0e38) fail(path, "must be finite");
+    return float(number);
+  }
+
+  int integer(const json& value, const std::string& path) const {
+    if (!value.is_number_integer()) fail(path, "must be an integer");
+    const auto number = value.get<long long>();
+    if (number < INT32_MIN || number > INT32_MAX) fail(path, "is out of range");
+    return int(number);
+  }
+
+  bool boolean(const json& value, const std::string& path) const {
+    if (!value.is_boolean()) fail(path, "must be true or false");
+    return value.get<bool>();
+  }
+
+  std::string string(const json& value, const std::string& path) const {
+    if (!value.is_string()) fail(path, "must be a string");
+    return value.get<std::string>();
+  }
+
+  glm::vec3 vec3(const json& value, const std::string& path) const {
+    if (!value.is_array() || value.size() != 3) fail(path, "must be an array of 3 numbers");
+    return {number(value[0], path + "[0]"), number(value[1], path + "[1]"),
+            number(value[2], path + "[2]")};
+  }
+
+  static std::string join(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+  }
+
+ private:
+  const std::string& file_;
+};
+
+// Reads `object[key]` into `out` through `read` when the key is present; absent keys keep defaults.
+template <typename T, typename Read>
+void optional(const json& object, const char* key, const std::string& path, T& out, Read read) {
+  const auto it = object.find(key);
+  if (it != object.end()) out = read(*it, SceneReader::join(path, key));
+}
+
+Transform readTransform(const SceneReader& r, const json& value, const std::string& path) {
+  r.expectObject(value, path, {"translation", "rotation_deg", "scale"});
+  Transform t;
+  auto vec3 = [&](const json& v, const std::string& p) { return r.vec3(v, p); };
+  optional(value, "translation", path, t.translation, vec3);
+  optional(value, "rotation_deg", path, t.rotation_deg, vec3);
+  const auto scale = value.find("scale");
+  if (scale != value.end()) {
+    const std::string scale_path = path + ".scale";
+    if (scale->is_number()) {
+      t.scale = glm::vec3(r.number(*scale, scale_path));
+      t.uniform_scale = true;
+    } else if (scale->is_array()) {
+      t.scale = r.vec3(*scale, scale_path);
+      t.uniform_scale = false;
+    } else {
+      r.fail(scale_path, "must be a number or an array of 3 numbers");
+    }
+  }
+  return t;
+}
+
+Camera readCamera(const SceneReader& r, const json& value, const std::string& path) {
+  r.expectObject(value, path, {"position", "target", "up", "fov_y_deg", "near", "far"});
+  Camera c;
+  auto vec3 = [&](const json& v, const std::string& p) { return r.vec3(v, p); };
+  auto number = [&](const json& v, const std::string& p) { return r.number(v, p); };
+  optional(value, "position", path, c.position, vec3);
+  optional(value, "target", path, c.target, vec3);
+  optional(value, "up", path, c.up, vec3);
+  optional(value, "fov_y_deg", path, c.fov_y_deg, number);
+  optional(value, "near", path, c.near_plane, number);
+  optional(value, "far", path, c.far_plane, number);
+  return c;
+}
+
+Light readLight(const SceneReader& r, const json& value, const std::string& path) {
+  if (!value.is_object()) r.fail(path, "must be an object");
+  const auto type_it = value.find("type");
+  if (type_it == value.end()) r.fail(path + ".type", "is required (point, directional or spot)");
+  const std::string type = r.string(*type_it, path + ".type");
+  Light light;
+  if (type == "point") {
+    light.type = LightType::Point;
+    r.expectObject(value, path,
+                   {"type", "name", "enabled", "position", "diffuse", "specular", "attenuation"});
+  } else if (type == "directional") {
+    light.type = LightType::Directional;
+    r.expectObject(value, path, {"type", "name", "enabled", "direction", "diffuse", "specular"});
+  } else if (type == "spot") {
+    light.type = LightType::Spot;
+    r.expectObject(value, path,
+                   {"type", "name", "enabled", "position", "direction", "diffuse", "specular",
+                    "attenuation", "cutoff_deg", "exponent"});
+  } else {
+    r.fail(path + ".type", "must be point, directional or spot, not \"" + type + "\"");
+  }
+  auto vec3 = [&](const json& v, const std::string& p) { return r.vec3(v, p); };
+  auto number = [&](const json& v, const std::string& p) { return r.number(v, p); };
+  optional(value, "name", path, light.name,
+           [&](const json& v, const std::string& p) { return r.string(v, p); });
+  optional(value, "enabled", path, light.enabled,
+           [&](const json& v, const std::string& p) { return r.boolean(v, p); });
+  optional(value, "position", path, light.position, vec3);
+  optional(value, "direction", path, light.direction, vec3);
+  optional(value, "diffuse", path, light.diffuse, vec3);
+  optional(value, "specular", path, light.specular, vec3);
+  optional(value, "attenuation", path, light.attenuation, vec3);
+  optional(value, "cutoff_deg", path, light.cutoff_deg, number);
+  optional(value, "exponent", path, light.exponent, number);
+  return light;
+}
+
+void readScene(const SceneReader& r, const json& root, Scene& scene) {
+  r.expectObject(root, "scene",
+                 {"mesh", "transform", "camera", "ambient", "material", "lights", "render",
+                  "lighting_model", "terms"});
+  const auto mesh = root.find("mesh");
+  if (mesh == root.end()) r.fail("mesh", "is required (a .gltf or .glb path)");
+  scene.mesh = r.string(*mesh, "mesh");
+  optional(root, "transform", "", scene.transform,
+           [&](const json& v, const std::string& p) { return readTransform(r, v, p); });
+  optional(root, "camera", "", scene.camera,
+           [&](const json& v, const std::string& p) { return readCamera(r, v, p); });
+  optional(root, "ambient", "", scene.ambient,
+           [&](const json& v, const std::string& p) { return r.vec3(v, p); });
+  if (const auto material = root.find("material"); material != root.end()) {
+    r.expectObject(*material, "material", {"specular", "shininess"});
+    optional(*material, "specular", "material", scene.material.specular,
+             [&](const json& v, const std::string& p) { return r.vec3(v, p); });
+    optional(*material, "shininess", "material", scene.material.shininess,
+             [&](const json& v, const std::string& p) { return r.number(v, p); });
+  }
+  if (const auto lights = root.find("lights"); lights != root.end()) {
+    if (!lights->is_array()) r.fail("lights", "must be an array");
+    for (std::size_t i = 0; i < lights->size(); ++i) {
+      scene.lights.push_back(readLight(r, (*lights)[i], "lights[" + std::to_string(i) + "]"));
+    }
+  }
+  if (const auto render = root.find("render"); render != root.end()) {
+    r.expectObject(*render, "render", {"width", "height", "background"});
+    auto integer = [&](const json& v, const std::string& p) { return r.integer(v, p); };
+    optional(*render, "width", "render", scene.render.width, integer);
+    optional(*render, "height", "render", scene.render.height, integer);
+    optional(*render, "background", "render", scene.render.background,
+             [&](const json& v, const std::string& p) { return r.vec3(v, p); });
+  }
+  if (const auto model = root.find("lighting_model"); model != root.end()) {
+    const std::string name = r.string(*model, "lighting_model");
+    if (name == "corrected") {
+      scene.lighting_model = LightingModel::Corrected;
+    } else if (name == "report-exact") {
+      scene.lighting_model = LightingModel::ReportExact;
+    } else {
+      r.fail("lighting_model", "must be \"corrected\" or \"report-exact\"");
+    }
+  }
+  if (const auto terms = root.find("terms"); terms != root.end()) {
+    r.expectObject(*terms, "terms", {"ambient", "diffuse", "specular", "emissive"});
+    auto boolean = [&](const json& v, const std::string& p) { return r.boolean(v, p); };
+    optional(*terms, "ambient", "terms", scene.terms.ambient, boolean);
+    optional(*terms, "diffuse", "terms", scene.terms.diffuse, boolean);
+    optional(*terms, "specular", "terms", scene.terms.specular, boolean);
+    optional(*terms, "emissive", "terms", scene.terms.emissive, boolean);
+  }
+}
+
+}  // namespace
+
+Scene parseScene(const std::string& text, const std::string& file, const std::string& base_dir) {
+  json root;
+  try {
+    root = json::parse(text);
+  } catch (const json::parse_error& e) {
+    // nlohmann's message starts with "[json.exception.parse_error.101] parse error at line 3,
+    // column 5: ..."; keep what follows the bracket.
+    std::string what = e.what();
+    const auto bracket = what.find("] ");
+    throw Error(file, "invalid JSON: " + (bracket == std::string::npos ? what
+                                                                       : what.substr(bracket + 2)));
+  }
+  Scene scene;
+  readScene(SceneReader(file), root, scene);
+  scene.mesh_path = resolvePath(base_dir, scene.mesh);
+  validateScene(scene, file);
+  return scene;
+}
+
+Scene loadScene(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path, "cannot open scene file");
+  std::stringstream text;
+  text << in.rdbuf();
+  Scene scene = parseScene(text.str(), path, parentDirectory(path));
+  if (!fileExists(scene.mesh_path)) {
+    throw Error(path, "mesh: file not found: " + scene.mesh_path);
+  }
+  return scene;
+}
+
+}  // namespace phong

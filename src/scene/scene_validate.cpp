@@ -1,0 +1,111 @@
+// Value rules for scenes, shared by the file parser and by code that edits scenes (the viewer).
+#include <cmath>
+#include <string>
+
+#include "scene/scene_json.h"
+#include "util/error.h"
+
+namespace phong {
+namespace {
+
+class Checker {
+ public:
+  explicit Checker(const std::string& file) : file_(file) {}
+
+  void require(bool ok, const std::string& path, const std::string& what) const {
+    if (!ok) throw Error(file_, path + ": " + what);
+  }
+
+  void colour(const glm::vec3& c, const std::string& path) const {
+    for (int i = 0; i < 3; ++i) {
+      require(c[i] >= 0.0f && c[i] <= 1.0f, path, "each channel must be in [0, 1]");
+    }
+  }
+
+  void finite(const glm::vec3& v, const std::string& path) const {
+    for (int i = 0; i < 3; ++i) require(std::isfinite(v[i]), path, "must be finite");
+  }
+
+  void direction(const glm::vec3& d, const std::string& path) const {
+    finite(d, path);
+    require(glm::length(d) > 1e-6f, path, "must not be the zero vector");
+  }
+
+  // f_att = 1/(c0 + c1·d + c2·d²) for d >= 0 stays finite and positive only when c0 > 0 and the
+  // other two are not negative; anything else reaches zero or goes negative at some distance.
+  void attenuation(const glm::vec3& c, const std::string& path) const {
+    finite(c, path);
+    require(c.x > 0.0f && c.y >= 0.0f && c.z >= 0.0f, path,
+            "must have c0 > 0, c1 >= 0, c2 >= 0 (else 1/(c0 + c1*d + c2*d^2) can reach zero "
+            "or go negative)");
+  }
+
+ private:
+  const std::string& file_;
+};
+
+void validateLight(const Checker& c, const Light& light, const std::string& path) {
+  c.colour(light.diffuse, path + ".diffuse");
+  c.colour(light.specular, path + ".specular");
+  if (light.type != LightType::Directional) {
+    c.finite(light.position, path + ".position");
+    c.attenuation(light.attenuation, path + ".attenuation");
+  }
+  if (light.type != LightType::Point) c.direction(light.direction, path + ".direction");
+  if (light.type == LightType::Spot) {
+    c.require(light.cutoff_deg > 0.0f && light.cutoff_deg <= 90.0f, path + ".cutoff_deg",
+              "must be in (0, 90]");
+    c.require(light.exponent >= 0.0f && light.exponent <= 1000.0f, path + ".exponent",
+              "must be in [0, 1000]");
+  }
+}
+
+void validateCamera(const Checker& c, const Camera& camera) {
+  c.finite(camera.position, "camera.position");
+  c.finite(camera.target, "camera.target");
+  c.direction(camera.up, "camera.up");
+  const glm::vec3 forward = camera.target - camera.position;
+  c.require(glm::length(forward) > 1e-6f, "camera", "position and target must differ");
+  const float alignment =
+      std::fabs(glm::dot(glm::normalize(forward), glm::normalize(camera.up)));
+  c.require(alignment < 0.9999f, "camera.up", "must not be parallel to the viewing direction");
+  c.require(camera.fov_y_deg > 0.0f && camera.fov_y_deg < 180.0f, "camera.fov_y_deg",
+            "must be in (0, 180)");
+  c.require(camera.near_plane > 0.0f, "camera.near", "must be > 0");
+  c.require(camera.far_plane > camera.near_plane, "camera.far", "must be greater than near");
+}
+
+}  // namespace
+
+void validateScene(const Scene& scene, const std::string& file) {
+  const Checker c(file);
+  c.require(!scene.mesh.empty(), "mesh", "must not be empty");
+  const Transform& t = scene.transform;
+  c.finite(t.translation, "transform.translation");
+  c.finite(t.rotation_deg, "transform.rotation_deg");
+  c.finite(t.scale, "transform.scale");
+  for (int i = 0; i < 3; ++i) {
+    c.require(std::fabs(t.scale[i]) > 1e-12f, "transform.scale", "must not be zero");
+  }
+  validateCamera(c, scene.camera);
+  c.colour(scene.ambient, "ambient");
+  c.colour(scene.material.specular, "material.specular");
+  c.require(scene.material.shininess > 0.0f && scene.material.shininess <= 10000.0f,
+            "material.shininess", "must be in (0, 10000]");
+  for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+    validateLight(c, scene.lights[i], "lights[" + std::to_string(i) + "]");
+  }
+  for (LightType type : {LightType::Point, LightType::Directional, LightType::Spot}) {
+    c.require(countLights(scene, type) <= kMaxLightsPerType, "lights",
+              std::string("at most ") + std::to_string(kMaxLightsPerType) + " " +
+                  toString(type) + " lights are supported");
+  }
+  const std::string max_edge = std::to_string(kMaxRenderEdge);
+  c.require(scene.render.width >= 1 && scene.render.width <= kMaxRenderEdge, "render.width",
+            "must be in [1, " + max_edge + "]");
+  c.require(scene.render.height >= 1 && scene.render.height <= kMaxRenderEdge, "render.height",
+            "must be in [1, " + max_edge + "]");
+  c.colour(scene.render.background, "render.background");
+}
+
+}  // namespace phong

@@ -1,0 +1,22 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# phong_add_test(NAME SOURCES... LIBS...): one gtest binary, its cases registered with ctest.
+function(phong_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    PHONG_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    PHONG_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+endfunction()
+
+add_library(phong_test_support STATIC support/quad_reference.cpp)
+target_include_directories(phong_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(phong_test_support PUBLIC phong_core)
+
+phong_add_test(render_quad_test SOURCES render_quad_test.cpp
+  LIBS phong_osmesa phong_test_support LABELS gl)
+phong_add_test(scene_test SOURCES scene_test.cpp LIBS phong_core)
+phong_add_test(phong_reference_test SOURCES phong_reference_test.cpp LIBS phong_core)

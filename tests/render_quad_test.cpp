@@ -1,0 +1,227 @@
+// shade() on llvmpipe against the CPU reference of the equations, at every interior pixel of a flat
+// textured quad: within 3/255 per channel on at least 99.9 % of them, for a table of scenes.
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "platform/osmesa_context.h"
+#include "render/gl.h"
+#include "render/read_pixels.h"
+#include "render/renderer.h"
+#include "support/quad_reference.h"
+#include "util/paths.h"
+
+namespace phong {
+namespace {
+
+constexpr int kTolerance = 3;            // out of 255, per channel (piglit's 8-bit default)
+constexpr double kMinShareWithin = 0.999;
+
+Light point(glm::vec3 position, glm::vec3 diffuse, glm::vec3 attenuation = {1, 0, 0}) {
+  Light light;
+  light.type = LightType::Point;
+  light.position = position;
+  light.diffuse = diffuse;
+  light.attenuation = attenuation;
+  return light;
+}
+
+Light directional(glm::vec3 direction, glm::vec3 diffuse) {
+  Light light;
+  light.type = LightType::Directional;
+  light.direction = direction;
+  light.diffuse = diffuse;
+  return light;
+}
+
+Light spot(glm::vec3 position, glm::vec3 direction, float cutoff_deg, float exponent,
+           glm::vec3 diffuse = {0.3f, 0.5f, 0.0f}) {
+  Light light;
+  light.type = LightType::Spot;
+  light.position = position;
+  light.direction = direction;
+  light.cutoff_deg = cutoff_deg;
+  light.exponent = exponent;
+  light.diffuse = diffuse;
+  return light;
+}
+
+Scene baseScene() {
+  Scene scene;
+  scene.mesh = "quad";
+  scene.camera.position = {0, 0, 6};
+  scene.camera.fov_y_deg = 60;
+  scene.ambient = glm::vec3(0.0f);
+  scene.render.width = 160;
+  scene.render.height = 120;
+  scene.render.background = {0.1f, 0.2f, 0.3f};
+  return scene;
+}
+
+struct QuadCase {
+  std::string name;
+  Scene scene;
+  glm::vec3 emissive_factor{0.0f};
+  glm::vec4 base_color_factor{1.0f};
+};
+
+// gtest prints the case by name, not as a byte dump.
+void PrintTo(const QuadCase& c, std::ostream* os) { *os << c.name; }
+
+std::vector<QuadCase> quadCases() {
+  std::vector<QuadCase> cases;
+  auto add = [&](std::string name, auto edit) {
+    QuadCase c{std::move(name), baseScene()};
+    edit(c);
+    cases.push_back(std::move(c));
+  };
+  add("AmbientOnly", [](QuadCase& c) { c.scene.ambient = glm::vec3(0.4f, 0.3f, 0.2f); });
+  add("PointNoAttenuation", [](QuadCase& c) { c.scene.lights = {point({1, 1, 2}, {1, 1, 1})}; });
+  // The attenuation forms the report discusses: C = (1,0,0), (1,1,0), (1,0,1), (1,0.3,0).
+  for (glm::vec3 C : {glm::vec3(1, 1, 0), glm::vec3(1, 0, 1), glm::vec3(1, 0.3f, 0)}) {
+    add("PointAttenuation_" + std::to_string(int(C.y * 10)) + "_" + std::to_string(int(C.z * 10)),
+        [C](QuadCase& c) { c.scene.lights = {point({0, 0, 1.5f}, {1, 1, 1}, C)}; });
+  }
+  add("ReportRedLightAtMinus8", [](QuadCase& c) {
+    c.scene.lights = {point({-8, 0, 0.5f}, {1, 0, 0}, {1, 0.3f, 0})};
+  });
+  add("PointBehindSurfaceAddsNothing", [](QuadCase& c) {
+    c.scene.ambient = glm::vec3(0.2f);
+    c.scene.lights = {point({0, 0, -3}, {1, 1, 1})};
+  });
+  add("DirectionalHeadOn", [](QuadCase& c) {
+    c.scene.lights = {directional({0, 0, -1}, {0, 1, 0})};
+  });
+  add("DirectionalOblique", [](QuadCase& c) {
+    c.scene.lights = {directional({1, -1, -1}, {0.9f, 0.8f, 0.4f})};
+  });
+  for (float cutoff : {10.0f, 18.0f, 30.0f, 60.0f}) {
+    for (float exponent : {0.0f, 0.5f, 1.0f, 8.0f}) {
+      add("Spot_cutoff" + std::to_string(int(cutoff)) + "_n" + std::to_string(int(exponent * 10)),
+          [=](QuadCase& c) {
+            c.scene.lights = {spot({0, 0, 5}, {0, 0, -1}, cutoff, exponent, {1, 1, 1})};
+          });
+    }
+  }
+  add("SpotTilted", [](QuadCase& c) {
+    c.scene.lights = {spot({-2, 1, 3}, {0.5f, -0.2f, -1}, 25, 2, {1, 0.8f, 0.6f})};
+    c.scene.lights[0].attenuation = {1, 0.1f, 0.02f};
+  });
+  add("SpecularOn", [](QuadCase& c) {
+    Light light = point({1, 1, 3}, {0.5f, 0.5f, 0.5f});
+    light.specular = {1, 1, 1};
+    c.scene.lights = {light};
+    c.scene.material.shininess = 16;
+  });
+  add("SpecularTermOff", [](QuadCase& c) {
+    Light light = point({1, 1, 3}, {0.5f, 0.5f, 0.5f});
+    light.specular = {1, 1, 1};
+    c.scene.lights = {light};
+    c.scene.terms.specular = false;
+  });
+  add("SpecularOnlyDirectional", [](QuadCase& c) {
+    Light light = directional({0.2f, 0.1f, -1}, {0, 0, 0});
+    light.specular = {0.8f, 0.9f, 1.0f};
+    c.scene.lights = {light};
+    c.scene.material = {{1, 1, 1}, 8};
+  });
+  add("DisabledLight", [](QuadCase& c) {
+    c.scene.ambient = glm::vec3(0.1f);
+    c.scene.lights = {point({0, 0, 2}, {1, 1, 1}), directional({0, 0, -1}, {0, 1, 0})};
+    c.scene.lights[0].enabled = false;
+  });
+  add("MovedCamera", [](QuadCase& c) {
+    c.scene.camera.position = {3, 2, 5};
+    c.scene.camera.target = {0.5f, 0, 0};
+    c.scene.lights = {point({0, 2, 3}, {1, 1, 1}, {1, 0.2f, 0}),
+                      spot({2, 0, 4}, {-0.4f, 0, -1}, 30, 1, {0.2f, 0.4f, 1})};
+  });
+  add("ModelTransform", [](QuadCase& c) {
+    c.scene.transform.translation = {0.5f, -0.3f, -1};
+    c.scene.transform.rotation_deg = {-30, 25, 10};
+    c.scene.transform.scale = {1.2f, 0.9f, 1};
+    c.scene.transform.uniform_scale = false;
+    c.scene.lights = {point({1, 2, 3}, {1, 1, 1}, {1, 0.1f, 0}), directional({0, -1, -1}, {0.3f, 0.3f, 0})};
+  });
+  add("SeveralPointLights", [](QuadCase& c) {
+    for (int i = 0; i < kMaxLightsPerType; ++i) {
+      const float angle = float(i) * 0.785f;
+      c.scene.lights.push_back(point({3 * std::cos(angle), 3 * std::sin(angle), 1.5f},
+                                     {0.25f, 0.1f * float(i % 3), 0.3f}, {1, 0.5f, 0}));
+    }
+  });
+  add("SeveralSpotLights", [](QuadCase& c) {
+    c.scene.lights = {spot({-2, 0, 4}, {0, 0, -1}, 15, 1, {1, 0, 0}),
+                      spot({2, 0, 4}, {0, 0, -1}, 20, 0.5f, {0, 1, 0}),
+                      spot({0, 2, 4}, {0, -0.3f, -1}, 25, 2, {0, 0, 1})};
+  });
+  add("SeveralDirectionalLights", [](QuadCase& c) {
+    c.scene.lights = {directional({1, 0, -1}, {0.4f, 0, 0}), directional({-1, 0, -1}, {0, 0.4f, 0}),
+                      directional({0, 1, -1}, {0, 0, 0.4f})};
+  });
+  add("EmissiveAndFactor", [](QuadCase& c) {
+    c.emissive_factor = {0.2f, 0.0f, 0.1f};
+    c.base_color_factor = {0.8f, 0.6f, 1.0f, 1.0f};
+    c.scene.ambient = glm::vec3(0.1f);
+    c.scene.lights = {point({0, 0, 3}, {0.6f, 0.6f, 0.6f})};
+  });
+  add("ReportSceneCorrected", [](QuadCase& c) {
+    c.scene.ambient = glm::vec3(0.1f);
+    c.scene.lights = {point({-8, 0, 0}, {1, 0, 0}, {1, 0.3f, 0}),
+                      directional({0, 0, -1}, {0, 1, 0}),
+                      spot({0, 0, 5}, {0, 0, -1}, 18, 0.5f)};
+  });
+  add("ReportExactVariant", [](QuadCase& c) {
+    c.scene.ambient = glm::vec3(0.1f);
+    c.scene.lighting_model = LightingModel::ReportExact;
+    c.scene.camera.position = {1, 0.5f, 6};
+    c.scene.lights = {point({-8, 0, 0}, {1, 0, 0}, {1, 0.3f, 0}),
+                      directional({0, 0, -6}, {0, 1, 0}),
+                      spot({0, 0, 5}, {0, 0, -1}, 18, 0.5f),
+                      point({0, 0, -2}, {0.5f, 0.5f, 0.5f})};  // behind: subtracts colour
+  });
+  return cases;
+}
+
+// One context and one compiled program for the whole table.
+class QuadRenderTest : public ::testing::TestWithParam<QuadCase> {
+ protected:
+  static void SetUpTestSuite() {
+    context_ = new OsMesaContext(160, 120);
+    renderer_ = new Renderer(shaderDirectory());
+  }
+  static void TearDownTestSuite() {
+    delete renderer_;
+    delete context_;
+  }
+  static OsMesaContext* context_;
+  static Renderer* renderer_;
+};
+OsMesaContext* QuadRenderTest::context_ = nullptr;
+Renderer* QuadRenderTest::renderer_ = nullptr;
+
+TEST_P(QuadRenderTest, MatchesCpuReferenceAtInteriorPixels) {
+  const QuadCase& c = GetParam();
+  const ModelData quad = test::makeQuadModel(c.base_color_factor, c.emissive_factor);
+  renderer_->setModel(quad);
+  renderer_->draw(c.scene, c.scene.render.width, c.scene.render.height);
+  const ImageRGBA8 actual = readPixels(c.scene.render.width, c.scene.render.height);
+  ASSERT_NO_THROW(checkGlError("after a frame"));
+
+  const test::ReferenceFrame reference = test::renderReference(c.scene, quad);
+  // Every case must see a substantial part of the quad, or it would test nothing.
+  ASSERT_GT(reference.interior_count, c.scene.render.width * c.scene.render.height / 4);
+  const test::PixelAgreement agreement = test::compareInterior(reference, actual, kTolerance);
+  EXPECT_GE(agreement.share(), kMinShareWithin)
+      << agreement.compared - agreement.within << " of " << agreement.compared
+      << " interior pixels differ by more than " << kTolerance << "/255; worst "
+      << agreement.worst << " at (" << agreement.worst_x << ", " << agreement.worst_y << ")";
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, QuadRenderTest, ::testing::ValuesIn(quadCases()),
+                         [](const auto& info) { return info.param.name; });
+
+}  // namespace
+}  // namespace phong
