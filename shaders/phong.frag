@@ -4,7 +4,8 @@
 //
 // Lights arrive in world space, as the scene file writes them; the view matrix brings points in with
 // w = 1 and directions with w = 0, as the course does. The C++ side prepends `#version 330 core`,
-// `#define MAX_POINT_LIGHTS`, `MAX_DIRECTIONAL_LIGHTS`, `MAX_SPOT_LIGHTS` and `#line 1`.
+// `#define MAX_POINT_LIGHTS`, `MAX_DIRECTIONAL_LIGHTS`, `MAX_SPOT_LIGHTS`, `REPORT_EXACT` and
+// `#line 1`.
 
 in vec3 vPositionEye;
 in vec3 vNormalEye;
@@ -55,15 +56,16 @@ uniform vec3 emissiveFactor;
 uniform sampler2D colorTex;     // K_d texture (white when the mesh has none)
 uniform sampler2D emissiveTex;  // K_e texture (white; the factor is black when there is none)
 
-// Which terms are summed (the viewer toggles them) and which equations: 0 corrected, 1 the
-// report's code as written (docs/lighting-model.md, "Where the report's code and its text disagree").
+// Which terms are summed (the viewer toggles them).
 uniform bool useAmbient;
 uniform bool useDiffuse;
 uniform bool useSpecular;
 uniform bool useEmissive;
-uniform int lightingModel;
 
-const int CORRECTED = 0;
+// Which equations: the corrected model, or the report's code as written (docs/lighting-model.md,
+// "Where the report's code and its text disagree"). REPORT_EXACT is prepended as 0 or 1; being a
+// constant, the branch not taken is compiled out.
+const bool CORRECTED = (REPORT_EXACT == 0);
 
 // f_att = 1 / (c0 + c1·d + c2·d²)
 float attenuation(vec3 C, float d) {
@@ -76,52 +78,68 @@ float spotFalloff(float cosTheta, float cosCutoff, float n) {
   return pow((cosTheta - cosCutoff) / (1.0 - cosCutoff), n);
 }
 
-// Il·Kd·max(N·L, 0) + Is·Ks·max(R·V, 0)^α, R = reflect(−L, N), Phong (not Blinn).
-// The report's code leaves N·L unclamped: a light behind the surface subtracts colour.
-vec3 phongTerm(vec3 N, vec3 L, vec3 V, vec3 Il, vec3 Is, vec3 Kd) {
-  float NdotL = dot(N, L);
-  float diffuseCos = (lightingModel == CORRECTED) ? max(NdotL, 0.0) : NdotL;
-  vec3 color = useDiffuse ? Il * Kd * diffuseCos : vec3(0.0);
-  if (useSpecular && NdotL > 0.0) {
-    vec3 R = reflect(-L, N);
-    color += Is * Ks * pow(max(dot(R, V), 0.0), shininess);
-  }
-  return color;
-}
+// What one light brings to the sum: its direction L, its weight f_att · s, and its intensities.
+// Each light type only differs in how it finds these; the Phong terms are shared (phongTerm).
+struct Incidence {
+  vec3 L;          // unit, fragment → light
+  float weight;    // f_att · s; 0 for a disabled light
+  vec3 Il;         // diffuse intensity
+  vec3 Is;         // specular intensity
+  bool lambert;    // false: the report's spot, which adds Il·Kd without N·L
+};
 
 vec3 eyePoint(vec3 p) { return vec3(view * vec4(p, 1.0)); }
 vec3 eyeDirection(vec3 d) { return vec3(view * vec4(d, 0.0)); }
 
-vec3 shadePoint(PointLight light, vec3 P, vec3 N, vec3 V, vec3 Kd) {
+Incidence fromPoint(PointLight light, vec3 P) {
   vec3 lightEye = eyePoint(light.position);
-  vec3 L = normalize(lightEye - P);
   // The report measures d from the eye (length(Pl)), not from the fragment.
-  float d = (lightingModel == CORRECTED) ? length(lightEye - P) : length(lightEye);
-  return attenuation(light.attenuation, d) * phongTerm(N, L, V, light.diffuse, light.specular, Kd);
+  float d = CORRECTED ? length(lightEye - P) : length(lightEye);
+  float weight = light.enabled ? attenuation(light.attenuation, d) : 0.0;
+  return Incidence(normalize(lightEye - P), weight, light.diffuse, light.specular, true);
 }
 
-vec3 shadeDirectional(DirectionalLight light, vec3 N, vec3 V, vec3 Kd) {
-  vec3 L = normalize(-eyeDirection(light.direction));  // light comes from −direction
+Incidence fromDirectional(DirectionalLight light) {
+  vec3 L = normalize(-eyeDirection(light.direction));  // the light comes from −direction
   // A light at infinity has no attenuation; the report's code multiplies by fatt3 anyway, with
   // its C = (1, 0.3, 0) and d the length of the vector it wrote the light as.
-  float fatt = (lightingModel == CORRECTED)
-                   ? 1.0
-                   : attenuation(vec3(1.0, 0.3, 0.0), length(light.direction));
-  return fatt * phongTerm(N, L, V, light.diffuse, light.specular, Kd);
+  float fatt = CORRECTED ? 1.0 : attenuation(vec3(1.0, 0.3, 0.0), length(light.direction));
+  return Incidence(L, light.enabled ? fatt : 0.0, light.diffuse, light.specular, true);
 }
 
-vec3 shadeSpot(SpotLight light, vec3 P, vec3 N, vec3 V, vec3 Kd) {
+Incidence fromSpot(SpotLight light, vec3 P) {
   vec3 lightEye = eyePoint(light.position);
   vec3 L = normalize(lightEye - P);
-  if (lightingModel != CORRECTED) {
+  if (!CORRECTED) {
     // The report: D = normalize(view · (Pl4, 1)), then lp·Il4·Kd with no N·L, no attenuation.
     float lp = spotFalloff(dot(normalize(lightEye), -L), light.cosCutoff, light.exponent);
-    return useDiffuse ? lp * light.diffuse * Kd : vec3(0.0);
+    return Incidence(L, light.enabled ? lp : 0.0, light.diffuse, vec3(0.0), false);
   }
   vec3 D = normalize(eyeDirection(light.direction));
   float s = spotFalloff(dot(D, -L), light.cosCutoff, light.exponent);
   float fatt = attenuation(light.attenuation, length(lightEye - P));
-  return fatt * s * phongTerm(N, L, V, light.diffuse, light.specular, Kd);
+  return Incidence(L, light.enabled ? fatt * s : 0.0, light.diffuse, light.specular, true);
+}
+
+// Light i of all lights, point lights first, then directional, then spot.
+Incidence incidence(int i, vec3 P) {
+  if (i < pointLightCount) return fromPoint(pointLights[i], P);
+  i -= pointLightCount;
+  if (i < directionalLightCount) return fromDirectional(directionalLights[i]);
+  return fromSpot(spotLights[i - directionalLightCount], P);
+}
+
+// Il·Kd·max(N·L, 0) + Is·Ks·max(R·V, 0)^α, R = reflect(−L, N), Phong (not Blinn); no specular
+// where N·L <= 0. The report's code leaves N·L unclamped: a light behind the surface subtracts.
+vec3 phongTerm(Incidence light, vec3 N, vec3 V, vec3 Kd) {
+  float NdotL = dot(N, light.L);
+  float diffuseCos = !light.lambert ? 1.0 : (CORRECTED ? max(NdotL, 0.0) : NdotL);
+  vec3 color = useDiffuse ? light.Il * Kd * diffuseCos : vec3(0.0);
+  if (useSpecular && NdotL > 0.0) {
+    vec3 R = reflect(-light.L, N);
+    color += light.Is * Ks * pow(max(dot(R, V), 0.0), shininess);
+  }
+  return color;
 }
 
 vec3 shade(vec3 P, vec3 N, vec3 Kd, vec3 Ke) {
@@ -129,14 +147,11 @@ vec3 shade(vec3 P, vec3 N, vec3 Kd, vec3 Ke) {
   vec3 color = vec3(0.0);
   if (useAmbient) color += ambient * Kd;  // Ia·Ka with Ka = Kd
   if (useEmissive) color += Ke;
-  for (int i = 0; i < pointLightCount; ++i) {
-    if (pointLights[i].enabled) color += shadePoint(pointLights[i], P, N, V, Kd);
-  }
-  for (int i = 0; i < directionalLightCount; ++i) {
-    if (directionalLights[i].enabled) color += shadeDirectional(directionalLights[i], N, V, Kd);
-  }
-  for (int i = 0; i < spotLightCount; ++i) {
-    if (spotLights[i].enabled) color += shadeSpot(spotLights[i], P, N, V, Kd);
+  // One loop, one copy of the Phong terms: llvmpipe's JIT time grows with every inlined copy.
+  int lightCount = pointLightCount + directionalLightCount + spotLightCount;
+  for (int i = 0; i < lightCount; ++i) {
+    Incidence light = incidence(i, P);
+    if (light.weight > 0.0) color += light.weight * phongTerm(light, N, V, Kd);
   }
   return clamp(color, 0.0, 1.0);
 }

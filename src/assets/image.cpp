@@ -1,5 +1,6 @@
 #include "assets/image.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -10,6 +11,7 @@
 #include <unistd.h>
 
 #include <stb_image.h>
+#include <stb_image_resize.h>
 #include <stb_image_write.h>
 
 #include "util/error.h"
@@ -40,6 +42,21 @@ ImageRGBA8 decodeImage(const std::uint8_t* bytes, std::size_t size, const std::s
   return image;
 }
 
+std::vector<ImageRGBA8> buildMipChain(const ImageRGBA8& base) {
+  std::vector<ImageRGBA8> chain{base};
+  while (chain.back().width > 1 || chain.back().height > 1) {
+    const ImageRGBA8& above = chain.back();
+    ImageRGBA8 level;
+    level.width = std::max(1, above.width / 2);
+    level.height = std::max(1, above.height / 2);
+    level.pixels.resize(std::size_t(level.width) * level.height * 4);
+    stbir_resize_uint8(above.pixels.data(), above.width, above.height, 0, level.pixels.data(),
+                       level.width, level.height, 0, 4);
+    chain.push_back(std::move(level));
+  }
+  return chain;
+}
+
 static std::vector<std::uint8_t> readFileBytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path, std::string("cannot open: ") + std::strerror(errno));
@@ -62,9 +79,11 @@ std::vector<std::uint8_t> encodePng(const ImageRGBA8& image) {
     const auto* begin = static_cast<const std::uint8_t*>(data);
     bytes->insert(bytes->end(), begin, begin + size);
   };
-  // Level 1: PNG is lossless at any level; the default (8) costs several times the encode time
-  // for a few percent of size, and render's budget is tight.
+  // PNG is lossless whatever these are. Level 1 with no per-row filter search encodes an 800×600
+  // frame in about a third of the default's time (8, all five filters tried per row) for a file
+  // within a few percent of its size; render's time budget is tight.
   stbi_write_png_compression_level = 1;
+  stbi_write_force_png_filter = 0;
   if (!stbi_write_png_to_func(append, &out, image.width, image.height, 4, image.pixels.data(),
                               image.width * 4)) {
     out.clear();

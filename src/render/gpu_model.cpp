@@ -15,13 +15,18 @@ GlTexture uploadTexture(const ImageRGBA8& image, const SamplerData& sampler) {
   glBindTexture(GL_TEXTURE_2D, texture.get());
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   // Rows go up top row first, so glTF's uv (0, 0) — the image's top-left — is GL's t = 0.
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA,
-               GL_UNSIGNED_BYTE, image.pixels.data());
+  const std::vector<ImageRGBA8> levels =
+      usesMipmaps(sampler.min_filter) ? buildMipChain(image) : std::vector<ImageRGBA8>{image};
+  for (std::size_t level = 0; level < levels.size(); ++level) {
+    const ImageRGBA8& l = levels[level];
+    glTexImage2D(GL_TEXTURE_2D, GLint(level), GL_RGBA8, l.width, l.height, 0, GL_RGBA,
+                 GL_UNSIGNED_BYTE, l.pixels.data());
+  }
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, GLint(levels.size() - 1));
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, sampler.wrap_s);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, sampler.wrap_t);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, sampler.min_filter);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, sampler.mag_filter);
-  if (usesMipmaps(sampler.min_filter)) glGenerateMipmap(GL_TEXTURE_2D);
   return texture;
 }
 

@@ -42,7 +42,6 @@ PhongUniforms PhongUniforms::lookUp(GLuint program) {
   u.use_diffuse = at("useDiffuse");
   u.use_specular = at("useSpecular");
   u.use_emissive = at("useEmissive");
-  u.lighting_model = at("lightingModel");
   u.point_count = at("pointLightCount");
   u.directional_count = at("directionalLightCount");
   u.spot_count = at("spotLightCount");
@@ -80,7 +79,6 @@ void PhongUniforms::setScene(const Scene& scene, const glm::mat4& model_matrix,
   glUniform1i(use_diffuse, scene.terms.diffuse);
   glUniform1i(use_specular, scene.terms.specular);
   glUniform1i(use_emissive, scene.terms.emissive);
-  glUniform1i(lighting_model, scene.lighting_model == LightingModel::ReportExact ? 1 : 0);
 
   int points = 0, directionals = 0, spots = 0;
   for (const Light& light : scene.lights) {

@@ -27,7 +27,6 @@ struct PhongUniforms {
   GLint ambient = -1, ks = -1, shininess = -1;
   GLint base_color_factor = -1, emissive_factor = -1, color_tex = -1, emissive_tex = -1;
   GLint use_ambient = -1, use_diffuse = -1, use_specular = -1, use_emissive = -1;
-  GLint lighting_model = -1;
   GLint point_count = -1, directional_count = -1, spot_count = -1;
   std::array<PointLocations, kMaxLightsPerType> point{};
   std::array<DirectionalLocations, kMaxLightsPerType> directional{};

@@ -7,10 +7,9 @@
 
 namespace phong {
 
-Renderer::Renderer(const std::string& shader_dir)
-    : files_(phongShaderFiles(shader_dir)),
-      program_(buildProgram(files_)),
-      uniforms_(PhongUniforms::lookUp(program_.get())) {}
+Renderer::Renderer(const std::string& shader_dir) : files_(phongShaderFiles(shader_dir)) {
+  variant(LightingModel::Corrected);
+}
 
 Renderer::~Renderer() = default;
 
@@ -19,15 +18,35 @@ void Renderer::setModel(const ModelData& model) {
   checkGlError("uploading the model");
 }
 
+Renderer::Variant& Renderer::variant(LightingModel model) {
+  auto it = variants_.find(model);
+  if (it == variants_.end()) {
+    Variant built;
+    built.program = buildProgram(files_, model);
+    built.uniforms = PhongUniforms::lookUp(built.program.get());
+    it = variants_.emplace(model, std::move(built)).first;
+  }
+  return it->second;
+}
+
+GLuint Renderer::program(LightingModel model) { return variant(model).program.get(); }
+
+const PhongUniforms& Renderer::uniforms(LightingModel model) { return variant(model).uniforms; }
+
 std::string Renderer::reloadShaders() {
+  std::map<LightingModel, Variant> rebuilt;
   try {
-    GlProgram rebuilt = buildProgram(files_);
-    program_ = std::move(rebuilt);
-    uniforms_ = PhongUniforms::lookUp(program_.get());
-    return "";
+    for (const auto& entry : variants_) {
+      Variant v;
+      v.program = buildProgram(files_, entry.first);
+      v.uniforms = PhongUniforms::lookUp(v.program.get());
+      rebuilt.emplace(entry.first, std::move(v));
+    }
   } catch (const Error& error) {
     return error.what();
   }
+  variants_ = std::move(rebuilt);
+  return "";
 }
 
 void Renderer::draw(const Scene& scene, int width, int height) {
@@ -40,12 +59,13 @@ void Renderer::draw(const Scene& scene, int width, int height) {
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   if (!model_) return;
 
-  glUseProgram(program_.get());
-  uniforms_.setScene(scene, scene.transform.matrix(), float(width) / float(height));
+  const Variant& v = variant(scene.lighting_model);
+  glUseProgram(v.program.get());
+  v.uniforms.setScene(scene, scene.transform.matrix(), float(width) / float(height));
   for (const GpuPrimitive& primitive : model_->primitives()) {
-    glUniform4fv(uniforms_.base_color_factor, 1,
+    glUniform4fv(v.uniforms.base_color_factor, 1,
                  glm::value_ptr(primitive.material.base_color_factor));
-    glUniform3fv(uniforms_.emissive_factor, 1, glm::value_ptr(primitive.material.emissive_factor));
+    glUniform3fv(v.uniforms.emissive_factor, 1, glm::value_ptr(primitive.material.emissive_factor));
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, primitive.color_texture);
     glActiveTexture(GL_TEXTURE1);

@@ -3,6 +3,7 @@
 // the viewer both drive this class.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <string>
 
@@ -17,7 +18,7 @@ class GpuModel;
 
 class Renderer {
  public:
-  // Compiles shaders/phong.{vert,frag} from `shader_dir`. Needs a current GL 3.3 core context
+  // Compiles shaders/phong.{vert,frag} from `shader_dir` (the corrected variant). Needs a current GL 3.3 core context
   // with loadGlFunctions() done. Throws phong::Error on a compile or link error.
   explicit Renderer(const std::string& shader_dir);
   ~Renderer();
@@ -29,19 +30,25 @@ class Renderer {
   // Viewport (0, 0, width, height), clear to the background, draw the model lit by the scene.
   void draw(const Scene& scene, int width, int height);
 
-  // Rebuilds the program from the files. On failure the old program stays in use and the error
-  // ("shaders/phong.frag:LINE: message") is returned; on success returns "".
+  // Rebuilds every program variant built so far from the files. On any failure the old programs
+  // all stay in use and the error ("shaders/phong.frag:LINE: message") is returned; on success "".
   std::string reloadShaders();
 
-  GLuint program() const { return program_.get(); }
+  // The program for a lighting model, built on first use (REPORT_EXACT is a compile-time switch:
+  // one shader with both paths costs llvmpipe twice the JIT time of a frame).
+  GLuint program(LightingModel model);
+  const PhongUniforms& uniforms(LightingModel model);
   const ShaderFiles& shaderFiles() const { return files_; }
 
  private:
-  void setSceneUniforms(const Scene& scene, float aspect);
+  struct Variant {
+    GlProgram program;
+    PhongUniforms uniforms;
+  };
+  Variant& variant(LightingModel model);
 
   ShaderFiles files_;
-  GlProgram program_;
-  PhongUniforms uniforms_;
+  std::map<LightingModel, Variant> variants_;
   std::unique_ptr<GpuModel> model_;
 };
 

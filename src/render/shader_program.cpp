@@ -4,7 +4,6 @@
 #include <regex>
 #include <sstream>
 
-#include "scene/scene.h"
 #include "util/error.h"
 
 namespace phong {
@@ -58,8 +57,8 @@ std::string infoLog(GLuint object, bool is_program) {
   throw Error(displayName(path), log.empty() ? "does not compile" : log.substr(0, newline));
 }
 
-GlShader compileStage(GLenum stage, const std::string& path) {
-  const std::string source = shaderPreamble() + readText(path);
+GlShader compileStage(GLenum stage, const std::string& path, LightingModel model) {
+  const std::string source = shaderPreamble(model) + readText(path);
   GlShader shader(glCreateShader(stage));
   const char* text = source.c_str();
   glShaderSource(shader.get(), 1, &text, nullptr);
@@ -76,18 +75,19 @@ ShaderFiles phongShaderFiles(const std::string& shader_dir) {
   return {shader_dir + "/phong.vert", shader_dir + "/phong.frag"};
 }
 
-std::string shaderPreamble() {
+std::string shaderPreamble(LightingModel model) {
   const std::string count = std::to_string(kMaxLightsPerType);
   return "#version 330 core\n"
          "#define MAX_POINT_LIGHTS " + count + "\n"
          "#define MAX_DIRECTIONAL_LIGHTS " + count + "\n"
          "#define MAX_SPOT_LIGHTS " + count + "\n"
+         "#define REPORT_EXACT " + (model == LightingModel::ReportExact ? "1" : "0") + "\n"
          "#line 1\n";
 }
 
-GlProgram buildProgram(const ShaderFiles& files) {
-  const GlShader vertex = compileStage(GL_VERTEX_SHADER, files.vertex_path);
-  const GlShader fragment = compileStage(GL_FRAGMENT_SHADER, files.fragment_path);
+GlProgram buildProgram(const ShaderFiles& files, LightingModel model) {
+  const GlShader vertex = compileStage(GL_VERTEX_SHADER, files.vertex_path, model);
+  const GlShader fragment = compileStage(GL_FRAGMENT_SHADER, files.fragment_path, model);
   GlProgram program(glCreateProgram());
   glAttachShader(program.get(), vertex.get());
   glAttachShader(program.get(), fragment.get());

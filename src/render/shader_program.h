@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "render/gl_objects.h"
+#include "scene/scene.h"
 
 namespace phong {
 
@@ -17,12 +18,12 @@ struct ShaderFiles {
 
 ShaderFiles phongShaderFiles(const std::string& shader_dir);
 
-// The text prepended to every stage.
-std::string shaderPreamble();
+// The text prepended to every stage: version, light counts, REPORT_EXACT 0 or 1.
+std::string shaderPreamble(LightingModel model);
 
 // Compiles and links. On failure throws phong::Error whose file is "<shaders/phong.frag>:LINE"
 // (the first error line of the driver's log) and whose message is the driver's message.
-GlProgram buildProgram(const ShaderFiles& files);
+GlProgram buildProgram(const ShaderFiles& files, LightingModel model);
 
 // The names of the active uniforms of a linked program (arrays as "name[0]"). Used by tests to
 // check that the C++ side sets every uniform the shader declares.
