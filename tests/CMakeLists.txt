@@ -20,3 +20,11 @@ phong_add_test(render_quad_test SOURCES render_quad_test.cpp
   LIBS phong_osmesa phong_test_support LABELS gl)
 phong_add_test(scene_test SOURCES scene_test.cpp LIBS phong_core)
 phong_add_test(phong_reference_test SOURCES phong_reference_test.cpp LIBS phong_core)
+
+add_library(phong_test_process STATIC support/run_process.cpp)
+target_include_directories(phong_test_process PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+phong_add_test(cli_render_test SOURCES cli_render_test.cpp
+  LIBS phong_core phong_test_process LABELS cli)
+target_compile_definitions(cli_render_test PRIVATE PHONG_DEMO_EXE="$<TARGET_FILE:phong-demo>")
+add_dependencies(cli_render_test phong-demo)
+phong_add_test(shader_program_test SOURCES shader_program_test.cpp LIBS phong_osmesa LABELS gl)

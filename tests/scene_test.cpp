@@ -81,14 +81,13 @@ class SceneErrors : public ::testing::TestWithParam<ErrorCase> {};
 
 TEST_P(SceneErrors, NameFileAndField) {
   const std::string message = errorOf(GetParam().json);
-  EXPECT_NE(message.find(GetParam().expected), std::string::npos) << message;
-  EXPECT_EQ(message.rfind("scene.json: ", 0), 0u) << message;
+  EXPECT_EQ(message.rfind("scene.json: " + std::string(GetParam().expected), 0), 0u) << message;
   EXPECT_EQ(message.find('\n'), std::string::npos) << "one line: " << message;
 }
 
 const ErrorCase kErrorCases[] = {
     {"NotJson", R"({"mesh": )", "invalid JSON"},
-    {"NotAnObject", R"([1, 2])", "scene: must be an object"},
+    {"NotAnObject", R"([1, 2])", "top level: must be an object"},
     {"MissingMesh", R"({})", "mesh: is required"},
     {"UnknownTopLevelKey", R"({"mesh": "m", "ambiant": [0, 0, 0]})", "ambiant: unknown key"},
     {"UnknownLightKey", R"({"mesh": "m", "lights": [{"type": "point", "colour": [1, 1, 1]}]})",

@@ -28,7 +28,7 @@ class SceneReader {
 
   void expectObject(const json& value, const std::string& path,
                     std::initializer_list<const char*> allowed) const {
-    if (!value.is_object()) fail(path, "must be an object");
+    if (!value.is_object()) fail(path.empty() ? "top level" : path, "must be an object");
     for (const auto& item : value.items()) {
       bool known = false;
       for (const char* key : allowed) known = known || item.key() == key;
@@ -155,7 +155,7 @@ Light readLight(const SceneReader& r, const json& value, const std::string& path
 }
 
 void readScene(const SceneReader& r, const json& root, Scene& scene) {
-  r.expectObject(root, "scene",
+  r.expectObject(root, "",
                  {"mesh", "transform", "camera", "ambient", "material", "lights", "render",
                   "lighting_model", "terms"});
   const auto mesh = root.find("mesh");

@@ -1,0 +1,213 @@
+// `phong-demo render` as a user runs it: exit codes, one-line errors, silence on success, the PNG
+// (8-bit RGBA, alpha 255, top row first), atomic output that a failure never leaves behind.
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "assets/image.h"
+#include "support/run_process.h"
+
+namespace phong {
+namespace {
+
+namespace fs = std::filesystem;
+using test::runProcess;
+
+const std::string kExe = PHONG_DEMO_EXE;
+const std::string kScenes = std::string(PHONG_SOURCE_DIR) + "/assets/scenes";
+const std::string kModels = std::string(PHONG_SOURCE_DIR) + "/assets/models";
+
+class RenderCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("phong_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::string write(const std::string& name, const std::string& text) const {
+    std::ofstream(path(name)) << text;
+    return path(name);
+  }
+  // Nothing but the files the test itself wrote: no output, no temporary.
+  std::vector<std::string> entries() const {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir_)) names.push_back(e.path().filename());
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+
+  fs::path dir_;
+};
+
+// A failing run: exit 1 and exactly one line "phong-demo: error: <fragment>".
+void expectOneLineError(const test::ProcessResult& r, const std::string& fragment) {
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const auto err_lines = test::lines(r.err);
+  ASSERT_EQ(err_lines.size(), 1u) << r.err;
+  EXPECT_EQ(err_lines[0].rfind("phong-demo: error: ", 0), 0u) << r.err;
+  EXPECT_NE(err_lines[0].find(fragment), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+TEST_F(RenderCli, HelpExitsZero) {
+  const auto main_help = runProcess({kExe, "--help"});
+  EXPECT_EQ(main_help.exit_code, 0);
+  EXPECT_NE(main_help.out.find("render"), std::string::npos);
+  const auto render_help = runProcess({kExe, "render", "--help"});
+  EXPECT_EQ(render_help.exit_code, 0);
+  EXPECT_NE(render_help.out.find("--width"), std::string::npos);
+}
+
+TEST_F(RenderCli, BadUsageExitsTwo) {
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{kExe, "render"},
+        {kExe, "render", kScenes + "/default.json"},  // no -o
+        {kExe, "render", kScenes + "/default.json", "-o", path("a.png"), "--width", "0"},
+        {kExe, "render", kScenes + "/default.json", "-o", path("a.png"), "--height", "big"},
+        {kExe, "render", kScenes + "/default.json", "-o", path("a.png"), "--frobnicate"},
+        {kExe, "render", kScenes + "/default.json", kScenes + "/report.json", "-o", path("a.png")},
+        {kExe, "--no-such-option"}}) {
+    const auto r = runProcess(args);
+    EXPECT_EQ(r.exit_code, 2) << args.back() << ": " << r.err;
+    EXPECT_EQ(test::lines(r.err).size(), 1u) << r.err;
+    EXPECT_EQ(r.err.rfind("phong-demo: ", 0), 0u) << r.err;
+  }
+  EXPECT_TRUE(entries().empty());
+}
+
+TEST_F(RenderCli, SceneRendersSilentlyToRgbaPngTopRowFirst) {
+  // A directional light straight down on the sphere: the top of the frame must be the lit half.
+  const std::string scene = write("sphere.json", R"({
+    "mesh": ")" + kModels + R"(/sphere.gltf",
+    "ambient": [0, 0, 0],
+    "camera": {"position": [0, 0, 4]},
+    "lights": [{"type": "directional", "direction": [0, -1, 0]}],
+    "render": {"width": 64, "height": 48, "background": [0, 0, 0]}})");
+  const auto r = runProcess({kExe, "render", scene, "-o", path("out.png")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  const ImageRGBA8 image = readPng(path("out.png"));
+  ASSERT_EQ(image.width, 64);
+  ASSERT_EQ(image.height, 48);
+  long top = 0, bottom = 0;
+  for (int y = 0; y < 48; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      const std::uint8_t* p = image.pixel(x, y);
+      EXPECT_EQ(p[3], 255);
+      (y < 24 ? top : bottom) += p[0] + p[1] + p[2];
+    }
+  }
+  EXPECT_GT(top, 1000);
+  EXPECT_EQ(bottom, 0);  // N·L < 0 everywhere below the equator, no ambient
+  EXPECT_EQ(entries(), (std::vector<std::string>{"out.png", "sphere.json"}));
+}
+
+TEST_F(RenderCli, SizeOptionsOverrideTheScene) {
+  const auto r = runProcess({kExe, "render", kScenes + "/default.json", "-o", path("d.png"),
+                             "--width", "40", "--height", "30"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const ImageRGBA8 image = readPng(path("d.png"));
+  EXPECT_EQ(image.width, 40);
+  EXPECT_EQ(image.height, 30);
+}
+
+TEST_F(RenderCli, BareModelIsFramedByTheDefaultView) {
+  const auto r = runProcess({kExe, "render", kModels + "/cube.gltf", "-o", path("cube.png"),
+                             "--width", "64", "--height", "64"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const ImageRGBA8 image = readPng(path("cube.png"));
+  // Framed: the model covers a good part of the frame, and does not touch its border.
+  int covered = 0, border = 0;
+  for (int y = 0; y < 64; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      const std::uint8_t* p = image.pixel(x, y);
+      const bool lit = p[0] + p[1] + p[2] > 0;
+      covered += lit;
+      border += lit && (x == 0 || y == 0 || x == 63 || y == 63);
+    }
+  }
+  EXPECT_GT(covered, 64 * 64 / 8);
+  EXPECT_EQ(border, 0);
+}
+
+TEST_F(RenderCli, VerbosePrintsRendererAndStages) {
+  const auto r = runProcess({kExe, "render", kScenes + "/default.json", "-o", path("v.png"),
+                             "--width", "32", "--height", "24", "--verbose"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* expected : {"GL_RENDERER: ", "GL_VERSION: ", "context: ", "shader compile: ",
+                               "mesh load ", "draw ", "readback ", "PNG encode"}) {
+    EXPECT_NE(r.err.find(expected), std::string::npos) << expected << " in\n" << r.err;
+  }
+}
+
+TEST_F(RenderCli, SeveralInputsGoToOutDir) {
+  const auto r = runProcess({kExe, "render", kScenes + "/default.json", kScenes + "/report.json",
+                             "--out-dir", dir_.string(), "--width", "32", "--height", "24"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(entries(), (std::vector<std::string>{"default.png", "report.png"}));
+}
+
+TEST_F(RenderCli, BadSceneIsOneLineNamingFileAndFieldAndWritesNothing) {
+  const std::string scene = write("bad.json", R"({"mesh": ")" + kModels + R"(/cube.gltf",
+    "lights": [{"type": "spot", "cutoff_deg": 120}]})");
+  const auto r = runProcess({kExe, "render", scene, "-o", path("out.png")});
+  expectOneLineError(r, scene + ": lights[0].cutoff_deg: must be in (0, 90]");
+  EXPECT_EQ(entries(), std::vector<std::string>{"bad.json"});
+}
+
+TEST_F(RenderCli, FailedRenderKeepsTheOldOutput) {
+  std::ofstream(path("out.png")) << "previous frame";
+  const std::string scene = write("typo.json", R"({"mesh": "x.gltf", "ambiant": [0, 0, 0]})");
+  expectOneLineError(runProcess({kExe, "render", scene, "-o", path("out.png")}),
+                     "typo.json: ambiant: unknown key");
+  std::ifstream in(path("out.png"));
+  std::string content((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_EQ(content, "previous frame");
+  EXPECT_EQ(entries(), (std::vector<std::string>{"out.png", "typo.json"}));
+}
+
+TEST_F(RenderCli, MissingInputsAreNamed) {
+  expectOneLineError(runProcess({kExe, "render", path("nowhere.json"), "-o", path("o.png")}),
+                     path("nowhere.json") + ": cannot open scene file");
+  const std::string scene = write("s.json", R"({"mesh": "missing.gltf"})");
+  expectOneLineError(runProcess({kExe, "render", scene, "-o", path("o.png")}),
+                     "s.json: mesh: file not found");
+  expectOneLineError(runProcess({kExe, "render", path("nowhere.glb"), "-o", path("o.png")}),
+                     "nowhere.glb");
+}
+
+TEST_F(RenderCli, MalformedModelIsOneLineAndWritesNothing) {
+  const std::string model = write("broken.gltf", R"({"asset": {"version": "2.0"},
+    "buffers": [{"byteLength": 4, "uri": "data:application/octet-stream;base64,AAAAAA=="}],
+    "bufferViews": [{"buffer": 0, "byteLength": 400}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 30, "type": "VEC3"}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+    "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}], "scene": 0})");
+  expectOneLineError(runProcess({kExe, "render", model, "-o", path("o.png")}), "broken.gltf");
+  EXPECT_EQ(entries(), std::vector<std::string>{"broken.gltf"});
+}
+
+TEST_F(RenderCli, UnwritableOutputIsNamedAndLeavesNoTemporary) {
+  const std::string out = path("no/such/dir/out.png");
+  expectOneLineError(runProcess({kExe, "render", kScenes + "/default.json", "-o", out, "--width",
+                                 "16", "--height", "16"}),
+                     out + ": cannot write");
+  EXPECT_TRUE(entries().empty());
+}
+
+TEST_F(RenderCli, ContextLimitIsAClearError) {
+  // 16384 is accepted by the scene rules; whether OSMesa can render it depends on the build.
+  // Either it renders or it fails with the one-line error naming OSMesa's limit.
+  const auto r = runProcess({kExe, "render", kScenes + "/default.json", "-o", path("big.png"),
+                             "--width", "16384", "--height", "1"});
+  if (r.exit_code != 0) expectOneLineError(r, "OSMesa");
+}
+
+}  // namespace
+}  // namespace phong

@@ -1,0 +1,159 @@
+// The GLSL files on llvmpipe: every program in shaders/ builds; the C++ side knows every uniform
+// phong.frag declares; compile errors name file and line; a failed reload keeps the old program.
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "platform/osmesa_context.h"
+#include "render/gl.h"
+#include "render/phong_uniforms.h"
+#include "render/renderer.h"
+#include "render/shader_program.h"
+#include "util/error.h"
+#include "util/paths.h"
+
+namespace phong {
+namespace {
+
+namespace fs = std::filesystem;
+
+class ShaderTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { context_ = new OsMesaContext(16, 16); }
+  static void TearDownTestSuite() { delete context_; }
+  static OsMesaContext* context_;
+};
+OsMesaContext* ShaderTest::context_ = nullptr;
+
+// A copy of shaders/ the test may break.
+fs::path copyShaders(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const auto& entry : fs::directory_iterator(shaderDirectory())) {
+    fs::copy_file(entry.path(), dir / entry.path().filename());
+  }
+  return dir;
+}
+
+// Replaces `line` (1-based) of a file with `text`.
+void replaceLine(const fs::path& file, int line, const std::string& text) {
+  std::ifstream in(file);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  lines.at(std::size_t(line - 1)) = text;
+  std::ofstream out(file);
+  for (const std::string& l : lines) out << l << "\n";
+}
+
+int lineOf(const fs::path& file, const std::string& needle) {
+  std::ifstream in(file);
+  int number = 0;
+  for (std::string l; std::getline(in, l);) {
+    ++number;
+    if (l.find(needle) != std::string::npos) return number;
+  }
+  return -1;
+}
+
+TEST_F(ShaderTest, EveryProgramInShadersBuildsForBothLightingModels) {
+  int programs = 0;
+  for (const auto& entry : fs::directory_iterator(shaderDirectory())) {
+    if (entry.path().extension() != ".vert") continue;
+    fs::path fragment = entry.path();
+    fragment.replace_extension(".frag");
+    ASSERT_TRUE(fs::exists(fragment)) << entry.path() << " has no .frag";
+    for (LightingModel model : {LightingModel::Corrected, LightingModel::ReportExact}) {
+      EXPECT_NO_THROW(buildProgram({entry.path().string(), fragment.string()}, model))
+          << entry.path();
+    }
+    ++programs;
+  }
+  EXPECT_GE(programs, 1);
+  EXPECT_NO_THROW(checkGlError("building every program"));
+}
+
+TEST_F(ShaderTest, EveryActiveUniformOfPhongIsOneTheCppSideSets) {
+  for (LightingModel model : {LightingModel::Corrected, LightingModel::ReportExact}) {
+    const GlProgram program = buildProgram(phongShaderFiles(shaderDirectory()), model);
+    const PhongUniforms uniforms = PhongUniforms::lookUp(program.get());
+    const std::set<std::string> known(uniforms.names.begin(), uniforms.names.end());
+    const std::vector<std::string> active = activeUniformNames(program.get());
+    EXPECT_GT(active.size(), 20u);
+    for (const std::string& name : active) {
+      EXPECT_TRUE(known.count(name)) << "phong shaders declare '" << name
+                                     << "', which PhongUniforms never sets";
+    }
+    // The other way: lights of every slot are reachable (the arrays were not cut short).
+    EXPECT_GE(uniforms.point[kMaxLightsPerType - 1].position, 0);
+    EXPECT_GE(uniforms.spot[kMaxLightsPerType - 1].cos_cutoff, 0);
+    EXPECT_GE(uniforms.directional[kMaxLightsPerType - 1].direction, 0);
+  }
+}
+
+TEST_F(ShaderTest, CompileErrorNamesFileAndLine) {
+  const fs::path dir = copyShaders("phong_shader_broken");
+  const int line = lineOf(dir / "phong.frag", "vec3 V = normalize(-P);");
+  ASSERT_GT(line, 0);
+  replaceLine(dir / "phong.frag", line, "  vec3 V = normalize(-Q);");
+  try {
+    buildProgram(phongShaderFiles(dir.string()), LightingModel::Corrected);
+    FAIL() << "a broken shader built";
+  } catch (const Error& error) {
+    const std::string what = error.what();
+    EXPECT_EQ(what.rfind(dir.filename().string() + "/phong.frag:" + std::to_string(line) + ": ",
+                         0),
+              0u)
+        << what;
+    EXPECT_NE(what.find('Q'), std::string::npos) << what;
+  }
+  fs::remove_all(dir);
+}
+
+TEST_F(ShaderTest, FailedReloadKeepsTheLastGoodProgram) {
+  const fs::path dir = copyShaders("phong_shader_reload");
+  Renderer renderer(dir.string());
+  const GLuint good = renderer.program(LightingModel::Corrected);
+  const int line = lineOf(dir / "phong.frag", "vec3 V = normalize(-P);");
+  replaceLine(dir / "phong.frag", line, "  vec3 V = normalize(-P) +;");
+  const std::string error = renderer.reloadShaders();
+  EXPECT_NE(error.find("phong.frag:" + std::to_string(line) + ":"), std::string::npos) << error;
+  EXPECT_EQ(renderer.program(LightingModel::Corrected), good);
+  EXPECT_TRUE(glIsProgram(good));
+
+  replaceLine(dir / "phong.frag", line, "  vec3 V = normalize(-P);");
+  EXPECT_EQ(renderer.reloadShaders(), "");
+  EXPECT_NE(renderer.program(LightingModel::Corrected), good);
+  EXPECT_FALSE(glIsProgram(good)) << "the replaced program must be deleted";
+  EXPECT_NO_THROW(checkGlError("reloading"));
+  fs::remove_all(dir);
+}
+
+TEST_F(ShaderTest, RepeatedReloadsDeleteEveryReplacedProgram) {
+  Renderer renderer(shaderDirectory());
+  std::vector<GLuint> replaced;
+  for (int i = 0; i < 50; ++i) {
+    replaced.push_back(renderer.program(LightingModel::Corrected));
+    ASSERT_EQ(renderer.reloadShaders(), "");
+  }
+  for (GLuint name : replaced) EXPECT_FALSE(glIsProgram(name));
+}
+
+TEST(ShaderLog, ParsesDriverLineFormats) {
+  int line = 0;
+  std::string message;
+  ASSERT_TRUE(parseShaderLogLine("0:12(5): error: `Q' undeclared", &line, &message));
+  EXPECT_EQ(line, 12);
+  EXPECT_EQ(message, "error: `Q' undeclared");
+  ASSERT_TRUE(parseShaderLogLine("0(7) : error C1008: undefined variable", &line, &message));
+  EXPECT_EQ(line, 7);
+  ASSERT_TRUE(parseShaderLogLine("ERROR: 0:3: 'x' : undeclared identifier", &line, &message));
+  EXPECT_EQ(line, 3);
+  EXPECT_FALSE(parseShaderLogLine("error: linking failed", &line, &message));
+}
+
+}  // namespace
+}  // namespace phong
