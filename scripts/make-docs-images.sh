@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# Renders the README's images with `phong-demo render` (BUILD_DIR, default build/, must hold a
+# built phong-demo): the default scene and the report's scene.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+exe=${BUILD_DIR:-build}/phong-demo
+"$exe" render assets/scenes/default.json -o docs/images/scene-default.png --width 640 --height 480
+"$exe" render assets/scenes/report.json -o docs/images/scene-report.png --width 640 --height 480
+echo "make-docs-images: wrote docs/images/scene-default.png and docs/images/scene-report.png"
