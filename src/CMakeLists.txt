@@ -19,6 +19,7 @@ add_library(phong_core STATIC
   scene/default_view.cpp
   assets/image.cpp
   assets/image_diff.cpp
+  assets/mipmaps.cpp
   assets/gltf_loader.cpp
   assets/gltf_validate.cpp
   assets/gltf_images.cpp

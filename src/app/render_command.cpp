@@ -1,10 +1,14 @@
 // `phong-demo render`: scenes or models to PNG, headless through OSMesa.
 #include <chrono>
 #include <cstdio>
+#include <future>
 #include <iostream>
+#include <map>
+#include <memory>
 
 #include "app/cli.h"
 #include "app/headless.h"
+#include "assets/gltf_loader.h"
 #include "scene/scene_json.h"
 #include "util/error.h"
 #include "util/paths.h"
@@ -88,50 +92,77 @@ double msSince(std::chrono::steady_clock::time_point start) {
       .count();
 }
 
-}  // namespace
-
-int runRender(ArgumentList& args) {
-  const RenderOptions options = parseOptions(args);
-  // Every input is read and checked before the context exists: bad input costs nothing and
-  // writes nothing.
+// Everything the inputs need before GL: scenes, meshes, decoded textures and their mipmaps.
+struct PreparedInputs {
   std::vector<Scene> scenes;
-  std::vector<ModelData> models(options.inputs.size());
-  for (std::size_t i = 0; i < options.inputs.size(); ++i) {
+  std::map<std::string, ModelData> models;  // by mesh path, each loaded once
+};
+
+PreparedInputs prepareInputs(const RenderOptions& options) {
+  PreparedInputs prepared;
+  for (const std::string& input : options.inputs) {
     const auto start = std::chrono::steady_clock::now();
-    Scene scene = loadSceneOrModel(options.inputs[i], &models[i]);
+    ModelData model;
+    Scene scene = loadSceneOrModel(input, &model);
     if (options.width > 0) scene.render.width = options.width;
     if (options.height > 0) scene.render.height = options.height;
     if (options.lighting_model == "report-exact") scene.lighting_model = LightingModel::ReportExact;
     if (options.lighting_model == "corrected") scene.lighting_model = LightingModel::Corrected;
+    if (!prepared.models.count(scene.mesh_path)) {
+      if (model.primitives.empty()) model = loadGltf(scene.mesh_path);
+      prepareMipmaps(model);
+      prepared.models.emplace(scene.mesh_path, std::move(model));
+    }
     if (options.verbose) {
-      std::fprintf(stderr, "%s: scene read in %.1f ms\n", options.inputs[i].c_str(),
-                   msSince(start));
+      std::fprintf(stderr,
+                   "%s: mesh load %.1f ms (scene, glTF, textures, mipmaps; on a second thread, "
+                   "beside context and shader compile)\n",
+                   input.c_str(), msSince(start));
     }
-    scenes.push_back(std::move(scene));
+    prepared.scenes.push_back(std::move(scene));
   }
+  return prepared;
+}
 
-  HeadlessRenderer headless(scenes.front().render.width, scenes.front().render.height);
-  if (options.verbose) {
-    std::fprintf(stderr, "GL_RENDERER: %s\nGL_VERSION: %s\n", headless.glRenderer().c_str(),
-                 headless.glVersion().c_str());
-    std::fprintf(stderr, "context: %.1f ms\nshader compile: %.1f ms\n",
-                 headless.times().context_ms, headless.times().shader_compile_ms);
+}  // namespace
+
+int runRender(ArgumentList& args) {
+  const RenderOptions options = parseOptions(args);
+  // The inputs are read on a second thread while this one makes the GL context and compiles the
+  // shaders: both take tens of milliseconds, and render's whole budget is a few hundred. Nothing
+  // is written before every input has been read and checked.
+  std::future<PreparedInputs> preparing =
+      std::async(std::launch::async, prepareInputs, std::cref(options));
+  const int initial_width = options.width > 0 ? options.width : 1;
+  const int initial_height = options.height > 0 ? options.height : 1;
+  std::unique_ptr<HeadlessRenderer> headless;
+  try {
+    headless = std::make_unique<HeadlessRenderer>(initial_width, initial_height);
+  } catch (...) {
+    preparing.wait();  // a bad input is the more useful error; report it first
+    preparing.get();
+    throw;
   }
-  for (std::size_t i = 0; i < scenes.size(); ++i) {
-    if (!models[i].primitives.empty()) {
-      headless.adoptModel(scenes[i].mesh_path, std::move(models[i]));
-    }
-    const ImageRGBA8 image = headless.render(scenes[i]);
+  PreparedInputs prepared = preparing.get();
+  if (options.verbose) {
+    std::fprintf(stderr, "GL_RENDERER: %s\nGL_VERSION: %s\n", headless->glRenderer().c_str(),
+                 headless->glVersion().c_str());
+    std::fprintf(stderr, "context: %.1f ms\nshader compile: %.1f ms\n",
+                 headless->times().context_ms, headless->times().shader_compile_ms);
+  }
+  for (auto& [mesh_path, model] : prepared.models) headless->adoptModel(mesh_path, std::move(model));
+  for (std::size_t i = 0; i < prepared.scenes.size(); ++i) {
+    const ImageRGBA8 image = headless->render(prepared.scenes[i]);
     const auto start = std::chrono::steady_clock::now();
     const std::string output = outputPath(options, options.inputs[i]);
     writePngAtomic(image, output);
     if (options.verbose) {
-      const StageTimes& t = headless.times();
+      const StageTimes& t = headless->times();
       std::fprintf(stderr,
-                   "%s: mesh load %.1f ms, upload %.1f ms, draw %.1f ms, readback %.1f ms, "
-                   "PNG encode+write %.1f ms -> %s\n",
-                   options.inputs[i].c_str(), t.mesh_load_ms, t.upload_ms, t.draw_ms,
-                   t.readback_ms, msSince(start), output.c_str());
+                   "%s: upload %.1f ms, draw %.1f ms, readback %.1f ms, PNG encode+write %.1f ms "
+                   "-> %s\n",
+                   options.inputs[i].c_str(), t.upload_ms, t.draw_ms, t.readback_ms,
+                   msSince(start), output.c_str());
     }
   }
   return kExitOk;

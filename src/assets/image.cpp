@@ -42,10 +42,11 @@ ImageRGBA8 decodeImage(const std::uint8_t* bytes, std::size_t size, const std::s
   return image;
 }
 
-std::vector<ImageRGBA8> buildMipChain(const ImageRGBA8& base) {
-  std::vector<ImageRGBA8> chain{base};
-  while (chain.back().width > 1 || chain.back().height > 1) {
-    const ImageRGBA8& above = chain.back();
+std::vector<ImageRGBA8> buildMipLevels(const ImageRGBA8& base) {
+  std::vector<ImageRGBA8> chain;
+  while (true) {
+    const ImageRGBA8& above = chain.empty() ? base : chain.back();
+    if (above.width <= 1 && above.height <= 1) break;
     ImageRGBA8 level;
     level.width = std::max(1, above.width / 2);
     level.height = std::max(1, above.height / 2);

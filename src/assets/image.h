@@ -24,10 +24,10 @@ constexpr int kMaxImageEdge = 16384;
 // image, or its size is 0 or beyond kMaxImageEdge.
 ImageRGBA8 decodeImage(const std::uint8_t* bytes, std::size_t size, const std::string& source);
 
-// The mipmap chain of `base`, level 0 first, down to 1×1, each level a box-filtered half of the
-// one before (stb_image_resize). Built on the CPU because glGenerateMipmap on llvmpipe JIT-compiles
-// a blit shader, which costs more than the whole rest of a headless render.
-std::vector<ImageRGBA8> buildMipChain(const ImageRGBA8& base);
+// The mipmap levels below `base` (level 1 first) down to 1×1, each a filtered half of the one
+// before (stb_image_resize). Built on the CPU because glGenerateMipmap on llvmpipe JIT-compiles a
+// blit shader, which costs more than the whole rest of a headless render.
+std::vector<ImageRGBA8> buildMipLevels(const ImageRGBA8& base);
 
 // Reads a PNG file. Throws phong::Error naming the file.
 ImageRGBA8 readPng(const std::string& path);

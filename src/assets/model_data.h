@@ -30,6 +30,9 @@ struct TextureData {
   ImageRGBA8 image;
   SamplerData sampler;
   std::string name;  // for messages
+  // Levels 1..n below `image`, when the sampler minifies through mipmaps: filled by
+  // prepareMipmaps() (CPU work a loading thread can do while the GL context is being made).
+  std::vector<ImageRGBA8> mip_levels;
 };
 
 struct MaterialData {
@@ -61,5 +64,11 @@ struct ModelData {
   Bounds bounds;                      // over all vertex positions
   std::vector<std::string> warnings;  // e.g. skipped non-triangle primitives
 };
+
+// True for the GL min filters that read mipmaps (GL_*_MIPMAP_*).
+bool usesMipmaps(int min_filter);
+
+// Builds TextureData::mip_levels for every texture that needs them and has none yet.
+void prepareMipmaps(ModelData& model);
 
 }  // namespace phong

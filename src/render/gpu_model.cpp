@@ -5,24 +5,29 @@
 namespace phong {
 namespace {
 
-bool usesMipmaps(int min_filter) {
-  return min_filter == GL_NEAREST_MIPMAP_NEAREST || min_filter == GL_LINEAR_MIPMAP_NEAREST ||
-         min_filter == GL_NEAREST_MIPMAP_LINEAR || min_filter == GL_LINEAR_MIPMAP_LINEAR;
+void uploadLevel(GLint level, const ImageRGBA8& image) {
+  // Rows go up top row first, so glTF's uv (0, 0) — the image's top-left — is GL's t = 0.
+  glTexImage2D(GL_TEXTURE_2D, level, GL_RGBA8, image.width, image.height, 0, GL_RGBA,
+               GL_UNSIGNED_BYTE, image.pixels.data());
 }
 
-GlTexture uploadTexture(const ImageRGBA8& image, const SamplerData& sampler) {
+// Mipmaps come from the CPU (TextureData::mip_levels, or built here): glGenerateMipmap on
+// llvmpipe JIT-compiles a blit shader, which costs more than the rest of a headless render.
+GlTexture uploadTexture(const TextureData& data) {
+  const SamplerData& sampler = data.sampler;
   GlTexture texture(genTexture());
   glBindTexture(GL_TEXTURE_2D, texture.get());
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  // Rows go up top row first, so glTF's uv (0, 0) — the image's top-left — is GL's t = 0.
-  const std::vector<ImageRGBA8> levels =
-      usesMipmaps(sampler.min_filter) ? buildMipChain(image) : std::vector<ImageRGBA8>{image};
-  for (std::size_t level = 0; level < levels.size(); ++level) {
-    const ImageRGBA8& l = levels[level];
-    glTexImage2D(GL_TEXTURE_2D, GLint(level), GL_RGBA8, l.width, l.height, 0, GL_RGBA,
-                 GL_UNSIGNED_BYTE, l.pixels.data());
+  uploadLevel(0, data.image);
+  GLint max_level = 0;
+  if (usesMipmaps(sampler.min_filter)) {
+    const std::vector<ImageRGBA8> built =
+        data.mip_levels.empty() ? buildMipLevels(data.image) : std::vector<ImageRGBA8>{};
+    for (const ImageRGBA8& level : data.mip_levels.empty() ? built : data.mip_levels) {
+      uploadLevel(++max_level, level);
+    }
   }
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, GLint(levels.size() - 1));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, max_level);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, sampler.wrap_s);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, sampler.wrap_t);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, sampler.min_filter);
@@ -63,10 +68,11 @@ GpuModel::GpuModel(const ModelData& model) {
   ImageRGBA8 white;
   white.width = white.height = 1;
   white.pixels = {255, 255, 255, 255};
-  white_texture_ = uploadTexture(white, SamplerData{GL_REPEAT, GL_REPEAT, GL_NEAREST, GL_NEAREST});
-  for (const TextureData& texture : model.textures) {
-    textures_.push_back(uploadTexture(texture.image, texture.sampler));
-  }
+  TextureData white_texture;
+  white_texture.image = white;
+  white_texture.sampler = SamplerData{GL_REPEAT, GL_REPEAT, GL_NEAREST, GL_NEAREST};
+  white_texture_ = uploadTexture(white_texture);
+  for (const TextureData& texture : model.textures) textures_.push_back(uploadTexture(texture));
   const auto textureOrWhite = [this](int index, bool has_texcoords) {
     return index >= 0 && has_texcoords ? textures_[std::size_t(index)].get()
                                        : white_texture_.get();
