@@ -28,3 +28,5 @@ phong_add_test(cli_render_test SOURCES cli_render_test.cpp
 target_compile_definitions(cli_render_test PRIVATE PHONG_DEMO_EXE="$<TARGET_FILE:phong-demo>")
 add_dependencies(cli_render_test phong-demo)
 phong_add_test(shader_program_test SOURCES shader_program_test.cpp LIBS phong_osmesa LABELS gl)
+phong_add_test(gltf_loader_test SOURCES gltf_loader_test.cpp LIBS phong_core TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+phong_add_test(samples_render_test SOURCES samples_render_test.cpp LIBS phong_osmesa LABELS gl)

@@ -110,6 +110,11 @@ PreparedInputs prepareInputs(const RenderOptions& options) {
     if (options.lighting_model == "corrected") scene.lighting_model = LightingModel::Corrected;
     if (!prepared.models.count(scene.mesh_path)) {
       if (model.primitives.empty()) model = loadGltf(scene.mesh_path);
+      // Parts of the model that are not drawn (points, lines, skins...) are said, not hidden.
+      for (const std::string& warning : model.warnings) {
+        std::fprintf(stderr, "phong-demo: warning: %s: %s\n", scene.mesh_path.c_str(),
+                     warning.c_str());
+      }
       prepareMipmaps(model);
       prepared.models.emplace(scene.mesh_path, std::move(model));
     }

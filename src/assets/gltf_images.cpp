@@ -1,16 +1,21 @@
-// What tinygltf reads besides the document itself: the GLB container, external buffers and
-// images (through file-system callbacks confined to the model's folder), and image data (through
-// an image loader that checks the bytes it is pointed at before decoding them).
+// Everything tinygltf reads besides the JSON, and what becomes of the images:
+// - the GLB container and the document's URIs, checked before tinygltf acts on them;
+// - file-system callbacks that keep external buffers and images inside the model's folder;
+// - the image loader, which checks the bytes tinygltf points it at before decoding them;
+// - materials and their textures, converted once the model is valid.
 #include <sys/stat.h>
 
 #include <cctype>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <tuple>
 
-#include <nlohmann/json.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
 #include <stb_image.h>
+#include <nlohmann/json.hpp>
 
 #include "assets/gltf_validate.h"
 #include "assets/image.h"
@@ -61,7 +66,9 @@ bool hasScheme(std::string_view uri) {
 
 // Why tinygltf must not open `uri`, or "" when it may.
 std::string uriProblem(const std::string& uri) {
-  if (uri.rfind("data:", 0) == 0) return "";
+  if (tinygltf::IsDataURI(uri)) return "";
+  // tinygltf takes any other data: URI for a file name.
+  if (uri.rfind("data:", 0) == 0) return "is a data URI of a kind tinygltf does not decode";
   const std::string path = urlDecode(uri);
   if (path.empty()) return "";
   if (path[0] == '/') return "is an absolute path";
@@ -147,12 +154,82 @@ std::pair<const std::uint8_t*, std::size_t> bufferViewBytes(const tinygltf::Mode
   if (!fits || end > data.size()) {
     throw Error(element, "bufferView " + std::to_string(view_index) + " (range " +
                              std::to_string(view.byteOffset) + ".." +
-                             (fits ? std::to_string(end) : "(beyond 2^64)") +
-                             ") exceeds buffer " + std::to_string(view.buffer) + " (length " +
+                             (fits ? std::to_string(end) : "(beyond 2^64)") + ") exceeds buffer " +
+                             std::to_string(view.buffer) + " (length " +
                              std::to_string(data.size()) + ")");
   }
   return {data.data() + view.byteOffset, view.byteLength};
 }
+
+// --- materials and textures ----------------------------------------------------------------------
+
+using tinygltf::Model;
+
+class MaterialConverter {
+ public:
+  MaterialConverter(Model& model, ModelData& out) : model_(model), out_(out) {}
+
+  void run() {
+    for (std::size_t i = 0; i < model_.materials.size(); ++i) {
+      const tinygltf::Material& material = model_.materials[i];
+      const std::string element = "materials[" + std::to_string(i) + "]";
+      const auto& pbr = material.pbrMetallicRoughness;
+      MaterialData data;
+      data.name = material.name;
+      data.base_color_factor = glm::vec4(glm::make_vec4(pbr.baseColorFactor.data()));
+      data.base_color_texture = texture(pbr.baseColorTexture, element + ".baseColorTexture");
+      data.emissive_factor = glm::vec3(glm::make_vec3(material.emissiveFactor.data()));
+      data.emissive_texture = texture(material.emissiveTexture, element + ".emissiveTexture");
+      out_.materials.push_back(std::move(data));
+    }
+  }
+
+ private:
+  int texture(const tinygltf::TextureInfo& info, const std::string& element) {
+    if (info.index == -1) return -1;
+    if (info.texCoord != 0) {
+      out_.warnings.push_back(element + ": texCoord " + std::to_string(info.texCoord) +
+                              " is not supported (TEXCOORD_0 only); texture ignored");
+      return -1;
+    }
+    const auto known = converted_.find(info.index);
+    if (known != converted_.end()) return known->second;
+    const tinygltf::Texture& texture = model_.textures[info.index];
+    const std::string name = "textures[" + std::to_string(info.index) + "]";
+    if (texture.source == -1) {
+      out_.warnings.push_back(name + ": no source image this loader reads; texture ignored");
+      return -1;
+    }
+    TextureData data;
+    data.name = texture.name.empty() ? name : texture.name;
+    tinygltf::Image& image = model_.images[texture.source];
+    data.image.width = image.width;
+    data.image.height = image.height;
+    const auto owner = image_owner_.find(texture.source);
+    if (owner == image_owner_.end()) {
+      data.image.pixels = std::move(image.image);  // the model is discarded after conversion
+      image_owner_[texture.source] = int(out_.textures.size());
+    } else {
+      data.image.pixels = out_.textures[owner->second].image.pixels;
+    }
+    if (texture.sampler != -1) {
+      const tinygltf::Sampler& sampler = model_.samplers[texture.sampler];
+      data.sampler.wrap_s = sampler.wrapS;
+      data.sampler.wrap_t = sampler.wrapT;
+      // Filters left undefined keep SamplerData's defaults (trilinear, linear).
+      if (sampler.minFilter != -1) data.sampler.min_filter = sampler.minFilter;
+      if (sampler.magFilter != -1) data.sampler.mag_filter = sampler.magFilter;
+    }
+    out_.textures.push_back(std::move(data));
+    converted_[info.index] = int(out_.textures.size()) - 1;
+    return converted_[info.index];
+  }
+
+  Model& model_;
+  ModelData& out_;
+  std::map<int, int> converted_;    // glTF texture → ModelData::textures
+  std::map<int, int> image_owner_;  // glTF image → the ModelData texture its pixels moved to
+};
 
 }  // namespace
 
@@ -211,7 +288,8 @@ void checkDocument(std::string_view json, const std::string& path) {
   if (required != document.end() && required->is_array()) {
     for (const nlohmann::json& name : *required) {
       if (name.is_string()) {
-        throw Error(path, "requires unsupported extension " + name.get<std::string>());
+        throw Error(path,
+                    "requires unsupported extension " + printable(name.get<std::string>(), false));
       }
     }
   }
@@ -256,8 +334,7 @@ bool loadImage(tinygltf::Image* image, int image_index, std::string* err, std::s
       context.decoded_image_bytes += std::uint64_t(width) * std::uint64_t(height) * 4;
       if (context.decoded_image_bytes > kMaxDecodedImageBytes) {
         throw Error(element, "images of the model exceed " +
-                                 std::to_string(kMaxDecodedImageBytes >> 20) +
-                                 " MiB decoded");
+                                 std::to_string(kMaxDecodedImageBytes >> 20) + " MiB decoded");
       }
     }
     ImageRGBA8 decoded = decodeImage(data, length, element);
@@ -274,6 +351,10 @@ bool loadImage(tinygltf::Image* image, int image_index, std::string* err, std::s
     if (err) *err += element + ": out of memory while decoding\n";
   }
   return false;
+}
+
+void convertMaterials(tinygltf::Model& model, ModelData& out) {
+  MaterialConverter(model, out).run();
 }
 
 }  // namespace phong::gltf

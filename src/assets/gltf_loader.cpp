@@ -1,20 +1,22 @@
 #include "assets/gltf_loader.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <numeric>
 #include <utility>
 
+#include <tiny_gltf.h>
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
-#include <tiny_gltf.h>
 
 #include "assets/gltf_validate.h"
 #include "util/error.h"
@@ -91,12 +93,13 @@ std::vector<T> readAccessor(const Model& model, int index, const std::string& pa
   const auto& sparse = accessor.sparse;
   const std::size_t index_size =
       tinygltf::GetComponentSizeInBytes(std::uint32_t(sparse.indices.componentType));
-  const std::uint8_t* indices = viewData(model, sparse.indices.bufferView, sparse.indices.byteOffset);
+  const std::uint8_t* indices =
+      viewData(model, sparse.indices.bufferView, sparse.indices.byteOffset);
   const std::uint8_t* patch = viewData(model, sparse.values.bufferView, sparse.values.byteOffset);
   std::uint64_t previous = 0;
   for (std::size_t k = 0; k < std::size_t(sparse.count); ++k) {
-    const auto target = std::uint64_t(
-        readComponent(indices + k * index_size, sparse.indices.componentType, false));
+    const auto target =
+        std::uint64_t(readComponent(indices + k * index_size, sparse.indices.componentType, false));
     if (target >= accessor.count || (k > 0 && target <= previous)) {
       throw Error(path, "accessors[" + std::to_string(index) + "].sparse: index " +
                             std::to_string(target) + " (at " + std::to_string(k) +
@@ -117,12 +120,31 @@ std::vector<float> readFloats(const Model& model, int index, const std::string& 
   return values;
 }
 
+using Floats = std::shared_ptr<const std::vector<float>>;
+
+// Primitives often share one large vertex accessor: it is read once.
+class AttributeCache {
+ public:
+  AttributeCache(const Model& model, const std::string& path) : model_(model), path_(path) {}
+
+  Floats get(int accessor) {
+    if (accessor == -1) return nullptr;
+    Floats& values = values_[accessor];
+    if (!values) values = std::make_shared<std::vector<float>>(readFloats(model_, accessor, path_));
+    return values;
+  }
+
+ private:
+  const Model& model_;
+  const std::string& path_;
+  std::map<int, Floats> values_;
+};
+
 // --- primitives ----------------------------------------------------------------------------------
 
 const char* modeName(int mode) {
-  static const char* const kNames[] = {"POINTS",         "LINES",         "LINE_LOOP",
-                                       "LINE_STRIP",     "TRIANGLES",     "TRIANGLE_STRIP",
-                                       "TRIANGLE_FAN"};
+  static const char* const kNames[] = {"POINTS",    "LINES",          "LINE_LOOP",   "LINE_STRIP",
+                                       "TRIANGLES", "TRIANGLE_STRIP", "TRIANGLE_FAN"};
   return kNames[mode];
 }
 
@@ -145,15 +167,15 @@ std::vector<std::uint32_t> triangleList(const std::vector<std::uint32_t>& v, int
 // One glTF primitive, read and triangulated once however many nodes instance it; mesh space.
 struct MeshPrimitive {
   bool drawn = false;
-  std::vector<float> positions;  // xyz per vertex
-  std::vector<float> normals;    // xyz per vertex, or empty
-  std::vector<float> texcoords;  // uv per vertex, or empty
+  Floats positions;  // xyz per vertex
+  Floats normals;    // xyz per vertex, or null
+  Floats texcoords;  // uv per vertex, or null
   std::vector<std::uint32_t> triangles;
   int material = -1;
 };
 
-MeshPrimitive readPrimitive(const Model& model, int mesh, int index, const std::string& path,
-                            std::vector<std::string>& warnings) {
+MeshPrimitive readPrimitive(const Model& model, int mesh, int index, AttributeCache& attributes,
+                            const std::string& path, std::vector<std::string>& warnings) {
   const tinygltf::Primitive& primitive = model.meshes[mesh].primitives[index];
   const std::string name = gltf::primitiveName(mesh, index);
   MeshPrimitive out;
@@ -166,12 +188,10 @@ MeshPrimitive readPrimitive(const Model& model, int mesh, int index, const std::
     const auto found = primitive.attributes.find(semantic);
     return found == primitive.attributes.end() ? -1 : found->second;
   };
-  out.positions = readFloats(model, attribute("POSITION"), path);
-  if (attribute("NORMAL") != -1) out.normals = readFloats(model, attribute("NORMAL"), path);
-  if (attribute("TEXCOORD_0") != -1) {
-    out.texcoords = readFloats(model, attribute("TEXCOORD_0"), path);
-  }
-  const std::size_t vertex_count = out.positions.size() / 3;
+  out.positions = attributes.get(attribute("POSITION"));
+  out.normals = attributes.get(attribute("NORMAL"));
+  out.texcoords = attributes.get(attribute("TEXCOORD_0"));
+  const std::size_t vertex_count = out.positions->size() / 3;
   std::vector<std::uint32_t> indices;
   if (primitive.indices != -1) {
     indices = readAccessor<std::uint32_t>(model, primitive.indices, path);
@@ -211,26 +231,26 @@ PrimitiveData bake(const MeshPrimitive& local, const glm::dmat4& world, const st
   }
   PrimitiveData out;
   out.material = local.material;
-  out.has_texcoords = !local.texcoords.empty();
+  out.has_texcoords = local.texcoords != nullptr;
   const auto vertex = [&](std::uint32_t i) {
     Vertex v;
-    const float* p = &local.positions[3 * std::size_t(i)];
+    const float* p = &(*local.positions)[3 * std::size_t(i)];
     v.position = glm::vec3(world * glm::dvec4(p[0], p[1], p[2], 1.0));
     if (!std::isfinite(v.position.x) || !std::isfinite(v.position.y) ||
         !std::isfinite(v.position.z)) {
       throw Error(path, name + ": node transform makes positions non-finite");
     }
-    if (!local.normals.empty()) {
-      const float* n = &local.normals[3 * std::size_t(i)];
+    if (local.normals) {
+      const float* n = &(*local.normals)[3 * std::size_t(i)];
       v.normal = unitOrZ(normal_matrix * glm::dvec3(n[0], n[1], n[2]));
     }
-    if (out.has_texcoords) v.texcoord = glm::make_vec2(&local.texcoords[2 * std::size_t(i)]);
+    if (out.has_texcoords) v.texcoord = glm::make_vec2(&(*local.texcoords)[2 * std::size_t(i)]);
     return v;
   };
-  if (!local.normals.empty()) {
+  if (local.normals) {
     // Only the vertices the triangles use, in file order: primitives often share one big accessor.
     constexpr std::uint32_t kUnused = UINT32_MAX;
-    std::vector<std::uint32_t> remap(local.positions.size() / 3, kUnused);
+    std::vector<std::uint32_t> remap(local.positions->size() / 3, kUnused);
     for (std::uint32_t i : triangles) remap[i] = 0;
     std::uint32_t next = 0;
     for (std::size_t i = 0; i < remap.size(); ++i) {
@@ -246,8 +266,8 @@ PrimitiveData bake(const MeshPrimitive& local, const glm::dmat4& world, const st
   out.vertices.reserve(triangles.size());
   for (std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
     Vertex a = vertex(triangles[t]), b = vertex(triangles[t + 1]), c = vertex(triangles[t + 2]);
-    a.normal = b.normal = c.normal = unitOrZ(glm::cross(glm::dvec3(b.position - a.position),
-                                                        glm::dvec3(c.position - a.position)));
+    a.normal = b.normal = c.normal = unitOrZ(
+        glm::cross(glm::dvec3(b.position - a.position), glm::dvec3(c.position - a.position)));
     out.vertices.insert(out.vertices.end(), {a, b, c});
   }
   out.indices.resize(out.vertices.size());
@@ -269,73 +289,82 @@ glm::dmat4 localTransform(const tinygltf::Node& node) {
   return transform;
 }
 
-// --- materials -----------------------------------------------------------------------------------
+// --- the node hierarchy (validated: each node lies below exactly one root) -----------------------
 
-class MaterialConverter {
- public:
-  MaterialConverter(Model& model, ModelData& out) : model_(model), out_(out) {}
+std::vector<int> parents(const Model& model) {
+  std::vector<int> parent(model.nodes.size(), -1);
+  for (std::size_t i = 0; i < model.nodes.size(); ++i) {
+    for (int child : model.nodes[i].children) parent[child] = int(i);
+  }
+  return parent;
+}
 
-  void run() {
-    for (std::size_t i = 0; i < model_.materials.size(); ++i) {
-      const tinygltf::Material& material = model_.materials[i];
-      const std::string element = "materials[" + std::to_string(i) + "]";
-      const auto& pbr = material.pbrMetallicRoughness;
-      MaterialData data;
-      data.name = material.name;
-      data.base_color_factor = glm::vec4(glm::make_vec4(pbr.baseColorFactor.data()));
-      data.base_color_texture = texture(pbr.baseColorTexture, element + ".baseColorTexture");
-      data.emissive_factor = glm::vec3(glm::make_vec3(material.emissiveFactor.data()));
-      data.emissive_texture = texture(material.emissiveTexture, element + ".emissiveTexture");
-      out_.materials.push_back(std::move(data));
+std::vector<glm::dmat4> worldMatrices(const Model& model) {
+  const std::vector<int> parent = parents(model);
+  std::vector<glm::dmat4> world(model.nodes.size(), glm::dmat4(1.0));
+  std::vector<int> stack;
+  for (std::size_t i = 0; i < parent.size(); ++i) {
+    if (parent[i] == -1) stack.push_back(int(i));
+  }
+  while (!stack.empty()) {
+    const int node = stack.back();
+    stack.pop_back();
+    const glm::dmat4 above = parent[node] == -1 ? glm::dmat4(1.0) : world[parent[node]];
+    world[node] = above * localTransform(model.nodes[node]);
+    for (int child : model.nodes[node].children) stack.push_back(child);
+  }
+  return world;
+}
+
+// The drawn nodes depth-first in file order, so that primitives come out in a stable order.
+std::vector<int> drawOrder(const Model& model) {
+  std::vector<int> order;
+  std::vector<int> stack = gltf::drawnRoots(model);
+  std::reverse(stack.begin(), stack.end());
+  while (!stack.empty()) {
+    const int node = stack.back();
+    stack.pop_back();
+    order.push_back(node);
+    const std::vector<int>& children = model.nodes[node].children;
+    stack.insert(stack.end(), children.rbegin(), children.rend());
+  }
+  return order;
+}
+
+// A skinned mesh ignores its node's transform (glTF 2.0 §3.7.3.3): its joints place it. In the
+// bind pose every joint matrix (joint world × inverse bind) is the same rigid transform, and that
+// is what this returns; a rest pose other than the bind pose would need real skinning.
+glm::dmat4 skinPlacement(const Model& model, int index, const std::vector<glm::dmat4>& world,
+                         const std::string& path, std::vector<std::string>& warnings) {
+  const tinygltf::Skin& skin = model.skins[index];
+  std::vector<float> inverse_binds;
+  if (skin.inverseBindMatrices != -1) {
+    inverse_binds = readFloats(model, skin.inverseBindMatrices, path);
+  }
+  const auto joint_matrix = [&](std::size_t j) {
+    const glm::dmat4 inverse_bind = inverse_binds.empty()
+                                        ? glm::dmat4(1.0)
+                                        : glm::dmat4(glm::make_mat4(&inverse_binds[16 * j]));
+    return world[skin.joints[j]] * inverse_bind;
+  };
+  const glm::dmat4 placement = joint_matrix(0);
+  for (std::size_t j = 1; j < skin.joints.size(); ++j) {
+    const glm::dmat4 other = joint_matrix(j);
+    double difference = 0.0, size = 1.0;
+    for (int c = 0; c < 4; ++c) {
+      for (int r = 0; r < 4; ++r) {
+        difference = std::max(difference, std::abs(other[c][r] - placement[c][r]));
+        size = std::max(size, std::abs(placement[c][r]));
+      }
+    }
+    if (difference > 1e-4 * size) {
+      warnings.push_back("skins[" + std::to_string(index) +
+                         "]: the rest pose is not the bind pose; drawn rigidly with joint 0");
+      break;
     }
   }
-
- private:
-  int texture(const tinygltf::TextureInfo& info, const std::string& element) {
-    if (info.index == -1) return -1;
-    if (info.texCoord != 0) {
-      out_.warnings.push_back(element + ": texCoord " + std::to_string(info.texCoord) +
-                              " is not supported (TEXCOORD_0 only); texture ignored");
-      return -1;
-    }
-    const auto known = converted_.find(info.index);
-    if (known != converted_.end()) return known->second;
-    const tinygltf::Texture& texture = model_.textures[info.index];
-    const std::string name = "textures[" + std::to_string(info.index) + "]";
-    if (texture.source == -1) {
-      out_.warnings.push_back(name + ": no source image this loader reads; texture ignored");
-      return -1;
-    }
-    TextureData data;
-    data.name = texture.name.empty() ? name : texture.name;
-    tinygltf::Image& image = model_.images[texture.source];
-    data.image.width = image.width;
-    data.image.height = image.height;
-    const auto owner = image_owner_.find(texture.source);
-    if (owner == image_owner_.end()) {
-      data.image.pixels = std::move(image.image);  // the model is discarded after conversion
-      image_owner_[texture.source] = int(out_.textures.size());
-    } else {
-      data.image.pixels = out_.textures[owner->second].image.pixels;
-    }
-    if (texture.sampler != -1) {
-      const tinygltf::Sampler& sampler = model_.samplers[texture.sampler];
-      data.sampler.wrap_s = sampler.wrapS;
-      data.sampler.wrap_t = sampler.wrapT;
-      // Filters left undefined keep SamplerData's defaults (trilinear, linear).
-      if (sampler.minFilter != -1) data.sampler.min_filter = sampler.minFilter;
-      if (sampler.magFilter != -1) data.sampler.mag_filter = sampler.magFilter;
-    }
-    out_.textures.push_back(std::move(data));
-    converted_[info.index] = int(out_.textures.size()) - 1;
-    return converted_[info.index];
-  }
-
-  Model& model_;
-  ModelData& out_;
-  std::map<int, int> converted_;    // glTF texture → ModelData::textures
-  std::map<int, int> image_owner_;  // glTF image → the ModelData texture its pixels moved to
-};
+  return placement;
+}
 
 // --- the file ------------------------------------------------------------------------------------
 
@@ -371,7 +400,7 @@ Model parse(const std::string& path, std::vector<std::string>& warnings) {
   const std::vector<std::uint8_t> file = readModelFile(path);
   const bool binary = file.size() >= 4 && std::memcmp(file.data(), "glTF", 4) == 0;
   std::string extension = std::filesystem::path(path).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
+  for (char& c : extension) c = char(std::tolower(static_cast<unsigned char>(c)));
   if (extension == ".glb" && !binary) throw Error(path, "not a binary glTF (no 'glTF' magic)");
   gltf::GlbLayout glb;
   if (binary) glb = gltf::checkGlbContainer(file, path);
@@ -382,7 +411,6 @@ Model parse(const std::string& path, std::vector<std::string>& warnings) {
 
   Model model;
   gltf::LoadContext context;
-  context.path = path;
   context.folder = std::filesystem::absolute(path).parent_path().lexically_normal().string();
   context.model = &model;
   tinygltf::TinyGLTF parser;
@@ -412,40 +440,44 @@ ModelData loadGltf(const std::string& path) {
   ModelData out;
   Model model = parse(path, out.warnings);
   gltf::validateModel(model, path);
-
   for (const std::string& extension : model.extensionsUsed) {
     out.warnings.push_back("extension " + extension + " is ignored");
   }
   if (!model.animations.empty()) out.warnings.push_back("animations are ignored (rest pose)");
-  bool skinned = false, morphed = false;
 
+  const std::vector<glm::dmat4> world = worldMatrices(model);
+  std::map<int, glm::dmat4> skins;
+  AttributeCache attributes(model, path);
   std::map<std::pair<int, int>, MeshPrimitive> cache;
-  std::vector<std::pair<int, glm::dmat4>> stack;
-  for (int root : gltf::drawnRoots(model)) stack.emplace_back(root, glm::dmat4(1.0));
-  while (!stack.empty()) {
-    const auto [index, parent] = stack.back();
-    stack.pop_back();
+  bool morphed = false;
+  for (int index : drawOrder(model)) {
     const tinygltf::Node& node = model.nodes[index];
-    const glm::dmat4 world = parent * localTransform(node);
-    for (int child : node.children) stack.emplace_back(child, world);
     if (node.mesh == -1) continue;
-    // A skinned mesh ignores its node's transform (§3.7.3.3); in the bind pose its joints
-    // cancel their inverse bind matrices, which leaves the vertices as stored.
-    skinned = skinned || node.skin != -1;
-    const glm::dmat4 placement = node.skin != -1 ? glm::dmat4(1.0) : world;
+    glm::dmat4 placement = world[index];
+    if (node.skin != -1) {
+      auto skin = skins.find(node.skin);
+      if (skin == skins.end()) {
+        skin = skins.emplace(node.skin, skinPlacement(model, node.skin, world, path, out.warnings))
+                   .first;
+      }
+      placement = skin->second;
+    }
     const auto& primitives = model.meshes[node.mesh].primitives;
     for (int p = 0; p < int(primitives.size()); ++p) {
       morphed = morphed || !primitives[p].targets.empty();
       const auto key = std::make_pair(node.mesh, p);
       auto cached = cache.find(key);
       if (cached == cache.end()) {
-        cached = cache.emplace(key, readPrimitive(model, node.mesh, p, path, out.warnings)).first;
+        cached =
+            cache.emplace(key, readPrimitive(model, node.mesh, p, attributes, path, out.warnings))
+                .first;
       }
       if (!cached->second.drawn) continue;
-      out.primitives.push_back(bake(cached->second, placement, gltf::primitiveName(node.mesh, p), path));
+      out.primitives.push_back(
+          bake(cached->second, placement, gltf::primitiveName(node.mesh, p), path));
     }
   }
-  if (skinned) out.warnings.push_back("skins are ignored (bind pose)");
+  if (!skins.empty()) out.warnings.push_back("skins are ignored (drawn in the bind pose)");
   if (morphed) out.warnings.push_back("morph targets are ignored (base geometry)");
   if (out.primitives.empty()) throw Error(path, "no triangle primitives in the drawn scene");
 
@@ -457,7 +489,7 @@ ModelData loadGltf(const std::string& path) {
       first = false;
     }
   }
-  MaterialConverter(model, out).run();
+  gltf::convertMaterials(model, out);
   return out;
 }
 

@@ -1,6 +1,8 @@
 #include "assets/gltf_validate.h"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -25,28 +27,19 @@ std::string at(const char* array, std::size_t index) {
 }
 
 std::string componentName(int component_type) {
-  switch (component_type) {
-    case kByte: return "byte";
-    case kUnsignedByte: return "unsigned byte";
-    case kShort: return "short";
-    case kUnsignedShort: return "unsigned short";
-    case kUnsignedInt: return "unsigned int";
-    case kFloat: return "float";
-    default: return "component type " + std::to_string(component_type);
-  }
+  static const char* const kNames[] = {"byte", "unsigned byte", "short", "unsigned short",
+                                       "int",  "unsigned int",  "float"};
+  if (component_type >= kByte && component_type <= kFloat) return kNames[component_type - kByte];
+  return "component type " + std::to_string(component_type);
 }
 
 std::string typeName(int type) {
-  switch (type) {
-    case TINYGLTF_TYPE_SCALAR: return "SCALAR";
-    case TINYGLTF_TYPE_VEC2: return "VEC2";
-    case TINYGLTF_TYPE_VEC3: return "VEC3";
-    case TINYGLTF_TYPE_VEC4: return "VEC4";
-    case TINYGLTF_TYPE_MAT2: return "MAT2";
-    case TINYGLTF_TYPE_MAT3: return "MAT3";
-    case TINYGLTF_TYPE_MAT4: return "MAT4";
-    default: return "type " + std::to_string(type);
-  }
+  static const std::map<int, const char*> kNames = {
+      {TINYGLTF_TYPE_SCALAR, "SCALAR"}, {TINYGLTF_TYPE_VEC2, "VEC2"}, {TINYGLTF_TYPE_VEC3, "VEC3"},
+      {TINYGLTF_TYPE_VEC4, "VEC4"},     {TINYGLTF_TYPE_MAT2, "MAT2"}, {TINYGLTF_TYPE_MAT3, "MAT3"},
+      {TINYGLTF_TYPE_MAT4, "MAT4"}};
+  const auto found = kNames.find(type);
+  return found != kNames.end() ? found->second : "type " + std::to_string(type);
 }
 
 // "begin..end", where end may lie beyond 64 bits: offsets in the file are unsigned 64-bit JSON.
@@ -76,6 +69,7 @@ class Validator {
     checkAccessors();
     checkMeshes();
     checkNodes();
+    checkSkins();
     checkScenes();
     checkMaterials();
     checkTextures();
@@ -108,13 +102,13 @@ class Validator {
       const bool fits = !__builtin_add_overflow(view.byteOffset, view.byteLength, &end);
       if (!fits || end > buffer_size) {
         fail(element, "range " + range(view.byteOffset, fits, end) + " exceeds buffer " +
-                          std::to_string(view.buffer) + " (length " +
-                          std::to_string(buffer_size) + ")");
+                          std::to_string(view.buffer) + " (length " + std::to_string(buffer_size) +
+                          ")");
       }
       if (view.byteStride != 0 &&
           (view.byteStride < 4 || view.byteStride > 252 || view.byteStride % 4 != 0)) {
-        fail(element, "byteStride " + std::to_string(view.byteStride) +
-                          " is not a multiple of 4 in 4..252");
+        fail(element,
+             "byteStride " + std::to_string(view.byteStride) + " is not a multiple of 4 in 4..252");
       }
     }
   }
@@ -163,8 +157,7 @@ class Validator {
 
   void checkStridedRange(const Accessor& accessor, const std::string& element,
                          std::uint64_t size) const {
-    checkRef(accessor.bufferView, model_.bufferViews.size(), element, "bufferView",
-             "bufferViews");
+    checkRef(accessor.bufferView, model_.bufferViews.size(), element, "bufferView", "bufferViews");
     const tinygltf::BufferView& view = model_.bufferViews[accessor.bufferView];
     const std::uint64_t component_size =
         tinygltf::GetComponentSizeInBytes(std::uint32_t(accessor.componentType));
@@ -185,8 +178,7 @@ class Validator {
     }
   }
 
-  void checkSparse(const Accessor& accessor, const std::string& element,
-                   std::uint64_t size) const {
+  void checkSparse(const Accessor& accessor, const std::string& element, std::uint64_t size) const {
     const auto& sparse = accessor.sparse;
     const std::string where = element + ".sparse";
     if (sparse.count < 1 || std::uint64_t(sparse.count) > accessor.count) {
@@ -216,8 +208,9 @@ class Validator {
                             (component == kUnsignedByte || component == kUnsignedShort);
     if (accessor.type != type || !(float_ok || integer_ok)) {
       fail(element, semantic + " accessor " + std::to_string(index) + " is " +
-                        typeName(accessor.type) + " of " + (accessor.normalized ? "normalized " : "") +
-                        componentName(component) + ", expected " + typeName(type) + " of float" +
+                        typeName(accessor.type) + " of " +
+                        (accessor.normalized ? "normalized " : "") + componentName(component) +
+                        ", expected " + typeName(type) + " of float" +
                         (allow_normalized_integers ? " or normalized unsigned byte/short" : ""));
     }
   }
@@ -278,8 +271,8 @@ class Validator {
       element_count = indices.count;
     }
     if (primitive.mode == TINYGLTF_MODE_TRIANGLES && element_count % 3 != 0) {
-      fail(element, "TRIANGLES with " + std::to_string(element_count) +
-                        " vertices, not a multiple of 3");
+      fail(element,
+           "TRIANGLES with " + std::to_string(element_count) + " vertices, not a multiple of 3");
     }
   }
 
@@ -342,6 +335,31 @@ class Validator {
     }
   }
 
+  void checkSkins() const {
+    for (std::size_t i = 0; i < model_.skins.size(); ++i) {
+      const tinygltf::Skin& skin = model_.skins[i];
+      const std::string element = at("skins", i);
+      if (skin.joints.empty()) fail(element, "has no joints");
+      for (int joint : skin.joints)
+        checkRef(joint, model_.nodes.size(), element, "joint", "nodes", false);
+      checkRef(skin.skeleton, model_.nodes.size(), element, "skeleton", "nodes");
+      if (skin.inverseBindMatrices == -1) continue;
+      checkRef(skin.inverseBindMatrices, model_.accessors.size(), element,
+               "inverseBindMatrices accessor", "accessors");
+      const Accessor& matrices = model_.accessors[skin.inverseBindMatrices];
+      if (matrices.type != TINYGLTF_TYPE_MAT4 || matrices.componentType != kFloat ||
+          matrices.normalized) {
+        fail(element, "inverseBindMatrices accessor " + std::to_string(skin.inverseBindMatrices) +
+                          " is " + typeName(matrices.type) + " of " +
+                          componentName(matrices.componentType) + ", expected MAT4 of float");
+      }
+      if (matrices.count < skin.joints.size()) {
+        fail(element, "inverseBindMatrices has " + std::to_string(matrices.count) +
+                          " matrices for " + std::to_string(skin.joints.size()) + " joints");
+      }
+    }
+  }
+
   void checkScenes() const {
     for (std::size_t s = 0; s < model_.scenes.size(); ++s) {
       const std::string element = at("scenes", s);
@@ -352,7 +370,8 @@ class Validator {
           fail(element, "node " + std::to_string(node) + " is not a root (child of node " +
                             std::to_string(parent_[node]) + ")");
         }
-        if (!seen.insert(node).second) fail(element, "lists node " + std::to_string(node) + " twice");
+        if (!seen.insert(node).second)
+          fail(element, "lists node " + std::to_string(node) + " twice");
       }
     }
     checkRef(model_.defaultScene, model_.scenes.size(), "", "scene", "scenes");
@@ -407,9 +426,10 @@ class Validator {
                "bufferViews");
       // tinygltf only warns when an external image cannot be read.
       if (image.image.empty()) {
-        fail(at("images", i), "no image data" +
-                                  (image.uri.empty() ? std::string()
-                                                     : " (uri " + printable(image.uri) + " not found)"));
+        fail(at("images", i),
+             "no image data" + (image.uri.empty()
+                                    ? std::string()
+                                    : " (uri " + printable(image.uri) + " not found)"));
       }
     }
   }
@@ -431,8 +451,9 @@ class Validator {
             primitive.indices == -1 ? vertex_count : model_.accessors[primitive.indices].count;
         const std::uint64_t triangles =
             primitive.mode == TINYGLTF_MODE_TRIANGLES ? n / 3 : (n >= 3 ? n - 2 : 0);
+        // Flat shading gives each triangle its own vertices; otherwise only used ones are kept.
         const bool flat = primitive.attributes.count("NORMAL") == 0;
-        vertices += flat ? 3 * triangles : vertex_count;
+        vertices += flat ? 3 * triangles : std::min(vertex_count, 3 * triangles);
         indices += 3 * triangles;
         if (vertices > kMaxVertices || indices > kMaxIndices) {
           fail("", "the scene needs more than " + std::to_string(kMaxVertices) + " vertices or " +
@@ -453,15 +474,15 @@ std::string primitiveName(int mesh, int primitive) {
   return "meshes[" + std::to_string(mesh) + "].primitives[" + std::to_string(primitive) + "]";
 }
 
-std::string printable(std::string_view text) {
+std::string printable(std::string_view text, bool quoted) {
   constexpr std::size_t kMaxShown = 80;
-  std::string out = "'";
+  std::string out = quoted ? "'" : "";
   for (std::size_t i = 0; i < text.size() && i < kMaxShown; ++i) {
     const unsigned char c = static_cast<unsigned char>(text[i]);
     out += (c < 0x20 || c == 0x7f) ? '?' : char(c);
   }
   if (text.size() > kMaxShown) out += "...";
-  return out + "'";
+  return quoted ? out + "'" : out;
 }
 
 std::uint64_t elementSize(const Accessor& accessor) {

@@ -11,6 +11,8 @@
 
 #include <tiny_gltf.h>
 
+#include "assets/model_data.h"
+
 namespace phong::gltf {
 
 // Beyond these a model is refused rather than half-loaded: the renderer's indices are 32-bit, and
@@ -39,7 +41,6 @@ void checkDocument(std::string_view json, const std::string& path);
 
 // Shared with tinygltf's callbacks through their user-data pointer, for one loadGltf() call.
 struct LoadContext {
-  std::string path;                        // the glTF file, for messages
   std::string folder;                      // absolute and normal: external files must lie inside
   const tinygltf::Model* model = nullptr;  // being parsed: buffers and views precede images
   std::string refused;                     // why the file-system callbacks refused a path
@@ -70,10 +71,17 @@ void checkFinite(const std::vector<float>& values, int accessor, const std::stri
 void checkIndexValues(const std::vector<std::uint32_t>& indices, std::size_t vertex_count,
                       const std::string& primitive, const std::string& path);
 
+// --- conversion of materials and textures (gltf_images.cpp) ----------------------------------
+
+// Appends every material of the validated model, and the textures they use (image pixels are
+// moved out of `model`).
+void convertMaterials(tinygltf::Model& model, ModelData& out);
+
 // "meshes[2].primitives[0]"
 std::string primitiveName(int mesh, int primitive);
 
-// 'text' in quotes, shortened and without control characters: messages stay one line.
-std::string printable(std::string_view text);
+// 'text' (in quotes unless told otherwise), shortened and without control characters: messages
+// stay one line whatever the file holds.
+std::string printable(std::string_view text, bool quoted = true);
 
 }  // namespace phong::gltf
