@@ -61,3 +61,9 @@ if(PHONG_BUILD_VIEWER)
 else()
   target_sources(phong-demo PRIVATE app/view_stub.cpp)
 endif()
+
+# `cmake --install`: the program in bin/, its data where dataDirectory() looks (../share/phong-demo).
+include(GNUInstallDirs)
+install(TARGETS phong-demo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/shaders ${CMAKE_SOURCE_DIR}/assets
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/phong-demo)
