@@ -30,3 +30,6 @@ add_dependencies(cli_render_test phong-demo)
 phong_add_test(shader_program_test SOURCES shader_program_test.cpp LIBS phong_osmesa LABELS gl)
 phong_add_test(gltf_loader_test SOURCES gltf_loader_test.cpp LIBS phong_core TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
 phong_add_test(samples_render_test SOURCES samples_render_test.cpp LIBS phong_osmesa LABELS gl)
+phong_add_test(image_diff_test SOURCES image_diff_test.cpp
+  LIBS phong_core nlohmann_json::nlohmann_json LABELS compare)
+add_subdirectory(frames)

@@ -21,7 +21,7 @@ const char kCompareHelp[] =
     "  --json                print the figures as JSON\n"
     "\n"
     "exit codes: 0 within the thresholds, 1 the images differ (sizes included), 2 a file cannot\n"
-    "be read or is not a PNG, or bad usage\n";
+    "be read or is not a PNG, DIFF.png cannot be written, or bad usage\n";
 
 }  // namespace
 
@@ -62,7 +62,15 @@ int runCompare(ArgumentList& args) {
     return kExitUsage;
   }
   const ImageDiff diff = compareImages(expected, actual, tolerance);
-  if (!diff_path.empty()) writePngAtomic(diffHeatMap(expected, actual, tolerance), diff_path);
+  if (!diff_path.empty()) {
+    try {
+      writePngAtomic(diffHeatMap(expected, actual, tolerance), diff_path);
+    } catch (const Error& error) {
+      // Exit 1 must keep meaning "the images differ": a script acts on it.
+      std::cerr << "phong-demo: error: " << error.what() << "\n";
+      return kExitUsage;
+    }
+  }
   if (json) {
     std::cout << formatDiffJson(diff, tolerance, max_bad_percent);
   } else {

@@ -18,6 +18,10 @@ static int pixelDiff(const std::uint8_t* a, const std::uint8_t* b) {
 
 ImageDiff compareImages(const ImageRGBA8& expected, const ImageRGBA8& actual, int tolerance) {
   ImageDiff diff;
+  diff.expected_width = expected.width;
+  diff.expected_height = expected.height;
+  diff.actual_width = actual.width;
+  diff.actual_height = actual.height;
   if (expected.width != actual.width || expected.height != actual.height) {
     diff.same_size = false;
     diff.total_pixels = std::max<long long>(1, (long long)expected.width * expected.height);
@@ -61,7 +65,8 @@ ImageDiff compareImages(const ImageRGBA8& expected, const ImageRGBA8& actual, in
 ImageRGBA8 diffHeatMap(const ImageRGBA8& expected, const ImageRGBA8& actual, int tolerance) {
   ImageRGBA8 out = expected;
   const bool comparable = expected.width == actual.width && expected.height == actual.height;
-  int max_diff = 1;
+  // With different sizes every pixel is marked at full scale.
+  int max_diff = comparable ? 1 : 255;
   if (comparable) {
     for (int y = 0; y < expected.height; ++y) {
       for (int x = 0; x < expected.width; ++x) {
@@ -79,11 +84,12 @@ ImageRGBA8 diffHeatMap(const ImageRGBA8& expected, const ImageRGBA8& actual, int
       o[3] = 255;
       const int d = comparable ? pixelDiff(e, actual.pixel(x, y)) : 255;
       if (d <= tolerance && comparable) continue;
-      // sqrt scaling keeps small differences visible next to large ones.
+      // sqrt scaling keeps small differences visible next to large ones; the ramp is red up to
+      // t = 0.25, yellow at 0.75, white at the largest difference.
       const double t = std::sqrt(double(d) / max_diff);
       o[0] = 255;
       o[1] = std::uint8_t(std::clamp(t * 2.0 - 0.5, 0.0, 1.0) * 255);
-      o[2] = std::uint8_t(std::clamp(t * 2.0 - 1.5, 0.0, 1.0) * 255);
+      o[2] = std::uint8_t(std::clamp(t * 4.0 - 3.0, 0.0, 1.0) * 255);
     }
   }
   return out;
@@ -91,40 +97,51 @@ ImageRGBA8 diffHeatMap(const ImageRGBA8& expected, const ImageRGBA8& actual, int
 
 std::string formatDiffText(const ImageDiff& diff, int tolerance) {
   char text[512];
-  if (!diff.same_size) return "images differ in size\n";
+  if (!diff.same_size) {
+    std::snprintf(text, sizeof text, "sizes differ: expected %dx%d, actual %dx%d\n",
+                  diff.expected_width, diff.expected_height, diff.actual_width, diff.actual_height);
+    return text;
+  }
   const std::string box =
-      diff.bad_pixels == 0 ? "none"
-                           : "x " + std::to_string(diff.box_x0) + ".." + std::to_string(diff.box_x1) +
-                                 ", y " + std::to_string(diff.box_y0) + ".." +
-                                 std::to_string(diff.box_y1);
+      diff.bad_pixels == 0
+          ? "none"
+          : "x " + std::to_string(diff.box_x0) + ".." + std::to_string(diff.box_x1) + ", y " +
+                std::to_string(diff.box_y0) + ".." + std::to_string(diff.box_y1);
+  char psnr[32];
+  if (std::isinf(diff.psnr_db)) {
+    std::snprintf(psnr, sizeof psnr, "inf (identical)");
+  } else {
+    std::snprintf(psnr, sizeof psnr, "%.2f dB", diff.psnr_db);
+  }
   std::snprintf(text, sizeof text,
                 "max channel difference: %d/255\n"
                 "pixels over tolerance %d: %lld of %lld (%.4f%%)\n"
                 "RMSE: %.4f/255\n"
-                "PSNR: %s dB\n"
+                "PSNR: %s\n"
                 "changed region: %s\n",
                 diff.max_channel_diff, tolerance, diff.bad_pixels, diff.total_pixels,
-                diff.bad_percent, diff.rmse,
-                std::isinf(diff.psnr_db) ? "inf" : std::to_string(diff.psnr_db).c_str(),
-                box.c_str());
+                diff.bad_percent, diff.rmse, psnr, box.c_str());
   return text;
 }
 
 std::string formatDiffJson(const ImageDiff& diff, int tolerance, double max_bad_percent) {
   nlohmann::ordered_json j;
   j["same_size"] = diff.same_size;
+  j["expected_size"] = {diff.expected_width, diff.expected_height};
+  j["actual_size"] = {diff.actual_width, diff.actual_height};
   j["tolerance"] = tolerance;
   j["max_bad_percent"] = max_bad_percent;
   j["max_channel_diff"] = diff.max_channel_diff;
   j["bad_pixels"] = diff.bad_pixels;
   j["total_pixels"] = diff.total_pixels;
   j["bad_percent"] = diff.bad_percent;
-  j["rmse"] = diff.rmse;
-  j["psnr_db"] = std::isinf(diff.psnr_db) ? nlohmann::ordered_json(nullptr)
-                                          : nlohmann::ordered_json(diff.psnr_db);
+  // null: not measured (sizes differ) or, for PSNR, infinite (identical frames).
+  j["rmse"] = diff.same_size ? nlohmann::ordered_json(diff.rmse) : nlohmann::ordered_json(nullptr);
+  j["psnr_db"] = !diff.same_size || std::isinf(diff.psnr_db) ? nlohmann::ordered_json(nullptr)
+                                                             : nlohmann::ordered_json(diff.psnr_db);
   if (diff.bad_pixels > 0 && diff.same_size) {
-    j["changed_region"] = {{"x0", diff.box_x0}, {"y0", diff.box_y0},
-                           {"x1", diff.box_x1}, {"y1", diff.box_y1}};
+    j["changed_region"] = {
+        {"x0", diff.box_x0}, {"y0", diff.box_y0}, {"x1", diff.box_x1}, {"y1", diff.box_y1}};
   } else {
     j["changed_region"] = nullptr;
   }

@@ -7,27 +7,30 @@
 
 namespace phong {
 
+// What `phong-demo compare` reports. The tolerance and the maximum apply to every RGBA channel;
+// RMSE and PSNR are over RGB (alpha is 255 in every frame phong-demo writes). Frames of different
+// sizes are a difference: every pixel counts as bad and no other figure is measured.
 struct ImageDiff {
   bool same_size = true;
-  int max_channel_diff = 0;   // over all pixels and RGBA channels, out of 255
-  long long bad_pixels = 0;   // pixels with some channel differing by more than the tolerance
+  int expected_width = 0, expected_height = 0, actual_width = 0, actual_height = 0;
+  int max_channel_diff = 0;  // over all pixels and RGBA channels, out of 255
+  long long bad_pixels = 0;  // pixels with some channel differing by more than the tolerance
   long long total_pixels = 0;
   double bad_percent = 0.0;
-  double rmse = 0.0;          // over all RGB channels, out of 255
-  double psnr_db = 0.0;       // infinite when identical
+  double rmse = 0.0;     // over all RGB channels, out of 255
+  double psnr_db = 0.0;  // infinite when identical
   // Bounding box of the pixels over the tolerance, inclusive; empty when bad_pixels == 0.
   int box_x0 = 0, box_y0 = 0, box_x1 = -1, box_y1 = -1;
 
-  bool passes(double max_bad_percent) const {
-    return same_size && bad_percent <= max_bad_percent;
-  }
+  bool passes(double max_bad_percent) const { return same_size && bad_percent <= max_bad_percent; }
 };
 
 ImageDiff compareImages(const ImageRGBA8& expected, const ImageRGBA8& actual, int tolerance);
 
-// A heat map of the per-pixel difference (black → red → yellow → white, scaled so that the
-// largest difference is full scale and small ones stay visible), over a dimmed grey copy of
-// `expected`. Pixels within the tolerance show only the dimmed copy.
+// A heat map of the per-pixel difference (red → yellow → white, scaled so that the largest
+// difference is full scale and small ones stay visible), over a dimmed grey copy of `expected`.
+// Pixels within the tolerance show only the dimmed copy. Frames of different sizes: every pixel
+// of `expected` is marked.
 ImageRGBA8 diffHeatMap(const ImageRGBA8& expected, const ImageRGBA8& actual, int tolerance);
 
 // Human-readable report lines and a JSON object of the same figures.

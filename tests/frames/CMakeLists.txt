@@ -1,0 +1,60 @@
+# The reference-frame suite (docs/regression-testing.md): `ctest -L frames`.
+# frames.render renders every case of cases.json in one phong-demo process (FIXTURES_SETUP); each
+# case is then one cheap ctest test, frames.<name>, that compares its frame with
+# tests/references/<name>.png. Frames, diffs and report.html land in this build folder.
+# Debian's own python3 (standard library only): a pyenv-style shim first in PATH costs ~0.1 s a
+# start, and the suite starts it once per case.
+find_program(FRAMES_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT FRAMES_PYTHON)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  set(FRAMES_PYTHON ${Python3_EXECUTABLE})
+endif()
+
+set(FRAMES_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/frames.py)
+set(FRAMES_ARGS --build-dir ${CMAKE_BINARY_DIR} --phong-demo $<TARGET_FILE:phong-demo>
+                --work-dir ${CMAKE_CURRENT_BINARY_DIR})
+
+# The case list is cases.json: editing it re-runs configure, so a new case is a new ctest test.
+set(FRAMES_MANIFEST ${CMAKE_CURRENT_SOURCE_DIR}/cases.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${FRAMES_MANIFEST})
+file(READ ${FRAMES_MANIFEST} frames_json)
+string(JSON frames_count LENGTH "${frames_json}" cases)
+math(EXPR frames_last "${frames_count} - 1")
+
+add_test(NAME frames.render COMMAND ${FRAMES_PYTHON} ${FRAMES_SCRIPT} render ${FRAMES_ARGS})
+set_tests_properties(frames.render PROPERTIES FIXTURES_SETUP frames_rendered LABELS frames
+                     TIMEOUT 120)
+foreach(i RANGE ${frames_last})
+  string(JSON frames_input GET "${frames_json}" cases ${i} input)
+  get_filename_component(frames_name ${frames_input} NAME_WE)
+  add_test(NAME frames.${frames_name}
+           COMMAND ${FRAMES_PYTHON} ${FRAMES_SCRIPT} check ${frames_name} ${FRAMES_ARGS})
+  set_tests_properties(frames.${frames_name} PROPERTIES FIXTURES_REQUIRED frames_rendered
+                       LABELS frames TIMEOUT 60)
+endforeach()
+
+# One command accepts every changed frame (and prints which): cmake --build <dir> --target
+# frames-update. frames-docs refreshes the report's figures in docs/images/figures/.
+add_custom_target(frames-update
+  COMMAND ${FRAMES_PYTHON} ${FRAMES_SCRIPT} update ${FRAMES_ARGS}
+  DEPENDS phong-demo USES_TERMINAL VERBATIM)
+add_custom_target(frames-docs
+  COMMAND ${FRAMES_PYTHON} ${FRAMES_SCRIPT} docs ${FRAMES_ARGS}
+  DEPENDS phong-demo USES_TERMINAL VERBATIM)
+
+# The suite's own tests, labelled so that `ctest -L frames` stays the suite alone (-L is a regex:
+# these labels must not contain "frames").
+set(SUITE_TEST ${CMAKE_CURRENT_SOURCE_DIR}/suite_test.py)
+set(SUITE_ENV PHONG_DEMO=$<TARGET_FILE:phong-demo>
+              SUITE_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/selftest)
+foreach(test_case determinism mutated_shader missing_reference update_rewrites_only_changed
+                  renderer_note bad_manifest)
+  add_test(NAME regression.${test_case}
+           COMMAND ${FRAMES_PYTHON} ${SUITE_TEST} -v SuiteTest.test_${test_case})
+  set_tests_properties(regression.${test_case} PROPERTIES LABELS regression
+                       ENVIRONMENT "${SUITE_ENV}" TIMEOUT 120)
+endforeach()
+add_test(NAME compare.cli
+         COMMAND ${FRAMES_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_cli_test.py -v)
+set_tests_properties(compare.cli PROPERTIES LABELS compare
+                     ENVIRONMENT "PHONG_DEMO=$<TARGET_FILE:phong-demo>" TIMEOUT 60)
