@@ -21,8 +21,13 @@ add_library(phong_core STATIC
   assets/image_diff.cpp
   assets/mipmaps.cpp
   assets/gltf_loader.cpp
+  assets/gltf_prescan.cpp
   assets/gltf_validate.cpp
+  assets/gltf_validate_nodes.cpp
+  assets/gltf_accessors.cpp
+  assets/gltf_scene_walk.cpp
   assets/gltf_images.cpp
+  assets/gltf_element_names.cpp
   shading/phong_reference.cpp)
 target_include_directories(phong_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phong_core

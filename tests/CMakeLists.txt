@@ -28,8 +28,15 @@ phong_add_test(cli_render_test SOURCES cli_render_test.cpp
 target_compile_definitions(cli_render_test PRIVATE PHONG_DEMO_EXE="$<TARGET_FILE:phong-demo>")
 add_dependencies(cli_render_test phong-demo)
 phong_add_test(shader_program_test SOURCES shader_program_test.cpp LIBS phong_osmesa LABELS gl)
-phong_add_test(gltf_loader_test SOURCES gltf_loader_test.cpp LIBS phong_core TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+phong_add_test(gltf_loader_test
+  SOURCES gltf_loader_test.cpp gltf_malformed_test.cpp gltf_hostile_input_test.cpp
+    gltf_shared_samples_test.cpp support/gltf_builders.cpp
+  LIBS phong_core TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
 phong_add_test(samples_render_test SOURCES samples_render_test.cpp LIBS phong_osmesa LABELS gl)
 phong_add_test(image_diff_test SOURCES image_diff_test.cpp
   LIBS phong_core nlohmann_json::nlohmann_json LABELS compare)
 add_subdirectory(frames)
+phong_add_test(cli_compare_test SOURCES cli_compare_test.cpp
+  LIBS phong_core phong_test_process nlohmann_json::nlohmann_json LABELS compare)
+target_compile_definitions(cli_compare_test PRIVATE PHONG_DEMO_EXE="$<TARGET_FILE:phong-demo>")
+add_dependencies(cli_compare_test phong-demo)

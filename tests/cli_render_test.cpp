@@ -146,11 +146,16 @@ TEST_F(RenderCli, VerbosePrintsRendererAndStages) {
   }
 }
 
-TEST_F(RenderCli, SeveralInputsGoToOutDir) {
+TEST_F(RenderCli, SeveralInputsGoToOutDirWhichIsMadeIfMissing) {
   const auto r = runProcess({kExe, "render", kScenes + "/default.json", kScenes + "/report.json",
-                             "--out-dir", dir_.string(), "--width", "32", "--height", "24"});
+                             "--out-dir", path("frames/new"), "--width", "32", "--height", "24"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(entries(), (std::vector<std::string>{"default.png", "report.png"}));
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(path("frames/new"))) {
+    names.push_back(e.path().filename());
+  }
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"default.png", "report.png"}));
 }
 
 TEST_F(RenderCli, BadSceneIsOneLineNamingFileAndFieldAndWritesNothing) {

@@ -1,6 +1,7 @@
 // `phong-demo render`: scenes or models to PNG, headless through OSMesa.
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <future>
 #include <iostream>
 #include <map>
@@ -27,7 +28,7 @@ const char kRenderHelp[] =
     "\n"
     "options:\n"
     "  -o, --output OUT.png      the PNG to write (one input)\n"
-    "  --out-dir DIR             the folder for the PNGs (any number of inputs)\n"
+    "  --out-dir DIR             the folder for the PNGs (any number of inputs; made if missing)\n"
     "  --width W, --height H     override the scene's render size (1..16384)\n"
     "  --lighting-model M        corrected (default) or report-exact (the report's code as written)\n"
     "  --verbose                 print GL_RENDERER, GL_VERSION and the time of each stage\n"
@@ -149,6 +150,11 @@ int runRender(ArgumentList& args) {
     throw;
   }
   PreparedInputs prepared = preparing.get();
+  if (!options.out_dir.empty()) {
+    std::error_code error;
+    std::filesystem::create_directories(options.out_dir, error);
+    if (error) throw Error(options.out_dir, "cannot create the output folder: " + error.message());
+  }
   if (options.verbose) {
     std::fprintf(stderr, "GL_RENDERER: %s\nGL_VERSION: %s\n", headless->glRenderer().c_str(),
                  headless->glVersion().c_str());

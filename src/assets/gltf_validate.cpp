@@ -1,12 +1,14 @@
 #include "assets/gltf_validate.h"
 
-#include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <map>
-#include <set>
 #include <string>
 #include <vector>
 
+#include "assets/gltf_element_names.h"
+#include "assets/gltf_limits.h"
+#include "assets/gltf_validate_parts.h"
 #include "util/error.h"
 
 namespace phong::gltf {
@@ -15,86 +17,20 @@ namespace {
 using tinygltf::Accessor;
 using tinygltf::Model;
 
-constexpr int kByte = TINYGLTF_COMPONENT_TYPE_BYTE;
-constexpr int kUnsignedByte = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
-constexpr int kShort = TINYGLTF_COMPONENT_TYPE_SHORT;
-constexpr int kUnsignedShort = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
-constexpr int kUnsignedInt = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
-constexpr int kFloat = TINYGLTF_COMPONENT_TYPE_FLOAT;
-
-std::string at(const char* array, std::size_t index) {
-  return std::string(array) + "[" + std::to_string(index) + "]";
-}
-
-std::string componentName(int component_type) {
-  static const char* const kNames[] = {"byte", "unsigned byte", "short", "unsigned short",
-                                       "int",  "unsigned int",  "float"};
-  if (component_type >= kByte && component_type <= kFloat) return kNames[component_type - kByte];
-  return "component type " + std::to_string(component_type);
-}
-
-std::string typeName(int type) {
-  static const std::map<int, const char*> kNames = {
-      {TINYGLTF_TYPE_SCALAR, "SCALAR"}, {TINYGLTF_TYPE_VEC2, "VEC2"}, {TINYGLTF_TYPE_VEC3, "VEC3"},
-      {TINYGLTF_TYPE_VEC4, "VEC4"},     {TINYGLTF_TYPE_MAT2, "MAT2"}, {TINYGLTF_TYPE_MAT3, "MAT3"},
-      {TINYGLTF_TYPE_MAT4, "MAT4"}};
-  const auto found = kNames.find(type);
-  return found != kNames.end() ? found->second : "type " + std::to_string(type);
-}
-
 // "begin..end", where end may lie beyond 64 bits: offsets in the file are unsigned 64-bit JSON.
 std::string range(std::uint64_t begin, bool end_fits, std::uint64_t end) {
   return std::to_string(begin) + ".." + (end_fits ? std::to_string(end) : "(beyond 2^64)");
 }
 
-bool allFinite(const std::vector<double>& values) {
-  for (double value : values) {
-    if (!std::isfinite(value)) return false;
-  }
-  return true;
-}
-
-bool isTriangles(int mode) {
-  return mode == TINYGLTF_MODE_TRIANGLES || mode == TINYGLTF_MODE_TRIANGLE_STRIP ||
-         mode == TINYGLTF_MODE_TRIANGLE_FAN;
-}
-
-class Validator {
+// Buffers, accessors, meshes, materials and textures: every range and type the conversion reads.
+class DataValidator : public ModelChecker {
  public:
-  Validator(const Model& model, const std::string& path)
-      : model_(model), path_(path), parent_(model.nodes.size(), -1) {}
-
-  void run() {
-    checkBufferViews();
-    checkAccessors();
-    checkMeshes();
-    checkNodes();
-    checkSkins();
-    checkScenes();
-    checkMaterials();
-    checkTextures();
-    checkBudget();
-  }
-
- private:
-  [[noreturn]] void fail(const std::string& element, const std::string& message) const {
-    throw Error(path_, element.empty() ? message : element + ": " + message);
-  }
-
-  // -1 stands for "absent" where the field is optional.
-  void checkRef(int value, std::size_t count, const std::string& element, const std::string& field,
-                const char* target, bool optional = true) const {
-    if (optional && value == -1) return;
-    if (value < 0 || std::size_t(value) >= count) {
-      fail(element, field + " " + std::to_string(value) + " out of range (" +
-                        std::to_string(count) + " " + target + ")");
-    }
-  }
+  using ModelChecker::ModelChecker;
 
   void checkBufferViews() const {
     for (std::size_t i = 0; i < model_.bufferViews.size(); ++i) {
       const tinygltf::BufferView& view = model_.bufferViews[i];
-      const std::string element = at("bufferViews", i);
+      const std::string element = elementName("bufferViews", i);
       checkRef(view.buffer, model_.buffers.size(), element, "buffer", "buffers", false);
       if (view.byteLength == 0) fail(element, "byteLength is 0");
       const std::uint64_t buffer_size = model_.buffers[view.buffer].data.size();
@@ -113,25 +49,10 @@ class Validator {
     }
   }
 
-  // Tightly packed data: sparse indices and values ignore any byteStride.
-  void checkPacked(const std::string& element, int view_index, std::uint64_t offset,
-                   std::uint64_t count, std::uint64_t element_size) const {
-    checkRef(view_index, model_.bufferViews.size(), element, "bufferView", "bufferViews", false);
-    const std::uint64_t view_length = model_.bufferViews[view_index].byteLength;
-    std::uint64_t bytes = 0, end = 0;
-    const bool fits = !__builtin_mul_overflow(count, element_size, &bytes) &&
-                      !__builtin_add_overflow(offset, bytes, &end);
-    if (!fits || end > view_length) {
-      fail(element, "range " + range(offset, fits, end) + " exceeds bufferView " +
-                        std::to_string(view_index) + " (length " + std::to_string(view_length) +
-                        ")");
-    }
-  }
-
   void checkAccessors() const {
     for (std::size_t i = 0; i < model_.accessors.size(); ++i) {
       const Accessor& accessor = model_.accessors[i];
-      const std::string element = at("accessors", i);
+      const std::string element = elementName("accessors", i);
       const int type = accessor.componentType;
       if (type != kByte && type != kUnsignedByte && type != kShort && type != kUnsignedShort &&
           type != kUnsignedInt && type != kFloat) {
@@ -152,6 +73,83 @@ class Validator {
       const std::uint64_t size = elementSize(accessor);
       if (accessor.bufferView != -1) checkStridedRange(accessor, element, size);
       if (accessor.sparse.isSparse) checkSparse(accessor, element, size);
+    }
+  }
+
+  void checkMeshes() const {
+    for (std::size_t m = 0; m < model_.meshes.size(); ++m) {
+      for (std::size_t p = 0; p < model_.meshes[m].primitives.size(); ++p) {
+        checkPrimitive(model_.meshes[m].primitives[p], primitiveName(int(m), int(p)));
+      }
+    }
+  }
+
+  void checkMaterials() const {
+    for (std::size_t i = 0; i < model_.materials.size(); ++i) {
+      const tinygltf::Material& material = model_.materials[i];
+      const std::string element = elementName("materials", i);
+      const tinygltf::PbrMetallicRoughness& pbr = material.pbrMetallicRoughness;
+      checkTextureInfo(element, "baseColorTexture", pbr.baseColorTexture.index);
+      checkTextureInfo(element, "metallicRoughnessTexture", pbr.metallicRoughnessTexture.index);
+      checkTextureInfo(element, "emissiveTexture", material.emissiveTexture.index);
+      checkTextureInfo(element, "normalTexture", material.normalTexture.index);
+      checkTextureInfo(element, "occlusionTexture", material.occlusionTexture.index);
+      if (pbr.baseColorFactor.size() != 4 || !allFinite(pbr.baseColorFactor)) {
+        fail(element, "baseColorFactor must be 4 finite numbers");
+      }
+      if (material.emissiveFactor.size() != 3 || !allFinite(material.emissiveFactor)) {
+        fail(element, "emissiveFactor must be 3 finite numbers");
+      }
+    }
+  }
+
+  void checkTextures() const {
+    for (std::size_t i = 0; i < model_.textures.size(); ++i) {
+      const std::string element = elementName("textures", i);
+      checkRef(model_.textures[i].source, model_.images.size(), element, "source", "images");
+      checkRef(model_.textures[i].sampler, model_.samplers.size(), element, "sampler", "samplers");
+    }
+    for (std::size_t i = 0; i < model_.samplers.size(); ++i) {
+      const tinygltf::Sampler& sampler = model_.samplers[i];
+      const std::string element = elementName("samplers", i);
+      const auto one_of = [&](int value, std::initializer_list<int> allowed, const char* name) {
+        for (int ok : allowed) {
+          if (value == ok) return;
+        }
+        fail(element, std::string("invalid ") + name + " " + std::to_string(value));
+      };
+      one_of(sampler.wrapS, {33071, 33648, 10497}, "wrapS");
+      one_of(sampler.wrapT, {33071, 33648, 10497}, "wrapT");
+      one_of(sampler.magFilter, {-1, 9728, 9729}, "magFilter");
+      one_of(sampler.minFilter, {-1, 9728, 9729, 9984, 9985, 9986, 9987}, "minFilter");
+    }
+    for (std::size_t i = 0; i < model_.images.size(); ++i) {
+      const tinygltf::Image& image = model_.images[i];
+      checkRef(image.bufferView, model_.bufferViews.size(), elementName("images", i), "bufferView",
+               "bufferViews");
+      // tinygltf only warns when an external image cannot be read.
+      if (image.image.empty()) {
+        fail(elementName("images", i),
+             "no image data" + (image.uri.empty()
+                                    ? std::string()
+                                    : " (uri " + printable(image.uri) + " not found)"));
+      }
+    }
+  }
+
+ private:
+  // Tightly packed data: sparse indices and values ignore any byteStride.
+  void checkPacked(const std::string& element, int view_index, std::uint64_t offset,
+                   std::uint64_t count, std::uint64_t element_size) const {
+    checkRef(view_index, model_.bufferViews.size(), element, "bufferView", "bufferViews", false);
+    const std::uint64_t view_length = model_.bufferViews[view_index].byteLength;
+    std::uint64_t bytes = 0, end = 0;
+    const bool fits = !__builtin_mul_overflow(count, element_size, &bytes) &&
+                      !__builtin_add_overflow(offset, bytes, &end);
+    if (!fits || end > view_length) {
+      fail(element, "range " + range(offset, fits, end) + " exceeds bufferView " +
+                        std::to_string(view_index) + " (length " + std::to_string(view_length) +
+                        ")");
     }
   }
 
@@ -215,14 +213,6 @@ class Validator {
     }
   }
 
-  void checkMeshes() const {
-    for (std::size_t m = 0; m < model_.meshes.size(); ++m) {
-      for (std::size_t p = 0; p < model_.meshes[m].primitives.size(); ++p) {
-        checkPrimitive(model_.meshes[m].primitives[p], primitiveName(int(m), int(p)));
-      }
-    }
-  }
-
   void checkPrimitive(const tinygltf::Primitive& primitive, const std::string& element) const {
     const std::size_t accessors = model_.accessors.size();
     if (primitive.mode < TINYGLTF_MODE_POINTS || primitive.mode > TINYGLTF_MODE_TRIANGLE_FAN) {
@@ -276,213 +266,45 @@ class Validator {
     }
   }
 
-  void checkNodes() {
-    const std::size_t count = model_.nodes.size();
-    for (std::size_t i = 0; i < count; ++i) {
-      const tinygltf::Node& node = model_.nodes[i];
-      const std::string element = at("nodes", i);
-      checkRef(node.mesh, model_.meshes.size(), element, "mesh", "meshes");
-      checkRef(node.skin, model_.skins.size(), element, "skin", "skins");
-      checkRef(node.camera, model_.cameras.size(), element, "camera", "cameras");
-      checkTransform(node, element);
-      for (int child : node.children) {
-        checkRef(child, count, element, "child", "nodes", false);
-        if (std::size_t(child) == i) fail(element, "is its own child");
-        if (parent_[child] != -1) {
-          fail(at("nodes", child), "has two parents (nodes " + std::to_string(parent_[child]) +
-                                       " and " + std::to_string(i) + ")");
-        }
-        parent_[child] = int(i);
-      }
-    }
-    // With one parent each, a node no root reaches hangs below a cycle: climb to it.
-    std::vector<bool> reached(count, false);
-    std::vector<int> stack;
-    for (std::size_t i = 0; i < count; ++i) {
-      if (parent_[i] == -1) stack.push_back(int(i));
-    }
-    while (!stack.empty()) {
-      const int node = stack.back();
-      stack.pop_back();
-      reached[node] = true;
-      for (int child : model_.nodes[node].children) stack.push_back(child);
-    }
-    for (std::size_t i = 0; i < count; ++i) {
-      if (reached[i]) continue;
-      int node = int(i);
-      for (std::size_t step = 0; step < count; ++step) node = parent_[node];
-      fail(at("nodes", std::size_t(node)), "is part of a cycle in the node hierarchy");
-    }
-  }
-
-  void checkTransform(const tinygltf::Node& node, const std::string& element) const {
-    const auto check = [&](const std::vector<double>& values, std::size_t size, const char* name) {
-      if (!values.empty() && values.size() != size) {
-        fail(element, std::string(name) + " has " + std::to_string(values.size()) +
-                          " numbers, expected " + std::to_string(size));
-      }
-      if (!allFinite(values)) fail(element, std::string(name) + " is not finite");
-    };
-    check(node.matrix, 16, "matrix");
-    check(node.translation, 3, "translation");
-    check(node.rotation, 4, "rotation");
-    check(node.scale, 3, "scale");
-    if (!node.rotation.empty()) {
-      const auto& q = node.rotation;
-      if (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3] < 1e-12) {
-        fail(element, "rotation is a zero quaternion");
-      }
-    }
-  }
-
-  void checkSkins() const {
-    for (std::size_t i = 0; i < model_.skins.size(); ++i) {
-      const tinygltf::Skin& skin = model_.skins[i];
-      const std::string element = at("skins", i);
-      if (skin.joints.empty()) fail(element, "has no joints");
-      for (int joint : skin.joints)
-        checkRef(joint, model_.nodes.size(), element, "joint", "nodes", false);
-      checkRef(skin.skeleton, model_.nodes.size(), element, "skeleton", "nodes");
-      if (skin.inverseBindMatrices == -1) continue;
-      checkRef(skin.inverseBindMatrices, model_.accessors.size(), element,
-               "inverseBindMatrices accessor", "accessors");
-      const Accessor& matrices = model_.accessors[skin.inverseBindMatrices];
-      if (matrices.type != TINYGLTF_TYPE_MAT4 || matrices.componentType != kFloat ||
-          matrices.normalized) {
-        fail(element, "inverseBindMatrices accessor " + std::to_string(skin.inverseBindMatrices) +
-                          " is " + typeName(matrices.type) + " of " +
-                          componentName(matrices.componentType) + ", expected MAT4 of float");
-      }
-      if (matrices.count < skin.joints.size()) {
-        fail(element, "inverseBindMatrices has " + std::to_string(matrices.count) +
-                          " matrices for " + std::to_string(skin.joints.size()) + " joints");
-      }
-    }
-  }
-
-  void checkScenes() const {
-    for (std::size_t s = 0; s < model_.scenes.size(); ++s) {
-      const std::string element = at("scenes", s);
-      std::set<int> seen;
-      for (int node : model_.scenes[s].nodes) {
-        checkRef(node, model_.nodes.size(), element, "node", "nodes", false);
-        if (parent_[node] != -1) {
-          fail(element, "node " + std::to_string(node) + " is not a root (child of node " +
-                            std::to_string(parent_[node]) + ")");
-        }
-        if (!seen.insert(node).second)
-          fail(element, "lists node " + std::to_string(node) + " twice");
-      }
-    }
-    checkRef(model_.defaultScene, model_.scenes.size(), "", "scene", "scenes");
-  }
-
   void checkTextureInfo(const std::string& element, const char* field, int index) const {
     checkRef(index, model_.textures.size(), element, std::string(field) + " index", "textures");
   }
-
-  void checkMaterials() const {
-    for (std::size_t i = 0; i < model_.materials.size(); ++i) {
-      const tinygltf::Material& material = model_.materials[i];
-      const std::string element = at("materials", i);
-      const tinygltf::PbrMetallicRoughness& pbr = material.pbrMetallicRoughness;
-      checkTextureInfo(element, "baseColorTexture", pbr.baseColorTexture.index);
-      checkTextureInfo(element, "metallicRoughnessTexture", pbr.metallicRoughnessTexture.index);
-      checkTextureInfo(element, "emissiveTexture", material.emissiveTexture.index);
-      checkTextureInfo(element, "normalTexture", material.normalTexture.index);
-      checkTextureInfo(element, "occlusionTexture", material.occlusionTexture.index);
-      if (pbr.baseColorFactor.size() != 4 || !allFinite(pbr.baseColorFactor)) {
-        fail(element, "baseColorFactor must be 4 finite numbers");
-      }
-      if (material.emissiveFactor.size() != 3 || !allFinite(material.emissiveFactor)) {
-        fail(element, "emissiveFactor must be 3 finite numbers");
-      }
-    }
-  }
-
-  void checkTextures() const {
-    for (std::size_t i = 0; i < model_.textures.size(); ++i) {
-      const std::string element = at("textures", i);
-      checkRef(model_.textures[i].source, model_.images.size(), element, "source", "images");
-      checkRef(model_.textures[i].sampler, model_.samplers.size(), element, "sampler", "samplers");
-    }
-    for (std::size_t i = 0; i < model_.samplers.size(); ++i) {
-      const tinygltf::Sampler& sampler = model_.samplers[i];
-      const std::string element = at("samplers", i);
-      const auto one_of = [&](int value, std::initializer_list<int> allowed, const char* name) {
-        for (int ok : allowed) {
-          if (value == ok) return;
-        }
-        fail(element, std::string("invalid ") + name + " " + std::to_string(value));
-      };
-      one_of(sampler.wrapS, {33071, 33648, 10497}, "wrapS");
-      one_of(sampler.wrapT, {33071, 33648, 10497}, "wrapT");
-      one_of(sampler.magFilter, {-1, 9728, 9729}, "magFilter");
-      one_of(sampler.minFilter, {-1, 9728, 9729, 9984, 9985, 9986, 9987}, "minFilter");
-    }
-    for (std::size_t i = 0; i < model_.images.size(); ++i) {
-      const tinygltf::Image& image = model_.images[i];
-      checkRef(image.bufferView, model_.bufferViews.size(), at("images", i), "bufferView",
-               "bufferViews");
-      // tinygltf only warns when an external image cannot be read.
-      if (image.image.empty()) {
-        fail(at("images", i),
-             "no image data" + (image.uri.empty()
-                                    ? std::string()
-                                    : " (uri " + printable(image.uri) + " not found)"));
-      }
-    }
-  }
-
-  // What the conversion will produce, known from the counts alone: refuse before allocating.
-  void checkBudget() const {
-    std::uint64_t vertices = 0, indices = 0;
-    std::vector<int> stack = drawnRoots(model_);
-    while (!stack.empty()) {
-      const tinygltf::Node& node = model_.nodes[stack.back()];
-      stack.pop_back();
-      stack.insert(stack.end(), node.children.begin(), node.children.end());
-      if (node.mesh == -1) continue;
-      for (const tinygltf::Primitive& primitive : model_.meshes[node.mesh].primitives) {
-        if (!isTriangles(primitive.mode)) continue;
-        const std::uint64_t vertex_count =
-            model_.accessors[primitive.attributes.at("POSITION")].count;
-        const std::uint64_t n =
-            primitive.indices == -1 ? vertex_count : model_.accessors[primitive.indices].count;
-        const std::uint64_t triangles =
-            primitive.mode == TINYGLTF_MODE_TRIANGLES ? n / 3 : (n >= 3 ? n - 2 : 0);
-        // Flat shading gives each triangle its own vertices; otherwise only used ones are kept.
-        const bool flat = primitive.attributes.count("NORMAL") == 0;
-        vertices += flat ? 3 * triangles : std::min(vertex_count, 3 * triangles);
-        indices += 3 * triangles;
-        if (vertices > kMaxVertices || indices > kMaxIndices) {
-          fail("", "the scene needs more than " + std::to_string(kMaxVertices) + " vertices or " +
-                       std::to_string(kMaxIndices) + " indices");
-        }
-      }
-    }
-  }
-
-  const Model& model_;
-  const std::string& path_;
-  std::vector<int> parent_;
 };
 
 }  // namespace
 
-std::string primitiveName(int mesh, int primitive) {
-  return "meshes[" + std::to_string(mesh) + "].primitives[" + std::to_string(primitive) + "]";
+std::string componentName(int component_type) {
+  static const char* const kNames[] = {"byte", "unsigned byte", "short", "unsigned short",
+                                       "int",  "unsigned int",  "float"};
+  if (component_type >= kByte && component_type <= kFloat) return kNames[component_type - kByte];
+  return "component type " + std::to_string(component_type);
 }
 
-std::string printable(std::string_view text, bool quoted) {
-  constexpr std::size_t kMaxShown = 80;
-  std::string out = quoted ? "'" : "";
-  for (std::size_t i = 0; i < text.size() && i < kMaxShown; ++i) {
-    const unsigned char c = static_cast<unsigned char>(text[i]);
-    out += (c < 0x20 || c == 0x7f) ? '?' : char(c);
+std::string typeName(int type) {
+  static const std::map<int, const char*> kNames = {
+      {TINYGLTF_TYPE_SCALAR, "SCALAR"}, {TINYGLTF_TYPE_VEC2, "VEC2"}, {TINYGLTF_TYPE_VEC3, "VEC3"},
+      {TINYGLTF_TYPE_VEC4, "VEC4"},     {TINYGLTF_TYPE_MAT2, "MAT2"}, {TINYGLTF_TYPE_MAT3, "MAT3"},
+      {TINYGLTF_TYPE_MAT4, "MAT4"}};
+  const auto found = kNames.find(type);
+  return found != kNames.end() ? found->second : "type " + std::to_string(type);
+}
+
+bool allFinite(const std::vector<double>& values) {
+  for (double value : values) {
+    if (!std::isfinite(value)) return false;
   }
-  if (text.size() > kMaxShown) out += "...";
-  return quoted ? out + "'" : out;
+  return true;
+}
+
+void validateModel(const Model& model, const std::string& path) {
+  const DataValidator data(model, path);
+  data.checkBufferViews();
+  data.checkAccessors();
+  data.checkMeshes();
+  checkNodeGraph(model, path);
+  data.checkMaterials();
+  data.checkTextures();
+  checkDrawBudget(model, path);
 }
 
 std::uint64_t elementSize(const Accessor& accessor) {
@@ -496,27 +318,11 @@ std::uint64_t elementSize(const Accessor& accessor) {
   return std::uint64_t(component) * std::uint64_t(components);
 }
 
-void validateModel(const Model& model, const std::string& path) { Validator(model, path).run(); }
-
-std::vector<int> drawnRoots(const Model& model) {
-  if (model.defaultScene >= 0) return model.scenes[model.defaultScene].nodes;
-  if (!model.scenes.empty()) return model.scenes[0].nodes;
-  std::vector<bool> is_child(model.nodes.size(), false);
-  for (const tinygltf::Node& node : model.nodes) {
-    for (int child : node.children) is_child[child] = true;
-  }
-  std::vector<int> roots;
-  for (std::size_t i = 0; i < model.nodes.size(); ++i) {
-    if (!is_child[i]) roots.push_back(int(i));
-  }
-  return roots;
-}
-
 void checkFinite(const std::vector<float>& values, int accessor, const std::string& path) {
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (!std::isfinite(values[i])) {
-      throw Error(path, at("accessors", std::size_t(accessor)) + ": value " + std::to_string(i) +
-                            " is not finite");
+      throw Error(path, elementName("accessors", std::size_t(accessor)) + ": value " +
+                            std::to_string(i) + " is not finite");
     }
   }
 }

@@ -54,7 +54,3 @@ foreach(test_case determinism mutated_shader missing_reference update_rewrites_o
   set_tests_properties(regression.${test_case} PROPERTIES LABELS regression
                        ENVIRONMENT "${SUITE_ENV}" TIMEOUT 120)
 endforeach()
-add_test(NAME compare.cli
-         COMMAND ${FRAMES_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_cli_test.py -v)
-set_tests_properties(compare.cli PROPERTIES LABELS compare
-                     ENVIRONMENT "PHONG_DEMO=$<TARGET_FILE:phong-demo>" TIMEOUT 60)
