@@ -55,6 +55,7 @@ uniform vec4 baseColorFactor;
 uniform vec3 emissiveFactor;
 uniform sampler2D colorTex;     // K_d texture (white when the mesh has none)
 uniform sampler2D emissiveTex;  // K_e texture (white; the factor is black when there is none)
+uniform bool doubleSided;       // glTF material: a back face is lit as seen, normal turned round
 
 // Which terms are summed (the viewer toggles them).
 uniform bool useAmbient;
@@ -159,5 +160,7 @@ vec3 shade(vec3 P, vec3 N, vec3 Kd, vec3 Ke) {
 void main() {
   vec3 Kd = texture(colorTex, vTexcoord).rgb * baseColorFactor.rgb;
   vec3 Ke = texture(emissiveTex, vTexcoord).rgb * emissiveFactor;
-  fragColor = vec4(shade(vPositionEye, normalize(vNormalEye), Kd, Ke), 1.0);
+  vec3 N = normalize(vNormalEye);
+  if (doubleSided && !gl_FrontFacing) N = -N;
+  fragColor = vec4(shade(vPositionEye, N, Kd, Ke), 1.0);
 }

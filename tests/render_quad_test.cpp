@@ -65,6 +65,7 @@ struct QuadCase {
   Scene scene;
   glm::vec3 emissive_factor{0.0f};
   glm::vec4 base_color_factor{1.0f};
+  bool double_sided = false;
 };
 
 // gtest prints the case by name, not as a byte dump.
@@ -167,6 +168,18 @@ std::vector<QuadCase> quadCases() {
     c.scene.ambient = glm::vec3(0.1f);
     c.scene.lights = {point({0, 0, 3}, {0.6f, 0.6f, 0.6f})};
   });
+  add("DoubleSidedSeenFromBehind", [](QuadCase& c) {
+    c.double_sided = true;
+    c.scene.camera.position = {1, 0.5f, -6};
+    c.scene.ambient = glm::vec3(0.1f);
+    c.scene.lights = {point({0, 1, -2}, {1, 1, 1}, {1, 0.1f, 0}),   // lights the back
+                      point({0, 0, 3}, {1, 0, 0})};                 // in front: must not
+  });
+  add("MirroringModelTransform", [](QuadCase& c) {
+    c.scene.transform.scale = {-1, 1, 1};  // flips the winding: the quad must not be culled
+    c.scene.transform.uniform_scale = false;
+    c.scene.lights = {point({1, 1, 2}, {1, 1, 1})};
+  });
   add("ReportSceneCorrected", [](QuadCase& c) {
     c.scene.ambient = glm::vec3(0.1f);
     c.scene.lights = {point({-8, 0, 0}, {1, 0, 0}, {1, 0.3f, 0}),
@@ -204,7 +217,8 @@ Renderer* QuadRenderTest::renderer_ = nullptr;
 
 TEST_P(QuadRenderTest, MatchesCpuReferenceAtInteriorPixels) {
   const QuadCase& c = GetParam();
-  const ModelData quad = test::makeQuadModel(c.base_color_factor, c.emissive_factor);
+  const ModelData quad = test::makeQuadModel(c.base_color_factor, c.emissive_factor,
+                                             c.double_sided);
   renderer_->setModel(quad);
   renderer_->draw(c.scene, c.scene.render.width, c.scene.render.height);
   const ImageRGBA8 actual = readPixels(c.scene.render.width, c.scene.render.height);
@@ -218,6 +232,27 @@ TEST_P(QuadRenderTest, MatchesCpuReferenceAtInteriorPixels) {
       << agreement.compared - agreement.within << " of " << agreement.compared
       << " interior pixels differ by more than " << kTolerance << "/255; worst "
       << agreement.worst << " at (" << agreement.worst_x << ", " << agreement.worst_y << ")";
+}
+
+// A single-sided face seen from behind is culled (glTF's rule): the frame is the background.
+TEST_F(QuadRenderTest, SingleSidedFaceIsCulledFromBehind) {
+  Scene scene = baseScene();
+  scene.camera.position = {0, 0, -6};
+  scene.ambient = glm::vec3(1.0f);
+  renderer_->setModel(test::makeQuadModel());
+  renderer_->draw(scene, scene.render.width, scene.render.height);
+  const ImageRGBA8 actual = readPixels(scene.render.width, scene.render.height);
+  // {0.1, 0.2, 0.3} · 255: 25.5 and 76.5 may round either way; the lit quad would be far off.
+  const float background[3] = {25.5f, 51.0f, 76.5f};
+  int differing = 0;
+  for (int y = 0; y < actual.height; ++y) {
+    for (int x = 0; x < actual.width; ++x) {
+      for (int ch = 0; ch < 3; ++ch) {
+        differing += std::fabs(actual.pixel(x, y)[ch] - background[ch]) > 1.0f;
+      }
+    }
+  }
+  EXPECT_EQ(differing, 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, QuadRenderTest, ::testing::ValuesIn(quadCases()),

@@ -60,6 +60,7 @@ class MaterialConverter {
       data.base_color_texture = texture(pbr.baseColorTexture, element + ".baseColorTexture");
       data.emissive_factor = glm::vec3(glm::make_vec3(material.emissiveFactor.data()));
       data.emissive_texture = texture(material.emissiveTexture, element + ".emissiveTexture");
+      data.double_sided = material.doubleSided;
       out_.materials.push_back(std::move(data));
     }
   }

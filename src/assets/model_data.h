@@ -40,6 +40,9 @@ struct MaterialData {
   int base_color_texture = -1;        // index into ModelData::textures, -1 none
   glm::vec3 emissive_factor{0.0f};    // multiplies the emissive texture: Ke
   int emissive_texture = -1;
+  // glTF: single-sided faces are culled from behind; double-sided ones are lit from behind with
+  // the normal turned towards the viewer.
+  bool double_sided = false;
   std::string name;
 };
 

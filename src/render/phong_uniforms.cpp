@@ -38,6 +38,7 @@ PhongUniforms PhongUniforms::lookUp(GLuint program) {
   u.emissive_factor = at("emissiveFactor");
   u.color_tex = at("colorTex");
   u.emissive_tex = at("emissiveTex");
+  u.double_sided = at("doubleSided");
   u.use_ambient = at("useAmbient");
   u.use_diffuse = at("useDiffuse");
   u.use_specular = at("useSpecular");

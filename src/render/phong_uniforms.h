@@ -26,6 +26,7 @@ struct PhongUniforms {
   GLint model = -1, view = -1, projection = -1, normal_matrix = -1;
   GLint ambient = -1, ks = -1, shininess = -1;
   GLint base_color_factor = -1, emissive_factor = -1, color_tex = -1, emissive_tex = -1;
+  GLint double_sided = -1;
   GLint use_ambient = -1, use_diffuse = -1, use_specular = -1, use_emissive = -1;
   GLint point_count = -1, directional_count = -1, spot_count = -1;
   std::array<PointLocations, kMaxLightsPerType> point{};

@@ -61,8 +61,18 @@ void Renderer::draw(const Scene& scene, int width, int height) {
 
   const Variant& v = variant(scene.lighting_model);
   glUseProgram(v.program.get());
-  v.uniforms.setScene(scene, scene.transform.matrix(), float(width) / float(height));
+  const glm::mat4 model_matrix = scene.transform.matrix();
+  v.uniforms.setScene(scene, model_matrix, float(width) / float(height));
+  // A mirroring model transform (negative scale) turns counter-clockwise faces clockwise.
+  glFrontFace(glm::determinant(glm::mat3(model_matrix)) < 0.0f ? GL_CW : GL_CCW);
+  glCullFace(GL_BACK);
   for (const GpuPrimitive& primitive : model_->primitives()) {
+    if (primitive.material.double_sided) {
+      glDisable(GL_CULL_FACE);
+    } else {
+      glEnable(GL_CULL_FACE);
+    }
+    glUniform1i(v.uniforms.double_sided, primitive.material.double_sided);
     glUniform4fv(v.uniforms.base_color_factor, 1,
                  glm::value_ptr(primitive.material.base_color_factor));
     glUniform3fv(v.uniforms.emissive_factor, 1, glm::value_ptr(primitive.material.emissive_factor));
@@ -75,6 +85,7 @@ void Renderer::draw(const Scene& scene, int width, int height) {
   }
   glBindVertexArray(0);
   glActiveTexture(GL_TEXTURE0);
+  glDisable(GL_CULL_FACE);  // leave no state behind for the viewer's gizmos and panel
 }
 
 }  // namespace phong

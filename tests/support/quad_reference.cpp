@@ -25,7 +25,8 @@ ImageRGBA8 makeGradientTexture(int size) {
   return image;
 }
 
-ModelData makeQuadModel(const glm::vec4& base_color_factor, const glm::vec3& emissive_factor) {
+ModelData makeQuadModel(const glm::vec4& base_color_factor, const glm::vec3& emissive_factor,
+                        bool double_sided) {
   ModelData model;
   PrimitiveData quad;
   const float h = kQuadHalfSize;
@@ -49,6 +50,7 @@ ModelData makeQuadModel(const glm::vec4& base_color_factor, const glm::vec3& emi
   material.base_color_texture = 0;
   material.emissive_factor = emissive_factor;
   material.emissive_texture = emissive_factor == glm::vec3(0.0f) ? -1 : 0;
+  material.double_sided = double_sided;
   model.materials.push_back(material);
   model.bounds = {{-h, -h, 0}, {h, h, 0}};
   return model;
@@ -138,10 +140,12 @@ ReferenceFrame renderReference(const Scene& scene, const ModelData& quad) {
     for (int x = 0; x < width; ++x) {
       const QuadHit hit = plane.cast(x + 0.5f, y + 0.5f);
       glm::vec3 color = scene.render.background;
-      if (hit.hit) {
+      // Seen from behind, a single-sided face is culled; a double-sided one turns its normal.
+      const bool back_facing = glm::dot(plane.normal(), -hit.position_eye) < 0.0f;
+      if (hit.hit && !(back_facing && !material.double_sided)) {
         SurfaceSample sample;
         sample.position_eye = hit.position_eye;
-        sample.normal_eye = plane.normal();
+        sample.normal_eye = back_facing ? -plane.normal() : plane.normal();
         const glm::vec3 texel = sampleBilinear(texture, hit.uv);
         sample.kd = texel * glm::vec3(material.base_color_factor);
         sample.ke = material.emissive_texture >= 0 ? texel * material.emissive_factor

@@ -20,7 +20,8 @@ ImageRGBA8 makeGradientTexture(int size);
 // One quad facing +Z, uv (0, 0) at the top-left corner (-4, +4), sampled LINEAR, CLAMP_TO_EDGE.
 // `emissive_factor` non-zero adds the same texture as an emissive texture.
 ModelData makeQuadModel(const glm::vec4& base_color_factor = glm::vec4(1.0f),
-                        const glm::vec3& emissive_factor = glm::vec3(0.0f));
+                        const glm::vec3& emissive_factor = glm::vec3(0.0f),
+                        bool double_sided = false);
 
 struct ReferenceFrame {
   ImageRGBA8 image;
