@@ -32,7 +32,7 @@ add_library(phong_core STATIC
 target_include_directories(phong_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phong_core
   PUBLIC glm::glm phong_warnings
-  PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json PkgConfig::STB)
+  PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json PkgConfig::STB ZLIB::ZLIB)
 
 # --- renderer: draws into whatever context is current -------------------------------------------
 add_library(phong_render STATIC

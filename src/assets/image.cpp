@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -10,8 +11,34 @@
 
 #include <unistd.h>
 
+#include <zlib.h>
+
 #include <stb_image.h>
 #include <stb_image_resize.h>
+
+namespace {
+
+// stb_image_write's own deflate is its slow part (~27 ms for an 800×600 frame, a tenth of
+// render's whole budget); its documented hook STBIW_ZLIB_COMPRESS hands the compression to zlib,
+// which does the same work at level 1 in ~8 ms. The PNG is the same format either way.
+unsigned char* zlibCompress(unsigned char* data, int length, int* out_length, int /*quality*/) {
+  uLongf size = compressBound(uLong(length));
+  auto* out = static_cast<unsigned char*>(std::malloc(size));
+  if (out == nullptr || compress2(out, &size, data, uLong(length), 1) != Z_OK) {
+    std::free(out);
+    return nullptr;
+  }
+  *out_length = int(size);
+  return out;
+}
+
+}  // namespace
+
+// The writer is compiled here, private to this file (STATIC), so that the hook applies; Debian's
+// libstb still provides the reader and the resizer.
+#define STBIW_ZLIB_COMPRESS zlibCompress
+#define STB_IMAGE_WRITE_STATIC
+#define STB_IMAGE_WRITE_IMPLEMENTATION
 #include <stb_image_write.h>
 
 #include "util/error.h"
@@ -80,11 +107,9 @@ std::vector<std::uint8_t> encodePng(const ImageRGBA8& image) {
     const auto* begin = static_cast<const std::uint8_t*>(data);
     bytes->insert(bytes->end(), begin, begin + size);
   };
-  // PNG is lossless whatever these are. Level 1 with no per-row filter search encodes an 800×600
-  // frame in about a third of the default's time (8, all five filters tried per row) for a file
-  // within a few percent of its size; render's time budget is tight.
-  stbi_write_png_compression_level = 1;
-  stbi_write_force_png_filter = 0;
+  // PNG is lossless whatever the filter. "Sub" on every row, rather than stb's search over all
+  // five per row, halves the encode time for a file about 8 % larger.
+  stbi_write_force_png_filter = 1;
   if (!stbi_write_png_to_func(append, &out, image.width, image.height, 4, image.pixels.data(),
                               image.width * 4)) {
     out.clear();
