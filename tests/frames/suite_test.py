@@ -172,8 +172,11 @@ class SuiteTest(unittest.TestCase):
         self.assertIn("frames.cube: added", output)
         for name, mtime in untouched.items():
             self.assertEqual(os.stat(os.path.join(refs, name)).st_mtime_ns, mtime, name)
-        self.assertEqual(digest(os.path.join(refs, "report_all.png")),
-                         digest(os.path.join(REFERENCES, "report_all.png")))
+        # The rewritten frame is this machine's render: the committed reference's pixels, within
+        # the suite's tolerance (bytes may differ: other CPUs, Mesa versions, PNG encoders).
+        same = subprocess.run([PHONG_DEMO, "compare", os.path.join(REFERENCES, "report_all.png"),
+                               os.path.join(refs, "report_all.png")], capture_output=True, text=True)
+        self.assertEqual(same.returncode, 0, same.stdout + same.stderr)
         code, output = self.frames("run", "--work-dir", work, "--references", refs)
         self.assertEqual(code, 0, output)
 
