@@ -50,14 +50,20 @@ void BM_PhongDemoRender(benchmark::State& state) {
   }
 }
 
-BENCHMARK(BM_BareOsMesaFrame)->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(10)
+BENCHMARK(BM_BareOsMesaFrame)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Repetitions(10)
     ->ReportAggregatesOnly(true);
-BENCHMARK(BM_PhongDemoRender)->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(10)
+BENCHMARK(BM_PhongDemoRender)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Repetitions(10)
     ->ReportAggregatesOnly(true);
 
 void printStageTimes() {
-  const std::string command = std::string(PHONG_DEMO_EXE) + " render " + kScene + " -o " +
-                              kOutput + " --width 800 --height 600 --verbose 2>&1";
+  const std::string command = std::string(PHONG_DEMO_EXE) + " render " + kScene + " -o " + kOutput +
+                              " --width 800 --height 600 --verbose 2>&1";
   std::printf("\nstage times of one run (render --verbose):\n");
   if (FILE* pipe = popen(command.c_str(), "r")) {
     char line[1024];

@@ -32,7 +32,8 @@ phong_add_test(gltf_loader_test
   SOURCES gltf_loader_test.cpp gltf_malformed_test.cpp gltf_hostile_input_test.cpp
     gltf_shared_samples_test.cpp support/gltf_builders.cpp
   LIBS phong_core TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
-phong_add_test(samples_render_test SOURCES samples_render_test.cpp LIBS phong_osmesa LABELS gl)
+phong_add_test(samples_render_test SOURCES samples_render_test.cpp
+  LIBS phong_osmesa phong_test_support LABELS gl)
 phong_add_test(image_diff_test SOURCES image_diff_test.cpp
   LIBS phong_core nlohmann_json::nlohmann_json LABELS compare)
 add_subdirectory(frames)

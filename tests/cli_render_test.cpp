@@ -22,7 +22,8 @@ class RenderCli : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("phong_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("phong_cli_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }

@@ -6,17 +6,16 @@
 
 #include <gtest/gtest.h>
 
-#include "platform/osmesa_context.h"
 #include "render/gl.h"
 #include "render/read_pixels.h"
-#include "render/renderer.h"
+#include "support/headless_gl.h"
 #include "support/quad_reference.h"
 #include "util/paths.h"
 
 namespace phong {
 namespace {
 
-constexpr int kTolerance = 3;            // out of 255, per channel (piglit's 8-bit default)
+constexpr int kTolerance = 3;  // out of 255, per channel (piglit's 8-bit default)
 constexpr double kMinShareWithin = 0.999;
 
 Light point(glm::vec3 position, glm::vec3 diffuse, glm::vec3 attenuation = {1, 0, 0}) {
@@ -83,7 +82,9 @@ std::vector<QuadCase> quadCases() {
   // The attenuation forms the report discusses: C = (1,0,0), (1,1,0), (1,0,1), (1,0.3,0).
   for (glm::vec3 C : {glm::vec3(1, 1, 0), glm::vec3(1, 0, 1), glm::vec3(1, 0.3f, 0)}) {
     add("PointAttenuation_" + std::to_string(int(C.y * 10)) + "_" + std::to_string(int(C.z * 10)),
-        [C](QuadCase& c) { c.scene.lights = {point({0, 0, 1.5f}, {1, 1, 1}, C)}; });
+        [C](QuadCase& c) {
+          c.scene.lights = {point({0, 0, 1.5f}, {1, 1, 1}, C)};
+        });
   }
   add("ReportRedLightAtMinus8", [](QuadCase& c) {
     c.scene.lights = {point({-8, 0, 0.5f}, {1, 0, 0}, {1, 0.3f, 0})};
@@ -144,7 +145,8 @@ std::vector<QuadCase> quadCases() {
     c.scene.transform.rotation_deg = {-30, 25, 10};
     c.scene.transform.scale = {1.2f, 0.9f, 1};
     c.scene.transform.uniform_scale = false;
-    c.scene.lights = {point({1, 2, 3}, {1, 1, 1}, {1, 0.1f, 0}), directional({0, -1, -1}, {0.3f, 0.3f, 0})};
+    c.scene.lights = {point({1, 2, 3}, {1, 1, 1}, {1, 0.1f, 0}),
+                      directional({0, -1, -1}, {0.3f, 0.3f, 0})};
   });
   add("SeveralPointLights", [](QuadCase& c) {
     for (int i = 0; i < kMaxLightsPerType; ++i) {
@@ -172,8 +174,8 @@ std::vector<QuadCase> quadCases() {
     c.double_sided = true;
     c.scene.camera.position = {1, 0.5f, -6};
     c.scene.ambient = glm::vec3(0.1f);
-    c.scene.lights = {point({0, 1, -2}, {1, 1, 1}, {1, 0.1f, 0}),   // lights the back
-                      point({0, 0, 3}, {1, 0, 0})};                 // in front: must not
+    c.scene.lights = {point({0, 1, -2}, {1, 1, 1}, {1, 0.1f, 0}),  // lights the back
+                      point({0, 0, 3}, {1, 0, 0})};                // in front: must not
   });
   add("MirroringModelTransform", [](QuadCase& c) {
     c.scene.transform.scale = {-1, 1, 1};  // flips the winding: the quad must not be culled
@@ -183,44 +185,27 @@ std::vector<QuadCase> quadCases() {
   add("ReportSceneCorrected", [](QuadCase& c) {
     c.scene.ambient = glm::vec3(0.1f);
     c.scene.lights = {point({-8, 0, 0}, {1, 0, 0}, {1, 0.3f, 0}),
-                      directional({0, 0, -1}, {0, 1, 0}),
-                      spot({0, 0, 5}, {0, 0, -1}, 18, 0.5f)};
+                      directional({0, 0, -1}, {0, 1, 0}), spot({0, 0, 5}, {0, 0, -1}, 18, 0.5f)};
   });
   add("ReportExactVariant", [](QuadCase& c) {
     c.scene.ambient = glm::vec3(0.1f);
     c.scene.lighting_model = LightingModel::ReportExact;
     c.scene.camera.position = {1, 0.5f, 6};
     c.scene.lights = {point({-8, 0, 0}, {1, 0, 0}, {1, 0.3f, 0}),
-                      directional({0, 0, -6}, {0, 1, 0}),
-                      spot({0, 0, 5}, {0, 0, -1}, 18, 0.5f),
+                      directional({0, 0, -6}, {0, 1, 0}), spot({0, 0, 5}, {0, 0, -1}, 18, 0.5f),
                       point({0, 0, -2}, {0.5f, 0.5f, 0.5f})};  // behind: subtracts colour
   });
   return cases;
 }
 
-// One context and one compiled program for the whole table.
-class QuadRenderTest : public ::testing::TestWithParam<QuadCase> {
- protected:
-  static void SetUpTestSuite() {
-    context_ = new OsMesaContext(160, 120);
-    renderer_ = new Renderer(shaderDirectory());
-  }
-  static void TearDownTestSuite() {
-    delete renderer_;
-    delete context_;
-  }
-  static OsMesaContext* context_;
-  static Renderer* renderer_;
-};
-OsMesaContext* QuadRenderTest::context_ = nullptr;
-Renderer* QuadRenderTest::renderer_ = nullptr;
+class QuadRenderTest : public test::WithHeadlessGl<::testing::TestWithParam<QuadCase>, 160, 120> {};
 
 TEST_P(QuadRenderTest, MatchesCpuReferenceAtInteriorPixels) {
   const QuadCase& c = GetParam();
-  const ModelData quad = test::makeQuadModel(c.base_color_factor, c.emissive_factor,
-                                             c.double_sided);
-  renderer_->setModel(quad);
-  renderer_->draw(c.scene, c.scene.render.width, c.scene.render.height);
+  const ModelData quad =
+      test::makeQuadModel(c.base_color_factor, c.emissive_factor, c.double_sided);
+  renderer().setModel(quad);
+  renderer().draw(c.scene, c.scene.render.width, c.scene.render.height);
   const ImageRGBA8 actual = readPixels(c.scene.render.width, c.scene.render.height);
   ASSERT_NO_THROW(checkGlError("after a frame"));
 
@@ -230,8 +215,8 @@ TEST_P(QuadRenderTest, MatchesCpuReferenceAtInteriorPixels) {
   const test::PixelAgreement agreement = test::compareInterior(reference, actual, kTolerance);
   EXPECT_GE(agreement.share(), kMinShareWithin)
       << agreement.compared - agreement.within << " of " << agreement.compared
-      << " interior pixels differ by more than " << kTolerance << "/255; worst "
-      << agreement.worst << " at (" << agreement.worst_x << ", " << agreement.worst_y << ")";
+      << " interior pixels differ by more than " << kTolerance << "/255; worst " << agreement.worst
+      << " at (" << agreement.worst_x << ", " << agreement.worst_y << ")";
 }
 
 // A single-sided face seen from behind is culled (glTF's rule): the frame is the background.
@@ -239,8 +224,8 @@ TEST_F(QuadRenderTest, SingleSidedFaceIsCulledFromBehind) {
   Scene scene = baseScene();
   scene.camera.position = {0, 0, -6};
   scene.ambient = glm::vec3(1.0f);
-  renderer_->setModel(test::makeQuadModel());
-  renderer_->draw(scene, scene.render.width, scene.render.height);
+  renderer().setModel(test::makeQuadModel());
+  renderer().draw(scene, scene.render.width, scene.render.height);
   const ImageRGBA8 actual = readPixels(scene.render.width, scene.render.height);
   // {0.1, 0.2, 0.3} · 255: 25.5 and 76.5 may round either way; the lit quad would be far off.
   const float background[3] = {25.5f, 51.0f, 76.5f};

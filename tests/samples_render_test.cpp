@@ -6,11 +6,10 @@
 #include <gtest/gtest.h>
 
 #include "assets/gltf_loader.h"
-#include "platform/osmesa_context.h"
 #include "render/gl.h"
 #include "render/read_pixels.h"
-#include "render/renderer.h"
 #include "scene/default_view.h"
+#include "support/headless_gl.h"
 #include "util/error.h"
 #include "util/paths.h"
 
@@ -33,21 +32,8 @@ std::vector<std::string> sampleNames() {
   return names;
 }
 
-class SampleRenderTest : public ::testing::TestWithParam<std::string> {
- protected:
-  static void SetUpTestSuite() {
-    context_ = new OsMesaContext(96, 72);
-    renderer_ = new Renderer(shaderDirectory());
-  }
-  static void TearDownTestSuite() {
-    delete renderer_;
-    delete context_;
-  }
-  static OsMesaContext* context_;
-  static Renderer* renderer_;
-};
-OsMesaContext* SampleRenderTest::context_ = nullptr;
-Renderer* SampleRenderTest::renderer_ = nullptr;
+class SampleRenderTest
+    : public test::WithHeadlessGl<::testing::TestWithParam<std::string>, 96, 72> {};
 
 TEST_P(SampleRenderTest, RendersOrIsRefusedClearly) {
   if (GetParam().empty()) GTEST_SKIP() << kSamples << " is absent";
@@ -67,8 +53,8 @@ TEST_P(SampleRenderTest, RendersOrIsRefusedClearly) {
   scene.render.width = 96;
   scene.render.height = 72;
   scene.render.background = glm::vec3(0.0f);
-  renderer_->setModel(model);
-  renderer_->draw(scene, 96, 72);
+  renderer().setModel(model);
+  renderer().draw(scene, 96, 72);
   const ImageRGBA8 image = readPixels(96, 72);
   ASSERT_NO_THROW(checkGlError(path.c_str()));
   int lit = 0;

@@ -111,21 +111,22 @@ const ErrorCase kErrorCases[] = {
      "camera.position: must be an array of 3 numbers"},
     {"VectorTooLong", R"({"mesh": "m", "lights": [{"type": "point", "diffuse": [1, 1, 1, 1]}]})",
      "lights[0].diffuse: must be an array of 3 numbers"},
-    {"VectorElementType", R"({"mesh": "m", "ambient": [0, "a", 0]})", "ambient[1]: must be a number"},
+    {"VectorElementType", R"({"mesh": "m", "ambient": [0, "a", 0]})",
+     "ambient[1]: must be a number"},
     {"ZeroDirection",
      R"({"mesh": "m", "lights": [{"type": "directional", "direction": [0, 0, 0]}]})",
      "lights[0].direction: must not be the zero vector"},
     {"ZeroSpotAxis",
      R"({"mesh": "m", "lights": [{"type": "point"}, {"type": "spot", "direction": [0, 0, 0]}]})",
      "lights[1].direction: must not be the zero vector"},
-    {"AttenuationZero",
-     R"({"mesh": "m", "lights": [{"type": "point", "attenuation": [0, 0, 0]}]})",
+    {"AttenuationZero", R"({"mesh": "m", "lights": [{"type": "point", "attenuation": [0, 0, 0]}]})",
      "lights[0].attenuation: must have c0 > 0"},
     {"AttenuationNegative",
      R"({"mesh": "m", "lights": [{"type": "point", "attenuation": [1, -0.1, 0]}]})",
      "lights[0].attenuation: must have c0 > 0"},
     {"CutoffZero", R"({"mesh": "m", "lights": [{"type": "point"}, {"type": "point"},
-       {"type": "spot", "cutoff_deg": 0}]})", "lights[2].cutoff_deg: must be in (0, 90]"},
+       {"type": "spot", "cutoff_deg": 0}]})",
+     "lights[2].cutoff_deg: must be in (0, 90]"},
     {"CutoffTooWide", R"({"mesh": "m", "lights": [{"type": "spot", "cutoff_deg": 95}]})",
      "lights[0].cutoff_deg: must be in (0, 90]"},
     {"NegativeExponent", R"({"mesh": "m", "lights": [{"type": "spot", "exponent": -1}]})",
@@ -145,7 +146,8 @@ const ErrorCase kErrorCases[] = {
      "transform.scale: must not be zero"},
     {"ScaleWrongType", R"({"mesh": "m", "transform": {"scale": "big"}})",
      "transform.scale: must be a number or an array of 3 numbers"},
-    {"WidthZero", R"({"mesh": "m", "render": {"width": 0}})", "render.width: must be in [1, 16384]"},
+    {"WidthZero", R"({"mesh": "m", "render": {"width": 0}})",
+     "render.width: must be in [1, 16384]"},
     {"HeightHuge", R"({"mesh": "m", "render": {"height": 100000}})",
      "render.height: must be in [1, 16384]"},
     {"WidthNotInteger", R"({"mesh": "m", "render": {"width": 640.5}})",
@@ -225,8 +227,8 @@ TEST(SceneFiles, MissingMeshFileNamesSceneAndField) {
     loadScene(path);
     FAIL() << "no error";
   } catch (const Error& error) {
-    EXPECT_EQ(std::string(error.what()), path + ": mesh: file not found: " +
-                                             (dir / "nowhere.gltf").string());
+    EXPECT_EQ(std::string(error.what()),
+              path + ": mesh: file not found: " + (dir / "nowhere.gltf").string());
   }
   std::filesystem::remove_all(dir);
 }

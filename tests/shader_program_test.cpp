@@ -84,8 +84,8 @@ TEST_F(ShaderTest, EveryActiveUniformOfPhongIsOneTheCppSideSets) {
     const std::vector<std::string> active = activeUniformNames(program.get());
     EXPECT_GT(active.size(), 20u);
     for (const std::string& name : active) {
-      EXPECT_TRUE(known.count(name)) << "phong shaders declare '" << name
-                                     << "', which PhongUniforms never sets";
+      EXPECT_TRUE(known.count(name))
+          << "phong shaders declare '" << name << "', which PhongUniforms never sets";
     }
     // The other way: lights of every slot are reachable (the arrays were not cut short).
     EXPECT_GE(uniforms.point[kMaxLightsPerType - 1].position, 0);
@@ -104,8 +104,7 @@ TEST_F(ShaderTest, CompileErrorNamesFileAndLine) {
     FAIL() << "a broken shader built";
   } catch (const Error& error) {
     const std::string what = error.what();
-    EXPECT_EQ(what.rfind(dir.filename().string() + "/phong.frag:" + std::to_string(line) + ": ",
-                         0),
+    EXPECT_EQ(what.rfind(dir.filename().string() + "/phong.frag:" + std::to_string(line) + ": ", 0),
               0u)
         << what;
     EXPECT_NE(what.find('Q'), std::string::npos) << what;

@@ -30,7 +30,8 @@ const char kRenderHelp[] =
     "  -o, --output OUT.png      the PNG to write (one input)\n"
     "  --out-dir DIR             the folder for the PNGs (any number of inputs; made if missing)\n"
     "  --width W, --height H     override the scene's render size (1..16384)\n"
-    "  --lighting-model M        corrected (default) or report-exact (the report's code as written)\n"
+    "  --lighting-model M        corrected (default) or report-exact (the report's code as "
+    "written)\n"
     "  --verbose                 print GL_RENDERER, GL_VERSION and the time of each stage\n"
     "  -h, --help                this text\n";
 
@@ -161,7 +162,8 @@ int runRender(ArgumentList& args) {
     std::fprintf(stderr, "context: %.1f ms\nshader compile: %.1f ms\n",
                  headless->times().context_ms, headless->times().shader_compile_ms);
   }
-  for (auto& [mesh_path, model] : prepared.models) headless->adoptModel(mesh_path, std::move(model));
+  for (auto& [mesh_path, model] : prepared.models)
+    headless->adoptModel(mesh_path, std::move(model));
   for (std::size_t i = 0; i < prepared.scenes.size(); ++i) {
     const ImageRGBA8 image = headless->render(prepared.scenes[i]);
     const auto start = std::chrono::steady_clock::now();
@@ -172,8 +174,8 @@ int runRender(ArgumentList& args) {
       std::fprintf(stderr,
                    "%s: upload %.1f ms, draw %.1f ms, readback %.1f ms, PNG encode+write %.1f ms "
                    "-> %s\n",
-                   options.inputs[i].c_str(), t.upload_ms, t.draw_ms, t.readback_ms,
-                   msSince(start), output.c_str());
+                   options.inputs[i].c_str(), t.upload_ms, t.draw_ms, t.readback_ms, msSince(start),
+                   output.c_str());
     }
   }
   return kExitOk;

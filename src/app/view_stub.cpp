@@ -6,8 +6,9 @@ namespace phong {
 
 int runView(ArgumentList& args) {
   (void)args;
-  throw Error("", "this build has no viewer (configure with -DPHONG_BUILD_VIEWER=ON); "
-                  "use 'phong-demo render' to render headless");
+  throw Error("",
+              "this build has no viewer (configure with -DPHONG_BUILD_VIEWER=ON); "
+              "use 'phong-demo render' to render headless");
 }
 
 }  // namespace phong

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -120,8 +120,8 @@ std::vector<std::uint8_t> encodePng(const ImageRGBA8& image) {
 void writeFileAtomic(const std::string& path, const std::vector<std::uint8_t>& bytes) {
   // The temporary lives beside the target so that rename() stays within one filesystem.
   std::random_device random;
-  const std::string temporary = path + ".tmp-" + std::to_string(::getpid()) + "-" +
-                                std::to_string(random() & 0xffffff);
+  const std::string temporary =
+      path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(random() & 0xffffff);
   std::FILE* file = std::fopen(temporary.c_str(), "wb");
   if (file == nullptr) throw Error(path, std::string("cannot write: ") + std::strerror(errno));
   const bool written = std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size();

@@ -13,7 +13,9 @@ struct ImageRGBA8 {
   std::vector<std::uint8_t> pixels;  // width * height * 4 bytes, top row first
 
   bool empty() const { return width == 0 || height == 0; }
-  const std::uint8_t* pixel(int x, int y) const { return &pixels[(std::size_t(y) * width + x) * 4]; }
+  const std::uint8_t* pixel(int x, int y) const {
+    return &pixels[(std::size_t(y) * width + x) * 4];
+  }
   std::uint8_t* pixel(int x, int y) { return &pixels[(std::size_t(y) * width + x) * 4]; }
 };
 

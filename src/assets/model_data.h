@@ -20,10 +20,10 @@ struct Vertex {
 
 // The glTF sampler enums are GL's own numbers; keeping them as plain ints keeps GL out of here.
 struct SamplerData {
-  int wrap_s = 10497;      // GL_REPEAT
-  int wrap_t = 10497;      // GL_REPEAT
-  int min_filter = 9987;   // GL_LINEAR_MIPMAP_LINEAR
-  int mag_filter = 9729;   // GL_LINEAR
+  int wrap_s = 10497;     // GL_REPEAT
+  int wrap_t = 10497;     // GL_REPEAT
+  int min_filter = 9987;  // GL_LINEAR_MIPMAP_LINEAR
+  int mag_filter = 9729;  // GL_LINEAR
 };
 
 struct TextureData {

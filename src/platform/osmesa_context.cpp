@@ -59,8 +59,8 @@ void OsMesaContext::resize(int width, int height) {
   }
   std::vector<std::uint8_t> buffer(std::size_t(width) * std::size_t(height) * 4);
   if (!OSMesaMakeCurrent(handle_->context, buffer.data(), GL_UNSIGNED_BYTE, width, height)) {
-    throw Error("OSMesa", "cannot render " + std::to_string(width) + "x" +
-                              std::to_string(height) + " (beyond what the context allows?)");
+    throw Error("OSMesa", "cannot render " + std::to_string(width) + "x" + std::to_string(height) +
+                              " (beyond what the context allows?)");
   }
   buffer_ = std::move(buffer);
   width_ = width;

@@ -9,8 +9,8 @@ void loadGlFunctions(GlProcLoader loader) {
   const int version = gladLoadGL(loader);
   if (version == 0) throw Error("GL", "cannot load GL functions from the current context");
   if (GLAD_VERSION_MAJOR(version) * 10 + GLAD_VERSION_MINOR(version) < 33) {
-    throw Error("GL", "the context offers GL " + std::to_string(GLAD_VERSION_MAJOR(version)) +
-                          "." + std::to_string(GLAD_VERSION_MINOR(version)) +
+    throw Error("GL", "the context offers GL " + std::to_string(GLAD_VERSION_MAJOR(version)) + "." +
+                          std::to_string(GLAD_VERSION_MINOR(version)) +
                           "; phong-demo needs 3.3 core");
   }
 }
@@ -20,12 +20,18 @@ void loadGlFunctionsFrom(void (*(*loader)(const char*))()) { loadGlFunctions(loa
 
 static const char* glErrorName(GLenum error) {
   switch (error) {
-    case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
-    case GL_INVALID_VALUE: return "GL_INVALID_VALUE";
-    case GL_INVALID_OPERATION: return "GL_INVALID_OPERATION";
-    case GL_INVALID_FRAMEBUFFER_OPERATION: return "GL_INVALID_FRAMEBUFFER_OPERATION";
-    case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
-    default: return "unknown GL error";
+    case GL_INVALID_ENUM:
+      return "GL_INVALID_ENUM";
+    case GL_INVALID_VALUE:
+      return "GL_INVALID_VALUE";
+    case GL_INVALID_OPERATION:
+      return "GL_INVALID_OPERATION";
+    case GL_INVALID_FRAMEBUFFER_OPERATION:
+      return "GL_INVALID_FRAMEBUFFER_OPERATION";
+    case GL_OUT_OF_MEMORY:
+      return "GL_OUT_OF_MEMORY";
+    default:
+      return "unknown GL error";
   }
 }
 

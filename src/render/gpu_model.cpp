@@ -74,8 +74,7 @@ GpuModel::GpuModel(const ModelData& model) {
   white_texture_ = uploadTexture(white_texture);
   for (const TextureData& texture : model.textures) textures_.push_back(uploadTexture(texture));
   const auto textureOrWhite = [this](int index, bool has_texcoords) {
-    return index >= 0 && has_texcoords ? textures_[std::size_t(index)].get()
-                                       : white_texture_.get();
+    return index >= 0 && has_texcoords ? textures_[std::size_t(index)].get() : white_texture_.get();
   };
   for (const PrimitiveData& primitive : model.primitives) {
     GpuPrimitive gpu = uploadPrimitive(primitive);

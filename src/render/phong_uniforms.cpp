@@ -55,9 +55,9 @@ PhongUniforms PhongUniforms::lookUp(GLuint program) {
     u.directional[i] = {at(dir + "enabled"), at(dir + "direction"), at(dir + "diffuse"),
                         at(dir + "specular")};
     const std::string spot = "spotLights" + index;
-    u.spot[i] = {at(spot + "enabled"),     at(spot + "position"),    at(spot + "direction"),
-                 at(spot + "diffuse"),     at(spot + "specular"),    at(spot + "attenuation"),
-                 at(spot + "cosCutoff"),   at(spot + "exponent")};
+    u.spot[i] = {at(spot + "enabled"),   at(spot + "position"), at(spot + "direction"),
+                 at(spot + "diffuse"),   at(spot + "specular"), at(spot + "attenuation"),
+                 at(spot + "cosCutoff"), at(spot + "exponent")};
   }
   return u;
 }

@@ -18,8 +18,9 @@ class GpuModel;
 
 class Renderer {
  public:
-  // Compiles shaders/phong.{vert,frag} from `shader_dir` (the corrected variant). Needs a current GL 3.3 core context
-  // with loadGlFunctions() done. Throws phong::Error on a compile or link error.
+  // Compiles shaders/phong.{vert,frag} from `shader_dir` (the corrected variant). Needs a current
+  // GL 3.3 core context with loadGlFunctions() done. Throws phong::Error on a compile or link
+  // error.
   explicit Renderer(const std::string& shader_dir);
   ~Renderer();
   Renderer(const Renderer&) = delete;

@@ -78,10 +78,18 @@ ShaderFiles phongShaderFiles(const std::string& shader_dir) {
 std::string shaderPreamble(LightingModel model) {
   const std::string count = std::to_string(kMaxLightsPerType);
   return "#version 330 core\n"
-         "#define MAX_POINT_LIGHTS " + count + "\n"
-         "#define MAX_DIRECTIONAL_LIGHTS " + count + "\n"
-         "#define MAX_SPOT_LIGHTS " + count + "\n"
-         "#define REPORT_EXACT " + (model == LightingModel::ReportExact ? "1" : "0") + "\n"
+         "#define MAX_POINT_LIGHTS " +
+         count +
+         "\n"
+         "#define MAX_DIRECTIONAL_LIGHTS " +
+         count +
+         "\n"
+         "#define MAX_SPOT_LIGHTS " +
+         count +
+         "\n"
+         "#define REPORT_EXACT " +
+         (model == LightingModel::ReportExact ? "1" : "0") +
+         "\n"
          "#line 1\n";
 }
 

@@ -21,9 +21,12 @@ glm::mat4 Camera::projection(float aspect) const {
 
 const char* toString(LightType type) {
   switch (type) {
-    case LightType::Point: return "point";
-    case LightType::Directional: return "directional";
-    case LightType::Spot: return "spot";
+    case LightType::Point:
+      return "point";
+    case LightType::Directional:
+      return "directional";
+    case LightType::Spot:
+      return "spot";
   }
   return "?";
 }
@@ -50,8 +53,8 @@ bool operator==(const Scene& a, const Scene& b) {
          ta.rotation_deg == tb.rotation_deg && ta.scale == tb.scale &&
          ta.uniform_scale == tb.uniform_scale && ca.position == cb.position &&
          ca.target == cb.target && ca.up == cb.up && ca.fov_y_deg == cb.fov_y_deg &&
-         ca.near_plane == cb.near_plane && ca.far_plane == cb.far_plane &&
-         a.ambient == b.ambient && a.material.specular == b.material.specular &&
+         ca.near_plane == cb.near_plane && ca.far_plane == cb.far_plane && a.ambient == b.ambient &&
+         a.material.specular == b.material.specular &&
          a.material.shininess == b.material.shininess && a.lights == b.lights &&
          a.render.width == b.render.width && a.render.height == b.render.height &&
          a.render.background == b.render.background && a.lighting_model == b.lighting_model &&

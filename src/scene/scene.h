@@ -19,20 +19,20 @@ struct Light {
   LightType type = LightType::Point;
   std::string name;
   bool enabled = true;
-  glm::vec3 position{0.0f};                   // point, spot
-  glm::vec3 direction{0.0f, 0.0f, -1.0f};     // directional, spot: the way the light travels
-  glm::vec3 diffuse{1.0f};                    // I_l
-  glm::vec3 specular{0.0f};                   // I_s
-  glm::vec3 attenuation{1.0f, 0.0f, 0.0f};    // C = (c0, c1, c2); point, spot
-  float cutoff_deg = 30.0f;                   // ε; spot
-  float exponent = 1.0f;                      // n; spot
+  glm::vec3 position{0.0f};                 // point, spot
+  glm::vec3 direction{0.0f, 0.0f, -1.0f};   // directional, spot: the way the light travels
+  glm::vec3 diffuse{1.0f};                  // I_l
+  glm::vec3 specular{0.0f};                 // I_s
+  glm::vec3 attenuation{1.0f, 0.0f, 0.0f};  // C = (c0, c1, c2); point, spot
+  float cutoff_deg = 30.0f;                 // ε; spot
+  float exponent = 1.0f;                    // n; spot
 };
 
 struct Transform {
   glm::vec3 translation{0.0f};
   glm::vec3 rotation_deg{0.0f};  // M = T · Rz · Ry · Rx · S: X applied first
   glm::vec3 scale{1.0f};
-  bool uniform_scale = true;     // written back as a number when true
+  bool uniform_scale = true;  // written back as a number when true
   glm::mat4 matrix() const;
 };
 
@@ -52,7 +52,8 @@ struct Material {
   float shininess = 32.0f;   // α
 };
 
-// Which equations shade() uses: the corrected model, or the report's code as written (teaching aid).
+// Which equations shade() uses: the corrected model, or the report's code as written (teaching
+// aid).
 enum class LightingModel { Corrected, ReportExact };
 
 // Which terms are summed; the viewer toggles them, a scene may too.
@@ -70,7 +71,7 @@ struct RenderSettings {
 };
 
 struct Scene {
-  std::string mesh;  // as written in the file (relative to the scene file)
+  std::string mesh;       // as written in the file (relative to the scene file)
   std::string mesh_path;  // resolved: the path to open
   Transform transform;
   Camera camera;

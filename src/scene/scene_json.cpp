@@ -219,8 +219,8 @@ Scene parseScene(const std::string& text, const std::string& file, const std::st
     // column 5: ..."; keep what follows the bracket.
     std::string what = e.what();
     const auto bracket = what.find("] ");
-    throw Error(file, "invalid JSON: " + (bracket == std::string::npos ? what
-                                                                       : what.substr(bracket + 2)));
+    throw Error(
+        file, "invalid JSON: " + (bracket == std::string::npos ? what : what.substr(bracket + 2)));
   }
   Scene scene;
   readScene(SceneReader(file), root, scene);

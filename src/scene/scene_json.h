@@ -1,5 +1,6 @@
 // Scene files: JSON ⇄ Scene. Strict: unknown keys, wrong types, wrong lengths and impossible values
-// are errors that name the file and the field (`scene.json: lights[2].cutoff_deg: must be in (0, 90]`).
+// are errors that name the file and the field (`scene.json: lights[2].cutoff_deg: must be in (0,
+// 90]`).
 #pragma once
 
 #include <string>

@@ -66,8 +66,7 @@ void validateCamera(const Checker& c, const Camera& camera) {
   c.direction(camera.up, "camera.up");
   const glm::vec3 forward = camera.target - camera.position;
   c.require(glm::length(forward) > 1e-6f, "camera", "position and target must differ");
-  const float alignment =
-      std::fabs(glm::dot(glm::normalize(forward), glm::normalize(camera.up)));
+  const float alignment = std::fabs(glm::dot(glm::normalize(forward), glm::normalize(camera.up)));
   c.require(alignment < 0.9999f, "camera.up", "must not be parallel to the viewing direction");
   c.require(camera.fov_y_deg > 0.0f && camera.fov_y_deg < 180.0f, "camera.fov_y_deg",
             "must be in (0, 180)");
@@ -97,8 +96,8 @@ void validateScene(const Scene& scene, const std::string& file) {
   }
   for (LightType type : {LightType::Point, LightType::Directional, LightType::Spot}) {
     c.require(countLights(scene, type) <= kMaxLightsPerType, "lights",
-              std::string("at most ") + std::to_string(kMaxLightsPerType) + " " +
-                  toString(type) + " lights are supported");
+              std::string("at most ") + std::to_string(kMaxLightsPerType) + " " + toString(type) +
+                  " lights are supported");
   }
   const std::string max_edge = std::to_string(kMaxRenderEdge);
   c.require(scene.render.width >= 1 && scene.render.width <= kMaxRenderEdge, "render.width",

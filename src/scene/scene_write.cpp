@@ -48,9 +48,12 @@ std::string sceneToJson(const Scene& scene) {
                     {"rotation_deg", vec3(t.rotation_deg)},
                     {"scale", t.uniform_scale ? Json(shortest(t.scale.x)) : vec3(t.scale)}};
   const Camera& c = scene.camera;
-  j["camera"] = {{"position", vec3(c.position)},         {"target", vec3(c.target)},
-                 {"up", vec3(c.up)},                     {"fov_y_deg", shortest(c.fov_y_deg)},
-                 {"near", shortest(c.near_plane)},       {"far", shortest(c.far_plane)}};
+  j["camera"] = {{"position", vec3(c.position)},
+                 {"target", vec3(c.target)},
+                 {"up", vec3(c.up)},
+                 {"fov_y_deg", shortest(c.fov_y_deg)},
+                 {"near", shortest(c.near_plane)},
+                 {"far", shortest(c.far_plane)}};
   j["ambient"] = vec3(scene.ambient);
   j["material"] = {{"specular", vec3(scene.material.specular)},
                    {"shininess", shortest(scene.material.shininess)}};

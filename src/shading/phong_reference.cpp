@@ -21,8 +21,8 @@ LightContribution phongTerms(const Scene& scene, const Light& light, const glm::
   if (n_dot_l > 0.0f) {
     const glm::vec3 r = glm::reflect(-l, n);
     const float r_dot_v = std::max(glm::dot(r, v), 0.0f);
-    out.specular = light.specular * scene.material.specular *
-                   std::pow(r_dot_v, scene.material.shininess);
+    out.specular =
+        light.specular * scene.material.specular * std::pow(r_dot_v, scene.material.shininess);
   }
   return out;
 }

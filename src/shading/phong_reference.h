@@ -10,10 +10,10 @@ namespace phong {
 
 // What shade() knows about one fragment.
 struct SurfaceSample {
-  glm::vec3 position_eye{0.0f};  // P
+  glm::vec3 position_eye{0.0f};            // P
   glm::vec3 normal_eye{0.0f, 0.0f, 1.0f};  // N (need not be unit: it is normalised here)
-  glm::vec3 kd{1.0f};  // K_d = base-colour texture × factor (also K_a)
-  glm::vec3 ke{0.0f};  // K_e = emissive texture × factor
+  glm::vec3 kd{1.0f};                      // K_d = base-colour texture × factor (also K_a)
+  glm::vec3 ke{0.0f};                      // K_e = emissive texture × factor
 };
 
 // f_att = 1 / (c0 + c1·d + c2·d²)

@@ -13,7 +13,7 @@ std::string fileExtensionLower(const std::string& path);  // ".gltf", ".json", .
 // The folder holding shaders/ and assets/: $PHONG_DEMO_DATA_DIR when set, else the first of
 // <exe>/.., <exe>/../share/phong-demo, the source tree the binary was built from, that has both.
 std::string dataDirectory();
-std::string shaderDirectory();  // dataDirectory() + "/shaders"
+std::string shaderDirectory();   // dataDirectory() + "/shaders"
 std::string defaultScenePath();  // dataDirectory() + "/assets/scenes/default.json"
 
 }  // namespace phong

@@ -85,8 +85,8 @@ class QuadInEyeSpace {
     const glm::mat4 model_view = scene.camera.view() * scene.transform.matrix();
     to_local_ = glm::inverse(model_view);
     origin_ = glm::vec3(model_view * glm::vec4(0, 0, 0, 1));
-    normal_ = glm::normalize(glm::transpose(glm::inverse(glm::mat3(model_view))) *
-                             glm::vec3(0, 0, 1));
+    normal_ =
+        glm::normalize(glm::transpose(glm::inverse(glm::mat3(model_view))) * glm::vec3(0, 0, 1));
     tan_half_fov_ = std::tan(glm::radians(scene.camera.fov_y_deg) * 0.5f);
     aspect_ = float(scene.render.width) / float(scene.render.height);
     width_ = scene.render.width;

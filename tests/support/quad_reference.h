@@ -34,8 +34,8 @@ ReferenceFrame renderReference(const Scene& scene, const ModelData& quad);
 
 struct PixelAgreement {
   int compared = 0;
-  int within = 0;       // every channel within the tolerance
-  int worst = 0;        // largest channel difference seen
+  int within = 0;  // every channel within the tolerance
+  int worst = 0;   // largest channel difference seen
   int worst_x = -1, worst_y = -1;
   double share() const { return compared ? double(within) / compared : 0.0; }
 };
