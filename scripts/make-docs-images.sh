@@ -7,3 +7,8 @@ exe=${BUILD_DIR:-build}/phong-demo
 "$exe" render assets/scenes/default.json -o docs/images/scene-default.png --width 640 --height 480
 "$exe" render assets/scenes/report.json -o docs/images/scene-report.png --width 640 --height 480
 echo "make-docs-images: wrote docs/images/scene-default.png and docs/images/scene-report.png"
+# The floor shows the report's code against the corrected model best: attenuation and spot cone.
+"$exe" render assets/scenes/floor.json -o docs/images/floor-corrected.png --width 480 --height 360
+"$exe" render assets/scenes/floor.json -o docs/images/floor-report-exact.png --width 480 \
+  --height 360 --lighting-model report-exact
+echo "make-docs-images: wrote docs/images/floor-corrected.png and floor-report-exact.png"
