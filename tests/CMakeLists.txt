@@ -37,6 +37,21 @@ phong_add_test(samples_render_test SOURCES samples_render_test.cpp
 phong_add_test(image_diff_test SOURCES image_diff_test.cpp
   LIBS phong_core nlohmann_json::nlohmann_json LABELS compare)
 add_subdirectory(frames)
+
+# --- viewer (issue 3) ------------------------------------------------------------------------
+if(PHONG_BUILD_VIEWER)
+  phong_add_test(viewer_input_test SOURCES viewer_input_test.cpp LIBS phong_viewer LABELS viewer)
+  phong_add_test(viewer_logic_test SOURCES viewer_logic_test.cpp LIBS phong_viewer LABELS viewer)
+  phong_add_test(viewer_gl_test SOURCES viewer_gl_test.cpp LIBS phong_viewer LABELS "viewer;gl")
+  # Real windows under Xvfb, real X key events from xdotool: they fail (never skip) when either
+  # is missing, since scripts/install-deps.sh installs both.
+  add_test(NAME viewer_e2e_test
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer_e2e_test.py $<TARGET_FILE:phong-demo>)
+  add_test(NAME viewer_hot_reload_test
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer_hot_reload_test.py
+            $<TARGET_FILE:phong-demo> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(viewer_e2e_test viewer_hot_reload_test PROPERTIES LABELS viewer TIMEOUT 180)
+endif()
 phong_add_test(cli_compare_test SOURCES cli_compare_test.cpp
   LIBS phong_core phong_test_process nlohmann_json::nlohmann_json LABELS compare)
 target_compile_definitions(cli_compare_test PRIVATE PHONG_DEMO_EXE="$<TARGET_FILE:phong-demo>")

@@ -1,0 +1,210 @@
+#include "platform/glfw_window.h"
+
+#include <cstdlib>
+#include <utility>
+
+// GLFW_INCLUDE_NONE (set by src/viewer/CMakeLists.txt): GL itself comes through glad only.
+#include <GLFW/glfw3.h>
+
+#include "render/gl.h"
+#include "util/error.h"
+
+namespace phong {
+namespace {
+
+const char kRenderHint[] = "; use 'phong-demo render' to render headless";
+
+Key translateKey(int key) {
+  if (key >= GLFW_KEY_A && key <= GLFW_KEY_Z) {
+    return static_cast<Key>(static_cast<int>(Key::A) + (key - GLFW_KEY_A));
+  }
+  if (key >= GLFW_KEY_0 && key <= GLFW_KEY_9) {
+    return static_cast<Key>(static_cast<int>(Key::Num0) + (key - GLFW_KEY_0));
+  }
+  if (key >= GLFW_KEY_F1 && key <= GLFW_KEY_F12) {
+    return static_cast<Key>(static_cast<int>(Key::F1) + (key - GLFW_KEY_F1));
+  }
+  switch (key) {
+    case GLFW_KEY_ESCAPE:
+      return Key::Escape;
+    case GLFW_KEY_TAB:
+      return Key::Tab;
+    case GLFW_KEY_SPACE:
+      return Key::Space;
+    case GLFW_KEY_ENTER:
+      return Key::Enter;
+    case GLFW_KEY_KP_ENTER:
+      return Key::Enter;
+    case GLFW_KEY_BACKSPACE:
+      return Key::Backspace;
+    case GLFW_KEY_INSERT:
+      return Key::Insert;
+    case GLFW_KEY_DELETE:
+      return Key::Delete;
+    case GLFW_KEY_LEFT:
+      return Key::Left;
+    case GLFW_KEY_RIGHT:
+      return Key::Right;
+    case GLFW_KEY_UP:
+      return Key::Up;
+    case GLFW_KEY_DOWN:
+      return Key::Down;
+    case GLFW_KEY_PAGE_UP:
+      return Key::PageUp;
+    case GLFW_KEY_PAGE_DOWN:
+      return Key::PageDown;
+    case GLFW_KEY_HOME:
+      return Key::Home;
+    case GLFW_KEY_END:
+      return Key::End;
+    case GLFW_KEY_MINUS:
+      return Key::Minus;
+    case GLFW_KEY_KP_SUBTRACT:
+      return Key::Minus;
+    case GLFW_KEY_EQUAL:
+      return Key::Equal;
+    case GLFW_KEY_KP_ADD:
+      return Key::Equal;
+    case GLFW_KEY_LEFT_BRACKET:
+      return Key::LeftBracket;
+    case GLFW_KEY_RIGHT_BRACKET:
+      return Key::RightBracket;
+    case GLFW_KEY_COMMA:
+      return Key::Comma;
+    case GLFW_KEY_PERIOD:
+      return Key::Period;
+    case GLFW_KEY_SLASH:
+      return Key::Slash;
+    case GLFW_KEY_SEMICOLON:
+      return Key::Semicolon;
+    case GLFW_KEY_APOSTROPHE:
+      return Key::Apostrophe;
+    default:
+      return Key::Unknown;
+  }
+}
+
+unsigned translateMods(int mods) {
+  unsigned out = 0;
+  if (mods & GLFW_MOD_SHIFT) out |= kModShift;
+  if (mods & GLFW_MOD_CONTROL) out |= kModCtrl;
+  if (mods & GLFW_MOD_ALT) out |= kModAlt;
+  if (mods & GLFW_MOD_SUPER) out |= kModSuper;
+  return out;
+}
+
+std::string glfwErrorText() {
+  const char* description = nullptr;
+  glfwGetError(&description);
+  return description != nullptr ? description : "unknown GLFW error";
+}
+
+}  // namespace
+
+void requireDisplay() {
+  // GLFW 3.3 on Debian is built for X11: without DISPLAY, glfwInit can only fail.
+  const char* display = std::getenv("DISPLAY");
+  if (display == nullptr || *display == '\0') {
+    throw Error("", std::string("no display (DISPLAY is not set)") + kRenderHint);
+  }
+}
+
+GlfwWindow::GlfwWindow(const WindowConfig& config) {
+  requireDisplay();
+  if (glfwInit() != GLFW_TRUE) {
+    throw Error("", "cannot open the display '" + std::string(std::getenv("DISPLAY")) + "' (" +
+                        glfwErrorText() + ")" + kRenderHint);
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
+  glfwWindowHint(GLFW_DEPTH_BITS, 24);
+  window_ = glfwCreateWindow(config.width, config.height, config.title.c_str(), nullptr, nullptr);
+  if (window_ == nullptr) {
+    const std::string why = glfwErrorText();
+    glfwTerminate();
+    throw Error("", "cannot open a GL 3.3 core window (" + why + ")" + kRenderHint);
+  }
+  glfwMakeContextCurrent(window_);
+  try {
+    loadGlFunctions(glfwGetProcAddress);
+  } catch (...) {
+    glfwDestroyWindow(window_);
+    glfwTerminate();
+    throw;
+  }
+  glfwSwapInterval(config.vsync ? 1 : 0);
+  queue_.reserve(256);
+
+  glfwSetWindowUserPointer(window_, this);
+  glfwSetKeyCallback(window_, onKey);
+  glfwSetMouseButtonCallback(window_, onMouseButton);
+  glfwSetCursorPosCallback(window_, onCursor);
+  glfwSetScrollCallback(window_, onScroll);
+}
+
+GlfwWindow::~GlfwWindow() {
+  glfwDestroyWindow(window_);
+  glfwTerminate();
+}
+
+GlfwWindow& GlfwWindow::owner(GLFWwindow* window) {
+  return *static_cast<GlfwWindow*>(glfwGetWindowUserPointer(window));
+}
+
+void GlfwWindow::onKey(GLFWwindow* window, int key, int /*scancode*/, int action, int mods) {
+  KeyEvent event;
+  event.key = translateKey(key);
+  event.action = action == GLFW_PRESS    ? KeyAction::Press
+                 : action == GLFW_REPEAT ? KeyAction::Repeat
+                                         : KeyAction::Release;
+  event.mods = translateMods(mods);
+  owner(window).queue_.emplace_back(event);
+}
+
+void GlfwWindow::onMouseButton(GLFWwindow* window, int button, int action, int mods) {
+  MouseButtonEvent event;
+  event.button = button == GLFW_MOUSE_BUTTON_LEFT     ? MouseButton::Left
+                 : button == GLFW_MOUSE_BUTTON_RIGHT  ? MouseButton::Right
+                 : button == GLFW_MOUSE_BUTTON_MIDDLE ? MouseButton::Middle
+                                                      : MouseButton::Other;
+  event.pressed = action == GLFW_PRESS;
+  event.mods = translateMods(mods);
+  owner(window).queue_.emplace_back(event);
+}
+
+void GlfwWindow::onCursor(GLFWwindow* window, double x, double y) {
+  owner(window).queue_.emplace_back(CursorEvent{x, y});
+}
+
+void GlfwWindow::onScroll(GLFWwindow* window, double dx, double dy) {
+  owner(window).queue_.emplace_back(ScrollEvent{dx, dy});
+}
+
+bool GlfwWindow::shouldClose() const { return glfwWindowShouldClose(window_) == GLFW_TRUE; }
+void GlfwWindow::requestClose() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
+void GlfwWindow::pollEvents() { glfwPollEvents(); }
+void GlfwWindow::waitEvents(double timeout_s) { glfwWaitEventsTimeout(timeout_s); }
+void GlfwWindow::swapBuffers() { glfwSwapBuffers(window_); }
+void GlfwWindow::setSwapInterval(int interval) { glfwSwapInterval(interval); }
+void GlfwWindow::setTitle(const std::string& title) { glfwSetWindowTitle(window_, title.c_str()); }
+
+void GlfwWindow::takeEvents(std::vector<InputEvent>& events) {
+  events.clear();
+  std::swap(events, queue_);
+}
+
+PixelSize GlfwWindow::framebufferSize() const {
+  PixelSize size;
+  glfwGetFramebufferSize(window_, &size.width, &size.height);
+  return size;
+}
+
+PixelSize GlfwWindow::windowSize() const {
+  PixelSize size;
+  glfwGetWindowSize(window_, &size.width, &size.height);
+  return size;
+}
+
+}  // namespace phong

@@ -1,0 +1,69 @@
+#include "viewer/gizmos.h"
+
+#include <cstddef>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "util/error.h"
+
+namespace phong {
+
+GizmoRenderer::GizmoRenderer(const std::string& shader_dir)
+    : files_{shader_dir + "/gizmo.vert", shader_dir + "/gizmo.frag"} {
+  // The same preamble as phong.*: error lines name the file's own lines.
+  program_ = buildProgram(files_, LightingModel::Corrected);
+  view_projection_ = glGetUniformLocation(program_.get(), "viewProjection");
+  vertex_array_ = GlVertexArray(genVertexArray());
+  vertex_buffer_ = GlBuffer(genBuffer());
+  glBindVertexArray(vertex_array_.get());
+  glBindBuffer(GL_ARRAY_BUFFER, vertex_buffer_.get());
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(GizmoVertex),
+                        reinterpret_cast<void*>(offsetof(GizmoVertex, position)));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(GizmoVertex),
+                        reinterpret_cast<void*>(offsetof(GizmoVertex, colour)));
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  lines_.reserve(1024);
+}
+
+std::string GizmoRenderer::reload() {
+  try {
+    GlProgram rebuilt = buildProgram(files_, LightingModel::Corrected);
+    view_projection_ = glGetUniformLocation(rebuilt.get(), "viewProjection");
+    program_ = std::move(rebuilt);  // the old program is deleted here, exactly once
+  } catch (const Error& error) {
+    return error.what();
+  }
+  return "";
+}
+
+void GizmoRenderer::draw(const Scene& scene, int selected_light, int width, int height) {
+  if (width <= 0 || height <= 0) return;
+  buildGizmoLines(scene, selected_light, lines_);
+  if (lines_.empty()) return;
+  const glm::mat4 view_projection =
+      scene.camera.projection(float(width) / float(height)) * scene.camera.view();
+
+  glBindBuffer(GL_ARRAY_BUFFER, vertex_buffer_.get());
+  const GLsizeiptr bytes = GLsizeiptr(lines_.size() * sizeof(GizmoVertex));
+  if (lines_.size() > buffer_capacity_) {
+    buffer_capacity_ = lines_.capacity();
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(buffer_capacity_ * sizeof(GizmoVertex)), nullptr,
+                 GL_STREAM_DRAW);
+  }
+  glBufferSubData(GL_ARRAY_BUFFER, 0, bytes, lines_.data());
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+
+  glViewport(0, 0, width, height);
+  glDisable(GL_DEPTH_TEST);
+  glUseProgram(program_.get());
+  glUniformMatrix4fv(view_projection_, 1, GL_FALSE, glm::value_ptr(view_projection));
+  glBindVertexArray(vertex_array_.get());
+  glDrawArrays(GL_LINES, 0, GLsizei(lines_.size()));
+  glBindVertexArray(0);
+  glUseProgram(0);
+}
+
+}  // namespace phong

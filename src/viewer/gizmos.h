@@ -1,0 +1,36 @@
+// Draws the light gizmos (gizmo_geometry.h) over the scene with shaders/gizmo.{vert,frag}.
+// Needs a current GL 3.3 context; hot-reloads with the other shaders.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "render/gl_objects.h"
+#include "render/shader_program.h"
+#include "scene/scene.h"
+#include "viewer/gizmo_geometry.h"
+
+namespace phong {
+
+class GizmoRenderer {
+ public:
+  // Throws phong::Error ("shaders/gizmo.frag:LINE: ...") when the shaders do not build.
+  explicit GizmoRenderer(const std::string& shader_dir);
+
+  // Rebuilds the program; on failure keeps the old one and returns the error, else "".
+  std::string reload();
+
+  // Lines over whatever is in the bound framebuffer (no depth test: always visible).
+  void draw(const Scene& scene, int selected_light, int width, int height);
+
+ private:
+  ShaderFiles files_;
+  GlProgram program_;
+  GLint view_projection_ = -1;
+  GlVertexArray vertex_array_;
+  GlBuffer vertex_buffer_;
+  std::size_t buffer_capacity_ = 0;  // vertices the buffer holds now
+  std::vector<GizmoVertex> lines_;   // reused each frame
+};
+
+}  // namespace phong

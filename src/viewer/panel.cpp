@@ -1,0 +1,293 @@
+#include "viewer/panel.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include <imgui.h>
+
+#include "viewer/scene_edit.h"
+
+namespace phong {
+namespace {
+
+const char* const kCorrectedFormula =
+    "I = Ia*Ka + Ke + sum over lights of f_att * s * (Il*Kd*max(N.L, 0) + Is*Ks*max(R.V, 0)^a)\n"
+    "f_att = 1 / (c0 + c1*d + c2*d^2), d = |Lpos - P|: light to fragment\n"
+    "directional: f_att = 1, s = 1\n"
+    "spot: s = ((cos t - cos e) / (1 - cos e))^n inside the cone (t: angle from the axis D)";
+
+const char* const kReportExactFormula =
+    "The report's code as written (a teaching aid):\n"
+    "d = |Lpos|: eye to light, so f_att is the same over the whole surface\n"
+    "N.L is not clamped: a light behind a face subtracts colour\n"
+    "the directional light is attenuated too\n"
+    "spot: s * Il * Kd, with neither N.L nor f_att; axis D = eye -> light";
+
+bool colour(const char* label, glm::vec3& c) { return ImGui::ColorEdit3(label, &c.x); }
+
+// ImGui 1.86's plots take a width as it is: -1 ("the rest of the line") would draw nothing.
+ImVec2 plotSize(float height) { return ImVec2(ImGui::GetContentRegionAvail().x, height); }
+
+bool vec3Drag(const char* label, glm::vec3& v, float speed) {
+  return ImGui::DragFloat3(label, &v.x, speed, 0.0f, 0.0f, "%.3f");
+}
+
+}  // namespace
+
+Effect Panel::draw(ViewerState& state, const PanelInfo& info) {
+  const ImGuiIO& io = ImGui::GetIO();
+  // Docked to the right edge, and never taller or wider than the window: it follows resizes.
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 10.0f, 10.0f), ImGuiCond_Always,
+                          ImVec2(1.0f, 0.0f));
+  ImGui::SetNextWindowSize(ImVec2(390.0f, io.DisplaySize.y - 20.0f), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSizeConstraints(
+      ImVec2(std::min(250.0f, io.DisplaySize.x), std::min(100.0f, io.DisplaySize.y)),
+      ImVec2(std::max(250.0f, io.DisplaySize.x - 20.0f),
+             std::max(100.0f, io.DisplaySize.y - 20.0f)));
+  Effect effect = Effect::None;
+  if (!ImGui::Begin("phong-demo (P hides, H helps)", &state.show_panel)) {
+    ImGui::End();
+    return effect;
+  }
+  // Tab is the viewer's (next light): ImGui must not take it to step into the text fields, which
+  // would then swallow every key that follows.
+  ImGui::PushAllowKeyboardFocus(false);
+  const double fps = info.frame_ms > 0.0 ? 1000.0 / info.frame_ms : 0.0;
+  ImGui::Text("%.0f FPS   %.2f ms per frame (median)", fps, info.frame_ms);
+  if (info.frame_history != nullptr) {
+    ImGui::PlotLines("##frames", info.frame_history->data(), int(info.frame_history->size()), 0,
+                     "frame ms", 0.0f, float(std::max(info.frame_ms * 3.0, 1.0)), plotSize(40.0f));
+  }
+  ImGui::TextWrapped("%s", info.gl_renderer.c_str());
+  ImGui::TextWrapped("%s%s", info.scene_file.c_str(), state.unsaved_changes ? "  (changed)" : "");
+  if (!info.status.empty())
+    ImGui::TextColored(ImVec4(0.6f, 0.9f, 1.0f, 1.0f), "%s", info.status.c_str());
+
+  bool changed = false;
+  if (ImGui::CollapsingHeader("Lighting model", ImGuiTreeNodeFlags_DefaultOpen)) {
+    int model = state.scene.lighting_model == LightingModel::Corrected ? 0 : 1;
+    changed |= ImGui::RadioButton("corrected", &model, 0);
+    ImGui::SameLine();
+    changed |= ImGui::RadioButton("report-exact (M)", &model, 1);
+    state.scene.lighting_model = model == 0 ? LightingModel::Corrected : LightingModel::ReportExact;
+    ImGui::TextWrapped("%s", model == 0 ? kCorrectedFormula : kReportExactFormula);
+    Terms& terms = state.scene.terms;
+    changed |= ImGui::Checkbox("ambient (Z)", &terms.ambient);
+    ImGui::SameLine();
+    changed |= ImGui::Checkbox("diffuse (X)", &terms.diffuse);
+    changed |= ImGui::Checkbox("specular (C)", &terms.specular);
+    ImGui::SameLine();
+    changed |= ImGui::Checkbox("emissive (V)", &terms.emissive);
+  }
+  if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) {
+    changed |= drawLightList(state);
+    changed |= drawLightEditor(state);
+    drawPlots(state);
+  }
+  if (ImGui::CollapsingHeader("Scene and material")) changed |= drawSceneSection(state);
+  if (ImGui::CollapsingHeader("Camera")) changed |= drawCameraSection(state);
+  if (ImGui::CollapsingHeader("Shaders", ImGuiTreeNodeFlags_DefaultOpen)) {
+    ImGui::TextWrapped("%s", info.shader_status.c_str());
+    if (!info.shader_log.empty()) {
+      ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
+      ImGui::TextWrapped("%s", info.shader_log.c_str());
+      ImGui::PopStyleColor();
+    }
+    if (ImGui::Button("Reload now (F5)")) effect = Effect::ReloadShaders;
+  }
+  if (ImGui::CollapsingHeader("Files and view", ImGuiTreeNodeFlags_DefaultOpen)) {
+    ImGui::TextWrapped("Ctrl+S saves to %s", info.save_path.c_str());
+    if (ImGui::Button("Save (Ctrl+S)")) effect = Effect::SaveScene;
+    ImGui::SameLine();
+    if (ImGui::Button("3-D view (F12)")) effect = Effect::Screenshot;
+    ImGui::SameLine();
+    if (ImGui::Button("window (F11)")) effect = Effect::WindowScreenshot;
+    ImGui::Checkbox("gizmos (G)", &state.show_gizmos);
+    ImGui::SameLine();
+    ImGui::Checkbox("help (H)", &state.show_help);
+  }
+  ImGui::PopAllowKeyboardFocus();
+  ImGui::End();
+  if (changed) state.unsaved_changes = true;
+  return effect;
+}
+
+bool Panel::drawSceneSection(ViewerState& state) {
+  Scene& scene = state.scene;
+  bool changed = false;
+  changed |= colour("ambient Ia", scene.ambient);
+  changed |= colour("specular Ks", scene.material.specular);
+  changed |= ImGui::DragFloat("shininess a", &scene.material.shininess, 0.5f, 0.1f, 10000.0f,
+                              "%.1f", ImGuiSliderFlags_Logarithmic);
+  changed |= colour("background", scene.render.background);
+  ImGui::Separator();
+  Transform& t = scene.transform;
+  changed |= vec3Drag("translation", t.translation, 0.01f);
+  changed |= vec3Drag("rotation deg", t.rotation_deg, 0.5f);
+  if (t.uniform_scale) {
+    if (ImGui::DragFloat("scale", &t.scale.x, 0.01f, 1e-4f, 1e4f, "%.3f")) {
+      t.scale = glm::vec3(t.scale.x);
+      changed = true;
+    }
+  } else {
+    changed |= vec3Drag("scale", t.scale, 0.01f);
+  }
+  ImGui::TextDisabled("mesh: %s", scene.mesh.c_str());
+  return changed;
+}
+
+bool Panel::drawCameraSection(ViewerState& state) {
+  Camera& camera = state.scene.camera;
+  bool changed = false;
+  changed |= vec3Drag("position", camera.position, 0.02f);
+  changed |= vec3Drag("target", camera.target, 0.02f);
+  changed |= ImGui::SliderFloat("fov y deg", &camera.fov_y_deg, 5.0f, 120.0f, "%.1f");
+  changed |= ImGui::DragFloat("near", &camera.near_plane, 0.001f, 1e-4f, 1e4f, "%.4f");
+  changed |= ImGui::DragFloat("far", &camera.far_plane, 0.5f, 1e-3f, 1e6f, "%.1f");
+  if (ImGui::Button("Reset camera (R)")) {
+    camera = state.home_camera;
+    changed = true;
+  }
+  ImGui::TextDisabled("left drag orbits, right/middle drag pans, wheel zooms");
+  return changed;
+}
+
+bool Panel::drawLightList(ViewerState& state) {
+  bool changed = false;
+  std::vector<Light>& lights = state.scene.lights;
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    ImGui::PushID(int(i));
+    changed |= ImGui::Checkbox("##on", &lights[i].enabled);
+    ImGui::SameLine();
+    char label[160];
+    std::snprintf(label, sizeof label, "%zu  %-11s %s", i + 1, toString(lights[i].type),
+                  lights[i].name.c_str());
+    if (ImGui::Selectable(label, int(i) == state.selected_light)) state.selected_light = int(i);
+    ImGui::PopID();
+  }
+  for (LightType type : {LightType::Point, LightType::Directional, LightType::Spot}) {
+    char label[32];
+    std::snprintf(label, sizeof label, "+ %s", toString(type));
+    const bool full = countLights(state.scene, type) >= kMaxLightsPerType;
+    ImGui::BeginDisabled(full);
+    if (ImGui::Button(label)) changed |= addLight(state, type);
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+  }
+  ImGui::BeginDisabled(selectedLight(state) == nullptr);
+  if (ImGui::Button("remove selected")) {
+    removeSelectedLight(state);
+    changed = true;
+  }
+  ImGui::EndDisabled();
+  return changed;
+}
+
+bool Panel::drawLightEditor(ViewerState& state) {
+  Light* light = selectedLight(state);
+  if (light == nullptr) {
+    ImGui::TextDisabled("no light selected");
+    return false;
+  }
+  bool changed = false;
+  ImGui::Separator();
+  ImGui::Text("light %d", state.selected_light + 1);
+  char name[256];
+  std::snprintf(name, sizeof name, "%s", light->name.c_str());
+  if (ImGui::InputText("name", name, sizeof name)) {
+    light->name = name;
+    changed = true;
+  }
+  int type = static_cast<int>(light->type);
+  const char* const types[] = {"point", "directional", "spot"};
+  if (ImGui::Combo("type", &type, types, 3)) {
+    const bool done = setLightType(state, state.selected_light, static_cast<LightType>(type));
+    type_refusal_ = done ? "" : "at most 8 lights of a type";
+    changed |= done;
+    light = selectedLight(state);
+  }
+  if (!type_refusal_.empty()) ImGui::TextDisabled("%s", type_refusal_.c_str());
+  changed |= ImGui::Checkbox("enabled (Space)", &light->enabled);
+  if (light->type != LightType::Directional) {
+    changed |= vec3Drag("position", light->position, 0.05f);
+  }
+  if (light->type != LightType::Point) {
+    changed |= vec3Drag("direction", light->direction, 0.01f);
+  }
+  changed |= colour("diffuse Il", light->diffuse);
+  changed |= colour("specular Is", light->specular);
+  if (light->type != LightType::Directional) {
+    changed |= ImGui::DragFloat("c0 (U/J)", &light->attenuation.x, 0.01f, kMinAttenuationC0, 100.0f,
+                                "%.3f");
+    changed |= ImGui::DragFloat("c1 (I/K)", &light->attenuation.y, 0.005f, 0.0f, 100.0f, "%.3f");
+    changed |= ImGui::DragFloat("c2 (O/L)", &light->attenuation.z, 0.001f, 0.0f, 100.0f, "%.4f");
+  }
+  if (light->type == LightType::Spot) {
+    changed |= ImGui::SliderFloat("cut-off ([ ])", &light->cutoff_deg, kMinCutoffDeg, kMaxCutoffDeg,
+                                  "%.1f");
+    changed |=
+        ImGui::DragFloat("exponent (, .)", &light->exponent, 0.02f, 0.0f, kMaxExponent, "%.2f");
+  }
+  return changed;
+}
+
+void Panel::drawPlots(const ViewerState& state) {
+  const Light* light = selectedLight(state);
+  if (light == nullptr || light->type == LightType::Directional) return;
+  ImGui::Separator();
+  ImGui::SliderFloat("d max", &plot_max_distance_, 1.0f, 100.0f, "%.0f",
+                     ImGuiSliderFlags_Logarithmic);
+  sampleAttenuation(light->attenuation, plot_max_distance_, attenuation_samples_);
+  char overlay[96];
+  std::snprintf(overlay, sizeof overlay, "f_att(d) = 1/(%.2f + %.2f d + %.3f d^2)",
+                double(light->attenuation.x), double(light->attenuation.y),
+                double(light->attenuation.z));
+  ImGui::PlotLines("##fatt", attenuation_samples_.data(), kCurveSamples, 0, overlay, 0.0f,
+                   attenuation_samples_[0] * 1.05f, plotSize(90.0f));
+  const float to_target = glm::length(light->position - state.scene.camera.target);
+  ImGui::TextWrapped("d = 0 .. %.0f; at the camera target (d = %.2f): f_att = %.3f",
+                     double(plot_max_distance_), double(to_target),
+                     double(attenuationAt(light->attenuation, to_target)));
+  if (state.scene.lighting_model == LightingModel::ReportExact) {
+    const float eye = glm::length(light->position - state.scene.camera.position);
+    ImGui::TextWrapped(
+        "report-exact: d is the eye-light distance %.2f for every fragment: "
+        "f_att = %.3f everywhere",
+        double(eye), double(attenuationAt(light->attenuation, eye)));
+  }
+  if (light->type != LightType::Spot) return;
+  const float max_theta = std::min(90.0f, light->cutoff_deg * 1.5f + 2.0f);
+  sampleSpotFalloff(light->cutoff_deg, light->exponent, max_theta, falloff_samples_);
+  std::snprintf(overlay, sizeof overlay, "s(theta), cut-off %.1f deg, n = %.2f",
+                double(light->cutoff_deg), double(light->exponent));
+  ImGui::PlotLines("##spot", falloff_samples_.data(), kCurveSamples, 0, overlay, 0.0f, 1.05f,
+                   plotSize(90.0f));
+  ImGui::Text("theta = 0 .. %.1f deg from the spot's axis", double(max_theta));
+}
+
+void Panel::drawHelp(ViewerState& state) {
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f),
+                          ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowBgAlpha(0.92f);
+  if (!ImGui::Begin("Keys (H or F1 closes)", &state.show_help,
+                    ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse)) {
+    ImGui::End();
+    return;
+  }
+  if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
+    for (const std::vector<HelpRow>* rows : {&keyHelpRows(), &mouseHelpRows()}) {
+      for (const HelpRow& row : *rows) {
+        ImGui::TableNextRow();
+        ImGui::TableSetColumnIndex(0);
+        ImGui::TextUnformatted(row.keys.c_str());
+        ImGui::TableSetColumnIndex(1);
+        ImGui::TextUnformatted(row.what.c_str());
+      }
+    }
+    ImGui::EndTable();
+  }
+  ImGui::End();
+}
+
+}  // namespace phong

@@ -1,0 +1,49 @@
+// The ImGui panel: every scene parameter, the lights (add, remove, edit), live plots of f_att(d)
+// and s(θ) for the selected light, FPS and frame time, the last shader log, and the help
+// overlay listing the key bindings of input.h. Edits go straight into the ViewerState; the
+// caller keeps the scene valid afterwards (keepValid).
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "viewer/curves.h"
+#include "viewer/frame_stats.h"
+#include "viewer/input.h"
+#include "viewer/viewer_state.h"
+
+namespace phong {
+
+// What the panel shows but does not own.
+struct PanelInfo {
+  double frame_ms = 0.0;  // median of the last frames
+  const std::array<float, RollingFrameTimes::kCapacity>* frame_history = nullptr;
+  std::string gl_renderer;
+  std::string scene_file;
+  std::string save_path;
+  std::string shader_log;  // "" when the last build was fine
+  std::string shader_status;
+  std::string status;  // the last message of a key or action
+};
+
+class Panel {
+ public:
+  // Draws the panel window; returns what a button asked for (save, screenshot, reload).
+  Effect draw(ViewerState& state, const PanelInfo& info);
+  // The help overlay: keys and mouse, centred on the window.
+  void drawHelp(ViewerState& state);
+
+ private:
+  bool drawSceneSection(ViewerState& state);
+  bool drawCameraSection(ViewerState& state);
+  bool drawLightList(ViewerState& state);
+  bool drawLightEditor(ViewerState& state);
+  void drawPlots(const ViewerState& state);
+
+  float plot_max_distance_ = 20.0f;
+  CurveSamples attenuation_samples_{};
+  CurveSamples falloff_samples_{};
+  std::string type_refusal_;
+};
+
+}  // namespace phong

@@ -1,0 +1,167 @@
+#include "viewer/scene_edit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace phong {
+namespace {
+
+float clampFinite(float value, float lo, float hi, float fallback) {
+  if (!std::isfinite(value)) return fallback;
+  return std::clamp(value, lo, hi);
+}
+
+void clampColour(glm::vec3& colour) {
+  for (int i = 0; i < 3; ++i) colour[i] = clampFinite(colour[i], 0.0f, 1.0f, 0.0f);
+}
+
+void clampFiniteVec(glm::vec3& v) {
+  for (int i = 0; i < 3; ++i) {
+    if (!std::isfinite(v[i])) v[i] = 0.0f;
+  }
+}
+
+bool usableDirection(const glm::vec3& d) {
+  return std::isfinite(d.x) && std::isfinite(d.y) && std::isfinite(d.z) && glm::length(d) > 1e-6f;
+}
+
+void keepLightValid(Light& light) {
+  clampColour(light.diffuse);
+  clampColour(light.specular);
+  clampFiniteVec(light.position);
+  if (!usableDirection(light.direction)) light.direction = glm::vec3(0.0f, 0.0f, -1.0f);
+  glm::vec3& c = light.attenuation;
+  c.x = clampFinite(c.x, kMinAttenuationC0, 1e6f, 1.0f);
+  c.y = clampFinite(c.y, 0.0f, 1e6f, 0.0f);
+  c.z = clampFinite(c.z, 0.0f, 1e6f, 0.0f);
+  light.cutoff_deg = clampFinite(light.cutoff_deg, kMinCutoffDeg, kMaxCutoffDeg, 30.0f);
+  light.exponent = clampFinite(light.exponent, 0.0f, kMaxExponent, 1.0f);
+}
+
+// The rules of validateScene's camera check, so that a camera the panel broke goes back to one
+// that works instead of failing the save.
+bool cameraUsable(const Camera& camera) {
+  const glm::vec3 forward = camera.target - camera.position;
+  if (!usableDirection(forward) || !usableDirection(camera.up)) return false;
+  if (!std::isfinite(camera.position.x + camera.position.y + camera.position.z)) return false;
+  const float alignment = std::fabs(glm::dot(glm::normalize(forward), glm::normalize(camera.up)));
+  return alignment < 0.9999f;
+}
+
+}  // namespace
+
+glm::vec3 tiltToward(const glm::vec3& direction, const glm::vec3& toward, float angle_deg) {
+  const float length = glm::length(direction);
+  if (length <= 1e-6f) return direction;
+  const glm::vec3 d = direction / length;
+  const float cos_between = std::clamp(glm::dot(d, toward), -1.0f, 1.0f);
+  const float between = std::acos(cos_between);
+  const float step = glm::radians(angle_deg);
+  if (between <= step) return toward * length;  // land on the axis, do not wobble around it
+  glm::vec3 axis = glm::cross(d, toward);
+  if (glm::length(axis) < 1e-6f) {
+    // Pointing straight away: any perpendicular axis turns it towards `toward`.
+    const glm::vec3 helper = std::fabs(d.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+    axis = glm::cross(d, helper);
+  }
+  const glm::mat4 rotation = glm::rotate(glm::mat4(1.0f), step, glm::normalize(axis));
+  return glm::vec3(rotation * glm::vec4(d, 0.0f)) * length;
+}
+
+void keepValid(Scene& scene, const Camera& fallback_camera) {
+  clampColour(scene.ambient);
+  clampColour(scene.material.specular);
+  clampColour(scene.render.background);
+  scene.material.shininess = clampFinite(scene.material.shininess, 0.1f, 10000.0f, 32.0f);
+  for (Light& light : scene.lights) keepLightValid(light);
+
+  Transform& t = scene.transform;
+  clampFiniteVec(t.translation);
+  clampFiniteVec(t.rotation_deg);
+  for (int i = 0; i < 3; ++i) {
+    if (!std::isfinite(t.scale[i])) t.scale[i] = 1.0f;
+    if (std::fabs(t.scale[i]) < 1e-4f) t.scale[i] = t.scale[i] < 0.0f ? -1e-4f : 1e-4f;
+  }
+
+  Camera& camera = scene.camera;
+  if (!cameraUsable(camera)) {
+    camera.position = fallback_camera.position;
+    camera.target = fallback_camera.target;
+    camera.up = fallback_camera.up;
+  }
+  camera.fov_y_deg = clampFinite(camera.fov_y_deg, 1.0f, 179.0f, 45.0f);
+  camera.near_plane = clampFinite(camera.near_plane, 1e-4f, 1e6f, 0.1f);
+  if (!std::isfinite(camera.far_plane) || camera.far_plane <= camera.near_plane * 1.001f) {
+    camera.far_plane = camera.near_plane * 1000.0f;
+  }
+}
+
+Light* selectedLight(ViewerState& state) {
+  const int i = state.selected_light;
+  return i >= 0 && i < int(state.scene.lights.size()) ? &state.scene.lights[std::size_t(i)]
+                                                      : nullptr;
+}
+
+const Light* selectedLight(const ViewerState& state) {
+  return selectedLight(const_cast<ViewerState&>(state));
+}
+
+void clampSelection(ViewerState& state) {
+  const int count = int(state.scene.lights.size());
+  if (count == 0) {
+    state.selected_light = -1;
+  } else {
+    state.selected_light = std::clamp(state.selected_light, 0, count - 1);
+  }
+}
+
+bool addLight(ViewerState& state, LightType type) {
+  Scene& scene = state.scene;
+  if (countLights(scene, type) >= kMaxLightsPerType) return false;
+  Light light;
+  light.type = type;
+  light.name = std::string("new ") + toString(type) + " light";
+  // Where the camera is, a little above: the new light shows on the side of the mesh in view.
+  const Camera& camera = scene.camera;
+  const glm::vec3 up = glm::normalize(camera.up);
+  light.position = camera.position + up * 0.5f * glm::length(camera.position - camera.target);
+  const glm::vec3 aim = camera.target - light.position;
+  light.direction = glm::length(aim) > 1e-6f ? glm::normalize(aim) : glm::vec3(0, 0, -1);
+  light.diffuse = glm::vec3(0.8f);
+  scene.lights.push_back(light);
+  state.selected_light = int(scene.lights.size()) - 1;
+  state.unsaved_changes = true;
+  return true;
+}
+
+void removeSelectedLight(ViewerState& state) {
+  if (selectedLight(state) == nullptr) return;
+  state.scene.lights.erase(state.scene.lights.begin() + state.selected_light);
+  clampSelection(state);
+  state.unsaved_changes = true;
+}
+
+bool setLightType(ViewerState& state, int index, LightType type) {
+  Light& light = state.scene.lights.at(std::size_t(index));
+  if (light.type == type) return true;
+  if (countLights(state.scene, type) >= kMaxLightsPerType) return false;
+  light.type = type;
+  state.unsaved_changes = true;
+  return true;
+}
+
+std::string meshPathForSavedScene(const std::string& mesh_path, const std::string& save_path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path mesh = fs::absolute(mesh_path, ec).lexically_normal();
+  if (ec) return mesh_path;
+  const fs::path folder = fs::absolute(save_path, ec).parent_path().lexically_normal();
+  if (ec) return mesh.string();
+  const fs::path relative = mesh.lexically_relative(folder);
+  return relative.empty() ? mesh.string() : relative.string();
+}
+
+}  // namespace phong

@@ -1,0 +1,295 @@
+#include "viewer/viewer_app.h"
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+
+#include "app/cli.h"
+#include "render/gl.h"
+#include "render/renderer.h"
+#include "scene/scene_json.h"
+#include "util/error.h"
+#include "util/paths.h"
+#include "viewer/frame_capture.h"
+#include "viewer/gizmos.h"
+#include "viewer/imgui_layer.h"
+#include "viewer/scene_edit.h"
+
+namespace phong {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// User + system time of every thread of the process: on a shared machine, wall-clock frame
+// times follow the other load; CPU time per frame much less so.
+double processCpuMs() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const auto ms = [](const timeval& t) { return double(t.tv_sec) * 1e3 + double(t.tv_usec) / 1e3; };
+  return ms(usage.ru_utime) + ms(usage.ru_stime);
+}
+
+double msBetween(Clock::time_point from, Clock::time_point to) {
+  return std::chrono::duration<double, std::milli>(to - from).count();
+}
+
+std::string windowTitle(const std::string& opened_path, bool changed) {
+  return "phong-demo \xE2\x80\x94 " + opened_path + (changed ? " *" : "");
+}
+
+std::string clockTime() {
+  const std::time_t now = std::time(nullptr);
+  char text[16];
+  std::strftime(text, sizeof text, "%H:%M:%S", std::localtime(&now));
+  return text;
+}
+
+}  // namespace
+
+ViewerApp::ViewerApp(const ViewOptions& options, const std::string& opened_path, Scene scene,
+                     const ModelData& model)
+    : options_(options),
+      opened_path_(opened_path),
+      save_path_(options.save_to.empty() ? defaultSavePath(opened_path) : options.save_to),
+      window_(WindowConfig{windowTitle(opened_path, false), options.width, options.height,
+                           options.vsync && options.benchmark_frames == 0}),
+      shader_watch_(shaderDirectory()) {
+  renderer_ = std::make_unique<Renderer>(shaderDirectory());
+  renderer_->setModel(model);
+  gizmos_ = std::make_unique<GizmoRenderer>(shaderDirectory());
+  imgui_ = std::make_unique<ImGuiLayer>(window_.handle());
+
+  state_.scene = std::move(scene);
+  state_.home_camera = state_.scene.camera;
+  clampSelection(state_);
+  if (options_.benchmark_frames > 0) state_.show_panel = true;
+
+  panel_info_.gl_renderer = glRendererName() + " | " + glVersionName();
+  panel_info_.scene_file = opened_path_;
+  panel_info_.save_path = save_path_;
+  panel_info_.shader_status = shader_watch_.active()
+                                  ? "watching " + shader_watch_.folder() + " for saved files"
+                                  : shader_watch_.error();
+  events_.reserve(256);
+}
+
+ViewerApp::~ViewerApp() = default;
+
+int ViewerApp::run() {
+  std::vector<double> benchmark_ms;
+  benchmark_ms.reserve(std::size_t(options_.benchmark_frames));
+  Clock::time_point previous = Clock::now();
+  const double cpu_start_ms = processCpuMs();
+  while (!quit_ && !window_.shouldClose()) {
+    window_.pollEvents();
+    processEvents();
+    if (quit_) break;
+    if (shader_watch_.poll()) reloadShaders("saved on disk");
+
+    const PixelSize framebuffer = window_.framebufferSize();
+    if (framebuffer.empty()) {
+      // Minimised: nothing to draw into, and an aspect of w/0. Sleep until something happens.
+      window_.waitEvents(0.1);
+      previous = Clock::now();
+      continue;
+    }
+    last_framebuffer_ = framebuffer;
+    drawFrame(framebuffer);
+
+    const Clock::time_point now = Clock::now();
+    const double frame_ms = msBetween(previous, now);
+    previous = now;
+    frame_times_.add(frame_ms);
+    panel_info_.frame_ms = frame_times_.medianMs();
+    panel_info_.frame_history = &frame_times_.ordered();
+    updateTitle();
+    if (options_.benchmark_frames > 0) {
+      benchmark_ms.push_back(frame_ms);
+      if (int(benchmark_ms.size()) == options_.benchmark_frames) {
+        printBenchmark(benchmark_ms, framebuffer, processCpuMs() - cpu_start_ms);
+        break;
+      }
+    }
+  }
+  return kExitOk;
+}
+
+void ViewerApp::processEvents() {
+  window_.takeEvents(events_);
+  const bool ui_keys = imgui_->wantsKeyboard();
+  const bool ui_mouse = imgui_->wantsMouse();
+  const float window_height = float(window_.windowSize().height);
+  for (const InputEvent& event : events_) {
+    if (const auto* key = std::get_if<KeyEvent>(&event)) {
+      if (ui_keys) continue;  // typing into a panel field
+      const CommandResult result = handleKey(*key, state_);
+      if (!result.message.empty()) panel_info_.status = result.message;
+      perform(result.effect);
+    } else if (const auto* button = std::get_if<MouseButtonEvent>(&event)) {
+      mouse_.onButton(*button, ui_mouse);
+    } else if (const auto* cursor = std::get_if<CursorEvent>(&event)) {
+      if (mouse_.onCursor(*cursor, state_.scene.camera, window_height)) {
+        state_.unsaved_changes = true;
+      }
+    } else if (const auto* scroll = std::get_if<ScrollEvent>(&event)) {
+      if (mouse_.onScroll(*scroll, state_.scene.camera, ui_mouse)) state_.unsaved_changes = true;
+    }
+    if (quit_) return;
+  }
+}
+
+void ViewerApp::perform(Effect effect) {
+  switch (effect) {
+    case Effect::None:
+      break;
+    case Effect::SaveScene:
+      saveScene();
+      break;
+    case Effect::Screenshot:
+      saveScreenshot();
+      break;
+    case Effect::WindowScreenshot:
+      window_screenshot_pending_ = true;
+      break;
+    case Effect::ReloadShaders:
+      reloadShaders("F5");
+      break;
+    case Effect::Quit:
+      quit_ = true;
+      break;
+  }
+}
+
+void ViewerApp::reloadShaders(const char* why) {
+  const Clock::time_point start = Clock::now();
+  std::string errors = renderer_->reloadShaders();
+  const std::string gizmo_error = gizmos_->reload();
+  if (!gizmo_error.empty()) errors += (errors.empty() ? "" : "\n") + gizmo_error;
+  const double ms = msBetween(start, Clock::now());
+  char timing[96];
+  std::snprintf(timing, sizeof timing, " (%s, %.0f ms, %s)", why, ms, clockTime().c_str());
+  panel_info_.shader_log = errors;
+  if (errors.empty()) {
+    panel_info_.shader_status = std::string("shaders reloaded") + timing;
+    std::fprintf(stderr, "phong-demo: shaders reloaded%s\n", timing);
+  } else {
+    panel_info_.shader_status =
+        std::string("shader error: the last good program keeps running") + timing;
+    // Compiler style, one line each, so that editors can jump to the line.
+    std::fprintf(stderr, "%s\n", errors.c_str());
+  }
+}
+
+void ViewerApp::drawFrame(const PixelSize& framebuffer) {
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  try {
+    renderer_->draw(state_.scene, framebuffer.width, framebuffer.height);
+  } catch (const Error& error) {
+    // Only a variant built for the first time can fail here (M while phong.frag is broken):
+    // go back to the model whose program exists.
+    std::fprintf(stderr, "%s\n", error.what());
+    panel_info_.shader_log = error.what();
+    panel_info_.status = "this lighting model's program does not build: see Shaders";
+    state_.scene.lighting_model = state_.scene.lighting_model == LightingModel::Corrected
+                                      ? LightingModel::ReportExact
+                                      : LightingModel::Corrected;
+  }
+  if (state_.show_gizmos) {
+    gizmos_->draw(state_.scene, state_.selected_light, framebuffer.width, framebuffer.height);
+  }
+  imgui_->beginFrame();
+  Effect panel_effect = Effect::None;
+  if (state_.show_panel) panel_effect = panel_.draw(state_, panel_info_);
+  if (state_.show_help) panel_.drawHelp(state_);
+  imgui_->endFrame();
+  keepValid(state_.scene, state_.home_camera);
+  clampSelection(state_);
+  if (window_screenshot_pending_) {
+    window_screenshot_pending_ = false;
+    saveWindowScreenshot(framebuffer);
+  }
+  window_.swapBuffers();
+  if (const GLenum error = glGetError(); error != GL_NO_ERROR) {
+    char text[64];
+    std::snprintf(text, sizeof text, "GL error 0x%04x in a frame", error);
+    report(text);
+  }
+  perform(panel_effect);
+}
+
+void ViewerApp::saveScene() {
+  Scene saved = state_.scene;
+  saved.mesh = meshPathForSavedScene(saved.mesh_path, save_path_);
+  try {
+    validateScene(saved, save_path_);
+    phong::saveScene(saved, save_path_);
+    state_.unsaved_changes = false;
+    report("scene saved to " + save_path_);
+  } catch (const Error& error) {
+    report(std::string("not saved: ") + error.what());
+  }
+}
+
+void ViewerApp::saveScreenshot() {
+  // The size now, even when the resize has not been drawn yet; minimised: the last one drawn.
+  const PixelSize current = window_.framebufferSize();
+  const PixelSize size = current.empty() ? last_framebuffer_ : current;
+  if (size.empty()) {
+    report("no screenshot: the window has no size yet");
+    return;
+  }
+  const std::string path = options_.screenshot_to.empty()
+                               ? nextNumberedPath(".", "phong-demo", &screenshot_number_)
+                               : options_.screenshot_to;
+  try {
+    const ImageRGBA8 image =
+        captureSceneOffscreen(*renderer_, state_.scene, size.width, size.height);
+    writePngAtomic(image, path);
+    report("3-D view " + std::to_string(size.width) + "x" + std::to_string(size.height) +
+           " written to " + path);
+  } catch (const Error& error) {
+    report(std::string("no screenshot: ") + error.what());
+  }
+}
+
+void ViewerApp::saveWindowScreenshot(const PixelSize& framebuffer) {
+  const std::string path =
+      options_.window_screenshot_to.empty()
+          ? nextNumberedPath(".", "phong-demo-window", &window_screenshot_number_)
+          : options_.window_screenshot_to;
+  try {
+    writePngAtomic(captureWindow(framebuffer.width, framebuffer.height), path);
+    report("window written to " + path);
+  } catch (const Error& error) {
+    report(std::string("no window screenshot: ") + error.what());
+  }
+}
+
+void ViewerApp::report(const std::string& message) {
+  panel_info_.status = message;
+  std::fprintf(stderr, "phong-demo: %s\n", message.c_str());
+}
+
+void ViewerApp::updateTitle() {
+  if (state_.unsaved_changes == title_shows_changes_) return;
+  title_shows_changes_ = state_.unsaved_changes;
+  window_.setTitle(windowTitle(opened_path_, title_shows_changes_));
+}
+
+void ViewerApp::printBenchmark(const std::vector<double>& frame_ms, const PixelSize& framebuffer,
+                               double cpu_ms) const {
+  const BenchmarkSummary s = summarizeFrameTimes(frame_ms);
+  std::printf("benchmark: %zu frames at %dx%d (framebuffer), panel %s, vsync off, %s\n", s.frames,
+              framebuffer.width, framebuffer.height, state_.show_panel ? "open" : "hidden",
+              panel_info_.gl_renderer.c_str());
+  std::printf("frame time: median %.2f ms, 95th percentile %.2f ms, mean %.2f ms\n", s.median_ms,
+              s.p95_ms, s.mean_ms);
+  std::printf("FPS: %.0f (1000 / median), %.0f (frames / total time)\n", s.fps_median, s.fps_mean);
+  std::printf("CPU: %.2f ms per frame, all threads (llvmpipe renders on the CPU)\n",
+              s.frames > 0 ? cpu_ms / double(s.frames) : 0.0);
+  std::fflush(stdout);
+}
+
+}  // namespace phong

@@ -1,0 +1,72 @@
+// The viewer's frame loop: events → input mapping → scene; shader watch → reload; then each
+// frame the one Renderer into the window's framebuffer, the gizmos, the ImGui panel, swap.
+// Owns the window and everything that lives in its GL context, in that order of destruction.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "assets/model_data.h"
+#include "platform/glfw_window.h"
+#include "viewer/camera_control.h"
+#include "viewer/frame_stats.h"
+#include "viewer/input.h"
+#include "viewer/panel.h"
+#include "viewer/shader_watch.h"
+#include "viewer/viewer_options.h"
+#include "viewer/viewer_state.h"
+
+namespace phong {
+
+class Renderer;
+class GizmoRenderer;
+class ImGuiLayer;
+
+class ViewerApp {
+ public:
+  // Opens the window and builds the GL side; throws phong::Error (no display, bad shaders).
+  ViewerApp(const ViewOptions& options, const std::string& opened_path, Scene scene,
+            const ModelData& model);
+  ~ViewerApp();
+
+  // Runs until Esc or the window closes (or the benchmark's frames are done); the exit code.
+  int run();
+
+ private:
+  void processEvents();
+  void perform(Effect effect);
+  void reloadShaders(const char* why);
+  void drawFrame(const PixelSize& framebuffer);
+  void saveScene();
+  void saveScreenshot();
+  void saveWindowScreenshot(const PixelSize& framebuffer);
+  void report(const std::string& message);  // status line + stderr
+  void updateTitle();
+  void printBenchmark(const std::vector<double>& frame_ms, const PixelSize& framebuffer,
+                      double cpu_ms) const;
+
+  ViewOptions options_;
+  std::string opened_path_;
+  std::string save_path_;
+  GlfwWindow window_;  // first member: destroyed last, after every GL object
+  std::unique_ptr<Renderer> renderer_;
+  std::unique_ptr<GizmoRenderer> gizmos_;
+  std::unique_ptr<ImGuiLayer> imgui_;
+  ShaderWatch shader_watch_;
+
+  ViewerState state_;
+  MouseCameraControl mouse_;
+  Panel panel_;
+  PanelInfo panel_info_;
+  RollingFrameTimes frame_times_;
+  std::vector<InputEvent> events_;
+  bool quit_ = false;
+  bool window_screenshot_pending_ = false;
+  bool title_shows_changes_ = false;
+  int screenshot_number_ = 1;
+  int window_screenshot_number_ = 1;
+  PixelSize last_framebuffer_;  // the last non-empty size: F12 while minimised still works
+};
+
+}  // namespace phong

@@ -1,0 +1,33 @@
+// `phong-demo view` options, and where saved scenes and screenshots go by default.
+#pragma once
+
+#include <string>
+
+namespace phong {
+
+class ArgumentList;
+
+struct ViewOptions {
+  std::string input;                 // scene (.json) or model (.gltf/.glb); empty: default scene
+  std::string save_to;               // Ctrl+S; empty: defaultSavePath(input)
+  std::string screenshot_to;         // F12; empty: a numbered file in the current folder
+  std::string window_screenshot_to;  // F11; empty: a numbered file in the current folder
+  int width = 1280, height = 720;    // window size at start, screen coordinates
+  int benchmark_frames = 0;          // > 0: render that many frames, print timings, exit
+  bool vsync = true;
+  bool help = false;
+};
+
+extern const char kViewHelp[];
+
+// Throws UsageError on bad options.
+ViewOptions parseViewOptions(ArgumentList& args);
+
+// "<folder>/<name>.saved.json" beside the opened scene or model: never the opened file itself.
+std::string defaultSavePath(const std::string& opened_path);
+
+// "<folder>/<prefix>-NNNN.png" with the first number from `*counter` on that names no file yet;
+// advances the counter past it.
+std::string nextNumberedPath(const std::string& folder, const std::string& prefix, int* counter);
+
+}  // namespace phong

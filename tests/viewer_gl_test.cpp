@@ -1,0 +1,107 @@
+// The viewer's GL parts on an OSMesa context (no window): a thousand shader reloads leak no
+// programs and raise no GL errors, the gizmo shaders build with the shared preamble and draw, and
+// the F12 path (offscreen framebuffer) gives the same pixels as the headless renderer.
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "app/headless.h"
+#include "assets/gltf_loader.h"
+#include "assets/image_diff.h"
+#include "platform/osmesa_context.h"
+#include "render/gl.h"
+#include "render/read_pixels.h"
+#include "render/renderer.h"
+#include "scene/scene_json.h"
+#include "util/paths.h"
+#include "viewer/frame_capture.h"
+#include "viewer/gizmos.h"
+
+namespace phong {
+namespace {
+
+// Resident memory in kB, from /proc/self/status.
+long residentKb() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while (status >> key) {
+    if (key == "VmRSS:") {
+      long kb = 0;
+      status >> kb;
+      return kb;
+    }
+    status.ignore(1 << 12, '\n');
+  }
+  return -1;
+}
+
+TEST(ViewerGl, AThousandReloadsLeakNothing) {
+  OsMesaContext context(64, 64);
+  Renderer renderer(shaderDirectory());
+  GizmoRenderer gizmos(shaderDirectory());
+  renderer.program(LightingModel::ReportExact);  // both variants are rebuilt on each reload
+  long rss_after_warm_up = 0;
+  for (int i = 0; i < 1000; ++i) {
+    const GLuint old_corrected = renderer.program(LightingModel::Corrected);
+    const GLuint old_report = renderer.program(LightingModel::ReportExact);
+    ASSERT_EQ(renderer.reloadShaders(), "") << "reload " << i;
+    ASSERT_EQ(gizmos.reload(), "") << "reload " << i;
+    // The replaced programs are gone: one owner each, deleted once. (A driver may hand the
+    // freed name to the new program; only a name no longer in use must be no program.)
+    for (GLuint old : {old_corrected, old_report}) {
+      if (old != renderer.program(LightingModel::Corrected) &&
+          old != renderer.program(LightingModel::ReportExact)) {
+        ASSERT_FALSE(glIsProgram(old)) << "reload " << i;
+      }
+    }
+    ASSERT_EQ(glGetError(), GLenum(GL_NO_ERROR)) << "reload " << i;
+    if (i == 99) rss_after_warm_up = residentKb();
+  }
+  const long growth_kb = residentKb() - rss_after_warm_up;
+  // 900 reloads of three programs: a leak of even one program per reload would be megabytes.
+  EXPECT_LT(growth_kb, 4 * 1024) << "resident memory grew by " << growth_kb << " kB";
+}
+
+TEST(ViewerGl, GizmosDrawOverTheSceneWithoutGlErrors) {
+  const int width = 160, height = 120;
+  OsMesaContext context(width, height);
+  GizmoRenderer gizmos(shaderDirectory());
+  Scene scene = loadScene(defaultScenePath());
+  glClearColor(0, 0, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  gizmos.draw(scene, 0, width, height);
+  glFinish();
+  const ImageRGBA8 image = readPixels(width, height);
+  ASSERT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  int lit = 0;
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) lit += image.pixel(x, y)[0] + image.pixel(x, y)[1] > 0;
+  }
+  EXPECT_GT(lit, 20) << "no gizmo lines drawn";
+  gizmos.draw(scene, 0, 0, 0);  // a minimised window: nothing, no error
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+TEST(ViewerGl, OffscreenScreenshotEqualsTheHeadlessRender) {
+  Scene scene = loadScene(defaultScenePath());
+  scene.render.width = 200;
+  scene.render.height = 150;
+  ImageRGBA8 expected;
+  {
+    // Gone, with its context, before the next context exists.
+    HeadlessRenderer headless(scene.render.width, scene.render.height);
+    expected = headless.render(scene);
+  }
+
+  OsMesaContext context(32, 32);  // smaller than the shot: the framebuffer sets the size
+  Renderer renderer(shaderDirectory());
+  renderer.setModel(loadGltf(scene.mesh_path));
+  const ImageRGBA8 actual =
+      captureSceneOffscreen(renderer, scene, scene.render.width, scene.render.height);
+  const ImageDiff diff = compareImages(expected, actual, 3);
+  EXPECT_TRUE(diff.passes(0.1)) << formatDiffText(diff, 3);
+}
+
+}  // namespace
+}  // namespace phong

@@ -1,0 +1,156 @@
+#!/usr/bin/python3
+"""Hot reload of the shaders, end to end: the viewer under Xvfb on a copy of shaders/.
+
+Edits phong.frag as editors save (write a temporary file, rename it over the shader) and checks:
+
+- a broken edit is reported on stderr as `shaders/phong.frag:LINE: message` with the line of the
+  edit, within a second, and the last good program keeps running: the F12 screenshot still
+  equals the one taken before the edit;
+- a valid edit (the colours inverted) replaces the program: the screenshot changes;
+- restoring the file brings the first picture back; a broken gizmo.frag is reported as well;
+- Esc still ends the program with exit code 0.
+
+usage: viewer_hot_reload_test.py PHONG_DEMO_EXE SOURCE_DIR
+"""
+
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from viewer_test_support import (Viewer, Xvfb, check, require_tools, run_test,  # noqa: E402
+                                 take_file)
+
+MAX_REPORT_S = 1.0  # the issue asks for half a second; the slack is for a loaded CI machine
+
+
+def save_like_an_editor(path, text):
+    temporary = os.path.join(os.path.dirname(path), "." + os.path.basename(path) + ".swp-new")
+    with open(temporary, "w") as f:
+        f.write(text)
+    os.replace(temporary, path)
+    return time.monotonic()
+
+
+def broken_version(source):
+    """phong.frag with an undeclared name used inside main(): (text, the 1-based line of it)."""
+    lines = source.split("\n")
+    for i, line in enumerate(lines):
+        if re.match(r"\s*void\s+main\s*\(\s*\)\s*\{", line):
+            lines.insert(i + 1, "  float broken = undeclared_on_purpose;")
+            return "\n".join(lines), i + 2
+    check(False, "phong.frag has no `void main() {` line")
+
+
+def inverted_version(source):
+    """phong.frag whose output is 1 - colour: a valid edit that shows."""
+    output = re.search(r"\bout\s+vec4\s+(\w+)\s*;", source)
+    check(output is not None, "phong.frag declares no `out vec4` colour")
+    name = output.group(1)
+    renamed = re.sub(r"\bvoid\s+main\s*\(\s*\)", "void phongMain()", source, count=1)
+    return renamed + (f"\nvoid main() {{\n  phongMain();\n"
+                      f"  {name} = vec4(vec3(1.0) - {name}.rgb, 1.0);\n}}\n")
+
+
+def same_picture(exe, expected, actual):
+    result = subprocess.run([exe, "compare", expected, actual], capture_output=True, text=True,
+                            timeout=60)
+    check(result.returncode in (0, 1), f"compare failed: {result.stderr}")
+    return result.returncode == 0, result.stdout
+
+
+def main():
+    exe, source_dir = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
+    require_tools()
+    work = tempfile.mkdtemp(prefix="phong_viewer_reload_")
+    data = os.path.join(work, "data")
+    os.makedirs(data)
+    shutil.copytree(os.path.join(source_dir, "shaders"), os.path.join(data, "shaders"))
+    os.symlink(os.path.join(source_dir, "assets"), os.path.join(data, "assets"))
+    scene_path = os.path.join(work, "scene.json")
+    with open(os.path.join(source_dir, "assets", "scenes", "default.json")) as f:
+        scene = json.load(f)
+    scene["mesh"] = os.path.join(source_dir, "assets", "models", "cube.gltf")
+    with open(scene_path, "w") as f:
+        json.dump(scene, f)
+    frag = os.path.join(data, "shaders", "phong.frag")
+    gizmo_frag = os.path.join(data, "shaders", "gizmo.frag")
+    with open(frag) as f:
+        good_source = f.read()
+    with open(gizmo_frag) as f:
+        good_gizmo = f.read()
+    shot_path = os.path.join(work, "shot.png")
+
+    xvfb = Xvfb()
+    viewer = None
+    try:
+        viewer = Viewer(exe, [scene_path, "--screenshot-to", shot_path, "--width", "320",
+                              "--height", "240"], xvfb, {"PHONG_DEMO_DATA_DIR": data})
+        viewer.wait_for_window()
+        viewer.keys("F12")
+        good = take_file(shot_path, 30, viewer)
+
+        # A broken edit: reported with its line, the old program keeps drawing.
+        broken, line = broken_version(good_source)
+        saved_at = save_like_an_editor(frag, broken)
+        pattern = re.compile(r"^shaders/phong\.frag:(\d+): ")
+        stamp, report = viewer.wait_for_line(pattern.match, timeout=10, since=saved_at)
+        check(int(pattern.match(report).group(1)) == line,
+              f"the error names line {pattern.match(report).group(1)}, the edit is on line "
+              f"{line}: {report}")
+        latency = stamp - saved_at
+        check(latency < MAX_REPORT_S, f"the error came {latency:.2f} s after the save")
+        print(f"broken edit reported after {latency * 1000:.0f} ms: {report}")
+        viewer.keys("F12")
+        same, text = same_picture(exe, good, take_file(shot_path, 30, viewer))
+        check(same, f"after a broken edit the picture changed (the old program must stay):\n{text}")
+        # M asks for the report-exact program, built on first use: from the broken file it
+        # cannot build; the viewer says so and stays on the corrected one.
+        pressed_at = time.monotonic()
+        viewer.keys("m")
+        viewer.wait_for_line(pattern.match, timeout=10, since=pressed_at)
+        viewer.keys("F12")
+        same, text = same_picture(exe, good, take_file(shot_path, 30, viewer))
+        check(same, f"M with a broken phong.frag changed the picture:\n{text}")
+
+        # A valid edit replaces the program.
+        saved_at = save_like_an_editor(frag, inverted_version(good_source))
+        stamp, _ = viewer.wait_for_line(lambda l: "shaders reloaded" in l, 10, saved_at)
+        print(f"valid edit reloaded after {(stamp - saved_at) * 1000:.0f} ms")
+        viewer.keys("F12")
+        same, _ = same_picture(exe, good, take_file(shot_path, 30, viewer))
+        check(not same, "after a valid edit (inverted colours) the picture did not change")
+
+        # Back to the original: the first picture again.
+        saved_at = save_like_an_editor(frag, good_source)
+        viewer.wait_for_line(lambda l: "shaders reloaded" in l, 10, saved_at)
+        viewer.keys("F12")
+        same, text = same_picture(exe, good, take_file(shot_path, 30, viewer))
+        check(same, f"after restoring phong.frag the picture is not the first one:\n{text}")
+
+        # The gizmo shaders reload with the others.
+        saved_at = save_like_an_editor(gizmo_frag, good_gizmo + "\nnot glsl at all;\n")
+        viewer.wait_for_line(re.compile(r"^shaders/gizmo\.frag:\d+: ").match, 10, saved_at)
+        saved_at = save_like_an_editor(gizmo_frag, good_gizmo)
+        viewer.wait_for_line(lambda l: "shaders reloaded" in l, 10, saved_at)
+
+        viewer.keys("Escape")
+        code = viewer.wait_exit()
+        check(code == 0, f"Esc ended the viewer with exit code {code}:\n{viewer.stderr_text()}")
+    except Exception:
+        print(f"artefacts kept in {work}", file=sys.stderr)
+        raise
+    finally:
+        if viewer is not None:
+            viewer.kill()
+        xvfb.stop()
+    shutil.rmtree(work, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    run_test(main)

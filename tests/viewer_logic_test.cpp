@@ -1,0 +1,242 @@
+// The viewer's other pure parts, without a window or GL: camera orbit / pan / zoom, the plotted
+// curves, frame statistics, options and default paths, scene clamping, the shader-folder watch.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "app/cli.h"
+#include "scene/scene_json.h"
+#include "viewer/camera_control.h"
+#include "viewer/curves.h"
+#include "viewer/frame_stats.h"
+#include "viewer/scene_edit.h"
+#include "viewer/shader_watch.h"
+#include "viewer/viewer_options.h"
+
+namespace fs = std::filesystem;
+
+namespace phong {
+namespace {
+
+float distanceToTarget(const Camera& c) { return glm::length(c.position - c.target); }
+
+TEST(CameraControl, OrbitKeepsTheDistanceAndStopsShortOfTheUpAxis) {
+  Camera camera;
+  camera.position = {0, 0, 6};
+  orbitCamera(camera, 90.0f, 0.0f);  // a positive yaw moves the camera to its right (+X)
+  EXPECT_NEAR(camera.position.x, 6.0f, 1e-4f);
+  EXPECT_NEAR(distanceToTarget(camera), 6.0f, 1e-4f);
+  orbitCamera(camera, 0.0f, 500.0f);  // far past the pole
+  EXPECT_NEAR(distanceToTarget(camera), 6.0f, 1e-4f);
+  const float from_up =
+      glm::degrees(std::acos(glm::dot(glm::normalize(camera.position), camera.up)));
+  EXPECT_NEAR(from_up, 1.0f, 1e-2f);
+  Scene scene;
+  scene.mesh = "m.gltf";
+  scene.camera = camera;
+  EXPECT_NO_THROW(validateScene(scene, "orbited"));
+}
+
+TEST(CameraControl, PanMovesPositionAndTargetTogether) {
+  Camera camera;
+  const glm::vec3 offset = camera.position - camera.target;
+  panCamera(camera, 100.0f, 0.0f, 720.0f);  // drag right: the camera goes left
+  EXPECT_LT(camera.target.x, 0.0f);
+  EXPECT_EQ(camera.position - camera.target, offset);
+  // The point under the cursor follows it: 720 px of drag is the view's height at the target.
+  Camera tall;
+  panCamera(tall, 0.0f, 720.0f, 720.0f);
+  EXPECT_NEAR(tall.target.y, 2.0f * 6.0f * std::tan(glm::radians(22.5f)), 1e-4f);
+}
+
+TEST(CameraControl, ZoomIsAFactorPerStepAndStaysInsideTheClipRange) {
+  Camera camera;
+  zoomCamera(camera, 1.0f);
+  EXPECT_NEAR(distanceToTarget(camera), 6.0f * kZoomFactorPerStep, 1e-5f);
+  zoomCamera(camera, 1000.0f);
+  EXPECT_GT(distanceToTarget(camera), camera.near_plane);
+  zoomCamera(camera, -1000.0f);
+  EXPECT_LT(distanceToTarget(camera), camera.far_plane);
+}
+
+TEST(CameraControl, MouseDragOrbitsUnlessItStartedOverTheUi) {
+  Camera camera;
+  MouseCameraControl mouse;
+  mouse.onCursor({100, 100}, camera, 720.0f);
+  mouse.onButton({MouseButton::Left, true, 0}, /*ui_wants_mouse=*/true);
+  EXPECT_FALSE(mouse.onCursor({150, 100}, camera, 720.0f));
+  mouse.onButton({MouseButton::Left, false, 0}, false);
+  mouse.onButton({MouseButton::Left, true, 0}, false);
+  EXPECT_TRUE(mouse.onCursor({200, 100}, camera, 720.0f));
+  EXPECT_NEAR(distanceToTarget(camera), 6.0f, 1e-4f);
+  EXPECT_LT(camera.position.x, 0.0f);  // dragging right turns the scene right: camera goes left
+  mouse.onButton({MouseButton::Left, false, 0}, false);
+  EXPECT_FALSE(mouse.onCursor({300, 100}, camera, 720.0f));
+  EXPECT_TRUE(mouse.onScroll({0, 1}, camera, false));
+  EXPECT_FALSE(mouse.onScroll({0, 1}, camera, true));
+}
+
+TEST(Curves, AttenuationAndSpotFalloffFollowTheEquations) {
+  const glm::vec3 c(1.0f, 0.3f, 0.0f);  // the report's C
+  CurveSamples samples;
+  sampleAttenuation(c, 10.0f, samples);
+  EXPECT_FLOAT_EQ(samples.front(), 1.0f);
+  EXPECT_FLOAT_EQ(samples.back(), 1.0f / 4.0f);
+  EXPECT_FLOAT_EQ(attenuationAt({1, 0, 1}, 2.0f), 0.2f);
+  EXPECT_FLOAT_EQ(spotFalloffAt(0.0f, 18.0f, 0.5f), 1.0f);
+  EXPECT_EQ(spotFalloffAt(18.0f, 18.0f, 0.5f), 0.0f);
+  EXPECT_EQ(spotFalloffAt(40.0f, 18.0f, 0.5f), 0.0f);
+  const float cos_cut = std::cos(glm::radians(18.0f));
+  EXPECT_NEAR(spotFalloffAt(9.0f, 18.0f, 2.0f),
+              std::pow((std::cos(glm::radians(9.0f)) - cos_cut) / (1 - cos_cut), 2.0f), 1e-6f);
+  sampleSpotFalloff(18.0f, 1.0f, 27.0f, samples);
+  EXPECT_FLOAT_EQ(samples.front(), 1.0f);
+  EXPECT_EQ(samples.back(), 0.0f);
+}
+
+TEST(FrameStats, MedianAndPercentileByNearestRank) {
+  std::vector<double> ms;
+  for (int i = 1; i <= 100; ++i) ms.push_back(double(i));
+  const BenchmarkSummary s = summarizeFrameTimes(ms);
+  EXPECT_EQ(s.median_ms, 50.0);
+  EXPECT_EQ(s.p95_ms, 95.0);
+  EXPECT_DOUBLE_EQ(s.mean_ms, 50.5);
+  EXPECT_DOUBLE_EQ(s.fps_median, 20.0);
+  EXPECT_EQ(summarizeFrameTimes({}).frames, 0u);
+  RollingFrameTimes rolling;
+  for (int i = 0; i < 500; ++i) rolling.add(i < 400 ? 100.0 : 5.0);
+  EXPECT_EQ(rolling.medianMs(), 5.0);  // only the last 120 count
+  EXPECT_EQ(rolling.ordered().back(), 5.0f);
+}
+
+ViewOptions parse(std::vector<std::string> args) {
+  ArgumentList list("view", std::move(args));
+  return parseViewOptions(list);
+}
+
+TEST(ViewOptions, ParsesEveryOption) {
+  const ViewOptions o =
+      parse({"scene.json", "--save-to", "out.json", "--screenshot-to", "a.png", "--width", "640",
+             "--height", "480", "--benchmark-frames", "50", "--no-vsync"});
+  EXPECT_EQ(o.input, "scene.json");
+  EXPECT_EQ(o.save_to, "out.json");
+  EXPECT_EQ(o.screenshot_to, "a.png");
+  EXPECT_EQ(o.width, 640);
+  EXPECT_EQ(o.height, 480);
+  EXPECT_EQ(o.benchmark_frames, 50);
+  EXPECT_FALSE(o.vsync);
+  EXPECT_EQ(parse({}).width, 1280);
+  EXPECT_EQ(parse({}).height, 720);
+  EXPECT_THROW(parse({"--bogus"}), UsageError);
+  EXPECT_THROW(parse({"a.json", "b.json"}), UsageError);
+  EXPECT_THROW(parse({"--width", "0"}), UsageError);
+  EXPECT_THROW(parse({"--benchmark-frames"}), UsageError);
+}
+
+TEST(ViewOptions, DefaultPathsNeverTheOpenedFile) {
+  EXPECT_EQ(defaultSavePath("/data/scenes/report.json"), "/data/scenes/report.saved.json");
+  EXPECT_EQ(defaultSavePath("models/cube.gltf"), "models/cube.saved.json");
+  EXPECT_EQ(defaultSavePath("x.saved.json"), "x.saved.saved.json");
+  const fs::path folder = fs::temp_directory_path() / "phong_viewer_numbered";
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  int counter = 1;
+  std::ofstream(folder / "shot-0001.png") << "taken";
+  EXPECT_EQ(nextNumberedPath(folder.string(), "shot", &counter),
+            (folder / "shot-0002.png").string());
+  EXPECT_EQ(nextNumberedPath(folder.string(), "shot", &counter),
+            (folder / "shot-0003.png").string());
+  fs::remove_all(folder);
+}
+
+TEST(SceneEdit, SavedMeshPathIsRelativeToTheSavedFile) {
+  EXPECT_EQ(meshPathForSavedScene("/a/models/cube.gltf", "/a/scenes/s.json"),
+            "../models/cube.gltf");
+  EXPECT_EQ(meshPathForSavedScene("/a/cube.glb", "/a/s.json"), "cube.glb");
+}
+
+TEST(SceneEdit, KeepValidRepairsWhatThePanelCanBreak) {
+  Scene scene;
+  scene.mesh = "m.gltf";
+  Light spot;
+  spot.type = LightType::Spot;
+  spot.diffuse = {2, -1, 0.5f};
+  spot.attenuation = {0, -1, NAN};
+  spot.cutoff_deg = 120;
+  spot.exponent = -3;
+  spot.direction = {0, 0, 0};
+  scene.lights = {spot};
+  scene.ambient = {1.5f, 0, 0};
+  scene.material.shininess = 0;
+  scene.camera.target = scene.camera.position;
+  scene.camera.far_plane = 0.01f;
+  keepValid(scene, Camera{});
+  EXPECT_NO_THROW(validateScene(scene, "repaired"));
+  EXPECT_EQ(scene.lights[0].diffuse, glm::vec3(1, 0, 0.5f));
+  EXPECT_EQ(scene.lights[0].cutoff_deg, 90.0f);
+  EXPECT_EQ(scene.camera.target, Camera{}.target);
+}
+
+TEST(SceneEdit, AddAndRemoveLightsRespectTheLimitPerType) {
+  ViewerState state;
+  state.scene.mesh = "m.gltf";
+  for (int i = 0; i < kMaxLightsPerType; ++i) EXPECT_TRUE(addLight(state, LightType::Spot));
+  EXPECT_FALSE(addLight(state, LightType::Spot));
+  EXPECT_EQ(state.selected_light, kMaxLightsPerType - 1);
+  EXPECT_TRUE(addLight(state, LightType::Point));
+  EXPECT_FALSE(setLightType(state, kMaxLightsPerType, LightType::Spot));
+  EXPECT_NO_THROW(validateScene(state.scene, "added"));
+  removeSelectedLight(state);
+  EXPECT_EQ(int(state.scene.lights.size()), kMaxLightsPerType);
+  EXPECT_EQ(state.selected_light, kMaxLightsPerType - 1);
+}
+
+TEST(ShaderWatch, NamesItFollows) {
+  EXPECT_TRUE(isShaderFileName("phong.frag"));
+  EXPECT_TRUE(isShaderFileName("gizmo.vert"));
+  EXPECT_TRUE(isShaderFileName("common.glsl"));
+  EXPECT_FALSE(isShaderFileName(".phong.frag.swp"));
+  EXPECT_FALSE(isShaderFileName("phong.frag~"));
+  EXPECT_FALSE(isShaderFileName("4913"));
+}
+
+// An editor's save: write a hidden temporary file, rename it over the shader. One reload, after
+// the debounce, well within the half second.
+TEST(ShaderWatch, RenameOverTheFileTriggersOneReloadAfterTheDebounce) {
+  using namespace std::chrono;
+  const fs::path folder = fs::temp_directory_path() / "phong_viewer_watch";
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  std::ofstream(folder / "phong.frag") << "void main() {}\n";
+  ShaderWatch watch(folder.string(), milliseconds(100));
+  ASSERT_TRUE(watch.active()) << watch.error();
+  EXPECT_FALSE(watch.poll());
+
+  const auto saved = steady_clock::now();
+  std::ofstream(folder / ".phong.frag.tmp") << "void main() { }\n";
+  fs::rename(folder / ".phong.frag.tmp", folder / "phong.frag");
+  int reloads = 0;
+  auto first = steady_clock::time_point{};
+  while (steady_clock::now() - saved < milliseconds(600)) {
+    if (watch.poll()) {
+      if (reloads++ == 0) first = steady_clock::now();
+    }
+    std::this_thread::sleep_for(milliseconds(5));
+  }
+  EXPECT_EQ(reloads, 1);
+  EXPECT_GE(first - saved, milliseconds(100));
+  EXPECT_LT(first - saved, milliseconds(500));
+
+  std::ofstream(folder / "notes.txt") << "not a shader";
+  std::this_thread::sleep_for(milliseconds(150));
+  EXPECT_FALSE(watch.poll());
+  fs::remove_all(folder);
+}
+
+}  // namespace
+}  // namespace phong
