@@ -4,8 +4,8 @@
 //
 // Lights arrive in world space, as the scene file writes them; the view matrix brings points in with
 // w = 1 and directions with w = 0, as the course does. The C++ side prepends `#version 330 core`,
-// `#define MAX_POINT_LIGHTS`, `MAX_DIRECTIONAL_LIGHTS`, `MAX_SPOT_LIGHTS`, `REPORT_EXACT` and
-// `#line 1`.
+// `#define MAX_POINT_LIGHTS`, `MAX_DIRECTIONAL_LIGHTS`, `MAX_SPOT_LIGHTS`, `REPORT_EXACT`,
+// `FIXED_LIGHT_COUNTS` (with `POINT_LIGHT_COUNT`... when 1) and `#line 1`.
 
 in vec3 vPositionEye;
 in vec3 vNormalEye;
@@ -44,9 +44,18 @@ uniform mat4 view;
 uniform PointLight pointLights[MAX_POINT_LIGHTS];
 uniform DirectionalLight directionalLights[MAX_DIRECTIONAL_LIGHTS];
 uniform SpotLight spotLights[MAX_SPOT_LIGHTS];
+#if FIXED_LIGHT_COUNTS
+// The viewer compiles the scene's light counts in: the light loop then unrolls and every light's
+// uniforms are read at constant indices, about twice as fast per pixel on llvmpipe, for a longer
+// first compile (which is why one-frame `render` keeps the counts as uniforms).
+const int pointLightCount = POINT_LIGHT_COUNT;
+const int directionalLightCount = DIRECTIONAL_LIGHT_COUNT;
+const int spotLightCount = SPOT_LIGHT_COUNT;
+#else
 uniform int pointLightCount;
 uniform int directionalLightCount;
 uniform int spotLightCount;
+#endif
 
 uniform vec3 ambient;        // I_a
 uniform vec3 Ks;             // specular reflectance
@@ -143,17 +152,32 @@ vec3 phongTerm(Incidence light, vec3 N, vec3 V, vec3 Kd) {
   return color;
 }
 
+// f_att · s · (the Phong terms) of one light.
+vec3 contribution(Incidence light, vec3 N, vec3 V, vec3 Kd) {
+  return light.weight > 0.0 ? light.weight * phongTerm(light, N, V, Kd) : vec3(0.0);
+}
+
 vec3 shade(vec3 P, vec3 N, vec3 Kd, vec3 Ke) {
   vec3 V = normalize(-P);
   vec3 color = vec3(0.0);
   if (useAmbient) color += ambient * Kd;  // Ia·Ka with Ka = Kd
   if (useEmissive) color += Ke;
+#if FIXED_LIGHT_COUNTS
+  // Constant bounds: each loop unrolls, each light is read at a constant index.
+  for (int i = 0; i < POINT_LIGHT_COUNT; ++i) {
+    color += contribution(fromPoint(pointLights[i], P), N, V, Kd);
+  }
+  for (int i = 0; i < DIRECTIONAL_LIGHT_COUNT; ++i) {
+    color += contribution(fromDirectional(directionalLights[i]), N, V, Kd);
+  }
+  for (int i = 0; i < SPOT_LIGHT_COUNT; ++i) {
+    color += contribution(fromSpot(spotLights[i], P), N, V, Kd);
+  }
+#else
   // One loop, one copy of the Phong terms: llvmpipe's JIT time grows with every inlined copy.
   int lightCount = pointLightCount + directionalLightCount + spotLightCount;
-  for (int i = 0; i < lightCount; ++i) {
-    Incidence light = incidence(i, P);
-    if (light.weight > 0.0) color += light.weight * phongTerm(light, N, V, Kd);
-  }
+  for (int i = 0; i < lightCount; ++i) color += contribution(incidence(i, P), N, V, Kd);
+#endif
   return clamp(color, 0.0, 1.0);
 }
 

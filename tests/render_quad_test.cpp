@@ -200,12 +200,12 @@ std::vector<QuadCase> quadCases() {
 
 class QuadRenderTest : public test::WithHeadlessGl<::testing::TestWithParam<QuadCase>, 160, 120> {};
 
-TEST_P(QuadRenderTest, MatchesCpuReferenceAtInteriorPixels) {
-  const QuadCase& c = GetParam();
+// Draws case `c` with `renderer` and compares every interior pixel with the CPU reference.
+void expectMatchesReference(Renderer& renderer, const QuadCase& c) {
   const ModelData quad =
       test::makeQuadModel(c.base_color_factor, c.emissive_factor, c.double_sided);
-  renderer().setModel(quad);
-  renderer().draw(c.scene, c.scene.render.width, c.scene.render.height);
+  renderer.setModel(quad);
+  renderer.draw(c.scene, c.scene.render.width, c.scene.render.height);
   const ImageRGBA8 actual = readPixels(c.scene.render.width, c.scene.render.height);
   ASSERT_NO_THROW(checkGlError("after a frame"));
 
@@ -217,6 +217,15 @@ TEST_P(QuadRenderTest, MatchesCpuReferenceAtInteriorPixels) {
       << agreement.compared - agreement.within << " of " << agreement.compared
       << " interior pixels differ by more than " << kTolerance << "/255; worst " << agreement.worst
       << " at (" << agreement.worst_x << ", " << agreement.worst_y << ")";
+}
+
+TEST_P(QuadRenderTest, MatchesCpuReferenceAtInteriorPixels) {
+  expectMatchesReference(renderer(), GetParam());
+}
+
+// The viewer's programs, with the light counts compiled in, obey the same equations.
+TEST_P(QuadRenderTest, MatchesCpuReferenceWithCompiledInLightCounts) {
+  expectMatchesReference(compiledInRenderer(), GetParam());
 }
 
 // A single-sided face seen from behind is culled (glTF's rule): the frame is the background.

@@ -67,8 +67,14 @@ TEST_F(ShaderTest, EveryProgramInShadersBuildsForBothLightingModels) {
     fragment.replace_extension(".frag");
     ASSERT_TRUE(fs::exists(fragment)) << entry.path() << " has no .frag";
     for (LightingModel model : {LightingModel::Corrected, LightingModel::ReportExact}) {
-      EXPECT_NO_THROW(buildProgram({entry.path().string(), fragment.string()}, model))
-          << entry.path();
+      ShaderVariant compiled_in(model);
+      compiled_in.point_lights = kMaxLightsPerType;
+      compiled_in.directional_lights = 0;
+      compiled_in.spot_lights = 2;
+      for (const ShaderVariant& variant : {ShaderVariant(model), compiled_in}) {
+        EXPECT_NO_THROW(buildProgram({entry.path().string(), fragment.string()}, variant))
+            << entry.path();
+      }
     }
     ++programs;
   }

@@ -1,5 +1,7 @@
 #include "render/renderer.h"
 
+#include <algorithm>
+
 #include <glm/gtc/type_ptr.hpp>
 
 #include "render/gpu_model.h"
@@ -7,8 +9,9 @@
 
 namespace phong {
 
-Renderer::Renderer(const std::string& shader_dir) : files_(phongShaderFiles(shader_dir)) {
-  variant(LightingModel::Corrected);
+Renderer::Renderer(const std::string& shader_dir, LightCounts counts)
+    : files_(phongShaderFiles(shader_dir)), counts_(counts) {
+  variant(variantFor(Scene{}));  // a broken shader fails here, not at the first frame
 }
 
 Renderer::~Renderer() = default;
@@ -18,23 +21,45 @@ void Renderer::setModel(const ModelData& model) {
   checkGlError("uploading the model");
 }
 
-Renderer::Variant& Renderer::variant(LightingModel model) {
-  auto it = variants_.find(model);
+ShaderVariant Renderer::variantFor(const Scene& scene) const {
+  ShaderVariant key(scene.lighting_model);
+  if (counts_ == LightCounts::CompiledIn) {
+    // validateScene caps each type at kMaxLightsPerType; so does setScene.
+    const auto count = [&](LightType type) {
+      return std::min(countLights(scene, type), kMaxLightsPerType);
+    };
+    key.point_lights = count(LightType::Point);
+    key.directional_lights = count(LightType::Directional);
+    key.spot_lights = count(LightType::Spot);
+  }
+  return key;
+}
+
+Renderer::Variant& Renderer::variant(const ShaderVariant& key) {
+  auto it = variants_.find(key);
   if (it == variants_.end()) {
     Variant built;
-    built.program = buildProgram(files_, model);
+    built.program = buildProgram(files_, key);
     built.uniforms = PhongUniforms::lookUp(built.program.get());
-    it = variants_.emplace(model, std::move(built)).first;
+    it = variants_.emplace(key, std::move(built)).first;
   }
   return it->second;
 }
 
-GLuint Renderer::program(LightingModel model) { return variant(model).program.get(); }
+GLuint Renderer::program(const Scene& scene) { return variant(variantFor(scene)).program.get(); }
 
-const PhongUniforms& Renderer::uniforms(LightingModel model) { return variant(model).uniforms; }
+GLuint Renderer::program(LightingModel model) {
+  Scene scene;
+  scene.lighting_model = model;
+  return program(scene);
+}
+
+const PhongUniforms& Renderer::uniforms(const Scene& scene) {
+  return variant(variantFor(scene)).uniforms;
+}
 
 std::string Renderer::reloadShaders() {
-  std::map<LightingModel, Variant> rebuilt;
+  std::map<ShaderVariant, Variant> rebuilt;
   try {
     for (const auto& entry : variants_) {
       Variant v;
@@ -59,7 +84,7 @@ void Renderer::draw(const Scene& scene, int width, int height) {
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   if (!model_) return;
 
-  const Variant& v = variant(scene.lighting_model);
+  const Variant& v = variant(variantFor(scene));
   glUseProgram(v.program.get());
   const glm::mat4 model_matrix = scene.transform.matrix();
   v.uniforms.setScene(scene, model_matrix, float(width) / float(height));

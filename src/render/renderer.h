@@ -16,12 +16,18 @@ namespace phong {
 
 class GpuModel;
 
+// How the program learns the scene's light counts (see ShaderVariant).
+enum class LightCounts {
+  Uniform,     // one program for every scene: the shortest first frame (`render`)
+  CompiledIn,  // one program per count: faster per pixel (the viewer's many frames)
+};
+
 class Renderer {
  public:
   // Compiles shaders/phong.{vert,frag} from `shader_dir` (the corrected variant). Needs a current
   // GL 3.3 core context with loadGlFunctions() done. Throws phong::Error on a compile or link
   // error.
-  explicit Renderer(const std::string& shader_dir);
+  explicit Renderer(const std::string& shader_dir, LightCounts counts = LightCounts::Uniform);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
@@ -35,10 +41,12 @@ class Renderer {
   // all stay in use and the error ("shaders/phong.frag:LINE: message") is returned; on success "".
   std::string reloadShaders();
 
-  // The program for a lighting model, built on first use (REPORT_EXACT is a compile-time switch:
-  // one shader with both paths costs llvmpipe twice the JIT time of a frame).
-  GLuint program(LightingModel model);
-  const PhongUniforms& uniforms(LightingModel model);
+  // The program that draws `scene`, built on first use: the lighting model is a compile-time
+  // switch (one shader with both paths costs llvmpipe twice the JIT time of a frame), and so are
+  // the light counts under LightCounts::CompiledIn.
+  GLuint program(const Scene& scene);
+  GLuint program(LightingModel model);  // for a scene with no lights
+  const PhongUniforms& uniforms(const Scene& scene);
   const ShaderFiles& shaderFiles() const { return files_; }
 
  private:
@@ -46,10 +54,12 @@ class Renderer {
     GlProgram program;
     PhongUniforms uniforms;
   };
-  Variant& variant(LightingModel model);
+  ShaderVariant variantFor(const Scene& scene) const;
+  Variant& variant(const ShaderVariant& key);
 
   ShaderFiles files_;
-  std::map<LightingModel, Variant> variants_;
+  LightCounts counts_;
+  std::map<ShaderVariant, Variant> variants_;
   std::unique_ptr<GpuModel> model_;
 };
 

@@ -3,6 +3,7 @@
 #include <fstream>
 #include <regex>
 #include <sstream>
+#include <tuple>
 
 #include "util/error.h"
 
@@ -57,8 +58,8 @@ std::string infoLog(GLuint object, bool is_program) {
   throw Error(displayName(path), log.empty() ? "does not compile" : log.substr(0, newline));
 }
 
-GlShader compileStage(GLenum stage, const std::string& path, LightingModel model) {
-  const std::string source = shaderPreamble(model) + readText(path);
+GlShader compileStage(GLenum stage, const std::string& path, const ShaderVariant& variant) {
+  const std::string source = shaderPreamble(variant) + readText(path);
   GlShader shader(glCreateShader(stage));
   const char* text = source.c_str();
   glShaderSource(shader.get(), 1, &text, nullptr);
@@ -75,27 +76,32 @@ ShaderFiles phongShaderFiles(const std::string& shader_dir) {
   return {shader_dir + "/phong.vert", shader_dir + "/phong.frag"};
 }
 
-std::string shaderPreamble(LightingModel model) {
-  const std::string count = std::to_string(kMaxLightsPerType);
-  return "#version 330 core\n"
-         "#define MAX_POINT_LIGHTS " +
-         count +
-         "\n"
-         "#define MAX_DIRECTIONAL_LIGHTS " +
-         count +
-         "\n"
-         "#define MAX_SPOT_LIGHTS " +
-         count +
-         "\n"
-         "#define REPORT_EXACT " +
-         (model == LightingModel::ReportExact ? "1" : "0") +
-         "\n"
-         "#line 1\n";
+bool ShaderVariant::operator<(const ShaderVariant& other) const {
+  return std::tie(lighting_model, point_lights, directional_lights, spot_lights) <
+         std::tie(other.lighting_model, other.point_lights, other.directional_lights,
+                  other.spot_lights);
 }
 
-GlProgram buildProgram(const ShaderFiles& files, LightingModel model) {
-  const GlShader vertex = compileStage(GL_VERTEX_SHADER, files.vertex_path, model);
-  const GlShader fragment = compileStage(GL_FRAGMENT_SHADER, files.fragment_path, model);
+std::string shaderPreamble(const ShaderVariant& variant) {
+  const std::string max = std::to_string(kMaxLightsPerType);
+  std::string text = "#version 330 core\n";
+  text += "#define MAX_POINT_LIGHTS " + max + "\n";
+  text += "#define MAX_DIRECTIONAL_LIGHTS " + max + "\n";
+  text += "#define MAX_SPOT_LIGHTS " + max + "\n";
+  text += std::string("#define REPORT_EXACT ") +
+          (variant.lighting_model == LightingModel::ReportExact ? "1" : "0") + "\n";
+  text += std::string("#define FIXED_LIGHT_COUNTS ") + (variant.fixedCounts() ? "1" : "0") + "\n";
+  if (variant.fixedCounts()) {
+    text += "#define POINT_LIGHT_COUNT " + std::to_string(variant.point_lights) + "\n";
+    text += "#define DIRECTIONAL_LIGHT_COUNT " + std::to_string(variant.directional_lights) + "\n";
+    text += "#define SPOT_LIGHT_COUNT " + std::to_string(variant.spot_lights) + "\n";
+  }
+  return text + "#line 1\n";
+}
+
+GlProgram buildProgram(const ShaderFiles& files, const ShaderVariant& variant) {
+  const GlShader vertex = compileStage(GL_VERTEX_SHADER, files.vertex_path, variant);
+  const GlShader fragment = compileStage(GL_FRAGMENT_SHADER, files.fragment_path, variant);
   GlProgram program(glCreateProgram());
   glAttachShader(program.get(), vertex.get());
   glAttachShader(program.get(), fragment.get());

@@ -18,12 +18,24 @@ struct ShaderFiles {
 
 ShaderFiles phongShaderFiles(const std::string& shader_dir);
 
-// The text prepended to every stage: version, light counts, REPORT_EXACT 0 or 1.
-std::string shaderPreamble(LightingModel model);
+// What the C++ side compiles into a program through #defines.
+struct ShaderVariant {
+  LightingModel lighting_model = LightingModel::Corrected;  // REPORT_EXACT 0 or 1
+  // -1: the counts are uniforms (one program for any scene, the shortest compile). Otherwise the
+  // scene's counts, compiled in (FIXED_LIGHT_COUNTS): faster per pixel, one program per count.
+  int point_lights = -1, directional_lights = -1, spot_lights = -1;
+
+  ShaderVariant(LightingModel model = LightingModel::Corrected) : lighting_model(model) {}
+  bool fixedCounts() const { return point_lights >= 0; }
+  bool operator<(const ShaderVariant& other) const;
+};
+
+// The text prepended to every stage: version, MAX_*_LIGHTS, REPORT_EXACT, light counts.
+std::string shaderPreamble(const ShaderVariant& variant);
 
 // Compiles and links. On failure throws phong::Error whose file is "<shaders/phong.frag>:LINE"
 // (the first error line of the driver's log) and whose message is the driver's message.
-GlProgram buildProgram(const ShaderFiles& files, LightingModel model);
+GlProgram buildProgram(const ShaderFiles& files, const ShaderVariant& variant);
 
 // The names of the active uniforms of a linked program (arrays as "name[0]"). Used by tests to
 // check that the C++ side sets every uniform the shader declares.

@@ -56,7 +56,8 @@ ViewerApp::ViewerApp(const ViewOptions& options, const std::string& opened_path,
       window_(WindowConfig{windowTitle(opened_path, false), options.width, options.height,
                            options.vsync && options.benchmark_frames == 0}),
       shader_watch_(shaderDirectory()) {
-  renderer_ = std::make_unique<Renderer>(shaderDirectory());
+  // Many frames of one scene: the light counts compiled in make each frame about twice as fast.
+  renderer_ = std::make_unique<Renderer>(shaderDirectory(), LightCounts::CompiledIn);
   renderer_->setModel(model);
   gizmos_ = std::make_unique<GizmoRenderer>(shaderDirectory());
   imgui_ = std::make_unique<ImGuiLayer>(window_.handle());

@@ -16,17 +16,23 @@ class WithHeadlessGl : public TestBase {
   static void SetUpTestSuite() {
     gl().context = std::make_unique<OsMesaContext>(Width, Height);
     gl().renderer = std::make_unique<Renderer>(shaderDirectory());
+    gl().compiled_in = std::make_unique<Renderer>(shaderDirectory(), LightCounts::CompiledIn);
   }
   static void TearDownTestSuite() {
     gl().renderer.reset();  // GL objects go before their context
+    gl().compiled_in.reset();
     gl().context.reset();
   }
+  // As `render` draws: light counts in uniforms.
   static Renderer& renderer() { return *gl().renderer; }
+  // As the viewer draws: light counts compiled into the program.
+  static Renderer& compiledInRenderer() { return *gl().compiled_in; }
 
  private:
   struct Shared {
     std::unique_ptr<OsMesaContext> context;
     std::unique_ptr<Renderer> renderer;
+    std::unique_ptr<Renderer> compiled_in;
   };
   static Shared& gl() {
     static Shared shared;
