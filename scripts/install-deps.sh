@@ -10,7 +10,7 @@ packages=(
   libglfw3-dev libglm-dev libosmesa6-dev libtinygltf-dev libstb-dev nlohmann-json3-dev zlib1g-dev
   libimgui-dev libgtest-dev libbenchmark-dev
   # tests: a display for the viewer's window tests, real X key events, GL for GLX
-  xvfb xauth xdotool libgl1-mesa-dri x11-utils
+  xvfb xauth xdotool libgl1 libglx-mesa0 libgl1-mesa-dri x11-utils python3
   # formatting checks
   clang-format
 )
@@ -35,4 +35,5 @@ fi
 echo "install-deps: installing ${missing[*]}" >&2
 export DEBIAN_FRONTEND=noninteractive
 "${as_root[@]}" apt-get update -qq
-"${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+# With recommends, as the packages were tested (xvfb recommends the fonts it starts with).
+"${as_root[@]}" apt-get install -y -qq "${missing[@]}" >/dev/null
