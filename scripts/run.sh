@@ -9,10 +9,15 @@ scripts/install-deps.sh
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DPHONG_BUILD_TESTS=OFF >/dev/null
 cmake --build "$build_dir" -j"$(nproc)" --target phong-demo
 
-if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
+# GLFW here is built for X11: a display is a DISPLAY whose server answers (xdpyinfo asks it).
+if [ -n "${DISPLAY:-}" ] && xdpyinfo >/dev/null 2>&1; then
   exec "$build_dir/phong-demo" view "$@"
 fi
 mkdir -p out
-echo "phong-demo: no display found (DISPLAY is not set); rendering the default scene headless." >&2
+if [ -n "${DISPLAY:-}" ]; then
+  echo "phong-demo: the display '$DISPLAY' does not answer; rendering the default scene headless." >&2
+else
+  echo "phong-demo: no display found (DISPLAY is not set); rendering the default scene headless." >&2
+fi
 "$build_dir/phong-demo" render assets/scenes/default.json -o out/default.png "$@"
 echo "phong-demo: wrote $(pwd)/out/default.png" >&2

@@ -12,6 +12,7 @@ set_target_properties(phong_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # --- scene + assets + CPU reference: no GL -------------------------------------------------------
 add_library(phong_core STATIC
   util/paths.cpp
+  util/text.cpp
   scene/scene.cpp
   scene/scene_json.cpp
   scene/scene_validate.cpp

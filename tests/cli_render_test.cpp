@@ -159,6 +159,43 @@ TEST_F(RenderCli, SeveralInputsGoToOutDirWhichIsMadeIfMissing) {
   EXPECT_EQ(names, (std::vector<std::string>{"default.png", "report.png"}));
 }
 
+TEST_F(RenderCli, TwoInputsOfOneNameAreRefused) {
+  fs::create_directories(path("a"));
+  fs::create_directories(path("b"));
+  std::ofstream(path("a/x.json")) << R"({"mesh": ")" + kModels + R"(/cube.gltf"})";
+  std::ofstream(path("b/x.json")) << R"({"mesh": ")" + kModels + R"(/cube.gltf"})";
+  const auto r =
+      runProcess({kExe, "render", path("a/x.json"), path("b/x.json"), "--out-dir", path("out")});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("would both write " + path("out") + "/x.png"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(path("out")));
+}
+
+TEST_F(RenderCli, SeveralInputsAreAllOrNothing) {
+  // The second output cannot be written: the first must not be left behind either.
+  fs::create_directories(path("out/report.png"));
+  expectOneLineError(
+      runProcess({kExe, "render", kScenes + "/default.json", kScenes + "/report.json", "--out-dir",
+                  path("out"), "--width", "16", "--height", "16"}),
+      path("out") + "/report.png: cannot write: is a folder");
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(path("out"))) names.push_back(e.path().filename());
+  EXPECT_EQ(names, std::vector<std::string>{"report.png"});  // the folder, nothing else
+}
+
+TEST_F(RenderCli, FailedWriteLeavesNoTemporaryAndKeepsTheOldFile) {
+  // A file-size limit makes the PNG write itself fail half-way (EFBIG), as a full disk would;
+  // SIGXFSZ is ignored so that the write returns an error instead of killing the process.
+  std::ofstream(path("out.png")) << "previous frame";
+  const std::string command = "trap '' XFSZ; ulimit -f 1; exec " + kExe + " render " + kScenes +
+                              "/default.json -o " + path("out.png") + " --width 64 --height 64";
+  expectOneLineError(runProcess({"/bin/sh", "-c", command}),
+                     path("out.png") + ": cannot write: File too large");
+  std::ifstream in(path("out.png"));
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(in)), {}), "previous frame");
+  EXPECT_EQ(entries(), std::vector<std::string>{"out.png"});
+}
+
 TEST_F(RenderCli, BadSceneIsOneLineNamingFileAndFieldAndWritesNothing) {
   const std::string scene = write("bad.json", R"({"mesh": ")" + kModels + R"(/cube.gltf",
     "lights": [{"type": "spot", "cutoff_deg": 120}]})");

@@ -53,8 +53,9 @@ TEST(SceneParse, LightDefaultsPerType) {
 }
 
 TEST(SceneParse, ScaleIsNumberOrVector) {
-  EXPECT_EQ(parse(R"({"mesh": "m", "transform": {"scale": 2}})").transform.scale, glm::vec3(2));
-  const Scene s = parse(R"({"mesh": "m", "transform": {"scale": [1, 2, 3]}})");
+  EXPECT_EQ(parse(R"({"mesh": "m.gltf", "transform": {"scale": 2}})").transform.scale,
+            glm::vec3(2));
+  const Scene s = parse(R"({"mesh": "m.gltf", "transform": {"scale": [1, 2, 3]}})");
   EXPECT_EQ(s.transform.scale, glm::vec3(1, 2, 3));
   EXPECT_FALSE(s.transform.uniform_scale);
 }
@@ -89,78 +90,101 @@ const ErrorCase kErrorCases[] = {
     {"NotJson", R"({"mesh": )", "invalid JSON"},
     {"NotAnObject", R"([1, 2])", "top level: must be an object"},
     {"MissingMesh", R"({})", "mesh: is required"},
-    {"UnknownTopLevelKey", R"({"mesh": "m", "ambiant": [0, 0, 0]})", "ambiant: unknown key"},
-    {"UnknownLightKey", R"({"mesh": "m", "lights": [{"type": "point", "colour": [1, 1, 1]}]})",
+    {"UnknownTopLevelKey", R"({"mesh": "m.gltf", "ambiant": [0, 0, 0]})", "ambiant: unknown key"},
+    {"UnknownLightKey", R"({"mesh": "m.gltf", "lights": [{"type": "point", "colour": [1, 1, 1]}]})",
      "lights[0].colour: unknown key"},
-    {"SpotKeyOnPoint", R"({"mesh": "m", "lights": [{"type": "point", "cutoff_deg": 10}]})",
+    {"SpotKeyOnPoint", R"({"mesh": "m.gltf", "lights": [{"type": "point", "cutoff_deg": 10}]})",
      "lights[0].cutoff_deg: unknown key"},
     {"PositionOnDirectional",
-     R"({"mesh": "m", "lights": [{"type": "directional", "position": [0, 0, 1]}]})",
+     R"({"mesh": "m.gltf", "lights": [{"type": "directional", "position": [0, 0, 1]}]})",
      "lights[0].position: unknown key"},
-    {"MissingLightType", R"({"mesh": "m", "lights": [{"diffuse": [1, 1, 1]}]})",
+    {"MissingLightType", R"({"mesh": "m.gltf", "lights": [{"diffuse": [1, 1, 1]}]})",
      "lights[0].type: is required"},
-    {"BadLightType", R"({"mesh": "m", "lights": [{"type": "area"}]})",
+    {"BadLightType", R"({"mesh": "m.gltf", "lights": [{"type": "area"}]})",
      "lights[0].type: must be point, directional or spot"},
-    {"WrongTypeString", R"({"mesh": "m", "ambient": "grey"})", "ambient: must be an array of 3"},
-    {"WrongTypeBool", R"({"mesh": "m", "lights": [{"type": "point", "enabled": 1}]})",
+    {"WrongTypeString", R"({"mesh": "m.gltf", "ambient": "grey"})",
+     "ambient: must be an array of 3"},
+    {"WrongTypeBool", R"({"mesh": "m.gltf", "lights": [{"type": "point", "enabled": 1}]})",
      "lights[0].enabled: must be true or false"},
-    {"BoolAsNumber", R"({"mesh": "m", "material": {"shininess": true}})",
+    {"BoolAsNumber", R"({"mesh": "m.gltf", "material": {"shininess": true}})",
      "material.shininess: must be a number"},
     {"MeshNotString", R"({"mesh": 3})", "mesh: must be a string"},
-    {"VectorTooShort", R"({"mesh": "m", "camera": {"position": [0, 0]}})",
+    {"VectorTooShort", R"({"mesh": "m.gltf", "camera": {"position": [0, 0]}})",
      "camera.position: must be an array of 3 numbers"},
-    {"VectorTooLong", R"({"mesh": "m", "lights": [{"type": "point", "diffuse": [1, 1, 1, 1]}]})",
+    {"VectorTooLong",
+     R"({"mesh": "m.gltf", "lights": [{"type": "point", "diffuse": [1, 1, 1, 1]}]})",
      "lights[0].diffuse: must be an array of 3 numbers"},
-    {"VectorElementType", R"({"mesh": "m", "ambient": [0, "a", 0]})",
+    {"VectorElementType", R"({"mesh": "m.gltf", "ambient": [0, "a", 0]})",
      "ambient[1]: must be a number"},
     {"ZeroDirection",
-     R"({"mesh": "m", "lights": [{"type": "directional", "direction": [0, 0, 0]}]})",
+     R"({"mesh": "m.gltf", "lights": [{"type": "directional", "direction": [0, 0, 0]}]})",
      "lights[0].direction: must not be the zero vector"},
     {"ZeroSpotAxis",
-     R"({"mesh": "m", "lights": [{"type": "point"}, {"type": "spot", "direction": [0, 0, 0]}]})",
+     R"({"mesh": "m.gltf", "lights": [{"type": "point"}, {"type": "spot", "direction": [0, 0, 0]}]})",
      "lights[1].direction: must not be the zero vector"},
-    {"AttenuationZero", R"({"mesh": "m", "lights": [{"type": "point", "attenuation": [0, 0, 0]}]})",
+    {"AttenuationZero",
+     R"({"mesh": "m.gltf", "lights": [{"type": "point", "attenuation": [0, 0, 0]}]})",
      "lights[0].attenuation: must have c0 > 0"},
     {"AttenuationNegative",
-     R"({"mesh": "m", "lights": [{"type": "point", "attenuation": [1, -0.1, 0]}]})",
+     R"({"mesh": "m.gltf", "lights": [{"type": "point", "attenuation": [1, -0.1, 0]}]})",
      "lights[0].attenuation: must have c0 > 0"},
-    {"CutoffZero", R"({"mesh": "m", "lights": [{"type": "point"}, {"type": "point"},
+    {"CutoffZero", R"({"mesh": "m.gltf", "lights": [{"type": "point"}, {"type": "point"},
        {"type": "spot", "cutoff_deg": 0}]})",
      "lights[2].cutoff_deg: must be in (0, 90]"},
-    {"CutoffTooWide", R"({"mesh": "m", "lights": [{"type": "spot", "cutoff_deg": 95}]})",
+    {"CutoffTooWide", R"({"mesh": "m.gltf", "lights": [{"type": "spot", "cutoff_deg": 95}]})",
      "lights[0].cutoff_deg: must be in (0, 90]"},
-    {"NegativeExponent", R"({"mesh": "m", "lights": [{"type": "spot", "exponent": -1}]})",
+    {"NegativeExponent", R"({"mesh": "m.gltf", "lights": [{"type": "spot", "exponent": -1}]})",
      "lights[0].exponent: must be in [0, 1000]"},
-    {"ColourAboveOne", R"({"mesh": "m", "lights": [{"type": "point", "diffuse": [2, 0, 0]}]})",
+    {"ColourAboveOne", R"({"mesh": "m.gltf", "lights": [{"type": "point", "diffuse": [2, 0, 0]}]})",
      "lights[0].diffuse: each channel must be in [0, 1]"},
-    {"CameraOnTarget", R"({"mesh": "m", "camera": {"position": [1, 1, 1], "target": [1, 1, 1]}})",
+    {"CameraOnTarget",
+     R"({"mesh": "m.gltf", "camera": {"position": [1, 1, 1], "target": [1, 1, 1]}})",
      "camera: position and target must differ"},
-    {"CameraUpAlongView", R"({"mesh": "m", "camera": {"position": [0, 5, 0], "up": [0, 1, 0]}})",
+    {"CameraUpAlongView",
+     R"({"mesh": "m.gltf", "camera": {"position": [0, 5, 0], "up": [0, 1, 0]}})",
      "camera.up: must not be parallel"},
-    {"FovTooWide", R"({"mesh": "m", "camera": {"fov_y_deg": 180}})",
+    {"FovTooWide", R"({"mesh": "m.gltf", "camera": {"fov_y_deg": 180}})",
      "camera.fov_y_deg: must be in (0, 180)"},
-    {"NearZero", R"({"mesh": "m", "camera": {"near": 0}})", "camera.near: must be > 0"},
-    {"FarBeforeNear", R"({"mesh": "m", "camera": {"near": 10, "far": 5}})",
+    {"NearZero", R"({"mesh": "m.gltf", "camera": {"near": 0}})", "camera.near: must be >= 1e-6"},
+    {"CameraFarAway", R"({"mesh": "m.gltf", "camera": {"position": [3e38, 3e38, 3e38]}})",
+     "camera.position: must be within +-1e6"},
+    {"ScaleOverflows", R"({"mesh": "m.gltf", "transform": {"scale": 3e38}})",
+     "transform.scale: must be within +-1e6"},
+    {"DepthRangeAbsurd", R"({"mesh": "m.gltf", "camera": {"near": 1e-30, "far": 3e38}})",
+     "camera.near: must be >= 1e-6"},
+    {"FarBeyondRange", R"({"mesh": "m.gltf", "camera": {"far": 1e7}})",
+     "camera.far: must be <= 1e6"},
+    {"LightFarAway",
+     R"({"mesh": "m.gltf", "lights": [{"type": "point", "position": [1e30, 0, 0]}]})",
+     "lights[0].position: must be within +-1e6"},
+    {"FarBeforeNear", R"({"mesh": "m.gltf", "camera": {"near": 10, "far": 5}})",
      "camera.far: must be greater than near"},
-    {"ZeroScale", R"({"mesh": "m", "transform": {"scale": [1, 0, 1]}})",
+    {"ZeroScale", R"({"mesh": "m.gltf", "transform": {"scale": [1, 0, 1]}})",
      "transform.scale: must not be zero"},
-    {"ScaleWrongType", R"({"mesh": "m", "transform": {"scale": "big"}})",
+    {"ScaleWrongType", R"({"mesh": "m.gltf", "transform": {"scale": "big"}})",
      "transform.scale: must be a number or an array of 3 numbers"},
-    {"WidthZero", R"({"mesh": "m", "render": {"width": 0}})",
+    {"WidthZero", R"({"mesh": "m.gltf", "render": {"width": 0}})",
      "render.width: must be in [1, 16384]"},
-    {"HeightHuge", R"({"mesh": "m", "render": {"height": 100000}})",
+    {"HeightHuge", R"({"mesh": "m.gltf", "render": {"height": 100000}})",
      "render.height: must be in [1, 16384]"},
-    {"WidthNotInteger", R"({"mesh": "m", "render": {"width": 640.5}})",
+    {"WidthNotInteger", R"({"mesh": "m.gltf", "render": {"width": 640.5}})",
      "render.width: must be an integer"},
-    {"ShininessZero", R"({"mesh": "m", "material": {"shininess": 0}})",
+    {"ShininessZero", R"({"mesh": "m.gltf", "material": {"shininess": 0}})",
      "material.shininess: must be in (0, 10000]"},
-    {"TooManyPointLights", R"({"mesh": "m", "lights": [{"type": "point"}, {"type": "point"},
+    {"TooManyPointLights", R"({"mesh": "m.gltf", "lights": [{"type": "point"}, {"type": "point"},
        {"type": "point"}, {"type": "point"}, {"type": "point"}, {"type": "point"},
        {"type": "point"}, {"type": "point"}, {"type": "point"}]})",
      "lights: at most 8 point lights"},
-    {"BadLightingModel", R"({"mesh": "m", "lighting_model": "blinn"})",
+    {"BadLightingModel", R"({"mesh": "m.gltf", "lighting_model": "blinn"})",
      "lighting_model: must be \"corrected\" or \"report-exact\""},
-    {"HugeNumber", R"({"mesh": "m", "ambient": [1e39, 0, 0]})", "ambient[0]: must be finite"},
+    {"KeyWithNewlineStaysOneLine", R"({"mesh": "m.gltf", "amb\nient": 1})",
+     "amb?ient: unknown key"},
+    {"TypeWithNewlineStaysOneLine",
+     R"({"mesh": "m.gltf", "lights": [{"type": "spot\nphong-demo: ok"}]})",
+     "lights[0].type: must be point, directional or spot, not 'spot?phong-demo: ok'"},
+    {"MeshNotGltf", R"({"mesh": "model.obj"})",
+     "mesh: must be a .gltf or .glb file, not 'model.obj'"},
+    {"HugeNumber", R"({"mesh": "m.gltf", "ambient": [1e39, 0, 0]})", "ambient[0]: must be finite"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Cases, SceneErrors, ::testing::ValuesIn(kErrorCases),
@@ -196,7 +220,8 @@ TEST(SceneRoundTrip, LoadSaveLoadGivesTheSameScene) {
 }
 
 TEST(SceneRoundTrip, UniformScaleStaysANumber) {
-  const std::string saved = sceneToJson(parse(R"({"mesh": "m", "transform": {"scale": 1.5}})"));
+  const std::string saved =
+      sceneToJson(parse(R"({"mesh": "m.gltf", "transform": {"scale": 1.5}})"));
   EXPECT_NE(saved.find("\"scale\": 1.5"), std::string::npos) << saved;
 }
 
@@ -229,6 +254,18 @@ TEST(SceneFiles, MissingMeshFileNamesSceneAndField) {
   } catch (const Error& error) {
     EXPECT_EQ(std::string(error.what()),
               path + ": mesh: file not found: " + (dir / "nowhere.gltf").string());
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SceneFiles, AFolderIsNotASceneFile) {
+  const auto dir = std::filesystem::temp_directory_path() / "phong_scene_test_folder.json";
+  std::filesystem::create_directories(dir);
+  try {
+    loadScene(dir.string());
+    FAIL() << "no error";
+  } catch (const Error& error) {
+    EXPECT_EQ(std::string(error.what()), dir.string() + ": is a folder, not a scene file");
   }
   std::filesystem::remove_all(dir);
 }

@@ -118,6 +118,26 @@ TEST_F(ShaderTest, CompileErrorNamesFileAndLine) {
   fs::remove_all(dir);
 }
 
+TEST_F(ShaderTest, CompileErrorNamesTheErrorNotAnEarlierWarning) {
+  const fs::path dir = copyShaders("phong_shader_warning");
+  // An uninitialised variable is a warning on Mesa; the undeclared Q below it is the error.
+  const int warning_line = lineOf(dir / "phong.frag", "const bool CORRECTED");
+  ASSERT_GT(warning_line, 0);
+  replaceLine(dir / "phong.frag", warning_line,
+              "const bool CORRECTED = (REPORT_EXACT == 0); float warnMe() { float q; return q; }");
+  const int error_line = lineOf(dir / "phong.frag", "vec3 V = normalize(-P);");
+  replaceLine(dir / "phong.frag", error_line, "  vec3 V = normalize(-Q);");
+  try {
+    buildProgram(phongShaderFiles(dir.string()), LightingModel::Corrected);
+    FAIL() << "a broken shader built";
+  } catch (const Error& error) {
+    const std::string what = error.what();
+    EXPECT_NE(what.find("phong.frag:" + std::to_string(error_line) + ": "), std::string::npos)
+        << what;
+  }
+  fs::remove_all(dir);
+}
+
 TEST_F(ShaderTest, FailedReloadKeepsTheLastGoodProgram) {
   const fs::path dir = copyShaders("phong_shader_reload");
   Renderer renderer(dir.string());

@@ -42,6 +42,7 @@ struct RenderOptions {
   int width = 0, height = 0;  // 0: the scene's
   std::string lighting_model;
   bool verbose = false;
+  bool help = false;
 };
 
 RenderOptions parseOptions(ArgumentList& args) {
@@ -49,8 +50,8 @@ RenderOptions parseOptions(ArgumentList& args) {
   while (!args.done()) {
     const std::string arg = args.take();
     if (arg == "-h" || arg == "--help") {
-      std::cout << kRenderHelp;
-      std::exit(kExitOk);
+      options.help = true;
+      return options;
     } else if (arg == "-o" || arg == "--output") {
       options.output = args.value(arg);
     } else if (arg == "--out-dir") {
@@ -87,6 +88,19 @@ std::string outputPath(const RenderOptions& options, const std::string& input) {
   std::string name = input.substr(input.find_last_of('/') + 1);
   name = name.substr(0, name.find_last_of('.'));
   return options.out_dir + "/" + name + ".png";
+}
+
+// One output per input; two inputs of the same name would silently overwrite each other.
+std::vector<std::string> outputPaths(const RenderOptions& options, ArgumentList& args) {
+  std::vector<std::string> outputs;
+  std::map<std::string, std::string> input_of;
+  for (const std::string& input : options.inputs) {
+    const std::string output = outputPath(options, input);
+    const auto [it, fresh] = input_of.emplace(output, input);
+    if (!fresh) args.fail(it->second + " and " + input + " would both write " + output);
+    outputs.push_back(output);
+  }
+  return outputs;
 }
 
 double msSince(std::chrono::steady_clock::time_point start) {
@@ -135,6 +149,11 @@ PreparedInputs prepareInputs(const RenderOptions& options) {
 
 int runRender(ArgumentList& args) {
   const RenderOptions options = parseOptions(args);
+  if (options.help) {
+    std::cout << kRenderHelp;
+    return kExitOk;
+  }
+  const std::vector<std::string> outputs = outputPaths(options, args);
   // The inputs are read on a second thread while this one makes the GL context and compiles the
   // shaders: both take tens of milliseconds, and render's whole budget is a few hundred. Nothing
   // is written before every input has been read and checked.
@@ -159,25 +178,31 @@ int runRender(ArgumentList& args) {
   if (options.verbose) {
     std::fprintf(stderr, "GL_RENDERER: %s\nGL_VERSION: %s\n", headless->glRenderer().c_str(),
                  headless->glVersion().c_str());
-    std::fprintf(stderr, "context: %.1f ms\nshader compile: %.1f ms\n",
+    // llvmpipe compiles GLSL to machine code only at the first draw that uses a program: the
+    // compile stage here is the front end, the JIT is in the first scene's draw.
+    std::fprintf(stderr, "context: %.1f ms\nshader compile: %.1f ms (GLSL front end)\n",
                  headless->times().context_ms, headless->times().shader_compile_ms);
   }
   for (auto& [mesh_path, model] : prepared.models)
     headless->adoptModel(mesh_path, std::move(model));
+  // All or nothing: a failure at the last input leaves no PNG of the first ones either.
+  StagedFiles pngs;
   for (std::size_t i = 0; i < prepared.scenes.size(); ++i) {
     const ImageRGBA8 image = headless->render(prepared.scenes[i]);
     const auto start = std::chrono::steady_clock::now();
-    const std::string output = outputPath(options, options.inputs[i]);
-    writePngAtomic(image, output);
+    const std::string& output = outputs[i];
+    pngs.addPng(image, output);
     if (options.verbose) {
       const StageTimes& t = headless->times();
       std::fprintf(stderr,
-                   "%s: upload %.1f ms, draw %.1f ms, readback %.1f ms, PNG encode+write %.1f ms "
+                   "%s: upload %.1f ms, draw %.1f ms (the first includes the driver's JIT of "
+                   "the shaders), readback %.1f ms, PNG encode+write %.1f ms "
                    "-> %s\n",
                    options.inputs[i].c_str(), t.upload_ms, t.draw_ms, t.readback_ms, msSince(start),
                    output.c_str());
     }
   }
+  pngs.commit();
   return kExitOk;
 }
 

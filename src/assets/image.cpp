@@ -9,6 +9,7 @@
 #include <iterator>
 #include <random>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <zlib.h>
@@ -117,20 +118,30 @@ std::vector<std::uint8_t> encodePng(const ImageRGBA8& image) {
   return out;
 }
 
-void writeFileAtomic(const std::string& path, const std::vector<std::uint8_t>& bytes) {
-  // The temporary lives beside the target so that rename() stays within one filesystem.
+namespace {
+
+// Writes `bytes` to a new temporary beside `path` (so that rename() stays within one filesystem)
+// and returns its name; on failure removes it and throws naming `path`.
+std::string writeTemporary(const std::string& path, const std::vector<std::uint8_t>& bytes) {
   std::random_device random;
   const std::string temporary =
       path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(random() & 0xffffff);
   std::FILE* file = std::fopen(temporary.c_str(), "wb");
   if (file == nullptr) throw Error(path, std::string("cannot write: ") + std::strerror(errno));
+  // stdio buffers: a short write may only show at fclose(). Keep the errno of the first failure.
+  errno = 0;
   const bool written = std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size();
-  const int saved_errno = errno;
+  int saved_errno = errno;
   const bool closed = std::fclose(file) == 0;
+  if (written && !closed) saved_errno = errno;
   if (!written || !closed) {
     std::remove(temporary.c_str());
     throw Error(path, std::string("cannot write: ") + std::strerror(saved_errno));
   }
+  return temporary;
+}
+
+void renameInto(const std::string& temporary, const std::string& path) {
   if (std::rename(temporary.c_str(), path.c_str()) != 0) {
     const int rename_errno = errno;
     std::remove(temporary.c_str());
@@ -138,13 +149,54 @@ void writeFileAtomic(const std::string& path, const std::vector<std::uint8_t>& b
   }
 }
 
-void writePngAtomic(const ImageRGBA8& image, const std::string& path) {
+std::vector<std::uint8_t> encodeOrThrow(const ImageRGBA8& image, const std::string& path) {
   if (image.empty() || image.pixels.size() != std::size_t(image.width) * image.height * 4) {
     throw Error(path, "refusing to write an empty or inconsistent image");
   }
-  const std::vector<std::uint8_t> png = encodePng(image);
+  std::vector<std::uint8_t> png = encodePng(image);
   if (png.empty()) throw Error(path, "PNG encoding failed");
-  writeFileAtomic(path, png);
+  return png;
+}
+
+}  // namespace
+
+void writeFileAtomic(const std::string& path, const std::vector<std::uint8_t>& bytes) {
+  renameInto(writeTemporary(path, bytes), path);
+}
+
+StagedFiles::~StagedFiles() {
+  for (const Staged& file : staged_) std::remove(file.temporary.c_str());
+}
+
+void StagedFiles::add(const std::string& path, const std::vector<std::uint8_t>& bytes) {
+  // What would make the final rename fail is refused now, before any file is in place.
+  struct stat info;
+  if (::stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode)) {
+    throw Error(path, "cannot write: is a folder");
+  }
+  staged_.push_back({writeTemporary(path, bytes), path});
+}
+
+void StagedFiles::addPng(const ImageRGBA8& image, const std::string& path) {
+  add(path, encodeOrThrow(image, path));
+}
+
+void StagedFiles::commit() {
+  // Renames cannot all be undone once some are done; they are the last and least likely step.
+  std::vector<Staged> staged = std::move(staged_);
+  staged_.clear();
+  for (std::size_t i = 0; i < staged.size(); ++i) {
+    try {
+      renameInto(staged[i].temporary, staged[i].target);
+    } catch (...) {
+      for (std::size_t j = i + 1; j < staged.size(); ++j) std::remove(staged[j].temporary.c_str());
+      throw;
+    }
+  }
+}
+
+void writePngAtomic(const ImageRGBA8& image, const std::string& path) {
+  writeFileAtomic(path, encodeOrThrow(image, path));
 }
 
 }  // namespace phong

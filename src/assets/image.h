@@ -44,4 +44,25 @@ void writePngAtomic(const ImageRGBA8& image, const std::string& path);
 // Writes bytes atomically (same guarantees as writePngAtomic).
 void writeFileAtomic(const std::string& path, const std::vector<std::uint8_t>& bytes);
 
+// Several files, all or nothing: each is written to a temporary beside its target as it comes,
+// and only commit() renames them into place. Destroyed without commit() (an error on the way),
+// it removes its temporaries and leaves every target as it was.
+class StagedFiles {
+ public:
+  StagedFiles() = default;
+  ~StagedFiles();
+  StagedFiles(const StagedFiles&) = delete;
+  StagedFiles& operator=(const StagedFiles&) = delete;
+
+  void add(const std::string& path, const std::vector<std::uint8_t>& bytes);
+  void addPng(const ImageRGBA8& image, const std::string& path);
+  void commit();
+
+ private:
+  struct Staged {
+    std::string temporary, target;
+  };
+  std::vector<Staged> staged_;
+};
+
 }  // namespace phong

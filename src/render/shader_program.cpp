@@ -44,16 +44,28 @@ std::string infoLog(GLuint object, bool is_program) {
   return log;
 }
 
+bool isWarning(const std::string& message) {
+  return message.rfind("warning", 0) == 0 || message.rfind("WARNING", 0) == 0;
+}
+
+// The first error of the driver's log, not its first line: warnings may come before it.
 [[noreturn]] void throwCompileError(const std::string& path, const std::string& log) {
   std::istringstream lines(log);
   std::string line_text;
+  int first_line = 0;
+  std::string first_message;
   while (std::getline(lines, line_text)) {
     int line = 0;
     std::string message;
-    if (parseShaderLogLine(line_text, &line, &message)) {
-      throw Error(displayName(path) + ":" + std::to_string(line), message);
+    if (!parseShaderLogLine(line_text, &line, &message)) continue;
+    if (!isWarning(message)) throw Error(displayName(path) + ":" + std::to_string(line), message);
+    if (first_line == 0) {
+      first_line = line;
+      first_message = message;
     }
   }
+  if (first_line > 0)
+    throw Error(displayName(path) + ":" + std::to_string(first_line), first_message);
   const auto newline = log.find('\n');
   throw Error(displayName(path), log.empty() ? "does not compile" : log.substr(0, newline));
 }

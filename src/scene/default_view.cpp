@@ -2,11 +2,24 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+
+#include "util/error.h"
 
 namespace phong {
 
 Scene defaultSceneForModel(const std::string& model_path, const glm::vec3& bounds_center,
                            float bounds_radius) {
+  // The framing camera stands a few radii away: its coordinates must stay within what scene files
+  // allow (validateScene), or the view matrix stops being finite.
+  constexpr float kMaxFramed = 1e5f;
+  if (!(bounds_radius <= kMaxFramed) || !(glm::length(bounds_center) <= kMaxFramed)) {
+    throw Error(model_path, "too large to frame: bounding sphere of radius " +
+                                std::to_string(bounds_radius) + " at distance " +
+                                std::to_string(glm::length(bounds_center)) +
+                                " from the origin (at most 1e5 each); write a scene file with "
+                                "a transform that scales it down");
+  }
   Scene scene;
   scene.mesh = model_path;
   scene.mesh_path = model_path;

@@ -2,6 +2,7 @@
 // field by its JSON path. Value ranges are checked by validateScene (scene_validate.cpp), which the
 // viewer also uses after edits.
 #include <charconv>
+#include <filesystem>
 #include <cmath>
 #include <fstream>
 #include <initializer_list>
@@ -12,6 +13,7 @@
 #include "scene/scene_json.h"
 #include "util/error.h"
 #include "util/paths.h"
+#include "util/text.h"
 
 namespace phong {
 namespace {
@@ -32,7 +34,7 @@ class SceneReader {
     for (const auto& item : value.items()) {
       bool known = false;
       for (const char* key : allowed) known = known || item.key() == key;
-      if (!known) fail(join(path, item.key()), "unknown key");
+      if (!known) fail(join(path, printable(item.key(), false)), "unknown key");
     }
   }
 
@@ -136,7 +138,7 @@ Light readLight(const SceneReader& r, const json& value, const std::string& path
                    {"type", "name", "enabled", "position", "direction", "diffuse", "specular",
                     "attenuation", "cutoff_deg", "exponent"});
   } else {
-    r.fail(path + ".type", "must be point, directional or spot, not \"" + type + "\"");
+    r.fail(path + ".type", "must be point, directional or spot, not " + printable(type));
   }
   auto vec3 = [&](const json& v, const std::string& p) { return r.vec3(v, p); };
   auto number = [&](const json& v, const std::string& p) { return r.number(v, p); };
@@ -161,6 +163,10 @@ void readScene(const SceneReader& r, const json& root, Scene& scene) {
   const auto mesh = root.find("mesh");
   if (mesh == root.end()) r.fail("mesh", "is required (a .gltf or .glb path)");
   scene.mesh = r.string(*mesh, "mesh");
+  const std::string extension = fileExtensionLower(scene.mesh);
+  if (extension != ".gltf" && extension != ".glb") {
+    r.fail("mesh", "must be a .gltf or .glb file, not " + printable(scene.mesh));
+  }
   optional(root, "transform", "", scene.transform,
            [&](const json& v, const std::string& p) { return readTransform(r, v, p); });
   optional(root, "camera", "", scene.camera,
@@ -230,13 +236,17 @@ Scene parseScene(const std::string& text, const std::string& file, const std::st
 }
 
 Scene loadScene(const std::string& path) {
+  if (!fileExists(path)) {
+    throw Error(path, std::filesystem::is_directory(path) ? "is a folder, not a scene file"
+                                                          : "cannot open scene file");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path, "cannot open scene file");
   std::stringstream text;
   text << in.rdbuf();
   Scene scene = parseScene(text.str(), path, parentDirectory(path));
   if (!fileExists(scene.mesh_path)) {
-    throw Error(path, "mesh: file not found: " + scene.mesh_path);
+    throw Error(path, "mesh: file not found: " + printable(scene.mesh_path, false));
   }
   return scene;
 }

@@ -8,6 +8,19 @@
 namespace phong {
 namespace {
 
+// The largest magnitude a coordinate, scale or constant may have: far beyond any sensible scene,
+// far below where float products overflow.
+constexpr float kMaxCoordinate = 1e6f;
+
+bool isFinite(const glm::mat4& m) {
+  for (int c = 0; c < 4; ++c) {
+    for (int r = 0; r < 4; ++r) {
+      if (!std::isfinite(m[c][r])) return false;
+    }
+  }
+  return true;
+}
+
 class Checker {
  public:
   explicit Checker(const std::string& file) : file_(file) {}
@@ -22,8 +35,12 @@ class Checker {
     }
   }
 
+  // Finite is not enough: 3e38 passes, and the view matrix built from it is not finite.
   void finite(const glm::vec3& v, const std::string& path) const {
-    for (int i = 0; i < 3; ++i) require(std::isfinite(v[i]), path, "must be finite");
+    for (int i = 0; i < 3; ++i) {
+      require(std::isfinite(v[i]), path, "must be finite");
+      require(std::fabs(v[i]) <= kMaxCoordinate, path, "must be within +-1e6");
+    }
   }
 
   void direction(const glm::vec3& d, const std::string& path) const {
@@ -70,8 +87,11 @@ void validateCamera(const Checker& c, const Camera& camera) {
   c.require(alignment < 0.9999f, "camera.up", "must not be parallel to the viewing direction");
   c.require(camera.fov_y_deg > 0.0f && camera.fov_y_deg < 180.0f, "camera.fov_y_deg",
             "must be in (0, 180)");
-  c.require(camera.near_plane > 0.0f, "camera.near", "must be > 0");
+  c.require(camera.near_plane >= 1e-6f, "camera.near", "must be >= 1e-6");
   c.require(camera.far_plane > camera.near_plane, "camera.far", "must be greater than near");
+  c.require(camera.far_plane <= kMaxCoordinate, "camera.far", "must be <= 1e6");
+  c.require(isFinite(camera.view()) && isFinite(camera.projection(1.0f)), "camera",
+            "gives no usable view (degenerate)");
 }
 
 }  // namespace
@@ -84,7 +104,8 @@ void validateScene(const Scene& scene, const std::string& file) {
   c.finite(t.rotation_deg, "transform.rotation_deg");
   c.finite(t.scale, "transform.scale");
   for (int i = 0; i < 3; ++i) {
-    c.require(std::fabs(t.scale[i]) > 1e-12f, "transform.scale", "must not be zero");
+    c.require(std::fabs(t.scale[i]) >= 1e-6f, "transform.scale",
+              "must not be zero (at least 1e-6 in size)");
   }
   validateCamera(c, scene.camera);
   c.colour(scene.ambient, "ambient");

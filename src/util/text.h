@@ -1,0 +1,13 @@
+// Text from files, made safe to put in a one-line message.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace phong {
+
+// At most 80 characters of `text`, control characters (a newline, say) shown as '?', in quotes
+// when `quoted`: a message built from a file's content stays one line whatever the file holds.
+std::string printable(std::string_view text, bool quoted = true);
+
+}  // namespace phong
