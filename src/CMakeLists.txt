@@ -53,6 +53,7 @@ target_link_libraries(phong_osmesa PUBLIC phong_render PkgConfig::OSMESA)
 add_library(phong_app STATIC
   app/cli.cpp
   app/headless.cpp
+  app/load_input.cpp
   app/render_command.cpp
   app/compare_command.cpp)
 target_link_libraries(phong_app PUBLIC phong_osmesa)

@@ -13,7 +13,11 @@ shoots again; Esc. Asserts:
 - F11 wrote the window as shown (the same size, not the 3-D view alone);
 - after a resize, F12 has the new framebuffer size and still equals the headless render;
 - Esc ends the program with exit code 0, and no GL error was reported;
-- a bare .gltf opens in its default view, and Ctrl+S writes a scene whose mesh leads back to it.
+- a bare .gltf opens in its default view, and Ctrl+S writes a scene whose mesh leads back to it;
+- with no scene named, Ctrl+S writes default.saved.json in the current folder (not into the data
+  folder), and its mesh leads back to the default scene's model;
+- a model with parts that are not drawn (a POINTS primitive) has them said on stderr, in
+  `render`'s format.
 
 usage: viewer_e2e_test.py PHONG_DEMO_EXE
 """
@@ -53,6 +57,22 @@ def test_scene(mesh):
         ],
         "render": {"width": 800, "height": 600, "background": [0.02, 0.02, 0.04]},
     }
+
+
+# One triangle, and a POINTS primitive over the same three vertices: the viewer skips the points.
+POINTS_GLTF = {
+    "asset": {"version": "2.0"},
+    "buffers": [{"byteLength": 36, "uri": "data:application/octet-stream;base64,"
+                 "AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}],
+    "bufferViews": [{"buffer": 0, "byteLength": 36}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+                   "min": [0, 0, 0], "max": [1, 1, 0]}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "mode": 4},
+                               {"attributes": {"POSITION": 0}, "mode": 0}]}],
+    "nodes": [{"mesh": 0}],
+    "scenes": [{"nodes": [0]}],
+    "scene": 0,
+}
 
 
 def expect_position(saved, original, index, delta):
@@ -173,6 +193,36 @@ def main():
         render_and_compare(exe, after_path, take_file(shot_path, 30, viewer), work, "model")
         viewer.keys("Escape")
         check(viewer.wait_exit() == 0, "Esc did not end the model viewer with 0")
+
+        # The built-in default scene: saved in the current folder, never into the data folder.
+        data_saved = os.path.join(SOURCE_DIR, "assets", "scenes", "default.saved.json")
+        data_saved_before = os.path.exists(data_saved) and os.stat(data_saved).st_mtime_ns
+        here = os.path.join(work, "here")
+        os.makedirs(here)
+        viewer = Viewer(exe, ["--width", "320", "--height", "240"], xvfb, cwd=here)
+        viewer.wait_for_window()
+        viewer.keys("ctrl+s")
+        default_saved = load_json(take_file(os.path.join(here, "default.saved.json"), 30, viewer))
+        viewer.keys("Escape")
+        check(viewer.wait_exit() == 0, "Esc did not end the default-scene viewer with 0")
+        mesh = os.path.normpath(os.path.join(here, default_saved["mesh"]))
+        check(os.path.samefile(mesh, os.path.join(SOURCE_DIR, "assets", "models", "cube.gltf")),
+              f"the default scene saved in {here} names {default_saved['mesh']}")
+        check((os.path.exists(data_saved) and os.stat(data_saved).st_mtime_ns) ==
+              data_saved_before, f"Ctrl+S on the default scene wrote {data_saved}")
+
+        # A model's warnings go to stderr, as `render` prints them.
+        points = os.path.join(work, "points.gltf")
+        with open(points, "w") as f:
+            json.dump(POINTS_GLTF, f)
+        viewer = Viewer(exe, [points, "--width", "320", "--height", "240"], xvfb)
+        viewer.wait_for_window()
+        viewer.keys("Escape")
+        check(viewer.wait_exit() == 0, "Esc did not end the points viewer with 0")
+        warning = f"phong-demo: warning: {points}: "
+        check(any(line.startswith(warning) and "POINTS" in line
+                  for line in viewer.stderr_text().splitlines()),
+              f"no '{warning}...POINTS...' line on stderr:\n{viewer.stderr_text()}")
     except Exception:
         print(f"artefacts kept in {work}", file=sys.stderr)
         raise

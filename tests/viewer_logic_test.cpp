@@ -1,5 +1,6 @@
 // The viewer's other pure parts, without a window or GL: camera orbit / pan / zoom, the plotted
-// curves, frame statistics, options and default paths, scene clamping, the shader-folder watch.
+// curves, frame statistics, options and default paths, scene clamping, loading what it opens
+// (with the model's warnings), the shader-folder watch.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -10,7 +11,10 @@
 #include <gtest/gtest.h>
 
 #include "app/cli.h"
+#include "app/load_input.h"
 #include "scene/scene_json.h"
+#include "shading/phong_reference.h"
+#include "util/paths.h"
 #include "viewer/camera_control.h"
 #include "viewer/curves.h"
 #include "viewer/frame_stats.h"
@@ -87,13 +91,18 @@ TEST(Curves, AttenuationAndSpotFalloffFollowTheEquations) {
   sampleAttenuation(c, 10.0f, samples);
   EXPECT_FLOAT_EQ(samples.front(), 1.0f);
   EXPECT_FLOAT_EQ(samples.back(), 1.0f / 4.0f);
-  EXPECT_FLOAT_EQ(attenuationAt({1, 0, 1}, 2.0f), 0.2f);
+  for (int i = 0; i < kCurveSamples; ++i) {  // the oracle's function, not a copy of it
+    EXPECT_EQ(samples[std::size_t(i)],
+              attenuationFactor(c, 10.0f * float(i) / float(kCurveSamples - 1)));
+  }
   EXPECT_FLOAT_EQ(spotFalloffAt(0.0f, 18.0f, 0.5f), 1.0f);
   EXPECT_EQ(spotFalloffAt(18.0f, 18.0f, 0.5f), 0.0f);
   EXPECT_EQ(spotFalloffAt(40.0f, 18.0f, 0.5f), 0.0f);
   const float cos_cut = std::cos(glm::radians(18.0f));
   EXPECT_NEAR(spotFalloffAt(9.0f, 18.0f, 2.0f),
               std::pow((std::cos(glm::radians(9.0f)) - cos_cut) / (1 - cos_cut), 2.0f), 1e-6f);
+  EXPECT_EQ(spotFalloffAt(9.0f, 18.0f, 2.0f),
+            spotFactor(std::cos(glm::radians(9.0f)), 18.0f, 2.0f));
   sampleSpotFalloff(18.0f, 1.0f, 27.0f, samples);
   EXPECT_FLOAT_EQ(samples.front(), 1.0f);
   EXPECT_EQ(samples.back(), 0.0f);
@@ -160,6 +169,48 @@ TEST(SceneEdit, SavedMeshPathIsRelativeToTheSavedFile) {
   EXPECT_EQ(meshPathForSavedScene("/a/cube.glb", "/a/s.json"), "cube.glb");
 }
 
+// Changes the current folder for one test, and back.
+class InFolder {
+ public:
+  explicit InFolder(const fs::path& folder) : previous_(fs::current_path()) {
+    fs::current_path(folder);
+  }
+  ~InFolder() { fs::current_path(previous_); }
+  InFolder(const InFolder&) = delete;
+  InFolder& operator=(const InFolder&) = delete;
+
+ private:
+  fs::path previous_;
+};
+
+// No scene named: the built-in default scene is open, and Ctrl+S writes default.saved.json in
+// the current folder (not into the data folder: the source tree, or a read-only install), with a
+// mesh path that still leads to the default scene's model.
+TEST(ViewOptions, TheBuiltInDefaultSceneSavesInTheCurrentFolder) {
+  const fs::path folder = fs::temp_directory_path() / "phong_viewer_default_save";
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  {
+    const InFolder here(folder);
+    const fs::path cwd = fs::current_path();
+    const std::string save = savePath(parse({}), defaultScenePath());
+    EXPECT_EQ(save, (cwd / "default.saved.json").string());
+    EXPECT_EQ(savePath(parse({"--save-to", "mine.json"}), defaultScenePath()), "mine.json");
+    // Naming a scene, even the default one, saves beside it as before.
+    EXPECT_EQ(savePath(parse({"a/report.json"}), "a/report.json"), "a/report.saved.json");
+    EXPECT_EQ(savePath(parse({defaultScenePath()}), defaultScenePath()),
+              defaultSavePath(defaultScenePath()));
+
+    Scene scene = loadScene(defaultScenePath());
+    scene.mesh = meshPathForSavedScene(scene.mesh_path, save);
+    saveScene(scene, save);
+    const Scene reloaded = loadScene(save);
+    EXPECT_TRUE(fs::equivalent(reloaded.mesh_path, loadScene(defaultScenePath()).mesh_path))
+        << reloaded.mesh << " from " << save << " is " << reloaded.mesh_path;
+  }
+  fs::remove_all(folder);
+}
+
 TEST(SceneEdit, KeepValidRepairsWhatThePanelCanBreak) {
   Scene scene;
   scene.mesh = "m.gltf";
@@ -180,6 +231,100 @@ TEST(SceneEdit, KeepValidRepairsWhatThePanelCanBreak) {
   EXPECT_EQ(scene.lights[0].diffuse, glm::vec3(1, 0, 0.5f));
   EXPECT_EQ(scene.lights[0].cutoff_deg, 90.0f);
   EXPECT_EQ(scene.camera.target, Camera{}.target);
+}
+
+// The camera is judged by validateScene's rules: what it refuses goes back to the fallback,
+// what it accepts stays, and a broken lens alone does not move the camera.
+TEST(SceneEdit, KeepValidJudgesTheCameraByTheSceneRules) {
+  Camera fallback;
+  fallback.position = {0, 0, 9};
+  const auto repaired = [&](const Camera& camera) {
+    Scene scene;
+    scene.mesh = "m.gltf";
+    scene.camera = camera;
+    keepValid(scene, fallback);
+    EXPECT_NO_THROW(validateScene(scene, "repaired"));
+    return scene.camera;
+  };
+  Camera looking_up;  // up parallel to the viewing direction
+  looking_up.position = {0, -5, 0};
+  EXPECT_EQ(repaired(looking_up).position, fallback.position);
+  Camera not_finite;
+  not_finite.target = {0, INFINITY, 0};
+  EXPECT_EQ(repaired(not_finite).target, fallback.target);
+  Camera zero_up;
+  zero_up.up = {0, 0, 0};
+  EXPECT_EQ(repaired(zero_up).up, fallback.up);
+  Camera bad_lens;
+  bad_lens.position = {1, 2, 3};
+  bad_lens.fov_y_deg = 180.0f;
+  bad_lens.near_plane = -1.0f;
+  bad_lens.far_plane = 1e9f;
+  const Camera lens_fixed = repaired(bad_lens);
+  EXPECT_EQ(lens_fixed.position, bad_lens.position);
+  EXPECT_EQ(lens_fixed.fov_y_deg, 179.0f);
+  EXPECT_EQ(lens_fixed.far_plane, kMaxEditedCoordinate);
+  Camera far_away;  // finite, but past validateScene's bound on coordinates
+  far_away.position = {0, 0, 1e7f};
+  EXPECT_EQ(repaired(far_away).position, fallback.position);
+
+  Scene scene;
+  scene.mesh = "m.gltf";
+  Light spot;
+  spot.type = LightType::Spot;
+  spot.position = {1e9f, 0, 0};
+  spot.direction = {0, -1e9f, 0};
+  scene.lights = {spot};
+  scene.transform.translation = {0, 0, -1e9f};
+  scene.transform.scale = {1e9f, 1, 1};
+  keepValid(scene, fallback);
+  EXPECT_NO_THROW(validateScene(scene, "repaired"));
+  EXPECT_EQ(scene.lights[0].position.x, kMaxEditedCoordinate);
+  EXPECT_EQ(scene.lights[0].direction, glm::vec3(0, -kMaxEditedCoordinate, 0));
+}
+
+// `view` opens through loadInput, which says the parts of a model that are not drawn on stderr
+// in render's format: here a glTF with a POINTS primitive beside its triangle.
+TEST(LoadInput, PrintsTheModelsWarnings) {
+  const fs::path folder = fs::temp_directory_path() / "phong_viewer_load_input";
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  const std::string model = (folder / "points.gltf").string();
+  std::ofstream(model) << R"({
+    "asset": {"version": "2.0"},
+    "buffers": [{"byteLength": 36, "uri":
+      "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}],
+    "bufferViews": [{"buffer": 0, "byteLength": 36}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+                   "min": [0, 0, 0], "max": [1, 1, 0]}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "mode": 4},
+                               {"attributes": {"POSITION": 0}, "mode": 0}]}],
+    "nodes": [{"mesh": 0}],
+    "scenes": [{"nodes": [0]}],
+    "scene": 0
+  })";
+  const std::string scene = (folder / "points.json").string();
+  std::ofstream(scene) << R"({"mesh": "points.gltf"})";
+
+  for (const std::string& input : {model, scene}) {
+    testing::internal::CaptureStderr();
+    const LoadedInput loaded = loadInput(input);
+    const std::string said = testing::internal::GetCapturedStderr();
+    ASSERT_FALSE(loaded.model.warnings.empty()) << input;
+    EXPECT_FALSE(loaded.model.primitives.empty()) << input;
+    EXPECT_EQ(loaded.scene.mesh_path, model) << input;
+    std::string expected;
+    for (const std::string& warning : loaded.model.warnings) {
+      expected += "phong-demo: warning: " + model + ": " + warning + "\n";
+    }
+    EXPECT_EQ(said, expected) << input;
+    EXPECT_NE(said.find("POINTS"), std::string::npos) << said;
+
+    testing::internal::CaptureStderr();
+    loadInput(input, false);
+    EXPECT_EQ(testing::internal::GetCapturedStderr(), "") << input;
+  }
+  fs::remove_all(folder);
 }
 
 TEST(SceneEdit, AddAndRemoveLightsRespectTheLimitPerType) {

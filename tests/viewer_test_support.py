@@ -76,13 +76,13 @@ class Viewer:
     """`phong-demo view ...` on the Xvfb display; stderr lines are kept with their arrival
     time."""
 
-    def __init__(self, exe, args, xvfb, extra_env=None):
+    def __init__(self, exe, args, xvfb, extra_env=None, cwd=None):
         self.xvfb = xvfb
         self.lines = []  # (monotonic time, line)
         self.lock = threading.Lock()
         self.process = subprocess.Popen(
             [exe, "view", *args], env=xvfb.env(extra_env), stdout=subprocess.PIPE,
-            stderr=subprocess.PIPE, text=True)
+            stderr=subprocess.PIPE, text=True, cwd=cwd)
         self.reader = threading.Thread(target=self._read_stderr, daemon=True)
         self.reader.start()
         self.window = None

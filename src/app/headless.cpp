@@ -2,13 +2,11 @@
 
 #include <chrono>
 
-#include "assets/gltf_loader.h"
+#include "app/load_input.h"
 #include "platform/osmesa_context.h"
 #include "render/gl.h"
 #include "render/read_pixels.h"
 #include "render/renderer.h"
-#include "scene/default_view.h"
-#include "scene/scene_json.h"
 #include "util/error.h"
 #include "util/paths.h"
 
@@ -28,20 +26,7 @@ class Stopwatch {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
-bool isModelFile(const std::string& path) {
-  const std::string ext = fileExtensionLower(path);
-  return ext == ".gltf" || ext == ".glb";
-}
-
 }  // namespace
-
-Scene loadSceneOrModel(const std::string& path, ModelData* model) {
-  if (isModelFile(path)) {
-    *model = loadGltf(path);
-    return defaultSceneForModel(path, model->bounds.center(), model->bounds.radius());
-  }
-  return loadScene(path);
-}
 
 void HeadlessRenderer::adoptModel(const std::string& mesh_path, ModelData model) {
   models_[mesh_path] = std::move(model);
@@ -70,7 +55,7 @@ ImageRGBA8 HeadlessRenderer::render(const Scene& scene) {
   Stopwatch watch;
   auto model = models_.find(scene.mesh_path);
   if (model == models_.end()) {
-    model = models_.emplace(scene.mesh_path, loadGltf(scene.mesh_path)).first;
+    model = models_.emplace(scene.mesh_path, loadModel(scene.mesh_path)).first;
   }
   times_.mesh_load_ms = watch.lapMs();
   if (uploaded_mesh_ != scene.mesh_path) {

@@ -15,10 +15,6 @@ namespace phong {
 class OsMesaContext;
 class Renderer;
 
-// A scene file, or a bare model framed by the default view (scene/default_view.h). For a model,
-// the loaded ModelData is handed over through `model` so that it is not parsed twice.
-Scene loadSceneOrModel(const std::string& path, ModelData* model);
-
 struct StageTimes {
   double context_ms = 0, shader_compile_ms = 0, mesh_load_ms = 0, upload_ms = 0, draw_ms = 0,
          readback_ms = 0;

@@ -9,7 +9,7 @@
 
 #include "app/cli.h"
 #include "app/headless.h"
-#include "assets/gltf_loader.h"
+#include "app/load_input.h"
 #include "scene/scene_json.h"
 #include "util/error.h"
 #include "util/paths.h"
@@ -118,22 +118,11 @@ PreparedInputs prepareInputs(const RenderOptions& options) {
   PreparedInputs prepared;
   for (const std::string& input : options.inputs) {
     const auto start = std::chrono::steady_clock::now();
-    ModelData model;
-    Scene scene = loadSceneOrModel(input, &model);
+    Scene scene = loadInputShared(input, prepared.models);
     if (options.width > 0) scene.render.width = options.width;
     if (options.height > 0) scene.render.height = options.height;
     if (options.lighting_model == "report-exact") scene.lighting_model = LightingModel::ReportExact;
     if (options.lighting_model == "corrected") scene.lighting_model = LightingModel::Corrected;
-    if (!prepared.models.count(scene.mesh_path)) {
-      if (model.primitives.empty()) model = loadGltf(scene.mesh_path);
-      // Parts of the model that are not drawn (points, lines, skins...) are said, not hidden.
-      for (const std::string& warning : model.warnings) {
-        std::fprintf(stderr, "phong-demo: warning: %s: %s\n", scene.mesh_path.c_str(),
-                     warning.c_str());
-      }
-      prepareMipmaps(model);
-      prepared.models.emplace(scene.mesh_path, std::move(model));
-    }
     if (options.verbose) {
       std::fprintf(stderr,
                    "%s: mesh load %.1f ms (scene, glTF, textures, mipmaps; on a second thread, "

@@ -147,10 +147,11 @@ std::vector<KeyBinding> buildBindings() {
   t.push_back(bind(Key::F1, Command::ToggleHelp, "H / F1", "show / hide this help"));
   t.push_back(bind(Key::P, Command::TogglePanel, "P", "show / hide the panel"));
   t.push_back(bind(Key::G, Command::ToggleGizmos, "G", "show / hide the light gizmos"));
-  t.push_back(withMods(
-      bind(Key::S, Command::SaveScene, "Ctrl+S",
-           "save the scene (to --save-to, default NAME.saved.json beside the opened file)"),
-      kModCtrl));
+  t.push_back(
+      withMods(bind(Key::S, Command::SaveScene, "Ctrl+S",
+                    "save the scene (to --save-to, default NAME.saved.json beside the opened file; "
+                    "with no scene named, default.saved.json in the current folder)"),
+               kModCtrl));
   t.push_back(bind(Key::F12, Command::Screenshot, "F12",
                    "screenshot of the 3-D view alone (to --screenshot-to)"));
   t.push_back(bind(Key::F11, Command::WindowScreenshot, "F11",

@@ -5,6 +5,7 @@
 
 #include <imgui.h>
 
+#include "shading/phong_reference.h"
 #include "viewer/scene_edit.h"
 
 namespace phong {
@@ -247,13 +248,13 @@ void Panel::drawPlots(const ViewerState& state) {
   const float to_target = glm::length(light->position - state.scene.camera.target);
   ImGui::TextWrapped("d = 0 .. %.0f; at the camera target (d = %.2f): f_att = %.3f",
                      double(plot_max_distance_), double(to_target),
-                     double(attenuationAt(light->attenuation, to_target)));
+                     double(attenuationFactor(light->attenuation, to_target)));
   if (state.scene.lighting_model == LightingModel::ReportExact) {
     const float eye = glm::length(light->position - state.scene.camera.position);
     ImGui::TextWrapped(
         "report-exact: d is the eye-light distance %.2f for every fragment: "
         "f_att = %.3f everywhere",
-        double(eye), double(attenuationAt(light->attenuation, eye)));
+        double(eye), double(attenuationFactor(light->attenuation, eye)));
   }
   if (light->type != LightType::Spot) return;
   const float max_theta = std::min(90.0f, light->cutoff_deg * 1.5f + 2.0f);

@@ -6,6 +6,9 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "scene/scene_json.h"
+#include "util/error.h"
+
 namespace phong {
 namespace {
 
@@ -19,9 +22,8 @@ void clampColour(glm::vec3& colour) {
 }
 
 void clampFiniteVec(glm::vec3& v) {
-  for (int i = 0; i < 3; ++i) {
-    if (!std::isfinite(v[i])) v[i] = 0.0f;
-  }
+  for (int i = 0; i < 3; ++i)
+    v[i] = clampFinite(v[i], -kMaxEditedCoordinate, kMaxEditedCoordinate, 0.0f);
 }
 
 bool usableDirection(const glm::vec3& d) {
@@ -32,7 +34,11 @@ void keepLightValid(Light& light) {
   clampColour(light.diffuse);
   clampColour(light.specular);
   clampFiniteVec(light.position);
-  if (!usableDirection(light.direction)) light.direction = glm::vec3(0.0f, 0.0f, -1.0f);
+  if (usableDirection(light.direction)) {
+    clampFiniteVec(light.direction);
+  } else {
+    light.direction = glm::vec3(0.0f, 0.0f, -1.0f);
+  }
   glm::vec3& c = light.attenuation;
   c.x = clampFinite(c.x, kMinAttenuationC0, 1e6f, 1.0f);
   c.y = clampFinite(c.y, 0.0f, 1e6f, 0.0f);
@@ -41,14 +47,20 @@ void keepLightValid(Light& light) {
   light.exponent = clampFinite(light.exponent, 0.0f, kMaxExponent, 1.0f);
 }
 
-// The rules of validateScene's camera check, so that a camera the panel broke goes back to one
-// that works instead of failing the save.
+// validateScene's own camera rules (scene/scene_validate.cpp), asked through a scene that is
+// valid in every other field, so that a camera the panel broke goes back to one that works
+// instead of failing the save. Run after the lens (field of view, near, far) has been clamped:
+// only the placement (position, target, up) is left for it to refuse.
 bool cameraUsable(const Camera& camera) {
-  const glm::vec3 forward = camera.target - camera.position;
-  if (!usableDirection(forward) || !usableDirection(camera.up)) return false;
-  if (!std::isfinite(camera.position.x + camera.position.y + camera.position.z)) return false;
-  const float alignment = std::fabs(glm::dot(glm::normalize(forward), glm::normalize(camera.up)));
-  return alignment < 0.9999f;
+  Scene probe;
+  probe.mesh = "camera-check";
+  probe.camera = camera;
+  try {
+    validateScene(probe, "camera-check");
+  } catch (const Error&) {
+    return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -82,20 +94,21 @@ void keepValid(Scene& scene, const Camera& fallback_camera) {
   clampFiniteVec(t.translation);
   clampFiniteVec(t.rotation_deg);
   for (int i = 0; i < 3; ++i) {
-    if (!std::isfinite(t.scale[i])) t.scale[i] = 1.0f;
+    t.scale[i] = clampFinite(t.scale[i], -kMaxEditedCoordinate, kMaxEditedCoordinate, 1.0f);
     if (std::fabs(t.scale[i]) < 1e-4f) t.scale[i] = t.scale[i] < 0.0f ? -1e-4f : 1e-4f;
   }
 
   Camera& camera = scene.camera;
+  camera.fov_y_deg = clampFinite(camera.fov_y_deg, 1.0f, 179.0f, 45.0f);
+  camera.near_plane = clampFinite(camera.near_plane, 1e-4f, kMaxEditedCoordinate * 1e-3f, 0.1f);
+  if (!std::isfinite(camera.far_plane) || camera.far_plane <= camera.near_plane * 1.001f) {
+    camera.far_plane = camera.near_plane * 1000.0f;
+  }
+  camera.far_plane = std::min(camera.far_plane, kMaxEditedCoordinate);
   if (!cameraUsable(camera)) {
     camera.position = fallback_camera.position;
     camera.target = fallback_camera.target;
     camera.up = fallback_camera.up;
-  }
-  camera.fov_y_deg = clampFinite(camera.fov_y_deg, 1.0f, 179.0f, 45.0f);
-  camera.near_plane = clampFinite(camera.near_plane, 1e-4f, 1e6f, 0.1f);
-  if (!std::isfinite(camera.far_plane) || camera.far_plane <= camera.near_plane * 1.001f) {
-    camera.far_plane = camera.near_plane * 1000.0f;
   }
 }
 

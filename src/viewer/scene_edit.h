@@ -17,6 +17,8 @@ constexpr float kMinAttenuationC0 = 0.01f;  // c0 > 0 keeps f_att finite at d = 
 constexpr float kMinCutoffDeg = 0.5f;       // ε in (0, 90]
 constexpr float kMaxCutoffDeg = 90.0f;
 constexpr float kMaxExponent = 1000.0f;
+constexpr float kMaxEditedCoordinate =
+    1e6f;  // |coordinate|, |scale|, far plane: validateScene's bound
 
 // Turns `direction` by `angle_deg` towards `toward` (a unit world axis), stopping on it rather
 // than overshooting. Keeps the length. Pointing straight away from `toward`, it turns about any
@@ -24,7 +26,8 @@ constexpr float kMaxExponent = 1000.0f;
 glm::vec3 tiltToward(const glm::vec3& direction, const glm::vec3& toward, float angle_deg);
 
 // Clamps every field the viewer can edit into its valid range (colours to [0, 1], c0 > 0,
-// cut-off to (0, 90], a zero direction back to -Z, a degenerate camera back to `fallback`).
+// cut-off to (0, 90], coordinates to +-kMaxEditedCoordinate, a zero direction back to -Z, a camera
+// validateScene refuses back to `fallback`'s position, target and up).
 void keepValid(Scene& scene, const Camera& fallback_camera);
 
 // Selected light, or nullptr when there is none.

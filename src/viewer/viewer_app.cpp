@@ -52,7 +52,7 @@ ViewerApp::ViewerApp(const ViewOptions& options, const std::string& opened_path,
                      const ModelData& model)
     : options_(options),
       opened_path_(opened_path),
-      save_path_(options.save_to.empty() ? defaultSavePath(opened_path) : options.save_to),
+      save_path_(savePath(options, opened_path)),
       window_(WindowConfig{windowTitle(opened_path, false), options.width, options.height,
                            options.vsync && options.benchmark_frames == 0}),
       shader_watch_(shaderDirectory()) {

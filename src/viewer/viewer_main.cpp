@@ -2,8 +2,7 @@
 #include <iostream>
 
 #include "app/cli.h"
-#include "app/headless.h"
-#include "assets/gltf_loader.h"
+#include "app/load_input.h"
 #include "platform/glfw_window.h"
 #include "util/paths.h"
 #include "viewer/viewer_app.h"
@@ -20,10 +19,8 @@ int runView(ArgumentList& args) {
   // Said before anything else is loaded: without a display nothing here can work.
   requireDisplay();
   const std::string input = options.input.empty() ? defaultScenePath() : options.input;
-  ModelData model;
-  Scene scene = loadSceneOrModel(input, &model);
-  if (model.primitives.empty()) model = loadGltf(scene.mesh_path);
-  ViewerApp app(options, input, std::move(scene), model);
+  LoadedInput loaded = loadInput(input);
+  ViewerApp app(options, input, std::move(loaded.scene), loaded.model);
   return app.run();
 }
 

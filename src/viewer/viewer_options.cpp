@@ -12,12 +12,15 @@ namespace phong {
 const char kViewHelp[] =
     "usage: phong-demo view [SCENE.json | MODEL.gltf | MODEL.glb] [options]\n"
     "\n"
-    "Opens a window on the scene (no argument: the default scene). A model is framed by the\n"
-    "default camera and lights. Press H or F1 in the window for the keys; see docs/viewer.md.\n"
+    "Opens a window on the scene (no argument: the built-in default scene). A model is framed\n"
+    "by the default camera and lights. Press H or F1 in the window for the keys; see\n"
+    "docs/viewer.md.\n"
     "\n"
     "options:\n"
     "  --save-to PATH             where Ctrl+S writes the scene (default: beside the opened\n"
-    "                             file, <name>.saved.json; the opened file only if named here)\n"
+    "                             file, <name>.saved.json; for the built-in default scene,\n"
+    "                             default.saved.json in the current folder; the opened file\n"
+    "                             only if named here)\n"
     "  --screenshot-to PATH       where F12 writes the 3-D view (default: phong-demo-NNNN.png\n"
     "                             in the current folder)\n"
     "  --window-screenshot-to P   where F11 writes the whole window (default:\n"
@@ -64,6 +67,14 @@ ViewOptions parseViewOptions(ArgumentList& args) {
 std::string defaultSavePath(const std::string& opened_path) {
   const std::filesystem::path path(opened_path);
   return resolvePath(parentDirectory(opened_path), path.stem().string() + ".saved.json");
+}
+
+std::string savePath(const ViewOptions& options, const std::string& opened_path) {
+  if (!options.save_to.empty()) return options.save_to;
+  if (!options.input.empty()) return defaultSavePath(opened_path);
+  std::error_code ec;
+  const std::filesystem::path here = std::filesystem::current_path(ec);
+  return ec ? kDefaultSceneSaveName : (here / kDefaultSceneSaveName).string();
 }
 
 std::string nextNumberedPath(const std::string& folder, const std::string& prefix, int* counter) {

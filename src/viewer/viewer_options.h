@@ -9,7 +9,7 @@ class ArgumentList;
 
 struct ViewOptions {
   std::string input;                 // scene (.json) or model (.gltf/.glb); empty: default scene
-  std::string save_to;               // Ctrl+S; empty: defaultSavePath(input)
+  std::string save_to;               // Ctrl+S; empty: savePath()
   std::string screenshot_to;         // F12; empty: a numbered file in the current folder
   std::string window_screenshot_to;  // F11; empty: a numbered file in the current folder
   int width = 1280, height = 720;    // window size at start, screen coordinates
@@ -25,6 +25,15 @@ ViewOptions parseViewOptions(ArgumentList& args);
 
 // "<folder>/<name>.saved.json" beside the opened scene or model: never the opened file itself.
 std::string defaultSavePath(const std::string& opened_path);
+
+// The name of the saved file when the built-in default scene is open (no scene named), and
+// --save-to is not given: in the current folder, not in the data folder, which is the source
+// tree or an installed, read-only share/phong-demo.
+constexpr char kDefaultSceneSaveName[] = "default.saved.json";
+
+// Where Ctrl+S writes: --save-to when given; else, with no scene named, kDefaultSceneSaveName
+// in the current folder (an absolute path); else defaultSavePath(opened_path).
+std::string savePath(const ViewOptions& options, const std::string& opened_path);
 
 // "<folder>/<prefix>-NNNN.png" with the first number from `*counter` on that names no file yet;
 // advances the counter past it.
