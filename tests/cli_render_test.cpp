@@ -249,7 +249,14 @@ TEST_F(RenderCli, ContextLimitIsAClearError) {
   // Either it renders or it fails with the one-line error naming OSMesa's limit.
   const auto r = runProcess({kExe, "render", kScenes + "/default.json", "-o", path("big.png"),
                              "--width", "16384", "--height", "1"});
-  if (r.exit_code != 0) expectOneLineError(r, "OSMesa");
+  if (r.exit_code != 0) {
+    expectOneLineError(r, "OSMesa");
+    EXPECT_EQ(entries(), std::vector<std::string>{});
+  } else {
+    const ImageRGBA8 image = readPng(path("big.png"));
+    EXPECT_EQ(image.width, 16384);
+    EXPECT_EQ(image.height, 1);
+  }
 }
 
 }  // namespace
