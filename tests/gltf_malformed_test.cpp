@@ -246,6 +246,47 @@ const BadCase kBadCases[] = {
      "glTF version '1.0' is not supported (2.x only)"},
     {"TinygltfParseError", [](Asset& a) { a.doc["accessors"][0].erase("componentType"); },
      "componentType"},
+    // tinygltf 2.7 converts JSON values recursively: 30 000 levels overflowed the stack.
+    {"JsonNestedTooDeep", [](Asset& a) { a.doc["extras"] = a.rawJson(nestedArrays(30000)); },
+     "JSON nested deeper than 64 levels"},
+    // The document, "nodes", nodes[0], then 62 arrays: 65 levels.
+    {"JsonNestedOneLevelTooDeep",
+     [](Asset& a) { a.doc["nodes"][0]["extras"] = a.rawJson(nestedArrays(62)); },
+     "JSON nested deeper than 64 levels"},
+    // Accessors without a bufferView cost a few bytes each, however many vertices they claim; the
+    // draw budget counts only the 4 the indices use, but each would be read in full (600 MB).
+    {"AccessorsReadBeyondBudget",
+     [](Asset& a) {
+       for (int k = 0; k < 4; ++k) {
+         a.doc["accessors"].push_back(
+             {{"componentType", kFloat}, {"count", 50000000}, {"type", "VEC3"}});
+         a.doc["meshes"][0]["primitives"][k] = {{"attributes", {{"POSITION", 4 + k}}},
+                                                {"indices", 3}};
+       }
+     },
+     "the accessors the scene reads decode to 2289 MiB, more than the limit of 1024 MiB"},
+    {"SparseAttributesReadBeyondBudget",
+     [](Asset& a) {
+       const std::uint8_t target = 0;
+       const int indices = a.addView(&target, 1);
+       for (int k = 0; k < 3; ++k) {
+         a.doc["accessors"][k].erase("bufferView");
+         a.doc["accessors"][k]["count"] = 50000000;
+         a.doc["accessors"][k]["sparse"] = {
+             {"count", 1},
+             {"indices", {{"bufferView", indices}, {"componentType", kU8}}},
+             {"values", {{"bufferView", k}}}};
+       }
+     },
+     "the accessors the scene reads decode to 1526 MiB"},
+    {"InverseBindMatricesReadBeyondBudget",
+     [](Asset& a) {
+       a.doc["accessors"].push_back(
+           {{"componentType", kFloat}, {"count", 20000000}, {"type", "MAT4"}});
+       a.doc["skins"] = {{{"joints", {0}}, {"inverseBindMatrices", 4}}};
+       a.doc["nodes"][0]["skin"] = 0;
+     },
+     "the accessors the scene reads decode to 1221 MiB"},
 };
 
 void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }

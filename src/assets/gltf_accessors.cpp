@@ -1,6 +1,7 @@
 #include "assets/gltf_accessors.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <numeric>
 
@@ -124,6 +125,33 @@ std::vector<std::uint32_t> triangleList(const std::vector<std::uint32_t>& v, int
   return out;
 }
 
+// Renumbers `triangles` (accessor vertices) to index the vertices they use, which it returns in
+// ascending order. Once per primitive, in time that grows with its triangles rather than with the
+// accessor: a table over the accessor where that is small beside them, a sorted search otherwise.
+std::vector<std::uint32_t> compact(std::vector<std::uint32_t>& triangles,
+                                   std::size_t vertex_count) {
+  std::vector<std::uint32_t> used;
+  if (vertex_count <= 8 * triangles.size()) {
+    constexpr std::uint32_t kUnused = UINT32_MAX;
+    std::vector<std::uint32_t> remap(vertex_count, kUnused);
+    for (std::uint32_t i : triangles) remap[i] = 0;
+    for (std::size_t i = 0; i < remap.size(); ++i) {
+      if (remap[i] == kUnused) continue;
+      remap[i] = std::uint32_t(used.size());
+      used.push_back(std::uint32_t(i));
+    }
+    for (std::uint32_t& i : triangles) i = remap[i];
+    return used;
+  }
+  used = triangles;
+  std::sort(used.begin(), used.end());
+  used.erase(std::unique(used.begin(), used.end()), used.end());
+  for (std::uint32_t& i : triangles) {
+    i = std::uint32_t(std::lower_bound(used.begin(), used.end(), i) - used.begin());
+  }
+  return used;
+}
+
 }  // namespace
 
 std::vector<float> readFloats(const Model& model, int index, const std::string& path) {
@@ -170,6 +198,7 @@ MeshPrimitive readPrimitive(const Model& model, int mesh, int index, AttributeCa
     warnings.push_back(name + ": skipped (no complete triangle)");
     return out;
   }
+  out.vertices = compact(out.triangles, vertex_count);
   out.material = primitive.material;
   out.drawn = true;
   return out;

@@ -32,13 +32,15 @@ class AttributeCache {
   std::map<int, Floats> values_;
 };
 
-// One glTF primitive, read and triangulated once however many nodes instance it; mesh space.
+// One glTF primitive, read, triangulated and compacted once however many nodes instance it; mesh
+// space. Its accessors may be shared with other primitives and far larger than what it uses.
 struct MeshPrimitive {
   bool drawn = false;
-  Floats positions;  // xyz per vertex
-  Floats normals;    // xyz per vertex, or null
-  Floats texcoords;  // uv per vertex, or null
-  std::vector<std::uint32_t> triangles;
+  Floats positions;                      // xyz per accessor vertex
+  Floats normals;                        // xyz per accessor vertex, or null
+  Floats texcoords;                      // uv per accessor vertex, or null
+  std::vector<std::uint32_t> vertices;   // the accessor vertices the triangles use, ascending
+  std::vector<std::uint32_t> triangles;  // indices into `vertices`
   int material = -1;
 };
 

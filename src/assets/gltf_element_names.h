@@ -2,6 +2,8 @@
 // reads "<element>: <what is wrong>" in the same words.
 #pragma once
 
+#include "util/text.h"
+
 #include <cstddef>
 #include <string>
 #include <string_view>
@@ -14,8 +16,7 @@ std::string elementName(const char* array, std::size_t index);
 // "meshes[2].primitives[0]"
 std::string primitiveName(int mesh, int primitive);
 
-// 'text' (in quotes unless told otherwise), shortened and without control characters: messages
-// stay one line whatever the file holds.
-std::string printable(std::string_view text, bool quoted = true);
+// Text from the file, made safe for a one-line message (util/text.h).
+using phong::printable;
 
 }  // namespace phong::gltf

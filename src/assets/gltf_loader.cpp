@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <new>
 #include <utility>
 #include <vector>
 
@@ -85,6 +86,8 @@ Model parse(const std::string& path, std::vector<std::string>& warnings) {
                                                   unsigned(glb.glb_size), context.folder)
                     : parser.LoadASCIIFromString(&model, &err, &warn, text, unsigned(file.size()),
                                                  context.folder);
+  } catch (const std::bad_alloc&) {
+    throw;                             // loadGltf() names it
   } catch (const std::exception& e) {  // e.g. std::out_of_range on an empty image data URI
     throw Error(path, std::string("tinygltf failed: ") + e.what());
   }
@@ -96,9 +99,7 @@ Model parse(const std::string& path, std::vector<std::string>& warnings) {
   return model;
 }
 
-}  // namespace
-
-ModelData loadGltf(const std::string& path) {
+ModelData load(const std::string& path) {
   ModelData out;
   Model model = parse(path, out.warnings);
   gltf::validateModel(model, path);
@@ -156,6 +157,17 @@ ModelData loadGltf(const std::string& path) {
   }
   gltf::convertMaterials(model, out);
   return out;
+}
+
+}  // namespace
+
+ModelData loadGltf(const std::string& path) {
+  // The budgets bound what a model may cost, not what the machine has left.
+  try {
+    return load(path);
+  } catch (const std::bad_alloc&) {
+    throw Error(path, "out of memory while loading");
+  }
 }
 
 }  // namespace phong

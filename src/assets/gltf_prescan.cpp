@@ -166,8 +166,19 @@ GlbLayout checkGlbContainer(const std::vector<std::uint8_t>& file, const std::st
 
 void checkDocument(std::string_view json, const std::string& path) {
   nlohmann::json document;
+  // nlohmann parses iteratively; the depth of each container is known as it opens (0 for the
+  // top-level one), so a deep document is refused before it is built.
+  const nlohmann::json::parser_callback_t limit_depth =
+      [&](int depth, nlohmann::json::parse_event_t event, nlohmann::json&) {
+        if ((event == nlohmann::json::parse_event_t::object_start ||
+             event == nlohmann::json::parse_event_t::array_start) &&
+            depth >= kMaxJsonDepth) {
+          throw Error(path, "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+        }
+        return true;
+      };
   try {
-    document = nlohmann::json::parse(json.begin(), json.end());
+    document = nlohmann::json::parse(json.begin(), json.end(), limit_depth);
   } catch (const nlohmann::json::exception& e) {
     std::string what = e.what();  // "[json.exception.parse_error.101] parse error at ..."
     const std::size_t bracket = what.find("] ");

@@ -1,7 +1,7 @@
 // Private to the glTF loader: what stands between a file on disk and tinygltf 2.7, which acts on
-// the GLB container, asset.version, extensionsRequired and the URIs of buffers and images while
-// it parses. These are checked on the raw bytes first, and the files it opens go through
-// callbacks that keep it inside the model's folder.
+// the GLB container, the JSON's nesting, asset.version, extensionsRequired and the URIs of
+// buffers and images while it parses. These are checked on the raw bytes first, and the files it
+// opens go through callbacks that keep it inside the model's folder.
 #pragma once
 
 #include <cstddef>
@@ -23,8 +23,8 @@ struct GlbLayout {
 // tinygltf's own GLB check lets a BIN chunk end 8 bytes past the data it was given.
 GlbLayout checkGlbContainer(const std::vector<std::uint8_t>& file, const std::string& path);
 
-// What tinygltf acts on while it parses: asset.version, extensionsRequired, and the URIs of
-// buffers and images, which it opens itself.
+// What tinygltf acts on while it parses: the nesting depth (it recurses once per level),
+// asset.version, extensionsRequired, and the URIs of buffers and images, which it opens itself.
 void checkDocument(std::string_view json, const std::string& path);
 
 // Shared with tinygltf's callbacks through their user-data pointer, for one loadGltf() call.

@@ -147,23 +147,17 @@ PrimitiveData bake(const MeshPrimitive& local, const glm::dmat4& world, const st
   };
   if (local.normals) {
     // Only the vertices the triangles use, in file order: primitives often share one big accessor.
-    constexpr std::uint32_t kUnused = UINT32_MAX;
-    std::vector<std::uint32_t> remap(local.positions->size() / 3, kUnused);
-    for (std::uint32_t i : triangles) remap[i] = 0;
-    std::uint32_t next = 0;
-    for (std::size_t i = 0; i < remap.size(); ++i) {
-      if (remap[i] == kUnused) continue;
-      remap[i] = next++;
-      out.vertices.push_back(vertex(std::uint32_t(i)));
-    }
-    out.indices.reserve(triangles.size());
-    for (std::uint32_t i : triangles) out.indices.push_back(remap[i]);
+    out.vertices.reserve(local.vertices.size());
+    for (std::uint32_t i : local.vertices) out.vertices.push_back(vertex(i));
+    out.indices = std::move(triangles);
     return out;
   }
   // No normals: each triangle gets its own three vertices and its face normal (flat shading).
+  const std::vector<std::uint32_t>& used = local.vertices;
   out.vertices.reserve(triangles.size());
   for (std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
-    Vertex a = vertex(triangles[t]), b = vertex(triangles[t + 1]), c = vertex(triangles[t + 2]);
+    Vertex a = vertex(used[triangles[t]]), b = vertex(used[triangles[t + 1]]),
+           c = vertex(used[triangles[t + 2]]);
     a.normal = b.normal = c.normal = unitOrZ(
         glm::cross(glm::dvec3(b.position - a.position), glm::dvec3(c.position - a.position)));
     out.vertices.insert(out.vertices.end(), {a, b, c});

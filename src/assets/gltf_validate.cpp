@@ -305,6 +305,7 @@ void validateModel(const Model& model, const std::string& path) {
   data.checkMaterials();
   data.checkTextures();
   checkDrawBudget(model, path);
+  checkReadBudget(model, path);
 }
 
 std::uint64_t elementSize(const Accessor& accessor) {

@@ -1,8 +1,9 @@
-// The node graph half of gltf::validateModel, and what the drawn scene will cost.
+// The node graph half of gltf::validateModel, and what the drawn scene will cost to read and draw.
 #include <algorithm>
 #include <cstdint>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "assets/gltf_element_names.h"
@@ -173,6 +174,55 @@ class DrawBudgetChecker : public ModelChecker {
   }
 };
 
+// Sizes what the conversion will decode, before it decodes anything, as loadGltf reads it: vertex
+// attributes once per accessor, indices once per primitive, inverse bind matrices once per skin.
+class ReadBudgetChecker : public ModelChecker {
+ public:
+  using ModelChecker::ModelChecker;
+
+  void run() const {
+    std::set<int> attributes, skins;
+    std::set<std::pair<int, std::size_t>> primitives;  // (mesh, primitive)
+    std::uint64_t bytes = 0;
+    std::vector<int> stack = drawnRoots(model_);
+    while (!stack.empty()) {
+      const tinygltf::Node& node = model_.nodes[stack.back()];
+      stack.pop_back();
+      stack.insert(stack.end(), node.children.begin(), node.children.end());
+      if (node.mesh == -1) continue;
+      if (node.skin != -1 && skins.insert(node.skin).second &&
+          model_.skins[node.skin].inverseBindMatrices != -1) {
+        bytes += decodedBytes(model_.skins[node.skin].inverseBindMatrices);
+      }
+      const std::vector<tinygltf::Primitive>& mesh = model_.meshes[node.mesh].primitives;
+      for (std::size_t p = 0; p < mesh.size(); ++p) {
+        const tinygltf::Primitive& primitive = mesh[p];
+        if (!isTriangles(primitive.mode) || !primitives.emplace(node.mesh, p).second) continue;
+        for (const char* semantic : {"POSITION", "NORMAL", "TEXCOORD_0"}) {
+          const auto found = primitive.attributes.find(semantic);
+          if (found != primitive.attributes.end() && attributes.insert(found->second).second) {
+            bytes += decodedBytes(found->second);
+          }
+        }
+        if (primitive.indices != -1) bytes += decodedBytes(primitive.indices);
+      }
+    }
+    // Each term is below 2^32 (counts are bounded), and there are fewer terms than file bytes.
+    if (bytes > kMaxDecodedAccessorBytes) {
+      const auto mib = [](std::uint64_t n) { return std::to_string((n + (1 << 20) - 1) >> 20); };
+      fail("", "the accessors the scene reads decode to " + mib(bytes) +
+                   " MiB, more than the limit of " + mib(kMaxDecodedAccessorBytes) + " MiB");
+    }
+  }
+
+ private:
+  // One 4-byte float or index per component.
+  std::uint64_t decodedBytes(int accessor) const {
+    const Accessor& a = model_.accessors[accessor];
+    return a.count * std::uint64_t(tinygltf::GetNumComponentsInType(std::uint32_t(a.type))) * 4;
+  }
+};
+
 }  // namespace
 
 void checkNodeGraph(const Model& model, const std::string& path) {
@@ -181,6 +231,10 @@ void checkNodeGraph(const Model& model, const std::string& path) {
 
 void checkDrawBudget(const Model& model, const std::string& path) {
   DrawBudgetChecker(model, path).run();
+}
+
+void checkReadBudget(const Model& model, const std::string& path) {
+  ReadBudgetChecker(model, path).run();
 }
 
 std::vector<int> drawnRoots(const Model& model) {

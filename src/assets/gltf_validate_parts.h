@@ -1,5 +1,5 @@
 // Private to the two halves of gltf::validateModel: gltf_validate.cpp (buffers, accessors,
-// meshes, materials, textures) and gltf_validate_nodes.cpp (nodes, skins, scenes, the budget).
+// meshes, materials, textures) and gltf_validate_nodes.cpp (nodes, skins, scenes, the budgets).
 #pragma once
 
 #include <cstddef>
@@ -56,5 +56,9 @@ void checkNodeGraph(const tinygltf::Model& model, const std::string& path);
 // What the conversion will produce, known from the counts alone: refused before allocating.
 // Relies on every other check having passed.
 void checkDrawBudget(const tinygltf::Model& model, const std::string& path);
+
+// What the conversion will decode from the accessors the drawn scene reads, each counted once
+// however many primitives or nodes share it: refused before reading. Relies on every other check.
+void checkReadBudget(const tinygltf::Model& model, const std::string& path);
 
 }  // namespace phong::gltf

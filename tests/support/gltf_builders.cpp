@@ -6,6 +6,7 @@
 #include <fstream>
 #include <stdexcept>
 #include <system_error>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -35,7 +36,30 @@ void appendU32(std::vector<std::uint8_t>& out, std::uint32_t value) {
   for (int b = 0; b < 4; ++b) out.push_back(std::uint8_t(value >> (8 * b)));
 }
 
+std::string rawPlaceholder(std::size_t index) { return "@raw-json-" + std::to_string(index) + "@"; }
+
+// The document as written: dumped, with rawJson() placeholders replaced by what they stand for.
+std::string documentText(const Asset& asset) {
+  std::string text = asset.doc.dump();
+  for (std::size_t i = 0; i < asset.raw.size(); ++i) {
+    const std::string placeholder = json(rawPlaceholder(i)).dump();
+    const std::size_t at = text.find(placeholder);
+    if (at == std::string::npos) throw std::logic_error("rawJson placeholder not in the document");
+    text.replace(at, placeholder.size(), asset.raw[i]);
+  }
+  return text;
+}
+
 }  // namespace
+
+std::string Asset::rawJson(std::string json) {
+  raw.push_back(std::move(json));
+  return rawPlaceholder(raw.size() - 1);
+}
+
+std::string nestedArrays(std::size_t depth) {
+  return std::string(depth, '[') + std::string(depth, ']');
+}
 
 TempDir::TempDir() {
   std::string pattern = (fs::temp_directory_path() / "phong-gltf-XXXXXX").string();
@@ -133,7 +157,7 @@ std::string writeGltf(const TempDir& dir, Asset asset, const std::string& name) 
     buffer["uri"] = "data:application/octet-stream;base64," + base64(asset.bin);
     buffer["byteLength"] = asset.bin.size();
   }
-  const std::string text = asset.doc.dump();
+  const std::string text = documentText(asset);
   const std::string path = dir.file(name);
   writeBytes(path, std::vector<std::uint8_t>(text.begin(), text.end()));
   return path;
@@ -141,7 +165,7 @@ std::string writeGltf(const TempDir& dir, Asset asset, const std::string& name) 
 
 std::vector<std::uint8_t> glbBytes(Asset asset, std::uint32_t version, int bin_slack) {
   asset.doc["buffers"][0]["byteLength"] = asset.bin.size();
-  std::string text = asset.doc.dump();
+  std::string text = documentText(asset);
   while (text.size() % 4 != 0) text += ' ';
   while (asset.bin.size() % 4 != 0) asset.bin.push_back(0);
   std::vector<std::uint8_t> out = {'g', 'l', 'T', 'F'};

@@ -54,7 +54,15 @@ struct Asset {
     std::memcpy(&bin[view_offsets[view] + byte], &value, sizeof value);
   }
   nlohmann::json& primitive() { return doc["meshes"][0]["primitives"][0]; }
+  // A placeholder for `json`, spliced verbatim into the file in its place: for documents nested
+  // deeper than nlohmann's recursive copy and dump can take as a json value.
+  std::string rawJson(std::string json);
+
+  std::vector<std::string> raw;  // what rawJson() placeholders stand for
 };
+
+// `depth` empty arrays nested in one another, as JSON text.
+std::string nestedArrays(std::size_t depth);
 
 // The quad's 2×2 base-colour and emissive image: red, green / blue, white.
 ImageRGBA8 checkerImage();
