@@ -78,6 +78,9 @@ struct ErrorCase {
   const char* expected;  // a fragment of "scene.json: <field>: <what>"
 };
 
+// gtest prints a case by its name, not as a byte dump.
+void PrintTo(const ErrorCase& c, std::ostream* os) { *os << c.name; }
+
 class SceneErrors : public ::testing::TestWithParam<ErrorCase> {};
 
 TEST_P(SceneErrors, NameFileAndField) {
