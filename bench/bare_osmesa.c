@@ -2,8 +2,8 @@
  * context, compiles an equivalent 4-light Phong shader and draws one full-screen frame at
  * 800x600 (then reads it back, so the frame is really finished). No files are read or written. */
 #define GL_GLEXT_PROTOTYPES 1
-#include <GL/osmesa.h>
 #include <GL/glext.h>
+#include <GL/osmesa.h>
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -49,9 +49,17 @@ static GLuint compile(GLenum stage, const char* source) {
 
 int main(void) {
   const int width = 800, height = 600;
-  const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
-                            OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                            OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+  const int attributes[] = {OSMESA_FORMAT,
+                            OSMESA_RGBA,
+                            OSMESA_DEPTH_BITS,
+                            24,
+                            OSMESA_PROFILE,
+                            OSMESA_CORE_PROFILE,
+                            OSMESA_CONTEXT_MAJOR_VERSION,
+                            3,
+                            OSMESA_CONTEXT_MINOR_VERSION,
+                            3,
+                            0};
   OSMesaContext context = OSMesaCreateContextAttribs(attributes, NULL);
   unsigned char* buffer = malloc((size_t)width * height * 4);
   if (!context || !OSMesaMakeCurrent(context, buffer, GL_UNSIGNED_BYTE, width, height)) {

@@ -2,8 +2,8 @@
 // field by its JSON path. Value ranges are checked by validateScene (scene_validate.cpp), which the
 // viewer also uses after edits.
 #include <charconv>
-#include <filesystem>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <initializer_list>
 #include <sstream>
