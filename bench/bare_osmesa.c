@@ -2,8 +2,9 @@
  * context, compiles an equivalent 4-light Phong shader and draws one full-screen frame at
  * 800x600 (then reads it back, so the frame is really finished). No files are read or written. */
 #define GL_GLEXT_PROTOTYPES 1
+#include <GL/osmesa.h>  // brings <GL/gl.h>, which glext.h needs first
+
 #include <GL/glext.h>
-#include <GL/osmesa.h>
 #include <stdio.h>
 #include <stdlib.h>
 
