@@ -43,6 +43,8 @@ if(PHONG_BUILD_VIEWER)
   phong_add_test(viewer_input_test SOURCES viewer_input_test.cpp LIBS phong_viewer LABELS viewer)
   phong_add_test(viewer_logic_test SOURCES viewer_logic_test.cpp LIBS phong_viewer LABELS viewer)
   phong_add_test(viewer_gl_test SOURCES viewer_gl_test.cpp LIBS phong_viewer LABELS "viewer;gl")
+  phong_add_test(overlay_cache_test SOURCES overlay_cache_test.cpp
+    LIBS phong_viewer phong_osmesa LABELS "viewer;gl")
   # Real windows under Xvfb, real X key events from xdotool: they fail (never skip) when either
   # is missing, since scripts/install-deps.sh installs both.
   add_test(NAME viewer_e2e_test

@@ -34,6 +34,7 @@ add_library(phong_viewer STATIC
   gizmos.cpp
   imgui_layer.cpp
   input.cpp
+  overlay_cache.cpp
   panel.cpp
   scene_edit.cpp
   shader_watch.cpp

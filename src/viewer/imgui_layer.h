@@ -1,26 +1,40 @@
 // Dear ImGui over the GLFW window: the context and the two backends Debian ships as sources
 // (imgui_impl_glfw, imgui_impl_opengl3, built against glad by src/viewer/CMakeLists.txt).
 // The backends chain to the window's own callbacks, so GlfwWindow still sees every event.
+// What ImGui draws goes through an OverlayCache: re-rendered only when it changed.
 #pragma once
+
+#include <memory>
+#include <string>
 
 struct GLFWwindow;
 
 namespace phong {
 
+class OverlayCache;
+
 class ImGuiLayer {
  public:
-  // After the window's callbacks are installed, with its context current.
-  explicit ImGuiLayer(GLFWwindow* window);
+  // After the window's callbacks are installed, with its context current; `shader_dir` holds
+  // overlay.{vert,frag}. Without `cache`, ImGui draws straight into the frame every frame.
+  ImGuiLayer(GLFWwindow* window, const std::string& shader_dir, bool cache = true);
   ~ImGuiLayer();
   ImGuiLayer(const ImGuiLayer&) = delete;
   ImGuiLayer& operator=(const ImGuiLayer&) = delete;
 
   void beginFrame();
-  void endFrame();  // renders into the bound framebuffer
+  void endFrame(int width, int height);  // over the bound framebuffer of that size
+
+  std::string reloadShaders();  // "" or the error; the old program stays on failure
+  long panelRenders() const;    // how often the UI was drawn (with the cache: when it changed)
 
   // What the UI took last frame: keys typed into a field, drags over the panel.
   bool wantsKeyboard() const;
   bool wantsMouse() const;
+
+ private:
+  std::unique_ptr<OverlayCache> cache_;  // null: no cache
+  long direct_renders_ = 0;
 };
 
 }  // namespace phong

@@ -22,6 +22,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+constexpr double kPanelStatsPeriodMs = 250.0;  // how often the panel's FPS readout changes
+
 // User + system time of every thread of the process: on a shared machine, wall-clock frame
 // times follow the other load; CPU time per frame much less so.
 double processCpuMs() {
@@ -60,7 +62,7 @@ ViewerApp::ViewerApp(const ViewOptions& options, const std::string& opened_path,
   renderer_ = std::make_unique<Renderer>(shaderDirectory(), LightCounts::CompiledIn);
   renderer_->setModel(model);
   gizmos_ = std::make_unique<GizmoRenderer>(shaderDirectory());
-  imgui_ = std::make_unique<ImGuiLayer>(window_.handle());
+  imgui_ = std::make_unique<ImGuiLayer>(window_.handle(), shaderDirectory(), options.panel_cache);
 
   state_.scene = std::move(scene);
   state_.home_camera = state_.scene.camera;
@@ -103,8 +105,12 @@ int ViewerApp::run() {
     const double frame_ms = msBetween(previous, now);
     previous = now;
     frame_times_.add(frame_ms);
-    panel_info_.frame_ms = frame_times_.medianMs();
-    panel_info_.frame_history = &frame_times_.ordered();
+    if (msBetween(panel_stats_time_, now) >= kPanelStatsPeriodMs) {
+      panel_stats_time_ = now;
+      panel_info_.frame_ms = frame_times_.medianMs();
+      panel_frame_history_ = frame_times_.ordered();
+      panel_info_.frame_history = &panel_frame_history_;
+    }
     updateTitle();
     if (options_.benchmark_frames > 0) {
       benchmark_ms.push_back(frame_ms);
@@ -166,8 +172,9 @@ void ViewerApp::perform(Effect effect) {
 void ViewerApp::reloadShaders(const char* why) {
   const Clock::time_point start = Clock::now();
   std::string errors = renderer_->reloadShaders();
-  const std::string gizmo_error = gizmos_->reload();
-  if (!gizmo_error.empty()) errors += (errors.empty() ? "" : "\n") + gizmo_error;
+  for (const std::string& error : {gizmos_->reload(), imgui_->reloadShaders()}) {
+    if (!error.empty()) errors += (errors.empty() ? "" : "\n") + error;
+  }
   const double ms = msBetween(start, Clock::now());
   char timing[96];
   std::snprintf(timing, sizeof timing, " (%s, %.0f ms, %s)", why, ms, clockTime().c_str());
@@ -204,7 +211,7 @@ void ViewerApp::drawFrame(const PixelSize& framebuffer) {
   Effect panel_effect = Effect::None;
   if (state_.show_panel) panel_effect = panel_.draw(state_, panel_info_);
   if (state_.show_help) panel_.drawHelp(state_);
-  imgui_->endFrame();
+  imgui_->endFrame(framebuffer.width, framebuffer.height);
   keepValid(state_.scene, state_.home_camera);
   clampSelection(state_);
   if (window_screenshot_pending_) {
@@ -290,6 +297,8 @@ void ViewerApp::printBenchmark(const std::vector<double>& frame_ms, const PixelS
   std::printf("FPS: %.0f (1000 / median), %.0f (frames / total time)\n", s.fps_median, s.fps_mean);
   std::printf("CPU: %.2f ms per frame, all threads (llvmpipe renders on the CPU)\n",
               s.frames > 0 ? cpu_ms / double(s.frames) : 0.0);
+  std::printf("panel: drawn by ImGui on %ld of %zu frames (%s)\n", imgui_->panelRenders(), s.frames,
+              options_.panel_cache ? "its cached image on the others" : "--no-panel-cache");
   std::fflush(stdout);
 }
 

@@ -3,6 +3,8 @@
 // Owns the window and everything that lives in its GL context, in that order of destruction.
 #pragma once
 
+#include <array>
+#include <chrono>
 #include <memory>
 #include <string>
 #include <vector>
@@ -60,6 +62,10 @@ class ViewerApp {
   Panel panel_;
   PanelInfo panel_info_;
   RollingFrameTimes frame_times_;
+  // What the panel shows of frame_times_, refreshed four times a second: readable, and the panel
+  // is then unchanged on most frames, which lets its cached image stand (overlay_cache.h).
+  std::array<float, RollingFrameTimes::kCapacity> panel_frame_history_{};
+  std::chrono::steady_clock::time_point panel_stats_time_{};
   std::vector<InputEvent> events_;
   bool quit_ = false;
   bool window_screenshot_pending_ = false;

@@ -29,6 +29,8 @@ const char kViewHelp[] =
     "  --benchmark-frames N       render N frames as fast as possible (no vsync, panel open),\n"
     "                             print the median and 95th-percentile frame time, exit\n"
     "  --no-vsync                 do not wait for the display's refresh\n"
+    "  --no-panel-cache           draw the panel every frame, not only when it changes (the\n"
+    "                             same pixels, slower: to compare, or to rule the cache out)\n"
     "  -h, --help                 this text\n"
     "\n"
     "Needs a display; without one, use 'phong-demo render'.\n";
@@ -53,6 +55,8 @@ ViewOptions parseViewOptions(ArgumentList& args) {
       options.benchmark_frames = args.intValue(arg, 1, 1000000);
     } else if (arg == "--no-vsync") {
       options.vsync = false;
+    } else if (arg == "--no-panel-cache") {
+      options.panel_cache = false;
     } else if (!arg.empty() && arg[0] == '-') {
       args.fail("unknown option '" + arg + "'");
     } else if (!options.input.empty()) {

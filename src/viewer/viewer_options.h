@@ -15,6 +15,7 @@ struct ViewOptions {
   int width = 1280, height = 720;    // window size at start, screen coordinates
   int benchmark_frames = 0;          // > 0: render that many frames, print timings, exit
   bool vsync = true;
+  bool panel_cache = true;  // false: ImGui draws the panel every frame (--no-panel-cache)
   bool help = false;
 };
 

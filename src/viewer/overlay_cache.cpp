@@ -1,0 +1,196 @@
+#include "viewer/overlay_cache.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include <imgui.h>
+#include <imgui_impl_opengl3.h>
+
+#include "util/error.h"
+
+namespace phong {
+namespace {
+
+void appendBytes(std::vector<unsigned char>& out, const void* data, std::size_t bytes) {
+  const auto* first = static_cast<const unsigned char*>(data);
+  out.insert(out.end(), first, first + bytes);
+}
+
+template <class T>
+void append(std::vector<unsigned char>& out, const T& value) {
+  appendBytes(out, &value, sizeof value);
+}
+
+// Float bounds in framebuffer pixels, y down (ImGui's way); grown by union.
+struct FloatRect {
+  float x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+  void add(float x, float y) {
+    x0 = std::min(x0, x);
+    y0 = std::min(y0, y);
+    x1 = std::max(x1, x);
+    y1 = std::max(y1, y);
+  }
+};
+
+}  // namespace
+
+void drawDataSignature(const ImDrawData& data, std::vector<unsigned char>& out) {
+  out.clear();
+  append(out, data.DisplayPos);
+  append(out, data.DisplaySize);
+  append(out, data.FramebufferScale);
+  append(out, data.CmdListsCount);
+  for (int n = 0; n < data.CmdListsCount; ++n) {
+    const ImDrawList& list = *data.CmdLists[n];
+    append(out, list.VtxBuffer.Size);
+    appendBytes(out, list.VtxBuffer.Data, std::size_t(list.VtxBuffer.Size) * sizeof(ImDrawVert));
+    append(out, list.IdxBuffer.Size);
+    appendBytes(out, list.IdxBuffer.Data, std::size_t(list.IdxBuffer.Size) * sizeof(ImDrawIdx));
+    append(out, list.CmdBuffer.Size);
+    for (const ImDrawCmd& cmd : list.CmdBuffer) {
+      // Field by field: the struct has padding, whose bytes are not defined.
+      append(out, cmd.ClipRect);
+      append(out, cmd.TextureId);
+      append(out, cmd.VtxOffset);
+      append(out, cmd.IdxOffset);
+      append(out, cmd.ElemCount);
+      append(out, cmd.UserCallback);
+      append(out, cmd.UserCallbackData);
+    }
+  }
+}
+
+PixelRect drawDataBounds(const ImDrawData& data) {
+  const ImVec2 scale = data.FramebufferScale;
+  const float fb_width = data.DisplaySize.x * scale.x;
+  const float fb_height = data.DisplaySize.y * scale.y;
+  FloatRect all;
+  for (int n = 0; n < data.CmdListsCount; ++n) {
+    const ImDrawList& list = *data.CmdLists[n];
+    for (const ImDrawCmd& cmd : list.CmdBuffer) {
+      if (cmd.UserCallback != nullptr || cmd.ElemCount == 0) continue;
+      FloatRect vertices;
+      for (unsigned i = 0; i < cmd.ElemCount; ++i) {
+        const unsigned index = cmd.VtxOffset + list.IdxBuffer[int(cmd.IdxOffset + i)];
+        const ImVec2 pos = list.VtxBuffer[int(index)].pos;
+        vertices.add((pos.x - data.DisplayPos.x) * scale.x, (pos.y - data.DisplayPos.y) * scale.y);
+      }
+      // What the backend's scissor lets through of those vertices.
+      const float x0 = std::max(vertices.x0, (cmd.ClipRect.x - data.DisplayPos.x) * scale.x);
+      const float y0 = std::max(vertices.y0, (cmd.ClipRect.y - data.DisplayPos.y) * scale.y);
+      const float x1 = std::min(vertices.x1, (cmd.ClipRect.z - data.DisplayPos.x) * scale.x);
+      const float y1 = std::min(vertices.y1, (cmd.ClipRect.w - data.DisplayPos.y) * scale.y);
+      if (x1 <= x0 || y1 <= y0) continue;
+      all.add(x0, y0);
+      all.add(x1, y1);
+    }
+  }
+  PixelRect pixels;
+  if (!(all.x1 > all.x0 && all.y1 > all.y0)) return pixels;
+  // Every pixel whose centre a triangle inside the float bounds can cover; GL's y counts up.
+  const auto clampTo = [](float v, float hi) { return int(std::clamp(v, 0.0f, hi)); };
+  pixels.x0 = clampTo(std::floor(all.x0), fb_width);
+  pixels.x1 = clampTo(std::ceil(all.x1), fb_width);
+  pixels.y0 = clampTo(std::floor(fb_height - all.y1), fb_height);
+  pixels.y1 = clampTo(std::ceil(fb_height - all.y0), fb_height);
+  return pixels;
+}
+
+OverlayCache::OverlayCache(const std::string& shader_dir)
+    : files_{shader_dir + "/overlay.vert", shader_dir + "/overlay.frag"} {
+  program_ = buildProgram(files_, LightingModel::Corrected);
+  rect_ndc_ = glGetUniformLocation(program_.get(), "rectNdc");
+  empty_vertex_array_ = GlVertexArray(genVertexArray());
+  texture_ = GlTexture(genTexture());
+  GLuint framebuffer = 0;
+  glGenFramebuffers(1, &framebuffer);
+  framebuffer_ = GlFramebuffer(framebuffer);
+}
+
+std::string OverlayCache::reload() {
+  try {
+    GlProgram rebuilt = buildProgram(files_, LightingModel::Corrected);
+    rect_ndc_ = glGetUniformLocation(rebuilt.get(), "rectNdc");
+    program_ = std::move(rebuilt);
+  } catch (const Error& error) {
+    return error.what();
+  }
+  return "";
+}
+
+void OverlayCache::resize(int width, int height) {
+  glBindTexture(GL_TEXTURE_2D, texture_.get());
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+  glBindTexture(GL_TEXTURE_2D, 0);
+
+  GLint previous = 0;
+  glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.get());
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_.get(), 0);
+  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));
+  if (status != GL_FRAMEBUFFER_COMPLETE) {
+    throw Error("panel cache", "framebuffer incomplete at " + std::to_string(width) + "x" +
+                                   std::to_string(height));
+  }
+  width_ = width;
+  height_ = height;
+  valid_ = false;
+}
+
+void OverlayCache::renderIntoCache(const ImDrawData& data) {
+  const PixelRect bounds = drawDataBounds(data);
+  GLint previous = 0;
+  glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.get());
+  if (!bounds.empty()) {
+    // Only the new bounds are ever shown: clear them to transparent, then let ImGui draw.
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(bounds.x0, bounds.y0, bounds.width(), bounds.height());
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+    ImGui_ImplOpenGL3_RenderDrawData(const_cast<ImDrawData*>(&data));
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));
+  bounds_ = bounds;
+  ++renders_;
+}
+
+void OverlayCache::draw(const ImDrawData& data, int width, int height) {
+  if (width <= 0 || height <= 0) return;
+  if (width != width_ || height != height_) resize(width, height);
+  drawDataSignature(data, next_signature_);
+  if (!valid_ || next_signature_ != signature_) {
+    renderIntoCache(data);
+    signature_.swap(next_signature_);
+    valid_ = true;
+  }
+  if (bounds_.empty()) return;
+
+  glViewport(0, 0, width, height);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_SCISSOR_TEST);
+  glEnable(GL_BLEND);
+  glBlendEquation(GL_FUNC_ADD);
+  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied "over"
+  glUseProgram(program_.get());
+  const auto ndc = [](int pixel, int size) { return 2.0f * float(pixel) / float(size) - 1.0f; };
+  glUniform4f(rect_ndc_, ndc(bounds_.x0, width), ndc(bounds_.y0, height), ndc(bounds_.x1, width),
+              ndc(bounds_.y1, height));
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, texture_.get());
+  glBindVertexArray(empty_vertex_array_.get());
+  glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+  glBindVertexArray(0);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glUseProgram(0);
+  glDisable(GL_BLEND);
+}
+
+}  // namespace phong

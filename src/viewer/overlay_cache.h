@@ -1,0 +1,66 @@
+// The panel drawn once and shown many times. ImGui's draw lists are rendered into a texture only
+// when they differ from the last ones drawn; every frame blends that texture over the scene with
+// one rectangle. On llvmpipe at 1280×720 the panel's thousands of small text triangles cost
+// about 1.5 ms a frame; the one rectangle costs a fraction of that, and most frames change
+// nothing in the panel (the FPS readout refreshes four times a second: viewer_app.cpp).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "render/gl_objects.h"
+#include "render/shader_program.h"
+
+struct ImDrawData;
+
+namespace phong {
+
+// The bytes that decide what the draw data puts on screen: display rectangle and scale, and per
+// list its vertices, indices and commands (clip rectangle, texture, offsets, counts). Equal
+// signatures draw equal pixels.
+void drawDataSignature(const ImDrawData& data, std::vector<unsigned char>& out);
+
+// Framebuffer pixels (origin bottom left, as GL counts them) that the draw data can touch: the
+// vertices' bounds within the commands' clip rectangles, within the framebuffer.
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // [x0, x1) × [y0, y1)
+  bool empty() const { return x1 <= x0 || y1 <= y0; }
+  int width() const { return x1 - x0; }
+  int height() const { return y1 - y0; }
+};
+PixelRect drawDataBounds(const ImDrawData& data);
+
+class OverlayCache {
+ public:
+  // Builds shaders/overlay.{vert,frag}; throws phong::Error when they do not build. Needs the
+  // ImGui OpenGL 3 backend initialised.
+  explicit OverlayCache(const std::string& shader_dir);
+
+  // Rebuilds the program; on failure keeps the old one and returns the error, else "".
+  std::string reload();
+
+  // Blends the draw data over the bound framebuffer of `width` × `height` pixels, rendering it
+  // into the cache first when it changed (or the size did).
+  void draw(const ImDrawData& data, int width, int height);
+
+  // How many times the draw data was rendered into the cache so far (benchmark, tests).
+  long renders() const { return renders_; }
+
+ private:
+  void resize(int width, int height);
+  void renderIntoCache(const ImDrawData& data);
+
+  ShaderFiles files_;
+  GlProgram program_;
+  GLint rect_ndc_ = -1;
+  GlVertexArray empty_vertex_array_;  // core profile draws need one bound, even with no attributes
+  GlTexture texture_;
+  GlFramebuffer framebuffer_;
+  int width_ = 0, height_ = 0;
+  PixelRect bounds_;  // what the cached texture holds
+  std::vector<unsigned char> signature_, next_signature_;
+  bool valid_ = false;
+  long renders_ = 0;
+};
+
+}  // namespace phong

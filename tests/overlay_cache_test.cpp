@@ -1,0 +1,180 @@
+// The viewer's cached panel (viewer/overlay_cache.h) on an OSMesa context with the real ImGui
+// OpenGL 3 backend: the cached image blended over a frame gives the pixels ImGui draws straight
+// into it (within 2/255: one more 8-bit rounding), the cache redraws exactly when the UI changed,
+// and the bounds hold every pixel the UI touches.
+#include <gtest/gtest.h>
+
+#include <imgui.h>
+#include <imgui_impl_opengl3.h>
+
+#include "assets/image_diff.h"
+#include "platform/osmesa_context.h"
+#include "render/gl.h"
+#include "render/read_pixels.h"
+#include "util/paths.h"
+#include "viewer/overlay_cache.h"
+
+namespace phong {
+namespace {
+
+constexpr int kWidth = 320, kHeight = 240;
+
+class OverlayCacheTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    context_ = std::make_unique<OsMesaContext>(kWidth, kHeight);
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;
+    io.DisplaySize = ImVec2(float(kWidth), float(kHeight));
+    io.DeltaTime = 1.0f / 60.0f;
+    ImGui::StyleColorsDark();
+    ImGui::GetStyle().Alpha = 0.95f;  // as the viewer: translucent, so blending matters
+    ASSERT_TRUE(ImGui_ImplOpenGL3_Init("#version 330 core"));
+    // A new ImGui window settles over its first frames (hidden while it fits, then focused).
+    for (int i = 0; i < 3; ++i) buildUi("warm-up");
+  }
+  void TearDown() override {
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui::DestroyContext();
+    context_.reset();
+  }
+
+  // One UI frame: a window with text, a plot and a button, at a fixed place.
+  static const ImDrawData& buildUi(const char* text) {
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui::NewFrame();
+    ImGui::SetNextWindowPos(ImVec2(150, 20));
+    ImGui::SetNextWindowSize(ImVec2(150, 180));
+    ImGui::Begin("panel");
+    ImGui::TextUnformatted(text);
+    const float curve[] = {1.0f, 0.5f, 0.25f, 0.6f, 0.9f, 0.1f};
+    ImGui::PlotLines("##curve", curve, 6, 0, nullptr, 0.0f, 1.0f, ImVec2(120, 40));
+    ImGui::Button("a button");
+    ImGui::End();
+    ImGui::Render();
+    return *ImGui::GetDrawData();
+  }
+
+  // Four coloured quadrants: a background that is not uniform, so that blending shows.
+  static void drawBackground() {
+    glDisable(GL_SCISSOR_TEST);
+    glClearColor(0.1f, 0.2f, 0.3f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glEnable(GL_SCISSOR_TEST);
+    const float colours[4][3] = {
+        {0.9f, 0.2f, 0.1f}, {0.1f, 0.8f, 0.3f}, {0.95f, 0.9f, 0.2f}, {0.6f, 0.3f, 0.9f}};
+    for (int q = 0; q < 4; ++q) {
+      glScissor((q % 2) * kWidth / 2, (q / 2) * kHeight / 2, kWidth / 2, kHeight / 2);
+      glClearColor(colours[q][0], colours[q][1], colours[q][2], 1.0f);
+      glClear(GL_COLOR_BUFFER_BIT);
+    }
+    glDisable(GL_SCISSOR_TEST);
+  }
+
+  static ImageRGBA8 drawnStraight(const ImDrawData& data) {
+    drawBackground();
+    ImGui_ImplOpenGL3_RenderDrawData(const_cast<ImDrawData*>(&data));
+    glFinish();
+    return readPixels(kWidth, kHeight);
+  }
+
+  static ImageRGBA8 drawnCached(OverlayCache& cache, const ImDrawData& data) {
+    drawBackground();
+    cache.draw(data, kWidth, kHeight);
+    glFinish();
+    return readPixels(kWidth, kHeight);
+  }
+
+  std::unique_ptr<OsMesaContext> context_;
+};
+
+TEST_F(OverlayCacheTest, CachedImageMatchesImGuiDrawingStraightIntoTheFrame) {
+  OverlayCache cache(shaderDirectory());
+  const ImDrawData& data = buildUi("Phong: I = Ia*Ka + sum");
+  const ImageRGBA8 straight = drawnStraight(data);
+  const ImageRGBA8 cached = drawnCached(cache, data);
+  ASSERT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  const ImageDiff diff = compareImages(straight, cached, 2);
+  EXPECT_EQ(diff.bad_pixels, 0) << formatDiffText(diff, 2);
+
+  // The UI is really there: many pixels differ from the bare background.
+  drawBackground();
+  glFinish();
+  const ImageDiff ui = compareImages(readPixels(kWidth, kHeight), straight, 2);
+  EXPECT_GT(ui.bad_pixels, 150 * 150 / 2);
+}
+
+TEST_F(OverlayCacheTest, RedrawsOnlyWhenTheUiChanged) {
+  OverlayCache cache(shaderDirectory());
+  const ImageRGBA8 first = drawnCached(cache, buildUi("60 FPS"));
+  EXPECT_EQ(cache.renders(), 1);
+  const ImageRGBA8 again = drawnCached(cache, buildUi("60 FPS"));  // the same UI, a new frame
+  EXPECT_EQ(cache.renders(), 1);
+  EXPECT_EQ(compareImages(first, again, 0).bad_pixels, 0);
+
+  const ImDrawData& changed = buildUi("61 FPS");
+  const ImageRGBA8 straight = drawnStraight(changed);
+  const ImageRGBA8 cached = drawnCached(cache, changed);
+  EXPECT_EQ(cache.renders(), 2);
+  EXPECT_GT(compareImages(first, cached, 0).bad_pixels, 0) << "the new text is not shown";
+  EXPECT_EQ(compareImages(straight, cached, 2).bad_pixels, 0);
+}
+
+TEST_F(OverlayCacheTest, BoundsHoldEveryPixelTheUiTouches) {
+  const ImDrawData& data = buildUi("bounds");
+  const PixelRect bounds = drawDataBounds(data);
+  // The window is at x 150..300, y 20..200 (top down): 240 − 200 = 40 .. 240 − 20 = 220 in GL;
+  // anti-aliased edges reach half a pixel beyond.
+  EXPECT_GE(bounds.x0, 149);
+  EXPECT_LE(bounds.x0, 150);
+  EXPECT_GE(bounds.x1, 300);
+  EXPECT_LE(bounds.x1, 301);
+  EXPECT_GE(bounds.y0, 39);
+  EXPECT_LE(bounds.y0, 40);
+  EXPECT_GE(bounds.y1, 220);
+  EXPECT_LE(bounds.y1, 221);
+
+  const ImageRGBA8 straight = drawnStraight(data);
+  drawBackground();
+  glFinish();
+  const ImageRGBA8 background = readPixels(kWidth, kHeight);
+  for (int y = 0; y < kHeight; ++y) {
+    for (int x = 0; x < kWidth; ++x) {
+      const int gl_y = kHeight - 1 - y;  // readPixels: top row first
+      const bool inside = x >= bounds.x0 && x < bounds.x1 && gl_y >= bounds.y0 && gl_y < bounds.y1;
+      if (inside) continue;
+      for (int c = 0; c < 4; ++c) {
+        ASSERT_EQ(straight.pixel(x, y)[c], background.pixel(x, y)[c]) << "at " << x << ", " << y;
+      }
+    }
+  }
+}
+
+TEST_F(OverlayCacheTest, AnEmptyUiDrawsNothing) {
+  OverlayCache cache(shaderDirectory());
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui::NewFrame();
+  ImGui::Render();
+  const ImDrawData& empty = *ImGui::GetDrawData();
+  EXPECT_TRUE(drawDataBounds(empty).empty());
+  drawBackground();
+  glFinish();
+  const ImageRGBA8 background = readPixels(kWidth, kHeight);
+  const ImageRGBA8 cached = drawnCached(cache, empty);
+  EXPECT_EQ(compareImages(background, cached, 0).bad_pixels, 0);
+  cache.draw(empty, 0, 0);  // a minimised window: nothing, no error
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+TEST_F(OverlayCacheTest, AResizeRedrawsAtTheNewSize) {
+  OverlayCache cache(shaderDirectory());
+  const ImDrawData& data = buildUi("resize");
+  drawnCached(cache, data);
+  cache.draw(data, kWidth / 2, kHeight / 2);  // a smaller window, the same UI
+  EXPECT_EQ(cache.renders(), 2);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+}  // namespace
+}  // namespace phong
