@@ -5,7 +5,8 @@
 // Lights arrive in world space, as the scene file writes them; the view matrix brings points in with
 // w = 1 and directions with w = 0, as the course does. The C++ side prepends `#version 330 core`,
 // `#define MAX_POINT_LIGHTS`, `MAX_DIRECTIONAL_LIGHTS`, `MAX_SPOT_LIGHTS`, `REPORT_EXACT`,
-// `FIXED_LIGHT_COUNTS` (with `POINT_LIGHT_COUNT`... when 1) and `#line 1`.
+// `FIXED_LIGHT_COUNTS` (with `POINT_LIGHT_COUNT`..., `POINT_SPECULAR_MASK`... when 1) and
+// `#line 1`.
 
 in vec3 vPositionEye;
 in vec3 vNormalEye;
@@ -51,6 +52,9 @@ uniform SpotLight spotLights[MAX_SPOT_LIGHTS];
 const int pointLightCount = POINT_LIGHT_COUNT;
 const int directionalLightCount = DIRECTIONAL_LIGHT_COUNT;
 const int spotLightCount = SPOT_LIGHT_COUNT;
+// Bit i: the i-th light of the type has a specular term (Is ≠ 0, Ks ≠ 0). For the others the
+// R·V and pow are compiled out (Is·Ks·spec is 0 for them): llvmpipe would run them otherwise.
+bool hasSpecular(int mask, int i) { return ((mask >> i) & 1) != 0; }
 #else
 uniform int pointLightCount;
 uniform int directionalLightCount;
@@ -141,11 +145,12 @@ Incidence incidence(int i, vec3 P) {
 
 // Il·Kd·max(N·L, 0) + Is·Ks·max(R·V, 0)^α, R = reflect(−L, N), Phong (not Blinn); no specular
 // where N·L <= 0. The report's code leaves N·L unclamped: a light behind the surface subtracts.
-vec3 phongTerm(Incidence light, vec3 N, vec3 V, vec3 Kd) {
+// `specular` false: a light whose Is·Ks is 0, known when the program was built.
+vec3 phongTerm(Incidence light, vec3 N, vec3 V, vec3 Kd, bool specular) {
   float NdotL = dot(N, light.L);
   float diffuseCos = !light.lambert ? 1.0 : (CORRECTED ? max(NdotL, 0.0) : NdotL);
   vec3 color = useDiffuse ? light.Il * Kd * diffuseCos : vec3(0.0);
-  if (useSpecular && NdotL > 0.0) {
+  if (specular && useSpecular && NdotL > 0.0) {
     vec3 R = reflect(-light.L, N);
     color += light.Is * Ks * pow(max(dot(R, V), 0.0), shininess);
   }
@@ -153,8 +158,8 @@ vec3 phongTerm(Incidence light, vec3 N, vec3 V, vec3 Kd) {
 }
 
 // f_att · s · (the Phong terms) of one light.
-vec3 contribution(Incidence light, vec3 N, vec3 V, vec3 Kd) {
-  return light.weight > 0.0 ? light.weight * phongTerm(light, N, V, Kd) : vec3(0.0);
+vec3 contribution(Incidence light, vec3 N, vec3 V, vec3 Kd, bool specular) {
+  return light.weight > 0.0 ? light.weight * phongTerm(light, N, V, Kd, specular) : vec3(0.0);
 }
 
 vec3 shade(vec3 P, vec3 N, vec3 Kd, vec3 Ke) {
@@ -165,18 +170,21 @@ vec3 shade(vec3 P, vec3 N, vec3 Kd, vec3 Ke) {
 #if FIXED_LIGHT_COUNTS
   // Constant bounds: each loop unrolls, each light is read at a constant index.
   for (int i = 0; i < POINT_LIGHT_COUNT; ++i) {
-    color += contribution(fromPoint(pointLights[i], P), N, V, Kd);
+    color += contribution(fromPoint(pointLights[i], P), N, V, Kd,
+                          hasSpecular(POINT_SPECULAR_MASK, i));
   }
   for (int i = 0; i < DIRECTIONAL_LIGHT_COUNT; ++i) {
-    color += contribution(fromDirectional(directionalLights[i]), N, V, Kd);
+    color += contribution(fromDirectional(directionalLights[i]), N, V, Kd,
+                          hasSpecular(DIRECTIONAL_SPECULAR_MASK, i));
   }
   for (int i = 0; i < SPOT_LIGHT_COUNT; ++i) {
-    color += contribution(fromSpot(spotLights[i], P), N, V, Kd);
+    color += contribution(fromSpot(spotLights[i], P), N, V, Kd,
+                          hasSpecular(SPOT_SPECULAR_MASK, i));
   }
 #else
   // One loop, one copy of the Phong terms: llvmpipe's JIT time grows with every inlined copy.
   int lightCount = pointLightCount + directionalLightCount + spotLightCount;
-  for (int i = 0; i < lightCount; ++i) color += contribution(incidence(i, P), N, V, Kd);
+  for (int i = 0; i < lightCount; ++i) color += contribution(incidence(i, P), N, V, Kd, true);
 #endif
   return clamp(color, 0.0, 1.0);
 }

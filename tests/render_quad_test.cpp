@@ -129,6 +129,20 @@ std::vector<QuadCase> quadCases() {
     c.scene.lights = {light};
     c.scene.material = {{1, 1, 1}, 8};
   });
+  // Specular on some lights of a type and not on others: the compiled-in specular masks
+  // (ShaderVariant) must pick the right ones.
+  add("SpecularOnSomeLightsOfEachType", [](QuadCase& c) {
+    c.scene.material.shininess = 12;
+    c.scene.lights = {point({-1.5f, 1, 3}, {0.3f, 0.2f, 0.1f}),
+                      point({1.5f, -1, 3}, {0.2f, 0.3f, 0}),
+                      directional({0.3f, 0.2f, -1}, {0.1f, 0.1f, 0.2f}),
+                      directional({-0.3f, 0, -1}, {0.1f, 0, 0.1f}),
+                      spot({0, 1.5f, 4}, {0, -0.3f, -1}, 30, 1, {0.2f, 0.2f, 0.2f}),
+                      spot({1, 0, 4}, {-0.2f, 0, -1}, 25, 1, {0, 0.2f, 0.3f})};
+    c.scene.lights[1].specular = {1, 0.8f, 0.6f};  // point 2 of 2
+    c.scene.lights[2].specular = {0.5f, 0.5f, 1};  // directional 1 of 2
+    c.scene.lights[4].specular = {0.7f, 1, 0.7f};  // spot 1 of 2
+  });
   add("DisabledLight", [](QuadCase& c) {
     c.scene.ambient = glm::vec3(0.1f);
     c.scene.lights = {point({0, 0, 2}, {1, 1, 1}), directional({0, 0, -1}, {0, 1, 0})};

@@ -31,6 +31,19 @@ ShaderVariant Renderer::variantFor(const Scene& scene) const {
     key.point_lights = count(LightType::Point);
     key.directional_lights = count(LightType::Directional);
     key.spot_lights = count(LightType::Spot);
+    // The same order as setScene's arrays: the i-th light of each type in the scene's order.
+    const bool material_specular = scene.material.specular != glm::vec3(0.0f);
+    int index[3] = {0, 0, 0};
+    for (const Light& light : scene.lights) {
+      int& i = index[int(light.type)];
+      if (i < kMaxLightsPerType && material_specular && light.specular != glm::vec3(0.0f)) {
+        unsigned& mask = light.type == LightType::Point         ? key.point_specular
+                         : light.type == LightType::Directional ? key.directional_specular
+                                                                : key.spot_specular;
+        mask |= 1u << i;
+      }
+      ++i;
+    }
   }
   return key;
 }

@@ -89,9 +89,11 @@ ShaderFiles phongShaderFiles(const std::string& shader_dir) {
 }
 
 bool ShaderVariant::operator<(const ShaderVariant& other) const {
-  return std::tie(lighting_model, point_lights, directional_lights, spot_lights) <
+  return std::tie(lighting_model, point_lights, directional_lights, spot_lights, point_specular,
+                  directional_specular, spot_specular) <
          std::tie(other.lighting_model, other.point_lights, other.directional_lights,
-                  other.spot_lights);
+                  other.spot_lights, other.point_specular, other.directional_specular,
+                  other.spot_specular);
 }
 
 std::string shaderPreamble(const ShaderVariant& variant) {
@@ -107,6 +109,10 @@ std::string shaderPreamble(const ShaderVariant& variant) {
     text += "#define POINT_LIGHT_COUNT " + std::to_string(variant.point_lights) + "\n";
     text += "#define DIRECTIONAL_LIGHT_COUNT " + std::to_string(variant.directional_lights) + "\n";
     text += "#define SPOT_LIGHT_COUNT " + std::to_string(variant.spot_lights) + "\n";
+    text += "#define POINT_SPECULAR_MASK " + std::to_string(variant.point_specular) + "\n";
+    text +=
+        "#define DIRECTIONAL_SPECULAR_MASK " + std::to_string(variant.directional_specular) + "\n";
+    text += "#define SPOT_SPECULAR_MASK " + std::to_string(variant.spot_specular) + "\n";
   }
   return text + "#line 1\n";
 }

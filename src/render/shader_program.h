@@ -24,13 +24,18 @@ struct ShaderVariant {
   // -1: the counts are uniforms (one program for any scene, the shortest compile). Otherwise the
   // scene's counts, compiled in (FIXED_LIGHT_COUNTS): faster per pixel, one program per count.
   int point_lights = -1, directional_lights = -1, spot_lights = -1;
+  // With the counts compiled in: bit i set when the i-th light of that type has a specular term
+  // (Is ≠ 0 and Ks ≠ 0). The other lights' R·V and pow are compiled out: llvmpipe runs both
+  // sides of a branch, so only a constant removes them, and Is·Ks·spec is 0 for them anyway.
+  unsigned point_specular = 0, directional_specular = 0, spot_specular = 0;
 
   ShaderVariant(LightingModel model = LightingModel::Corrected) : lighting_model(model) {}
   bool fixedCounts() const { return point_lights >= 0; }
   bool operator<(const ShaderVariant& other) const;
 };
 
-// The text prepended to every stage: version, MAX_*_LIGHTS, REPORT_EXACT, light counts.
+// The text prepended to every stage: version, MAX_*_LIGHTS, REPORT_EXACT, light counts and
+// specular masks.
 std::string shaderPreamble(const ShaderVariant& variant);
 
 // Compiles and links. On failure throws phong::Error whose file is "<shaders/phong.frag>:LINE"
