@@ -131,7 +131,7 @@ ViewOptions parse(std::vector<std::string> args) {
 TEST(ViewOptions, ParsesEveryOption) {
   const ViewOptions o =
       parse({"scene.json", "--save-to", "out.json", "--screenshot-to", "a.png", "--width", "640",
-             "--height", "480", "--benchmark-frames", "50", "--no-vsync"});
+             "--height", "480", "--benchmark-frames", "50", "--no-vsync", "--no-panel-cache"});
   EXPECT_EQ(o.input, "scene.json");
   EXPECT_EQ(o.save_to, "out.json");
   EXPECT_EQ(o.screenshot_to, "a.png");
@@ -139,6 +139,8 @@ TEST(ViewOptions, ParsesEveryOption) {
   EXPECT_EQ(o.height, 480);
   EXPECT_EQ(o.benchmark_frames, 50);
   EXPECT_FALSE(o.vsync);
+  EXPECT_FALSE(o.panel_cache);
+  EXPECT_TRUE(parse({}).panel_cache);
   EXPECT_EQ(parse({}).width, 1280);
   EXPECT_EQ(parse({}).height, 720);
   EXPECT_THROW(parse({"--bogus"}), UsageError);
