@@ -4,6 +4,7 @@
 #include <regex>
 #include <sstream>
 #include <tuple>
+#include <utility>
 
 #include "util/error.h"
 
@@ -134,6 +135,24 @@ GlProgram buildProgram(const ShaderFiles& files, const ShaderVariant& variant) {
   glDetachShader(program.get(), vertex.get());
   glDetachShader(program.get(), fragment.get());
   return program;
+}
+
+ReloadableProgram::ReloadableProgram(const std::string& shader_dir, const std::string& name,
+                                     std::string uniform_name)
+    : files_{shader_dir + "/" + name + ".vert", shader_dir + "/" + name + ".frag"},
+      uniform_name_(std::move(uniform_name)),
+      program_(buildProgram(files_, LightingModel::Corrected)),
+      uniform_(glGetUniformLocation(program_.get(), uniform_name_.c_str())) {}
+
+std::string ReloadableProgram::reload() {
+  try {
+    GlProgram rebuilt = buildProgram(files_, LightingModel::Corrected);
+    uniform_ = glGetUniformLocation(rebuilt.get(), uniform_name_.c_str());
+    program_ = std::move(rebuilt);  // the old program is deleted here, exactly once
+  } catch (const Error& error) {
+    return error.what();
+  }
+  return "";
 }
 
 std::vector<std::string> activeUniformNames(GLuint program) {

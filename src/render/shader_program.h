@@ -42,6 +42,25 @@ std::string shaderPreamble(const ShaderVariant& variant);
 // (the first error line of the driver's log) and whose message is the driver's message.
 GlProgram buildProgram(const ShaderFiles& files, const ShaderVariant& variant);
 
+// A small program of the viewer's (gizmos, the cached panel): `<dir>/<name>.vert` and `.frag`
+// with the shared preamble, and the location of its one uniform. reload() rebuilds it in place.
+class ReloadableProgram {
+ public:
+  // Throws phong::Error ("shaders/<name>.frag:LINE: ...") when the files do not build.
+  ReloadableProgram(const std::string& shader_dir, const std::string& name,
+                    std::string uniform_name);
+  // On failure the old program stays in use and the error is returned; on success "".
+  std::string reload();
+  GLuint get() const { return program_.get(); }
+  GLint uniform() const { return uniform_; }
+
+ private:
+  ShaderFiles files_;
+  std::string uniform_name_;
+  GlProgram program_;
+  GLint uniform_ = -1;
+};
+
 // The names of the active uniforms of a linked program (arrays as "name[0]"). Used by tests to
 // check that the C++ side sets every uniform the shader declares.
 std::vector<std::string> activeUniformNames(GLuint program);

@@ -4,15 +4,10 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
-#include "util/error.h"
-
 namespace phong {
 
 GizmoRenderer::GizmoRenderer(const std::string& shader_dir)
-    : files_{shader_dir + "/gizmo.vert", shader_dir + "/gizmo.frag"} {
-  // The same preamble as phong.*: error lines name the file's own lines.
-  program_ = buildProgram(files_, LightingModel::Corrected);
-  view_projection_ = glGetUniformLocation(program_.get(), "viewProjection");
+    : program_(shader_dir, "gizmo", "viewProjection") {
   vertex_array_ = GlVertexArray(genVertexArray());
   vertex_buffer_ = GlBuffer(genBuffer());
   glBindVertexArray(vertex_array_.get());
@@ -28,16 +23,7 @@ GizmoRenderer::GizmoRenderer(const std::string& shader_dir)
   lines_.reserve(1024);
 }
 
-std::string GizmoRenderer::reload() {
-  try {
-    GlProgram rebuilt = buildProgram(files_, LightingModel::Corrected);
-    view_projection_ = glGetUniformLocation(rebuilt.get(), "viewProjection");
-    program_ = std::move(rebuilt);  // the old program is deleted here, exactly once
-  } catch (const Error& error) {
-    return error.what();
-  }
-  return "";
-}
+std::string GizmoRenderer::reload() { return program_.reload(); }
 
 void GizmoRenderer::draw(const Scene& scene, int selected_light, int width, int height) {
   if (width <= 0 || height <= 0) return;
@@ -59,7 +45,7 @@ void GizmoRenderer::draw(const Scene& scene, int selected_light, int width, int 
   glViewport(0, 0, width, height);
   glDisable(GL_DEPTH_TEST);
   glUseProgram(program_.get());
-  glUniformMatrix4fv(view_projection_, 1, GL_FALSE, glm::value_ptr(view_projection));
+  glUniformMatrix4fv(program_.uniform(), 1, GL_FALSE, glm::value_ptr(view_projection));
   glBindVertexArray(vertex_array_.get());
   glDrawArrays(GL_LINES, 0, GLsizei(lines_.size()));
   glBindVertexArray(0);

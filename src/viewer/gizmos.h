@@ -24,9 +24,7 @@ class GizmoRenderer {
   void draw(const Scene& scene, int selected_light, int width, int height);
 
  private:
-  ShaderFiles files_;
-  GlProgram program_;
-  GLint view_projection_ = -1;
+  ReloadableProgram program_;  // uniform: viewProjection
   GlVertexArray vertex_array_;
   GlBuffer vertex_buffer_;
   std::size_t buffer_capacity_ = 0;  // vertices the buffer holds now

@@ -98,9 +98,7 @@ PixelRect drawDataBounds(const ImDrawData& data) {
 }
 
 OverlayCache::OverlayCache(const std::string& shader_dir)
-    : files_{shader_dir + "/overlay.vert", shader_dir + "/overlay.frag"} {
-  program_ = buildProgram(files_, LightingModel::Corrected);
-  rect_ndc_ = glGetUniformLocation(program_.get(), "rectNdc");
+    : program_(shader_dir, "overlay", "rectNdc") {
   empty_vertex_array_ = GlVertexArray(genVertexArray());
   texture_ = GlTexture(genTexture());
   GLuint framebuffer = 0;
@@ -108,16 +106,7 @@ OverlayCache::OverlayCache(const std::string& shader_dir)
   framebuffer_ = GlFramebuffer(framebuffer);
 }
 
-std::string OverlayCache::reload() {
-  try {
-    GlProgram rebuilt = buildProgram(files_, LightingModel::Corrected);
-    rect_ndc_ = glGetUniformLocation(rebuilt.get(), "rectNdc");
-    program_ = std::move(rebuilt);
-  } catch (const Error& error) {
-    return error.what();
-  }
-  return "";
-}
+std::string OverlayCache::reload() { return program_.reload(); }
 
 void OverlayCache::resize(int width, int height) {
   glBindTexture(GL_TEXTURE_2D, texture_.get());
@@ -181,8 +170,8 @@ void OverlayCache::draw(const ImDrawData& data, int width, int height) {
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied "over"
   glUseProgram(program_.get());
   const auto ndc = [](int pixel, int size) { return 2.0f * float(pixel) / float(size) - 1.0f; };
-  glUniform4f(rect_ndc_, ndc(bounds_.x0, width), ndc(bounds_.y0, height), ndc(bounds_.x1, width),
-              ndc(bounds_.y1, height));
+  glUniform4f(program_.uniform(), ndc(bounds_.x0, width), ndc(bounds_.y0, height),
+              ndc(bounds_.x1, width), ndc(bounds_.y1, height));
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, texture_.get());
   glBindVertexArray(empty_vertex_array_.get());

@@ -50,9 +50,7 @@ class OverlayCache {
   void resize(int width, int height);
   void renderIntoCache(const ImDrawData& data);
 
-  ShaderFiles files_;
-  GlProgram program_;
-  GLint rect_ndc_ = -1;
+  ReloadableProgram program_;         // uniform: rectNdc
   GlVertexArray empty_vertex_array_;  // core profile draws need one bound, even with no attributes
   GlTexture texture_;
   GlFramebuffer framebuffer_;
