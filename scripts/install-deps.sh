@@ -11,6 +11,8 @@ packages=(
   libimgui-dev libgtest-dev libbenchmark-dev
   # tests: a display for the viewer's window tests, real X key events, GL for GLX
   xvfb xauth xdotool libgl1 libglx-mesa0 libgl1-mesa-dri x11-utils python3
+  # run time: the panel's font, which has the Greek letters of the equations
+  fonts-dejavu-core
   # formatting checks
   clang-format
 )

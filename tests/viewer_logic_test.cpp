@@ -9,6 +9,8 @@
 #include <thread>
 
 #include <gtest/gtest.h>
+#include <imgui.h>
+#include <imgui_internal.h>  // ImTextCharFromUtf8
 
 #include "app/cli.h"
 #include "app/load_input.h"
@@ -18,6 +20,8 @@
 #include "viewer/camera_control.h"
 #include "viewer/curves.h"
 #include "viewer/frame_stats.h"
+#include "viewer/imgui_layer.h"
+#include "viewer/panel.h"
 #include "viewer/scene_edit.h"
 #include "viewer/shader_watch.h"
 #include "viewer/viewer_options.h"
@@ -383,6 +387,33 @@ TEST(ShaderWatch, RenameOverTheFileTriggersOneReloadAfterTheDebounce) {
   std::this_thread::sleep_for(milliseconds(150));
   EXPECT_FALSE(watch.poll());
   fs::remove_all(folder);
+}
+
+// The panel writes its equations with Greek letters and symbols: the font it loads must have
+// a glyph for every one of them, or ImGui would draw '?' in their place. The atlas builds on the
+// CPU: no GL needed.
+TEST(PanelFont, HasEveryCharacterOfTheEquations) {
+  ImGui::CreateContext();
+  ASSERT_TRUE(loadPanelFont()) << "install fonts-dejavu-core (scripts/install-deps.sh)";
+  ImGuiIO& io = ImGui::GetIO();
+  ASSERT_TRUE(io.Fonts->Build());
+  const ImFont* font = io.Fonts->Fonts[0];
+  // The formulas, and the other non-ASCII characters of the panel's labels and plots.
+  const std::string texts[] = {lightingFormulaText(LightingModel::Corrected),
+                               lightingFormulaText(LightingModel::ReportExact), "°…"};
+  int non_ascii = 0;
+  for (const std::string& text : texts) {
+    for (const char* p = text.c_str(); *p != 0;) {
+      unsigned int c = 0;
+      p += ImTextCharFromUtf8(&c, p, nullptr);
+      if (c < 0x20) continue;  // newlines
+      non_ascii += c > 0x7F;
+      EXPECT_NE(font->FindGlyphNoFallback(ImWchar(c)), nullptr)
+          << "no glyph for U+" << std::hex << c << " in " << text;
+    }
+  }
+  EXPECT_GT(non_ascii, 20);  // the equations are written with the report's symbols, not ASCII
+  ImGui::DestroyContext();
 }
 
 }  // namespace

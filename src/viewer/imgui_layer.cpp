@@ -1,5 +1,7 @@
 #include "viewer/imgui_layer.h"
 
+#include <cstdio>
+
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
@@ -8,12 +10,43 @@
 #include "viewer/overlay_cache.h"
 
 namespace phong {
+namespace {
+
+// The panel writes the equations as the report does (· ² Σ α ε θ − →). ImGui's built-in font has
+// ASCII only; DejaVu Sans Mono (fonts-dejavu-core, which scripts/install-deps.sh installs) has
+// them all, and keeps the light list's columns aligned.
+constexpr char kPanelFontPath[] = "/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf";
+constexpr float kPanelFontPixels = 14.0f;
+// Basic Latin and Latin-1, Greek, punctuation (− is in Math Operators), arrows, math operators.
+const ImWchar kPanelGlyphRanges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2010, 0x2027,
+                                     0x2190, 0x21FF, 0x2200, 0x22FF, 0};
+
+}  // namespace
+
+bool loadPanelFont() {
+  ImGuiIO& io = ImGui::GetIO();
+  // ImGui asserts on a missing file: look first.
+  if (std::FILE* file = std::fopen(kPanelFontPath, "rb")) {
+    std::fclose(file);
+    if (io.Fonts->AddFontFromFileTTF(kPanelFontPath, kPanelFontPixels, nullptr,
+                                     kPanelGlyphRanges) != nullptr) {
+      return true;
+    }
+  }
+  std::fprintf(stderr,
+               "phong-demo: warning: %s: cannot be read; the panel's Greek letters and symbols "
+               "show as '?' (install fonts-dejavu-core)\n",
+               kPanelFontPath);
+  io.Fonts->AddFontDefault();
+  return false;
+}
 
 ImGuiLayer::ImGuiLayer(GLFWwindow* window, const std::string& shader_dir, bool cache) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;  // no imgui.ini dropped in the user's current folder
+  loadPanelFont();
   ImGui::StyleColorsDark();
   ImGui::GetStyle().Alpha = 0.95f;
   if (!ImGui_ImplGlfw_InitForOpenGL(window, /*install_callbacks=*/true) ||

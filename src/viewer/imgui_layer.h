@@ -13,6 +13,10 @@ namespace phong {
 
 class OverlayCache;
 
+// Into the current ImGui context: DejaVu Sans Mono with the Greek letters and symbols of the
+// panel's equations. False (and ImGui's ASCII font, a warning on stderr) when it cannot be read.
+bool loadPanelFont();
+
 class ImGuiLayer {
  public:
   // After the window's callbacks are installed, with its context current; `shader_dir` holds

@@ -9,20 +9,23 @@
 #include "viewer/scene_edit.h"
 
 namespace phong {
+
+const char* lightingFormulaText(LightingModel model) {
+  static const char* const kCorrectedFormula =
+      "I = Ia·Ka + Ke + Σ over lights of f_att · s · (Il·Kd·max(N·L, 0) + Is·Ks·max(R·V, 0)^α)\n"
+      "f_att = 1 / (c0 + c1·d + c2·d²), d = |Lpos − P|: light to fragment\n"
+      "directional: f_att = 1, s = 1\n"
+      "spot: s = ((cos θ − cos ε) / (1 − cos ε))^n inside the cone (θ: angle from the axis D)";
+  static const char* const kReportExactFormula =
+      "The report's code as written (a teaching aid):\n"
+      "d = |Lpos|: eye to light, so f_att is the same over the whole surface\n"
+      "N·L is not clamped: a light behind a face subtracts colour\n"
+      "the directional light is attenuated too\n"
+      "spot: s · Il · Kd, with neither N·L nor f_att; axis D = eye → light";
+  return model == LightingModel::Corrected ? kCorrectedFormula : kReportExactFormula;
+}
+
 namespace {
-
-const char* const kCorrectedFormula =
-    "I = Ia*Ka + Ke + sum over lights of f_att * s * (Il*Kd*max(N.L, 0) + Is*Ks*max(R.V, 0)^a)\n"
-    "f_att = 1 / (c0 + c1*d + c2*d^2), d = |Lpos - P|: light to fragment\n"
-    "directional: f_att = 1, s = 1\n"
-    "spot: s = ((cos t - cos e) / (1 - cos e))^n inside the cone (t: angle from the axis D)";
-
-const char* const kReportExactFormula =
-    "The report's code as written (a teaching aid):\n"
-    "d = |Lpos|: eye to light, so f_att is the same over the whole surface\n"
-    "N.L is not clamped: a light behind a face subtracts colour\n"
-    "the directional light is attenuated too\n"
-    "spot: s * Il * Kd, with neither N.L nor f_att; axis D = eye -> light";
 
 bool colour(const char* label, glm::vec3& c) { return ImGui::ColorEdit3(label, &c.x); }
 
@@ -71,7 +74,8 @@ Effect Panel::draw(ViewerState& state, const PanelInfo& info) {
     ImGui::SameLine();
     changed |= ImGui::RadioButton("report-exact (M)", &model, 1);
     state.scene.lighting_model = model == 0 ? LightingModel::Corrected : LightingModel::ReportExact;
-    ImGui::TextWrapped("%s", model == 0 ? kCorrectedFormula : kReportExactFormula);
+    ImGui::TextWrapped("%s", lightingFormulaText(model == 0 ? LightingModel::Corrected
+                                                            : LightingModel::ReportExact));
     Terms& terms = state.scene.terms;
     changed |= ImGui::Checkbox("ambient (Z)", &terms.ambient);
     ImGui::SameLine();
@@ -118,7 +122,7 @@ bool Panel::drawSceneSection(ViewerState& state) {
   bool changed = false;
   changed |= colour("ambient Ia", scene.ambient);
   changed |= colour("specular Ks", scene.material.specular);
-  changed |= ImGui::DragFloat("shininess a", &scene.material.shininess, 0.5f, 0.1f, 10000.0f,
+  changed |= ImGui::DragFloat("shininess α", &scene.material.shininess, 0.5f, 0.1f, 10000.0f,
                               "%.1f", ImGuiSliderFlags_Logarithmic);
   changed |= colour("background", scene.render.background);
   ImGui::Separator();
@@ -224,10 +228,10 @@ bool Panel::drawLightEditor(ViewerState& state) {
     changed |= ImGui::DragFloat("c2 (O/L)", &light->attenuation.z, 0.001f, 0.0f, 100.0f, "%.4f");
   }
   if (light->type == LightType::Spot) {
-    changed |= ImGui::SliderFloat("cut-off ([ ])", &light->cutoff_deg, kMinCutoffDeg, kMaxCutoffDeg,
-                                  "%.1f");
+    changed |= ImGui::SliderFloat("cut-off ε ([ ])", &light->cutoff_deg, kMinCutoffDeg,
+                                  kMaxCutoffDeg, "%.1f");
     changed |=
-        ImGui::DragFloat("exponent (, .)", &light->exponent, 0.02f, 0.0f, kMaxExponent, "%.2f");
+        ImGui::DragFloat("exponent n (, .)", &light->exponent, 0.02f, 0.0f, kMaxExponent, "%.2f");
   }
   return changed;
 }
@@ -240,13 +244,13 @@ void Panel::drawPlots(const ViewerState& state) {
                      ImGuiSliderFlags_Logarithmic);
   sampleAttenuation(light->attenuation, plot_max_distance_, attenuation_samples_);
   char overlay[96];
-  std::snprintf(overlay, sizeof overlay, "f_att(d) = 1/(%.2f + %.2f d + %.3f d^2)",
+  std::snprintf(overlay, sizeof overlay, "f_att(d) = 1/(%.2f + %.2f·d + %.3f·d²)",
                 double(light->attenuation.x), double(light->attenuation.y),
                 double(light->attenuation.z));
   ImGui::PlotLines("##fatt", attenuation_samples_.data(), kCurveSamples, 0, overlay, 0.0f,
                    attenuation_samples_[0] * 1.05f, plotSize(90.0f));
   const float to_target = glm::length(light->position - state.scene.camera.target);
-  ImGui::TextWrapped("d = 0 .. %.0f; at the camera target (d = %.2f): f_att = %.3f",
+  ImGui::TextWrapped("d = 0 … %.0f; at the camera target (d = %.2f): f_att = %.3f",
                      double(plot_max_distance_), double(to_target),
                      double(attenuationFactor(light->attenuation, to_target)));
   if (state.scene.lighting_model == LightingModel::ReportExact) {
@@ -259,11 +263,11 @@ void Panel::drawPlots(const ViewerState& state) {
   if (light->type != LightType::Spot) return;
   const float max_theta = std::min(90.0f, light->cutoff_deg * 1.5f + 2.0f);
   sampleSpotFalloff(light->cutoff_deg, light->exponent, max_theta, falloff_samples_);
-  std::snprintf(overlay, sizeof overlay, "s(theta), cut-off %.1f deg, n = %.2f",
-                double(light->cutoff_deg), double(light->exponent));
+  std::snprintf(overlay, sizeof overlay, "s(θ), ε = %.1f°, n = %.2f", double(light->cutoff_deg),
+                double(light->exponent));
   ImGui::PlotLines("##spot", falloff_samples_.data(), kCurveSamples, 0, overlay, 0.0f, 1.05f,
                    plotSize(90.0f));
-  ImGui::Text("theta = 0 .. %.1f deg from the spot's axis", double(max_theta));
+  ImGui::Text("θ = 0 … %.1f° from the spot's axis", double(max_theta));
 }
 
 void Panel::drawHelp(ViewerState& state) {

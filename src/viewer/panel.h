@@ -26,6 +26,9 @@ struct PanelInfo {
   std::string status;  // the last message of a key or action
 };
 
+// The equations the panel writes out for a lighting model (UTF-8: · ² Σ α ε θ).
+const char* lightingFormulaText(LightingModel model);
+
 class Panel {
  public:
   // Draws the panel window; returns what a button asked for (save, screenshot, reload).
