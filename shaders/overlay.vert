@@ -1,6 +1,6 @@
 // The viewer's cached panel (src/viewer/overlay_cache.cpp): one rectangle, no vertex buffer.
-// The C++ side prepends `#version 330 core`, the light-count #defines and `#line 1`, as for
-// phong.vert.
+// The C++ side prepends the same preamble as for phong.vert (`#version 330 core`, #defines
+// this program does not use, `#line 1`), so that errors name this file's own lines.
 
 uniform vec4 rectNdc;  // x0, y0, x1, y1 in normalised device coordinates
 

@@ -157,6 +157,53 @@ TEST_F(ShaderTest, FailedReloadKeepsTheLastGoodProgram) {
   fs::remove_all(dir);
 }
 
+// The viewer's case: the scene needs a program not built yet (here a second light) while
+// phong.frag is broken. The last good program draws, the error is given once, the failed variant
+// is not compiled again before a reload, and the strict draw() still refuses.
+TEST_F(ShaderTest, AVariantThatDoesNotBuildFallsBackToTheLastGoodProgram) {
+  const fs::path dir = copyShaders("phong_shader_fallback");
+  Renderer renderer(dir.string(), LightCounts::CompiledIn);
+  Scene one_light;
+  one_light.lights = {Light{}};
+  std::string error = "not cleared";
+  ASSERT_TRUE(renderer.drawOrFallBack(one_light, 16, 16, &error));
+  EXPECT_EQ(error, "");
+  const GLuint good = renderer.program(one_light);
+
+  const int line = lineOf(dir / "phong.frag", "vec3 V = normalize(-P);");
+  replaceLine(dir / "phong.frag", line, "  vec3 V = normalize(-Q);");
+  Scene two_lights = one_light;
+  two_lights.lights.push_back(Light{});
+  two_lights.lighting_model = LightingModel::ReportExact;
+  EXPECT_FALSE(renderer.drawOrFallBack(two_lights, 16, 16, &error));
+  EXPECT_NE(error.find("phong.frag:" + std::to_string(line) + ":"), std::string::npos) << error;
+  EXPECT_FALSE(renderer.drawOrFallBack(two_lights, 16, 16, &error));
+  EXPECT_EQ(error, "") << "said again, or compiled again";
+  EXPECT_EQ(renderer.currentLightingModel(), LightingModel::Corrected);  // what drew
+  EXPECT_THROW(renderer.draw(two_lights, 16, 16), Error);
+  EXPECT_NE(renderer.reloadShaders(), "");
+  EXPECT_EQ(renderer.program(one_light), good);
+  EXPECT_NO_THROW(checkGlError("falling back"));
+
+  replaceLine(dir / "phong.frag", line, "  vec3 V = normalize(-P);");
+  EXPECT_EQ(renderer.reloadShaders(), "");
+  EXPECT_TRUE(renderer.drawOrFallBack(two_lights, 16, 16, &error));
+  EXPECT_EQ(renderer.currentLightingModel(), LightingModel::ReportExact);
+  fs::remove_all(dir);
+}
+
+// A reload rebuilds the program in use; every old program is deleted, others built on demand.
+TEST_F(ShaderTest, ReloadDeletesEveryOldProgramAndBuildsOthersOnDemand) {
+  Renderer renderer(shaderDirectory());
+  const GLuint report = renderer.program(LightingModel::ReportExact);
+  const GLuint corrected = renderer.program(LightingModel::Corrected);  // now in use
+  ASSERT_EQ(renderer.reloadShaders(), "");
+  EXPECT_FALSE(glIsProgram(report) && report != renderer.program(LightingModel::Corrected));
+  EXPECT_FALSE(glIsProgram(corrected) && corrected != renderer.program(LightingModel::Corrected));
+  EXPECT_EQ(renderer.currentLightingModel(), LightingModel::Corrected);
+  EXPECT_NE(renderer.program(LightingModel::ReportExact), 0u);  // built again on demand
+}
+
 TEST_F(ShaderTest, RepeatedReloadsDeleteEveryReplacedProgram) {
   Renderer renderer(shaderDirectory());
   std::vector<GLuint> replaced;

@@ -393,7 +393,10 @@ TEST(ShaderWatch, RenameOverTheFileTriggersOneReloadAfterTheDebounce) {
 // a glyph for every one of them, or ImGui would draw '?' in their place. The atlas builds on the
 // CPU: no GL needed.
 TEST(PanelFont, HasEveryCharacterOfTheEquations) {
-  ImGui::CreateContext();
+  struct ImGuiContextGuard {
+    ImGuiContextGuard() { ImGui::CreateContext(); }
+    ~ImGuiContextGuard() { ImGui::DestroyContext(); }
+  } context;
   ASSERT_TRUE(loadPanelFont()) << "install fonts-dejavu-core (scripts/install-deps.sh)";
   ImGuiIO& io = ImGui::GetIO();
   ASSERT_TRUE(io.Fonts->Build());
@@ -413,7 +416,6 @@ TEST(PanelFont, HasEveryCharacterOfTheEquations) {
     }
   }
   EXPECT_GT(non_ascii, 20);  // the equations are written with the report's symbols, not ASCII
-  ImGui::DestroyContext();
 }
 
 }  // namespace

@@ -32,6 +32,7 @@ ShaderVariant Renderer::variantFor(const Scene& scene) const {
     key.directional_lights = count(LightType::Directional);
     key.spot_lights = count(LightType::Spot);
     // The same order as setScene's arrays: the i-th light of each type in the scene's order.
+    static_assert(kMaxLightsPerType <= 31, "a light's specular bit must fit an unsigned mask");
     const bool material_specular = scene.material.specular != glm::vec3(0.0f);
     int index[3] = {0, 0, 0};
     for (const Light& light : scene.lights) {
@@ -48,15 +49,29 @@ ShaderVariant Renderer::variantFor(const Scene& scene) const {
   return key;
 }
 
-Renderer::Variant& Renderer::variant(const ShaderVariant& key) {
+Renderer::Variant* Renderer::tryVariant(const ShaderVariant& key, std::string* new_error) {
   auto it = variants_.find(key);
   if (it == variants_.end()) {
+    if (failed_.count(key) != 0) return nullptr;
     Variant built;
-    built.program = buildProgram(files_, key);
+    try {
+      built.program = buildProgram(files_, key);
+    } catch (const Error& error) {
+      failed_.emplace(key, error.what());
+      if (new_error != nullptr) *new_error = error.what();
+      return nullptr;
+    }
     built.uniforms = PhongUniforms::lookUp(built.program.get());
     it = variants_.emplace(key, std::move(built)).first;
   }
-  return it->second;
+  current_ = key;
+  return &it->second;
+}
+
+Renderer::Variant& Renderer::variant(const ShaderVariant& key) {
+  if (Variant* v = tryVariant(key, nullptr)) return *v;
+  // buildProgram's error names the file and line first: thrown again as it was.
+  throw Error("", failed_.at(key));
 }
 
 GLuint Renderer::program(const Scene& scene) { return variant(variantFor(scene)).program.get(); }
@@ -72,22 +87,43 @@ const PhongUniforms& Renderer::uniforms(const Scene& scene) {
 }
 
 std::string Renderer::reloadShaders() {
-  std::map<ShaderVariant, Variant> rebuilt;
+  const ShaderVariant key = current_ ? *current_ : variantFor(Scene{});
+  Variant rebuilt;
   try {
-    for (const auto& entry : variants_) {
-      Variant v;
-      v.program = buildProgram(files_, entry.first);
-      v.uniforms = PhongUniforms::lookUp(v.program.get());
-      rebuilt.emplace(entry.first, std::move(v));
-    }
+    rebuilt.program = buildProgram(files_, key);
   } catch (const Error& error) {
     return error.what();
   }
-  variants_ = std::move(rebuilt);
+  rebuilt.uniforms = PhongUniforms::lookUp(rebuilt.program.get());
+  variants_.clear();  // every old program is deleted here, exactly once
+  variants_.emplace(key, std::move(rebuilt));
+  failed_.clear();  // the files changed: what failed may build now
+  current_ = key;
   return "";
 }
 
 void Renderer::draw(const Scene& scene, int width, int height) {
+  // Built before anything is drawn: a failure leaves the framebuffer as it was.
+  drawWith(variant(variantFor(scene)), scene, width, height);
+}
+
+bool Renderer::drawOrFallBack(const Scene& scene, int width, int height, std::string* new_error) {
+  new_error->clear();
+  if (Variant* v = tryVariant(variantFor(scene), new_error)) {
+    drawWith(*v, scene, width, height);
+    return true;
+  }
+  // The last program that built; the constructor built one, so there is always one.
+  const ShaderVariant fallback = current_ ? *current_ : variantFor(Scene{});
+  drawWith(variant(fallback), scene, width, height);
+  return false;
+}
+
+LightingModel Renderer::currentLightingModel() const {
+  return current_ ? current_->lighting_model : LightingModel::Corrected;
+}
+
+void Renderer::drawWith(Variant& v, const Scene& scene, int width, int height) {
   glViewport(0, 0, width, height);
   const glm::vec3& background = scene.render.background;
   glClearColor(background.r, background.g, background.b, 1.0f);
@@ -97,7 +133,6 @@ void Renderer::draw(const Scene& scene, int width, int height) {
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   if (!model_) return;
 
-  const Variant& v = variant(variantFor(scene));
   glUseProgram(v.program.get());
   const glm::mat4 model_matrix = scene.transform.matrix();
   v.uniforms.setScene(scene, model_matrix, float(width) / float(height));

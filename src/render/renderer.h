@@ -5,6 +5,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "assets/model_data.h"
@@ -35,10 +36,21 @@ class Renderer {
   void setModel(const ModelData& model);
 
   // Viewport (0, 0, width, height), clear to the background, draw the model lit by the scene.
+  // Throws phong::Error when the scene's program does not build.
   void draw(const Scene& scene, int width, int height);
 
-  // Rebuilds every program variant built so far from the files. On any failure the old programs
-  // all stay in use and the error ("shaders/phong.frag:LINE: message") is returned; on success "".
+  // As draw(), for the viewer: when the scene's program does not build (phong.frag is broken and
+  // this variant was not built before), draws with the last program that did and returns false.
+  // `*new_error` is the compile error the first time a variant fails, "" otherwise: a variant
+  // that failed is not compiled again until the next reload.
+  bool drawOrFallBack(const Scene& scene, int width, int height, std::string* new_error);
+  // The lighting model of the program last built or drawn with.
+  LightingModel currentLightingModel() const;
+
+  // Rebuilds the program in use (the one last drawn or asked for) from the files; the others are
+  // dropped and built again from the new files when next needed, so a reload costs one compile
+  // however many variants the viewer went through. On failure every old program stays in use and
+  // the error ("shaders/phong.frag:LINE: message") is returned; on success "".
   std::string reloadShaders();
 
   // The program that draws `scene`, built on first use: the lighting model is a compile-time
@@ -55,11 +67,16 @@ class Renderer {
     PhongUniforms uniforms;
   };
   ShaderVariant variantFor(const Scene& scene) const;
-  Variant& variant(const ShaderVariant& key);
+  Variant& variant(const ShaderVariant& key);  // throws when it does not build
+  // nullptr when it does not build; `*new_error` set on its first failure only.
+  Variant* tryVariant(const ShaderVariant& key, std::string* new_error);
+  void drawWith(Variant& v, const Scene& scene, int width, int height);
 
   ShaderFiles files_;
   LightCounts counts_;
   std::map<ShaderVariant, Variant> variants_;
+  std::map<ShaderVariant, std::string> failed_;  // since the last reload, with their errors
+  std::optional<ShaderVariant> current_;         // the variant last built or used
   std::unique_ptr<GpuModel> model_;
 };
 

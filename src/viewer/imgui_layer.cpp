@@ -49,18 +49,23 @@ ImGuiLayer::ImGuiLayer(GLFWwindow* window, const std::string& shader_dir, bool c
   loadPanelFont();
   ImGui::StyleColorsDark();
   ImGui::GetStyle().Alpha = 0.95f;
-  if (!ImGui_ImplGlfw_InitForOpenGL(window, /*install_callbacks=*/true) ||
-      !ImGui_ImplOpenGL3_Init("#version 330 core")) {
+  if (!ImGui_ImplGlfw_InitForOpenGL(window, /*install_callbacks=*/true)) {
     ImGui::DestroyContext();
-    throw Error("ImGui", "cannot initialise the GLFW / OpenGL 3 backends");
+    throw Error("ImGui", "cannot initialise the GLFW backend");
   }
-  try {
-    if (cache) cache_ = std::make_unique<OverlayCache>(shader_dir);
-  } catch (...) {
-    ImGui_ImplOpenGL3_Shutdown();
-    ImGui_ImplGlfw_Shutdown();
+  if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
+    ImGui_ImplGlfw_Shutdown();  // its callbacks must not outlive the context
     ImGui::DestroyContext();
-    throw;
+    throw Error("ImGui", "cannot initialise the OpenGL 3 backend");
+  }
+  if (cache) {
+    try {
+      cache_ = std::make_unique<OverlayCache>(shader_dir);
+    } catch (const Error& error) {
+      // The cache only saves time: without it ImGui draws straight into the frame.
+      std::fprintf(stderr, "phong-demo: warning: %s; the panel is drawn every frame\n",
+                   error.what());
+    }
   }
 }
 
@@ -80,11 +85,19 @@ void ImGuiLayer::beginFrame() {
 void ImGuiLayer::endFrame(int width, int height) {
   ImGui::Render();
   if (cache_) {
-    cache_->draw(*ImGui::GetDrawData(), width, height);
-  } else {
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    ++direct_renders_;
+    try {
+      cache_->draw(*ImGui::GetDrawData(), width, height);
+      return;
+    } catch (const Error& error) {
+      // A size its framebuffer cannot take: from now on ImGui draws straight into the frame.
+      std::fprintf(stderr, "phong-demo: warning: %s; the panel is drawn every frame\n",
+                   error.what());
+      direct_renders_ = cache_->renders();
+      cache_.reset();
+    }
   }
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  ++direct_renders_;
 }
 
 std::string ImGuiLayer::reloadShaders() { return cache_ ? cache_->reload() : ""; }

@@ -31,6 +31,7 @@ class ImGuiLayer {
 
   std::string reloadShaders();  // "" or the error; the old program stays on failure
   long panelRenders() const;    // how often the UI was drawn (with the cache: when it changed)
+  bool cached() const { return cache_ != nullptr; }  // false: asked so, or the cache failed
 
   // What the UI took last frame: keys typed into a field, drags over the panel.
   bool wantsKeyboard() const;

@@ -63,8 +63,9 @@ void drawDataSignature(const ImDrawData& data, std::vector<unsigned char>& out) 
 
 PixelRect drawDataBounds(const ImDrawData& data) {
   const ImVec2 scale = data.FramebufferScale;
-  const float fb_width = data.DisplaySize.x * scale.x;
-  const float fb_height = data.DisplaySize.y * scale.y;
+  // Whole pixels, as the OpenGL 3 backend sizes its viewport.
+  const float fb_width = float(int(data.DisplaySize.x * scale.x));
+  const float fb_height = float(int(data.DisplaySize.y * scale.y));
   FloatRect all;
   for (int n = 0; n < data.CmdListsCount; ++n) {
     const ImDrawList& list = *data.CmdLists[n];
@@ -138,11 +139,17 @@ void OverlayCache::renderIntoCache(const ImDrawData& data) {
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.get());
   if (!bounds.empty()) {
     // Only the new bounds are ever shown: clear them to transparent, then let ImGui draw.
+    GLfloat clear_colour[4];
+    GLint scissor_box[4];
+    glGetFloatv(GL_COLOR_CLEAR_VALUE, clear_colour);
+    glGetIntegerv(GL_SCISSOR_BOX, scissor_box);
     glEnable(GL_SCISSOR_TEST);
     glScissor(bounds.x0, bounds.y0, bounds.width(), bounds.height());
     glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     glDisable(GL_SCISSOR_TEST);
+    glScissor(scissor_box[0], scissor_box[1], scissor_box[2], scissor_box[3]);
+    glClearColor(clear_colour[0], clear_colour[1], clear_colour[2], clear_colour[3]);
     ImGui_ImplOpenGL3_RenderDrawData(const_cast<ImDrawData*>(&data));
   }
   glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));

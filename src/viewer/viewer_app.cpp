@@ -192,17 +192,23 @@ void ViewerApp::reloadShaders(const char* why) {
 
 void ViewerApp::drawFrame(const PixelSize& framebuffer) {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  try {
-    renderer_->draw(state_.scene, framebuffer.width, framebuffer.height);
-  } catch (const Error& error) {
-    // Only a variant built for the first time can fail here (M while phong.frag is broken):
-    // go back to the model whose program exists.
-    std::fprintf(stderr, "%s\n", error.what());
-    panel_info_.shader_log = error.what();
-    panel_info_.status = "this lighting model's program does not build: see Shaders";
-    state_.scene.lighting_model = state_.scene.lighting_model == LightingModel::Corrected
-                                      ? LightingModel::ReportExact
-                                      : LightingModel::Corrected;
+  std::string shader_error;
+  if (!renderer_->drawOrFallBack(state_.scene, framebuffer.width, framebuffer.height,
+                                 &shader_error)) {
+    // A program not built before (another lighting model, light count or specular mask) does
+    // not build from the phong.frag on disk: the last good program drew this frame. The error
+    // is said once per variant; it is not compiled again before the next reload.
+    if (!shader_error.empty()) {
+      std::fprintf(stderr, "%s\n", shader_error.c_str());
+      panel_info_.shader_log = shader_error;
+    }
+    if (state_.scene.lighting_model != renderer_->currentLightingModel()) {
+      // M: the switch is refused, so that the panel shows the model that is drawn.
+      state_.scene.lighting_model = renderer_->currentLightingModel();
+      panel_info_.status = "this lighting model's program does not build: see Shaders";
+    } else {
+      panel_info_.status = "this scene's program does not build: the last good one draws";
+    }
   }
   if (state_.show_gizmos) {
     gizmos_->draw(state_.scene, state_.selected_light, framebuffer.width, framebuffer.height);
@@ -298,7 +304,9 @@ void ViewerApp::printBenchmark(const std::vector<double>& frame_ms, const PixelS
   std::printf("CPU: %.2f ms per frame, all threads (llvmpipe renders on the CPU)\n",
               s.frames > 0 ? cpu_ms / double(s.frames) : 0.0);
   std::printf("panel: drawn by ImGui on %ld of %zu frames (%s)\n", imgui_->panelRenders(), s.frames,
-              options_.panel_cache ? "its cached image on the others" : "--no-panel-cache");
+              imgui_->cached()       ? "its cached image on the others"
+              : options_.panel_cache ? "the cache failed"
+                                     : "--no-panel-cache");
   std::fflush(stdout);
 }
 
