@@ -120,6 +120,7 @@ GlfwWindow::GlfwWindow(const WindowConfig& config) {
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
   glfwWindowHint(GLFW_DEPTH_BITS, 24);
+  glfwWindowHint(GLFW_STENCIL_BITS, 0);  // none used: a depth-only clear then needs no masking
   window_ = glfwCreateWindow(config.width, config.height, config.title.c_str(), nullptr, nullptr);
   if (window_ == nullptr) {
     const std::string why = glfwErrorText();
