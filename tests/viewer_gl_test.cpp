@@ -1,6 +1,7 @@
-// The viewer's GL parts on an OSMesa context (no window): a thousand shader reloads leak no
-// programs and raise no GL errors, the gizmo shaders build with the shared preamble and draw, and
-// the F12 path (offscreen framebuffer) gives the same pixels as the headless renderer.
+// The viewer's GL parts on an OSMesa context (no window): a thousand shader reloads (Phong,
+// gizmo and panel programs) leak no programs and raise no GL errors, the gizmo shaders build with
+// the shared preamble and draw, and the F12 path (offscreen framebuffer) gives the same pixels as
+// the headless renderer.
 #include <fstream>
 #include <string>
 
@@ -17,6 +18,7 @@
 #include "util/paths.h"
 #include "viewer/frame_capture.h"
 #include "viewer/gizmos.h"
+#include "viewer/overlay_cache.h"
 
 namespace phong {
 namespace {
@@ -40,13 +42,15 @@ TEST(ViewerGl, AThousandReloadsLeakNothing) {
   OsMesaContext context(64, 64);
   Renderer renderer(shaderDirectory());
   GizmoRenderer gizmos(shaderDirectory());
-  renderer.program(LightingModel::ReportExact);  // both variants are rebuilt on each reload
+  OverlayCache panel(shaderDirectory());
+  renderer.program(LightingModel::ReportExact);  // rebuilt on demand after each reload
   long rss_after_warm_up = 0;
   for (int i = 0; i < 1000; ++i) {
     const GLuint old_corrected = renderer.program(LightingModel::Corrected);
     const GLuint old_report = renderer.program(LightingModel::ReportExact);
     ASSERT_EQ(renderer.reloadShaders(), "") << "reload " << i;
     ASSERT_EQ(gizmos.reload(), "") << "reload " << i;
+    ASSERT_EQ(panel.reload(), "") << "reload " << i;
     // The replaced programs are gone: one owner each, deleted once. (A driver may hand the
     // freed name to the new program; only a name no longer in use must be no program.)
     for (GLuint old : {old_corrected, old_report}) {
@@ -59,7 +63,7 @@ TEST(ViewerGl, AThousandReloadsLeakNothing) {
     if (i == 99) rss_after_warm_up = residentKb();
   }
   const long growth_kb = residentKb() - rss_after_warm_up;
-  // 900 reloads of three programs: a leak of even one program per reload would be megabytes.
+  // 900 reloads of four programs: a leak of even one program per reload would be megabytes.
   EXPECT_LT(growth_kb, 4 * 1024) << "resident memory grew by " << growth_kb << " kB";
 }
 
