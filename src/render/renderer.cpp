@@ -87,7 +87,7 @@ const PhongUniforms& Renderer::uniforms(const Scene& scene) {
 }
 
 std::string Renderer::reloadShaders() {
-  const ShaderVariant key = current_ ? *current_ : variantFor(Scene{});
+  const ShaderVariant key = currentVariant();
   Variant rebuilt;
   try {
     rebuilt.program = buildProgram(files_, key);
@@ -114,14 +114,15 @@ bool Renderer::drawOrFallBack(const Scene& scene, int width, int height, std::st
     return true;
   }
   // The last program that built; the constructor built one, so there is always one.
-  const ShaderVariant fallback = current_ ? *current_ : variantFor(Scene{});
-  drawWith(variant(fallback), scene, width, height);
+  drawWith(variant(currentVariant()), scene, width, height);
   return false;
 }
 
-LightingModel Renderer::currentLightingModel() const {
-  return current_ ? current_->lighting_model : LightingModel::Corrected;
+ShaderVariant Renderer::currentVariant() const {
+  return current_ ? *current_ : variantFor(Scene{});
 }
+
+LightingModel Renderer::currentLightingModel() const { return currentVariant().lighting_model; }
 
 void Renderer::drawWith(Variant& v, const Scene& scene, int width, int height) {
   glViewport(0, 0, width, height);

@@ -71,6 +71,8 @@ class Renderer {
   // nullptr when it does not build; `*new_error` set on its first failure only.
   Variant* tryVariant(const ShaderVariant& key, std::string* new_error);
   void drawWith(Variant& v, const Scene& scene, int width, int height);
+  // current_, or before anything was built the default scene's variant.
+  ShaderVariant currentVariant() const;
 
   ShaderFiles files_;
   LightCounts counts_;

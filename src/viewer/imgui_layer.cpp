@@ -21,6 +21,11 @@ constexpr float kPanelFontPixels = 14.0f;
 const ImWchar kPanelGlyphRanges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2010, 0x2027,
                                      0x2190, 0x21FF, 0x2200, 0x22FF, 0};
 
+// The cache only saves time: without it ImGui draws straight into the frame.
+void warnPanelDrawnEveryFrame(const Error& error) {
+  std::fprintf(stderr, "phong-demo: warning: %s; the panel is drawn every frame\n", error.what());
+}
+
 }  // namespace
 
 bool loadPanelFont() {
@@ -62,9 +67,7 @@ ImGuiLayer::ImGuiLayer(GLFWwindow* window, const std::string& shader_dir, bool c
     try {
       cache_ = std::make_unique<OverlayCache>(shader_dir);
     } catch (const Error& error) {
-      // The cache only saves time: without it ImGui draws straight into the frame.
-      std::fprintf(stderr, "phong-demo: warning: %s; the panel is drawn every frame\n",
-                   error.what());
+      warnPanelDrawnEveryFrame(error);
     }
   }
 }
@@ -90,8 +93,7 @@ void ImGuiLayer::endFrame(int width, int height) {
       return;
     } catch (const Error& error) {
       // A size its framebuffer cannot take: from now on ImGui draws straight into the frame.
-      std::fprintf(stderr, "phong-demo: warning: %s; the panel is drawn every frame\n",
-                   error.what());
+      warnPanelDrawnEveryFrame(error);
       direct_renders_ = cache_->renders();
       cache_.reset();
     }

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 #include <imgui.h>
 #include <imgui_impl_opengl3.h>
