@@ -2,6 +2,8 @@
 // OpenGL 3 backend: the cached image blended over a frame gives the pixels ImGui draws straight
 // into it (within 2/255: one more 8-bit rounding), the cache redraws exactly when the UI changed,
 // and the bounds hold every pixel the UI touches.
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include <imgui.h>
@@ -121,34 +123,42 @@ TEST_F(OverlayCacheTest, RedrawsOnlyWhenTheUiChanged) {
   EXPECT_EQ(compareImages(straight, cached, 2).bad_pixels, 0);
 }
 
+// The invariant the cache relies on, whatever the machine: every pixel the UI changes lies inside
+// the bounds, and the bounds are not much larger than what is drawn. Not fixed numbers: ImGui's
+// anti-aliased fringes are placed with ImRsqrt, which is SSE's rsqrtss, an approximation whose
+// low bits differ between CPU vendors (the window's left fringe is at x = 149.0 on one machine
+// and 148.9999 on an AMD EPYC, whose bounds then start one pixel further left).
 TEST_F(OverlayCacheTest, BoundsHoldEveryPixelTheUiTouches) {
   const ImDrawData& data = buildUi("bounds");
   const PixelRect bounds = drawDataBounds(data);
-  // The window is at x 150..300, y 20..200 (top down): 240 − 200 = 40 .. 240 − 20 = 220 in GL;
-  // anti-aliased edges reach half a pixel beyond.
-  EXPECT_GE(bounds.x0, 149);
-  EXPECT_LE(bounds.x0, 150);
-  EXPECT_GE(bounds.x1, 300);
-  EXPECT_LE(bounds.x1, 301);
-  EXPECT_GE(bounds.y0, 39);
-  EXPECT_LE(bounds.y0, 40);
-  EXPECT_GE(bounds.y1, 220);
-  EXPECT_LE(bounds.y1, 221);
-
   const ImageRGBA8 straight = drawnStraight(data);
   drawBackground();
   glFinish();
   const ImageRGBA8 background = readPixels(kWidth, kHeight);
+
+  PixelRect touched{kWidth, kHeight, 0, 0};  // GL's y, counted up from the bottom row
   for (int y = 0; y < kHeight; ++y) {
     for (int x = 0; x < kWidth; ++x) {
       const int gl_y = kHeight - 1 - y;  // readPixels: top row first
+      bool changed = false;
+      for (int c = 0; c < 4; ++c) changed |= straight.pixel(x, y)[c] != background.pixel(x, y)[c];
+      if (!changed) continue;
+      touched = {std::min(touched.x0, x), std::min(touched.y0, gl_y), std::max(touched.x1, x + 1),
+                 std::max(touched.y1, gl_y + 1)};
       const bool inside = x >= bounds.x0 && x < bounds.x1 && gl_y >= bounds.y0 && gl_y < bounds.y1;
-      if (inside) continue;
-      for (int c = 0; c < 4; ++c) {
-        ASSERT_EQ(straight.pixel(x, y)[c], background.pixel(x, y)[c]) << "at " << x << ", " << y;
-      }
+      ASSERT_TRUE(inside) << "pixel " << x << ", " << y << " changed outside the bounds";
     }
   }
+  // The window is at x 150..300, y 20..200 (top down): what it changed is about that size...
+  ASSERT_FALSE(touched.empty());
+  EXPECT_GE(touched.width(), 145);
+  EXPECT_GE(touched.height(), 175);
+  // ...and the bounds add at most the fringe's pixel and one of rounding on each side.
+  constexpr int kSlack = 2;
+  EXPECT_GE(bounds.x0, touched.x0 - kSlack);
+  EXPECT_GE(bounds.y0, touched.y0 - kSlack);
+  EXPECT_LE(bounds.x1, touched.x1 + kSlack);
+  EXPECT_LE(bounds.y1, touched.y1 + kSlack);
 }
 
 TEST_F(OverlayCacheTest, AnEmptyUiDrawsNothing) {
