@@ -1,4 +1,56 @@
-# --- GL loader, generated at build time by glad 2 (loads through the current context) ----------
+# One static library per folder; each links only the layers below it (tests/layering_test.py
+# checks both the #includes and these link lines):
+#
+#   app        the command line: parses, dispatches
+#   headless   viewer          the two sessions, side by side
+#   render     platform        the renderer; where contexts come from
+#   gl                         the GL base: loader, error check, move-only owners, readback
+#   input                      a scene or model path → Scene + ModelData
+#   shading    assets          the CPU reference; glTF and images (no GL)
+#   scene                      the scene as plain data, its JSON (no GL)
+#   util                       errors, paths, the one reader and the one writer
+find_package(CLI11 REQUIRED)
+pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
+pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
+
+add_library(phong_util STATIC util/files.cpp util/paths.cpp util/text.cpp)
+target_include_directories(phong_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(phong_util PUBLIC phong_warnings)
+
+add_library(phong_scene STATIC
+  scene/scene.cpp
+  scene/scene_json.cpp
+  scene/scene_validate.cpp
+  scene/scene_write.cpp
+  scene/strict_json.cpp
+  scene/default_view.cpp)
+target_link_libraries(phong_scene PUBLIC phong_util glm::glm nlohmann_json::nlohmann_json)
+
+add_library(phong_assets STATIC
+  assets/image.cpp
+  assets/image_decode.cpp
+  assets/image_diff.cpp
+  assets/mipmaps.cpp
+  assets/gltf_loader.cpp
+  assets/gltf_prescan.cpp
+  assets/gltf_validate.cpp
+  assets/gltf_validate_nodes.cpp
+  assets/gltf_accessors.cpp
+  assets/gltf_scene_walk.cpp
+  assets/gltf_images.cpp
+  assets/gltf_element_names.cpp)
+target_link_libraries(phong_assets
+  PUBLIC phong_util glm::glm
+  PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json PkgConfig::STB ZLIB::ZLIB
+          PkgConfig::SPNG PkgConfig::TURBOJPEG)
+
+add_library(phong_shading STATIC shading/phong_reference.cpp)
+target_link_libraries(phong_shading PUBLIC phong_scene)
+
+add_library(phong_input STATIC input/load_input.cpp)
+target_link_libraries(phong_input PUBLIC phong_scene phong_assets)
+
+# --- GL: the loader, generated at build time by glad 2 (loads through the current context) ----
 set(GLAD_DIR ${CMAKE_BINARY_DIR}/glad)
 add_custom_command(
   OUTPUT ${GLAD_DIR}/src/gl.c ${GLAD_DIR}/include/glad/gl.h
@@ -9,65 +61,51 @@ add_library(phong_glad STATIC ${GLAD_DIR}/src/gl.c)
 target_include_directories(phong_glad SYSTEM PUBLIC ${GLAD_DIR}/include)
 set_target_properties(phong_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# --- scene + assets + CPU reference: no GL -------------------------------------------------------
-add_library(phong_core STATIC
-  util/paths.cpp
-  util/text.cpp
-  scene/scene.cpp
-  scene/scene_json.cpp
-  scene/scene_validate.cpp
-  scene/scene_write.cpp
-  scene/default_view.cpp
-  assets/image.cpp
-  assets/image_diff.cpp
-  assets/mipmaps.cpp
-  assets/gltf_loader.cpp
-  assets/gltf_prescan.cpp
-  assets/gltf_validate.cpp
-  assets/gltf_validate_nodes.cpp
-  assets/gltf_accessors.cpp
-  assets/gltf_scene_walk.cpp
-  assets/gltf_images.cpp
-  assets/gltf_element_names.cpp
-  shading/phong_reference.cpp)
-target_include_directories(phong_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(phong_core
-  PUBLIC glm::glm phong_warnings
-  PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json PkgConfig::STB ZLIB::ZLIB)
+add_library(phong_gl STATIC gl/gl.cpp gl/read_pixels.cpp)
+target_link_libraries(phong_gl PUBLIC phong_glad phong_assets)
 
-# --- renderer: draws into whatever context is current -------------------------------------------
 add_library(phong_render STATIC
-  render/gl_check.cpp
   render/shader_program.cpp
   render/gpu_model.cpp
   render/phong_uniforms.cpp
-  render/renderer.cpp
-  render/read_pixels.cpp)
-target_link_libraries(phong_render PUBLIC phong_core phong_glad)
+  render/renderer.cpp)
+target_link_libraries(phong_render PUBLIC phong_gl phong_scene phong_assets)
 
-# --- platform: OSMesa (headless) ----------------------------------------------------------------
-add_library(phong_osmesa STATIC platform/osmesa_context.cpp)
-target_link_libraries(phong_osmesa PUBLIC phong_render PkgConfig::OSMESA)
+# --- platforms: OSMesa (headless) and, with the viewer, the GLFW window --------------------------
+add_library(phong_platform STATIC platform/osmesa_context.cpp)
+target_link_libraries(phong_platform PUBLIC phong_gl PkgConfig::OSMESA)
+if(PHONG_BUILD_VIEWER)
+  find_package(glfw3 3.3 REQUIRED)
+  target_sources(phong_platform PRIVATE platform/glfw_window.cpp platform/input_events.cpp)
+  target_link_libraries(phong_platform PUBLIC glfw)
+  # glad's header comes first where GL is used; GLFW must not pull in <GL/gl.h> as well.
+  target_compile_definitions(phong_platform PUBLIC GLFW_INCLUDE_NONE)
+endif()
 
-# --- the program ---------------------------------------------------------------------------------
-add_library(phong_app STATIC
-  app/cli.cpp
-  app/headless.cpp
-  app/load_input.cpp
-  app/render_command.cpp
-  app/compare_command.cpp)
-target_link_libraries(phong_app PUBLIC phong_osmesa)
-target_compile_definitions(phong_app PRIVATE PHONG_VERSION="${PROJECT_VERSION}")
-
-add_executable(phong-demo app/main.cpp)
-# phong_app's dispatcher calls runView, defined by the viewer (or the stub): app first.
-target_link_libraries(phong-demo PRIVATE phong_app)
+# --- the sessions over the renderer ---------------------------------------------------------------
+add_library(phong_headless STATIC headless/headless_renderer.cpp headless/render_job.cpp)
+target_link_libraries(phong_headless PUBLIC phong_render phong_platform phong_input)
 if(PHONG_BUILD_VIEWER)
   add_subdirectory(viewer)
-  target_link_libraries(phong-demo PRIVATE phong_viewer)
-else()
-  target_sources(phong-demo PRIVATE app/view_stub.cpp)
 endif()
+
+# --- the command line ------------------------------------------------------------------------------
+add_library(phong_app STATIC
+  app/cli.cpp
+  app/command_line.cpp
+  app/render_command.cpp
+  app/compare_command.cpp)
+target_link_libraries(phong_app PUBLIC phong_headless CLI11::CLI11)
+target_compile_definitions(phong_app PRIVATE PHONG_VERSION="${PROJECT_VERSION}")
+if(PHONG_BUILD_VIEWER)
+  target_sources(phong_app PRIVATE app/view_command.cpp)
+  target_link_libraries(phong_app PUBLIC phong_viewer)
+else()
+  target_sources(phong_app PRIVATE app/view_stub.cpp)
+endif()
+
+add_executable(phong-demo app/main.cpp)
+target_link_libraries(phong-demo PRIVATE phong_app)
 
 # `cmake --install`: the program in bin/, its data where dataDirectory() looks (../share/phong-demo).
 include(GNUInstallDirs)

@@ -14,37 +14,42 @@ endfunction()
 
 add_library(phong_test_support STATIC support/quad_reference.cpp)
 target_include_directories(phong_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(phong_test_support PUBLIC phong_core)
+target_link_libraries(phong_test_support PUBLIC phong_shading phong_assets)
 
 phong_add_test(render_quad_test SOURCES render_quad_test.cpp
-  LIBS phong_osmesa phong_test_support LABELS gl)
-phong_add_test(scene_test SOURCES scene_test.cpp LIBS phong_core)
-phong_add_test(phong_reference_test SOURCES phong_reference_test.cpp LIBS phong_core)
+  LIBS phong_render phong_platform phong_test_support LABELS gl)
+phong_add_test(scene_test SOURCES scene_test.cpp LIBS phong_scene phong_input)
+phong_add_test(phong_reference_test SOURCES phong_reference_test.cpp LIBS phong_shading)
 
 add_library(phong_test_process STATIC support/run_process.cpp)
 target_include_directories(phong_test_process PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 phong_add_test(cli_render_test SOURCES cli_render_test.cpp
-  LIBS phong_core phong_test_process LABELS cli)
+  LIBS phong_assets phong_test_process LABELS cli)
 target_compile_definitions(cli_render_test PRIVATE PHONG_DEMO_EXE="$<TARGET_FILE:phong-demo>")
 add_dependencies(cli_render_test phong-demo)
-phong_add_test(shader_program_test SOURCES shader_program_test.cpp LIBS phong_osmesa LABELS gl)
+phong_add_test(shader_program_test SOURCES shader_program_test.cpp
+  LIBS phong_render phong_platform LABELS gl)
 phong_add_test(gltf_loader_test
   SOURCES gltf_loader_test.cpp gltf_malformed_test.cpp gltf_hostile_input_test.cpp
     gltf_shared_samples_test.cpp support/gltf_builders.cpp
-  LIBS phong_core TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+  LIBS phong_assets TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
 phong_add_test(samples_render_test SOURCES samples_render_test.cpp
-  LIBS phong_osmesa phong_test_support LABELS gl)
+  LIBS phong_headless phong_test_support LABELS gl)
 phong_add_test(image_diff_test SOURCES image_diff_test.cpp
-  LIBS phong_core nlohmann_json::nlohmann_json LABELS compare)
+  LIBS phong_assets nlohmann_json::nlohmann_json LABELS compare)
 add_subdirectory(frames)
 
 # --- viewer (issue 3) ------------------------------------------------------------------------
 if(PHONG_BUILD_VIEWER)
-  phong_add_test(viewer_input_test SOURCES viewer_input_test.cpp LIBS phong_viewer LABELS viewer)
-  phong_add_test(viewer_logic_test SOURCES viewer_logic_test.cpp LIBS phong_viewer LABELS viewer)
-  phong_add_test(viewer_gl_test SOURCES viewer_gl_test.cpp LIBS phong_viewer LABELS "viewer;gl")
-  phong_add_test(overlay_cache_test SOURCES overlay_cache_test.cpp
-    LIBS phong_viewer phong_osmesa LABELS "viewer;gl")
+  # viewer-logic: the viewer's pure parts, no window and no GL; viewer-window: GL and windows.
+  phong_add_test(viewer_input_test SOURCES viewer_input_test.cpp LIBS phong_viewer
+    LABELS viewer-logic)
+  phong_add_test(viewer_logic_test SOURCES viewer_logic_test.cpp LIBS phong_viewer
+    LABELS viewer-logic)
+  phong_add_test(viewer_gl_test SOURCES viewer_gl_test.cpp LIBS phong_viewer phong_headless
+    LABELS "viewer-window;gl")
+  phong_add_test(overlay_cache_test SOURCES overlay_cache_test.cpp LIBS phong_viewer
+    LABELS "viewer-window;gl")
   # Real windows under Xvfb, real X key events from xdotool: they fail (never skip) when either
   # is missing, since scripts/install-deps.sh installs both.
   add_test(NAME viewer_e2e_test
@@ -52,9 +57,12 @@ if(PHONG_BUILD_VIEWER)
   add_test(NAME viewer_hot_reload_test
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer_hot_reload_test.py
             $<TARGET_FILE:phong-demo> ${CMAKE_SOURCE_DIR})
-  set_tests_properties(viewer_e2e_test viewer_hot_reload_test PROPERTIES LABELS viewer TIMEOUT 180)
+  set_tests_properties(viewer_e2e_test viewer_hot_reload_test PROPERTIES LABELS viewer-window
+                       TIMEOUT 180)
 endif()
 phong_add_test(cli_compare_test SOURCES cli_compare_test.cpp
-  LIBS phong_core phong_test_process nlohmann_json::nlohmann_json LABELS compare)
+  LIBS phong_assets phong_test_process nlohmann_json::nlohmann_json LABELS compare)
 target_compile_definitions(cli_compare_test PRIVATE PHONG_DEMO_EXE="$<TARGET_FILE:phong-demo>")
 add_dependencies(cli_compare_test phong-demo)
+
+phong_add_test(cli_options_test SOURCES cli_options_test.cpp LIBS phong_app LABELS cli)

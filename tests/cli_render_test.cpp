@@ -217,7 +217,7 @@ TEST_F(RenderCli, FailedRenderKeepsTheOldOutput) {
 
 TEST_F(RenderCli, MissingInputsAreNamed) {
   expectOneLineError(runProcess({kExe, "render", path("nowhere.json"), "-o", path("o.png")}),
-                     path("nowhere.json") + ": cannot open scene file");
+                     path("nowhere.json") + ": not found");
   const std::string scene = write("s.json", R"({"mesh": "missing.gltf"})");
   expectOneLineError(runProcess({kExe, "render", scene, "-o", path("o.png")}),
                      "s.json: mesh: file not found");

@@ -350,7 +350,7 @@ TEST(GltfLoader, MalformedFiles) {
     writeBytes(dir.file(c.name), c.bytes);
     expectRefused(dir.file(c.name), c.fragment);
   }
-  expectRefused(dir.file("absent.gltf"), "cannot open");
+  expectRefused(dir.file("absent.gltf"), "not found");
 }
 
 }  // namespace

@@ -11,8 +11,8 @@
 
 #include "assets/image_diff.h"
 #include "platform/osmesa_context.h"
-#include "render/gl.h"
-#include "render/read_pixels.h"
+#include "gl/gl.h"
+#include "gl/read_pixels.h"
 #include "util/paths.h"
 #include "viewer/overlay_cache.h"
 

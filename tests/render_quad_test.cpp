@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "render/gl.h"
-#include "render/read_pixels.h"
+#include "gl/gl.h"
+#include "gl/read_pixels.h"
 #include "support/headless_gl.h"
 #include "support/quad_reference.h"
 #include "util/paths.h"

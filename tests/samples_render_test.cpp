@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 
 #include "assets/gltf_loader.h"
-#include "render/gl.h"
-#include "render/read_pixels.h"
+#include "gl/gl.h"
+#include "gl/read_pixels.h"
 #include "scene/default_view.h"
 #include "support/headless_gl.h"
 #include "util/error.h"

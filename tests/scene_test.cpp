@@ -268,7 +268,7 @@ TEST(SceneFiles, AFolderIsNotASceneFile) {
     loadScene(dir.string());
     FAIL() << "no error";
   } catch (const Error& error) {
-    EXPECT_EQ(std::string(error.what()), dir.string() + ": is a folder, not a scene file");
+    EXPECT_EQ(std::string(error.what()), dir.string() + ": is a folder");
   }
   std::filesystem::remove_all(dir);
 }

@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "platform/osmesa_context.h"
-#include "render/gl.h"
+#include "gl/gl.h"
 #include "render/phong_uniforms.h"
 #include "render/renderer.h"
 #include "render/shader_program.h"

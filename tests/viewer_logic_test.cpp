@@ -1,5 +1,5 @@
 // The viewer's other pure parts, without a window or GL: camera orbit / pan / zoom, the plotted
-// curves, frame statistics, options and default paths, scene clamping, loading what it opens
+// curves, frame statistics, default paths, scene clamping, loading what it opens
 // (with the model's warnings), the shader-folder watch.
 #include <chrono>
 #include <cmath>
@@ -12,8 +12,7 @@
 #include <imgui.h>
 #include <imgui_internal.h>  // ImTextCharFromUtf8
 
-#include "app/cli.h"
-#include "app/load_input.h"
+#include "input/load_input.h"
 #include "scene/scene_json.h"
 #include "shading/phong_reference.h"
 #include "util/paths.h"
@@ -127,32 +126,6 @@ TEST(FrameStats, MedianAndPercentileByNearestRank) {
   EXPECT_EQ(rolling.ordered().back(), 5.0f);
 }
 
-ViewOptions parse(std::vector<std::string> args) {
-  ArgumentList list("view", std::move(args));
-  return parseViewOptions(list);
-}
-
-TEST(ViewOptions, ParsesEveryOption) {
-  const ViewOptions o =
-      parse({"scene.json", "--save-to", "out.json", "--screenshot-to", "a.png", "--width", "640",
-             "--height", "480", "--benchmark-frames", "50", "--no-vsync", "--no-panel-cache"});
-  EXPECT_EQ(o.input, "scene.json");
-  EXPECT_EQ(o.save_to, "out.json");
-  EXPECT_EQ(o.screenshot_to, "a.png");
-  EXPECT_EQ(o.width, 640);
-  EXPECT_EQ(o.height, 480);
-  EXPECT_EQ(o.benchmark_frames, 50);
-  EXPECT_FALSE(o.vsync);
-  EXPECT_FALSE(o.panel_cache);
-  EXPECT_TRUE(parse({}).panel_cache);
-  EXPECT_EQ(parse({}).width, 1280);
-  EXPECT_EQ(parse({}).height, 720);
-  EXPECT_THROW(parse({"--bogus"}), UsageError);
-  EXPECT_THROW(parse({"a.json", "b.json"}), UsageError);
-  EXPECT_THROW(parse({"--width", "0"}), UsageError);
-  EXPECT_THROW(parse({"--benchmark-frames"}), UsageError);
-}
-
 TEST(ViewOptions, DefaultPathsNeverTheOpenedFile) {
   EXPECT_EQ(defaultSavePath("/data/scenes/report.json"), "/data/scenes/report.saved.json");
   EXPECT_EQ(defaultSavePath("models/cube.gltf"), "models/cube.saved.json");
@@ -192,6 +165,18 @@ class InFolder {
 // No scene named: the built-in default scene is open, and Ctrl+S writes default.saved.json in
 // the current folder (not into the data folder: the source tree, or a read-only install), with a
 // mesh path that still leads to the default scene's model.
+ViewOptions opening(const std::string& input) {
+  ViewOptions options;
+  options.input = input;
+  return options;
+}
+
+ViewOptions withSaveTo(const std::string& path) {
+  ViewOptions options;
+  options.save_to = path;
+  return options;
+}
+
 TEST(ViewOptions, TheBuiltInDefaultSceneSavesInTheCurrentFolder) {
   const fs::path folder = fs::temp_directory_path() / "phong_viewer_default_save";
   fs::remove_all(folder);
@@ -199,12 +184,12 @@ TEST(ViewOptions, TheBuiltInDefaultSceneSavesInTheCurrentFolder) {
   {
     const InFolder here(folder);
     const fs::path cwd = fs::current_path();
-    const std::string save = savePath(parse({}), defaultScenePath());
+    const std::string save = savePath(ViewOptions{}, defaultScenePath());
     EXPECT_EQ(save, (cwd / "default.saved.json").string());
-    EXPECT_EQ(savePath(parse({"--save-to", "mine.json"}), defaultScenePath()), "mine.json");
+    EXPECT_EQ(savePath(withSaveTo("mine.json"), defaultScenePath()), "mine.json");
     // Naming a scene, even the default one, saves beside it as before.
-    EXPECT_EQ(savePath(parse({"a/report.json"}), "a/report.json"), "a/report.saved.json");
-    EXPECT_EQ(savePath(parse({defaultScenePath()}), defaultScenePath()),
+    EXPECT_EQ(savePath(opening("a/report.json"), "a/report.json"), "a/report.saved.json");
+    EXPECT_EQ(savePath(opening(defaultScenePath()), defaultScenePath()),
               defaultSavePath(defaultScenePath()));
 
     Scene scene = loadScene(defaultScenePath());

@@ -1,43 +1,19 @@
 #include "app/cli.h"
 
-#include <cerrno>
-#include <cstdio>
-#include <cstdlib>
+#include <algorithm>
 #include <iostream>
+#include <string>
+#include <vector>
 
+#include "app/command_line.h"
+#include "app/commands.h"
 #include "util/error.h"
+#include "util/paths.h"
 
 namespace phong {
+namespace {
 
-std::string ArgumentList::value(const std::string& option) {
-  if (done()) fail(option + " needs a value");
-  return take();
-}
-
-int ArgumentList::intValue(const std::string& option, int min, int max) {
-  const std::string text = value(option);
-  char* end = nullptr;
-  errno = 0;
-  const long number = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || errno != 0 || number < min || number > max) {
-    fail(option + " must be an integer in [" + std::to_string(min) + ", " + std::to_string(max) +
-         "], not '" + text + "'");
-  }
-  return int(number);
-}
-
-double ArgumentList::numberValue(const std::string& option, double min, double max) {
-  const std::string text = value(option);
-  char* end = nullptr;
-  const double number = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !(number >= min && number <= max)) {
-    fail(option + " must be a number in [" + std::to_string(min) + ", " + std::to_string(max) +
-         "], not '" + text + "'");
-  }
-  return number;
-}
-
-static const char kMainHelp[] =
+const char kMainHelp[] =
     "phong-demo: the Phong lighting model of the GLSL course, on a textured glTF mesh\n"
     "\n"
     "usage: phong-demo [COMMAND] [ARGS...]\n"
@@ -52,31 +28,68 @@ static const char kMainHelp[] =
     "\n"
     "exit codes: 0 done, 1 bad input, failed render or images differ, 2 bad usage\n";
 
-int runCli(int argc, char** argv) {
-  std::vector<std::string> args(argv + 1, argv + argc);
-  std::string command = args.empty() ? "view" : args.front();
+struct Command {
+  const char* name;
+  int (*run)(const std::vector<std::string>&);
+};
+const Command kCommands[] = {
+    {"view", runViewCommand}, {"render", runRenderCommand}, {"compare", runCompareCommand}};
+
+// Levenshtein distance, for "did you mean".
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1] ? 1 : 0)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// A word that is neither a command nor a file: a typo of a command, most likely.
+[[noreturn]] void unknownCommand(const std::string& word) {
+  std::string message = "unknown command '" + word + "'";
+  for (const Command& command : kCommands) {
+    if (editDistance(word, command.name) <= 2) {
+      message += " (did you mean '" + std::string(command.name) + "'?)";
+      break;
+    }
+  }
+  throw UsageError("", message);
+}
+
+int dispatch(std::vector<std::string> args) {
+  const std::string first = args.empty() ? "view" : args.front();
   if (!args.empty()) args.erase(args.begin());
+  if (first == "--help" || first == "-h" || first == "help") {
+    std::cout << kMainHelp;
+    return kExitOk;
+  }
+  if (first == "--version") {
+    std::cout << "phong-demo " << PHONG_VERSION << "\n";
+    return kExitOk;
+  }
+  for (const Command& command : kCommands) {
+    if (first == command.name) return command.run(args);
+  }
+  if (!first.empty() && first[0] == '-') throw UsageError("", "unknown option '" + first + "'");
+  // `phong-demo scene.json` opens it, like `phong-demo view scene.json`; a word that names no
+  // file and has no extension is taken for a mistyped command.
+  if (!fileExists(first) && fileExtensionLower(first).empty()) unknownCommand(first);
+  args.insert(args.begin(), first);
+  return runViewCommand(args);
+}
+
+}  // namespace
+
+int runCli(int argc, char** argv) {
   try {
-    if (command == "--help" || command == "-h" || command == "help") {
-      std::cout << kMainHelp;
-      return kExitOk;
-    }
-    if (command == "--version") {
-      std::cout << "phong-demo " << PHONG_VERSION << "\n";
-      return kExitOk;
-    }
-    ArgumentList list(command, std::move(args));
-    if (command == "render") return runRender(list);
-    if (command == "compare") return runCompare(list);
-    if (command == "view") return runView(list);
-    // `phong-demo scene.json` opens it, like `phong-demo view scene.json`.
-    if (!command.empty() && command[0] != '-') {
-      std::vector<std::string> view_args{command};
-      while (!list.done()) view_args.push_back(list.take());
-      ArgumentList view_list("view", std::move(view_args));
-      return runView(view_list);
-    }
-    throw UsageError("", "unknown option '" + command + "'");
+    return dispatch(std::vector<std::string>(argv + 1, argv + argc));
   } catch (const UsageError& error) {
     std::cerr << "phong-demo: " << error.what() << " (see 'phong-demo "
               << (error.command().empty() ? "" : error.command() + " ") << "--help')\n";
@@ -85,6 +98,7 @@ int runCli(int argc, char** argv) {
     std::cerr << "phong-demo: error: " << error.what() << "\n";
     return kExitFailure;
   } catch (const std::exception& error) {
+    // Not expected: every layer throws phong::Error. Still one line, never a crash.
     std::cerr << "phong-demo: error: " << error.what() << "\n";
     return kExitFailure;
   }

@@ -126,9 +126,9 @@ bool loadImage(tinygltf::Image* image, int image_index, std::string* err, std::s
     }
     // decodeImage() judges each image alone; the sum over the model is judged here, from the
     // header, before anything is allocated.
-    int width = 0, height = 0, channels = 0;
+    int width = 0, height = 0;
     if (data != nullptr && length > 0 && length <= std::size_t(INT32_MAX) &&
-        stbi_info_from_memory(data, int(length), &width, &height, &channels) && width > 0 &&
+        imageSize(data, length, &width, &height) && width > 0 &&
         height > 0 && width <= kMaxImageEdge && height <= kMaxImageEdge) {
       context.decoded_image_bytes += std::uint64_t(width) * std::uint64_t(height) * 4;
       if (context.decoded_image_bytes > kMaxDecodedImageBytes) {

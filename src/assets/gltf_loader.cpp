@@ -4,11 +4,9 @@
 #include "assets/gltf_loader.h"
 
 #include <cctype>
-#include <cerrno>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <new>
 #include <utility>
@@ -24,6 +22,7 @@
 #include "assets/gltf_scene_walk.h"
 #include "assets/gltf_validate.h"
 #include "util/error.h"
+#include "util/files.h"
 
 namespace phong {
 namespace {
@@ -31,17 +30,7 @@ namespace {
 using tinygltf::Model;
 
 std::vector<std::uint8_t> readModelFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) throw Error(path, std::string("cannot open: ") + std::strerror(errno));
-  const std::streamoff size = in.tellg();
-  if (size < 0) throw Error(path, "cannot read (not a regular file?)");
-  if (std::uint64_t(size) > gltf::kMaxFileBytes) {
-    throw Error(path, "larger than " + std::to_string(gltf::kMaxFileBytes >> 20) + " MiB");
-  }
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
-  in.seekg(0);
-  if (!in.read(reinterpret_cast<char*>(bytes.data()), size)) throw Error(path, "cannot read");
-  return bytes;
+  return readFileBytes(path, gltf::kMaxFileBytes, "glTF files");
 }
 
 // tinygltf returns its errors and warnings as one text; ours are one line each.

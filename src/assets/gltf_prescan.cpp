@@ -12,6 +12,7 @@
 #include "assets/gltf_element_names.h"
 #include "assets/gltf_limits.h"
 #include "util/error.h"
+#include "util/files.h"
 
 namespace phong::gltf {
 namespace {
@@ -94,8 +95,10 @@ bool fileExists(const std::string& file, void* user_data) {
     refuse(context, file);
     return false;
   }
+  // Anything at the path "exists": readWholeFile then says what it is (a folder, a FIFO, a
+  // symlink loop) instead of tinygltf's "File not found".
   struct stat info {};
-  return ::stat(file.c_str(), &info) == 0 && S_ISREG(info.st_mode);
+  return ::lstat(file.c_str(), &info) == 0;
 }
 
 std::string expandFilePath(const std::string& path, void*) { return path; }
@@ -108,20 +111,24 @@ bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std:
     if (err) *err += "outside the model's folder";
     return false;
   }
-  std::ifstream in(file, std::ios::binary | std::ios::ate);
-  if (!in) {
-    if (err) *err += "cannot open";
-    return false;
-  }
-  const std::streamoff size = in.tellg();
-  if (size < 0 || std::uint64_t(size) > kMaxFileBytes) {
-    if (err) *err += "larger than " + std::to_string(kMaxFileBytes) + " bytes";
-    return false;
-  }
-  out->resize(std::size_t(size));
-  in.seekg(0);
-  if (!in.read(reinterpret_cast<char*>(out->data()), size)) {
-    if (err) *err += "read error";
+  const std::string name = printable(
+      std::filesystem::path(file).lexically_normal().lexically_relative(context.folder).string());
+  try {
+    // The folder rule holds for where the path leads, not only for how it is written: a
+    // symbolic link inside the folder may point anywhere.
+    std::error_code ec;
+    const std::filesystem::path real = std::filesystem::canonical(file, ec);
+    const std::filesystem::path folder = std::filesystem::canonical(context.folder, ec);
+    if (!real.empty() && !folder.empty() && !insideFolder(real.string(), folder.string())) {
+      throw Error("", "external file " + name + " leads outside the model's folder (to " +
+                          printable(real.string()) + ")");
+    }
+    *out = readFileBytes(file, kMaxFileBytes, "glTF buffers and images");
+  } catch (const Error& error) {
+    if (context.refused.empty()) {
+      context.refused = error.file().empty() ? error.message() : name + ": " + error.message();
+    }
+    if (err) *err += context.refused;
     return false;
   }
   return true;

@@ -1,20 +1,12 @@
 #include "assets/image.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
-#include <iterator>
-#include <random>
-
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <zlib.h>
 
-#include <stb_image.h>
 #include <stb_image_resize.h>
 
 namespace {
@@ -43,32 +35,9 @@ unsigned char* zlibCompress(unsigned char* data, int length, int* out_length, in
 #include <stb_image_write.h>
 
 #include "util/error.h"
+#include "util/files.h"
 
 namespace phong {
-
-ImageRGBA8 decodeImage(const std::uint8_t* bytes, std::size_t size, const std::string& source) {
-  if (bytes == nullptr || size == 0) throw Error(source, "image data is empty");
-  if (size > std::size_t(INT32_MAX)) throw Error(source, "image data is larger than 2 GiB");
-  int width = 0, height = 0, channels = 0;
-  // Check the header first: a huge declared size must be refused before anything is allocated.
-  if (!stbi_info_from_memory(bytes, int(size), &width, &height, &channels)) {
-    throw Error(source, std::string("not a readable image (") + stbi_failure_reason() + ")");
-  }
-  if (width <= 0 || height <= 0 || width > kMaxImageEdge || height > kMaxImageEdge) {
-    throw Error(source, "image size " + std::to_string(width) + "x" + std::to_string(height) +
-                            " is outside 1.." + std::to_string(kMaxImageEdge));
-  }
-  stbi_uc* decoded = stbi_load_from_memory(bytes, int(size), &width, &height, &channels, 4);
-  if (decoded == nullptr) {
-    throw Error(source, std::string("cannot decode image (") + stbi_failure_reason() + ")");
-  }
-  ImageRGBA8 image;
-  image.width = width;
-  image.height = height;
-  image.pixels.assign(decoded, decoded + std::size_t(width) * height * 4);
-  stbi_image_free(decoded);
-  return image;
-}
 
 std::vector<ImageRGBA8> buildMipLevels(const ImageRGBA8& base) {
   std::vector<ImageRGBA8> chain;
@@ -86,14 +55,8 @@ std::vector<ImageRGBA8> buildMipLevels(const ImageRGBA8& base) {
   return chain;
 }
 
-static std::vector<std::uint8_t> readFileBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path, std::string("cannot open: ") + std::strerror(errno));
-  return std::vector<std::uint8_t>(std::istreambuf_iterator<char>(in), {});
-}
-
 ImageRGBA8 readPng(const std::string& path) {
-  const std::vector<std::uint8_t> bytes = readFileBytes(path);
+  const std::vector<std::uint8_t> bytes = readFileBytes(path, kMaxImageFileBytes, "images");
   static const std::uint8_t kPngSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   if (bytes.size() < 8 || std::memcmp(bytes.data(), kPngSignature, 8) != 0) {
     throw Error(path, "not a PNG file");
@@ -118,38 +81,7 @@ std::vector<std::uint8_t> encodePng(const ImageRGBA8& image) {
   return out;
 }
 
-namespace {
-
-// Writes `bytes` to a new temporary beside `path` (so that rename() stays within one filesystem)
-// and returns its name; on failure removes it and throws naming `path`.
-std::string writeTemporary(const std::string& path, const std::vector<std::uint8_t>& bytes) {
-  std::random_device random;
-  const std::string temporary =
-      path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(random() & 0xffffff);
-  std::FILE* file = std::fopen(temporary.c_str(), "wb");
-  if (file == nullptr) throw Error(path, std::string("cannot write: ") + std::strerror(errno));
-  // stdio buffers: a short write may only show at fclose(). Keep the errno of the first failure.
-  errno = 0;
-  const bool written = std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size();
-  int saved_errno = errno;
-  const bool closed = std::fclose(file) == 0;
-  if (written && !closed) saved_errno = errno;
-  if (!written || !closed) {
-    std::remove(temporary.c_str());
-    throw Error(path, std::string("cannot write: ") + std::strerror(saved_errno));
-  }
-  return temporary;
-}
-
-void renameInto(const std::string& temporary, const std::string& path) {
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    const int rename_errno = errno;
-    std::remove(temporary.c_str());
-    throw Error(path, std::string("cannot write: ") + std::strerror(rename_errno));
-  }
-}
-
-std::vector<std::uint8_t> encodeOrThrow(const ImageRGBA8& image, const std::string& path) {
+std::vector<std::uint8_t> encodePngChecked(const ImageRGBA8& image, const std::string& path) {
   if (image.empty() || image.pixels.size() != std::size_t(image.width) * image.height * 4) {
     throw Error(path, "refusing to write an empty or inconsistent image");
   }
@@ -158,45 +90,8 @@ std::vector<std::uint8_t> encodeOrThrow(const ImageRGBA8& image, const std::stri
   return png;
 }
 
-}  // namespace
-
-void writeFileAtomic(const std::string& path, const std::vector<std::uint8_t>& bytes) {
-  renameInto(writeTemporary(path, bytes), path);
-}
-
-StagedFiles::~StagedFiles() {
-  for (const Staged& file : staged_) std::remove(file.temporary.c_str());
-}
-
-void StagedFiles::add(const std::string& path, const std::vector<std::uint8_t>& bytes) {
-  // What would make the final rename fail is refused now, before any file is in place.
-  struct stat info;
-  if (::stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode)) {
-    throw Error(path, "cannot write: is a folder");
-  }
-  staged_.push_back({writeTemporary(path, bytes), path});
-}
-
-void StagedFiles::addPng(const ImageRGBA8& image, const std::string& path) {
-  add(path, encodeOrThrow(image, path));
-}
-
-void StagedFiles::commit() {
-  // Renames cannot all be undone once some are done; they are the last and least likely step.
-  std::vector<Staged> staged = std::move(staged_);
-  staged_.clear();
-  for (std::size_t i = 0; i < staged.size(); ++i) {
-    try {
-      renameInto(staged[i].temporary, staged[i].target);
-    } catch (...) {
-      for (std::size_t j = i + 1; j < staged.size(); ++j) std::remove(staged[j].temporary.c_str());
-      throw;
-    }
-  }
-}
-
 void writePngAtomic(const ImageRGBA8& image, const std::string& path) {
-  writeFileAtomic(path, encodeOrThrow(image, path));
+  writeFileAtomic(path, encodePngChecked(image, path));
 }
 
 }  // namespace phong

@@ -22,10 +22,16 @@ struct ImageRGBA8 {
 // Largest texture or frame edge the project accepts anywhere (files, scenes, CLI).
 constexpr int kMaxImageEdge = 16384;
 
-// Decodes PNG/JPEG bytes to RGBA8. Throws phong::Error naming `source` when the data is not an
-// image, or its size is 0 or beyond kMaxImageEdge.
+// Largest image file read (readPng): a 16384² RGBA PNG that does not compress at all.
+constexpr std::uint64_t kMaxImageFileBytes = std::uint64_t(1100) << 20;
+
+// Decodes PNG (libspng) or JPEG (libjpeg-turbo) bytes to RGBA8. Throws phong::Error naming
+// `source` when the data is neither (other formats by name: "is a GIF image; glTF textures must
+// be PNG or JPEG"), is damaged, or its size is 0 or beyond kMaxImageEdge.
 ImageRGBA8 decodeImage(const std::uint8_t* bytes, std::size_t size, const std::string& source);
 
+// The width and height from a PNG or JPEG header, without decoding; false when not readable.
+bool imageSize(const std::uint8_t* bytes, std::size_t size, int* width, int* height);
 // The mipmap levels below `base` (level 1 first) down to 1×1, each a filtered half of the one
 // before (stb_image_resize). Built on the CPU because glGenerateMipmap on llvmpipe JIT-compiles a
 // blit shader, which costs more than the whole rest of a headless render.
@@ -37,32 +43,10 @@ ImageRGBA8 readPng(const std::string& path);
 // Encodes to PNG bytes (8-bit RGBA).
 std::vector<std::uint8_t> encodePng(const ImageRGBA8& image);
 
-// Writes atomically: a temporary file beside `path`, then rename(). On any failure no file is left
-// at `path` (nor a temporary) and phong::Error names the path.
+// Encodes, refusing an empty or inconsistent image; throws phong::Error naming `path`.
+std::vector<std::uint8_t> encodePngChecked(const ImageRGBA8& image, const std::string& path);
+
+// Encodes and writes through the one writer (util/files.h): atomic, never over a non-regular file.
 void writePngAtomic(const ImageRGBA8& image, const std::string& path);
-
-// Writes bytes atomically (same guarantees as writePngAtomic).
-void writeFileAtomic(const std::string& path, const std::vector<std::uint8_t>& bytes);
-
-// Several files, all or nothing: each is written to a temporary beside its target as it comes,
-// and only commit() renames them into place. Destroyed without commit() (an error on the way),
-// it removes its temporaries and leaves every target as it was.
-class StagedFiles {
- public:
-  StagedFiles() = default;
-  ~StagedFiles();
-  StagedFiles(const StagedFiles&) = delete;
-  StagedFiles& operator=(const StagedFiles&) = delete;
-
-  void add(const std::string& path, const std::vector<std::uint8_t>& bytes);
-  void addPng(const ImageRGBA8& image, const std::string& path);
-  void commit();
-
- private:
-  struct Staged {
-    std::string temporary, target;
-  };
-  std::vector<Staged> staged_;
-};
 
 }  // namespace phong

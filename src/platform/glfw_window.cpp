@@ -6,7 +6,7 @@
 // GLFW_INCLUDE_NONE (set by src/viewer/CMakeLists.txt): GL itself comes through glad only.
 #include <GLFW/glfw3.h>
 
-#include "render/gl.h"
+#include "gl/gl.h"
 #include "util/error.h"
 
 namespace phong {

@@ -4,14 +4,10 @@
 
 #include <GL/osmesa.h>
 
+#include "gl/gl_loader.h"
 #include "util/error.h"
 
 namespace phong {
-
-// Declared here rather than through render/gl.h: osmesa.h brings in <GL/gl.h>, whose prototypes
-// clash with glad's. Defined in render/gl_check.cpp.
-using ProcLoaderForGlad = void (*(*)(const char*))();
-void loadGlFunctionsFrom(ProcLoaderForGlad loader);
 
 struct OsMesaContext::Handle {
   OSMesaContext context = nullptr;
@@ -47,7 +43,7 @@ OsMesaContext::OsMesaContext(int width, int height) : handle_(std::make_unique<H
   resize(width, height);
   OSMesaGetIntegerv(OSMESA_MAX_WIDTH, &max_width_);
   OSMesaGetIntegerv(OSMESA_MAX_HEIGHT, &max_height_);
-  loadGlFunctionsFrom(osmesaProc);
+  loadGlFunctions(osmesaProc);
 }
 
 OsMesaContext::~OsMesaContext() = default;

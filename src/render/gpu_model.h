@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "assets/model_data.h"
-#include "render/gl_objects.h"
+#include "gl/gl_objects.h"
 
 namespace phong {
 

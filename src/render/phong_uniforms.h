@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "render/gl.h"
+#include "gl/gl.h"
 #include "scene/scene.h"
 
 namespace phong {

@@ -1,22 +1,21 @@
 #include "render/shader_program.h"
 
-#include <fstream>
 #include <regex>
 #include <sstream>
 #include <tuple>
 #include <utility>
 
 #include "util/error.h"
+#include "util/files.h"
 
 namespace phong {
 namespace {
 
+// A shader is a few kilobytes; a megabyte is a file that is not one.
+constexpr std::uint64_t kMaxShaderFileBytes = kMiB;
+
 std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path, "cannot open shader file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return readFileText(path, kMaxShaderFileBytes, "shader files");
 }
 
 // "shaders/phong.frag" rather than the absolute path: what the user edits and recognises.

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "render/gl_objects.h"
+#include "gl/gl_objects.h"
 #include "scene/scene.h"
 
 namespace phong {

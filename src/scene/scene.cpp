@@ -35,6 +35,13 @@ const char* toString(LightingModel model) {
   return model == LightingModel::ReportExact ? "report-exact" : "corrected";
 }
 
+std::optional<LightingModel> lightingModelFromName(std::string_view name) {
+  for (LightingModel model : {LightingModel::Corrected, LightingModel::ReportExact}) {
+    if (name == toString(model)) return model;
+  }
+  return std::nullopt;
+}
+
 }  // namespace phong
 
 namespace phong {

@@ -3,7 +3,9 @@
 // All positions and directions are world space; the shader brings them into eye space.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -91,6 +93,9 @@ inline bool operator!=(const Scene& a, const Scene& b) { return !(a == b); }
 int countLights(const Scene& scene, LightType type);
 
 const char* toString(LightType type);
-const char* toString(LightingModel model);
+const char* toString(LightingModel model);  // "corrected", "report-exact": the files' names
+// The model of that name, or nullopt.
+std::optional<LightingModel> lightingModelFromName(std::string_view name);
+constexpr char kLightingModelNames[] = "corrected or report-exact";
 
 }  // namespace phong

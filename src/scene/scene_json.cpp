@@ -4,14 +4,14 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <initializer_list>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "scene/scene_json.h"
+#include "scene/strict_json.h"
 #include "util/error.h"
+#include "util/files.h"
 #include "util/paths.h"
 #include "util/text.h"
 
@@ -195,14 +195,9 @@ void readScene(const SceneReader& r, const json& root, Scene& scene) {
              [&](const json& v, const std::string& p) { return r.vec3(v, p); });
   }
   if (const auto model = root.find("lighting_model"); model != root.end()) {
-    const std::string name = r.string(*model, "lighting_model");
-    if (name == "corrected") {
-      scene.lighting_model = LightingModel::Corrected;
-    } else if (name == "report-exact") {
-      scene.lighting_model = LightingModel::ReportExact;
-    } else {
-      r.fail("lighting_model", "must be \"corrected\" or \"report-exact\"");
-    }
+    const auto parsed = lightingModelFromName(r.string(*model, "lighting_model"));
+    if (!parsed) r.fail("lighting_model", "must be \"corrected\" or \"report-exact\"");
+    scene.lighting_model = *parsed;
   }
   if (const auto terms = root.find("terms"); terms != root.end()) {
     r.expectObject(*terms, "terms", {"ambient", "diffuse", "specular", "emissive"});
@@ -217,17 +212,7 @@ void readScene(const SceneReader& r, const json& root, Scene& scene) {
 }  // namespace
 
 Scene parseScene(const std::string& text, const std::string& file, const std::string& base_dir) {
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::parse_error& e) {
-    // nlohmann's message starts with "[json.exception.parse_error.101] parse error at line 3,
-    // column 5: ..."; keep what follows the bracket.
-    std::string what = e.what();
-    const auto bracket = what.find("] ");
-    throw Error(
-        file, "invalid JSON: " + (bracket == std::string::npos ? what : what.substr(bracket + 2)));
-  }
+  const json root = parseStrictJson(text, file);
   Scene scene;
   readScene(SceneReader(file), root, scene);
   scene.mesh_path = resolvePath(base_dir, scene.mesh);
@@ -236,17 +221,13 @@ Scene parseScene(const std::string& text, const std::string& file, const std::st
 }
 
 Scene loadScene(const std::string& path) {
-  if (!fileExists(path)) {
-    throw Error(path, std::filesystem::is_directory(path) ? "is a folder, not a scene file"
-                                                          : "cannot open scene file");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path, "cannot open scene file");
-  std::stringstream text;
-  text << in.rdbuf();
-  Scene scene = parseScene(text.str(), path, parentDirectory(path));
-  if (!fileExists(scene.mesh_path)) {
-    throw Error(path, "mesh: file not found: " + printable(scene.mesh_path, false));
+  Scene scene = parseScene(readFileText(path, kMaxSceneFileBytes, "scene files"), path,
+                           parentDirectory(path));
+  try {
+    checkReadable(scene.mesh_path, UINT64_MAX, "models");  // its size is the model loader's
+  } catch (const Error& error) {
+    const std::string what = error.message() == "not found" ? "file not found" : error.message();
+    throw Error(path, "mesh: " + what + ": " + printable(scene.mesh_path, false));
   }
   return scene;
 }

@@ -3,6 +3,7 @@
 // 90]`).
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "scene/scene.h"
@@ -24,6 +25,9 @@ std::string sceneToJson(const Scene& scene);
 
 // Writes atomically.
 void saveScene(const Scene& scene, const std::string& path);
+
+// Largest scene file read: a scene is a few kilobytes; this bounds what a hostile one costs.
+constexpr std::uint64_t kMaxSceneFileBytes = std::uint64_t(8) << 20;
 
 // Largest render size a scene may ask for; the context may allow less (checked when rendering).
 constexpr int kMaxRenderEdge = 16384;

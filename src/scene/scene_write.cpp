@@ -3,8 +3,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "assets/image.h"
 #include "scene/scene_json.h"
+#include "util/files.h"
 
 namespace phong {
 namespace {

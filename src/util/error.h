@@ -7,6 +7,10 @@
 
 namespace phong {
 
+// The process's exit codes, the same for every command: 0 done; 1 bad input, a failed render, or
+// (compare, grade) a difference found; 2 bad usage, or an input that could not be read at all.
+enum ExitCode { kExitOk = 0, kExitFailure = 1, kExitUsage = 2 };
+
 class Error : public std::runtime_error {
  public:
   Error(std::string file, std::string message)

@@ -1,6 +1,4 @@
-# The GLFW + ImGui viewer (issue 3): `phong-demo view`. Linked into phong-demo after phong_app,
-# which calls phong::runView (defined in viewer_main.cpp).
-find_package(glfw3 3.3 REQUIRED)
+# The GLFW + ImGui viewer: `phong-demo view` (app/view_command.cpp calls runViewer).
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # Requires: stb, whose -lstb it adds
 
 # Debian's libimgui-dev ships the GLFW and OpenGL 3 backends as sources: built from there, not
@@ -24,8 +22,6 @@ set_source_files_properties(${PHONG_IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp P
 target_compile_options(phong_imgui_backends PRIVATE -w)  # third-party code: not ours to warn on
 
 add_library(phong_viewer STATIC
-  ../platform/input_events.cpp
-  ../platform/glfw_window.cpp
   camera_control.cpp
   curves.cpp
   frame_capture.cpp
@@ -41,11 +37,5 @@ add_library(phong_viewer STATIC
   viewer_app.cpp
   viewer_main.cpp
   viewer_options.cpp)
-target_link_libraries(phong_viewer PUBLIC phong_app phong_render phong_imgui_backends glfw)
-# glad's header comes first where GL is used; GLFW must not pull in <GL/gl.h> as well.
-target_compile_definitions(phong_viewer PUBLIC GLFW_INCLUDE_NONE)
-
-# phong_app's dispatcher (app/cli.cpp) calls runView, which this library defines: a cycle of two
-# static libraries, which CMake resolves by repeating them on link lines. Without it, a binary
-# that pulls cli.cpp in only through this library (a test of the view options) misses runView.
-target_link_libraries(phong_app INTERFACE phong_viewer)
+target_link_libraries(phong_viewer
+  PUBLIC phong_render phong_platform phong_input phong_shading phong_imgui_backends)

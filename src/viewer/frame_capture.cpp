@@ -1,7 +1,7 @@
 #include "viewer/frame_capture.h"
 
-#include "render/gl_objects.h"
-#include "render/read_pixels.h"
+#include "gl/gl_objects.h"
+#include "gl/read_pixels.h"
 #include "render/renderer.h"
 #include "util/error.h"
 

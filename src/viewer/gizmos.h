@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "render/gl_objects.h"
+#include "gl/gl_objects.h"
 #include "render/shader_program.h"
 #include "scene/scene.h"
 #include "viewer/gizmo_geometry.h"

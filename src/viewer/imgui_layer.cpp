@@ -1,12 +1,15 @@
 #include "viewer/imgui_layer.h"
 
+#include <cstdint>
 #include <cstdio>
+#include <vector>
 
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
 #include "util/error.h"
+#include "util/files.h"
 #include "viewer/overlay_cache.h"
 
 namespace phong {
@@ -30,18 +33,26 @@ void warnPanelDrawnEveryFrame(const Error& error) {
 
 bool loadPanelFont() {
   ImGuiIO& io = ImGui::GetIO();
-  // ImGui asserts on a missing file: look first.
-  if (std::FILE* file = std::fopen(kPanelFontPath, "rb")) {
-    std::fclose(file);
-    if (io.Fonts->AddFontFromFileTTF(kPanelFontPath, kPanelFontPixels, nullptr,
-                                     kPanelGlyphRanges) != nullptr) {
+  // Read through the one reader (ImGui asserts on a missing file); the atlas keeps pointing at
+  // the bytes, so they live as long as the program.
+  static std::vector<std::uint8_t> font;
+  std::string why;
+  try {
+    font = readFileBytes(kPanelFontPath, 64 * kMiB, "fonts");
+    ImFontConfig config;
+    config.FontDataOwnedByAtlas = false;
+    if (io.Fonts->AddFontFromMemoryTTF(font.data(), int(font.size()), kPanelFontPixels, &config,
+                                       kPanelGlyphRanges) != nullptr) {
       return true;
     }
+    why = "not a font ImGui can read";
+  } catch (const Error& error) {
+    why = error.message();
   }
   std::fprintf(stderr,
-               "phong-demo: warning: %s: cannot be read; the panel's Greek letters and symbols "
-               "show as '?' (install fonts-dejavu-core)\n",
-               kPanelFontPath);
+               "phong-demo: warning: %s: %s; the panel's Greek letters and symbols show as '?' "
+               "(install fonts-dejavu-core)\n",
+               kPanelFontPath, why.c_str());
   io.Fonts->AddFontDefault();
   return false;
 }

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "render/gl_objects.h"
+#include "gl/gl_objects.h"
 #include "render/shader_program.h"
 
 struct ImDrawData;

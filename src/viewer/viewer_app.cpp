@@ -6,8 +6,7 @@
 #include <cstdio>
 #include <ctime>
 
-#include "app/cli.h"
-#include "render/gl.h"
+#include "gl/gl.h"
 #include "render/renderer.h"
 #include "scene/scene_json.h"
 #include "util/error.h"

@@ -1,11 +1,9 @@
-// `phong-demo view` options, and where saved scenes and screenshots go by default.
+// What `phong-demo view` was asked for (app/view_command.cpp parses it), and where saved scenes and screenshots go by default.
 #pragma once
 
 #include <string>
 
 namespace phong {
-
-class ArgumentList;
 
 struct ViewOptions {
   std::string input;                 // scene (.json) or model (.gltf/.glb); empty: default scene
@@ -16,13 +14,7 @@ struct ViewOptions {
   int benchmark_frames = 0;          // > 0: render that many frames, print timings, exit
   bool vsync = true;
   bool panel_cache = true;  // false: ImGui draws the panel every frame (--no-panel-cache)
-  bool help = false;
 };
-
-extern const char kViewHelp[];
-
-// Throws UsageError on bad options.
-ViewOptions parseViewOptions(ArgumentList& args);
 
 // "<folder>/<name>.saved.json" beside the opened scene or model: never the opened file itself.
 std::string defaultSavePath(const std::string& opened_path);

@@ -1,11 +1,11 @@
-#include "app/headless.h"
+#include "headless/headless_renderer.h"
 
 #include <chrono>
 
-#include "app/load_input.h"
+#include "input/load_input.h"
 #include "platform/osmesa_context.h"
-#include "render/gl.h"
-#include "render/read_pixels.h"
+#include "gl/gl.h"
+#include "gl/read_pixels.h"
 #include "render/renderer.h"
 #include "util/error.h"
 #include "util/paths.h"

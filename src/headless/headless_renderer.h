@@ -1,4 +1,4 @@
-// Headless rendering: an OSMesa context, the renderer, and a cache of loaded models, so that one
+// The headless session: an OSMesa context, the renderer, and a cache of loaded models, so that one
 // process can render many scenes (the frame suite) paying for the context and shaders once.
 #pragma once
 

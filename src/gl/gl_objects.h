@@ -4,7 +4,7 @@
 
 #include <utility>
 
-#include "render/gl.h"
+#include "gl/gl.h"
 
 namespace phong {
 

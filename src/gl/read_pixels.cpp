@@ -1,8 +1,8 @@
-#include "render/read_pixels.h"
+#include "gl/read_pixels.h"
 
 #include <cstring>
 
-#include "render/gl.h"
+#include "gl/gl.h"
 
 namespace phong {
 

@@ -1,12 +1,12 @@
 #include <string>
 
-#include "render/gl.h"
+#include "gl/gl.h"
 #include "util/error.h"
 
 namespace phong {
 
-void loadGlFunctions(GlProcLoader loader) {
-  const int version = gladLoadGL(loader);
+void loadGlFunctions(GlProcAddressFunction get_proc_address) {
+  const int version = gladLoadGL(reinterpret_cast<GLADloadfunc>(get_proc_address));
   if (version == 0) throw Error("GL", "cannot load GL functions from the current context");
   if (GLAD_VERSION_MAJOR(version) * 10 + GLAD_VERSION_MINOR(version) < 33) {
     throw Error("GL", "the context offers GL " + std::to_string(GLAD_VERSION_MAJOR(version)) + "." +
@@ -14,9 +14,6 @@ void loadGlFunctions(GlProcLoader loader) {
                           "; phong-demo needs 3.3 core");
   }
 }
-
-// For platform code that cannot include glad (osmesa.h pulls in <GL/gl.h>).
-void loadGlFunctionsFrom(void (*(*loader)(const char*))()) { loadGlFunctions(loader); }
 
 static const char* glErrorName(GLenum error) {
   switch (error) {

@@ -1,4 +1,4 @@
-#include "app/load_input.h"
+#include "input/load_input.h"
 
 #include <cstdio>
 

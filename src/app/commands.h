@@ -1,0 +1,22 @@
+// The commands: each parses its arguments (CLI11) and hands the work to the layer below.
+// Each returns the exit code, throws UsageError on bad usage and phong::Error on bad input.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "headless/render_job.h"
+#include "viewer/viewer_options.h"
+
+namespace phong {
+
+int runRenderCommand(const std::vector<std::string>& args);
+int runCompareCommand(const std::vector<std::string>& args);
+int runViewCommand(const std::vector<std::string>& args);
+
+// The parsers alone (tests): nullopt when --help was asked for and printed.
+std::optional<RenderJob> parseRenderCommand(const std::vector<std::string>& args);
+std::optional<ViewOptions> parseViewCommand(const std::vector<std::string>& args);
+
+}  // namespace phong

@@ -1,0 +1,71 @@
+// `phong-demo view`: options, then the viewer (viewer/viewer_main.h).
+#include "app/command_line.h"
+#include "app/commands.h"
+#include "scene/scene_json.h"
+#include "util/error.h"
+#include "viewer/viewer_main.h"
+
+namespace phong {
+namespace {
+
+const char kUsage[] = "usage: phong-demo view [SCENE.json | MODEL.gltf | MODEL.glb] [options]";
+const char kDescription[] =
+    "Opens a window on the scene (no argument: the built-in default scene). A model is framed\n"
+    "by the default camera and lights. Press H or F1 in the window for the keys; see\n"
+    "docs/viewer.md. Needs a display; without one, use 'phong-demo render'.";
+
+}  // namespace
+
+std::optional<ViewOptions> parseViewCommand(const std::vector<std::string>& args) {
+  ViewOptions options;
+  std::vector<std::string> inputs;
+  bool no_vsync = false, no_panel_cache = false;
+  CLI::App app;
+  setUpCommand(app, kUsage, kDescription);
+  app.add_option("input", inputs, "a scene file or a model (default: the built-in scene)")
+      ->type_name("INPUT");
+  app.add_option("--save-to", options.save_to,
+                 "where Ctrl+S writes the scene (default: beside the opened file, "
+                 "<name>.saved.json; for the built-in default scene, default.saved.json in the "
+                 "current folder; the opened file only if named here)")
+      ->type_name("PATH");
+  app.add_option("--screenshot-to", options.screenshot_to,
+                 "where F12 writes the 3-D view (default: phong-demo-NNNN.png in the current "
+                 "folder)")
+      ->type_name("PATH");
+  app.add_option("--window-screenshot-to", options.window_screenshot_to,
+                 "where F11 writes the whole window (default: phong-demo-window-NNNN.png in the "
+                 "current folder)")
+      ->type_name("PATH");
+  app.add_option("--width", options.width, "window width at start (default 1280)")
+      ->check(integerIn(1, kMaxRenderEdge))
+      ->type_name("W");
+  app.add_option("--height", options.height, "window height at start (default 720)")
+      ->check(integerIn(1, kMaxRenderEdge))
+      ->type_name("H");
+  app.add_option("--benchmark-frames", options.benchmark_frames,
+                 "render N frames as fast as possible (no vsync, panel open), print the median "
+                 "and 95th-percentile frame time, exit")
+      ->check(integerIn(1, 1000000))
+      ->type_name("N");
+  app.add_flag("--no-vsync", no_vsync, "do not wait for the display's refresh");
+  app.add_flag("--no-panel-cache", no_panel_cache,
+               "draw the panel every frame, not only when it changes (the same pixels, slower: "
+               "to compare, or to rule the cache out)");
+  if (!parseCommandLine(app, "view", args)) return std::nullopt;
+  if (inputs.size() > 1) {
+    throw UsageError("view", "one scene or model at a time ('" + inputs[0] + "' and '" +
+                                 inputs[1] + "')");
+  }
+  if (!inputs.empty()) options.input = inputs.front();
+  options.vsync = !no_vsync;
+  options.panel_cache = !no_panel_cache;
+  return options;
+}
+
+int runViewCommand(const std::vector<std::string>& args) {
+  const std::optional<ViewOptions> options = parseViewCommand(args);
+  return options ? runViewer(*options) : kExitOk;
+}
+
+}  // namespace phong

@@ -1,0 +1,27 @@
+// `phong-demo render` without its command line: scenes or models in, PNGs out, all or nothing.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scene/scene.h"
+
+namespace phong {
+
+struct RenderJob {
+  std::vector<std::string> inputs;   // scene files (.json) or models (.gltf, .glb)
+  std::vector<std::string> outputs;  // one PNG path per input
+  std::string out_dir;               // made first when not empty (the outputs lie in it)
+  int width = 0, height = 0;         // 0: the scene's own size
+  std::optional<LightingModel> lighting_model;  // unset: the scene's own
+  bool verbose = false;  // GL_RENDERER, GL_VERSION and each stage's time on stderr
+};
+
+// Reads and checks every input (on a second thread, while the context is made and the shaders
+// compile), renders each, then writes every PNG through StagedFiles: nothing is written unless
+// everything succeeded, and no output may be one of the inputs or their models. Throws
+// phong::Error naming the file.
+void runRenderJob(const RenderJob& job);
+
+}  // namespace phong
