@@ -8,7 +8,7 @@ packages=(
   build-essential cmake pkg-config python3-glad
   # libraries
   libglfw3-dev libglm-dev libosmesa6-dev libtinygltf-dev libstb-dev nlohmann-json3-dev zlib1g-dev
-  libimgui-dev libgtest-dev libbenchmark-dev
+  libimgui-dev libgtest-dev libbenchmark-dev libcli11-dev libspng-dev libturbojpeg0-dev
   # tests: a display for the viewer's window tests, real X key events, GL for GLX
   xvfb xauth xdotool libgl1 libglx-mesa0 libgl1-mesa-dri x11-utils python3
   # run time: the panel's font, which has the Greek letters of the equations

@@ -1,4 +1,4 @@
-// Fragment stage: shade() is the Phong sum of docs/lighting-model.md, in eye space.
+// Fragment stage: shade() is the Phong sum of docs/lighting.md, in eye space.
 //
 //   I = Ia·Ka + Ke + Σ f_att · s · ( Il·Kd·max(N·L, 0) + Is·Ks·max(R·V, 0)^α ),  clamped to [0, 1]
 //
@@ -76,8 +76,8 @@ uniform bool useDiffuse;
 uniform bool useSpecular;
 uniform bool useEmissive;
 
-// Which equations: the corrected model, or the report's code as written (docs/lighting-model.md,
-// "Where the report's code and its text disagree"). REPORT_EXACT is prepended as 0 or 1; being a
+// Which equations: the corrected model, or the report's code as written (docs/lighting.md,
+// "The report's code as written"). REPORT_EXACT is prepended as 0 or 1; being a
 // constant, the branch not taken is compiled out.
 const bool CORRECTED = (REPORT_EXACT == 0);
 

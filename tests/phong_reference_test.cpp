@@ -1,4 +1,4 @@
-// The CPU reference against values computed by hand from docs/lighting-model.md.
+// The CPU reference against values computed by hand from docs/lighting.md.
 #include <cmath>
 
 #include <gtest/gtest.h>

@@ -101,7 +101,7 @@ std::string defaultSceneJson() {
 }
 
 std::string reportSceneJson() {
-  // docs/lighting-model.md, "The report's scene"; light names cite the report's variables.
+  // docs/lighting.md, "The report's scene"; light names cite the report's variables.
   const Json lights = {
       pointLight("white: the guided part's light (not in the report), point at (0, 4, 6)",
                  vec({0, 4, 6}), vec({0.6, 0.6, 0.6}), vec({1, 1, 1}), vec({1, 0, 0})),

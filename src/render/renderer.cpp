@@ -82,10 +82,6 @@ GLuint Renderer::program(LightingModel model) {
   return program(scene);
 }
 
-const PhongUniforms& Renderer::uniforms(const Scene& scene) {
-  return variant(variantFor(scene)).uniforms;
-}
-
 std::string Renderer::reloadShaders() {
   const ShaderVariant key = currentVariant();
   Variant rebuilt;

@@ -58,8 +58,6 @@ class Renderer {
   // the light counts under LightCounts::CompiledIn.
   GLuint program(const Scene& scene);
   GLuint program(LightingModel model);  // for a scene with no lights
-  const PhongUniforms& uniforms(const Scene& scene);
-  const ShaderFiles& shaderFiles() const { return files_; }
 
  private:
   struct Variant {

@@ -34,7 +34,7 @@ glm::vec3 eyeDirection(const glm::mat4& view, const glm::vec3& d) {
   return glm::vec3(view * glm::vec4(d, 0.0f));
 }
 
-// The corrected model (lighting-model.md, "The sum").
+// The corrected model (docs/lighting.md, "The sum").
 glm::vec3 correctedLight(const Scene& scene, const glm::mat4& view, const Light& light,
                          const glm::vec3& p, const glm::vec3& n, const glm::vec3& v,
                          const glm::vec3& kd) {
@@ -58,8 +58,7 @@ glm::vec3 correctedLight(const Scene& scene, const glm::mat4& view, const Light&
           (scene.terms.specular ? terms.specular : glm::vec3(0.0f)));
 }
 
-// The report's code as written (lighting-model.md, "Where the report's code and its text
-// disagree", items 1-4).
+// The report's code as written (docs/lighting.md, "The report's code as written", items 1-4).
 glm::vec3 reportExactLight(const Scene& scene, const glm::mat4& view, const Light& light,
                            const glm::vec3& p, const glm::vec3& n, const glm::vec3& v,
                            const glm::vec3& kd) {

@@ -1,4 +1,4 @@
-// The lighting equations of docs/lighting-model.md on the CPU, with GLM: the oracle the pixel tests
+// The lighting equations of docs/lighting.md on the CPU, with GLM: the oracle the pixel tests
 // compare shade() with. It must stay a plain transcription of the equations, not of the shader.
 #pragma once
 

@@ -1,5 +1,5 @@
 // The panel's live plots, sampled on the CPU from the lighting equations of
-// docs/lighting-model.md as the test oracle writes them (shading/phong_reference.h):
+// docs/lighting.md as the test oracle writes them (shading/phong_reference.h):
 // f_att(d) = 1/(c0 + c1·d + c2·d²) and the spot falloff s(θ). Not a second transcription.
 #pragma once
 
