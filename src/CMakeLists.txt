@@ -21,6 +21,7 @@ add_library(phong_scene STATIC
   scene/scene.cpp
   scene/scene_json.cpp
   scene/scene_validate.cpp
+  scene/parameter_ranges.cpp
   scene/scene_write.cpp
   scene/strict_json.cpp
   scene/default_view.cpp)

@@ -66,3 +66,11 @@ target_compile_definitions(cli_compare_test PRIVATE PHONG_DEMO_EXE="$<TARGET_FIL
 add_dependencies(cli_compare_test phong-demo)
 
 phong_add_test(cli_options_test SOURCES cli_options_test.cpp LIBS phong_app LABELS cli)
+
+# The shape of src/: includes and link lines point down the layers; --self-test plants one of
+# each the other way and must see both.
+add_test(NAME layering COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py
+         ${CMAKE_SOURCE_DIR})
+add_test(NAME layering.self_test COMMAND /usr/bin/python3
+         ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py --self-test ${CMAKE_SOURCE_DIR})
+set_tests_properties(layering layering.self_test PROPERTIES LABELS layering)

@@ -1,10 +1,12 @@
 // Scene files without GL: defaults, every error class naming file and field, the round trip.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 
 #include <gtest/gtest.h>
 
+#include "scene/parameter_ranges.h"
 #include "scene/scene_json.h"
 #include "util/error.h"
 #include "util/paths.h"
@@ -278,6 +280,32 @@ TEST(SceneFiles, BundledScenesLoad) {
     const std::string path = dataDirectory() + "/assets/scenes/" + name;
     EXPECT_NO_THROW(loadScene(path)) << path;
   }
+}
+
+}  // namespace
+}  // namespace phong
+
+namespace phong {
+namespace {
+
+// The one table (scene/parameter_ranges.h): what the viewer clamps to lies inside what
+// validation accepts, for every parameter, and the printed range is the checked one.
+TEST(ParameterRanges, EditBoundsLieInsideTheValidRange) {
+  using namespace ranges;
+  for (const ParameterRange* range :
+       {&kColourChannel, &kCoordinate, &kAttenuationC0, &kAttenuationC1C2, &kCutoffDeg,
+        &kSpotExponent, &kShininess, &kFovYDeg, &kNearPlane, &kFarPlane, &kScaleMagnitude}) {
+    EXPECT_TRUE(range->contains(range->edit_min)) << range->text();
+    EXPECT_TRUE(range->contains(range->edit_max)) << range->text();
+    EXPECT_EQ(range->contains(range->min), !range->min_open) << range->text();
+    EXPECT_EQ(range->contains(range->max), !range->max_open) << range->text();
+    EXPECT_FALSE(range->contains(std::nanf(""))) << range->text();
+    EXPECT_EQ(range->clampForEdit(std::nanf(""), range->edit_min), range->edit_min);
+  }
+  EXPECT_EQ(kCutoffDeg.text(), "(0, 90]");
+  EXPECT_EQ(kCoordinate.text(), "[-1e6, 1e6]");
+  EXPECT_EQ(kFovYDeg.text(), "(0, 180)");
+  EXPECT_EQ(kCutoffDeg.clampForEdit(0.0f, 30.0f), 0.5f);
 }
 
 }  // namespace

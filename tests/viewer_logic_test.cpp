@@ -254,7 +254,7 @@ TEST(SceneEdit, KeepValidJudgesTheCameraByTheSceneRules) {
   const Camera lens_fixed = repaired(bad_lens);
   EXPECT_EQ(lens_fixed.position, bad_lens.position);
   EXPECT_EQ(lens_fixed.fov_y_deg, 179.0f);
-  EXPECT_EQ(lens_fixed.far_plane, kMaxEditedCoordinate);
+  EXPECT_EQ(lens_fixed.far_plane, ranges::kMaxCoordinate);
   Camera far_away;  // finite, but past validateScene's bound on coordinates
   far_away.position = {0, 0, 1e7f};
   EXPECT_EQ(repaired(far_away).position, fallback.position);
@@ -270,8 +270,8 @@ TEST(SceneEdit, KeepValidJudgesTheCameraByTheSceneRules) {
   scene.transform.scale = {1e9f, 1, 1};
   keepValid(scene, fallback);
   EXPECT_NO_THROW(validateScene(scene, "repaired"));
-  EXPECT_EQ(scene.lights[0].position.x, kMaxEditedCoordinate);
-  EXPECT_EQ(scene.lights[0].direction, glm::vec3(0, -kMaxEditedCoordinate, 0));
+  EXPECT_EQ(scene.lights[0].position.x, ranges::kMaxCoordinate);
+  EXPECT_EQ(scene.lights[0].direction, glm::vec3(0, -ranges::kMaxCoordinate, 0));
 }
 
 // `view` opens through loadInput, which says the parts of a model that are not drawn on stderr

@@ -2,15 +2,14 @@
 #include <cmath>
 #include <string>
 
+#include "scene/parameter_ranges.h"
 #include "scene/scene_json.h"
 #include "util/error.h"
 
 namespace phong {
 namespace {
 
-// The largest magnitude a coordinate, scale or constant may have: far beyond any sensible scene,
-// far below where float products overflow.
-constexpr float kMaxCoordinate = 1e6f;
+using namespace ranges;
 
 bool isFinite(const glm::mat4& m) {
   for (int c = 0; c < 4; ++c) {
@@ -31,15 +30,20 @@ class Checker {
 
   void colour(const glm::vec3& c, const std::string& path) const {
     for (int i = 0; i < 3; ++i) {
-      require(c[i] >= 0.0f && c[i] <= 1.0f, path, "each channel must be in [0, 1]");
+      require(kColourChannel.contains(c[i]), path,
+              "each channel must be in " + kColourChannel.text());
     }
+  }
+
+  void inRange(float value, const ParameterRange& range, const std::string& path) const {
+    require(range.contains(value), path, "must be in " + range.text());
   }
 
   // Finite is not enough: 3e38 passes, and the view matrix built from it is not finite.
   void finite(const glm::vec3& v, const std::string& path) const {
     for (int i = 0; i < 3; ++i) {
       require(std::isfinite(v[i]), path, "must be finite");
-      require(std::fabs(v[i]) <= kMaxCoordinate, path, "must be within +-1e6");
+      require(kCoordinate.contains(v[i]), path, "must be within +-1e6");
     }
   }
 
@@ -52,7 +56,9 @@ class Checker {
   // other two are not negative; anything else reaches zero or goes negative at some distance.
   void attenuation(const glm::vec3& c, const std::string& path) const {
     finite(c, path);
-    require(c.x > 0.0f && c.y >= 0.0f && c.z >= 0.0f, path,
+    require(kAttenuationC0.contains(c.x) && kAttenuationC1C2.contains(c.y) &&
+                kAttenuationC1C2.contains(c.z),
+            path,
             "must have c0 > 0, c1 >= 0, c2 >= 0 (else 1/(c0 + c1*d + c2*d^2) can reach zero "
             "or go negative)");
   }
@@ -70,10 +76,8 @@ void validateLight(const Checker& c, const Light& light, const std::string& path
   }
   if (light.type != LightType::Point) c.direction(light.direction, path + ".direction");
   if (light.type == LightType::Spot) {
-    c.require(light.cutoff_deg > 0.0f && light.cutoff_deg <= 90.0f, path + ".cutoff_deg",
-              "must be in (0, 90]");
-    c.require(light.exponent >= 0.0f && light.exponent <= 1000.0f, path + ".exponent",
-              "must be in [0, 1000]");
+    c.inRange(light.cutoff_deg, kCutoffDeg, path + ".cutoff_deg");
+    c.inRange(light.exponent, kSpotExponent, path + ".exponent");
   }
 }
 
@@ -85,11 +89,10 @@ void validateCamera(const Checker& c, const Camera& camera) {
   c.require(glm::length(forward) > 1e-6f, "camera", "position and target must differ");
   const float alignment = std::fabs(glm::dot(glm::normalize(forward), glm::normalize(camera.up)));
   c.require(alignment < 0.9999f, "camera.up", "must not be parallel to the viewing direction");
-  c.require(camera.fov_y_deg > 0.0f && camera.fov_y_deg < 180.0f, "camera.fov_y_deg",
-            "must be in (0, 180)");
-  c.require(camera.near_plane >= 1e-6f, "camera.near", "must be >= 1e-6");
+  c.inRange(camera.fov_y_deg, kFovYDeg, "camera.fov_y_deg");
+  c.require(camera.near_plane >= kNearPlane.min, "camera.near", "must be >= 1e-6");
   c.require(camera.far_plane > camera.near_plane, "camera.far", "must be greater than near");
-  c.require(camera.far_plane <= kMaxCoordinate, "camera.far", "must be <= 1e6");
+  c.require(camera.far_plane <= kFarPlane.max, "camera.far", "must be <= 1e6");
   c.require(isFinite(camera.view()) && isFinite(camera.projection(1.0f)), "camera",
             "gives no usable view (degenerate)");
 }
@@ -104,14 +107,13 @@ void validateScene(const Scene& scene, const std::string& file) {
   c.finite(t.rotation_deg, "transform.rotation_deg");
   c.finite(t.scale, "transform.scale");
   for (int i = 0; i < 3; ++i) {
-    c.require(std::fabs(t.scale[i]) >= 1e-6f, "transform.scale",
+    c.require(std::fabs(t.scale[i]) >= kScaleMagnitude.min, "transform.scale",
               "must not be zero (at least 1e-6 in size)");
   }
   validateCamera(c, scene.camera);
   c.colour(scene.ambient, "ambient");
   c.colour(scene.material.specular, "material.specular");
-  c.require(scene.material.shininess > 0.0f && scene.material.shininess <= 10000.0f,
-            "material.shininess", "must be in (0, 10000]");
+  c.inRange(scene.material.shininess, kShininess, "material.shininess");
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
     validateLight(c, scene.lights[i], "lights[" + std::to_string(i) + "]");
   }

@@ -203,19 +203,22 @@ CommandResult editLight(const ViewerCommand& c, ViewerState& state) {
       const int which = int(c.axis.y);
       float& constant = light->attenuation[which];
       constant = snapped(constant + c.axis.x * c.amount);
-      if (which == 0 && constant < kMinAttenuationC0) constant = kMinAttenuationC0;
+      if (which == 0 && constant < ranges::kAttenuationC0.edit_min) {
+        constant = ranges::kAttenuationC0.edit_min;
+      }
       if (constant < 0.0f) constant = 0.0f;
       return {Effect::None, label + " attenuation " + vecText(light->attenuation)};
     }
     case Command::AdjustCutoff:
       if (!is_spot) return {Effect::None, label + " has no cut-off (spot lights only)"};
       light->cutoff_deg = glm::clamp(snapped(light->cutoff_deg + c.axis.x * c.amount),
-                                     kMinCutoffDeg, kMaxCutoffDeg);
+                                     ranges::kCutoffDeg.edit_min, ranges::kCutoffDeg.edit_max);
       return {Effect::None, label + " cut-off " + std::to_string(light->cutoff_deg) + " deg"};
     case Command::AdjustExponent:
       if (!is_spot) return {Effect::None, label + " has no exponent (spot lights only)"};
       light->exponent =
-          glm::clamp(snapped(light->exponent + c.axis.x * c.amount), 0.0f, kMaxExponent);
+          glm::clamp(snapped(light->exponent + c.axis.x * c.amount), ranges::kSpotExponent.edit_min,
+                     ranges::kSpotExponent.edit_max);
       return {Effect::None, label + " exponent " + std::to_string(light->exponent)};
     default:
       return {};

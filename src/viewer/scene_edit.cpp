@@ -12,18 +12,14 @@
 namespace phong {
 namespace {
 
-float clampFinite(float value, float lo, float hi, float fallback) {
-  if (!std::isfinite(value)) return fallback;
-  return std::clamp(value, lo, hi);
-}
+using namespace ranges;
 
 void clampColour(glm::vec3& colour) {
-  for (int i = 0; i < 3; ++i) colour[i] = clampFinite(colour[i], 0.0f, 1.0f, 0.0f);
+  for (int i = 0; i < 3; ++i) colour[i] = kColourChannel.clampForEdit(colour[i], 0.0f);
 }
 
 void clampFiniteVec(glm::vec3& v) {
-  for (int i = 0; i < 3; ++i)
-    v[i] = clampFinite(v[i], -kMaxEditedCoordinate, kMaxEditedCoordinate, 0.0f);
+  for (int i = 0; i < 3; ++i) v[i] = kCoordinate.clampForEdit(v[i], 0.0f);
 }
 
 bool usableDirection(const glm::vec3& d) {
@@ -40,11 +36,11 @@ void keepLightValid(Light& light) {
     light.direction = glm::vec3(0.0f, 0.0f, -1.0f);
   }
   glm::vec3& c = light.attenuation;
-  c.x = clampFinite(c.x, kMinAttenuationC0, 1e6f, 1.0f);
-  c.y = clampFinite(c.y, 0.0f, 1e6f, 0.0f);
-  c.z = clampFinite(c.z, 0.0f, 1e6f, 0.0f);
-  light.cutoff_deg = clampFinite(light.cutoff_deg, kMinCutoffDeg, kMaxCutoffDeg, 30.0f);
-  light.exponent = clampFinite(light.exponent, 0.0f, kMaxExponent, 1.0f);
+  c.x = kAttenuationC0.clampForEdit(c.x, 1.0f);
+  c.y = kAttenuationC1C2.clampForEdit(c.y, 0.0f);
+  c.z = kAttenuationC1C2.clampForEdit(c.z, 0.0f);
+  light.cutoff_deg = kCutoffDeg.clampForEdit(light.cutoff_deg, 30.0f);
+  light.exponent = kSpotExponent.clampForEdit(light.exponent, 1.0f);
 }
 
 // validateScene's own camera rules (scene/scene_validate.cpp), asked through a scene that is
@@ -87,24 +83,25 @@ void keepValid(Scene& scene, const Camera& fallback_camera) {
   clampColour(scene.ambient);
   clampColour(scene.material.specular);
   clampColour(scene.render.background);
-  scene.material.shininess = clampFinite(scene.material.shininess, 0.1f, 10000.0f, 32.0f);
+  scene.material.shininess = kShininess.clampForEdit(scene.material.shininess, 32.0f);
   for (Light& light : scene.lights) keepLightValid(light);
 
   Transform& t = scene.transform;
   clampFiniteVec(t.translation);
   clampFiniteVec(t.rotation_deg);
   for (int i = 0; i < 3; ++i) {
-    t.scale[i] = clampFinite(t.scale[i], -kMaxEditedCoordinate, kMaxEditedCoordinate, 1.0f);
-    if (std::fabs(t.scale[i]) < 1e-4f) t.scale[i] = t.scale[i] < 0.0f ? -1e-4f : 1e-4f;
+    t.scale[i] = kCoordinate.clampForEdit(t.scale[i], 1.0f);
+    const float least = kScaleMagnitude.edit_min;
+    if (std::fabs(t.scale[i]) < least) t.scale[i] = t.scale[i] < 0.0f ? -least : least;
   }
 
   Camera& camera = scene.camera;
-  camera.fov_y_deg = clampFinite(camera.fov_y_deg, 1.0f, 179.0f, 45.0f);
-  camera.near_plane = clampFinite(camera.near_plane, 1e-4f, kMaxEditedCoordinate * 1e-3f, 0.1f);
+  camera.fov_y_deg = kFovYDeg.clampForEdit(camera.fov_y_deg, 45.0f);
+  camera.near_plane = kNearPlane.clampForEdit(camera.near_plane, 0.1f);
   if (!std::isfinite(camera.far_plane) || camera.far_plane <= camera.near_plane * 1.001f) {
     camera.far_plane = camera.near_plane * 1000.0f;
   }
-  camera.far_plane = std::min(camera.far_plane, kMaxEditedCoordinate);
+  camera.far_plane = std::min(camera.far_plane, kFarPlane.edit_max);
   if (!cameraUsable(camera)) {
     camera.position = fallback_camera.position;
     camera.target = fallback_camera.target;

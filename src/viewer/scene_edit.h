@@ -1,24 +1,19 @@
 // Edits the viewer makes to a scene, as pure functions: moving and aiming lights, stepping the
 // attenuation, cut-off and exponent, adding and removing lights. Each keeps the scene valid
-// (validateScene passes after it), by clamping to the ranges of docs/scene-format.md.
+// (validateScene passes after it), by clamping to the ranges of scene/parameter_ranges.h.
 #pragma once
 
 #include <string>
 
 #include <glm/glm.hpp>
 
+#include "scene/parameter_ranges.h"
 #include "scene/scene.h"
 #include "viewer/viewer_state.h"
 
 namespace phong {
 
-// Limits the viewer clamps to: inside what validateScene accepts.
-constexpr float kMinAttenuationC0 = 0.01f;  // c0 > 0 keeps f_att finite at d = 0
-constexpr float kMinCutoffDeg = 0.5f;       // ε in (0, 90]
-constexpr float kMaxCutoffDeg = 90.0f;
-constexpr float kMaxExponent = 1000.0f;
-constexpr float kMaxEditedCoordinate =
-    1e6f;  // |coordinate|, |scale|, far plane: validateScene's bound
+// The limits the viewer clamps to are the table's edit_min / edit_max (scene/parameter_ranges.h).
 
 // Turns `direction` by `angle_deg` towards `toward` (a unit world axis), stopping on it rather
 // than overshooting. Keeps the length. Pointing straight away from `toward`, it turns about any
@@ -26,7 +21,7 @@ constexpr float kMaxEditedCoordinate =
 glm::vec3 tiltToward(const glm::vec3& direction, const glm::vec3& toward, float angle_deg);
 
 // Clamps every field the viewer can edit into its valid range (colours to [0, 1], c0 > 0,
-// cut-off to (0, 90], coordinates to +-kMaxEditedCoordinate, a zero direction back to -Z, a camera
+// cut-off to (0, 90], coordinates to +-1e6, a zero direction back to -Z, a camera
 // validateScene refuses back to `fallback`'s position, target and up).
 void keepValid(Scene& scene, const Camera& fallback_camera);
 

@@ -1,0 +1,109 @@
+#!/usr/bin/env python3
+"""The layers of src/ point one way (src/CMakeLists.txt draws them).
+
+Each folder of src/ is one layer and one build target, phong_<folder>. A file may include only its
+own folder and the layers below it; a target may link only the targets of the layers below it.
+Both are read from the tree itself: every `#include "folder/..."` in src/, and every phong_*
+name on a target_link_libraries line of src/**/CMakeLists.txt.
+
+usage: layering_test.py SOURCE_DIR            check the tree; exit 1 naming each violation
+       layering_test.py --self-test SOURCE_DIR  a copy of the tree with one upward include and
+                                               one upward link must fail, naming both
+"""
+import pathlib
+import re
+import shutil
+import sys
+import tempfile
+
+# What each layer may use, besides itself. The order of the list is the order of the layers.
+ALLOWED = {
+    "util": set(),
+    "scene": {"util"},
+    "assets": {"util"},
+    "shading": {"scene", "util"},
+    "input": {"scene", "assets", "util"},
+    "gl": {"assets", "util"},
+    "render": {"gl", "scene", "assets", "util"},
+    "platform": {"gl", "util"},
+    "headless": {"render", "platform", "input", "gl", "scene", "assets", "util"},
+    "viewer": {"render", "platform", "input", "shading", "gl", "scene", "assets", "util"},
+    "app": {"headless", "viewer", "render", "platform", "input", "shading", "gl", "scene",
+            "assets", "util"},
+}
+# Build targets that are not a folder's: the generated loader and the ImGui backends sit with gl
+# and viewer; phong_warnings is flags only.
+EXTRA_TARGETS = {"phong_glad": "gl", "phong_imgui_backends": "viewer", "phong_warnings": "util"}
+
+INCLUDE = re.compile(r'^\s*#\s*include\s+"([a-z_]+)/[^"]+"', re.M)
+LINK = re.compile(r"target_link_libraries\(\s*(phong_\w+)([^)]*)\)", re.S)
+
+
+def layer_of_target(name):
+    if name in EXTRA_TARGETS:
+        return EXTRA_TARGETS[name]
+    folder = name[len("phong_"):]
+    return folder if folder in ALLOWED else None
+
+
+def violations(src):
+    found = []
+    folders = {p.name for p in src.iterdir() if p.is_dir()}
+    for folder in sorted(folders - set(ALLOWED)):
+        found.append(f"src/{folder}/: a folder that is no layer (add it to ALLOWED and the graph)")
+    for path in sorted(src.rglob("*")):
+        if path.suffix not in (".h", ".cpp"):
+            continue
+        layer = path.relative_to(src).parts[0]
+        if layer not in ALLOWED:
+            continue
+        for used in INCLUDE.findall(path.read_text(errors="replace")):
+            if used in ALLOWED and used != layer and used not in ALLOWED[layer]:
+                found.append(f"{path.relative_to(src.parent)}: includes {used}/, "
+                             f"a layer {layer}/ may not use")
+    for cmake in sorted(src.rglob("CMakeLists.txt")):
+        for target, rest in LINK.findall(cmake.read_text()):
+            layer = layer_of_target(target)
+            if layer is None:
+                continue
+            for linked in re.findall(r"\bphong_\w+", rest):
+                used = layer_of_target(linked)
+                if used and used != layer and used not in ALLOWED[layer]:
+                    found.append(f"{cmake.relative_to(src.parent)}: {target} links {linked}, "
+                                 f"a layer {layer}/ may not use")
+    return found
+
+
+def self_test(source):
+    with tempfile.TemporaryDirectory() as tmp:
+        copy = pathlib.Path(tmp) / "src"
+        shutil.copytree(source / "src", copy)
+        (copy / "scene" / "upward.cpp").write_text('#include "render/renderer.h"\n')
+        cmake = copy / "CMakeLists.txt"
+        cmake.write_text(cmake.read_text() + "\ntarget_link_libraries(phong_util PUBLIC phong_app)\n")
+        found = violations(copy)
+    expected = ["scene/upward.cpp: includes render/", "phong_util links phong_app"]
+    missing = [e for e in expected if not any(e in v for v in found)]
+    if missing:
+        print("layering_test: the check missed: " + "; ".join(missing))
+        return 1
+    print(f"layering_test: the check caught both planted violations ({len(found)} found)")
+    return 0
+
+
+def main(argv):
+    if len(argv) == 2 and argv[0] == "--self-test":
+        return self_test(pathlib.Path(argv[1]))
+    if len(argv) != 1:
+        print(__doc__)
+        return 2
+    found = violations(pathlib.Path(argv[0]) / "src")
+    for line in found:
+        print("layering_test: " + line)
+    if not found:
+        print("layering_test: every include and link points down")
+    return 1 if found else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
