@@ -74,3 +74,10 @@ add_test(NAME layering COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/laye
 add_test(NAME layering.self_test COMMAND /usr/bin/python3
          ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py --self-test ${CMAKE_SOURCE_DIR})
 set_tests_properties(layering layering.self_test PROPERTIES LABELS layering)
+
+# Hostile files and paths through the real binary (FIFOs, device nodes made in a temporary
+# folder, symlink loops, inputs as outputs), each under a time limit so that a hang fails it.
+add_test(NAME hostile_files_test
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hostile_files_test.py
+          $<TARGET_FILE:phong-demo> ${CMAKE_SOURCE_DIR})
+set_tests_properties(hostile_files_test PROPERTIES LABELS cli TIMEOUT 300)

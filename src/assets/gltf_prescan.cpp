@@ -112,7 +112,8 @@ bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std:
     return false;
   }
   const std::string name = printable(
-      std::filesystem::path(file).lexically_normal().lexically_relative(context.folder).string());
+      std::filesystem::path(file).lexically_normal().lexically_relative(context.folder).string(),
+      false);
   try {
     // The folder rule holds for where the path leads, not only for how it is written: a
     // symbolic link inside the folder may point anywhere.
@@ -120,7 +121,7 @@ bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std:
     const std::filesystem::path real = std::filesystem::canonical(file, ec);
     const std::filesystem::path folder = std::filesystem::canonical(context.folder, ec);
     if (!real.empty() && !folder.empty() && !insideFolder(real.string(), folder.string())) {
-      throw Error("", "external file " + name + " leads outside the model's folder (to " +
+      throw Error("", "external file '" + name + "' leads outside the model's folder (to " +
                           printable(real.string()) + ")");
     }
     *out = readFileBytes(file, kMaxFileBytes, "glTF buffers and images");

@@ -117,6 +117,8 @@ ImageRGBA8 decodeJpeg(const std::uint8_t* bytes, std::size_t size, const std::st
                           &subsampling, &colourspace) != 0) {
     failJpeg(jpeg.handle, source);
   }
+  // A truncated file can end before its frame header: the decoder then reports no size at all.
+  if (width <= 0 || height <= 0) throw Error(source, "not a readable JPEG (no frame header)");
   checkSize(std::uint32_t(width), std::uint32_t(height), source);
   ImageRGBA8 image;
   image.width = width;
