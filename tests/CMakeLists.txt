@@ -1,6 +1,21 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# What every test runs with, whatever the shell that started ctest exported: this tree's data
+# (not a PHONG_DEMO_DATA_DIR left set), Mesa's shader cache in the build tree (not $HOME's, which
+# may be absent or read-only), and none of Mesa's debug switches (they print on stderr, which the
+# CLI tests read).
+set(PHONG_TEST_ENVIRONMENT
+  "PHONG_DEMO_DATA_DIR=${CMAKE_SOURCE_DIR}"
+  "MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa-shader-cache")
+set(PHONG_TEST_ENVIRONMENT_MODIFICATION
+  "MESA_DEBUG=unset:" "LIBGL_DEBUG=unset:" "LP_DEBUG=unset:" "GALLIVM_DEBUG=unset:")
+function(phong_test_environment)
+  set_property(TEST ${ARGN} APPEND PROPERTY ENVIRONMENT ${PHONG_TEST_ENVIRONMENT})
+  set_property(TEST ${ARGN} APPEND PROPERTY ENVIRONMENT_MODIFICATION
+               ${PHONG_TEST_ENVIRONMENT_MODIFICATION})
+endfunction()
+
 # phong_add_test(NAME SOURCES... LIBS...): one gtest binary, its cases registered with ctest.
 function(phong_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
@@ -9,7 +24,12 @@ function(phong_add_test name)
   target_compile_definitions(${name} PRIVATE
     PHONG_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     PHONG_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+  set(properties ENVIRONMENT "${PHONG_TEST_ENVIRONMENT}"
+      ENVIRONMENT_MODIFICATION "${PHONG_TEST_ENVIRONMENT_MODIFICATION}")
+  if(ARG_LABELS)  # an empty value would make the next key a label
+    list(APPEND properties LABELS "${ARG_LABELS}")
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
 endfunction()
 
 add_library(phong_test_support STATIC support/quad_reference.cpp)
@@ -59,6 +79,7 @@ if(PHONG_BUILD_VIEWER)
             $<TARGET_FILE:phong-demo> ${CMAKE_SOURCE_DIR})
   set_tests_properties(viewer_e2e_test viewer_hot_reload_test PROPERTIES LABELS viewer-window
                        TIMEOUT 180)
+  phong_test_environment(viewer_e2e_test viewer_hot_reload_test)
 endif()
 phong_add_test(cli_compare_test SOURCES cli_compare_test.cpp
   LIBS phong_assets phong_test_process nlohmann_json::nlohmann_json LABELS compare)
@@ -74,6 +95,7 @@ add_test(NAME layering COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/laye
 add_test(NAME layering.self_test COMMAND /usr/bin/python3
          ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py --self-test ${CMAKE_SOURCE_DIR})
 set_tests_properties(layering layering.self_test PROPERTIES LABELS layering)
+phong_test_environment(layering layering.self_test)
 
 # Hostile files and paths through the real binary (FIFOs, device nodes made in a temporary
 # folder, symlink loops, inputs as outputs), each under a time limit so that a hang fails it.
@@ -81,3 +103,4 @@ add_test(NAME hostile_files_test
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hostile_files_test.py
           $<TARGET_FILE:phong-demo> ${CMAKE_SOURCE_DIR})
 set_tests_properties(hostile_files_test PROPERTIES LABELS cli TIMEOUT 300)
+phong_test_environment(hostile_files_test)

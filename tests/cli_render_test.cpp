@@ -7,6 +7,7 @@
 
 #include "assets/image.h"
 #include "support/run_process.h"
+#include "support/temp_path.h"
 
 namespace phong {
 namespace {
@@ -21,9 +22,9 @@ const std::string kModels = std::string(PHONG_SOURCE_DIR) + "/assets/models";
 class RenderCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("phong_cli_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    dir_ = test::uniqueTempPath(
+        "phong_cli_" +
+        std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }

@@ -254,10 +254,22 @@ std::uint64_t addressSpaceBytes() {
   return pages * std::uint64_t(::sysconf(_SC_PAGESIZE));
 }
 
+// gcc says __SANITIZE_ADDRESS__, clang __has_feature(address_sanitizer).
+#if defined(__SANITIZE_ADDRESS__)
+#define PHONG_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define PHONG_UNDER_ASAN 1
+#endif
+#endif
+#ifndef PHONG_UNDER_ASAN
+#define PHONG_UNDER_ASAN 0
+#endif
+
 // Within the budgets a model may still need more memory than is left: that is an error naming
 // the file like any other (it was "std::bad_alloc" alone). 600 MB against 256 MB to spare.
 TEST(GltfLoaderDeathTest, OutOfMemoryIsAnErrorNamingTheFile) {
-#if defined(__SANITIZE_ADDRESS__)
+#if PHONG_UNDER_ASAN
   GTEST_SKIP() << "AddressSanitizer's shadow memory does not fit under RLIMIT_AS";
 #endif
   TempDir dir;

@@ -10,6 +10,7 @@
 #include "scene/scene_json.h"
 #include "util/error.h"
 #include "util/paths.h"
+#include "support/temp_path.h"
 
 namespace phong {
 namespace {
@@ -231,7 +232,7 @@ TEST(SceneRoundTrip, UniformScaleStaysANumber) {
 }
 
 TEST(SceneFiles, SaveIsAtomicAndLoadResolvesTheMeshBesideTheFile) {
-  const auto dir = std::filesystem::temp_directory_path() / "phong_scene_test";
+  const auto dir = test::uniqueTempPath("phong_scene_test");
   std::filesystem::create_directories(dir / "models");
   std::ofstream(dir / "models" / "m.gltf") << "{}";
   Scene scene = parse(R"({"mesh": "models/m.gltf"})");
@@ -249,7 +250,7 @@ TEST(SceneFiles, SaveIsAtomicAndLoadResolvesTheMeshBesideTheFile) {
 }
 
 TEST(SceneFiles, MissingMeshFileNamesSceneAndField) {
-  const auto dir = std::filesystem::temp_directory_path() / "phong_scene_test_missing";
+  const auto dir = test::uniqueTempPath("phong_scene_test_missing");
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "s.json").string();
   std::ofstream(path) << R"({"mesh": "nowhere.gltf"})";
@@ -264,7 +265,7 @@ TEST(SceneFiles, MissingMeshFileNamesSceneAndField) {
 }
 
 TEST(SceneFiles, AFolderIsNotASceneFile) {
-  const auto dir = std::filesystem::temp_directory_path() / "phong_scene_test_folder.json";
+  const auto dir = std::filesystem::path(test::uniqueTempPath("phong_scene_test_folder").string() + ".json");
   std::filesystem::create_directories(dir);
   try {
     loadScene(dir.string());

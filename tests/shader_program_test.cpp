@@ -14,6 +14,7 @@
 #include "render/shader_program.h"
 #include "util/error.h"
 #include "util/paths.h"
+#include "support/temp_path.h"
 
 namespace phong {
 namespace {
@@ -30,7 +31,7 @@ OsMesaContext* ShaderTest::context_ = nullptr;
 
 // A copy of shaders/ the test may break.
 fs::path copyShaders(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / name;
+  const fs::path dir = test::uniqueTempPath(name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   for (const auto& entry : fs::directory_iterator(shaderDirectory())) {

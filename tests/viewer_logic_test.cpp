@@ -24,6 +24,7 @@
 #include "viewer/scene_edit.h"
 #include "viewer/shader_watch.h"
 #include "viewer/viewer_options.h"
+#include "support/temp_path.h"
 
 namespace fs = std::filesystem;
 
@@ -126,11 +127,17 @@ TEST(FrameStats, MedianAndPercentileByNearestRank) {
   EXPECT_EQ(rolling.ordered().back(), 5.0f);
 }
 
+TEST(ViewOptions, TheTitleNamesThePathAsTheFileSystemDoes) {
+  EXPECT_EQ(windowTitle("/tmp/x//assets/./scenes/a.json", false),
+            "phong-demo \xE2\x80\x94 /tmp/x/assets/scenes/a.json");
+  EXPECT_EQ(windowTitle("a.json", true), "phong-demo \xE2\x80\x94 a.json *");
+}
+
 TEST(ViewOptions, DefaultPathsNeverTheOpenedFile) {
   EXPECT_EQ(defaultSavePath("/data/scenes/report.json"), "/data/scenes/report.saved.json");
   EXPECT_EQ(defaultSavePath("models/cube.gltf"), "models/cube.saved.json");
   EXPECT_EQ(defaultSavePath("x.saved.json"), "x.saved.saved.json");
-  const fs::path folder = fs::temp_directory_path() / "phong_viewer_numbered";
+  const fs::path folder = test::uniqueTempPath("phong_viewer_numbered");
   fs::remove_all(folder);
   fs::create_directories(folder);
   int counter = 1;
@@ -178,7 +185,7 @@ ViewOptions withSaveTo(const std::string& path) {
 }
 
 TEST(ViewOptions, TheBuiltInDefaultSceneSavesInTheCurrentFolder) {
-  const fs::path folder = fs::temp_directory_path() / "phong_viewer_default_save";
+  const fs::path folder = test::uniqueTempPath("phong_viewer_default_save");
   fs::remove_all(folder);
   fs::create_directories(folder);
   {
@@ -277,7 +284,7 @@ TEST(SceneEdit, KeepValidJudgesTheCameraByTheSceneRules) {
 // `view` opens through loadInput, which says the parts of a model that are not drawn on stderr
 // in render's format: here a glTF with a POINTS primitive beside its triangle.
 TEST(LoadInput, PrintsTheModelsWarnings) {
-  const fs::path folder = fs::temp_directory_path() / "phong_viewer_load_input";
+  const fs::path folder = test::uniqueTempPath("phong_viewer_load_input");
   fs::remove_all(folder);
   fs::create_directories(folder);
   const std::string model = (folder / "points.gltf").string();
@@ -345,7 +352,7 @@ TEST(ShaderWatch, NamesItFollows) {
 // the debounce, well within the half second.
 TEST(ShaderWatch, RenameOverTheFileTriggersOneReloadAfterTheDebounce) {
   using namespace std::chrono;
-  const fs::path folder = fs::temp_directory_path() / "phong_viewer_watch";
+  const fs::path folder = test::uniqueTempPath("phong_viewer_watch");
   fs::remove_all(folder);
   fs::create_directories(folder);
   std::ofstream(folder / "phong.frag") << "void main() {}\n";

@@ -40,7 +40,7 @@ class Xvfb:
     def __init__(self, width=1600, height=1000):
         read_end, write_end = os.pipe()
         self.process = subprocess.Popen(
-            ["Xvfb", "-displayfd", str(write_end), "-screen", "0", f"{width}x{height}x24",
+            ["Xvfb", "-displayfd", str(write_end), "-r", "-screen", "0", f"{width}x{height}x24",
              "-nolisten", "tcp"],
             pass_fds=(write_end,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         os.close(write_end)

@@ -36,10 +36,6 @@ double msBetween(Clock::time_point from, Clock::time_point to) {
   return std::chrono::duration<double, std::milli>(to - from).count();
 }
 
-std::string windowTitle(const std::string& opened_path, bool changed) {
-  return "phong-demo \xE2\x80\x94 " + opened_path + (changed ? " *" : "");
-}
-
 std::string clockTime() {
   const std::time_t now = std::time(nullptr);
   char text[16];
@@ -54,6 +50,7 @@ ViewerApp::ViewerApp(const ViewOptions& options, const std::string& opened_path,
     : options_(options),
       opened_path_(opened_path),
       save_path_(savePath(options, opened_path)),
+      title_path_(opened_path),
       window_(WindowConfig{windowTitle(opened_path, false), options.width, options.height,
                            options.vsync && options.benchmark_frames == 0}),
       shader_watch_(shaderDirectory()) {
@@ -239,6 +236,10 @@ void ViewerApp::saveScene() {
     validateScene(saved, save_path_);
     phong::saveScene(saved, save_path_);
     state_.unsaved_changes = false;
+    // The window now shows the file that holds the scene as it is: the one just written.
+    title_path_ = save_path_;
+    title_shows_changes_ = false;
+    window_.setTitle(windowTitle(title_path_, false));
     report("scene saved to " + save_path_);
   } catch (const Error& error) {
     report(std::string("not saved: ") + error.what());
@@ -288,7 +289,7 @@ void ViewerApp::report(const std::string& message) {
 void ViewerApp::updateTitle() {
   if (state_.unsaved_changes == title_shows_changes_) return;
   title_shows_changes_ = state_.unsaved_changes;
-  window_.setTitle(windowTitle(opened_path_, title_shows_changes_));
+  window_.setTitle(windowTitle(title_path_, title_shows_changes_));
 }
 
 void ViewerApp::printBenchmark(const std::vector<double>& frame_ms, const PixelSize& framebuffer,

@@ -20,6 +20,11 @@ std::string savePath(const ViewOptions& options, const std::string& opened_path)
   return ec ? kDefaultSceneSaveName : (here / kDefaultSceneSaveName).string();
 }
 
+std::string windowTitle(const std::string& path, bool unsaved_changes) {
+  const std::string shown = std::filesystem::path(path).lexically_normal().string();
+  return "phong-demo \xE2\x80\x94 " + shown + (unsaved_changes ? " *" : "");
+}
+
 std::string nextNumberedPath(const std::string& folder, const std::string& prefix, int* counter) {
   for (;; ++*counter) {
     char number[16];

@@ -28,6 +28,10 @@ constexpr char kDefaultSceneSaveName[] = "default.saved.json";
 // in the current folder (an absolute path); else defaultSavePath(opened_path).
 std::string savePath(const ViewOptions& options, const std::string& opened_path);
 
+// "phong-demo — <path>" with the path as the file system names it ("a//b/./c" is "a/b/c"), and
+// " *" after it while there are unsaved changes.
+std::string windowTitle(const std::string& path, bool unsaved_changes);
+
 // "<folder>/<prefix>-NNNN.png" with the first number from `*counter` on that names no file yet;
 // advances the counter past it.
 std::string nextNumberedPath(const std::string& folder, const std::string& prefix, int* counter);

@@ -24,6 +24,7 @@ math(EXPR frames_last "${frames_count} - 1")
 add_test(NAME frames.render COMMAND ${FRAMES_PYTHON} ${FRAMES_SCRIPT} render ${FRAMES_ARGS})
 set_tests_properties(frames.render PROPERTIES FIXTURES_SETUP frames_rendered LABELS frames
                      TIMEOUT 120)
+phong_test_environment(frames.render)
 foreach(i RANGE ${frames_last})
   string(JSON frames_input GET "${frames_json}" cases ${i} input)
   get_filename_component(frames_name ${frames_input} NAME_WE)
@@ -31,6 +32,7 @@ foreach(i RANGE ${frames_last})
            COMMAND ${FRAMES_PYTHON} ${FRAMES_SCRIPT} check ${frames_name} ${FRAMES_ARGS})
   set_tests_properties(frames.${frames_name} PROPERTIES FIXTURES_REQUIRED frames_rendered
                        LABELS frames TIMEOUT 60)
+  phong_test_environment(frames.${frames_name})
 endforeach()
 
 # One command accepts every changed frame (and prints which): cmake --build <dir> --target
@@ -53,4 +55,5 @@ foreach(test_case determinism mutated_shader missing_reference update_rewrites_o
            COMMAND ${FRAMES_PYTHON} ${SUITE_TEST} -v SuiteTest.test_${test_case})
   set_tests_properties(regression.${test_case} PROPERTIES LABELS regression
                        ENVIRONMENT "${SUITE_ENV}" TIMEOUT 120)
+  phong_test_environment(regression.${test_case})
 endforeach()

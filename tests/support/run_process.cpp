@@ -1,5 +1,8 @@
 #include "support/run_process.h"
 
+#include <filesystem>
+#include <stdexcept>
+
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -23,9 +26,16 @@ static std::string slurp(const std::string& path) {
 ProcessResult runProcess(const std::vector<std::string>& argv,
                          const std::vector<std::string>& extra_env) {
   // Files, not pipes: no deadlock however much the child writes.
-  char out_path[] = "/tmp/phong_test_out_XXXXXX";
-  char err_path[] = "/tmp/phong_test_err_XXXXXX";
+  // Under $TMPDIR when set, as every other temporary of the tests.
+  const std::string folder = std::filesystem::temp_directory_path().string();
+  std::string out_name = folder + "/phong_test_out_XXXXXX";
+  std::string err_name = folder + "/phong_test_err_XXXXXX";
+  char* out_path = out_name.data();
+  char* err_path = err_name.data();
   const int out_fd = mkstemp(out_path), err_fd = mkstemp(err_path);
+  if (out_fd < 0 || err_fd < 0) {
+    throw std::runtime_error("runProcess: cannot make a temporary file in " + folder);
+  }
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, out_fd, 1);

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Builds with clang and -fsanitize=address,undefined into build-sanitize/ and runs the whole
+# suite there. Extra arguments go to ctest (e.g. -L gl).
+#
+# ASAN_OPTIONS: quarantine_size_mb=0, since the thousand-reloads test frees and reallocates
+# driver memory far beyond ASan's default quarantine; detect_leaks with the suppressions in
+# tests/sanitizer/lsan.supp, which name only Mesa's, GLFW's and X11's libraries (their own
+# caches live until exit). UBSan stops at the first report: a test that trips it fails.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build_dir=${BUILD_DIR:-build-sanitize}
+
+scripts/install-deps.sh
+command -v clang++ >/dev/null || { echo "sanitize: clang++ not found (apt-get install clang)" >&2; exit 1; }
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+  -DCMAKE_C_FLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer" \
+  -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
+  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+  -DPHONG_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build "$build_dir" -j"$(nproc)"
+export ASAN_OPTIONS="quarantine_size_mb=0:detect_leaks=1:abort_on_error=0:${ASAN_OPTIONS:-}"
+export LSAN_OPTIONS="suppressions=$(pwd)/tests/sanitizer/lsan.supp:print_suppressions=0:${LSAN_OPTIONS:-}"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:${UBSAN_OPTIONS:-}"
+ctest --test-dir "$build_dir" --output-on-failure -j"$(nproc)" "$@"
