@@ -104,3 +104,14 @@ add_test(NAME hostile_files_test
           $<TARGET_FILE:phong-demo> ${CMAKE_SOURCE_DIR})
 set_tests_properties(hostile_files_test PROPERTIES LABELS cli TIMEOUT 300)
 phong_test_environment(hostile_files_test)
+
+# The style (.clang-format) holds for every C and C++ file of the tree.
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  file(GLOB_RECURSE PHONG_FORMATTED_FILES CONFIGURE_DEPENDS
+       ${CMAKE_SOURCE_DIR}/src/*.cpp ${CMAKE_SOURCE_DIR}/src/*.h ${CMAKE_SOURCE_DIR}/tests/*.cpp
+       ${CMAKE_SOURCE_DIR}/tests/*.h ${CMAKE_SOURCE_DIR}/fuzz/*.cpp ${CMAKE_SOURCE_DIR}/bench/*.cpp
+       ${CMAKE_SOURCE_DIR}/bench/*.c ${CMAKE_SOURCE_DIR}/tools/*.cpp ${CMAKE_SOURCE_DIR}/tools/*.h)
+  add_test(NAME format COMMAND ${CLANG_FORMAT} --dry-run --Werror ${PHONG_FORMATTED_FILES})
+  set_tests_properties(format PROPERTIES LABELS style)
+endif()

@@ -59,7 +59,8 @@ TEST(RenderOptions, ParsesEveryOption) {
   EXPECT_EQ(job->height, 48);
   EXPECT_EQ(job->lighting_model, LightingModel::ReportExact);
   EXPECT_TRUE(job->verbose);
-  const std::optional<RenderJob> many = parseRenderCommand({"x/a.json", "b.gltf", "--out-dir", "d"});
+  const std::optional<RenderJob> many =
+      parseRenderCommand({"x/a.json", "b.gltf", "--out-dir", "d"});
   ASSERT_TRUE(many);
   EXPECT_EQ(many->outputs, (std::vector<std::string>{"d/a.png", "d/b.png"}));
   EXPECT_FALSE(many->lighting_model);
@@ -70,7 +71,8 @@ TEST(RenderOptions, BadUsageSaysWhichOptionAndWhy) {
             "--width: must be an integer in [1, 16384], not '0'");
   EXPECT_EQ(usageMessage({"a.json", "-o", "a.png", "--height", "big"}),
             "--height: must be an integer in [1, 16384], not 'big'");
-  EXPECT_EQ(usageMessage({"a.json", "-o", "a.png", "--frobnicate"}), "unknown option '--frobnicate'");
+  EXPECT_EQ(usageMessage({"a.json", "-o", "a.png", "--frobnicate"}),
+            "unknown option '--frobnicate'");
   EXPECT_EQ(usageMessage({"a.json", "-o"}), "--output needs a value");
   EXPECT_EQ(usageMessage({"a.json", "-o", "a.png", "--lighting-model", "phong"}),
             "--lighting-model must be corrected or report-exact, not 'phong'");

@@ -10,9 +10,9 @@
 #include <imgui_impl_opengl3.h>
 
 #include "assets/image_diff.h"
-#include "platform/osmesa_context.h"
 #include "gl/gl.h"
 #include "gl/read_pixels.h"
+#include "platform/osmesa_context.h"
 #include "util/paths.h"
 #include "viewer/overlay_cache.h"
 

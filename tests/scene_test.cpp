@@ -8,9 +8,9 @@
 
 #include "scene/parameter_ranges.h"
 #include "scene/scene_json.h"
+#include "support/temp_path.h"
 #include "util/error.h"
 #include "util/paths.h"
-#include "support/temp_path.h"
 
 namespace phong {
 namespace {
@@ -265,7 +265,8 @@ TEST(SceneFiles, MissingMeshFileNamesSceneAndField) {
 }
 
 TEST(SceneFiles, AFolderIsNotASceneFile) {
-  const auto dir = std::filesystem::path(test::uniqueTempPath("phong_scene_test_folder").string() + ".json");
+  const auto dir =
+      std::filesystem::path(test::uniqueTempPath("phong_scene_test_folder").string() + ".json");
   std::filesystem::create_directories(dir);
   try {
     loadScene(dir.string());

@@ -7,14 +7,14 @@
 
 #include <gtest/gtest.h>
 
-#include "platform/osmesa_context.h"
 #include "gl/gl.h"
+#include "platform/osmesa_context.h"
 #include "render/phong_uniforms.h"
 #include "render/renderer.h"
 #include "render/shader_program.h"
+#include "support/temp_path.h"
 #include "util/error.h"
 #include "util/paths.h"
-#include "support/temp_path.h"
 
 namespace phong {
 namespace {

@@ -7,12 +7,12 @@
 
 #include <gtest/gtest.h>
 
-#include "headless/headless_renderer.h"
 #include "assets/gltf_loader.h"
 #include "assets/image_diff.h"
-#include "platform/osmesa_context.h"
 #include "gl/gl.h"
 #include "gl/read_pixels.h"
+#include "headless/headless_renderer.h"
+#include "platform/osmesa_context.h"
 #include "render/renderer.h"
 #include "scene/scene_json.h"
 #include "util/paths.h"

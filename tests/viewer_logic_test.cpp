@@ -15,6 +15,7 @@
 #include "input/load_input.h"
 #include "scene/scene_json.h"
 #include "shading/phong_reference.h"
+#include "support/temp_path.h"
 #include "util/paths.h"
 #include "viewer/camera_control.h"
 #include "viewer/curves.h"
@@ -24,7 +25,6 @@
 #include "viewer/scene_edit.h"
 #include "viewer/shader_watch.h"
 #include "viewer/viewer_options.h"
-#include "support/temp_path.h"
 
 namespace fs = std::filesystem;
 

@@ -44,8 +44,8 @@ bool parseCommandLine(CLI::App& app, const std::string& command, std::vector<std
     // "--width: 1 required INT missing": say it plainly.
     const std::string what = error.what();
     const auto colon = what.find(':');
-    throw UsageError(command, (colon == std::string::npos ? what : what.substr(0, colon)) +
-                                  " needs a value");
+    throw UsageError(
+        command, (colon == std::string::npos ? what : what.substr(0, colon)) + " needs a value");
   } catch (const CLI::ParseError& error) {
     throw UsageError(command, error.what());
   }
@@ -53,7 +53,7 @@ bool parseCommandLine(CLI::App& app, const std::string& command, std::vector<std
   if (!extras.empty()) {
     const std::string& first = extras.front();
     throw UsageError(command, (first.size() > 1 && first[0] == '-' ? "unknown option '"
-                                                                    : "unexpected argument '") +
+                                                                   : "unexpected argument '") +
                                   first + "'");
   }
   return true;

@@ -70,7 +70,8 @@ std::optional<RenderJob> parseRenderCommand(const std::vector<std::string>& args
   for (const std::string& input : job.inputs) {
     const std::string path = outputPath(output, job.out_dir, input);
     const auto [it, fresh] = input_of.emplace(path, input);
-    if (!fresh) throw UsageError("render", it->second + " and " + input + " would both write " + path);
+    if (!fresh)
+      throw UsageError("render", it->second + " and " + input + " would both write " + path);
     job.outputs.push_back(path);
   }
   return job;

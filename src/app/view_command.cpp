@@ -54,8 +54,8 @@ std::optional<ViewOptions> parseViewCommand(const std::vector<std::string>& args
                "to compare, or to rule the cache out)");
   if (!parseCommandLine(app, "view", args)) return std::nullopt;
   if (inputs.size() > 1) {
-    throw UsageError("view", "one scene or model at a time ('" + inputs[0] + "' and '" +
-                                 inputs[1] + "')");
+    throw UsageError("view",
+                     "one scene or model at a time ('" + inputs[0] + "' and '" + inputs[1] + "')");
   }
   if (!inputs.empty()) options.input = inputs.front();
   options.vsync = !no_vsync;

@@ -128,8 +128,8 @@ bool loadImage(tinygltf::Image* image, int image_index, std::string* err, std::s
     // header, before anything is allocated.
     int width = 0, height = 0;
     if (data != nullptr && length > 0 && length <= std::size_t(INT32_MAX) &&
-        imageSize(data, length, &width, &height) && width > 0 &&
-        height > 0 && width <= kMaxImageEdge && height <= kMaxImageEdge) {
+        imageSize(data, length, &width, &height) && width > 0 && height > 0 &&
+        width <= kMaxImageEdge && height <= kMaxImageEdge) {
       context.decoded_image_bytes += std::uint64_t(width) * std::uint64_t(height) * 4;
       if (context.decoded_image_bytes > kMaxDecodedImageBytes) {
         throw Error(element, "images of the model exceed " +

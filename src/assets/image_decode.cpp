@@ -24,13 +24,20 @@ Format sniff(const std::uint8_t* bytes, std::size_t size, const std::string& sou
   if (starts("\x89PNG\r\n\x1a\n")) return Format::Png;
   if (size >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF) return Format::Jpeg;
   const char* name = nullptr;
-  if (starts("GIF87a") || starts("GIF89a")) name = "a GIF";
-  else if (starts("BM")) name = "a BMP";
-  else if (starts("RIFF") && starts("WEBP", 8)) name = "a WebP";
-  else if (starts("\xABKTX")) name = "a KTX";
-  else if (starts("P3") || starts("P6") || starts("P5") || starts("P2")) name = "a PPM/PGM";
-  else if (starts("8BPS")) name = "a PSD";
-  else if (starts("#?RADIANCE") || starts("#?RGBE")) name = "an HDR";
+  if (starts("GIF87a") || starts("GIF89a"))
+    name = "a GIF";
+  else if (starts("BM"))
+    name = "a BMP";
+  else if (starts("RIFF") && starts("WEBP", 8))
+    name = "a WebP";
+  else if (starts("\xABKTX"))
+    name = "a KTX";
+  else if (starts("P3") || starts("P6") || starts("P5") || starts("P2"))
+    name = "a PPM/PGM";
+  else if (starts("8BPS"))
+    name = "a PSD";
+  else if (starts("#?RADIANCE") || starts("#?RGBE"))
+    name = "an HDR";
   if (name != nullptr) {
     throw Error(source, std::string("is ") + name + " image; glTF textures must be PNG or JPEG");
   }

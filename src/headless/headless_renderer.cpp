@@ -2,10 +2,10 @@
 
 #include <chrono>
 
-#include "input/load_input.h"
-#include "platform/osmesa_context.h"
 #include "gl/gl.h"
 #include "gl/read_pixels.h"
+#include "input/load_input.h"
+#include "platform/osmesa_context.h"
 #include "render/renderer.h"
 #include "util/error.h"
 #include "util/paths.h"

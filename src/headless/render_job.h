@@ -10,10 +10,10 @@
 namespace phong {
 
 struct RenderJob {
-  std::vector<std::string> inputs;   // scene files (.json) or models (.gltf, .glb)
-  std::vector<std::string> outputs;  // one PNG path per input
-  std::string out_dir;               // made first when not empty (the outputs lie in it)
-  int width = 0, height = 0;         // 0: the scene's own size
+  std::vector<std::string> inputs;              // scene files (.json) or models (.gltf, .glb)
+  std::vector<std::string> outputs;             // one PNG path per input
+  std::string out_dir;                          // made first when not empty (the outputs lie in it)
+  int width = 0, height = 0;                    // 0: the scene's own size
   std::optional<LightingModel> lighting_model;  // unset: the scene's own
   bool verbose = false;  // GL_RENDERER, GL_VERSION and each stage's time on stderr
 };

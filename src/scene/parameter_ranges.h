@@ -27,22 +27,21 @@ namespace ranges {
 constexpr float kMaxCoordinate = 1e6f;
 
 constexpr ParameterRange kColourChannel{0.0f, 1.0f, false, false, 0.0f, 1.0f};
-constexpr ParameterRange kCoordinate{-kMaxCoordinate, kMaxCoordinate, false, false,
-                                     -kMaxCoordinate, kMaxCoordinate};
+constexpr ParameterRange kCoordinate{-kMaxCoordinate, kMaxCoordinate,  false,
+                                     false,           -kMaxCoordinate, kMaxCoordinate};
 // f_att = 1/(c0 + c1·d + c2·d²) stays finite and positive for every d >= 0 only when c0 > 0 and
 // the other two are not negative.
 constexpr ParameterRange kAttenuationC0{0.0f, kMaxCoordinate, true, false, 0.01f, kMaxCoordinate};
-constexpr ParameterRange kAttenuationC1C2{0.0f, kMaxCoordinate, false, false, 0.0f,
-                                          kMaxCoordinate};
-constexpr ParameterRange kCutoffDeg{0.0f, 90.0f, true, false, 0.5f, 90.0f};  // ε
+constexpr ParameterRange kAttenuationC1C2{0.0f, kMaxCoordinate, false, false, 0.0f, kMaxCoordinate};
+constexpr ParameterRange kCutoffDeg{0.0f, 90.0f, true, false, 0.5f, 90.0f};          // ε
 constexpr ParameterRange kSpotExponent{0.0f, 1000.0f, false, false, 0.0f, 1000.0f};  // n
-constexpr ParameterRange kShininess{0.0f, 10000.0f, true, false, 0.1f, 10000.0f};   // α
+constexpr ParameterRange kShininess{0.0f, 10000.0f, true, false, 0.1f, 10000.0f};    // α
 constexpr ParameterRange kFovYDeg{0.0f, 180.0f, true, true, 1.0f, 179.0f};
 constexpr ParameterRange kNearPlane{1e-6f, kMaxCoordinate, false, false, 1e-4f, 1e3f};
 constexpr ParameterRange kFarPlane{1e-6f, kMaxCoordinate, true, false, 1e-3f, kMaxCoordinate};
 // |scale| per axis: never 0, which would flatten the model and break its normals.
-constexpr ParameterRange kScaleMagnitude{1e-6f, kMaxCoordinate, false, false, 1e-4f,
-                                         kMaxCoordinate};
+constexpr ParameterRange kScaleMagnitude{1e-6f, kMaxCoordinate, false,
+                                         false, 1e-4f,          kMaxCoordinate};
 
 }  // namespace ranges
 }  // namespace phong

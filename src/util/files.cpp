@@ -57,8 +57,8 @@ void requireRegular(const std::string& path, const struct stat& info, std::uint6
     throw Error(path, "is not a regular file (" + typeName(info.st_mode) + ")");
   }
   if (std::uint64_t(info.st_size) > max_bytes) {
-    throw Error(path, "is larger than " + std::to_string(max_bytes / kMiB) + " MiB, the limit for " +
-                          what);
+    throw Error(
+        path, "is larger than " + std::to_string(max_bytes / kMiB) + " MiB, the limit for " + what);
   }
 }
 

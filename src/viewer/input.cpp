@@ -216,9 +216,8 @@ CommandResult editLight(const ViewerCommand& c, ViewerState& state) {
       return {Effect::None, label + " cut-off " + std::to_string(light->cutoff_deg) + " deg"};
     case Command::AdjustExponent:
       if (!is_spot) return {Effect::None, label + " has no exponent (spot lights only)"};
-      light->exponent =
-          glm::clamp(snapped(light->exponent + c.axis.x * c.amount), ranges::kSpotExponent.edit_min,
-                     ranges::kSpotExponent.edit_max);
+      light->exponent = glm::clamp(snapped(light->exponent + c.axis.x * c.amount),
+                                   ranges::kSpotExponent.edit_min, ranges::kSpotExponent.edit_max);
       return {Effect::None, label + " exponent " + std::to_string(light->exponent)};
     default:
       return {};

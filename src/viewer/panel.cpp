@@ -122,9 +122,9 @@ bool Panel::drawSceneSection(ViewerState& state) {
   bool changed = false;
   changed |= colour("ambient Ia", scene.ambient);
   changed |= colour("specular Ks", scene.material.specular);
-  changed |= ImGui::DragFloat("shininess α", &scene.material.shininess, 0.5f, ranges::kShininess.edit_min,
-                              ranges::kShininess.edit_max,
-                              "%.1f", ImGuiSliderFlags_Logarithmic);
+  changed |=
+      ImGui::DragFloat("shininess α", &scene.material.shininess, 0.5f, ranges::kShininess.edit_min,
+                       ranges::kShininess.edit_max, "%.1f", ImGuiSliderFlags_Logarithmic);
   changed |= colour("background", scene.render.background);
   ImGui::Separator();
   Transform& t = scene.transform;
@@ -224,8 +224,8 @@ bool Panel::drawLightEditor(ViewerState& state) {
   changed |= colour("diffuse Il", light->diffuse);
   changed |= colour("specular Is", light->specular);
   if (light->type != LightType::Directional) {
-    changed |= ImGui::DragFloat("c0 (U/J)", &light->attenuation.x, 0.01f, ranges::kAttenuationC0.edit_min, 100.0f,
-                                "%.3f");
+    changed |= ImGui::DragFloat("c0 (U/J)", &light->attenuation.x, 0.01f,
+                                ranges::kAttenuationC0.edit_min, 100.0f, "%.3f");
     changed |= ImGui::DragFloat("c1 (I/K)", &light->attenuation.y, 0.005f, 0.0f, 100.0f, "%.3f");
     changed |= ImGui::DragFloat("c2 (O/L)", &light->attenuation.z, 0.001f, 0.0f, 100.0f, "%.4f");
   }
@@ -233,8 +233,8 @@ bool Panel::drawLightEditor(ViewerState& state) {
     changed |= ImGui::SliderFloat("cut-off ε ([ ])", &light->cutoff_deg,
                                   ranges::kCutoffDeg.edit_min, ranges::kCutoffDeg.edit_max, "%.1f");
     changed |=
-        ImGui::DragFloat("exponent n (, .)", &light->exponent, 0.02f, ranges::kSpotExponent.edit_min,
-                         ranges::kSpotExponent.edit_max, "%.2f");
+        ImGui::DragFloat("exponent n (, .)", &light->exponent, 0.02f,
+                         ranges::kSpotExponent.edit_min, ranges::kSpotExponent.edit_max, "%.2f");
   }
   return changed;
 }

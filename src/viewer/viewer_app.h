@@ -52,7 +52,7 @@ class ViewerApp {
   std::string opened_path_;
   std::string save_path_;
   std::string title_path_;  // the file the title names: the opened one, then the last saved
-  GlfwWindow window_;  // first member: destroyed last, after every GL object
+  GlfwWindow window_;       // first member: destroyed last, after every GL object
   std::unique_ptr<Renderer> renderer_;
   std::unique_ptr<GizmoRenderer> gizmos_;
   std::unique_ptr<ImGuiLayer> imgui_;

@@ -1,4 +1,5 @@
-// What `phong-demo view` was asked for (app/view_command.cpp parses it), and where saved scenes and screenshots go by default.
+// What `phong-demo view` was asked for (app/view_command.cpp parses it), and where saved scenes and
+// screenshots go by default.
 #pragma once
 
 #include <string>
