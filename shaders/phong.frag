@@ -2,11 +2,17 @@
 //
 //   I = Ia·Ka + Ke + Σ f_att · s · ( Il·Kd·max(N·L, 0) + Is·Ks·max(R·V, 0)^α ),  clamped to [0, 1]
 //
-// Lights arrive in world space, as the scene file writes them; the view matrix brings points in with
-// w = 1 and directions with w = 0, as the course does. The C++ side prepends `#version 330 core`,
-// `#define MAX_POINT_LIGHTS`, `MAX_DIRECTIONAL_LIGHTS`, `MAX_SPOT_LIGHTS`, `REPORT_EXACT`,
-// `FIXED_LIGHT_COUNTS` (with `POINT_LIGHT_COUNT`..., `POINT_SPECULAR_MASK`... when 1) and
-// `#line 1`.
+// Lights arrive in world space, as the scene file writes them, in one array: point lights, then
+// directional, then spots. A light's position is homogeneous, as the course writes it: w = 1 for
+// a point or a spot, w = 0 for a directional light, whose xyz is then the way towards the light;
+// the view matrix brings both into eye space with one product.
+//
+// The C++ side prepends `#version 330 core`, `#define MAX_LIGHTS`, `REPORT_EXACT` (0 or 1) and
+// `#line 1`. The viewer, which draws one scene many times, also compiles the scene in:
+// `LIGHT_COUNT`, and the bit masks `SPOT_LIGHTS` (light i is a spot) and `SPECULAR_LIGHTS`
+// (light i has Is·Ks ≠ 0). The loop then unrolls, each light is read at a constant index, and
+// what is constant for a light (its type, a zero specular term) is compiled out: about twice as
+// fast per pixel on llvmpipe. Without them (one-frame `render`) one program serves every scene.
 
 in vec3 vPositionEye;
 in vec3 vNormalEye;
@@ -14,52 +20,34 @@ in vec2 vTexcoord;
 
 out vec4 fragColor;
 
-struct PointLight {
+struct Light {
   bool enabled;
-  vec3 position;     // Pl, world space
+  vec4 position;     // Pl with w = 1; a directional light: the way towards it, w = 0
+  vec3 direction;    // a spot's axis D, world space
   vec3 diffuse;      // I_l
   vec3 specular;     // I_s
-  vec3 attenuation;  // C = (c0, c1, c2)
-};
-
-struct DirectionalLight {
-  bool enabled;
-  vec3 direction;  // the way the light travels, world space (w = 0)
-  vec3 diffuse;
-  vec3 specular;
-};
-
-struct SpotLight {
-  bool enabled;
-  vec3 position;
-  vec3 direction;  // the spot's axis D, world space
-  vec3 diffuse;
-  vec3 specular;
-  vec3 attenuation;
-  float cosCutoff;  // cos ε
-  float exponent;   // n
+  vec3 attenuation;  // C = (c0, c1, c2); (1, 0, 0) for a directional light
+  bool spot;
+  float cosCutoff;   // cos ε
+  float exponent;    // n
 };
 
 uniform mat4 view;
+uniform Light lights[MAX_LIGHTS];
 
-uniform PointLight pointLights[MAX_POINT_LIGHTS];
-uniform DirectionalLight directionalLights[MAX_DIRECTIONAL_LIGHTS];
-uniform SpotLight spotLights[MAX_SPOT_LIGHTS];
-#if FIXED_LIGHT_COUNTS
-// The viewer compiles the scene's light counts in: the light loop then unrolls and every light's
-// uniforms are read at constant indices, about twice as fast per pixel on llvmpipe, for a longer
-// first compile (which is why one-frame `render` keeps the counts as uniforms).
-const int pointLightCount = POINT_LIGHT_COUNT;
-const int directionalLightCount = DIRECTIONAL_LIGHT_COUNT;
-const int spotLightCount = SPOT_LIGHT_COUNT;
-// Bit i: the i-th light of the type has a specular term (Is ≠ 0, Ks ≠ 0). For the others the
-// R·V and pow are compiled out (Is·Ks·spec is 0 for them): llvmpipe would run them otherwise.
-bool hasSpecular(int mask, int i) { return ((mask >> i) & 1) != 0; }
-#else
-uniform int pointLightCount;
-uniform int directionalLightCount;
-uniform int spotLightCount;
+#ifndef LIGHT_COUNT
+uniform int lightCount;
+#define LIGHT_COUNT lightCount
 #endif
+#ifdef SPOT_LIGHTS
+bool isSpot(int i) { return ((SPOT_LIGHTS >> i) & 1) != 0; }
+#else
+bool isSpot(int i) { return lights[i].spot; }
+#endif
+#ifndef SPECULAR_LIGHTS
+#define SPECULAR_LIGHTS -1  // every light: the mask is only a shortcut
+#endif
+bool hasSpecular(int i) { return ((SPECULAR_LIGHTS >> i) & 1) != 0; }
 
 uniform vec3 ambient;        // I_a
 uniform vec3 Ks;             // specular reflectance
@@ -102,46 +90,46 @@ struct Incidence {
   bool lambert;    // false: the report's spot, which adds Il·Kd without N·L
 };
 
-vec3 eyePoint(vec3 p) { return vec3(view * vec4(p, 1.0)); }
 vec3 eyeDirection(vec3 d) { return vec3(view * vec4(d, 0.0)); }
 
-Incidence fromPoint(PointLight light, vec3 P) {
-  vec3 lightEye = eyePoint(light.position);
-  // The report measures d from the eye (length(Pl)), not from the fragment.
-  float d = CORRECTED ? length(lightEye - P) : length(lightEye);
-  float weight = light.enabled ? attenuation(light.attenuation, d) : 0.0;
-  return Incidence(normalize(lightEye - P), weight, light.diffuse, light.specular, true);
+// Light i as the corrected model sees it: L from the fragment towards the light, the distance d
+// for f_att (a directional light's C = (1, 0, 0) makes f_att 1), and for a spot, s.
+Incidence corrected(int i, vec3 P) {
+  Light light = lights[i];
+  vec4 lightEye = view * light.position;
+  vec3 toLight = lightEye.xyz - P * lightEye.w;  // w = 0: already the way towards the light
+  vec3 L = normalize(toLight);
+  float weight = attenuation(light.attenuation, length(toLight) * lightEye.w);
+  if (isSpot(i)) {
+    weight *= spotFalloff(dot(normalize(eyeDirection(light.direction)), -L), light.cosCutoff,
+                          light.exponent);
+  }
+  return Incidence(L, light.enabled ? weight : 0.0, light.diffuse, light.specular, true);
 }
 
-Incidence fromDirectional(DirectionalLight light) {
-  vec3 L = normalize(-eyeDirection(light.direction));  // the light comes from −direction
-  // A light at infinity has no attenuation; the report's code multiplies by fatt3 anyway, with
-  // its C = (1, 0.3, 0) and d the length of the vector it wrote the light as.
-  float fatt = CORRECTED ? 1.0 : attenuation(vec3(1.0, 0.3, 0.0), length(light.direction));
-  return Incidence(L, light.enabled ? fatt : 0.0, light.diffuse, light.specular, true);
-}
-
-Incidence fromSpot(SpotLight light, vec3 P) {
-  vec3 lightEye = eyePoint(light.position);
-  vec3 L = normalize(lightEye - P);
-  if (!CORRECTED) {
-    // The report: D = normalize(view · (Pl4, 1)), then lp·Il4·Kd with no N·L, no attenuation.
-    float lp = spotFalloff(dot(normalize(lightEye), -L), light.cosCutoff, light.exponent);
+// Light i as the report's code computes it (docs/lighting.md, "The report's code as written").
+Incidence reportExact(int i, vec3 P) {
+  Light light = lights[i];
+  vec4 lightEye = view * light.position;
+  if (light.position.w == 0.0) {
+    // A light at infinity, attenuated anyway: fatt3 with its C = (1, 0.3, 0) and d the length
+    // of the vector it wrote the light as.
+    float fatt = attenuation(vec3(1.0, 0.3, 0.0), length(light.position.xyz));
+    return Incidence(normalize(lightEye.xyz), light.enabled ? fatt : 0.0, light.diffuse,
+                     light.specular, true);
+  }
+  vec3 L = normalize(lightEye.xyz - P);
+  if (isSpot(i)) {
+    // D = normalize(view · (Pl4, 1)), then lp·Il4·Kd with no N·L, no attenuation, no specular.
+    float lp = spotFalloff(dot(normalize(lightEye.xyz), -L), light.cosCutoff, light.exponent);
     return Incidence(L, light.enabled ? lp : 0.0, light.diffuse, vec3(0.0), false);
   }
-  vec3 D = normalize(eyeDirection(light.direction));
-  float s = spotFalloff(dot(D, -L), light.cosCutoff, light.exponent);
-  float fatt = attenuation(light.attenuation, length(lightEye - P));
-  return Incidence(L, light.enabled ? fatt * s : 0.0, light.diffuse, light.specular, true);
+  // d measured from the eye (length(Pl)), not from the fragment.
+  float weight = attenuation(light.attenuation, length(lightEye.xyz));
+  return Incidence(L, light.enabled ? weight : 0.0, light.diffuse, light.specular, true);
 }
 
-// Light i of all lights, point lights first, then directional, then spot.
-Incidence incidence(int i, vec3 P) {
-  if (i < pointLightCount) return fromPoint(pointLights[i], P);
-  i -= pointLightCount;
-  if (i < directionalLightCount) return fromDirectional(directionalLights[i]);
-  return fromSpot(spotLights[i - directionalLightCount], P);
-}
+Incidence incidence(int i, vec3 P) { return CORRECTED ? corrected(i, P) : reportExact(i, P); }
 
 // Il·Kd·max(N·L, 0) + Is·Ks·max(R·V, 0)^α, R = reflect(−L, N), Phong (not Blinn); no specular
 // where N·L <= 0. The report's code leaves N·L unclamped: a light behind the surface subtracts.
@@ -167,25 +155,10 @@ vec3 shade(vec3 P, vec3 N, vec3 Kd, vec3 Ke) {
   vec3 color = vec3(0.0);
   if (useAmbient) color += ambient * Kd;  // Ia·Ka with Ka = Kd
   if (useEmissive) color += Ke;
-#if FIXED_LIGHT_COUNTS
-  // Constant bounds: each loop unrolls, each light is read at a constant index.
-  for (int i = 0; i < POINT_LIGHT_COUNT; ++i) {
-    color += contribution(fromPoint(pointLights[i], P), N, V, Kd,
-                          hasSpecular(POINT_SPECULAR_MASK, i));
+  // One loop, one copy of the Phong terms (llvmpipe's JIT time grows with every inlined copy).
+  for (int i = 0; i < LIGHT_COUNT; ++i) {
+    color += contribution(incidence(i, P), N, V, Kd, hasSpecular(i));
   }
-  for (int i = 0; i < DIRECTIONAL_LIGHT_COUNT; ++i) {
-    color += contribution(fromDirectional(directionalLights[i]), N, V, Kd,
-                          hasSpecular(DIRECTIONAL_SPECULAR_MASK, i));
-  }
-  for (int i = 0; i < SPOT_LIGHT_COUNT; ++i) {
-    color += contribution(fromSpot(spotLights[i], P), N, V, Kd,
-                          hasSpecular(SPOT_SPECULAR_MASK, i));
-  }
-#else
-  // One loop, one copy of the Phong terms: llvmpipe's JIT time grows with every inlined copy.
-  int lightCount = pointLightCount + directionalLightCount + spotLightCount;
-  for (int i = 0; i < lightCount; ++i) color += contribution(incidence(i, P), N, V, Kd, true);
-#endif
   return clamp(color, 0.0, 1.0);
 }
 

@@ -1,5 +1,6 @@
 // Vertex stage: positions and normals to eye space, where shade() works.
-// The C++ side prepends `#version 330 core`, the MAX_*_LIGHTS #defines and `#line 1`.
+// The C++ side prepends `#version 330 core`, the MAX_LIGHTS and REPORT_EXACT #defines and
+// `#line 1` (the same preamble as phong.frag's).
 
 layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec3 aNormal;

@@ -69,9 +69,9 @@ TEST_F(ShaderTest, EveryProgramInShadersBuildsForBothLightingModels) {
     ASSERT_TRUE(fs::exists(fragment)) << entry.path() << " has no .frag";
     for (LightingModel model : {LightingModel::Corrected, LightingModel::ReportExact}) {
       ShaderVariant compiled_in(model);
-      compiled_in.point_lights = kMaxLightsPerType;
-      compiled_in.directional_lights = 0;
-      compiled_in.spot_lights = 2;
+      compiled_in.light_count = kMaxLights;   // every slot, with and without each term
+      compiled_in.spot_lights = 0x00ff0000u;  // the last eight are spots
+      compiled_in.specular_lights = 0x00f0f0f0u;
       for (const ShaderVariant& variant : {ShaderVariant(model), compiled_in}) {
         EXPECT_NO_THROW(buildProgram({entry.path().string(), fragment.string()}, variant))
             << entry.path();
@@ -94,10 +94,10 @@ TEST_F(ShaderTest, EveryActiveUniformOfPhongIsOneTheCppSideSets) {
       EXPECT_TRUE(known.count(name))
           << "phong shaders declare '" << name << "', which PhongUniforms never sets";
     }
-    // The other way: lights of every slot are reachable (the arrays were not cut short).
-    EXPECT_GE(uniforms.point[kMaxLightsPerType - 1].position, 0);
-    EXPECT_GE(uniforms.spot[kMaxLightsPerType - 1].cos_cutoff, 0);
-    EXPECT_GE(uniforms.directional[kMaxLightsPerType - 1].direction, 0);
+    // The other way: every slot of the light array is reachable (it was not cut short).
+    EXPECT_GE(uniforms.lights[kMaxLights - 1].position, 0);
+    EXPECT_GE(uniforms.lights[kMaxLights - 1].cos_cutoff, 0);
+    EXPECT_GE(uniforms.lights[kMaxLights - 1].direction, 0);
   }
 }
 

@@ -43,21 +43,13 @@ PhongUniforms PhongUniforms::lookUp(GLuint program) {
   u.use_diffuse = at("useDiffuse");
   u.use_specular = at("useSpecular");
   u.use_emissive = at("useEmissive");
-  u.point_count = at("pointLightCount");
-  u.directional_count = at("directionalLightCount");
-  u.spot_count = at("spotLightCount");
-  for (int i = 0; i < kMaxLightsPerType; ++i) {
-    const std::string index = "[" + std::to_string(i) + "].";
-    const std::string point = "pointLights" + index;
-    u.point[i] = {at(point + "enabled"), at(point + "position"), at(point + "diffuse"),
-                  at(point + "specular"), at(point + "attenuation")};
-    const std::string dir = "directionalLights" + index;
-    u.directional[i] = {at(dir + "enabled"), at(dir + "direction"), at(dir + "diffuse"),
-                        at(dir + "specular")};
-    const std::string spot = "spotLights" + index;
-    u.spot[i] = {at(spot + "enabled"),   at(spot + "position"), at(spot + "direction"),
-                 at(spot + "diffuse"),   at(spot + "specular"), at(spot + "attenuation"),
-                 at(spot + "cosCutoff"), at(spot + "exponent")};
+  u.light_count = at("lightCount");
+  for (int i = 0; i < kMaxLights; ++i) {
+    const std::string light = "lights[" + std::to_string(i) + "].";
+    u.lights[std::size_t(i)] = {
+        at(light + "enabled"), at(light + "position"),  at(light + "direction"),
+        at(light + "diffuse"), at(light + "specular"),  at(light + "attenuation"),
+        at(light + "spot"),    at(light + "cosCutoff"), at(light + "exponent")};
   }
   return u;
 }
@@ -81,48 +73,43 @@ void PhongUniforms::setScene(const Scene& scene, const glm::mat4& model_matrix,
   glUniform1i(use_specular, scene.terms.specular);
   glUniform1i(use_emissive, scene.terms.emissive);
 
-  int points = 0, directionals = 0, spots = 0;
-  for (const Light& light : scene.lights) {
-    // validateScene caps each type at kMaxLightsPerType; never index past the arrays regardless.
-    const int used = light.type == LightType::Point         ? points
-                     : light.type == LightType::Directional ? directionals
-                                                            : spots;
-    if (used >= kMaxLightsPerType) continue;
-    switch (light.type) {
-      case LightType::Point: {
-        const PointLocations& p = point[std::size_t(points++)];
-        glUniform1i(p.enabled, light.enabled);
-        set(p.position, light.position);
-        set(p.diffuse, light.diffuse);
-        set(p.specular, light.specular);
-        set(p.attenuation, light.attenuation);
-        break;
-      }
-      case LightType::Directional: {
-        const DirectionalLocations& d = directional[std::size_t(directionals++)];
-        glUniform1i(d.enabled, light.enabled);
-        set(d.direction, light.direction);
-        set(d.diffuse, light.diffuse);
-        set(d.specular, light.specular);
-        break;
-      }
-      case LightType::Spot: {
-        const SpotLocations& s = spot[std::size_t(spots++)];
-        glUniform1i(s.enabled, light.enabled);
-        set(s.position, light.position);
-        set(s.direction, light.direction);
-        set(s.diffuse, light.diffuse);
-        set(s.specular, light.specular);
-        set(s.attenuation, light.attenuation);
-        glUniform1f(s.cos_cutoff, std::cos(glm::radians(light.cutoff_deg)));  // cos ε
-        glUniform1f(s.exponent, light.exponent);                              // n
-        break;
-      }
+  const std::vector<int> order = shaderLightOrder(scene);
+  int count = 0;
+  for (std::size_t k = 0; k < scene.lights.size(); ++k) {
+    if (order[k] < 0) continue;
+    const Light& light = scene.lights[k];
+    const LightLocations& l = lights[std::size_t(order[k])];
+    const bool directional = light.type == LightType::Directional;
+    // Homogeneous, as the course writes lights: a point with w = 1; a directional light with
+    // w = 0, pointing towards the light (it travels along `direction`).
+    const glm::vec4 position =
+        directional ? glm::vec4(-light.direction, 0.0f) : glm::vec4(light.position, 1.0f);
+    glUniform1i(l.enabled, light.enabled);
+    glUniform4fv(l.position, 1, glm::value_ptr(position));
+    set(l.direction, light.direction);
+    set(l.diffuse, light.diffuse);
+    set(l.specular, light.specular);
+    // f_att = 1 for a light at infinity: C = (1, 0, 0).
+    set(l.attenuation, directional ? glm::vec3(1.0f, 0.0f, 0.0f) : light.attenuation);
+    glUniform1i(l.spot, light.type == LightType::Spot);
+    glUniform1f(l.cos_cutoff, std::cos(glm::radians(light.cutoff_deg)));  // cos ε
+    glUniform1f(l.exponent, light.exponent);                              // n
+    ++count;
+  }
+  glUniform1i(light_count, count);
+}
+
+std::vector<int> shaderLightOrder(const Scene& scene) {
+  std::vector<int> order(scene.lights.size(), -1);
+  int next = 0;
+  for (LightType type : {LightType::Point, LightType::Directional, LightType::Spot}) {
+    int of_type = 0;
+    for (std::size_t k = 0; k < scene.lights.size(); ++k) {
+      if (scene.lights[k].type != type) continue;
+      if (of_type++ < kMaxLightsPerType) order[k] = next++;
     }
   }
-  glUniform1i(point_count, points);
-  glUniform1i(directional_count, directionals);
-  glUniform1i(spot_count, spots);
+  return order;
 }
 
 }  // namespace phong

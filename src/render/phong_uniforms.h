@@ -8,19 +8,18 @@
 #include <vector>
 
 #include "gl/gl.h"
+#include "render/shader_program.h"
 #include "scene/scene.h"
 
 namespace phong {
 
+// Where `scene.lights[k]` lands in the shader's array, for each k: -1 for a light beyond
+// kMaxLightsPerType of its type (validateScene refuses those; never index past the array).
+std::vector<int> shaderLightOrder(const Scene& scene);
+
 struct PhongUniforms {
-  struct PointLocations {
-    GLint enabled, position, diffuse, specular, attenuation;
-  };
-  struct DirectionalLocations {
-    GLint enabled, direction, diffuse, specular;
-  };
-  struct SpotLocations {
-    GLint enabled, position, direction, diffuse, specular, attenuation, cos_cutoff, exponent;
+  struct LightLocations {
+    GLint enabled, position, direction, diffuse, specular, attenuation, spot, cos_cutoff, exponent;
   };
 
   GLint model = -1, view = -1, projection = -1, normal_matrix = -1;
@@ -28,10 +27,8 @@ struct PhongUniforms {
   GLint base_color_factor = -1, emissive_factor = -1, color_tex = -1, emissive_tex = -1;
   GLint double_sided = -1;
   GLint use_ambient = -1, use_diffuse = -1, use_specular = -1, use_emissive = -1;
-  GLint point_count = -1, directional_count = -1, spot_count = -1;
-  std::array<PointLocations, kMaxLightsPerType> point{};
-  std::array<DirectionalLocations, kMaxLightsPerType> directional{};
-  std::array<SpotLocations, kMaxLightsPerType> spot{};
+  GLint light_count = -1;
+  std::array<LightLocations, kMaxLights> lights{};
 
   // Every name looked up, for the agreement test.
   std::vector<std::string> names;

@@ -24,26 +24,17 @@ void Renderer::setModel(const ModelData& model) {
 ShaderVariant Renderer::variantFor(const Scene& scene) const {
   ShaderVariant key(scene.lighting_model);
   if (counts_ == LightCounts::CompiledIn) {
-    // validateScene caps each type at kMaxLightsPerType; so does setScene.
-    const auto count = [&](LightType type) {
-      return std::min(countLights(scene, type), kMaxLightsPerType);
-    };
-    key.point_lights = count(LightType::Point);
-    key.directional_lights = count(LightType::Directional);
-    key.spot_lights = count(LightType::Spot);
-    // The same order as setScene's arrays: the i-th light of each type in the scene's order.
-    static_assert(kMaxLightsPerType <= 31, "a light's specular bit must fit an unsigned mask");
+    static_assert(kMaxLights <= 31, "a light's bit must fit the masks");
+    const std::vector<int> order = shaderLightOrder(scene);
     const bool material_specular = scene.material.specular != glm::vec3(0.0f);
-    int index[3] = {0, 0, 0};
-    for (const Light& light : scene.lights) {
-      int& i = index[int(light.type)];
-      if (i < kMaxLightsPerType && material_specular && light.specular != glm::vec3(0.0f)) {
-        unsigned& mask = light.type == LightType::Point         ? key.point_specular
-                         : light.type == LightType::Directional ? key.directional_specular
-                                                                : key.spot_specular;
-        mask |= 1u << i;
-      }
-      ++i;
+    key.light_count = 0;
+    for (std::size_t k = 0; k < scene.lights.size(); ++k) {
+      if (order[k] < 0) continue;
+      const Light& light = scene.lights[k];
+      const unsigned bit = 1u << order[k];
+      if (light.type == LightType::Spot) key.spot_lights |= bit;
+      if (material_specular && light.specular != glm::vec3(0.0f)) key.specular_lights |= bit;
+      ++key.light_count;
     }
   }
   return key;

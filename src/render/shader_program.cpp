@@ -89,30 +89,20 @@ ShaderFiles phongShaderFiles(const std::string& shader_dir) {
 }
 
 bool ShaderVariant::operator<(const ShaderVariant& other) const {
-  return std::tie(lighting_model, point_lights, directional_lights, spot_lights, point_specular,
-                  directional_specular, spot_specular) <
-         std::tie(other.lighting_model, other.point_lights, other.directional_lights,
-                  other.spot_lights, other.point_specular, other.directional_specular,
-                  other.spot_specular);
+  return std::tie(lighting_model, light_count, spot_lights, specular_lights) <
+         std::tie(other.lighting_model, other.light_count, other.spot_lights,
+                  other.specular_lights);
 }
 
 std::string shaderPreamble(const ShaderVariant& variant) {
-  const std::string max = std::to_string(kMaxLightsPerType);
   std::string text = "#version 330 core\n";
-  text += "#define MAX_POINT_LIGHTS " + max + "\n";
-  text += "#define MAX_DIRECTIONAL_LIGHTS " + max + "\n";
-  text += "#define MAX_SPOT_LIGHTS " + max + "\n";
+  text += "#define MAX_LIGHTS " + std::to_string(kMaxLights) + "\n";
   text += std::string("#define REPORT_EXACT ") +
           (variant.lighting_model == LightingModel::ReportExact ? "1" : "0") + "\n";
-  text += std::string("#define FIXED_LIGHT_COUNTS ") + (variant.fixedCounts() ? "1" : "0") + "\n";
   if (variant.fixedCounts()) {
-    text += "#define POINT_LIGHT_COUNT " + std::to_string(variant.point_lights) + "\n";
-    text += "#define DIRECTIONAL_LIGHT_COUNT " + std::to_string(variant.directional_lights) + "\n";
-    text += "#define SPOT_LIGHT_COUNT " + std::to_string(variant.spot_lights) + "\n";
-    text += "#define POINT_SPECULAR_MASK " + std::to_string(variant.point_specular) + "\n";
-    text +=
-        "#define DIRECTIONAL_SPECULAR_MASK " + std::to_string(variant.directional_specular) + "\n";
-    text += "#define SPOT_SPECULAR_MASK " + std::to_string(variant.spot_specular) + "\n";
+    text += "#define LIGHT_COUNT " + std::to_string(variant.light_count) + "\n";
+    text += "#define SPOT_LIGHTS " + std::to_string(variant.spot_lights) + "\n";
+    text += "#define SPECULAR_LIGHTS " + std::to_string(variant.specular_lights) + "\n";
   }
   return text + "#line 1\n";
 }

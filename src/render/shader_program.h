@@ -18,24 +18,29 @@ struct ShaderFiles {
 
 ShaderFiles phongShaderFiles(const std::string& shader_dir);
 
+// The shader's one light array holds every light (MAX_LIGHTS): the point lights first, then the
+// directional, then the spots, each in the scene's order (shaderLightOrder, phong_uniforms.h).
+constexpr int kMaxLights = 3 * kMaxLightsPerType;
+
 // What the C++ side compiles into a program through #defines.
 struct ShaderVariant {
   LightingModel lighting_model = LightingModel::Corrected;  // REPORT_EXACT 0 or 1
-  // -1: the counts are uniforms (one program for any scene, the shortest compile). Otherwise the
-  // scene's counts, compiled in (FIXED_LIGHT_COUNTS): faster per pixel, one program per count.
-  int point_lights = -1, directional_lights = -1, spot_lights = -1;
-  // With the counts compiled in: bit i set when the i-th light of that type has a specular term
-  // (Is ≠ 0 and Ks ≠ 0). The other lights' R·V and pow are compiled out: llvmpipe runs both
-  // sides of a branch, so only a constant removes them, and Is·Ks·spec is 0 for them anyway.
-  unsigned point_specular = 0, directional_specular = 0, spot_specular = 0;
+  // -1: the lights are uniforms only (one program for any scene, the shortest compile).
+  // Otherwise the scene's light count (LIGHT_COUNT), compiled in with the two masks below:
+  // faster per pixel, one program per scene shape.
+  int light_count = -1;
+  // Bit i: light i of the shader's array is a spot (SPOT_LIGHTS); it has a specular term, Is ≠ 0
+  // and Ks ≠ 0 (SPECULAR_LIGHTS). What a light does not need is compiled out: llvmpipe runs both
+  // sides of a branch, so only a constant removes the R·V and pow whose product is 0 anyway.
+  unsigned spot_lights = 0, specular_lights = 0;
 
   ShaderVariant(LightingModel model = LightingModel::Corrected) : lighting_model(model) {}
-  bool fixedCounts() const { return point_lights >= 0; }
+  bool fixedCounts() const { return light_count >= 0; }
   bool operator<(const ShaderVariant& other) const;
 };
 
-// The text prepended to every stage: version, MAX_*_LIGHTS, REPORT_EXACT, light counts and
-// specular masks.
+// The text prepended to every stage: version, MAX_LIGHTS, REPORT_EXACT, and with the lights
+// compiled in, LIGHT_COUNT, SPOT_LIGHTS and SPECULAR_LIGHTS.
 std::string shaderPreamble(const ShaderVariant& variant);
 
 // Compiles and links. On failure throws phong::Error whose file is "<shaders/phong.frag>:LINE"

@@ -18,9 +18,9 @@ FRAMES = os.path.join(HERE, "frames.py")
 REFERENCES = os.path.join(REPO, "tests", "references")
 PHONG_DEMO = os.environ.get("PHONG_DEMO", os.path.join(REPO, "build", "phong-demo"))
 
-# The deliberate regression: L left unnormalised in the point and spot lights (fromPoint and
-# fromSpot in shaders/phong.frag), the classic slip the suite exists to catch.
-MUTATION = ("normalize(lightEye - P)", "(lightEye - P)")
+# The deliberate regression: L left unnormalised in the corrected model's lights (corrected() in
+# shaders/phong.frag), the classic slip the suite exists to catch.
+MUTATION = ("vec3 L = normalize(toLight);", "vec3 L = toLight;")
 
 
 def digest(path):
@@ -116,9 +116,9 @@ class SuiteTest(unittest.TestCase):
         print(f"\nmutated shader: {len(failed)} of {len(results)} cases failed: "
               f"{', '.join(failed)}")
         self.assertGreaterEqual(len(failed), 5, output)
-        # Cases without a point or spot light must not move: the suite says where it broke.
-        for name in ("ambient_only", "emissive_only", "directional_only",
-                     "report_directional_green", "directionals_several"):
+        # Cases that never reach the corrected model's lights must not move: the suite says
+        # where it broke (no lights at all, or the report's code, which has its own).
+        for name in ("ambient_only", "emissive_only", "report_directional_green", "report_exact"):
             self.assertEqual(results[name]["status"], "passed", name)
         # Each failure leaves its evidence and the one command that accepts it.
         for name in failed:
