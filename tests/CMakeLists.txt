@@ -115,3 +115,8 @@ if(CLANG_FORMAT)
   add_test(NAME format COMMAND ${CLANG_FORMAT} --dry-run --Werror ${PHONG_FORMATTED_FILES})
   set_tests_properties(format PROPERTIES LABELS style)
 endif()
+
+# Every repository path a comment or a doc names exists in the repository.
+add_test(NAME doc_paths COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/doc_paths_test.py
+         ${CMAKE_SOURCE_DIR})
+set_tests_properties(doc_paths PROPERTIES LABELS style)

@@ -82,6 +82,18 @@ TEST_F(RenderCli, BadUsageExitsTwo) {
   EXPECT_TRUE(entries().empty());
 }
 
+// A mistyped command is not taken for a file to open in the viewer.
+TEST_F(RenderCli, AnUnknownCommandSaysSoAndSuggestsTheNearestOne) {
+  const auto r = runProcess({kExe, "rendr", "x"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err,
+            "phong-demo: unknown command 'rendr' (did you mean 'render'?) (see 'phong-demo "
+            "--help')\n");
+  const auto far = runProcess({kExe, "frobnicate"});
+  EXPECT_EQ(far.exit_code, 2) << far.err;
+  EXPECT_EQ(far.err, "phong-demo: unknown command 'frobnicate' (see 'phong-demo --help')\n");
+}
+
 TEST_F(RenderCli, SceneRendersSilentlyToRgbaPngTopRowFirst) {
   // A directional light straight down on the sphere: the top of the frame must be the lit half.
   const std::string scene = write("sphere.json", R"({

@@ -1,7 +1,9 @@
 #include "app/cli.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -96,6 +98,13 @@ int runCli(int argc, char** argv) {
     return kExitUsage;
   } catch (const Error& error) {
     std::cerr << "phong-demo: error: " << error.what() << "\n";
+    return kExitFailure;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "phong-demo: error: out of memory\n";
+    return kExitFailure;
+  } catch (const std::filesystem::filesystem_error& error) {
+    std::cerr << "phong-demo: error: " << error.path1().string() << ": " << error.code().message()
+              << "\n";
     return kExitFailure;
   } catch (const std::exception& error) {
     // Not expected: every layer throws phong::Error. Still one line, never a crash.
