@@ -9,8 +9,8 @@
 //
 // The C++ side prepends `#version 330 core`, `#define MAX_LIGHTS`, `REPORT_EXACT` (0 or 1) and
 // `#line 1`. The viewer, which draws one scene many times, also compiles the scene in:
-// `LIGHT_COUNT`, and the bit masks `SPOT_LIGHTS` (light i is a spot) and `SPECULAR_LIGHTS`
-// (light i has Is·Ks ≠ 0). The loop then unrolls, each light is read at a constant index, and
+// `LIGHT_COUNT`, and the bit masks `SPOT_LIGHTS` and `DIRECTIONAL_LIGHTS` (light i is a spot, a
+// directional light) and `SPECULAR_LIGHTS` (light i has Is·Ks ≠ 0). The loop then unrolls, each light is read at a constant index, and
 // what is constant for a light (its type, a zero specular term) is compiled out: about twice as
 // fast per pixel on llvmpipe. Without them (one-frame `render`) one program serves every scene.
 
@@ -41,8 +41,10 @@ uniform int lightCount;
 #endif
 #ifdef SPOT_LIGHTS
 bool isSpot(int i) { return ((SPOT_LIGHTS >> i) & 1) != 0; }
+bool isDirectional(int i) { return ((DIRECTIONAL_LIGHTS >> i) & 1) != 0; }
 #else
 bool isSpot(int i) { return lights[i].spot; }
+bool isDirectional(int i) { return lights[i].position.w == 0.0; }
 #endif
 #ifndef SPECULAR_LIGHTS
 #define SPECULAR_LIGHTS -1  // every light: the mask is only a shortcut
@@ -96,7 +98,8 @@ vec3 eyeDirection(vec3 d) { return vec3(view * vec4(d, 0.0)); }
 // for f_att (a directional light's C = (1, 0, 0) makes f_att 1), and for a spot, s.
 Incidence corrected(int i, vec3 P) {
   Light light = lights[i];
-  vec4 lightEye = view * light.position;
+  // w as a constant where the type is compiled in: the products by w below then fold away.
+  vec4 lightEye = view * vec4(light.position.xyz, isDirectional(i) ? 0.0 : 1.0);
   vec3 toLight = lightEye.xyz - P * lightEye.w;  // w = 0: already the way towards the light
   vec3 L = normalize(toLight);
   float weight = attenuation(light.attenuation, length(toLight) * lightEye.w);
@@ -111,7 +114,7 @@ Incidence corrected(int i, vec3 P) {
 Incidence reportExact(int i, vec3 P) {
   Light light = lights[i];
   vec4 lightEye = view * light.position;
-  if (light.position.w == 0.0) {
+  if (isDirectional(i)) {
     // A light at infinity, attenuated anyway: fatt3 with its C = (1, 0.3, 0) and d the length
     // of the vector it wrote the light as.
     float fatt = attenuation(vec3(1.0, 0.3, 0.0), length(light.position.xyz));

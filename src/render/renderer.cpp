@@ -33,6 +33,7 @@ ShaderVariant Renderer::variantFor(const Scene& scene) const {
       const Light& light = scene.lights[k];
       const unsigned bit = 1u << order[k];
       if (light.type == LightType::Spot) key.spot_lights |= bit;
+      if (light.type == LightType::Directional) key.directional_lights |= bit;
       if (material_specular && light.specular != glm::vec3(0.0f)) key.specular_lights |= bit;
       ++key.light_count;
     }

@@ -89,9 +89,9 @@ ShaderFiles phongShaderFiles(const std::string& shader_dir) {
 }
 
 bool ShaderVariant::operator<(const ShaderVariant& other) const {
-  return std::tie(lighting_model, light_count, spot_lights, specular_lights) <
+  return std::tie(lighting_model, light_count, spot_lights, directional_lights, specular_lights) <
          std::tie(other.lighting_model, other.light_count, other.spot_lights,
-                  other.specular_lights);
+                  other.directional_lights, other.specular_lights);
 }
 
 std::string shaderPreamble(const ShaderVariant& variant) {
@@ -102,6 +102,7 @@ std::string shaderPreamble(const ShaderVariant& variant) {
   if (variant.fixedCounts()) {
     text += "#define LIGHT_COUNT " + std::to_string(variant.light_count) + "\n";
     text += "#define SPOT_LIGHTS " + std::to_string(variant.spot_lights) + "\n";
+    text += "#define DIRECTIONAL_LIGHTS " + std::to_string(variant.directional_lights) + "\n";
     text += "#define SPECULAR_LIGHTS " + std::to_string(variant.specular_lights) + "\n";
   }
   return text + "#line 1\n";

@@ -29,10 +29,11 @@ struct ShaderVariant {
   // Otherwise the scene's light count (LIGHT_COUNT), compiled in with the two masks below:
   // faster per pixel, one program per scene shape.
   int light_count = -1;
-  // Bit i: light i of the shader's array is a spot (SPOT_LIGHTS); it has a specular term, Is ≠ 0
-  // and Ks ≠ 0 (SPECULAR_LIGHTS). What a light does not need is compiled out: llvmpipe runs both
-  // sides of a branch, so only a constant removes the R·V and pow whose product is 0 anyway.
-  unsigned spot_lights = 0, specular_lights = 0;
+  // Bit i: light i of the shader's array is a spot (SPOT_LIGHTS), a directional light
+  // (DIRECTIONAL_LIGHTS); it has a specular term, Is ≠ 0 and Ks ≠ 0 (SPECULAR_LIGHTS). What a light
+  // does not need is compiled out: llvmpipe runs both sides of a branch, so only a constant removes
+  // the R·V and pow whose product is 0 anyway.
+  unsigned spot_lights = 0, directional_lights = 0, specular_lights = 0;
 
   ShaderVariant(LightingModel model = LightingModel::Corrected) : lighting_model(model) {}
   bool fixedCounts() const { return light_count >= 0; }
@@ -40,7 +41,7 @@ struct ShaderVariant {
 };
 
 // The text prepended to every stage: version, MAX_LIGHTS, REPORT_EXACT, and with the lights
-// compiled in, LIGHT_COUNT, SPOT_LIGHTS and SPECULAR_LIGHTS.
+// compiled in, LIGHT_COUNT, SPOT_LIGHTS, DIRECTIONAL_LIGHTS and SPECULAR_LIGHTS.
 std::string shaderPreamble(const ShaderVariant& variant);
 
 // Compiles and links. On failure throws phong::Error whose file is "<shaders/phong.frag>:LINE"
