@@ -5,7 +5,8 @@
 # ASAN_OPTIONS: quarantine_size_mb=0, since the thousand-reloads test frees and reallocates
 # driver memory far beyond ASan's default quarantine; detect_leaks with the suppressions in
 # tests/sanitizer/lsan.supp, which name only Mesa's, GLFW's and X11's libraries (their own
-# caches live until exit). UBSan stops at the first report: a test that trips it fails.
+# caches live until exit; see LD_PRELOAD below). UBSan stops at the first report: a test that
+# trips it fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir=${BUILD_DIR:-build-sanitize}
@@ -22,4 +23,14 @@ cmake --build "$build_dir" -j"$(nproc)"
 export ASAN_OPTIONS="quarantine_size_mb=0:detect_leaks=1:abort_on_error=0:${ASAN_OPTIONS:-}"
 export LSAN_OPTIONS="suppressions=$(pwd)/tests/sanitizer/lsan.supp:print_suppressions=0:${LSAN_OPTIONS:-}"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:${UBSAN_OPTIONS:-}"
+# GLFW dlopens libGL and dlcloses it at glfwTerminate, and Mesa's driver goes with it: LeakSanitizer
+# then sees the driver's caches in "<unknown module>" and no suppression can name them. Loaded
+# up front, they stay mapped until exit and their leaks keep their library's name.
+multiarch=/usr/lib/$(gcc -print-multiarch 2>/dev/null || echo x86_64-linux-gnu)
+preload=()
+for library in libGL.so.1 libGLX_mesa.so.0 dri/swrast_dri.so; do
+  [ -e "$multiarch/$library" ] && preload+=("$multiarch/$library")
+done
+LD_PRELOAD=$(IFS=:; echo "${preload[*]}")
+export LD_PRELOAD
 ctest --test-dir "$build_dir" --output-on-failure -j"$(nproc)" "$@"
