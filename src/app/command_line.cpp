@@ -16,10 +16,30 @@ std::string shortNumber(double value) {
   return text.str();
 }
 
-// Help in the project's shape: usage first, what the command does, then the options.
+constexpr std::size_t kHelpWidth = 96;  // as the hand-written top-level help
+
+// `text` broken at spaces into lines of at most `width` characters (CLI11 indents each).
+std::string wrapped(const std::string& text, std::size_t width) {
+  std::string out, line;
+  std::istringstream words(text);
+  for (std::string word; words >> word;) {
+    if (!line.empty() && line.size() + 1 + word.size() > width) {
+      out += line + "\n";
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+  }
+  return out + line;
+}
+
+// Help in the project's shape: usage first, what the command does, then the options, their
+// descriptions wrapped to the terminal's usual width.
 class CommandFormatter : public CLI::Formatter {
  public:
   std::string make_usage(const CLI::App*, std::string) const override { return ""; }
+  std::string make_option_desc(const CLI::Option* option) const override {
+    return wrapped(CLI::Formatter::make_option_desc(option), kHelpWidth - get_column_width());
+  }
 };
 
 }  // namespace
@@ -71,7 +91,7 @@ CLI::Validator integerIn(long min, long max) {
         }
         return "";
       },
-      "INT in " + range);
+      "");  // the option's help text says the range in words
 }
 
 CLI::Validator numberIn(double min, double max) {
@@ -85,7 +105,7 @@ CLI::Validator numberIn(double min, double max) {
         }
         return "";
       },
-      "NUMBER in " + range);
+      "");
 }
 
 }  // namespace phong
