@@ -7,7 +7,7 @@ packages=(
   # build
   build-essential cmake pkg-config python3-glad
   # libraries
-  libglfw3-dev libglm-dev libosmesa6-dev libtinygltf-dev libstb-dev nlohmann-json3-dev zlib1g-dev
+  libglfw3-dev libglm-dev libosmesa6-dev libegl-dev libegl-mesa0 libtinygltf-dev libstb-dev nlohmann-json3-dev zlib1g-dev
   libimgui-dev libgtest-dev libbenchmark-dev libcli11-dev libspng-dev libturbojpeg0-dev
   # tests: a display for the viewer's window tests, real X key events, GL for GLX
   xvfb xauth xdotool libgl1 libglx-mesa0 libgl1-mesa-dri x11-utils python3

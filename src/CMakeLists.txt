@@ -62,7 +62,7 @@ add_library(phong_glad STATIC ${GLAD_DIR}/src/gl.c)
 target_include_directories(phong_glad SYSTEM PUBLIC ${GLAD_DIR}/include)
 set_target_properties(phong_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-add_library(phong_gl STATIC gl/gl.cpp gl/read_pixels.cpp)
+add_library(phong_gl STATIC gl/gl.cpp gl/framebuffer.cpp gl/read_pixels.cpp)
 target_link_libraries(phong_gl PUBLIC phong_glad phong_assets)
 
 add_library(phong_render STATIC
@@ -73,8 +73,12 @@ add_library(phong_render STATIC
 target_link_libraries(phong_render PUBLIC phong_gl phong_scene phong_assets)
 
 # --- platforms: OSMesa (headless) and, with the viewer, the GLFW window --------------------------
-add_library(phong_platform STATIC platform/osmesa_context.cpp)
-target_link_libraries(phong_platform PUBLIC phong_gl PkgConfig::OSMESA)
+# OSMesa's header only: the library is opened at run time (platform/osmesa_context.h).
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+add_library(phong_platform STATIC
+  platform/headless_context.cpp platform/egl_context.cpp platform/osmesa_context.cpp)
+target_include_directories(phong_platform PRIVATE ${OSMESA_INCLUDE_DIRS})
+target_link_libraries(phong_platform PUBLIC phong_gl PkgConfig::EGL ${CMAKE_DL_LIBS})
 if(PHONG_BUILD_VIEWER)
   find_package(glfw3 3.3 REQUIRED)
   target_sources(phong_platform PRIVATE platform/glfw_window.cpp platform/input_events.cpp)

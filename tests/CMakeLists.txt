@@ -120,3 +120,10 @@ endif()
 add_test(NAME doc_paths COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/doc_paths_test.py
          ${CMAKE_SOURCE_DIR})
 set_tests_properties(doc_paths PROPERTIES LABELS style)
+
+# EGL beside OSMesa: no OSMesa at load time, a machine without it, both backends agree.
+add_test(NAME headless_backends_test
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/headless_backends_test.py
+          $<TARGET_FILE:phong-demo> ${CMAKE_SOURCE_DIR})
+set_tests_properties(headless_backends_test PROPERTIES LABELS "cli;osmesa" TIMEOUT 300)
+phong_test_environment(headless_backends_test)

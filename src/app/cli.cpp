@@ -22,7 +22,7 @@ const char kMainHelp[] =
     "\n"
     "commands:\n"
     "  view [SCENE.json | MODEL.gltf | MODEL.glb]   open a window (the default with no command)\n"
-    "  render INPUT... -o OUT.png | --out-dir DIR   render headless (OSMesa) to PNG\n"
+    "  render INPUT... -o OUT.png | --out-dir DIR   render headless (EGL or OSMesa) to PNG\n"
     "  compare EXPECTED.png ACTUAL.png             tell which pixels changed and by how much\n"
     "\n"
     "  phong-demo COMMAND --help   options of one command\n"

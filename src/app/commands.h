@@ -16,7 +16,9 @@ int runCompareCommand(const std::vector<std::string>& args);
 int runViewCommand(const std::vector<std::string>& args);
 
 // The parsers alone (tests): nullopt when --help was asked for and printed.
-std::optional<RenderJob> parseRenderCommand(const std::vector<std::string>& args);
+// `*list_devices` (when given) is set by --list-devices, which needs no input or output.
+std::optional<RenderJob> parseRenderCommand(const std::vector<std::string>& args,
+                                            bool* list_devices = nullptr);
 std::optional<ViewOptions> parseViewCommand(const std::vector<std::string>& args);
 
 }  // namespace phong

@@ -1,8 +1,10 @@
 // `phong-demo render`: scenes or models to PNG, headless (headless/render_job.h).
+#include <iostream>
 #include <map>
 
 #include "app/command_line.h"
 #include "app/commands.h"
+#include "platform/egl_context.h"
 #include "scene/scene_json.h"
 #include "util/error.h"
 
@@ -13,7 +15,8 @@ const char kUsage[] =
     "usage: phong-demo render INPUT -o OUT.png [options]\n"
     "       phong-demo render INPUT... --out-dir DIR [options]";
 const char kDescription[] =
-    "Renders headless through OSMesa (no display needed) to 8-bit RGBA PNG, written atomically.\n"
+    "Renders headless (no display needed: EGL, else OSMesa) to 8-bit RGBA PNG, written\n"
+    "atomically.\n"
     "INPUT is a scene file (.json, see docs/scene-format.md) or a model (.gltf, .glb), which is\n"
     "framed by the default camera and lights. With several inputs, each goes to DIR/<name>.png,\n"
     "all rendered in one process (one context, one shader compile).";
@@ -28,7 +31,10 @@ std::string outputPath(const std::string& output, const std::string& out_dir,
 
 }  // namespace
 
-std::optional<RenderJob> parseRenderCommand(const std::vector<std::string>& args) {
+std::optional<RenderJob> parseRenderCommand(const std::vector<std::string>& args,
+                                            bool* list_devices) {
+  bool no_list = false;
+  if (list_devices == nullptr) list_devices = &no_list;
   RenderJob job;
   std::string output, lighting_model;
   CLI::App app;
@@ -48,8 +54,31 @@ std::optional<RenderJob> parseRenderCommand(const std::vector<std::string>& args
   app.add_option("--lighting-model", lighting_model,
                  std::string("corrected (default) or report-exact (the report's code as written)"))
       ->type_name("M");
-  app.add_flag("--verbose", job.verbose, "print GL_RENDERER, GL_VERSION and each stage's time");
+  std::string backend = "auto";
+  app.add_option("--backend", backend,
+                 "auto (default: EGL, else OSMesa), egl (Mesa's surfaceless platform, or a GPU "
+                 "with --device) or osmesa")
+      ->type_name("B");
+  app.add_option("--device", job.headless.device,
+                 "render on EGL device N (a GPU; see --list-devices) instead of Mesa's "
+                 "surfaceless platform")
+      ->check(integerIn(0, 63))
+      ->type_name("N");
+  app.add_flag("--list-devices", *list_devices,
+               "list the EGL devices (index, kind, GL_RENDERER) and exit");
+  app.add_flag("--verbose", job.verbose,
+               "print the backend, GL_RENDERER, GL_VERSION and each stage's time");
   if (!parseCommandLine(app, "render", args)) return std::nullopt;
+  const auto parsed_backend = headlessBackendFromName(backend);
+  if (!parsed_backend) {
+    throw UsageError("render", "--backend must be " + std::string(kHeadlessBackendNames) +
+                                   ", not '" + backend + "'");
+  }
+  job.headless.backend = *parsed_backend;
+  if (job.headless.device >= 0 && job.headless.backend == HeadlessBackend::OsMesa) {
+    throw UsageError("render", "--device is EGL's: it cannot go with --backend osmesa");
+  }
+  if (*list_devices) return job;
 
   if (!lighting_model.empty()) {
     job.lighting_model = lightingModelFromName(lighting_model);
@@ -78,8 +107,18 @@ std::optional<RenderJob> parseRenderCommand(const std::vector<std::string>& args
 }
 
 int runRenderCommand(const std::vector<std::string>& args) {
-  const std::optional<RenderJob> job = parseRenderCommand(args);
-  if (job) runRenderJob(*job);
+  bool list_devices = false;
+  const std::optional<RenderJob> job = parseRenderCommand(args, &list_devices);
+  if (!job) return kExitOk;
+  if (list_devices) {
+    const std::vector<EglDeviceInfo> devices = listEglDevices();
+    if (devices.empty()) std::cout << "no EGL devices\n";
+    for (const EglDeviceInfo& device : devices) {
+      std::cout << device.index << ": " << device.kind << ": " << device.gl_renderer << "\n";
+    }
+    return kExitOk;
+  }
+  runRenderJob(*job);
   return kExitOk;
 }
 

@@ -5,7 +5,6 @@
 #include "gl/gl.h"
 #include "gl/read_pixels.h"
 #include "input/load_input.h"
-#include "platform/osmesa_context.h"
 #include "render/renderer.h"
 #include "util/error.h"
 #include "util/paths.h"
@@ -32,9 +31,9 @@ void HeadlessRenderer::adoptModel(const std::string& mesh_path, ModelData model)
   models_[mesh_path] = std::move(model);
 }
 
-HeadlessRenderer::HeadlessRenderer(int width, int height) {
+HeadlessRenderer::HeadlessRenderer(int width, int height, const HeadlessOptions& options) {
   Stopwatch watch;
-  context_ = std::make_unique<OsMesaContext>(width, height);
+  context_ = makeHeadlessContext(width, height, options, &fallback_note_);
   times_.context_ms = watch.lapMs();
   renderer_ = std::make_unique<Renderer>(shaderDirectory());
   times_.shader_compile_ms = watch.lapMs();
@@ -47,10 +46,10 @@ HeadlessRenderer::~HeadlessRenderer() {
 ImageRGBA8 HeadlessRenderer::render(const Scene& scene) {
   const int width = scene.render.width, height = scene.render.height;
   if (width > context_->maxWidth() || height > context_->maxHeight()) {
-    throw Error("OSMesa", std::to_string(width) + "x" + std::to_string(height) +
-                              " is beyond what this context can render (at most " +
-                              std::to_string(context_->maxWidth()) + "x" +
-                              std::to_string(context_->maxHeight()) + ")");
+    throw Error(context_->backendName(), std::to_string(width) + "x" + std::to_string(height) +
+                                             " is beyond what this context can render (at most " +
+                                             std::to_string(context_->maxWidth()) + "x" +
+                                             std::to_string(context_->maxHeight()) + ")");
   }
   Stopwatch watch;
   auto model = models_.find(scene.mesh_path);

@@ -1,5 +1,6 @@
-// The headless session: an OSMesa context, the renderer, and a cache of loaded models, so that one
-// process can render many scenes (the frame suite) paying for the context and shaders once.
+// The headless session: a headless context (EGL or OSMesa), the renderer, and a cache of loaded
+// models, so that one process can render many scenes (the frame suite) paying for the context and
+// shaders once.
 #pragma once
 
 #include <map>
@@ -8,11 +9,11 @@
 
 #include "assets/image.h"
 #include "assets/model_data.h"
+#include "platform/headless_context.h"
 #include "scene/scene.h"
 
 namespace phong {
 
-class OsMesaContext;
 class Renderer;
 
 struct StageTimes {
@@ -22,7 +23,8 @@ struct StageTimes {
 
 class HeadlessRenderer {
  public:
-  HeadlessRenderer(int width, int height);  // context + shaders; throws phong::Error
+  // Context (EGL or OSMesa, as `options` asks) + shaders; throws phong::Error.
+  HeadlessRenderer(int width, int height, const HeadlessOptions& options = {});
   ~HeadlessRenderer();
 
   // Gives the renderer a model already loaded for `mesh_path`.
@@ -34,9 +36,13 @@ class HeadlessRenderer {
   const StageTimes& times() const { return times_; }
   std::string glRenderer() const;
   std::string glVersion() const;
+  std::string backendName() const { return context_->backendName(); }
+  // Why `auto` passed over EGL for OSMesa; "" when it did not.
+  const std::string& fallbackNote() const { return fallback_note_; }
 
  private:
-  std::unique_ptr<OsMesaContext> context_;
+  std::unique_ptr<HeadlessContext> context_;
+  std::string fallback_note_;
   std::unique_ptr<Renderer> renderer_;
   std::string uploaded_mesh_;  // mesh_path of the model the renderer holds
   std::map<std::string, ModelData> models_;

@@ -64,7 +64,7 @@ void runRenderJob(const RenderJob& job) {
   std::unique_ptr<HeadlessRenderer> headless;
   try {
     headless = std::make_unique<HeadlessRenderer>(job.width > 0 ? job.width : 1,
-                                                  job.height > 0 ? job.height : 1);
+                                                  job.height > 0 ? job.height : 1, job.headless);
   } catch (...) {
     preparing.wait();  // a bad input is the more useful error; report it first
     preparing.get();
@@ -78,7 +78,11 @@ void runRenderJob(const RenderJob& job) {
     if (error) throw Error(job.out_dir, "cannot create the output folder: " + error.message());
   }
   if (job.verbose) {
-    std::fprintf(stderr, "GL_RENDERER: %s\nGL_VERSION: %s\n", headless->glRenderer().c_str(),
+    if (!headless->fallbackNote().empty()) {
+      std::fprintf(stderr, "backend: EGL passed over: %s\n", headless->fallbackNote().c_str());
+    }
+    std::fprintf(stderr, "backend: %s\nGL_RENDERER: %s\nGL_VERSION: %s\n",
+                 headless->backendName().c_str(), headless->glRenderer().c_str(),
                  headless->glVersion().c_str());
     // llvmpipe compiles GLSL to machine code only at the first draw that uses a program: the
     // compile stage here is the front end, the JIT is in the first scene's draw.

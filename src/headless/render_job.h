@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "platform/headless_context.h"
 #include "scene/scene.h"
 
 namespace phong {
@@ -15,7 +16,8 @@ struct RenderJob {
   std::string out_dir;                          // made first when not empty (the outputs lie in it)
   int width = 0, height = 0;                    // 0: the scene's own size
   std::optional<LightingModel> lighting_model;  // unset: the scene's own
-  bool verbose = false;  // GL_RENDERER, GL_VERSION and each stage's time on stderr
+  HeadlessOptions headless;                     // which backend, which EGL device
+  bool verbose = false;  // backend, GL_RENDERER, GL_VERSION and each stage's time on stderr
 };
 
 // Reads and checks every input (on a second thread, while the context is made and the shaders

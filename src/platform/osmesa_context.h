@@ -1,30 +1,34 @@
 // A headless GL 3.3 core context through OSMesa (no display, no GLFW), rendering into a buffer in
-// process memory. After construction the context is current and GL functions are loaded.
+// process memory. libOSMesa is opened at run time (dlopen), not linked: Mesa 25.1 removed it, and
+// a binary that needed it at load time would not start there. $PHONG_OSMESA_LIBRARY names another
+// library file to open (tests use it to stand for a machine without OSMesa).
 #pragma once
 
 #include <cstdint>
 #include <memory>
 #include <vector>
 
+#include "platform/headless_context.h"
+
 namespace phong {
 
-class OsMesaContext {
+class OsMesaContext : public HeadlessContext {
  public:
-  // Throws phong::Error("OSMesa", ...) when no context can be made or the size is beyond what
-  // OSMesa can render.
+  // Throws phong::Error("OSMesa", ...) when libOSMesa is not there, no context can be made, or
+  // the size is beyond what OSMesa can render. After construction the context is current and GL
+  // functions are loaded.
   OsMesaContext(int width, int height);
-  ~OsMesaContext();
+  ~OsMesaContext() override;
   OsMesaContext(const OsMesaContext&) = delete;
   OsMesaContext& operator=(const OsMesaContext&) = delete;
 
-  // Re-targets the context at a buffer of a new size (the suite renders many sizes in one process).
-  void resize(int width, int height);
-
-  int width() const { return width_; }
-  int height() const { return height_; }
+  void resize(int width, int height) override;
+  int width() const override { return width_; }
+  int height() const override { return height_; }
   // OSMESA_MAX_WIDTH / OSMESA_MAX_HEIGHT of this context.
-  int maxWidth() const { return max_width_; }
-  int maxHeight() const { return max_height_; }
+  int maxWidth() const override { return max_width_; }
+  int maxHeight() const override { return max_height_; }
+  std::string backendName() const override { return "OSMesa"; }
 
  private:
   struct Handle;

@@ -21,19 +21,31 @@ file(READ ${FRAMES_MANIFEST} frames_json)
 string(JSON frames_count LENGTH "${frames_json}" cases)
 math(EXPR frames_last "${frames_count} - 1")
 
-add_test(NAME frames.render COMMAND ${FRAMES_PYTHON} ${FRAMES_SCRIPT} render ${FRAMES_ARGS})
-set_tests_properties(frames.render PROPERTIES FIXTURES_SETUP frames_rendered LABELS frames
-                     TIMEOUT 120)
-phong_test_environment(frames.render)
-foreach(i RANGE ${frames_last})
-  string(JSON frames_input GET "${frames_json}" cases ${i} input)
-  get_filename_component(frames_name ${frames_input} NAME_WE)
-  add_test(NAME frames.${frames_name}
-           COMMAND ${FRAMES_PYTHON} ${FRAMES_SCRIPT} check ${frames_name} ${FRAMES_ARGS})
-  set_tests_properties(frames.${frames_name} PROPERTIES FIXTURES_REQUIRED frames_rendered
-                       LABELS frames TIMEOUT 60)
-  phong_test_environment(frames.${frames_name})
-endforeach()
+# The suite runs twice, against the same references within the same tolerances: through the
+# default backend (EGL, Mesa's surfaceless platform) as frames.*, and through OSMesa as
+# frames_osmesa.* (label osmesa too), each in its own work folder.
+function(phong_frames_suite prefix backend work_dir labels)
+  set(args --build-dir ${CMAKE_BINARY_DIR} --phong-demo $<TARGET_FILE:phong-demo>
+           --work-dir ${work_dir})
+  if(backend)
+    list(APPEND args --backend ${backend})
+  endif()
+  add_test(NAME ${prefix}.render COMMAND ${FRAMES_PYTHON} ${FRAMES_SCRIPT} render ${args})
+  set_tests_properties(${prefix}.render PROPERTIES FIXTURES_SETUP ${prefix}_rendered
+                       LABELS "${labels}" TIMEOUT 120)
+  phong_test_environment(${prefix}.render)
+  foreach(i RANGE ${frames_last})
+    string(JSON frames_input GET "${frames_json}" cases ${i} input)
+    get_filename_component(frames_name ${frames_input} NAME_WE)
+    add_test(NAME ${prefix}.${frames_name}
+             COMMAND ${FRAMES_PYTHON} ${FRAMES_SCRIPT} check ${frames_name} ${args})
+    set_tests_properties(${prefix}.${frames_name} PROPERTIES FIXTURES_REQUIRED ${prefix}_rendered
+                         LABELS "${labels}" TIMEOUT 60)
+    phong_test_environment(${prefix}.${frames_name})
+  endforeach()
+endfunction()
+phong_frames_suite(frames "" ${CMAKE_CURRENT_BINARY_DIR} frames)
+phong_frames_suite(frames_osmesa osmesa ${CMAKE_CURRENT_BINARY_DIR}/osmesa "frames;osmesa")
 
 # One command accepts every changed frame (and prints which): cmake --build <dir> --target
 # frames-update. frames-docs refreshes the report's figures in docs/images/figures/.

@@ -46,6 +46,8 @@ def parse_args(argv):
     parser.add_argument("--manifest", default=DEFAULT_MANIFEST)
     parser.add_argument("--data-dir", default="",
                         help="render with PHONG_DEMO_DATA_DIR=DIR (other shaders/)")
+    parser.add_argument("--backend", default="",
+                        help="render with phong-demo render --backend B (auto, egl, osmesa)")
     parser.add_argument("--out-dir", default=os.path.join(REPO, "docs", "images", "figures"),
                         help="docs: where the figures go")
     args = parser.parse_args(argv)
@@ -57,7 +59,8 @@ def parse_args(argv):
     # The accept command can say --build-dir only when the layout is the build tree's.
     layout = build_dir if (exe, work) == (default_exe, default_work) else ""
     args.paths = Paths(exe, work, os.path.abspath(args.references),
-                       os.path.abspath(args.data_dir) if args.data_dir else "", layout)
+                       os.path.abspath(args.data_dir) if args.data_dir else "", layout,
+                       args.backend)
     return args
 
 

@@ -171,6 +171,7 @@ class Paths:
     references: str = DEFAULT_REFERENCES
     data_dir: str = ""  # PHONG_DEMO_DATA_DIR for the render, empty: the program's own
     build_dir: str = ""  # set when phong_demo and work_dir follow the build tree's layout
+    backend: str = ""  # phong-demo render --backend; empty: the program's default (auto)
 
     @property
     def actual_dir(self):
@@ -210,6 +211,8 @@ class Paths:
             parts += ["--references", self.references]
         if self.data_dir:
             parts += ["--data-dir", self.data_dir]
+        if self.backend:
+            parts += ["--backend", self.backend]
         for name in names:
             parts += ["--case", name]
         return shlex.join(parts)
@@ -218,7 +221,7 @@ class Paths:
 # --- phong-demo -------------------------------------------------------------------------------
 
 def render(paths, suite, cases, out_dir):
-    """Renders `cases` into out_dir/<name>.png in ONE phong-demo process (one OSMesa context, one
+    """Renders `cases` into out_dir/<name>.png in ONE phong-demo process (one GL context, one
     shader compile). Returns (ok, gl_info, stderr text)."""
     os.makedirs(out_dir, exist_ok=True)
     env = dict(os.environ)
@@ -226,13 +229,17 @@ def render(paths, suite, cases, out_dir):
         env["PHONG_DEMO_DATA_DIR"] = paths.data_dir
     command = [paths.phong_demo, "render", *[case.input for case in cases], "--out-dir", out_dir,
                "--width", str(suite.width), "--height", str(suite.height), "--verbose"]
+    if paths.backend:
+        command += ["--backend", paths.backend]
     try:
         done = subprocess.run(command, env=env, capture_output=True, text=True)
     except OSError as e:
         raise SuiteError(f"{paths.phong_demo}: cannot run: {e.strerror}")
-    info = {"gl_renderer": "unknown", "gl_version": "unknown"}
+    info = {"gl_renderer": "unknown", "gl_version": "unknown", "backend": "unknown"}
     for line in done.stderr.splitlines():
-        if line.startswith("GL_RENDERER: "):
+        if line.startswith("backend: ") and "passed over" not in line:
+            info["backend"] = line[len("backend: "):].strip()
+        elif line.startswith("GL_RENDERER: "):
             info["gl_renderer"] = line[len("GL_RENDERER: "):].strip()
         elif line.startswith("GL_VERSION: "):
             info["gl_version"] = line[len("GL_VERSION: "):].strip()
@@ -357,10 +364,11 @@ def record_renderer(paths, gl_info, names):
         stored["cases"] = dict(sorted(stored["cases"].items()))
         record = {
             "about": "The GL_RENDERER and GL_VERSION that rendered the reference frames: "
-                     "gl_renderer/gl_version of the latest update, and per case the one that "
-                     "made its frame. Written by tests/frames/frames.py update.",
+                     "gl_renderer/gl_version/backend of the latest update, and per case the one "
+                     "that made its frame. Written by tests/frames/frames.py update.",
             "gl_renderer": gl_info.get("gl_renderer", "unknown"),
             "gl_version": gl_info.get("gl_version", "unknown"),
+            "backend": gl_info.get("backend", "unknown"),
             "cases": stored["cases"],
         }
         write_text_atomic(path, json.dumps(record, indent=2, ensure_ascii=False) + "\n")
