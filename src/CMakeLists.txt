@@ -24,6 +24,7 @@ add_library(phong_scene STATIC
   scene/parameter_ranges.cpp
   scene/scene_write.cpp
   scene/strict_json.cpp
+  scene/scene_overrides.cpp
   scene/default_view.cpp)
 target_link_libraries(phong_scene PUBLIC phong_util glm::glm nlohmann_json::nlohmann_json)
 

@@ -82,6 +82,38 @@ TEST_F(RenderCli, BadUsageExitsTwo) {
   EXPECT_TRUE(entries().empty());
 }
 
+// The command line's overrides render what the scene file edited by hand renders, and a bad one
+// is the file's own one-line error, naming the path, with nothing written.
+TEST_F(RenderCli, OverridesRenderTheSceneAsIfItsFileWereEdited) {
+  const std::string edited = write("edited.json", R"({
+    "mesh": ")" + kModels + R"(/sphere.gltf",
+    "camera": {"position": [0, 1, 5]},
+    "ambient": [0.05, 0.05, 0.05],
+    "terms": {"specular": false},
+    "lights": [{"type": "point", "position": [2, 2, 2], "enabled": false},
+               {"type": "spot", "position": [0, 0, 4], "cutoff_deg": 12}],
+    "render": {"width": 64, "height": 48}})");
+  const std::string original = write("original.json", R"({
+    "mesh": ")" + kModels + R"(/sphere.gltf",
+    "lights": [{"type": "point", "position": [2, 2, 2]},
+               {"type": "spot", "position": [0, 0, 4], "cutoff_deg": 30}],
+    "render": {"width": 64, "height": 48}})");
+  ASSERT_EQ(runProcess({kExe, "render", edited, "-o", path("edited.png")}).exit_code, 0);
+  const auto r =
+      runProcess({kExe, "render", original, "-o", path("overridden.png"), "--set",
+                  "lights[1].cutoff_deg=12", "--set", "ambient=[0.05,0.05,0.05]", "--only-light",
+                  "1", "--terms", "ambient,diffuse,emissive", "--camera-position", "0,1,5"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto same = runProcess({kExe, "compare", path("edited.png"), path("overridden.png"),
+                                "--tolerance", "0", "--max-bad-percent", "0"});
+  EXPECT_EQ(same.exit_code, 0) << same.out;
+
+  expectOneLineError(runProcess({kExe, "render", original, "-o", path("bad.png"), "--set",
+                                 "lights[1].cutoff_deg=100"}),
+                     "lights[1].cutoff_deg: must be in (0, 90]");
+  EXPECT_FALSE(fs::exists(path("bad.png")));
+}
+
 // A mistyped command is not taken for a file to open in the viewer.
 TEST_F(RenderCli, AnUnknownCommandSaysSoAndSuggestsTheNearestOne) {
   const auto r = runProcess({kExe, "rendr", "x"});

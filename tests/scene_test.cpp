@@ -8,6 +8,7 @@
 
 #include "scene/parameter_ranges.h"
 #include "scene/scene_json.h"
+#include "scene/scene_overrides.h"
 #include "support/temp_path.h"
 #include "util/error.h"
 #include "util/paths.h"
@@ -308,6 +309,88 @@ TEST(ParameterRanges, EditBoundsLieInsideTheValidRange) {
   EXPECT_EQ(kCoordinate.text(), "[-1e6, 1e6]");
   EXPECT_EQ(kFovYDeg.text(), "(0, 180)");
   EXPECT_EQ(kCutoffDeg.clampForEdit(0.0f, 30.0f), 0.5f);
+}
+
+}  // namespace
+}  // namespace phong
+
+namespace phong {
+namespace {
+
+Scene reportScene() { return loadScene(dataDirectory() + "/assets/scenes/report.json"); }
+
+std::string overrideError(const SceneOverrides& overrides) {
+  Scene scene = reportScene();
+  try {
+    checkSceneOverrides(overrides);
+    applySceneOverrides(scene, overrides, "report.json");
+  } catch (const Error& error) {
+    return error.what();
+  }
+  return "(accepted)";
+}
+
+// --set and the other overrides land exactly where the scene file's path says, and nothing else
+// moves: the same scene as the file edited by hand.
+TEST(SceneOverrides, EachLandsOnItsFieldAndNothingElseMoves) {
+  SceneOverrides overrides;
+  overrides.sets = {{"lights[1].position", "[0,0,-12]"},
+                    {"ambient", "[0.1,0.1,0.1]"},
+                    {"lights[3].cutoff_deg", "18"},
+                    {"lights[0].attenuation[1]", "0.5"},
+                    {"lighting_model", "report-exact"}};
+  overrides.only_light = 1;
+  overrides.terms = "diffuse,specular";
+  overrides.camera_position = "0,1,9";
+  overrides.camera_target = "0,0.5,0";
+  Scene scene = reportScene();
+  Scene expected = scene;
+  applySceneOverrides(scene, overrides, "report.json");
+  expected.lights[1].position = glm::vec3(0, 0, -12);
+  expected.ambient = glm::vec3(0.1f);
+  expected.lights[3].cutoff_deg = 18.0f;
+  expected.lights[0].attenuation.y = 0.5f;
+  expected.lighting_model = LightingModel::ReportExact;
+  for (std::size_t i = 0; i < expected.lights.size(); ++i) expected.lights[i].enabled = i == 1;
+  expected.terms = Terms{false, true, true, false};
+  expected.camera.position = glm::vec3(0, 1, 9);
+  expected.camera.target = glm::vec3(0, 0.5f, 0);
+  EXPECT_TRUE(scene == expected);
+  EXPECT_EQ(scene.mesh_path, expected.mesh_path);
+}
+
+TEST(SceneOverrides, BadOnesAreTheFilesOwnErrorsNamingThePath) {
+  const auto set = [](std::string path, std::string value) {
+    SceneOverrides o;
+    o.sets = {{std::move(path), std::move(value)}};
+    return o;
+  };
+  EXPECT_EQ(overrideError(set("lights[3].cutoff_deg", "100")),
+            "report.json: lights[3].cutoff_deg: must be in (0, 90] (after the command line's "
+            "overrides)");
+  EXPECT_EQ(overrideError(set("lights[9].cutoff_deg", "10")),
+            "report.json: lights[9]: no such element, there are 4 (--set "
+            "lights[9].cutoff_deg=10)");
+  EXPECT_EQ(overrideError(set("ambiant", "[0,0,0]")),
+            "report.json: ambiant: unknown key (after the command line's overrides)");
+  EXPECT_EQ(overrideError(set("mesh", "x.gltf")),
+            "report.json: mesh: cannot be overridden (--set mesh=x.gltf): open the other model "
+            "instead");
+  EXPECT_EQ(overrideError(set("ambient", "[0,0")),
+            "--set ambient=[0,0: the value '[0,0' is not JSON");
+  SceneOverrides terms;
+  terms.terms = "ambient,glow";
+  EXPECT_EQ(overrideError(terms),
+            "--terms: knows ambient, diffuse, specular and emissive, not 'glow'");
+  SceneOverrides camera;
+  camera.camera_position = "1,2";
+  EXPECT_EQ(overrideError(camera), "--camera-position: must be X,Y,Z (three numbers), not '1,2'");
+  SceneOverrides only;
+  only.only_light = 4;
+  EXPECT_EQ(overrideError(only),
+            "report.json: --only-light 4: the scene has 4 lights (lights[0] to lights[3])");
+  EXPECT_EQ(splitSetArgument("a.b=[1,2]"), (std::pair<std::string, std::string>{"a.b", "[1,2]"}));
+  EXPECT_THROW(splitSetArgument("ambient"), Error);
 }
 
 }  // namespace

@@ -54,6 +54,24 @@ std::optional<RenderJob> parseRenderCommand(const std::vector<std::string>& args
   app.add_option("--lighting-model", lighting_model,
                  std::string("corrected (default) or report-exact (the report's code as written)"))
       ->type_name("M");
+  std::vector<std::string> sets;
+  app.add_option("--set", sets,
+                 "change one field of the scene, by its path in the scene file: "
+                 "'lights[1].position=[0,0,-12]', ambient=[0.1,0.1,0.1], "
+                 "lights[3].cutoff_deg=18 (repeatable; checked as the file would be)")
+      ->type_name("PATH=VALUE")
+      ->allow_extra_args(false);  // one value per --set: never the inputs after it
+  int only_light = -1;
+  app.add_option("--only-light", only_light, "lights[N] alone: every other light off")
+      ->check(integerIn(0, 3 * kMaxLightsPerType - 1))
+      ->type_name("N");
+  std::string terms, camera_position, camera_target;
+  app.add_option("--terms", terms,
+                 "the terms summed, of ambient,diffuse,specular,emissive (the others off)")
+      ->type_name("LIST");
+  app.add_option("--camera-position", camera_position, "the camera's position")->type_name("X,Y,Z");
+  app.add_option("--camera-target", camera_target, "the point the camera looks at")
+      ->type_name("X,Y,Z");
   std::string backend = "auto";
   app.add_option("--backend", backend,
                  "auto (default: EGL, else OSMesa), egl (Mesa's surfaceless platform, or a GPU "
@@ -79,6 +97,20 @@ std::optional<RenderJob> parseRenderCommand(const std::vector<std::string>& args
     throw UsageError("render", "--device is EGL's: it cannot go with --backend osmesa");
   }
   if (*list_devices) return job;
+  try {
+    for (const std::string& set : sets) job.overrides.sets.push_back(splitSetArgument(set));
+  } catch (const Error& error) {
+    throw UsageError("render", error.what());
+  }
+  if (only_light >= 0) job.overrides.only_light = only_light;
+  if (!terms.empty()) job.overrides.terms = terms;
+  if (!camera_position.empty()) job.overrides.camera_position = camera_position;
+  if (!camera_target.empty()) job.overrides.camera_target = camera_target;
+  try {
+    checkSceneOverrides(job.overrides);
+  } catch (const Error& error) {
+    throw UsageError("render", error.what());
+  }
 
   if (!lighting_model.empty()) {
     job.lighting_model = lightingModelFromName(lighting_model);

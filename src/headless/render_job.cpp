@@ -32,6 +32,7 @@ PreparedInputs prepareInputs(const RenderJob& job) {
   for (const std::string& input : job.inputs) {
     const auto start = std::chrono::steady_clock::now();
     Scene scene = loadInputShared(input, prepared.models);
+    applySceneOverrides(scene, job.overrides, input);
     if (job.width > 0) scene.render.width = job.width;
     if (job.height > 0) scene.render.height = job.height;
     if (job.lighting_model) scene.lighting_model = *job.lighting_model;

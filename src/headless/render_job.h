@@ -7,6 +7,7 @@
 
 #include "platform/headless_context.h"
 #include "scene/scene.h"
+#include "scene/scene_overrides.h"
 
 namespace phong {
 
@@ -16,8 +17,9 @@ struct RenderJob {
   std::string out_dir;                          // made first when not empty (the outputs lie in it)
   int width = 0, height = 0;                    // 0: the scene's own size
   std::optional<LightingModel> lighting_model;  // unset: the scene's own
-  HeadlessOptions headless;                     // which backend, which EGL device
-  bool verbose = false;  // backend, GL_RENDERER, GL_VERSION and each stage's time on stderr
+  SceneOverrides overrides;  // --set, --only-light, --terms, --camera-*: on every input
+  HeadlessOptions headless;  // which backend, which EGL device
+  bool verbose = false;      // backend, GL_RENDERER, GL_VERSION and each stage's time on stderr
 };
 
 // Reads and checks every input (on a second thread, while the context is made and the shaders
