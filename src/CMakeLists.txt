@@ -12,6 +12,8 @@
 find_package(CLI11 REQUIRED)
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+find_package(GIF REQUIRED)
 
 add_library(phong_util STATIC util/files.cpp util/paths.cpp util/text.cpp)
 target_include_directories(phong_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -25,6 +27,7 @@ add_library(phong_scene STATIC
   scene/scene_write.cpp
   scene/strict_json.cpp
   scene/scene_overrides.cpp
+  scene/animation.cpp
   scene/default_view.cpp)
 target_link_libraries(phong_scene PUBLIC phong_util glm::glm nlohmann_json::nlohmann_json)
 
@@ -33,6 +36,8 @@ add_library(phong_assets STATIC
   assets/image_decode.cpp
   assets/image_diff.cpp
   assets/mipmaps.cpp
+  assets/mp4_encoder.cpp
+  assets/gif_encoder.cpp
   assets/gltf_loader.cpp
   assets/gltf_prescan.cpp
   assets/gltf_validate.cpp
@@ -44,7 +49,7 @@ add_library(phong_assets STATIC
 target_link_libraries(phong_assets
   PUBLIC phong_util glm::glm
   PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json PkgConfig::STB ZLIB::ZLIB
-          PkgConfig::SPNG PkgConfig::TURBOJPEG)
+          PkgConfig::SPNG PkgConfig::TURBOJPEG PkgConfig::FFMPEG GIF::GIF)
 
 add_library(phong_shading STATIC shading/phong_reference.cpp)
 target_link_libraries(phong_shading PUBLIC phong_scene)
@@ -89,8 +94,10 @@ if(PHONG_BUILD_VIEWER)
 endif()
 
 # --- the sessions over the renderer ---------------------------------------------------------------
-add_library(phong_headless STATIC headless/headless_renderer.cpp headless/render_job.cpp)
-target_link_libraries(phong_headless PUBLIC phong_render phong_platform phong_input)
+add_library(phong_headless STATIC
+  headless/headless_renderer.cpp headless/render_job.cpp headless/sequence.cpp)
+find_package(Threads REQUIRED)
+target_link_libraries(phong_headless PUBLIC phong_render phong_platform phong_input Threads::Threads)
 if(PHONG_BUILD_VIEWER)
   add_subdirectory(viewer)
 endif()

@@ -127,3 +127,10 @@ add_test(NAME headless_backends_test
           $<TARGET_FILE:phong-demo> ${CMAKE_SOURCE_DIR})
 set_tests_properties(headless_backends_test PROPERTIES LABELS "cli;osmesa" TIMEOUT 300)
 phong_test_environment(headless_backends_test)
+
+# render --animate: numbered PNGs, MP4 and GIF read back by ffprobe, Ctrl+C, nothing half-written.
+add_test(NAME sequence_test
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sequence_test.py
+          $<TARGET_FILE:phong-demo> ${CMAKE_SOURCE_DIR})
+set_tests_properties(sequence_test PROPERTIES LABELS cli TIMEOUT 300)
+phong_test_environment(sequence_test)

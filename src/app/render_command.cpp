@@ -72,6 +72,23 @@ std::optional<RenderJob> parseRenderCommand(const std::vector<std::string>& args
   app.add_option("--camera-position", camera_position, "the camera's position")->type_name("X,Y,Z");
   app.add_option("--camera-target", camera_target, "the point the camera looks at")
       ->type_name("X,Y,Z");
+  std::vector<std::string> animate;
+  app.add_option("--animate", animate,
+                 "render a sequence of one input: PATH=A:B sweeps a field from A to B, "
+                 "orbit:TARGET[:axis=X,Y,Z][:center=X,Y,Z][:turns=T] turns the camera or "
+                 "lights[N] (repeatable; see docs/regression-testing.md#sequences)")
+      ->type_name("SPEC")
+      ->allow_extra_args(false);
+  int frames = 0, fps = 30;
+  app.add_option("--frames", frames, "how many frames the sequence has (with --animate)")
+      ->check(integerIn(1, 100000))
+      ->type_name("N");
+  app.add_option("--fps", fps, "frames a second of --video and --gif (default 30)")
+      ->check(integerIn(1, 120))
+      ->type_name("N");
+  std::string video, gif;
+  app.add_option("--video", video, "write the sequence as one H.264 MP4 too")->type_name("OUT.mp4");
+  app.add_option("--gif", gif, "write the sequence as one looping GIF too")->type_name("OUT.gif");
   std::string backend = "auto";
   app.add_option("--backend", backend,
                  "auto (default: EGL, else OSMesa), egl (Mesa's surfaceless platform, or a GPU "
@@ -120,6 +137,34 @@ std::optional<RenderJob> parseRenderCommand(const std::vector<std::string>& args
     }
   }
   if (job.inputs.empty()) throw UsageError("render", "no input scene or model");
+  const bool sequence_wanted = !animate.empty() || frames > 0 || !video.empty() || !gif.empty();
+  if (sequence_wanted) {
+    if (animate.empty() || frames == 0) {
+      throw UsageError("render", "a sequence needs --animate SPEC and --frames N");
+    }
+    if (job.inputs.size() != 1) throw UsageError("render", "--animate takes one input");
+    if (!output.empty()) {
+      throw UsageError("render",
+                       "a sequence goes to --out-dir DIR (numbered PNGs), --video or "
+                       "--gif, not -o");
+    }
+    if (job.out_dir.empty() && video.empty() && gif.empty()) {
+      throw UsageError("render", "give --out-dir DIR, --video OUT.mp4 or --gif OUT.gif");
+    }
+    SequenceOutputs outputs;
+    try {
+      for (const std::string& spec : animate) outputs.specs.push_back(parseAnimationSpec(spec));
+    } catch (const Error& error) {
+      throw UsageError("render", error.what());
+    }
+    outputs.frames = frames;
+    outputs.fps = fps;
+    outputs.pngs = !job.out_dir.empty();
+    outputs.video = video;
+    outputs.gif = gif;
+    job.sequence = outputs;
+    return job;
+  }
   if (output.empty() == job.out_dir.empty()) {
     throw UsageError("render", "give either -o OUT.png (one input) or --out-dir DIR");
   }

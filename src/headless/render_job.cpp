@@ -9,6 +9,7 @@
 
 #include "assets/image.h"
 #include "headless/headless_renderer.h"
+#include "headless/sequence.h"
 #include "input/load_input.h"
 #include "util/error.h"
 #include "util/files.h"
@@ -52,6 +53,11 @@ void refuseOutputsOverInputs(const RenderJob& job, const PreparedInputs& prepare
   std::vector<std::string> read = job.inputs;
   for (const Scene& scene : prepared.scenes) read.push_back(scene.mesh_path);
   for (const std::string& output : job.outputs) refuseOverwritingInputs(output, read);
+  if (job.sequence) {
+    for (const std::string& output : {job.sequence->video, job.sequence->gif}) {
+      if (!output.empty()) refuseOverwritingInputs(output, read);
+    }
+  }
 }
 
 }  // namespace
@@ -92,6 +98,10 @@ void runRenderJob(const RenderJob& job) {
   }
   for (auto& [mesh_path, model] : prepared.models) {
     headless->adoptModel(mesh_path, std::move(model));
+  }
+  if (job.sequence) {
+    renderSequence(*headless, prepared.scenes.front(), job);
+    return;
   }
   // All or nothing: a failure at the last input leaves no PNG of the first ones either.
   StagedFiles pngs;

@@ -6,10 +6,21 @@
 #include <vector>
 
 #include "platform/headless_context.h"
+#include "scene/animation.h"
 #include "scene/scene.h"
 #include "scene/scene_overrides.h"
 
 namespace phong {
+
+// `render --animate`: one input, many frames, to numbered PNGs and/or one video or GIF.
+struct SequenceOutputs {
+  std::vector<AnimationSpec> specs;
+  int frames = 0;
+  int fps = 30;
+  bool pngs = false;  // DIR/0001.png ... into RenderJob::out_dir
+  std::string video;  // MP4 (H.264); "" none
+  std::string gif;    // animated GIF; "" none
+};
 
 struct RenderJob {
   std::vector<std::string> inputs;              // scene files (.json) or models (.gltf, .glb)
@@ -19,7 +30,8 @@ struct RenderJob {
   std::optional<LightingModel> lighting_model;  // unset: the scene's own
   SceneOverrides overrides;  // --set, --only-light, --terms, --camera-*: on every input
   HeadlessOptions headless;  // which backend, which EGL device
-  bool verbose = false;      // backend, GL_RENDERER, GL_VERSION and each stage's time on stderr
+  std::optional<SequenceOutputs> sequence;  // set: inputs[0] as a sequence, outputs unused
+  bool verbose = false;  // backend, GL_RENDERER, GL_VERSION and each stage's time on stderr
 };
 
 // Reads and checks every input (on a second thread, while the context is made and the shaders

@@ -1,0 +1,174 @@
+#include "scene/animation.h"
+
+#include <cmath>
+#include <sstream>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <nlohmann/json.hpp>
+
+#include "scene/scene_json.h"
+#include "scene/scene_overrides.h"
+#include "util/error.h"
+#include "util/text.h"
+
+namespace phong {
+namespace {
+
+using nlohmann::json;
+
+[[noreturn]] void bad(const std::string& spec, const std::string& what) {
+  throw Error("--animate", printable(spec) + ": " + what);
+}
+
+// A number or an array of numbers: what a sweep can interpolate.
+json sweepEnd(const std::string& text, const std::string& spec) {
+  json value;
+  try {
+    value = json::parse(text);
+  } catch (const json::exception&) {
+    bad(spec, "'" + text + "' is not a number or an array of numbers");
+  }
+  const auto numeric = [](const json& v) { return v.is_number(); };
+  if (numeric(value)) return value;
+  if (value.is_array() && !value.empty()) {
+    for (const json& item : value) {
+      if (!numeric(item)) bad(spec, "'" + text + "' is not an array of numbers");
+    }
+    return value;
+  }
+  bad(spec, "'" + text + "' is not a number or an array of numbers");
+}
+
+glm::vec3 vector3(const std::string& text, const std::string& spec, const char* what) {
+  json value;
+  try {
+    value = json::parse("[" + text + "]");
+  } catch (const json::exception&) {
+    bad(spec, std::string(what) + " must be X,Y,Z");
+  }
+  if (value.size() != 3 || !value[0].is_number() || !value[1].is_number() ||
+      !value[2].is_number()) {
+    bad(spec, std::string(what) + " must be X,Y,Z");
+  }
+  return glm::vec3(value[0].get<float>(), value[1].get<float>(), value[2].get<float>());
+}
+
+AnimationSpec parseOrbit(const std::string& text) {
+  AnimationSpec spec;
+  spec.kind = AnimationSpec::Kind::Orbit;
+  spec.text = text;
+  std::vector<std::string> parts;
+  std::string part;
+  for (std::istringstream in(text.substr(6)); std::getline(in, part, ':');) parts.push_back(part);
+  if (parts.empty() || parts[0].empty()) bad(text, "orbit: needs a target, camera or lights[N]");
+  if (parts[0] == "camera") {
+    spec.light = -1;
+  } else if (parts[0].rfind("lights[", 0) == 0 && parts[0].back() == ']') {
+    const std::string digits = parts[0].substr(7, parts[0].size() - 8);
+    if (digits.empty() || digits.size() > 3 ||
+        digits.find_first_not_of("0123456789") != std::string::npos) {
+      bad(text, "the target must be camera or lights[N]");
+    }
+    spec.light = std::stoi(digits);
+  } else {
+    bad(text, "the target must be camera or lights[N], not '" + parts[0] + "'");
+  }
+  for (std::size_t i = 1; i < parts.size(); ++i) {
+    const std::size_t equals = parts[i].find('=');
+    const std::string key = parts[i].substr(0, equals);
+    const std::string value = equals == std::string::npos ? "" : parts[i].substr(equals + 1);
+    if (key == "axis") {
+      spec.axis = vector3(value, text, "axis");
+      if (glm::length(spec.axis) < 1e-6f) bad(text, "the axis must not be the zero vector");
+    } else if (key == "center") {
+      spec.center = vector3(value, text, "center");
+    } else if (key == "turns") {
+      char* end = nullptr;
+      spec.turns = std::strtof(value.c_str(), &end);
+      if (value.empty() || *end != '\0' || !std::isfinite(spec.turns)) {
+        bad(text, "turns must be a number");
+      }
+    } else {
+      bad(text, "unknown orbit setting '" + key + "' (axis, center, turns)");
+    }
+  }
+  return spec;
+}
+
+json lerp(const json& a, const json& b, float t, const std::string& spec) {
+  if (a.is_number() && b.is_number()) {
+    return a.get<double>() + (b.get<double>() - a.get<double>()) * double(t);
+  }
+  if (!a.is_array() || !b.is_array() || a.size() != b.size()) {
+    bad(spec, "both ends must be numbers, or arrays of one length");
+  }
+  json out = json::array();
+  for (std::size_t i = 0; i < a.size(); ++i) out.push_back(lerp(a[i], b[i], t, spec));
+  return out;
+}
+
+glm::vec3 turned(const glm::vec3& v, float angle, const glm::vec3& axis) {
+  return glm::vec3(glm::rotate(glm::mat4(1.0f), angle, glm::normalize(axis)) * glm::vec4(v, 0.0f));
+}
+
+}  // namespace
+
+AnimationSpec parseAnimationSpec(const std::string& text) {
+  if (text.rfind("orbit:", 0) == 0) return parseOrbit(text);
+  const std::size_t equals = text.find('=');
+  if (equals == std::string::npos || equals == 0) {
+    bad(text, "must be PATH=A:B (a sweep) or orbit:TARGET[:axis=X,Y,Z][:center=X,Y,Z][:turns=T]");
+  }
+  AnimationSpec spec;
+  spec.text = text;
+  spec.path = text.substr(0, equals);
+  const std::string range = text.substr(equals + 1);
+  const std::size_t colon = range.find(':');
+  if (colon == std::string::npos) bad(text, "a sweep needs FROM:TO after the '='");
+  spec.from = range.substr(0, colon);
+  spec.to = range.substr(colon + 1);
+  lerp(sweepEnd(spec.from, text), sweepEnd(spec.to, text), 0.0f, text);  // checks the shapes
+  return spec;
+}
+
+Scene sceneAtFrame(const Scene& base, const std::vector<AnimationSpec>& specs, int frame,
+                   int frames, const std::string& file) {
+  Scene scene = base;
+  SceneOverrides sweeps;
+  // Sweeps end on their last value; orbits stop one step short of a whole turn.
+  const float sweep_t = frames > 1 ? float(frame) / float(frames - 1) : 0.0f;
+  const float orbit_t = frames > 0 ? float(frame) / float(frames) : 0.0f;
+  for (const AnimationSpec& spec : specs) {
+    if (spec.kind != AnimationSpec::Kind::Sweep) continue;
+    const json value =
+        lerp(sweepEnd(spec.from, spec.text), sweepEnd(spec.to, spec.text), sweep_t, spec.text);
+    sweeps.sets.emplace_back(spec.path, value.dump());
+  }
+  applySceneOverrides(scene, sweeps, file);
+  for (const AnimationSpec& spec : specs) {
+    if (spec.kind != AnimationSpec::Kind::Orbit) continue;
+    const float angle = 2.0f * 3.14159265358979f * spec.turns * orbit_t;
+    const glm::vec3 center = spec.center.value_or(scene.camera.target);
+    if (spec.light < 0) {
+      scene.camera.position = center + turned(scene.camera.position - center, angle, spec.axis);
+      continue;
+    }
+    if (spec.light >= int(scene.lights.size())) {
+      throw Error(file, spec.text + ": the scene has " + std::to_string(scene.lights.size()) +
+                            " lights (lights[0] to lights[" +
+                            std::to_string(int(scene.lights.size()) - 1) + "])");
+    }
+    Light& light = scene.lights[std::size_t(spec.light)];
+    light.position = center + turned(light.position - center, angle, spec.axis);
+    light.direction = turned(light.direction, angle, spec.axis);
+  }
+  try {
+    validateScene(scene, file);
+  } catch (const Error& error) {
+    throw Error(file, error.message() + " (frame " + std::to_string(frame + 1) + " of " +
+                          std::to_string(frames) + ")");
+  }
+  return scene;
+}
+
+}  // namespace phong

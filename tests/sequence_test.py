@@ -1,0 +1,133 @@
+#!/usr/bin/env python3
+"""`render --animate`: sequences to numbered PNGs, an MP4 and a GIF, through the real binary.
+
+- The frames are what single renders of the scene at each step give: a sweep's first and last
+  frames equal `--set` renders of its two ends (exactly: same process path, same GL), an orbit's
+  first frame equals the scene unmoved.
+- ffprobe reads the frame count, size and codec back from the MP4 (H.264, yuv420p) and the GIF.
+- Away from a terminal, the progress is one summary line on stderr.
+- A bad spec is bad usage (2); a frame that fails the scene's checks, or an odd size for H.264,
+  is one line (1) and nothing is written; Ctrl+C stops the render and leaves nothing either.
+
+usage: sequence_test.py PHONG_DEMO_EXE SOURCE_DIR
+"""
+import json
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+failures = []
+
+
+def run(exe, *args, timeout=120):
+    return subprocess.run([exe, *args], capture_output=True, text=True, timeout=timeout)
+
+
+def check(name, condition, detail=""):
+    if condition:
+        print(f"ok  {name}")
+    else:
+        failures.append(f"{name}{': ' + detail if detail else ''}")
+
+
+def probe(path):
+    done = subprocess.run(["ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0",
+                           "-show_entries", "stream=codec_name,width,height,pix_fmt,nb_read_frames",
+                           "-of", "json", path], capture_output=True, text=True)
+    streams = json.loads(done.stdout or "{}").get("streams", [{}])
+    return streams[0] if streams else {}
+
+
+def same(exe, a, b):
+    return run(exe, "compare", a, b, "--tolerance", "0", "--max-bad-percent", "0").returncode == 0
+
+
+def main(exe, source):
+    scene = os.path.join(source, "assets", "scenes", "report.json")
+    size = ["--width", "64", "--height", "48"]
+    with tempfile.TemporaryDirectory(prefix="phong_sequence_") as tmp:
+        out = os.path.join(tmp, "frames")
+        mp4, gif = os.path.join(tmp, "a.mp4"), os.path.join(tmp, "a.gif")
+        sweep = "lights[0].attenuation[1]=0:1"
+        done = run(exe, "render", scene, *size, "--animate", sweep, "--animate",
+                   "orbit:lights[1]:axis=0,0,1:turns=1", "--frames", "12", "--out-dir", out,
+                   "--video", mp4, "--gif", gif)
+        check("a 12-frame sequence renders", done.returncode == 0, done.stderr)
+        names = sorted(os.listdir(out)) if os.path.isdir(out) else []
+        check("numbered PNGs 0001..0012",
+              names == [f"{i:04d}.png" for i in range(1, 13)], str(names))
+        lines = [line for line in done.stderr.splitlines() if line]
+        check("one summary line off a terminal",
+              len(lines) == 1 and "12 frames in" in lines[0], done.stderr)
+        for path, codec in ((mp4, "h264"), (gif, "gif")):
+            info = probe(path)
+            check(f"ffprobe: {os.path.basename(path)} is {codec}, 64x48, 12 frames",
+                  info.get("codec_name") == codec and info.get("width") == 64 and
+                  info.get("height") == 48 and str(info.get("nb_read_frames")) == "12", str(info))
+        check("ffprobe: the MP4 is 4:2:0, as players want", probe(mp4).get("pix_fmt") == "yuv420p")
+
+        first, last = os.path.join(tmp, "first.png"), os.path.join(tmp, "last.png")
+        run(exe, "render", scene, *size, "-o", first, "--set", "lights[0].attenuation[1]=0")
+        run(exe, "render", scene, *size, "-o", last, "--set", "lights[0].attenuation[1]=1",
+            "--only-light", "0")
+        check("frame 1 is the sweep's first value (and the orbit's start)",
+              same(exe, first, os.path.join(out, "0001.png")))
+        done = run(exe, "render", scene, *size, "--animate", sweep, "--frames", "5", "--out-dir",
+                   os.path.join(tmp, "only0"), "--only-light", "0")
+        check("the last frame is the sweep's last value",
+              done.returncode == 0 and same(exe, last, os.path.join(tmp, "only0", "0005.png")),
+              done.stderr)
+
+        for args, why in ((["--animate", "lights[0].attenuation[1]=0"], "a sweep without :TO"),
+                          (["--animate", "orbit:sun"], "an orbit of nothing"),
+                          (["--animate", sweep], "no --frames"),
+                          (["--frames", "3", "--out-dir", out], "no --animate")):
+            done = run(exe, "render", scene, *size, *args, "--video", os.path.join(tmp, "x.mp4"))
+            check(f"bad usage: {why}", done.returncode == 2 and
+                  len(done.stderr.splitlines()) == 1, done.stderr)
+        nothing = os.path.join(tmp, "nothing")
+        done = run(exe, "render", scene, *size, "--animate", "lights[3].cutoff_deg=10:200",
+                   "--frames", "6", "--out-dir", nothing, "--video", os.path.join(tmp, "n.mp4"))
+        check("a frame past the checks fails in one line",
+              done.returncode == 1 and len(done.stderr.splitlines()) == 1 and
+              "lights[3].cutoff_deg: must be in (0, 90]" in done.stderr, done.stderr)
+        check("... and writes nothing", not os.listdir(nothing) and
+              not os.path.exists(os.path.join(tmp, "n.mp4")))
+        done = run(exe, "render", scene, "--width", "63", "--height", "48", "--animate", sweep,
+                   "--frames", "2", "--video", os.path.join(tmp, "odd.mp4"))
+        check("an odd width for H.264 is one line",
+              done.returncode == 1 and "even width and height" in done.stderr, done.stderr)
+
+        stopped = os.path.join(tmp, "stopped")
+        process = subprocess.Popen([exe, "render", scene, *size, "--animate", "orbit:camera",
+                                    "--frames", "100000", "--out-dir", stopped, "--video",
+                                    os.path.join(tmp, "s.mp4")],
+                                   stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        time.sleep(2.0)
+        process.send_signal(signal.SIGINT)
+        try:
+            _, err = process.communicate(timeout=60)
+            check("Ctrl+C stops the sequence with one line",
+                  process.returncode == 1 and "interrupted" in err, err)
+        except subprocess.TimeoutExpired:
+            process.kill()
+            check("Ctrl+C stops the sequence", False, "still running 60 s after SIGINT")
+        left = os.listdir(stopped) if os.path.isdir(stopped) else []
+        check("... and leaves nothing behind", not left and
+              not os.path.exists(os.path.join(tmp, "s.mp4")), str(left[:5]))
+        temporaries = [n for n in os.listdir(tmp) if ".tmp-" in n]
+        check("no temporaries anywhere", not temporaries, str(temporaries))
+
+    for line in failures:
+        print(f"FAIL {line}")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 3:
+        print(__doc__)
+        sys.exit(2)
+    sys.exit(main(sys.argv[1], sys.argv[2]))
