@@ -13,3 +13,11 @@ target_compile_definitions(render_bench PRIVATE
   BARE_OSMESA_EXE="$<TARGET_FILE:bare_osmesa>"
   PHONG_SOURCE_TREE="${CMAKE_SOURCE_DIR}")
 add_dependencies(render_bench phong-demo bare_osmesa)
+
+# EGL beside OSMesa (a warm frame, process start → PNG) and 720p sequences to PNG and MP4.
+add_executable(headless_bench headless_bench.cpp)
+target_link_libraries(headless_bench PRIVATE benchmark::benchmark phong_headless phong_warnings)
+target_compile_definitions(headless_bench PRIVATE
+  PHONG_DEMO_EXE="$<TARGET_FILE:phong-demo>"
+  PHONG_SOURCE_TREE="${CMAKE_SOURCE_DIR}")
+add_dependencies(headless_bench phong-demo)
