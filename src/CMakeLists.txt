@@ -36,8 +36,7 @@ add_library(phong_assets STATIC
   assets/image_decode.cpp
   assets/image_diff.cpp
   assets/mipmaps.cpp
-  assets/mp4_encoder.cpp
-  assets/gif_encoder.cpp
+  assets/video_encoder.cpp
   assets/gltf_loader.cpp
   assets/gltf_prescan.cpp
   assets/gltf_validate.cpp
@@ -49,7 +48,16 @@ add_library(phong_assets STATIC
 target_link_libraries(phong_assets
   PUBLIC phong_util glm::glm
   PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json PkgConfig::STB ZLIB::ZLIB
-          PkgConfig::SPNG PkgConfig::TURBOJPEG PkgConfig::FFMPEG GIF::GIF)
+          PkgConfig::SPNG PkgConfig::TURBOJPEG ${CMAKE_DL_LIBS})
+
+# The video encoders, a module opened on first use (assets/video_encoder.h): FFmpeg's libraries
+# would otherwise load at every start of the program. Beside phong-demo in the build tree.
+add_library(phong_encoders MODULE
+  assets/encoder_module.cpp assets/mp4_encoder.cpp assets/gif_encoder.cpp)
+set_target_properties(phong_encoders PROPERTIES OUTPUT_NAME phong-encoders PREFIX ""
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_include_directories(phong_encoders PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(phong_encoders PRIVATE phong_warnings glm::glm PkgConfig::FFMPEG GIF::GIF)
 
 add_library(phong_shading STATIC shading/phong_reference.cpp)
 target_link_libraries(phong_shading PUBLIC phong_scene)
@@ -119,9 +127,11 @@ endif()
 
 add_executable(phong-demo app/main.cpp)
 target_link_libraries(phong-demo PRIVATE phong_app)
+add_dependencies(phong-demo phong_encoders)
 
 # `cmake --install`: the program in bin/, its data where dataDirectory() looks (../share/phong-demo).
 include(GNUInstallDirs)
 install(TARGETS phong-demo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS phong_encoders LIBRARY DESTINATION lib/phong-demo)  # where video_encoder.cpp looks
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/shaders ${CMAKE_SOURCE_DIR}/assets
         DESTINATION ${CMAKE_INSTALL_DATADIR}/phong-demo)

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "assets/video_encoder.h"
+#include "assets/mp4_gif_encoders.h"
 #include "util/error.h"
 
 namespace phong {

@@ -8,7 +8,7 @@ extern "C" {
 #include <libswscale/swscale.h>
 }
 
-#include "assets/video_encoder.h"
+#include "assets/mp4_gif_encoders.h"
 #include "util/error.h"
 
 namespace phong {

@@ -2,6 +2,10 @@
 // which browsers and presentation programs play, and animated GIF (giflib). Both are encoded
 // into memory and handed back whole, so that the one writer (util/files.h) puts the file in place
 // atomically, or not at all.
+//
+// The encoders live in a module of their own, phong-encoders.so beside the program (or in
+// <prefix>/lib/phong-demo), opened on first use: FFmpeg's libraries cost every start of the
+// program about 15 ms to load, and only `render --video/--gif` needs them.
 #pragma once
 
 #include <cstdint>
@@ -13,37 +17,20 @@
 
 namespace phong {
 
-class Mp4Encoder {
+class FrameEncoder {
  public:
-  // Throws phong::Error(name, ...) when the size is odd (4:2:0 halves both) or no H.264
-  // encoder is there. `name` is the output's path, for messages.
-  Mp4Encoder(int width, int height, int fps, std::string name);
-  ~Mp4Encoder();
-  Mp4Encoder(const Mp4Encoder&) = delete;
-  Mp4Encoder& operator=(const Mp4Encoder&) = delete;
-
-  void add(const ImageRGBA8& frame);   // top row first, as readPixels gives it
-  std::vector<std::uint8_t> finish();  // the whole MP4 file
-
- private:
-  struct State;
-  std::unique_ptr<State> state_;
+  virtual ~FrameEncoder() = default;
+  virtual void add(const ImageRGBA8& frame) = 0;   // top row first, as readPixels gives it
+  virtual std::vector<std::uint8_t> finish() = 0;  // the whole file
 };
 
-class GifEncoder {
- public:
-  // Loops forever; each frame shows 1/fps s (GIF counts in hundredths: rounded).
-  GifEncoder(int width, int height, int fps, std::string name);
-  ~GifEncoder();
-  GifEncoder(const GifEncoder&) = delete;
-  GifEncoder& operator=(const GifEncoder&) = delete;
+enum class VideoFormat { Mp4, Gif };
 
-  void add(const ImageRGBA8& frame);  // quantised to its own 256-colour palette
-  std::vector<std::uint8_t> finish();
-
- private:
-  struct State;
-  std::unique_ptr<State> state_;
-};
+// MP4: throws phong::Error(name, ...) when the size is odd (4:2:0 halves both) or no H.264
+// encoder is there. GIF: loops forever, each frame 1/fps s (in hundredths: rounded), each frame
+// quantised to its own 256-colour palette. Throws phong::Error(name, ...) when the module cannot
+// be opened. `name` is the output's path, for messages.
+std::unique_ptr<FrameEncoder> makeFrameEncoder(VideoFormat format, int width, int height, int fps,
+                                               const std::string& name);
 
 }  // namespace phong

@@ -103,8 +103,7 @@ class Progress {
 };
 
 struct Encoders {
-  std::optional<Mp4Encoder> mp4;
-  std::optional<GifEncoder> gif;
+  std::unique_ptr<FrameEncoder> mp4, gif;
 };
 
 }  // namespace
@@ -119,8 +118,12 @@ void renderSequence(HeadlessRenderer& renderer, const Scene& scene, const Render
   const SequenceOutputs& sequence = *job.sequence;
   const int width = scene.render.width, height = scene.render.height;
   Encoders encoders;
-  if (!sequence.video.empty()) encoders.mp4.emplace(width, height, sequence.fps, sequence.video);
-  if (!sequence.gif.empty()) encoders.gif.emplace(width, height, sequence.fps, sequence.gif);
+  if (!sequence.video.empty()) {
+    encoders.mp4 = makeFrameEncoder(VideoFormat::Mp4, width, height, sequence.fps, sequence.video);
+  }
+  if (!sequence.gif.empty()) {
+    encoders.gif = makeFrameEncoder(VideoFormat::Gif, width, height, sequence.fps, sequence.gif);
+  }
 
   StagedFiles files;
   FrameQueue queue(3);
