@@ -12,3 +12,6 @@ echo "make-docs-images: wrote docs/images/scene-default.png and docs/images/scen
 "$exe" render assets/scenes/floor.json -o docs/images/floor-report-exact.png --width 480 \
   --height 360 --lighting-model report-exact
 echo "make-docs-images: wrote docs/images/floor-corrected.png and floor-report-exact.png"
+# A sequence: the floor's point light orbiting the centre, as one looping GIF (render --animate).
+"$exe" render assets/scenes/floor.json --animate 'orbit:lights[0]:axis=0,1,0:center=0,0,0' \
+  --frames 30 --width 288 --height 216 --fps 10 --gif docs/images/floor-orbit.gif

@@ -76,7 +76,7 @@ std::optional<RenderJob> parseRenderCommand(const std::vector<std::string>& args
   app.add_option("--animate", animate,
                  "render a sequence of one input: PATH=A:B sweeps a field from A to B, "
                  "orbit:TARGET[:axis=X,Y,Z][:center=X,Y,Z][:turns=T] turns the camera or "
-                 "lights[N] (repeatable; see docs/regression-testing.md#sequences)")
+                 "lights[N] (repeatable; see docs/headless.md)")
       ->type_name("SPEC")
       ->allow_extra_args(false);
   int frames = 0, fps = 30;
