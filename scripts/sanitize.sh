@@ -28,7 +28,8 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:${UBSAN_OPTIONS:-}"
 # up front, they stay mapped until exit and their leaks keep their library's name.
 multiarch=/usr/lib/$(gcc -print-multiarch 2>/dev/null || echo x86_64-linux-gnu)
 preload=()
-for library in libGL.so.1 libGLX_mesa.so.0 dri/swrast_dri.so; do
+for library in libGL.so.1 libGLX_mesa.so.0 libEGL_mesa.so.0 libgbm.so.1 dri/swrast_dri.so \
+  libOSMesa.so.8; do
   [ -e "$multiarch/$library" ] && preload+=("$multiarch/$library")
 done
 LD_PRELOAD=$(IFS=:; echo "${preload[*]}")
