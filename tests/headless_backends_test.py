@@ -40,7 +40,9 @@ def main(exe, source):
     check("readelf: libOSMesa is not NEEDED", "NEEDED" in needed and "OSMesa" not in needed,
           needed)
     if shutil.which("ldd"):
-        closure = subprocess.run(["ldd", exe], capture_output=True, text=True).stdout
+        # What the binary itself pulls in: not what a preload adds (scripts/sanitize.sh does).
+        plain = {k: v for k, v in os.environ.items() if k != "LD_PRELOAD"}
+        closure = subprocess.run(["ldd", exe], capture_output=True, text=True, env=plain).stdout
         check("ldd: nothing loads libOSMesa", "libOSMesa" not in closure, closure)
 
     with tempfile.TemporaryDirectory(prefix="phong_backends_") as tmp:
