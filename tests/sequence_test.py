@@ -5,7 +5,8 @@
   frames equal `--set` renders of its two ends (exactly: same process path, same GL), an orbit's
   first frame equals the scene unmoved.
 - ffprobe reads the frame count, size and codec back from the MP4 (H.264, yuv420p) and the GIF.
-- Away from a terminal, the progress is one summary line on stderr.
+- Away from a terminal, the progress is one summary line on stderr; on a terminal (a pty here),
+  a bar redrawn in place, then the summary.
 - A bad spec is bad usage (2); a frame that fails the scene's checks, or an odd size for H.264,
   is one line (1) and nothing is written; Ctrl+C stops the render and leaves nothing either.
 
@@ -13,6 +14,8 @@ usage: sequence_test.py PHONG_DEMO_EXE SOURCE_DIR
 """
 import json
 import os
+import pty
+import select
 import signal
 import subprocess
 import sys
@@ -68,6 +71,30 @@ def main(exe, source):
                   info.get("codec_name") == codec and info.get("width") == 64 and
                   info.get("height") == 48 and str(info.get("nb_read_frames")) == "12", str(info))
         check("ffprobe: the MP4 is 4:2:0, as players want", probe(mp4).get("pix_fmt") == "yuv420p")
+
+        master, slave = pty.openpty()
+        process = subprocess.Popen([exe, "render", scene, *size, "--animate", sweep, "--frames",
+                                    "8", "--out-dir", os.path.join(tmp, "tty")],
+                                   stdout=subprocess.DEVNULL, stderr=slave)
+        os.close(slave)
+        shown = b""
+        while True:
+            ready, _, _ = select.select([master], [], [], 30)
+            if not ready:
+                break
+            try:
+                chunk = os.read(master, 4096)
+            except OSError:  # the pty closes when the child ends
+                break
+            if not chunk:
+                break
+            shown += chunk
+        process.wait(timeout=30)
+        os.close(master)
+        text = shown.decode(errors="replace")
+        check("on a terminal: a bar redrawn in place, then the summary",
+              process.returncode == 0 and "\r[" in text and "8/8 frames" in text and
+              "8 frames in" in text, repr(text[-300:]))
 
         first, last = os.path.join(tmp, "first.png"), os.path.join(tmp, "last.png")
         run(exe, "render", scene, *size, "-o", first, "--set", "lights[0].attenuation[1]=0")
