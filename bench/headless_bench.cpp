@@ -44,7 +44,7 @@ void BM_Frame(benchmark::State& state) {
   phong::HeadlessOptions options;
   options.backend =
       state.range(0) == 0 ? phong::HeadlessBackend::Egl : phong::HeadlessBackend::OsMesa;
-  phong::LoadedInput input = phong::loadInput(kScene, false);
+  phong::LoadedInput input = phong::loadInput(kScene, phong::LoadOptions{true, true, -1, false});
   input.scene.render.width = 800;
   input.scene.render.height = 600;
   phong::HeadlessRenderer renderer(800, 600, options);

@@ -5,7 +5,7 @@
 #   headless   viewer          the two sessions, side by side
 #   render     platform        the renderer; where contexts come from
 #   gl                         the GL base: loader, error check, move-only owners, readback
-#   input                      a scene or model path → Scene + ModelData
+#   input                      a scene or model path → Scene + ModelData, the model's lights
 #   shading    assets          the CPU reference; glTF and images (no GL)
 #   scene                      the scene as plain data, its JSON (no GL)
 #   util                       errors, paths, the one reader and the one writer
@@ -44,6 +44,7 @@ add_library(phong_assets STATIC
   assets/gltf_accessors.cpp
   assets/gltf_scene_walk.cpp
   assets/gltf_images.cpp
+  assets/gltf_lights.cpp
   assets/gltf_element_names.cpp)
 target_link_libraries(phong_assets
   PUBLIC phong_util glm::glm
@@ -62,8 +63,8 @@ target_link_libraries(phong_encoders PRIVATE phong_warnings glm::glm PkgConfig::
 add_library(phong_shading STATIC shading/phong_reference.cpp)
 target_link_libraries(phong_shading PUBLIC phong_scene)
 
-add_library(phong_input STATIC input/load_input.cpp)
-target_link_libraries(phong_input PUBLIC phong_scene phong_assets)
+add_library(phong_input STATIC input/load_input.cpp input/model_lights.cpp)
+target_link_libraries(phong_input PUBLIC phong_scene phong_assets phong_shading)
 
 # --- GL: the loader, generated at build time by glad 2 (loads through the current context) ----
 set(GLAD_DIR ${CMAKE_BINARY_DIR}/glad)
@@ -114,6 +115,7 @@ endif()
 add_library(phong_app STATIC
   app/cli.cpp
   app/command_line.cpp
+  app/model_view_options.cpp
   app/render_command.cpp
   app/compare_command.cpp)
 target_link_libraries(phong_app PUBLIC phong_headless CLI11::CLI11)

@@ -44,7 +44,7 @@ phong_add_test(phong_reference_test SOURCES phong_reference_test.cpp LIBS phong_
 add_library(phong_test_process STATIC support/run_process.cpp)
 target_include_directories(phong_test_process PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 phong_add_test(cli_render_test SOURCES cli_render_test.cpp
-  LIBS phong_assets phong_test_process LABELS cli)
+  LIBS phong_assets phong_test_process nlohmann_json::nlohmann_json LABELS cli)
 target_compile_definitions(cli_render_test PRIVATE PHONG_DEMO_EXE="$<TARGET_FILE:phong-demo>")
 add_dependencies(cli_render_test phong-demo)
 phong_add_test(shader_program_test SOURCES shader_program_test.cpp
@@ -53,6 +53,8 @@ phong_add_test(gltf_loader_test
   SOURCES gltf_loader_test.cpp gltf_malformed_test.cpp gltf_hostile_input_test.cpp
     gltf_shared_samples_test.cpp support/gltf_builders.cpp
   LIBS phong_assets TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+phong_add_test(gltf_lights_test SOURCES gltf_lights_test.cpp support/gltf_builders.cpp
+  LIBS phong_input TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
 phong_add_test(samples_render_test SOURCES samples_render_test.cpp
   LIBS phong_headless phong_test_support LABELS gl)
 phong_add_test(image_diff_test SOURCES image_diff_test.cpp

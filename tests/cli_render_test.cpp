@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "assets/image.h"
 #include "support/run_process.h"
@@ -112,6 +113,41 @@ TEST_F(RenderCli, OverridesRenderTheSceneAsIfItsFileWereEdited) {
                                  "lights[1].cutoff_deg=100"}),
                      "lights[1].cutoff_deg: must be in (0, 90]");
   EXPECT_FALSE(fs::exists(path("bad.png")));
+}
+
+// A model's own lights light it; --default-lights ignores them; --camera past the file's
+// cameras is one line.
+TEST_F(RenderCli, AModelIsLitByItsOwnLightsUnlessAskedNot) {
+  std::ifstream in(kModels + "/sphere.gltf");
+  nlohmann::json doc = nlohmann::json::parse(in);
+  for (const char* file : {"sphere.bin", "sphere_color.png"}) {
+    fs::copy_file(kModels + "/" + file, path(file));  // URIs stay relative: inside the folder
+  }
+  doc["extensionsUsed"] = {"KHR_lights_punctual"};
+  nlohmann::json light = {{"type", "point"}, {"color", {1, 0, 0}}, {"intensity", 50}};
+  doc["extensions"]["KHR_lights_punctual"]["lights"] = nlohmann::json::array({light});
+  doc["nodes"].push_back(
+      {{"translation", {2, 2, 3}}, {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+  doc["scenes"][0]["nodes"].push_back(doc["nodes"].size() - 1);
+  const std::string model = write("lit.gltf", doc.dump());
+  const auto own_run =
+      runProcess({kExe, "render", model, "-o", path("own.png"), "--width", "64", "--height", "48"});
+  ASSERT_EQ(own_run.exit_code, 0) << own_run.err;
+  const auto plain_run = runProcess({kExe, "render", model, "-o", path("default.png"), "--width",
+                                     "64", "--height", "48", "--default-lights"});
+  ASSERT_EQ(plain_run.exit_code, 0) << plain_run.err;
+  const ImageRGBA8 own = readPng(path("own.png")), plain = readPng(path("default.png"));
+  long red_only = 0;
+  for (int y = 0; y < 48; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      const std::uint8_t* p = own.pixel(x, y);
+      red_only += p[0] > p[1] + 30 && p[0] > p[2] + 30;  // the red light, over grey ambient
+    }
+  }
+  EXPECT_GT(red_only, 50) << "the file's red light does not light the sphere";
+  EXPECT_NE(own.pixels, plain.pixels);
+  expectOneLineError(runProcess({kExe, "render", model, "-o", path("c.png"), "--camera", "3"}),
+                     "cameras[3]: no such camera");
 }
 
 // A mistyped command is not taken for a file to open in the viewer.

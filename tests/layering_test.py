@@ -22,7 +22,7 @@ ALLOWED = {
     "scene": {"util"},
     "assets": {"util"},
     "shading": {"scene", "util"},
-    "input": {"scene", "assets", "util"},
+    "input": {"scene", "assets", "shading", "util"},
     "gl": {"assets", "util"},
     "render": {"gl", "scene", "assets", "util"},
     "platform": {"gl", "util"},

@@ -319,7 +319,7 @@ TEST(LoadInput, PrintsTheModelsWarnings) {
     EXPECT_NE(said.find("POINTS"), std::string::npos) << said;
 
     testing::internal::CaptureStderr();
-    loadInput(input, false);
+    loadInput(input, LoadOptions{true, true, -1, false});
     EXPECT_EQ(testing::internal::GetCapturedStderr(), "") << input;
   }
   fs::remove_all(folder);

@@ -4,6 +4,7 @@
 
 #include "app/command_line.h"
 #include "app/commands.h"
+#include "app/model_view_options.h"
 #include "platform/egl_context.h"
 #include "scene/scene_json.h"
 #include "util/error.h"
@@ -89,6 +90,7 @@ std::optional<RenderJob> parseRenderCommand(const std::vector<std::string>& args
   std::string video, gif;
   app.add_option("--video", video, "write the sequence as one H.264 MP4 too")->type_name("OUT.mp4");
   app.add_option("--gif", gif, "write the sequence as one looping GIF too")->type_name("OUT.gif");
+  addModelViewOptions(app, job.load);
   std::string backend = "auto";
   app.add_option("--backend", backend,
                  "auto (default: EGL, else OSMesa), egl (Mesa's surfaceless platform, or a GPU "

@@ -1,6 +1,7 @@
 // `phong-demo view`: options, then the viewer (viewer/viewer_main.h).
 #include "app/command_line.h"
 #include "app/commands.h"
+#include "app/model_view_options.h"
 #include "scene/scene_json.h"
 #include "util/error.h"
 #include "viewer/viewer_main.h"
@@ -52,6 +53,7 @@ std::optional<ViewOptions> parseViewCommand(const std::vector<std::string>& args
   app.add_flag("--no-panel-cache", no_panel_cache,
                "draw the panel every frame, not only when it changes (the same pixels, slower: "
                "to compare, or to rule the cache out)");
+  addModelViewOptions(app, options.load);
   if (!parseCommandLine(app, "view", args)) return std::nullopt;
   if (inputs.size() > 1) {
     throw UsageError("view",

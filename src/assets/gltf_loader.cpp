@@ -17,6 +17,7 @@
 #include "assets/gltf_accessors.h"
 #include "assets/gltf_element_names.h"
 #include "assets/gltf_images.h"
+#include "assets/gltf_lights.h"
 #include "assets/gltf_limits.h"
 #include "assets/gltf_prescan.h"
 #include "assets/gltf_scene_walk.h"
@@ -93,8 +94,10 @@ ModelData load(const std::string& path) {
   Model model = parse(path, out.warnings);
   gltf::validateModel(model, path);
   for (const std::string& extension : model.extensionsUsed) {
+    if (extension == "KHR_lights_punctual") continue;  // read: gltf_lights.h
     out.warnings.push_back("extension " + extension + " is ignored");
   }
+  gltf::readLightsAndCameras(model, path, out);
   if (!model.animations.empty()) out.warnings.push_back("animations are ignored (rest pose)");
 
   const std::vector<glm::dmat4> world = gltf::worldMatrices(model);

@@ -60,7 +60,37 @@ struct Bounds {
   float radius() const { return 0.5f * glm::length(max - min); }
 };
 
+// A KHR_lights_punctual light as the file gives it, placed by its node: physical units, world
+// space. input/model_lights.h maps it to the demo's Phong parameters.
+struct ModelLight {
+  enum class Type { Point, Spot, Directional };
+  Type type = Type::Point;
+  std::string name;     // the light's name, else its node's; "" when neither has one
+  int light_index = 0;  // in the file's KHR_lights_punctual.lights
+  int node_index = 0;   // the node that places it
+  glm::vec3 color{1.0f};
+  float intensity = 1.0f;                           // candela (point, spot) or lux (directional)
+  float range = 0.0f;                               // 0: infinite
+  float inner_cone = 0.0f, outer_cone = 0.785398f;  // radians, spot only
+  glm::vec3 position{0.0f};                         // the node's world translation
+  glm::vec3 direction{0.0f, 0.0f, -1.0f};           // the node's −Z in world space, unit
+};
+
+// A glTF camera placed by its node (world space).
+struct ModelCamera {
+  std::string name;
+  int camera_index = 0;
+  bool perspective = true;
+  float yfov = 0.8f;             // radians
+  float znear = 0.1f, zfar = 0;  // zfar 0: infinite
+  glm::vec3 position{0.0f};
+  glm::vec3 forward{0.0f, 0.0f, -1.0f};  // the node's −Z, unit
+  glm::vec3 up{0.0f, 1.0f, 0.0f};        // the node's +Y, unit
+};
+
 struct ModelData {
+  std::vector<ModelLight> lights;    // KHR_lights_punctual on the drawn scene's nodes
+  std::vector<ModelCamera> cameras;  // the cameras on the drawn scene's nodes, in node order
   std::vector<PrimitiveData> primitives;
   std::vector<MaterialData> materials;
   std::vector<TextureData> textures;

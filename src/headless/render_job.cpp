@@ -32,7 +32,7 @@ PreparedInputs prepareInputs(const RenderJob& job) {
   PreparedInputs prepared;
   for (const std::string& input : job.inputs) {
     const auto start = std::chrono::steady_clock::now();
-    Scene scene = loadInputShared(input, prepared.models);
+    Scene scene = loadInputShared(input, prepared.models, job.load);
     applySceneOverrides(scene, job.overrides, input);
     if (job.width > 0) scene.render.width = job.width;
     if (job.height > 0) scene.render.height = job.height;

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "assets/gltf_loader.h"
+#include "input/model_lights.h"
 #include "scene/default_view.h"
 #include "scene/scene_json.h"
 #include "util/paths.h"
@@ -15,45 +16,81 @@ bool isModelFile(const std::string& path) {
   return ext == ".gltf" || ext == ".glb";
 }
 
+void warn(const std::string& file, const std::string& warning) {
+  std::fprintf(stderr, "phong-demo: warning: %s: %s\n", file.c_str(), warning.c_str());
+}
+
+// The model's lights in place of the scene's, their mapping's warnings said.
+void takeModelLights(Scene& scene, const ModelData& model, const std::string& mesh_path,
+                     bool print_warnings) {
+  std::vector<std::string> warnings;
+  scene.lights = phongLightsFromModel(model, warnings);
+  scene.lights_from_model = false;  // from here on, ordinary scene lights (Ctrl+S writes them)
+  if (print_warnings) {
+    for (const std::string& warning : warnings) warn(mesh_path, warning);
+  }
+}
+
+Scene sceneForModel(const std::string& path, const ModelData& model, const LoadOptions& options) {
+  Scene scene = defaultSceneForModel(path, model.bounds.center(), model.bounds.radius());
+  if (options.model_lights && !model.lights.empty()) {
+    takeModelLights(scene, model, path, options.print_warnings);
+  }
+  if (options.model_camera || options.camera >= 0) {
+    if (const auto camera = cameraFromModel(model, options.camera, path)) scene.camera = *camera;
+  }
+  validateScene(scene, path);
+  return scene;
+}
+
+Scene finishScene(Scene scene, const ModelData& model, const LoadOptions& options,
+                  const std::string& path) {
+  if (scene.lights_from_model) {
+    takeModelLights(scene, model, scene.mesh_path, options.print_warnings);
+    validateScene(scene, path);
+  }
+  return scene;
+}
+
 }  // namespace
 
 ModelData loadModel(const std::string& mesh_path, bool print_warnings) {
   ModelData model = loadGltf(mesh_path);
   if (print_warnings) {
     // Parts of the model that are not drawn (points, lines, skins...) are said, not hidden.
-    for (const std::string& warning : model.warnings) {
-      std::fprintf(stderr, "phong-demo: warning: %s: %s\n", mesh_path.c_str(), warning.c_str());
-    }
+    for (const std::string& warning : model.warnings) warn(mesh_path, warning);
   }
   prepareMipmaps(model);
   return model;
 }
 
-LoadedInput loadInput(const std::string& path, bool print_warnings) {
+LoadedInput loadInput(const std::string& path, const LoadOptions& options) {
   LoadedInput input;
   if (isModelFile(path)) {
-    input.model = loadModel(path, print_warnings);
-    input.scene =
-        defaultSceneForModel(path, input.model.bounds.center(), input.model.bounds.radius());
+    input.model = loadModel(path, options.print_warnings);
+    input.scene = sceneForModel(path, input.model, options);
   } else {
-    input.scene = loadScene(path);
-    input.model = loadModel(input.scene.mesh_path, print_warnings);
+    Scene scene = loadScene(path);
+    input.model = loadModel(scene.mesh_path, options.print_warnings);
+    input.scene = finishScene(std::move(scene), input.model, options, path);
   }
   return input;
 }
 
 Scene loadInputShared(const std::string& path, std::map<std::string, ModelData>& models,
-                      bool print_warnings) {
+                      const LoadOptions& options) {
   if (isModelFile(path)) {
     auto it = models.find(path);
-    if (it == models.end()) it = models.emplace(path, loadModel(path, print_warnings)).first;
-    return defaultSceneForModel(path, it->second.bounds.center(), it->second.bounds.radius());
+    if (it == models.end())
+      it = models.emplace(path, loadModel(path, options.print_warnings)).first;
+    return sceneForModel(path, it->second, options);
   }
   Scene scene = loadScene(path);
-  if (!models.count(scene.mesh_path)) {
-    models.emplace(scene.mesh_path, loadModel(scene.mesh_path, print_warnings));
+  auto it = models.find(scene.mesh_path);
+  if (it == models.end()) {
+    it = models.emplace(scene.mesh_path, loadModel(scene.mesh_path, options.print_warnings)).first;
   }
-  return scene;
+  return finishScene(std::move(scene), it->second, options, path);
 }
 
 }  // namespace phong

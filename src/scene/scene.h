@@ -72,6 +72,9 @@ struct RenderSettings {
   glm::vec3 background{0.0f};
 };
 
+// `"lights": "from_model"`: the scene's lights are its model's (KHR_lights_punctual).
+constexpr char kLightsFromModel[] = "from_model";
+
 struct Scene {
   std::string mesh;       // as written in the file (relative to the scene file)
   std::string mesh_path;  // resolved: the path to open
@@ -83,6 +86,9 @@ struct Scene {
   RenderSettings render;
   LightingModel lighting_model = LightingModel::Corrected;
   Terms terms;
+  // Set by the parser for "lights": "from_model", until loadInput puts the model's lights in
+  // `lights` (then false: saved, they are ordinary scene lights). Not part of ==.
+  bool lights_from_model = false;
 };
 
 // Field-by-field equality (exact floats): what the load → save → load round trip promises.

@@ -181,7 +181,13 @@ void readScene(const SceneReader& r, const json& root, Scene& scene) {
              [&](const json& v, const std::string& p) { return r.number(v, p); });
   }
   if (const auto lights = root.find("lights"); lights != root.end()) {
-    if (!lights->is_array()) r.fail("lights", "must be an array");
+    if (lights->is_string() && lights->get<std::string>() == kLightsFromModel) {
+      scene.lights_from_model = true;  // input/load_input.cpp fills them in
+    } else if (!lights->is_array()) {
+      r.fail("lights", std::string("must be an array, or \"") + kLightsFromModel + "\"");
+    }
+  }
+  if (const auto lights = root.find("lights"); lights != root.end() && lights->is_array()) {
     for (std::size_t i = 0; i < lights->size(); ++i) {
       scene.lights.push_back(readLight(r, (*lights)[i], "lights[" + std::to_string(i) + "]"));
     }

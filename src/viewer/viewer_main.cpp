@@ -11,7 +11,7 @@ int runViewer(const ViewOptions& options) {
   // Said before anything else is loaded: without a display nothing here can work.
   requireDisplay();
   const std::string input = options.input.empty() ? defaultScenePath() : options.input;
-  LoadedInput loaded = loadInput(input);
+  LoadedInput loaded = loadInput(input, options.load);
   ViewerApp app(options, input, std::move(loaded.scene), loaded.model);
   return app.run();
 }

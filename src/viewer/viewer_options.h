@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include "input/load_input.h"
+
 namespace phong {
 
 struct ViewOptions {
@@ -14,7 +16,9 @@ struct ViewOptions {
   int width = 1280, height = 720;    // window size at start, screen coordinates
   int benchmark_frames = 0;          // > 0: render that many frames, print timings, exit
   bool vsync = true;
-  bool panel_cache = true;  // false: ImGui draws the panel every frame (--no-panel-cache)
+  bool panel_cache = true;
+  LoadOptions load;  // a model's own lights and camera (--default-lights, --default-camera,
+                     // --camera)  // false: ImGui draws the panel every frame (--no-panel-cache)
 };
 
 // "<folder>/<name>.saved.json" beside the opened scene or model: never the opened file itself.
