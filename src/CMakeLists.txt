@@ -85,7 +85,7 @@ add_library(phong_render STATIC
   render/gpu_model.cpp
   render/phong_uniforms.cpp
   render/renderer.cpp)
-target_link_libraries(phong_render PUBLIC phong_gl phong_scene phong_assets)
+target_link_libraries(phong_render PUBLIC phong_gl phong_scene phong_assets phong_shading)
 
 # --- platforms: OSMesa (headless) and, with the viewer, the GLFW window --------------------------
 # OSMesa's header only: the library is opened at run time (platform/osmesa_context.h).
@@ -104,9 +104,11 @@ endif()
 
 # --- the sessions over the renderer ---------------------------------------------------------------
 add_library(phong_headless STATIC
-  headless/headless_renderer.cpp headless/render_job.cpp headless/sequence.cpp)
+  headless/headless_renderer.cpp headless/render_job.cpp headless/sequence.cpp
+  headless/inspect.cpp)
 find_package(Threads REQUIRED)
-target_link_libraries(phong_headless PUBLIC phong_render phong_platform phong_input Threads::Threads)
+target_link_libraries(phong_headless PUBLIC phong_render phong_platform phong_input Threads::Threads
+  PRIVATE nlohmann_json::nlohmann_json)
 if(PHONG_BUILD_VIEWER)
   add_subdirectory(viewer)
 endif()
@@ -116,6 +118,8 @@ add_library(phong_app STATIC
   app/cli.cpp
   app/command_line.cpp
   app/model_view_options.cpp
+  app/scene_options.cpp
+  app/inspect_command.cpp
   app/render_command.cpp
   app/compare_command.cpp)
 target_link_libraries(phong_app PUBLIC phong_headless CLI11::CLI11)

@@ -136,3 +136,10 @@ add_test(NAME sequence_test
           $<TARGET_FILE:phong-demo> ${CMAKE_SOURCE_DIR})
 set_tests_properties(sequence_test PROPERTIES LABELS cli TIMEOUT 300)
 phong_test_environment(sequence_test)
+
+# inspect: the breakdown against the reference, the GPU's pixel against render's PNG.
+phong_add_test(cli_inspect_test SOURCES cli_inspect_test.cpp
+  LIBS phong_assets phong_test_process nlohmann_json::nlohmann_json LABELS cli)
+target_compile_definitions(cli_inspect_test PRIVATE PHONG_DEMO_EXE="$<TARGET_FILE:phong-demo>"
+                                                    PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(cli_inspect_test phong-demo)

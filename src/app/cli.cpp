@@ -24,6 +24,7 @@ const char kMainHelp[] =
     "  view [SCENE.json | MODEL.gltf | MODEL.glb]   open a window (the default with no command)\n"
     "  render INPUT... -o OUT.png | --out-dir DIR   render headless (EGL or OSMesa) to PNG\n"
     "  compare EXPECTED.png ACTUAL.png             tell which pixels changed and by how much\n"
+    "  inspect INPUT --pixel X Y                   explain one pixel: every term of the sum\n"
     "\n"
     "  phong-demo COMMAND --help   options of one command\n"
     "  phong-demo --version\n"
@@ -34,8 +35,10 @@ struct Command {
   const char* name;
   int (*run)(const std::vector<std::string>&);
 };
-const Command kCommands[] = {
-    {"view", runViewCommand}, {"render", runRenderCommand}, {"compare", runCompareCommand}};
+const Command kCommands[] = {{"view", runViewCommand},
+                             {"render", runRenderCommand},
+                             {"compare", runCompareCommand},
+                             {"inspect", runInspectCommand}};
 
 // Levenshtein distance, for "did you mean".
 std::size_t editDistance(const std::string& a, const std::string& b) {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "headless/inspect.h"
 #include "headless/render_job.h"
 #include "viewer/viewer_options.h"
 
@@ -14,11 +15,13 @@ namespace phong {
 int runRenderCommand(const std::vector<std::string>& args);
 int runCompareCommand(const std::vector<std::string>& args);
 int runViewCommand(const std::vector<std::string>& args);
+int runInspectCommand(const std::vector<std::string>& args);
 
 // The parsers alone (tests): nullopt when --help was asked for and printed.
 // `*list_devices` (when given) is set by --list-devices, which needs no input or output.
 std::optional<RenderJob> parseRenderCommand(const std::vector<std::string>& args,
                                             bool* list_devices = nullptr);
 std::optional<ViewOptions> parseViewCommand(const std::vector<std::string>& args);
+std::optional<InspectJob> parseInspectCommand(const std::vector<std::string>& args, bool* json);
 
 }  // namespace phong

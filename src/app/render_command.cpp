@@ -4,7 +4,7 @@
 
 #include "app/command_line.h"
 #include "app/commands.h"
-#include "app/model_view_options.h"
+#include "app/scene_options.h"
 #include "platform/egl_context.h"
 #include "scene/scene_json.h"
 #include "util/error.h"
@@ -37,7 +37,7 @@ std::optional<RenderJob> parseRenderCommand(const std::vector<std::string>& args
   bool no_list = false;
   if (list_devices == nullptr) list_devices = &no_list;
   RenderJob job;
-  std::string output, lighting_model;
+  std::string output;
   CLI::App app;
   setUpCommand(app, kUsage, kDescription);
   app.add_option("inputs", job.inputs, "scene files or models")->type_name("INPUT");
@@ -45,34 +45,8 @@ std::optional<RenderJob> parseRenderCommand(const std::vector<std::string>& args
   app.add_option("--out-dir", job.out_dir,
                  "the folder for the PNGs (any number of inputs; made if missing)")
       ->type_name("DIR");
-  const std::string edge = "(1.." + std::to_string(kMaxRenderEdge) + ")";
-  app.add_option("--width", job.width, "override the scene's render width " + edge)
-      ->check(integerIn(1, kMaxRenderEdge))
-      ->type_name("W");
-  app.add_option("--height", job.height, "override the scene's render height " + edge)
-      ->check(integerIn(1, kMaxRenderEdge))
-      ->type_name("H");
-  app.add_option("--lighting-model", lighting_model,
-                 std::string("corrected (default) or report-exact (the report's code as written)"))
-      ->type_name("M");
-  std::vector<std::string> sets;
-  app.add_option("--set", sets,
-                 "change one field of the scene, by its path in the scene file: "
-                 "'lights[1].position=[0,0,-12]', ambient=[0.1,0.1,0.1], "
-                 "lights[3].cutoff_deg=18 (repeatable; checked as the file would be)")
-      ->type_name("PATH=VALUE")
-      ->allow_extra_args(false);  // one value per --set: never the inputs after it
-  int only_light = -1;
-  app.add_option("--only-light", only_light, "lights[N] alone: every other light off")
-      ->check(integerIn(0, 3 * kMaxLightsPerType - 1))
-      ->type_name("N");
-  std::string terms, camera_position, camera_target;
-  app.add_option("--terms", terms,
-                 "the terms summed, of ambient,diffuse,specular,emissive (the others off)")
-      ->type_name("LIST");
-  app.add_option("--camera-position", camera_position, "the camera's position")->type_name("X,Y,Z");
-  app.add_option("--camera-target", camera_target, "the point the camera looks at")
-      ->type_name("X,Y,Z");
+  SceneOptions scene;
+  addSceneOptions(app, scene);
   std::vector<std::string> animate;
   app.add_option("--animate", animate,
                  "render a sequence of one input: PATH=A:B sweeps a field from A to B, "
@@ -90,54 +64,19 @@ std::optional<RenderJob> parseRenderCommand(const std::vector<std::string>& args
   std::string video, gif;
   app.add_option("--video", video, "write the sequence as one H.264 MP4 too")->type_name("OUT.mp4");
   app.add_option("--gif", gif, "write the sequence as one looping GIF too")->type_name("OUT.gif");
-  addModelViewOptions(app, job.load);
-  std::string backend = "auto";
-  app.add_option("--backend", backend,
-                 "auto (default: EGL, else OSMesa), egl (Mesa's surfaceless platform, or a GPU "
-                 "with --device) or osmesa")
-      ->type_name("B");
-  app.add_option("--device", job.headless.device,
-                 "render on EGL device N (a GPU; see --list-devices) instead of Mesa's "
-                 "surfaceless platform")
-      ->check(integerIn(0, 63))
-      ->type_name("N");
   app.add_flag("--list-devices", *list_devices,
                "list the EGL devices (index, kind, GL_RENDERER) and exit");
   app.add_flag("--verbose", job.verbose,
                "print the backend, GL_RENDERER, GL_VERSION and each stage's time");
   if (!parseCommandLine(app, "render", args)) return std::nullopt;
-  const auto parsed_backend = headlessBackendFromName(backend);
-  if (!parsed_backend) {
-    throw UsageError("render", "--backend must be " + std::string(kHeadlessBackendNames) +
-                                   ", not '" + backend + "'");
-  }
-  job.headless.backend = *parsed_backend;
-  if (job.headless.device >= 0 && job.headless.backend == HeadlessBackend::OsMesa) {
-    throw UsageError("render", "--device is EGL's: it cannot go with --backend osmesa");
-  }
+  finishSceneOptions(scene, "render");
+  job.width = scene.width;
+  job.height = scene.height;
+  job.lighting_model = scene.lighting_model;
+  job.overrides = scene.overrides;
+  job.load = scene.load;
+  job.headless = scene.headless;
   if (*list_devices) return job;
-  try {
-    for (const std::string& set : sets) job.overrides.sets.push_back(splitSetArgument(set));
-  } catch (const Error& error) {
-    throw UsageError("render", error.what());
-  }
-  if (only_light >= 0) job.overrides.only_light = only_light;
-  if (!terms.empty()) job.overrides.terms = terms;
-  if (!camera_position.empty()) job.overrides.camera_position = camera_position;
-  if (!camera_target.empty()) job.overrides.camera_target = camera_target;
-  try {
-    checkSceneOverrides(job.overrides);
-  } catch (const Error& error) {
-    throw UsageError("render", error.what());
-  }
-
-  if (!lighting_model.empty()) {
-    job.lighting_model = lightingModelFromName(lighting_model);
-    if (!job.lighting_model) {
-      throw UsageError("render", "--lighting-model must be " + std::string(kLightingModelNames) +
-                                     ", not '" + lighting_model + "'");
-    }
-  }
   if (job.inputs.empty()) throw UsageError("render", "no input scene or model");
   const bool sequence_wanted = !animate.empty() || frames > 0 || !video.empty() || !gif.empty();
   if (sequence_wanted) {

@@ -43,7 +43,7 @@ HeadlessRenderer::~HeadlessRenderer() {
   renderer_.reset();  // GL objects go before their context
 }
 
-ImageRGBA8 HeadlessRenderer::render(const Scene& scene) {
+void HeadlessRenderer::prepare(const Scene& scene) {
   const int width = scene.render.width, height = scene.render.height;
   if (width > context_->maxWidth() || height > context_->maxHeight()) {
     throw Error(context_->backendName(), std::to_string(width) + "x" + std::to_string(height) +
@@ -63,6 +63,17 @@ ImageRGBA8 HeadlessRenderer::render(const Scene& scene) {
   }
   times_.upload_ms = watch.lapMs();
   if (width != context_->width() || height != context_->height()) context_->resize(width, height);
+}
+
+std::optional<SurfaceSample> HeadlessRenderer::probeSurface(const Scene& scene, int x, int y) {
+  prepare(scene);
+  return renderer_->probeSurface(scene, scene.render.width, scene.render.height, x, y);
+}
+
+ImageRGBA8 HeadlessRenderer::render(const Scene& scene) {
+  const int width = scene.render.width, height = scene.render.height;
+  prepare(scene);
+  Stopwatch watch;
   renderer_->draw(scene, width, height);
   glFinish();
   times_.draw_ms = watch.lapMs();

@@ -5,12 +5,14 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "assets/image.h"
 #include "assets/model_data.h"
 #include "platform/headless_context.h"
 #include "scene/scene.h"
+#include "shading/phong_reference.h"
 
 namespace phong {
 
@@ -33,6 +35,9 @@ class HeadlessRenderer {
   // Renders at scene.render.width × height; throws phong::Error on bad meshes or GL errors.
   ImageRGBA8 render(const Scene& scene);
 
+  // What shade() is given at pixel (x, y) of the scene's frame (the inspector's probe).
+  std::optional<SurfaceSample> probeSurface(const Scene& scene, int x, int y);
+
   const StageTimes& times() const { return times_; }
   std::string glRenderer() const;
   std::string glVersion() const;
@@ -41,6 +46,8 @@ class HeadlessRenderer {
   const std::string& fallbackNote() const { return fallback_note_; }
 
  private:
+  void prepare(const Scene& scene);  // the model uploaded, the context at the scene's size
+
   std::unique_ptr<HeadlessContext> context_;
   std::string fallback_note_;
   std::unique_ptr<Renderer> renderer_;

@@ -8,6 +8,14 @@
 #include "util/error.h"
 
 namespace phong {
+namespace {
+
+std::string parentOf(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? "." : path.substr(0, slash);
+}
+
+}  // namespace
 
 Renderer::Renderer(const std::string& shader_dir, LightCounts counts)
     : files_(phongShaderFiles(shader_dir)), counts_(counts) {
@@ -112,10 +120,10 @@ ShaderVariant Renderer::currentVariant() const {
 
 LightingModel Renderer::currentLightingModel() const { return currentVariant().lighting_model; }
 
-void Renderer::drawWith(Variant& v, const Scene& scene, int width, int height) {
+void Renderer::drawWith(Variant& v, const Scene& scene, int width, int height, float clear_alpha) {
   glViewport(0, 0, width, height);
   const glm::vec3& background = scene.render.background;
-  glClearColor(background.r, background.g, background.b, 1.0f);
+  glClearColor(background.r, background.g, background.b, clear_alpha);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDisable(GL_BLEND);
@@ -148,6 +156,56 @@ void Renderer::drawWith(Variant& v, const Scene& scene, int width, int height) {
   glBindVertexArray(0);
   glActiveTexture(GL_TEXTURE0);
   glDisable(GL_CULL_FACE);  // leave no state behind for the viewer's gizmos and panel
+}
+
+std::optional<SurfaceSample> Renderer::probeSurface(const Scene& scene, int width, int height,
+                                                    int x, int y) {
+  if (!probe_) {
+    probe_ = std::make_unique<Variant>();
+    const ShaderFiles files{files_.vertex_path, parentOf(files_.fragment_path) + "/surface.frag"};
+    probe_->program = buildProgram(files, ShaderVariant(scene.lighting_model));
+    probe_->uniforms = PhongUniforms::lookUp(probe_->program.get());
+  }
+  GLint previous = 0;
+  glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
+  // Four RGBA32F targets and a depth buffer, for this one probe.
+  GlRenderbuffer targets[4], depth;
+  GLuint name = 0;
+  glGenFramebuffers(1, &name);
+  const GlFramebuffer framebuffer(name);
+  glBindFramebuffer(GL_FRAMEBUFFER, name);
+  const GLenum attachments[4] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2,
+                                 GL_COLOR_ATTACHMENT3};
+  for (int i = 0; i < 5; ++i) {
+    GLuint buffer = 0;
+    glGenRenderbuffers(1, &buffer);
+    glBindRenderbuffer(GL_RENDERBUFFER, buffer);
+    glRenderbufferStorage(GL_RENDERBUFFER, i < 4 ? GL_RGBA32F : GL_DEPTH_COMPONENT24, width,
+                          height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, i < 4 ? attachments[i] : GL_DEPTH_ATTACHMENT,
+                              GL_RENDERBUFFER, buffer);
+    (i < 4 ? targets[i] : depth) = GlRenderbuffer(buffer);
+  }
+  glDrawBuffers(4, attachments);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));
+    throw Error("GL", "the inspector's float framebuffer is incomplete");
+  }
+  drawWith(*probe_, scene, width, height, 0.0f);
+  float values[4][4] = {};
+  for (int i = 0; i < 4; ++i) {
+    glReadBuffer(attachments[i]);
+    glReadPixels(x, height - 1 - y, 1, 1, GL_RGBA, GL_FLOAT, values[i]);  // GL counts rows up
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));
+  checkGlError("probing the surface");
+  if (values[0][3] < 0.5f) return std::nullopt;  // the background
+  SurfaceSample sample;
+  sample.position_eye = glm::vec3(values[0][0], values[0][1], values[0][2]);
+  sample.normal_eye = glm::vec3(values[1][0], values[1][1], values[1][2]);
+  sample.kd = glm::vec3(values[2][0], values[2][1], values[2][2]);
+  sample.ke = glm::vec3(values[3][0], values[3][1], values[3][2]);
+  return sample;
 }
 
 }  // namespace phong

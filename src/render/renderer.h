@@ -12,6 +12,7 @@
 #include "render/phong_uniforms.h"
 #include "render/shader_program.h"
 #include "scene/scene.h"
+#include "shading/phong_reference.h"
 
 namespace phong {
 
@@ -47,6 +48,13 @@ class Renderer {
   // The lighting model of the program last built or drawn with.
   LightingModel currentLightingModel() const;
 
+  // What shade() is given at pixel (x, y) of a width × height frame of `scene` (x, y from the
+  // top-left corner, as image viewers count): P and N in eye space, Kd and Ke; nullopt where
+  // the pixel shows the background. Draws into its own float framebuffer (shaders/surface.frag)
+  // and leaves the bound one as it was. Throws phong::Error when the probe does not build.
+  std::optional<SurfaceSample> probeSurface(const Scene& scene, int width, int height, int x,
+                                            int y);
+
   // Rebuilds the program in use (the one last drawn or asked for) from the files; the others are
   // dropped and built again from the new files when next needed, so a reload costs one compile
   // however many variants the viewer went through. On failure every old program stays in use and
@@ -68,7 +76,8 @@ class Renderer {
   Variant& variant(const ShaderVariant& key);  // throws when it does not build
   // nullptr when it does not build; `*new_error` set on its first failure only.
   Variant* tryVariant(const ShaderVariant& key, std::string* new_error);
-  void drawWith(Variant& v, const Scene& scene, int width, int height);
+  // `clear_alpha`: the background's alpha (the probe clears to 0 to tell it from the surface).
+  void drawWith(Variant& v, const Scene& scene, int width, int height, float clear_alpha = 1.0f);
   // current_, or before anything was built the default scene's variant.
   ShaderVariant currentVariant() const;
 
@@ -78,6 +87,7 @@ class Renderer {
   std::map<ShaderVariant, std::string> failed_;  // since the last reload, with their errors
   std::optional<ShaderVariant> current_;         // the variant last built or used
   std::unique_ptr<GpuModel> model_;
+  std::unique_ptr<Variant> probe_;  // shaders/surface.frag, built on first use
 };
 
 }  // namespace phong

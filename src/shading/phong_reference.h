@@ -2,6 +2,9 @@
 // compare shade() with. It must stay a plain transcription of the equations, not of the shader.
 #pragma once
 
+#include <optional>
+#include <vector>
+
 #include <glm/glm.hpp>
 
 #include "scene/scene.h"
@@ -21,6 +24,42 @@ float attenuationFactor(const glm::vec3& c, float distance);
 
 // s = ((cosθ − cos ε) / (1 − cos ε))^n if cosθ > cos ε, else 0
 float spotFactor(float cos_theta, float cutoff_deg, float exponent);
+
+// One light's share of the sum at a point, every vector and factor of the equations (eye space).
+struct LightTerms {
+  int index = 0;  // in scene.lights
+  LightType type = LightType::Point;
+  bool enabled = true;
+  glm::vec3 l_eye{0.0f};          // L, unit, from the point towards the light
+  std::optional<float> distance;  // d, as f_att takes it; none for a light at infinity
+  glm::vec3 attenuation_c{0.0f};  // the C that f_att used
+  float attenuation = 1.0f;       // f_att
+  std::optional<float> spot;      // s (the report's lp); spots only
+  float n_dot_l = 0.0f;           // N·L, before any clamp
+  bool lambert = true;            // false: the report's spot, which adds Il·Kd without N·L
+  bool clamps_n_dot_l = true;     // false: the report's code, which uses N·L as it is
+  glm::vec3 r_eye{0.0f};          // R = reflect(−L, N)
+  float r_dot_v = 0.0f;           // max(R·V, 0); 0 where N·L <= 0 (no specular there)
+  float specular_power = 0.0f;    // max(R·V, 0)^α
+  glm::vec3 diffuse{0.0f};        // Il·Kd·max(N·L, 0) (the report: N·L unclamped), if summed
+  glm::vec3 specular{0.0f};       // Is·Ks·max(R·V, 0)^α, if summed
+  glm::vec3 contribution{0.0f};   // f_att · s · (diffuse + specular); 0 when disabled
+};
+
+// The whole sum at one point: I = Ia·Ka + Ke + Σ contributions, then clamped.
+struct ShadeTerms {
+  glm::vec3 p_eye{0.0f}, n_eye{0.0f}, v_eye{0.0f};  // P, N (unit), V (unit)
+  std::vector<LightTerms> lights;                   // in the scene's order
+  glm::vec3 ambient{0.0f};                          // Ia·Ka (Ka = Kd), if summed
+  glm::vec3 emissive{0.0f};                         // Ke, if summed
+  glm::vec3 sum{0.0f};                              // before the clamp
+  glm::vec3 clamped{0.0f};                          // clamp(sum, 0, 1): the colour
+};
+
+// The equations of docs/lighting.md term by term, for scene.lighting_model: the corrected model,
+// or the report's code as written. The one CPU copy of them: shadeReference, the inspector and
+// the plots all read it.
+ShadeTerms explainShade(const Scene& scene, const glm::mat4& view, const SurfaceSample& sample);
 
 // I = Ia·Ka + Ke + Σ f_att · s · (Il·Kd·max(N·L, 0) + Is·Ks·max(R·V, 0)^α), clamped to [0, 1];
 // or the report's code as written when scene.lighting_model is ReportExact.

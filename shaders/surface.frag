@@ -1,0 +1,31 @@
+// The pixel inspector's probe (phong-demo inspect): what shade() is given at each pixel, into
+// four float targets, with no lighting: P and N in eye space, Kd and Ke. The lines that find them
+// are phong.frag's main() as written; the lighting of the point is the CPU reference's
+// (shading/phong_reference.h), never computed here. Alpha 1 marks the surface; the background
+// is cleared to 0. The C++ side prepends the same preamble as phong.frag's.
+
+in vec3 vPositionEye;
+in vec3 vNormalEye;
+in vec2 vTexcoord;
+
+layout(location = 0) out vec4 positionOut;  // P, eye space
+layout(location = 1) out vec4 normalOut;    // N as shade() receives it: unit, turned for a back face
+layout(location = 2) out vec4 kdOut;        // K_d = base-colour texture × factor
+layout(location = 3) out vec4 keOut;        // K_e = emissive texture × factor
+
+uniform vec4 baseColorFactor;
+uniform vec3 emissiveFactor;
+uniform sampler2D colorTex;
+uniform sampler2D emissiveTex;
+uniform bool doubleSided;
+
+void main() {
+  vec3 Kd = texture(colorTex, vTexcoord).rgb * baseColorFactor.rgb;
+  vec3 Ke = texture(emissiveTex, vTexcoord).rgb * emissiveFactor;
+  vec3 N = normalize(vNormalEye);
+  if (doubleSided && !gl_FrontFacing) N = -N;
+  positionOut = vec4(vPositionEye, 1.0);
+  normalOut = vec4(N, 1.0);
+  kdOut = vec4(Kd, 1.0);
+  keOut = vec4(Ke, 1.0);
+}

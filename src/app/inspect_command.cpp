@@ -1,0 +1,68 @@
+// `phong-demo inspect INPUT --pixel X Y`: every vector and factor of the equations at one pixel
+// (headless/inspect.h).
+#include <iostream>
+
+#include "app/command_line.h"
+#include "app/commands.h"
+#include "app/scene_options.h"
+#include "headless/inspect.h"
+#include "scene/scene_json.h"
+
+namespace phong {
+namespace {
+
+const char kUsage[] = "usage: phong-demo inspect INPUT --pixel X Y [options]";
+const char kDescription[] =
+    "Explains one pixel: renders INPUT (a scene file or a model) as 'render' does, finds the\n"
+    "surface point under pixel (X, Y), counted from the image's top-left corner as image viewers\n"
+    "count, and prints P, N, V, each light's L, d, f_att, s, N·L, R, R·V and terms, the sum, the\n"
+    "8-bit value the CPU reference gives and the GPU's pixel (docs/inspector.md). A pixel on the\n"
+    "background prints that it is; a pixel outside the image is bad usage.";
+
+}  // namespace
+
+std::optional<InspectJob> parseInspectCommand(const std::vector<std::string>& args, bool* json) {
+  InspectJob job;
+  std::vector<std::string> inputs;
+  std::vector<int> pixel;
+  CLI::App app;
+  setUpCommand(app, kUsage, kDescription);
+  app.add_option("input", inputs, "a scene file or a model")->type_name("INPUT");
+  app.add_option("--pixel", pixel, "the pixel, from the image's top-left corner")
+      ->expected(2)
+      ->check(integerIn(0, kMaxRenderEdge))
+      ->type_name("X Y");
+  app.add_flag("--json", *json, "print one JSON object (docs/inspector.md lists its fields)");
+  SceneOptions scene;
+  addSceneOptions(app, scene);
+  if (!parseCommandLine(app, "inspect", args)) return std::nullopt;
+  finishSceneOptions(scene, "inspect");
+  if (inputs.size() != 1) throw UsageError("inspect", "needs one scene or model");
+  if (pixel.size() != 2) throw UsageError("inspect", "needs --pixel X Y");
+  job.input = inputs.front();
+  job.x = pixel[0];
+  job.y = pixel[1];
+  job.width = scene.width;
+  job.height = scene.height;
+  job.lighting_model = scene.lighting_model;
+  job.overrides = scene.overrides;
+  job.load = scene.load;
+  job.headless = scene.headless;
+  return job;
+}
+
+int runInspectCommand(const std::vector<std::string>& args) {
+  bool json = false;
+  const std::optional<InspectJob> job = parseInspectCommand(args, &json);
+  if (!job) return kExitOk;
+  PixelReport report;
+  try {
+    report = inspectPixel(*job);
+  } catch (const PixelOutsideImage& error) {
+    throw UsageError("inspect", error.what());
+  }
+  std::cout << (json ? formatPixelReportJson(report) : formatPixelReport(report));
+  return kExitOk;
+}
+
+}  // namespace phong

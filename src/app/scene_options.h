@@ -1,0 +1,37 @@
+// The options `render` and `inspect` share: the frame's size and lighting model, the overrides
+// (--set, --only-light, --terms, --camera-*), a model's own lights and camera, and the backend.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/command_line.h"
+#include "input/load_input.h"
+#include "platform/headless_context.h"
+#include "scene/scene.h"
+#include "scene/scene_overrides.h"
+
+namespace phong {
+
+struct SceneOptions {
+  int width = 0, height = 0;
+  std::optional<LightingModel> lighting_model;
+  SceneOverrides overrides;
+  LoadOptions load;
+  HeadlessOptions headless;
+
+  // What CLI11 fills; finish() turns it into the fields above.
+  std::string lighting_model_name, backend_name = "auto";
+  std::vector<std::string> sets;
+  int only_light = -1;
+  std::string terms, camera_position, camera_target;
+};
+
+// Adds the options to `app`, bound to `options`.
+void addSceneOptions(CLI::App& app, SceneOptions& options);
+
+// After parsing: names checked, overrides built and checked. Throws UsageError naming `command`.
+void finishSceneOptions(SceneOptions& options, const std::string& command);
+
+}  // namespace phong

@@ -1,0 +1,50 @@
+// `phong-demo inspect`: why one pixel has its colour. The frame is rendered as `render` renders
+// it; a probe of the same frame reads what shade() was given at the pixel (P, N, Kd, Ke); the
+// CPU reference (shading/phong_reference.h) then gives every vector and factor of the equations
+// there, for the scene's lighting model, beside the GPU's pixel.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+
+#include "headless/render_job.h"
+#include "shading/phong_reference.h"
+#include "util/error.h"
+
+namespace phong {
+
+struct InspectJob {
+  std::string input;
+  int x = 0, y = 0;  // pixels from the image's top-left corner, as image viewers count them
+  int width = 0, height = 0;  // 0: the scene's own size
+  std::optional<LightingModel> lighting_model;
+  LoadOptions load;
+  SceneOverrides overrides;
+  HeadlessOptions headless;
+};
+
+struct PixelReport {
+  int x = 0, y = 0;
+  bool surface = false;  // false: the pixel shows the background; no terms
+  Scene scene;           // as rendered (overrides applied)
+  glm::vec3 position_world{0.0f};
+  ShadeTerms terms;
+  std::array<int, 3> reference_8bit{};  // the reference's clamped colour, rounded to 8 bits
+  std::array<int, 3> rendered_8bit{};   // the pixel `render` writes there
+};
+
+// A pixel outside the image: bad usage (exit 2), not bad input.
+class PixelOutsideImage : public Error {
+ public:
+  using Error::Error;
+};
+
+PixelReport inspectPixel(const InspectJob& job);
+
+// A table to read: the point, then each light's vectors and factors, then the sum.
+std::string formatPixelReport(const PixelReport& report);
+// The fields of docs/inspector.md, as one JSON object.
+std::string formatPixelReportJson(const PixelReport& report);
+
+}  // namespace phong

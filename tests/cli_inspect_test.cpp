@@ -1,0 +1,121 @@
+// `phong-demo inspect` through the real binary: at pixels over the report's scenes and the frame
+// suite's, the JSON's `clamped` rounds to `reference_8bit`, `rendered_8bit` is exactly the pixel
+// `render` writes, the two agree within 3/255, and each light's contribution is
+// attenuation·spot·(diffuse + specular); a background pixel has no terms; outside is bad usage.
+#include <filesystem>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "assets/image.h"
+#include "support/run_process.h"
+#include "support/temp_path.h"
+
+namespace phong {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using test::runProcess;
+
+const std::string kExe = PHONG_DEMO_EXE;
+const std::string kSource = PHONG_SOURCE_DIR;
+constexpr int kWidth = 160, kHeight = 120;
+
+struct Case {
+  const char* name;  // the ctest name: stable, unlike the bytes gtest would print
+  const char* scene;
+  std::vector<std::string> extra;
+};
+
+void PrintTo(const Case& c, std::ostream* out) { *out << c.scene; }
+
+class InspectCli : public ::testing::TestWithParam<Case> {
+ protected:
+  void SetUp() override { fs::create_directories(dir_); }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_ = test::uniqueTempPath("phong_inspect");
+};
+
+std::vector<std::string> sized(std::vector<std::string> args,
+                               const std::vector<std::string>& extra) {
+  args.insert(args.end(), {"--width", std::to_string(kWidth), "--height", std::to_string(kHeight)});
+  args.insert(args.end(), extra.begin(), extra.end());
+  return args;
+}
+
+TEST_P(InspectCli, TheBreakdownSumsToTheReferenceAndTheGpuAgrees) {
+  const std::string scene = kSource + "/" + GetParam().scene;
+  const std::string png = (dir_ / "frame.png").string();
+  const auto rendered = runProcess(sized({kExe, "render", scene, "-o", png}, GetParam().extra));
+  ASSERT_EQ(rendered.exit_code, 0) << rendered.err;
+  const ImageRGBA8 frame = readPng(png);
+  int surfaces = 0;
+  for (const auto& [x, y] :
+       std::vector<std::pair<int, int>>{{80, 60}, {70, 55}, {95, 70}, {60, 40}}) {
+    const auto r = runProcess(
+        sized({kExe, "inspect", scene, "--pixel", std::to_string(x), std::to_string(y), "--json"},
+              GetParam().extra));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const json report = json::parse(r.out);
+    const std::uint8_t* pixel = frame.pixel(x, y);
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_EQ(report["rendered_8bit"][c].get<int>(), pixel[c]) << x << "," << y;
+    }
+    if (!report["surface"].get<bool>()) continue;
+    ++surfaces;
+    for (int c = 0; c < 3; ++c) {
+      const double clamped = report["clamped"][c].get<double>();
+      const int reference = report["reference_8bit"][c].get<int>();
+      EXPECT_EQ(reference, int(std::lround(clamped * 255.0)));
+      EXPECT_LE(std::abs(reference - int(pixel[c])), 3) << "GPU and reference at " << x << "," << y;
+    }
+    for (const json& light : report["lights"]) {
+      const double s = light["spot"].is_null() ? 1.0 : light["spot"].get<double>();
+      for (int c = 0; c < 3; ++c) {
+        const double expected =
+            light["enabled"].get<bool>()
+                ? light["attenuation"].get<double>() * s *
+                      (light["diffuse"][c].get<double>() + light["specular"][c].get<double>())
+                : 0.0;
+        EXPECT_NEAR(light["contribution"][c].get<double>(), expected, 1e-5);
+      }
+    }
+  }
+  EXPECT_GE(surfaces, 1) << "no probed pixel lies on the surface";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, InspectCli,
+    ::testing::Values(
+        Case{"report", "assets/scenes/report.json", {}},
+        Case{"report_exact", "assets/scenes/report.json", {"--lighting-model", "report-exact"}},
+        Case{"floor", "assets/scenes/floor.json", {}},
+        Case{"default", "assets/scenes/default.json", {}},
+        Case{"spots_several", "tests/frames/scenes/spots_several.json", {}},
+        Case{"points_diffuse", "tests/frames/scenes/points_several.json", {"--terms", "diffuse"}}),
+    [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
+
+TEST(InspectCliErrors, BackgroundOutsideAndTheTable) {
+  const std::string scene = kSource + "/assets/scenes/report.json";
+  const auto background =
+      runProcess(sized({kExe, "inspect", scene, "--pixel", "0", "0", "--json"}, {}));
+  ASSERT_EQ(background.exit_code, 0) << background.err;
+  const json report = json::parse(background.out);
+  EXPECT_FALSE(report["surface"].get<bool>());
+  EXPECT_FALSE(report.contains("lights"));
+  const auto outside = runProcess(sized({kExe, "inspect", scene, "--pixel", "160", "0"}, {}));
+  EXPECT_EQ(outside.exit_code, 2);
+  EXPECT_EQ(test::lines(outside.err).size(), 1u) << outside.err;
+  EXPECT_NE(outside.err.find("outside the 160x120 image"), std::string::npos) << outside.err;
+  const auto table = runProcess(sized({kExe, "inspect", scene, "--pixel", "80", "60"}, {}));
+  ASSERT_EQ(table.exit_code, 0) << table.err;
+  for (const char* row : {"P world", "N eye", "V eye", "lights[1] point", "f_att", "N·L", "R·V",
+                          "contribution", "reference 8-bit", "rendered 8-bit"}) {
+    EXPECT_NE(table.out.find(row), std::string::npos) << row;
+  }
+  EXPECT_EQ(runProcess({kExe, "inspect", scene}).exit_code, 2);
+}
+
+}  // namespace
+}  // namespace phong
