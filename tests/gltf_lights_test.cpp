@@ -23,7 +23,8 @@ using test::TempDir;
 
 constexpr float kPi = 3.14159265f;
 
-// The quad plus Blender's light block and light nodes under the scene's root.
+// The quad plus Blender's light block and light nodes under the scene's root. `light_nodes` is
+// always built with json::array: a one-element brace list is the element itself under clang.
 Asset withLights(json lights, json light_nodes) {
   Asset asset = test::makeQuad();
   asset.doc["extensionsUsed"] = {"KHR_lights_punctual"};
@@ -67,8 +68,9 @@ const json kPointDown = {-0.7071068, 0, 0, 0.7071068};
 
 TEST(GltfLights, BlenderShapedLightsArePlacedByTheirNodes) {
   TempDir dir;
-  const json nodes = {lightNode(0, {4, 5, 6}), lightNode(1, {0, 3, 0}, kPointDown),
-                      lightNode(2, {1, 2, 3}, kPointDown), lightNode(3, {0, 0, 0}, kPointDown)};
+  const json nodes =
+      json::array({lightNode(0, {4, 5, 6}), lightNode(1, {0, 3, 0}, kPointDown),
+                   lightNode(2, {1, 2, 3}, kPointDown), lightNode(3, {0, 0, 0}, kPointDown)});
   const ModelData model = loadGltf(test::writeGltf(dir, withLights(blenderLights(), nodes)));
   ASSERT_EQ(model.lights.size(), 4u);
   EXPECT_EQ(model.lights[0].type, ModelLight::Type::Point);
@@ -111,19 +113,19 @@ std::string refusal(const Asset& asset) {
 }
 
 TEST(GltfLights, MalformedExtensionsAreClearErrors) {
-  EXPECT_EQ(refusal(withLights(blenderLights(), {lightNode(7, {0, 0, 0})})),
+  EXPECT_EQ(refusal(withLights(blenderLights(), json::array({lightNode(7, {0, 0, 0})}))),
             "nodes[1].extensions.KHR_lights_punctual.light: 7 is out of range (4 lights)");
   json negative = blenderLights();
   negative[0]["intensity"] = -1;
-  EXPECT_EQ(refusal(withLights(negative, {lightNode(0, {0, 0, 0})})),
+  EXPECT_EQ(refusal(withLights(negative, json::array({lightNode(0, {0, 0, 0})}))),
             "KHR_lights_punctual.lights[0].intensity: must be >= 0");
   json wide = blenderLights();
   wide[2]["spot"]["outerConeAngle"] = 2.0;
-  EXPECT_EQ(refusal(withLights(wide, {lightNode(2, {0, 0, 0})})),
+  EXPECT_EQ(refusal(withLights(wide, json::array({lightNode(2, {0, 0, 0})}))),
             "KHR_lights_punctual.lights[2].spot.outerConeAngle: must be in (0, pi/2]");
   json inverted = blenderLights();
   inverted[1]["spot"]["innerConeAngle"] = 0.6;
-  EXPECT_EQ(refusal(withLights(inverted, {lightNode(1, {0, 0, 0})})),
+  EXPECT_EQ(refusal(withLights(inverted, json::array({lightNode(1, {0, 0, 0})}))),
             "KHR_lights_punctual.lights[1].spot.innerConeAngle: must be in [0, outerConeAngle]");
   Asset no_index = withLights(blenderLights(), json::array());
   no_index.doc["nodes"][0]["extensions"]["KHR_lights_punctual"] = {{"lite", 0}};
@@ -132,8 +134,9 @@ TEST(GltfLights, MalformedExtensionsAreClearErrors) {
 
 TEST(ModelLights, TheMappingToPhongFollowsDocsLighting) {
   TempDir dir;
-  const json nodes = {lightNode(0, {4, 5, 6}), lightNode(1, {0, 3, 0}, kPointDown),
-                      lightNode(2, {1, 2, 3}, kPointDown), lightNode(3, {0, 0, 0}, kPointDown)};
+  const json nodes =
+      json::array({lightNode(0, {4, 5, 6}), lightNode(1, {0, 3, 0}, kPointDown),
+                   lightNode(2, {1, 2, 3}, kPointDown), lightNode(3, {0, 0, 0}, kPointDown)});
   const ModelData model = loadGltf(test::writeGltf(dir, withLights(blenderLights(), nodes)));
   std::vector<std::string> warnings;
   const std::vector<Light> lights = phongLightsFromModel(model, warnings);
@@ -183,7 +186,7 @@ TEST(ModelLights, TheFittedSpotExponentIsTheLeastSquaresOne) {
 
 TEST(ModelLights, ABareModelUsesItsLightsAndCameraUnlessAskedNot) {
   TempDir dir;
-  Asset asset = withLights(blenderLights(), {lightNode(0, {4, 5, 6})});
+  Asset asset = withLights(blenderLights(), json::array({lightNode(0, {4, 5, 6})}));
   asset.doc["cameras"] = {
       {{"type", "perspective"}, {"perspective", {{"yfov", 0.6}, {"znear", 0.05}, {"zfar", 50}}}}};
   asset.doc["nodes"].push_back({{"camera", 0}, {"translation", {0.5, 0.5, 5}}});
@@ -209,7 +212,8 @@ TEST(ModelLights, ABareModelUsesItsLightsAndCameraUnlessAskedNot) {
 TEST(ModelLights, ASceneCanTakeItsLightsFromItsModelAndSaveThemAsItsOwn) {
   TempDir dir;
   const std::string model = test::writeGltf(
-      dir, withLights(blenderLights(), {lightNode(0, {4, 5, 6}), lightNode(1, {0, 3, 0})}));
+      dir,
+      withLights(blenderLights(), json::array({lightNode(0, {4, 5, 6}), lightNode(1, {0, 3, 0})})));
   const std::string scene_path = dir.file("scene.json");
   test::writeBytes(scene_path, [] {
     const std::string text = R"({"mesh": "model.gltf", "lights": "from_model"})";
