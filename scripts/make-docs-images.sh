@@ -15,3 +15,8 @@ echo "make-docs-images: wrote docs/images/floor-corrected.png and floor-report-e
 # A sequence: the floor's point light orbiting the centre, as one looping GIF (render --animate).
 "$exe" render assets/scenes/floor.json --animate 'orbit:lights[0]:axis=0,1,0:center=0,0,0' \
   --frames 30 --width 288 --height 216 --fps 10 --gif docs/images/floor-orbit.gif
+# Two false-colour maps of the floor (render --show): N·L of the point light, the spot's s.
+"$exe" render assets/scenes/floor.json -o docs/images/map-n_dot_l.png --show n_dot_l:0 \
+  --width 320 --height 240
+"$exe" render assets/scenes/floor.json -o docs/images/map-spot.png --show spot:1 --width 320 \
+  --height 240

@@ -96,6 +96,57 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"points_diffuse", "tests/frames/scenes/points_several.json", {"--terms", "diffuse"}}),
     [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
 
+// `render --show MAP` writes, at each pixel, the colour `inspect --show MAP` reports there: the
+// map's value is the breakdown's own (N·L of the light, s, ...), through viridis over the map's
+// documented range; normals are (N + 1) / 2.
+TEST(InspectCliMaps, TheMapShowsTheInspectorsValues) {
+  const fs::path dir = test::uniqueTempPath("phong_maps");
+  fs::create_directories(dir);
+  const std::string scene = kSource + "/assets/scenes/floor.json";
+  for (const char* map : {"n_dot_l:0", "spot:1", "normals", "attenuation:0", "term:diffuse"}) {
+    const std::string png = (dir / "map.png").string();
+    const auto rendered = runProcess(sized({kExe, "render", scene, "-o", png, "--show", map}, {}));
+    ASSERT_EQ(rendered.exit_code, 0) << rendered.err;
+    const ImageRGBA8 image = readPng(png);
+    for (const auto& [x, y] : std::vector<std::pair<int, int>>{{50, 75}, {80, 60}, {110, 40}}) {
+      const auto r = runProcess(sized({kExe, "inspect", scene, "--pixel", std::to_string(x),
+                                       std::to_string(y), "--json", "--show", map},
+                                      {}));
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+      const json report = json::parse(r.out);
+      ASSERT_TRUE(report["surface"].get<bool>()) << map << " at " << x << "," << y;
+      const json& shown = report["map"];
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_EQ(shown["colour_8bit"][c].get<int>(), image.pixel(x, y)[c]) << map;
+      }
+      const std::string name = map;
+      if (name == "n_dot_l:0") {
+        EXPECT_DOUBLE_EQ(shown["value"].get<double>(),
+                         report["lights"][0]["n_dot_l"].get<double>());
+        EXPECT_EQ(shown["range"], json::array({-1.0, 1.0}));
+      } else if (name == "spot:1") {
+        EXPECT_DOUBLE_EQ(shown["value"].get<double>(), report["lights"][1]["spot"].get<double>());
+      } else if (name == "normals") {
+        for (int c = 0; c < 3; ++c) {
+          const double n = report["normal_eye"][c].get<double>();
+          EXPECT_EQ(shown["colour_8bit"][c].get<int>(), int(std::lround((n + 1) / 2 * 255)));
+        }
+      }
+    }
+  }
+  EXPECT_EQ(
+      runProcess(
+          sized({kExe, "render", scene, "-o", (dir / "x.png").string(), "--show", "spot:0"}, {}))
+          .exit_code,
+      1);  // lights[0] of the floor is a point light
+  EXPECT_EQ(
+      runProcess(
+          sized({kExe, "render", scene, "-o", (dir / "x.png").string(), "--show", "glow"}, {}))
+          .exit_code,
+      2);
+  fs::remove_all(dir);
+}
+
 TEST(InspectCliErrors, BackgroundOutsideAndTheTable) {
   const std::string scene = kSource + "/assets/scenes/report.json";
   const auto background =

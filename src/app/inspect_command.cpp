@@ -33,9 +33,19 @@ std::optional<InspectJob> parseInspectCommand(const std::vector<std::string>& ar
       ->check(integerIn(0, kMaxRenderEdge))
       ->type_name("X Y");
   app.add_flag("--json", *json, "print one JSON object (docs/inspector.md lists its fields)");
+  std::string show;
+  app.add_option("--show", show, "also the value and colour of this false-colour map there")
+      ->type_name("MAP");
   SceneOptions scene;
   addSceneOptions(app, scene);
   if (!parseCommandLine(app, "inspect", args)) return std::nullopt;
+  if (!show.empty()) {
+    try {
+      job.map = parseMapSpec(show);
+    } catch (const Error& error) {
+      throw UsageError("inspect", error.what());
+    }
+  }
   finishSceneOptions(scene, "inspect");
   if (inputs.size() != 1) throw UsageError("inspect", "needs one scene or model");
   if (pixel.size() != 2) throw UsageError("inspect", "needs --pixel X Y");

@@ -47,6 +47,11 @@ std::optional<RenderJob> parseRenderCommand(const std::vector<std::string>& args
       ->type_name("DIR");
   SceneOptions scene;
   addSceneOptions(app, scene);
+  std::string show;
+  app.add_option("--show", show,
+                 "write a false-colour map instead of the frame: n_dot_l, attenuation, spot, "
+                 "r_dot_v (each [:K], light K), light:K, term:T or normals (docs/inspector.md)")
+      ->type_name("MAP");
   std::vector<std::string> animate;
   app.add_option("--animate", animate,
                  "render a sequence of one input: PATH=A:B sweeps a field from A to B, "
@@ -77,8 +82,17 @@ std::optional<RenderJob> parseRenderCommand(const std::vector<std::string>& args
   job.load = scene.load;
   job.headless = scene.headless;
   if (*list_devices) return job;
+  if (!show.empty()) {
+    try {
+      job.map = parseMapSpec(show);
+    } catch (const Error& error) {
+      throw UsageError("render", error.what());
+    }
+  }
   if (job.inputs.empty()) throw UsageError("render", "no input scene or model");
   const bool sequence_wanted = !animate.empty() || frames > 0 || !video.empty() || !gif.empty();
+  if (sequence_wanted && job.map)
+    throw UsageError("render", "--show makes one frame, not a sequence");
   if (sequence_wanted) {
     if (animate.empty() || frames == 0) {
       throw UsageError("render", "a sequence needs --animate SPEC and --frames N");

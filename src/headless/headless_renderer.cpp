@@ -70,6 +70,11 @@ std::optional<SurfaceSample> HeadlessRenderer::probeSurface(const Scene& scene, 
   return renderer_->probeSurface(scene, scene.render.width, scene.render.height, x, y);
 }
 
+std::vector<std::optional<SurfaceSample>> HeadlessRenderer::probeSurfaces(const Scene& scene) {
+  prepare(scene);
+  return renderer_->probeSurfaces(scene, scene.render.width, scene.render.height);
+}
+
 ImageRGBA8 HeadlessRenderer::render(const Scene& scene) {
   const int width = scene.render.width, height = scene.render.height;
   prepare(scene);

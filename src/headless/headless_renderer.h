@@ -37,6 +37,8 @@ class HeadlessRenderer {
 
   // What shade() is given at pixel (x, y) of the scene's frame (the inspector's probe).
   std::optional<SurfaceSample> probeSurface(const Scene& scene, int x, int y);
+  // ... and at every pixel, top row first (the false-colour maps).
+  std::vector<std::optional<SurfaceSample>> probeSurfaces(const Scene& scene);
 
   const StageTimes& times() const { return times_; }
   std::string glRenderer() const;

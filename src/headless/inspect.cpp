@@ -47,6 +47,7 @@ PixelReport inspectPixel(const InspectJob& job) {
   if (job.width > 0) scene.render.width = job.width;
   if (job.height > 0) scene.render.height = job.height;
   if (job.lighting_model) scene.lighting_model = *job.lighting_model;
+  if (job.map) checkMapSpec(*job.map, scene, job.input);
   if (job.x < 0 || job.y < 0 || job.x >= scene.render.width || job.y >= scene.render.height) {
     throw PixelOutsideImage("--pixel", std::to_string(job.x) + " " + std::to_string(job.y) +
                                            " is outside the " + std::to_string(scene.render.width) +
@@ -65,6 +66,11 @@ PixelReport inspectPixel(const InspectJob& job) {
   report.terms = explainShade(scene, view, *sample);
   report.position_world = glm::vec3(glm::inverse(view) * glm::vec4(sample->position_eye, 1.0f));
   report.reference_8bit = to8bit(report.terms.clamped);
+  if (job.map) {
+    report.map = job.map;
+    report.map_value = mapValue(*job.map, report.terms);
+    report.map_8bit = to8bit(mapColour(*job.map, report.terms));
+  }
   return report;
 }
 
@@ -124,6 +130,15 @@ std::string formatPixelReport(const PixelReport& r) {
   for (int c = 0; c < 3; ++c)
     most = std::max(most, std::abs(r.rendered_8bit[c] - r.reference_8bit[c]));
   out += "difference      " + std::to_string(most) + "/255 at most\n";
+  if (r.map) {
+    out += "map " + r.map->text + "  ";
+    if (r.map_value) {
+      const auto range = mapRange(*r.map);
+      out += number(*r.map_value) + " in [" + number(range->first) + ", " + number(range->second) +
+             "] -> ";
+    }
+    out += rgb8(r.map_8bit) + "\n";
+  }
   return out;
 }
 
@@ -163,6 +178,13 @@ std::string formatPixelReportJson(const PixelReport& r) {
     out["sum"] = vec(t.sum);
     out["clamped"] = vec(t.clamped);
     out["reference_8bit"] = r.reference_8bit;
+    if (r.map) {
+      const auto range = mapRange(*r.map);
+      out["map"] = {{"name", r.map->text},
+                    {"value", r.map_value ? json(*r.map_value) : json(nullptr)},
+                    {"range", range ? json::array({range->first, range->second}) : json(nullptr)},
+                    {"colour_8bit", r.map_8bit}};
+    }
   }
   out["rendered_8bit"] = r.rendered_8bit;
   return out.dump() + "\n";

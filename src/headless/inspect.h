@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "headless/false_colour.h"
 #include "headless/render_job.h"
 #include "shading/phong_reference.h"
 #include "util/error.h"
@@ -22,6 +23,7 @@ struct InspectJob {
   LoadOptions load;
   SceneOverrides overrides;
   HeadlessOptions headless;
+  std::optional<MapSpec> map;  // --show: also the map's value and colour at the pixel
 };
 
 struct PixelReport {
@@ -32,6 +34,9 @@ struct PixelReport {
   ShadeTerms terms;
   std::array<int, 3> reference_8bit{};  // the reference's clamped colour, rounded to 8 bits
   std::array<int, 3> rendered_8bit{};   // the pixel `render` writes there
+  std::optional<MapSpec> map;
+  std::optional<float> map_value;  // the scalar the map shows (not for colour maps)
+  std::array<int, 3> map_8bit{};   // the pixel `render --show` writes there
 };
 
 // A pixel outside the image: bad usage (exit 2), not bad input.

@@ -34,6 +34,7 @@ PreparedInputs prepareInputs(const RenderJob& job) {
     const auto start = std::chrono::steady_clock::now();
     Scene scene = loadInputShared(input, prepared.models, job.load);
     applySceneOverrides(scene, job.overrides, input);
+    if (job.map) checkMapSpec(*job.map, scene, input);
     if (job.width > 0) scene.render.width = job.width;
     if (job.height > 0) scene.render.height = job.height;
     if (job.lighting_model) scene.lighting_model = *job.lighting_model;
@@ -106,7 +107,8 @@ void runRenderJob(const RenderJob& job) {
   // All or nothing: a failure at the last input leaves no PNG of the first ones either.
   StagedFiles pngs;
   for (std::size_t i = 0; i < prepared.scenes.size(); ++i) {
-    const ImageRGBA8 image = headless->render(prepared.scenes[i]);
+    const ImageRGBA8 image = job.map ? renderMap(*headless, prepared.scenes[i], *job.map)
+                                     : headless->render(prepared.scenes[i]);
     const auto start = std::chrono::steady_clock::now();
     pngs.add(job.outputs[i], encodePngChecked(image, job.outputs[i]));
     if (job.verbose) {

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "headless/false_colour.h"
 #include "input/load_input.h"
 #include "platform/headless_context.h"
 #include "scene/animation.h"
@@ -29,9 +30,10 @@ struct RenderJob {
   std::string out_dir;                          // made first when not empty (the outputs lie in it)
   int width = 0, height = 0;                    // 0: the scene's own size
   std::optional<LightingModel> lighting_model;  // unset: the scene's own
-  LoadOptions load;          // a model's own lights and camera, or the default ones
-  SceneOverrides overrides;  // --set, --only-light, --terms, --camera-*: on every input
-  HeadlessOptions headless;  // which backend, which EGL device
+  LoadOptions load;            // a model's own lights and camera, or the default ones
+  SceneOverrides overrides;    // --set, --only-light, --terms, --camera-*: on every input
+  HeadlessOptions headless;    // which backend, which EGL device
+  std::optional<MapSpec> map;  // set: the false-colour map instead of the shaded frame
   std::optional<SequenceOutputs> sequence;  // set: inputs[0] as a sequence, outputs unused
   bool verbose = false;  // backend, GL_RENDERER, GL_VERSION and each stage's time on stderr
 };

@@ -158,8 +158,8 @@ void Renderer::drawWith(Variant& v, const Scene& scene, int width, int height, f
   glDisable(GL_CULL_FACE);  // leave no state behind for the viewer's gizmos and panel
 }
 
-std::optional<SurfaceSample> Renderer::probeSurface(const Scene& scene, int width, int height,
-                                                    int x, int y) {
+std::vector<std::optional<SurfaceSample>> Renderer::probeSurfaces(const Scene& scene, int width,
+                                                                  int height) {
   if (!probe_) {
     probe_ = std::make_unique<Variant>();
     const ShaderFiles files{files_.vertex_path, parentOf(files_.fragment_path) + "/surface.frag"};
@@ -192,20 +192,41 @@ std::optional<SurfaceSample> Renderer::probeSurface(const Scene& scene, int widt
     throw Error("GL", "the inspector's float framebuffer is incomplete");
   }
   drawWith(*probe_, scene, width, height, 0.0f);
-  float values[4][4] = {};
+  const std::size_t pixels = std::size_t(width) * std::size_t(height);
+  std::vector<float> values[4];
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
   for (int i = 0; i < 4; ++i) {
+    values[i].resize(pixels * 4);
     glReadBuffer(attachments[i]);
-    glReadPixels(x, height - 1 - y, 1, 1, GL_RGBA, GL_FLOAT, values[i]);  // GL counts rows up
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, values[i].data());
   }
   glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));
   checkGlError("probing the surface");
-  if (values[0][3] < 0.5f) return std::nullopt;  // the background
-  SurfaceSample sample;
-  sample.position_eye = glm::vec3(values[0][0], values[0][1], values[0][2]);
-  sample.normal_eye = glm::vec3(values[1][0], values[1][1], values[1][2]);
-  sample.kd = glm::vec3(values[2][0], values[2][1], values[2][2]);
-  sample.ke = glm::vec3(values[3][0], values[3][1], values[3][2]);
-  return sample;
+  std::vector<std::optional<SurfaceSample>> samples(pixels);
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      // GL counts rows up from the bottom; images, and these samples, from the top.
+      const std::size_t gl =
+          (std::size_t(height - 1 - y) * std::size_t(width) + std::size_t(x)) * 4;
+      if (values[0][gl + 3] < 0.5f) continue;  // the background
+      const auto at = [&](int i) {
+        return glm::vec3(values[i][gl], values[i][gl + 1], values[i][gl + 2]);
+      };
+      SurfaceSample& sample =
+          samples[std::size_t(y) * std::size_t(width) + std::size_t(x)].emplace();
+      sample.position_eye = at(0);
+      sample.normal_eye = at(1);
+      sample.kd = at(2);
+      sample.ke = at(3);
+    }
+  }
+  return samples;
+}
+
+std::optional<SurfaceSample> Renderer::probeSurface(const Scene& scene, int width, int height,
+                                                    int x, int y) {
+  return probeSurfaces(scene, width, height)
+      .at(std::size_t(y) * std::size_t(width) + std::size_t(x));
 }
 
 }  // namespace phong

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "assets/model_data.h"
 #include "render/phong_uniforms.h"
@@ -54,6 +55,9 @@ class Renderer {
   // and leaves the bound one as it was. Throws phong::Error when the probe does not build.
   std::optional<SurfaceSample> probeSurface(const Scene& scene, int width, int height, int x,
                                             int y);
+  // The same for every pixel, top row first (the false-colour maps).
+  std::vector<std::optional<SurfaceSample>> probeSurfaces(const Scene& scene, int width,
+                                                          int height);
 
   // Rebuilds the program in use (the one last drawn or asked for) from the files; the others are
   // dropped and built again from the new files when next needed, so a reload costs one compile
