@@ -105,7 +105,7 @@ endif()
 # --- the sessions over the renderer ---------------------------------------------------------------
 add_library(phong_headless STATIC
   headless/headless_renderer.cpp headless/render_job.cpp headless/sequence.cpp
-  headless/inspect.cpp headless/false_colour.cpp)
+  headless/inspect.cpp headless/false_colour.cpp headless/grade.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(phong_headless PUBLIC phong_render phong_platform phong_input Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json)
@@ -120,6 +120,7 @@ add_library(phong_app STATIC
   app/model_view_options.cpp
   app/scene_options.cpp
   app/inspect_command.cpp
+  app/grade_command.cpp
   app/render_command.cpp
   app/compare_command.cpp)
 target_link_libraries(phong_app PUBLIC phong_headless CLI11::CLI11)

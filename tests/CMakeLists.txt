@@ -143,3 +143,10 @@ phong_add_test(cli_inspect_test SOURCES cli_inspect_test.cpp
 target_compile_definitions(cli_inspect_test PRIVATE PHONG_DEMO_EXE="$<TARGET_FILE:phong-demo>"
                                                     PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(cli_inspect_test phong-demo)
+
+# grade: full marks for the project's shader, every known mistake named first, exit 2 at the line.
+add_test(NAME grade_test
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/grade_test.py
+          $<TARGET_FILE:phong-demo> ${CMAKE_SOURCE_DIR})
+set_tests_properties(grade_test PROPERTIES LABELS cli TIMEOUT 600)
+phong_test_environment(grade_test)

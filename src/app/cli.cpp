@@ -25,6 +25,7 @@ const char kMainHelp[] =
     "  render INPUT... -o OUT.png | --out-dir DIR   render headless (EGL or OSMesa) to PNG\n"
     "  compare EXPECTED.png ACTUAL.png             tell which pixels changed and by how much\n"
     "  inspect INPUT --pixel X Y                   explain one pixel: every term of the sum\n"
+    "  grade STUDENT.frag                          grade a student's shade(), name the mistake\n"
     "\n"
     "  phong-demo COMMAND --help   options of one command\n"
     "  phong-demo --version\n"
@@ -38,7 +39,8 @@ struct Command {
 const Command kCommands[] = {{"view", runViewCommand},
                              {"render", runRenderCommand},
                              {"compare", runCompareCommand},
-                             {"inspect", runInspectCommand}};
+                             {"inspect", runInspectCommand},
+                             {"grade", runGradeCommand}};
 
 // Levenshtein distance, for "did you mean".
 std::size_t editDistance(const std::string& a, const std::string& b) {

@@ -18,7 +18,10 @@ std::string parentOf(const std::string& path) {
 }  // namespace
 
 Renderer::Renderer(const std::string& shader_dir, LightCounts counts)
-    : files_(phongShaderFiles(shader_dir)), counts_(counts) {
+    : Renderer(phongShaderFiles(shader_dir), counts) {}
+
+Renderer::Renderer(ShaderFiles files, LightCounts counts)
+    : files_(std::move(files)), counts_(counts) {
   variant(variantFor(Scene{}));  // a broken shader fails here, not at the first frame
 }
 

@@ -31,6 +31,8 @@ class Renderer {
   // GL 3.3 core context with loadGlFunctions() done. Throws phong::Error on a compile or link
   // error.
   explicit Renderer(const std::string& shader_dir, LightCounts counts = LightCounts::Uniform);
+  // The same with other files for the Phong program (the grader builds a student's phong.frag).
+  explicit Renderer(ShaderFiles files, LightCounts counts = LightCounts::Uniform);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;

@@ -1,0 +1,50 @@
+// `phong-demo grade STUDENT.frag`: the student's shade() against the project's, and the known
+// mistake its frames match (headless/grade.h).
+#include <iostream>
+
+#include "app/command_line.h"
+#include "app/commands.h"
+#include "headless/grade.h"
+
+namespace phong {
+namespace {
+
+const char kUsage[] = "usage: phong-demo grade STUDENT.frag [options]";
+const char kDescription[] =
+    "Builds STUDENT.frag in place of shaders/phong.frag (same inputs, uniforms and outputs),\n"
+    "renders every case with it and with the project's shader, and compares them. For the cases\n"
+    "that fail, it names the known mistake (shaders/mistakes.json, or the report's own code)\n"
+    "whose frames match (docs/grading.md).\n"
+    "\n"
+    "exit codes: 0 every case passes, 1 some fail, 2 the shader does not build or bad usage";
+
+}  // namespace
+
+int runGradeCommand(const std::vector<std::string>& args) {
+  GradeJob job;
+  std::vector<std::string> inputs;
+  bool json = false;
+  CLI::App app;
+  setUpCommand(app, kUsage, kDescription);
+  app.add_option("student", inputs, "the student's fragment shader")->type_name("STUDENT.frag");
+  app.add_option("--cases", job.cases_dir,
+                 "a folder of scene files to grade on (default: the frame suite's scenes, else "
+                 "assets/scenes)")
+      ->type_name("DIR");
+  app.add_flag("--json", json, "print one JSON object");
+  if (!parseCommandLine(app, "grade", args)) return kExitOk;
+  if (inputs.size() != 1) throw UsageError("grade", "needs one STUDENT.frag");
+  job.student = inputs.front();
+  GradeReport report;
+  try {
+    report = gradeShader(job);
+  } catch (const StudentShaderError& error) {
+    // Exit 2, not 1: nothing was graded.
+    std::cerr << "phong-demo: error: " << error.what() << "\n";
+    return kExitUsage;
+  }
+  std::cout << (json ? formatGradeReportJson(report) : formatGradeReport(report));
+  return report.failing == 0 ? kExitOk : kExitFailure;
+}
+
+}  // namespace phong

@@ -1,0 +1,235 @@
+#include "headless/grade.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "assets/image_diff.h"
+#include "gl/gl.h"
+#include "gl/read_pixels.h"
+#include "input/load_input.h"
+#include "render/renderer.h"
+#include "scene/strict_json.h"
+#include "util/error.h"
+#include "util/files.h"
+#include "util/paths.h"
+
+namespace phong {
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;
+
+struct Mistake {
+  std::string name, says;
+  std::vector<std::pair<std::string, std::string>> replace;
+};
+
+std::vector<Mistake> readCatalogue(const std::string& path) {
+  const nlohmann::json doc = parseStrictJson(readFileText(path, kMiB, "mistake catalogues"), path);
+  std::vector<Mistake> out;
+  for (const auto& entry : doc.at("mistakes")) {
+    Mistake m{entry.at("name").get<std::string>(), entry.at("says").get<std::string>(), {}};
+    for (const auto& pair : entry.at("replace")) {
+      m.replace.emplace_back(pair.at(0).get<std::string>(), pair.at(1).get<std::string>());
+    }
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
+std::vector<std::string> caseFiles(const std::string& folder) {
+  std::vector<std::string> files;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(folder, ec)) {
+    if (entry.path().extension() == ".json") files.push_back(entry.path().string());
+  }
+  if (ec) throw Error(folder, "cannot list the cases: " + ec.message());
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw Error(folder, "holds no scene files (*.json)");
+  return files;
+}
+
+std::string defaultCases() {
+  const std::string suite = dataDirectory() + "/tests/frames/scenes";
+  return fs::is_directory(suite) ? suite : dataDirectory() + "/assets/scenes";
+}
+
+ImageRGBA8 draw(Renderer& renderer, const Scene& scene) {
+  renderer.draw(scene, scene.render.width, scene.render.height);
+  ImageRGBA8 image = readPixels(scene.render.width, scene.render.height);
+  checkGlError("grading");
+  return image;
+}
+
+}  // namespace
+
+GradeReport gradeShader(const GradeJob& job) {
+  const std::string shaders = shaderDirectory();
+  const ShaderFiles project = phongShaderFiles(shaders);
+  const std::vector<std::string> files =
+      caseFiles(job.cases_dir.empty() ? defaultCases() : job.cases_dir);
+  checkReadable(job.student, kMiB, "shader files");
+
+  std::unique_ptr<HeadlessContext> context =
+      makeHeadlessContext(job.width, job.height, job.headless);
+  Renderer reference(project);
+  std::unique_ptr<Renderer> built;
+  try {
+    built = std::make_unique<Renderer>(ShaderFiles{project.vertex_path, job.student});
+  } catch (const Error& error) {
+    throw StudentShaderError(error.file(), error.message());
+  }
+  Renderer& student = *built;
+
+  // The cases, each with its model uploaded once per renderer when it changes.
+  std::vector<Scene> scenes;
+  std::map<std::string, ModelData> models;
+  for (const std::string& file : files) {
+    Scene scene = loadInputShared(file, models, LoadOptions{true, true, -1, false});
+    scene.render.width = job.width;
+    scene.render.height = job.height;
+    scenes.push_back(std::move(scene));
+  }
+  const auto render = [&](Renderer& renderer, const Scene& scene, std::string* uploaded) {
+    if (*uploaded != scene.mesh_path) {
+      renderer.setModel(models.at(scene.mesh_path));
+      *uploaded = scene.mesh_path;
+    }
+    return draw(renderer, scene);
+  };
+
+  GradeReport report;
+  std::string reference_mesh, student_mesh;
+  std::vector<std::size_t> failing;
+  std::vector<ImageRGBA8> student_frames(scenes.size());
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    const ImageRGBA8 expected = render(reference, scenes[i], &reference_mesh);
+    student_frames[i] = render(student, scenes[i], &student_mesh);
+    const ImageDiff diff = compareImages(expected, student_frames[i], job.tolerance);
+    CaseGrade grade;
+    grade.name = fs::path(files[i]).stem().string();
+    grade.passed = diff.passes(job.max_bad_percent);
+    grade.bad_pixels = diff.bad_pixels;
+    grade.max_difference = diff.max_channel_diff;
+    grade.box_x0 = diff.box_x0;
+    grade.box_y0 = diff.box_y0;
+    grade.box_x1 = diff.box_x1;
+    grade.box_y1 = diff.box_y1;
+    report.passed += grade.passed;
+    if (!grade.passed) failing.push_back(i);
+    report.cases.push_back(grade);
+  }
+  report.failing = int(failing.size());
+  if (failing.empty()) return report;
+
+  // The known mistakes, rendered for the failing cases only: the catalogue's, then the report's.
+  const std::string catalogue = shaders + "/mistakes.json";
+  const std::string source = readFileText(project.fragment_path, kMiB, "shader files");
+  const fs::path folder = fs::temp_directory_path() / ("phong_grade_" + std::to_string(::getpid()));
+  fs::create_directories(folder);
+  struct Cleanup {
+    fs::path folder;
+    ~Cleanup() {
+      std::error_code ec;
+      fs::remove_all(folder, ec);
+    }
+  } cleanup{folder};
+  const auto match = [&](Renderer& renderer, bool report_exact, MistakeMatch result) {
+    std::string uploaded;
+    for (std::size_t i : failing) {
+      Scene scene = scenes[i];
+      if (report_exact) scene.lighting_model = LightingModel::ReportExact;
+      const ImageDiff diff =
+          compareImages(render(renderer, scene, &uploaded), student_frames[i], job.tolerance);
+      result.matched += diff.passes(job.max_bad_percent);
+    }
+    if (result.matched > 0) report.matches.push_back(result);
+  };
+  for (const Mistake& mistake : readCatalogue(catalogue)) {
+    std::string text = source;
+    for (const auto& [from, to] : mistake.replace) {
+      const std::size_t at = text.find(from);
+      if (at == std::string::npos) {
+        throw Error(catalogue,
+                    mistake.name + ": its text is no longer in " + project.fragment_path);
+      }
+      text.replace(at, from.size(), to);
+    }
+    const std::string path = (folder / (mistake.name + ".frag")).string();
+    writeFileAtomic(path, std::vector<std::uint8_t>(text.begin(), text.end()));
+    Renderer variant(ShaderFiles{project.vertex_path, path});
+    match(variant, false, {mistake.name, mistake.says, 0});
+  }
+  match(reference, true,
+        {"report_exact",
+         "the report's code as written: d from the eye, N·L unclamped, the directional light "
+         "attenuated, the spot without N·L or attenuation and its axis from the eye",
+         0});
+  std::stable_sort(
+      report.matches.begin(), report.matches.end(),
+      [](const MistakeMatch& a, const MistakeMatch& b) { return a.matched > b.matched; });
+  return report;
+}
+
+std::string formatGradeReport(const GradeReport& r) {
+  std::string out;
+  char line[256];
+  std::snprintf(line, sizeof line, "%-28s %-6s %12s %9s  %s\n", "case", "result", "over tol.",
+                "max diff", "where");
+  out += line;
+  for (const CaseGrade& c : r.cases) {
+    std::string where =
+        c.box_x1 < 0 ? ""
+                     : "x " + std::to_string(c.box_x0) + ".." + std::to_string(c.box_x1) + ", y " +
+                           std::to_string(c.box_y0) + ".." + std::to_string(c.box_y1);
+    std::snprintf(line, sizeof line, "%-28s %-6s %12lld %5d/255  %s\n", c.name.c_str(),
+                  c.passed ? "pass" : "FAIL", c.bad_pixels, c.max_difference, where.c_str());
+    out += line;
+  }
+  out += "score: " + std::to_string(r.passed) + "/" + std::to_string(r.cases.size()) + "\n";
+  if (r.failing == 0) return out;
+  if (r.matches.empty()) {
+    out += "diagnosis: no known mistake matches; the failing cases say which terms differ:";
+    for (const CaseGrade& c : r.cases) {
+      if (!c.passed) out += " " + c.name;
+    }
+    return out + "\n";
+  }
+  for (std::size_t i = 0; i < r.matches.size() && i < 3; ++i) {
+    const MistakeMatch& m = r.matches[i];
+    out += std::string(i == 0 ? "diagnosis: " : "     also: ") + "your frames match " + m.name +
+           " (" + m.says + ") in " + std::to_string(m.matched) + " of " +
+           std::to_string(r.failing) + " failing cases\n";
+  }
+  return out;
+}
+
+std::string formatGradeReportJson(const GradeReport& r) {
+  json cases = json::array();
+  for (const CaseGrade& c : r.cases) {
+    cases.push_back(
+        {{"name", c.name},
+         {"passed", c.passed},
+         {"bad_pixels", c.bad_pixels},
+         {"max_difference", c.max_difference},
+         {"changed_region",
+          c.box_x1 < 0 ? json(nullptr) : json::array({c.box_x0, c.box_y0, c.box_x1, c.box_y1})}});
+  }
+  json matches = json::array();
+  for (const MistakeMatch& m : r.matches) {
+    matches.push_back({{"mistake", m.name}, {"says", m.says}, {"matched", m.matched}});
+  }
+  const json out = {{"score", {r.passed, r.cases.size()}},
+                    {"failing", r.failing},
+                    {"cases", cases},
+                    {"diagnosis", matches}};
+  return out.dump() + "\n";
+}
+
+}  // namespace phong

@@ -1,0 +1,56 @@
+// `phong-demo grade STUDENT.frag`: a student's shade() against the project's, case by case, and
+// for the cases it fails, which known mistake (shaders/mistakes.json, and the report's code as
+// written) its frames match. All in one headless context: one program per shader.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "headless/render_job.h"
+#include "util/error.h"
+
+namespace phong {
+
+struct GradeJob {
+  std::string student;    // the student's fragment shader, in place of shaders/phong.frag
+  std::string cases_dir;  // scene files (*.json); "" : the frame suite's, else assets/scenes
+  int width = 160, height = 120;
+  int tolerance = 3;             // per channel, out of 255
+  double max_bad_percent = 0.1;  // as the frame suite's default
+  HeadlessOptions headless;
+};
+
+struct CaseGrade {
+  std::string name;  // the scene file's name without .json
+  bool passed = false;
+  long long bad_pixels = 0;
+  int max_difference = 0;
+  int box_x0 = 0, box_y0 = 0, box_x1 = -1, box_y1 = -1;  // where it differs (image pixels)
+};
+
+struct MistakeMatch {
+  std::string name, says;
+  int matched = 0;  // failing cases whose student frame matches this mistake's
+};
+
+struct GradeReport {
+  std::vector<CaseGrade> cases;
+  int passed = 0;
+  std::vector<MistakeMatch> matches;  // best first; only those matching at least one case
+  int failing = 0;
+};
+
+// The student's file does not build: the driver's message at its file and line, as the viewer's
+// hot reload reports it (exit 2).
+class StudentShaderError : public Error {
+ public:
+  using Error::Error;
+};
+
+// Throws StudentShaderError, or phong::Error for anything else (a case that does not load).
+GradeReport gradeShader(const GradeJob& job);
+
+std::string formatGradeReport(const GradeReport& report);
+std::string formatGradeReportJson(const GradeReport& report);
+
+}  // namespace phong
