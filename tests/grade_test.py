@@ -13,6 +13,7 @@ usage: grade_test.py PHONG_DEMO_EXE SOURCE_DIR
 """
 import json
 import os
+import xml.etree.ElementTree as ElementTree
 import subprocess
 import sys
 import tempfile
@@ -76,6 +77,18 @@ def main(exe, source):
         check("a file that does not compile is exit 2 at its line",
               done.returncode == 2 and len(done.stderr.splitlines()) == 1 and
               "broken.frag:10:" in done.stderr, done.stderr)
+
+        junit = os.path.join(tmp, "grade.xml")
+        done = run(exe, os.path.join(tmp, "blinn_phong.frag"), "--junit", junit)
+        try:
+            suite = ElementTree.parse(junit).getroot()
+            failed = [case for case in suite.iter("testcase") if case.find("failure") is not None]
+            check("--junit: a testcase per case, the diagnosis in each failure",
+                  suite.get("failures") == str(len(failed)) and len(failed) > 0 and
+                  int(suite.get("tests")) > len(failed) and
+                  all("blinn_phong" in case.find("failure").get("message") for case in failed))
+        except (OSError, ElementTree.ParseError) as e:
+            check("--junit writes XML", False, str(e))
 
         done = run(exe, os.path.join(tmp, "blinn_phong.frag"), "--json")
         try:

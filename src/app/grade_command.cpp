@@ -5,6 +5,7 @@
 #include "app/command_line.h"
 #include "app/commands.h"
 #include "headless/grade.h"
+#include "util/files.h"
 
 namespace phong {
 namespace {
@@ -32,6 +33,9 @@ int runGradeCommand(const std::vector<std::string>& args) {
                  "assets/scenes)")
       ->type_name("DIR");
   app.add_flag("--json", json, "print one JSON object");
+  std::string junit;
+  app.add_option("--junit", junit, "also write JUnit XML (one testcase per case) for CI")
+      ->type_name("OUT.xml");
   if (!parseCommandLine(app, "grade", args)) return kExitOk;
   if (inputs.size() != 1) throw UsageError("grade", "needs one STUDENT.frag");
   job.student = inputs.front();
@@ -42,6 +46,10 @@ int runGradeCommand(const std::vector<std::string>& args) {
     // Exit 2, not 1: nothing was graded.
     std::cerr << "phong-demo: error: " << error.what() << "\n";
     return kExitUsage;
+  }
+  if (!junit.empty()) {
+    const std::string xml = formatGradeReportJunit(report);
+    writeFileAtomic(junit, std::vector<std::uint8_t>(xml.begin(), xml.end()));
   }
   std::cout << (json ? formatGradeReportJson(report) : formatGradeReport(report));
   return report.failing == 0 ? kExitOk : kExitFailure;

@@ -232,4 +232,54 @@ std::string formatGradeReportJson(const GradeReport& r) {
   return out.dump() + "\n";
 }
 
+namespace {
+
+std::string xmlEscaped(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string formatGradeReportJunit(const GradeReport& r) {
+  std::string diagnosis = r.matches.empty()
+                              ? "no known mistake matches the failing cases"
+                              : "your frames match " + r.matches.front().name + " (" +
+                                    r.matches.front().says + ") in " +
+                                    std::to_string(r.matches.front().matched) + " of " +
+                                    std::to_string(r.failing) + " failing cases";
+  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  out += "<testsuite name=\"phong-demo grade\" tests=\"" + std::to_string(r.cases.size()) +
+         "\" failures=\"" + std::to_string(r.failing) + "\">\n";
+  for (const CaseGrade& c : r.cases) {
+    out += "  <testcase classname=\"grade\" name=\"" + xmlEscaped(c.name) + "\"";
+    if (c.passed) {
+      out += "/>\n";
+      continue;
+    }
+    out += ">\n    <failure message=\"" + xmlEscaped(diagnosis) + "\">" +
+           std::to_string(c.bad_pixels) + " pixels over the tolerance, at most " +
+           std::to_string(c.max_difference) + "/255</failure>\n  </testcase>\n";
+  }
+  return out + "</testsuite>\n";
+}
+
 }  // namespace phong

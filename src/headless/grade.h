@@ -52,5 +52,8 @@ GradeReport gradeShader(const GradeJob& job);
 
 std::string formatGradeReport(const GradeReport& report);
 std::string formatGradeReportJson(const GradeReport& report);
+// JUnit XML, as CI systems display it: one testcase per case, a failing one carrying the
+// diagnosis in its failure message.
+std::string formatGradeReportJunit(const GradeReport& report);
 
 }  // namespace phong
