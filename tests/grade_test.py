@@ -15,21 +15,14 @@ import json
 import os
 import xml.etree.ElementTree as ElementTree
 import subprocess
-import sys
 import tempfile
 
-failures = []
+from script_checks import check, run_script
+
 
 
 def run(exe, *args):
     return subprocess.run([exe, "grade", *args], capture_output=True, text=True, timeout=300)
-
-
-def check(name, condition, detail=""):
-    if condition:
-        print(f"ok  {name}")
-    else:
-        failures.append(f"{name}{': ' + detail if detail else ''}")
 
 
 def main(exe, source):
@@ -99,13 +92,6 @@ def main(exe, source):
         except (ValueError, KeyError, IndexError) as e:
             check("--json parses", False, f"{e}: {done.stdout[:300]}")
 
-    for line in failures:
-        print(f"FAIL {line}")
-    return 1 if failures else 0
-
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
-        print(__doc__)
-        sys.exit(2)
-    sys.exit(main(sys.argv[1], sys.argv[2]))
+    run_script(main, __doc__)

@@ -15,23 +15,16 @@ usage: headless_backends_test.py PHONG_DEMO_EXE SOURCE_DIR
 import os
 import shutil
 import subprocess
-import sys
 import tempfile
 
-failures = []
+from script_checks import check, run_script
+
 
 
 def run(exe, *args, env=None):
     full_env = dict(os.environ)
     full_env.update(env or {})
     return subprocess.run([exe, *args], capture_output=True, text=True, timeout=60, env=full_env)
-
-
-def check(name, condition, detail=""):
-    if condition:
-        print(f"ok  {name}")
-    else:
-        failures.append(f"{name}{': ' + detail if detail else ''}")
 
 
 def main(exe, source):
@@ -88,13 +81,6 @@ def main(exe, source):
               done.returncode == 2 and "--backend must be auto, egl or osmesa" in done.stderr,
               done.stderr)
 
-    for line in failures:
-        print(f"FAIL {line}")
-    return 1 if failures else 0
-
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
-        print(__doc__)
-        sys.exit(2)
-    sys.exit(main(sys.argv[1], sys.argv[2]))
+    run_script(main, __doc__)

@@ -15,12 +15,11 @@ import pathlib
 import shutil
 import stat
 import subprocess
-import sys
 import tempfile
 
+from script_checks import check, fail, run_script, skip
+
 TIME_LIMIT_S = 20
-failures = []
-skipped = []
 
 
 def run(exe, *args, cwd):
@@ -35,7 +34,7 @@ def run(exe, *args, cwd):
 def row(name, done, code, fragment=None):
     """The run ended within the limit, with `code` and one stderr line holding `fragment`."""
     if done is None:
-        failures.append(f"{name}: still running after {TIME_LIMIT_S} s (a hang)")
+        fail(f"{name}: still running after {TIME_LIMIT_S} s (a hang)")
         return
     err_lines = [line for line in done.stderr.splitlines() if line]
     problems = []
@@ -47,19 +46,14 @@ def row(name, done, code, fragment=None):
         elif fragment not in err_lines[0] or not err_lines[0].startswith("phong-demo: "):
             problems.append(f"stderr lacks '{fragment}'")
     if problems:
-        failures.append(f"{name}: {'; '.join(problems)}\n    stderr: {done.stderr.strip()}")
+        fail(f"{name}: {'; '.join(problems)}\n    stderr: {done.stderr.strip()}")
     else:
         print(f"ok  {name}")
 
 
-def check(name, condition, why):
-    if not condition:
-        failures.append(f"{name}: {why}")
-
-
 def mknod(path, major, minor):
     if os.geteuid() != 0:
-        skipped.append(f"{path.name} (mknod needs root)")
+        skip(f"{path.name} (mknod needs root)")
         return False
     os.mknod(path, 0o666 | stat.S_IFCHR, os.makedev(major, minor))
     return True
@@ -205,15 +199,6 @@ def main(exe, source):
         leftovers = [p.name for p in d.iterdir() if ".tmp-" in p.name]
         check("temporaries", not leftovers, f"temporary files left: {leftovers}")
 
-    for line in skipped:
-        print(f"skipped  {line}")
-    for line in failures:
-        print(f"FAIL {line}")
-    return 1 if failures else 0
-
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
-        print(__doc__)
-        sys.exit(2)
-    sys.exit(main(sys.argv[1], sys.argv[2]))
+    run_script(main, __doc__)

@@ -18,22 +18,15 @@ import pty
 import select
 import signal
 import subprocess
-import sys
 import tempfile
+
+from script_checks import check, run_script
 import time
 
-failures = []
 
 
 def run(exe, *args, timeout=120):
     return subprocess.run([exe, *args], capture_output=True, text=True, timeout=timeout)
-
-
-def check(name, condition, detail=""):
-    if condition:
-        print(f"ok  {name}")
-    else:
-        failures.append(f"{name}{': ' + detail if detail else ''}")
 
 
 def probe(path):
@@ -148,13 +141,6 @@ def main(exe, source):
         temporaries = [n for n in os.listdir(tmp) if ".tmp-" in n]
         check("no temporaries anywhere", not temporaries, str(temporaries))
 
-    for line in failures:
-        print(f"FAIL {line}")
-    return 1 if failures else 0
-
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
-        print(__doc__)
-        sys.exit(2)
-    sys.exit(main(sys.argv[1], sys.argv[2]))
+    run_script(main, __doc__)
