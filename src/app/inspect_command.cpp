@@ -52,12 +52,7 @@ std::optional<InspectJob> parseInspectCommand(const std::vector<std::string>& ar
   job.input = inputs.front();
   job.x = pixel[0];
   job.y = pixel[1];
-  job.width = scene.width;
-  job.height = scene.height;
-  job.lighting_model = scene.lighting_model;
-  job.overrides = scene.overrides;
-  job.load = scene.load;
-  job.headless = scene.headless;
+  scene.copyInto(job);
   return job;
 }
 

@@ -75,12 +75,7 @@ std::optional<RenderJob> parseRenderCommand(const std::vector<std::string>& args
                "print the backend, GL_RENDERER, GL_VERSION and each stage's time");
   if (!parseCommandLine(app, "render", args)) return std::nullopt;
   finishSceneOptions(scene, "render");
-  job.width = scene.width;
-  job.height = scene.height;
-  job.lighting_model = scene.lighting_model;
-  job.overrides = scene.overrides;
-  job.load = scene.load;
-  job.headless = scene.headless;
+  scene.copyInto(job);
   if (*list_devices) return job;
   if (!show.empty()) {
     try {

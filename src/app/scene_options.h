@@ -26,6 +26,17 @@ struct SceneOptions {
   std::vector<std::string> sets;
   int only_light = -1;
   std::string terms, camera_position, camera_target;
+
+  // The settings, into a RenderJob or an InspectJob (the same fields by the same names).
+  template <typename Job>
+  void copyInto(Job& job) const {
+    job.width = width;
+    job.height = height;
+    job.lighting_model = lighting_model;
+    job.overrides = overrides;
+    job.load = load;
+    job.headless = headless;
+  }
 };
 
 // Adds the options to `app`, bound to `options`.
