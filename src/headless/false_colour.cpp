@@ -107,6 +107,12 @@ std::optional<std::pair<float, float>> mapRange(const MapSpec& spec) {
   }
 }
 
+std::array<int, 3> eightBitColour(const glm::vec3& colour) {
+  std::array<int, 3> out{};
+  for (int c = 0; c < 3; ++c) out[c] = int(std::lround(std::clamp(colour[c], 0.0f, 1.0f) * 255.0f));
+  return out;
+}
+
 glm::vec3 viridis(float t) {
   // A 6th-degree polynomial fit of matplotlib's viridis (public domain, by mattz on Shadertoy).
   t = std::clamp(t, 0.0f, 1.0f);
@@ -157,10 +163,8 @@ ImageRGBA8 renderMap(HeadlessRenderer& renderer, const Scene& scene, const MapSp
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const glm::vec3 colour = samples[i] ? mapColour(spec, explainShade(scene, view, *samples[i]))
                                         : scene.render.background;
-    for (int c = 0; c < 3; ++c) {
-      image.pixels[i * 4 + std::size_t(c)] =
-          std::uint8_t(std::lround(std::clamp(colour[c], 0.0f, 1.0f) * 255.0f));
-    }
+    const std::array<int, 3> eight_bit = eightBitColour(colour);
+    for (int c = 0; c < 3; ++c) image.pixels[i * 4 + std::size_t(c)] = std::uint8_t(eight_bit[c]);
     image.pixels[i * 4 + 3] = 255;
   }
   return image;

@@ -15,13 +15,6 @@ using json = nlohmann::ordered_json;  // the fields in the documented order
 
 json vec(const glm::vec3& v) { return json::array({v.x, v.y, v.z}); }
 
-std::array<int, 3> to8bit(const glm::vec3& colour) {
-  // As GL stores a normalised colour: round(c · 255), c clamped to [0, 1].
-  std::array<int, 3> out{};
-  for (int c = 0; c < 3; ++c) out[c] = int(std::lround(std::clamp(colour[c], 0.0f, 1.0f) * 255.0f));
-  return out;
-}
-
 std::string text(const glm::vec3& v) {
   char buffer[96];
   std::snprintf(buffer, sizeof buffer, "(%.4f, %.4f, %.4f)", v.x, v.y, v.z);
@@ -65,11 +58,11 @@ PixelReport inspectPixel(const InspectJob& job) {
   const glm::mat4 view = scene.camera.view();
   report.terms = explainShade(scene, view, *sample);
   report.position_world = glm::vec3(glm::inverse(view) * glm::vec4(sample->position_eye, 1.0f));
-  report.reference_8bit = to8bit(report.terms.clamped);
+  report.reference_8bit = eightBitColour(report.terms.clamped);
   if (job.map) {
     report.map = job.map;
     report.map_value = mapValue(*job.map, report.terms);
-    report.map_8bit = to8bit(mapColour(*job.map, report.terms));
+    report.map_8bit = eightBitColour(mapColour(*job.map, report.terms));
   }
   return report;
 }

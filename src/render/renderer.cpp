@@ -161,8 +161,10 @@ void Renderer::drawWith(Variant& v, const Scene& scene, int width, int height, f
   glDisable(GL_CULL_FACE);  // leave no state behind for the viewer's gizmos and panel
 }
 
-std::vector<std::optional<SurfaceSample>> Renderer::probeSurfaces(const Scene& scene, int width,
-                                                                  int height) {
+std::vector<std::optional<SurfaceSample>> Renderer::probeRegion(const Scene& scene, int width,
+                                                                int height, int x0, int y0,
+                                                                int region_width,
+                                                                int region_height) {
   if (!probe_) {
     probe_ = std::make_unique<Variant>();
     const ShaderFiles files{files_.vertex_path, parentOf(files_.fragment_path) + "/surface.frag"};
@@ -195,28 +197,32 @@ std::vector<std::optional<SurfaceSample>> Renderer::probeSurfaces(const Scene& s
     throw Error("GL", "the inspector's float framebuffer is incomplete");
   }
   drawWith(*probe_, scene, width, height, 0.0f);
-  const std::size_t pixels = std::size_t(width) * std::size_t(height);
+  // Only the region is read back: one pixel for the inspector, the whole frame for a map.
+  const std::size_t pixels = std::size_t(region_width) * std::size_t(region_height);
   std::vector<float> values[4];
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   for (int i = 0; i < 4; ++i) {
     values[i].resize(pixels * 4);
     glReadBuffer(attachments[i]);
-    glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, values[i].data());
+    // GL counts rows up from the bottom: the region's bottom row is image row y0 + region_height
+    // − 1.
+    glReadPixels(x0, height - y0 - region_height, region_width, region_height, GL_RGBA, GL_FLOAT,
+                 values[i].data());
   }
   glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));
   checkGlError("probing the surface");
   std::vector<std::optional<SurfaceSample>> samples(pixels);
-  for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) {
+  for (int y = 0; y < region_height; ++y) {
+    for (int x = 0; x < region_width; ++x) {
       // GL counts rows up from the bottom; images, and these samples, from the top.
       const std::size_t gl =
-          (std::size_t(height - 1 - y) * std::size_t(width) + std::size_t(x)) * 4;
+          (std::size_t(region_height - 1 - y) * std::size_t(region_width) + std::size_t(x)) * 4;
       if (values[0][gl + 3] < 0.5f) continue;  // the background
       const auto at = [&](int i) {
         return glm::vec3(values[i][gl], values[i][gl + 1], values[i][gl + 2]);
       };
       SurfaceSample& sample =
-          samples[std::size_t(y) * std::size_t(width) + std::size_t(x)].emplace();
+          samples[std::size_t(y) * std::size_t(region_width) + std::size_t(x)].emplace();
       sample.position_eye = at(0);
       sample.normal_eye = at(1);
       sample.kd = at(2);
@@ -228,8 +234,12 @@ std::vector<std::optional<SurfaceSample>> Renderer::probeSurfaces(const Scene& s
 
 std::optional<SurfaceSample> Renderer::probeSurface(const Scene& scene, int width, int height,
                                                     int x, int y) {
-  return probeSurfaces(scene, width, height)
-      .at(std::size_t(y) * std::size_t(width) + std::size_t(x));
+  return probeRegion(scene, width, height, x, y, 1, 1).front();
+}
+
+std::vector<std::optional<SurfaceSample>> Renderer::probeSurfaces(const Scene& scene, int width,
+                                                                  int height) {
+  return probeRegion(scene, width, height, 0, 0, width, height);
 }
 
 }  // namespace phong

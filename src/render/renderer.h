@@ -84,6 +84,10 @@ class Renderer {
   Variant* tryVariant(const ShaderVariant& key, std::string* new_error);
   // `clear_alpha`: the background's alpha (the probe clears to 0 to tell it from the surface).
   void drawWith(Variant& v, const Scene& scene, int width, int height, float clear_alpha = 1.0f);
+  // The probe drawn, and the samples of the region (image coordinates, top row first) read back.
+  std::vector<std::optional<SurfaceSample>> probeRegion(const Scene& scene, int width, int height,
+                                                        int x0, int y0, int region_width,
+                                                        int region_height);
   // current_, or before anything was built the default scene's variant.
   ShaderVariant currentVariant() const;
 
