@@ -13,6 +13,8 @@ find_package(CLI11 REQUIRED)
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+# ImGui: the viewer's panel, and its font atlas rasterises the text headless PNGs carry.
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # Requires: stb, whose -lstb it adds
 find_package(GIF REQUIRED)
 
 add_library(phong_util STATIC util/files.cpp util/paths.cpp util/text.cpp)
@@ -28,13 +30,15 @@ add_library(phong_scene STATIC
   scene/strict_json.cpp
   scene/scene_overrides.cpp
   scene/animation.cpp
-  scene/default_view.cpp)
+  scene/default_view.cpp
+  scene/lesson.cpp)
 target_link_libraries(phong_scene PUBLIC phong_util glm::glm nlohmann_json::nlohmann_json)
 
 add_library(phong_assets STATIC
   assets/image.cpp
   assets/image_decode.cpp
   assets/image_diff.cpp
+  assets/ui_font.cpp
   assets/mipmaps.cpp
   assets/video_encoder.cpp
   assets/gltf_loader.cpp
@@ -63,7 +67,7 @@ target_link_libraries(phong_encoders PRIVATE phong_warnings glm::glm PkgConfig::
 add_library(phong_shading STATIC shading/phong_reference.cpp)
 target_link_libraries(phong_shading PUBLIC phong_scene)
 
-add_library(phong_input STATIC input/load_input.cpp input/model_lights.cpp)
+add_library(phong_input STATIC input/load_input.cpp input/model_lights.cpp input/lesson_input.cpp)
 target_link_libraries(phong_input PUBLIC phong_scene phong_assets phong_shading)
 
 # --- GL: the loader, generated at build time by glad 2 (loads through the current context) ----
@@ -105,10 +109,11 @@ endif()
 # --- the sessions over the renderer ---------------------------------------------------------------
 add_library(phong_headless STATIC
   headless/headless_renderer.cpp headless/render_job.cpp headless/sequence.cpp
-  headless/inspect.cpp headless/false_colour.cpp headless/grade.cpp)
+  headless/inspect.cpp headless/false_colour.cpp headless/grade.cpp headless/burned_text.cpp
+  headless/split_view.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(phong_headless PUBLIC phong_render phong_platform phong_input Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE nlohmann_json::nlohmann_json PkgConfig::IMGUI)
 if(PHONG_BUILD_VIEWER)
   add_subdirectory(viewer)
 endif()

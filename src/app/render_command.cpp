@@ -20,7 +20,8 @@ const char kDescription[] =
     "atomically.\n"
     "INPUT is a scene file (.json, see docs/scene-format.md) or a model (.gltf, .glb), which is\n"
     "framed by the default camera and lights. With several inputs, each goes to DIR/<name>.png,\n"
-    "all rendered in one process (one context, one shader compile).";
+    "all rendered in one process (one context, one shader compile). A lesson (.json with steps,\n"
+    "docs/lessons.md) writes one PNG per step: DIR/01-<title>.png, ...";
 
 std::string outputPath(const std::string& output, const std::string& out_dir,
                        const std::string& input) {
@@ -69,6 +70,13 @@ std::optional<RenderJob> parseRenderCommand(const std::vector<std::string>& args
   std::string video, gif;
   app.add_option("--video", video, "write the sequence as one H.264 MP4 too")->type_name("OUT.mp4");
   app.add_option("--gif", gif, "write the sequence as one looping GIF too")->type_name("OUT.gif");
+  std::string split;
+  app.add_option("--split", split,
+                 "split each frame: the left half as the scene says, the right half in this "
+                 "lighting model (corrected or report-exact), each side labelled")
+      ->type_name("MODEL");
+  app.add_flag("--captions", job.captions,
+               "burn each lesson step's title and caption into its PNG (docs/lessons.md)");
   app.add_flag("--list-devices", *list_devices,
                "list the EGL devices (index, kind, GL_RENDERER) and exit");
   app.add_flag("--verbose", job.verbose,
@@ -84,8 +92,16 @@ std::optional<RenderJob> parseRenderCommand(const std::vector<std::string>& args
       throw UsageError("render", error.what());
     }
   }
+  if (!split.empty()) {
+    job.split = lightingModelFromName(split);
+    if (!job.split) {
+      throw UsageError("render", "--split: " + std::string(kLightingModelNames) + ", not " + split);
+    }
+  }
   if (job.inputs.empty()) throw UsageError("render", "no input scene or model");
   const bool sequence_wanted = !animate.empty() || frames > 0 || !video.empty() || !gif.empty();
+  if (sequence_wanted && (job.split || job.captions))
+    throw UsageError("render", "--split and --captions are for single frames, not a sequence");
   if (sequence_wanted && job.map)
     throw UsageError("render", "--show makes one frame, not a sequence");
   if (sequence_wanted) {

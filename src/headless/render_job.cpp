@@ -8,10 +8,14 @@
 #include <memory>
 
 #include "assets/image.h"
+#include "headless/burned_text.h"
 #include "headless/headless_renderer.h"
 #include "headless/sequence.h"
+#include "headless/split_view.h"
+#include "input/lesson_input.h"
 #include "input/load_input.h"
 #include "util/error.h"
+#include "scene/lesson.h"
 #include "util/files.h"
 
 namespace phong {
@@ -22,29 +26,103 @@ double msSince(std::chrono::steady_clock::time_point start) {
       .count();
 }
 
+// One PNG to make: a scene, or two side by side, and what is written over it.
+struct Frame {
+  std::string input;  // the file it comes from, for messages
+  std::string output;
+  Scene scene;
+  std::optional<Scene> compare;  // the right half of a split frame
+  std::string left_label, right_label;
+  std::string title, caption;  // burnt in when not empty
+};
+
 // Everything the inputs need before GL: scenes, meshes, decoded textures and their mipmaps.
 struct PreparedInputs {
-  std::vector<Scene> scenes;
+  std::vector<Frame> frames;
   std::map<std::string, ModelData> models;  // by mesh path, each loaded once
 };
 
+// The job's command-line changes, on one scene of an input.
+void adjust(Scene& scene, const RenderJob& job, const std::string& input) {
+  applySceneOverrides(scene, job.overrides, input);
+  if (job.map) checkMapSpec(*job.map, scene, input);
+  if (job.width > 0) scene.render.width = job.width;
+  if (job.height > 0) scene.render.height = job.height;
+  if (job.lighting_model) scene.lighting_model = *job.lighting_model;
+}
+
+void addSplit(Frame& frame, LightingModel right) {
+  frame.compare = frame.scene;
+  frame.compare->lighting_model = right;
+  frame.left_label = toString(frame.scene.lighting_model);
+  frame.right_label = toString(right);
+}
+
+// A lesson: one frame per step, DIR/01-<title>.png ...; its comparisons split the frame.
+void addLessonFrames(const RenderJob& job, const std::string& input, PreparedInputs& prepared) {
+  if (job.out_dir.empty()) {
+    throw Error(input, "a lesson makes one PNG per step: give --out-dir DIR, not -o");
+  }
+  const Lesson lesson = loadLesson(input);
+  std::vector<LessonSlide> slides = loadLessonSlides(lesson, prepared.models, job.load);
+  for (std::size_t i = 0; i < slides.size(); ++i) {
+    Frame frame;
+    frame.input = input;
+    frame.output = job.out_dir + "/" + stepFileStem(lesson, int(i)) + ".png";
+    frame.scene = std::move(slides[i].scene);
+    adjust(frame.scene, job, input);
+    if (slides[i].compare && !job.map) {
+      frame.compare = std::move(slides[i].compare);
+      adjust(*frame.compare, job, input);
+      // The other model is the comparison itself: --lighting-model sets the left side only.
+      // (A step against a step keeps each side's own model, or the command line's.)
+      if (lesson.steps[i].compare->lighting_model) {
+        frame.compare->lighting_model = *lesson.steps[i].compare->lighting_model;
+      }
+      frame.compare->render = frame.scene.render;  // the halves of one image: one size
+      frame.left_label = slides[i].label;
+      frame.right_label = slides[i].compare_label;
+    } else if (job.split && !job.map) {
+      addSplit(frame, *job.split);
+    }
+    if (job.captions) {
+      frame.title = lesson.steps[i].title;
+      frame.caption = lesson.steps[i].caption;
+    }
+    prepared.frames.push_back(std::move(frame));
+  }
+}
+
 PreparedInputs prepareInputs(const RenderJob& job) {
   PreparedInputs prepared;
-  for (const std::string& input : job.inputs) {
+  for (std::size_t i = 0; i < job.inputs.size(); ++i) {
+    const std::string& input = job.inputs[i];
     const auto start = std::chrono::steady_clock::now();
-    Scene scene = loadInputShared(input, prepared.models, job.load);
-    applySceneOverrides(scene, job.overrides, input);
-    if (job.map) checkMapSpec(*job.map, scene, input);
-    if (job.width > 0) scene.render.width = job.width;
-    if (job.height > 0) scene.render.height = job.height;
-    if (job.lighting_model) scene.lighting_model = *job.lighting_model;
+    if (isLessonFile(input)) {
+      addLessonFrames(job, input, prepared);
+    } else {
+      Frame frame;
+      frame.input = input;
+      frame.output = i < job.outputs.size() ? job.outputs[i] : "";  // a sequence has none
+      frame.scene = loadInputShared(input, prepared.models, job.load);
+      adjust(frame.scene, job, input);
+      if (job.split && !job.map) addSplit(frame, *job.split);
+      prepared.frames.push_back(std::move(frame));
+    }
     if (job.verbose) {
       std::fprintf(stderr,
                    "%s: mesh load %.1f ms (scene, glTF, textures, mipmaps; on a second thread, "
                    "beside context and shader compile)\n",
                    input.c_str(), msSince(start));
     }
-    prepared.scenes.push_back(std::move(scene));
+  }
+  // Two frames of one name would silently overwrite each other.
+  std::map<std::string, std::string> input_of;
+  for (const Frame& frame : prepared.frames) {
+    const auto [it, fresh] = input_of.emplace(frame.output, frame.input);
+    if (!fresh) {
+      throw Error(frame.input, "writes " + frame.output + ", as " + it->second + " does");
+    }
   }
   return prepared;
 }
@@ -52,8 +130,8 @@ PreparedInputs prepareInputs(const RenderJob& job) {
 // Every file an output must not overwrite: the inputs and the models they name.
 void refuseOutputsOverInputs(const RenderJob& job, const PreparedInputs& prepared) {
   std::vector<std::string> read = job.inputs;
-  for (const Scene& scene : prepared.scenes) read.push_back(scene.mesh_path);
-  for (const std::string& output : job.outputs) refuseOverwritingInputs(output, read);
+  for (const Frame& frame : prepared.frames) read.push_back(frame.scene.mesh_path);
+  for (const Frame& frame : prepared.frames) refuseOverwritingInputs(frame.output, read);
   if (job.sequence) {
     for (const std::string& output : {job.sequence->video, job.sequence->gif}) {
       if (!output.empty()) refuseOverwritingInputs(output, read);
@@ -101,23 +179,31 @@ void runRenderJob(const RenderJob& job) {
     headless->adoptModel(mesh_path, std::move(model));
   }
   if (job.sequence) {
-    renderSequence(*headless, prepared.scenes.front(), job);
+    if (prepared.frames.size() != 1) {
+      throw Error(job.inputs.front(), "a lesson has several steps: it cannot be a sequence");
+    }
+    renderSequence(*headless, prepared.frames.front().scene, job);
     return;
   }
   // All or nothing: a failure at the last input leaves no PNG of the first ones either.
   StagedFiles pngs;
-  for (std::size_t i = 0; i < prepared.scenes.size(); ++i) {
-    const ImageRGBA8 image = job.map ? renderMap(*headless, prepared.scenes[i], *job.map)
-                                     : headless->render(prepared.scenes[i]);
+  for (const Frame& frame : prepared.frames) {
+    ImageRGBA8 image =
+        job.map ? renderMap(*headless, frame.scene, *job.map) : headless->render(frame.scene);
+    if (frame.compare) {
+      image = composeSplit(image, headless->render(*frame.compare), frame.left_label,
+                           frame.right_label);
+    }
+    if (!frame.caption.empty()) burnCaption(image, frame.title, frame.caption);
     const auto start = std::chrono::steady_clock::now();
-    pngs.add(job.outputs[i], encodePngChecked(image, job.outputs[i]));
+    pngs.add(frame.output, encodePngChecked(image, frame.output));
     if (job.verbose) {
       const StageTimes& t = headless->times();
       std::fprintf(stderr,
                    "%s: upload %.1f ms, draw %.1f ms (the first includes the driver's JIT of "
                    "the shaders), readback %.1f ms, PNG encode+write %.1f ms -> %s\n",
-                   job.inputs[i].c_str(), t.upload_ms, t.draw_ms, t.readback_ms, msSince(start),
-                   job.outputs[i].c_str());
+                   frame.input.c_str(), t.upload_ms, t.draw_ms, t.readback_ms, msSince(start),
+                   frame.output.c_str());
     }
   }
   pngs.commit();

@@ -1,5 +1,5 @@
 # The GLFW + ImGui viewer: `phong-demo view` (app/view_command.cpp calls runViewer).
-pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # Requires: stb, whose -lstb it adds
+# PkgConfig::IMGUI is found in src/CMakeLists.txt (headless text uses its font atlas too).
 
 # Debian's libimgui-dev ships the GLFW and OpenGL 3 backends as sources: built from there, not
 # copied into the repo. The OpenGL 3 backend reaches GL through glad like the rest of the
