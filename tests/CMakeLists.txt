@@ -40,6 +40,8 @@ phong_add_test(render_quad_test SOURCES render_quad_test.cpp
   LIBS phong_render phong_platform phong_test_support LABELS gl)
 phong_add_test(scene_test SOURCES scene_test.cpp LIBS phong_scene phong_input)
 phong_add_test(phong_reference_test SOURCES phong_reference_test.cpp LIBS phong_shading)
+phong_add_test(lesson_test SOURCES lesson_test.cpp LIBS phong_input)
+target_compile_definitions(lesson_test PRIVATE PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_library(phong_test_process STATIC support/run_process.cpp)
 target_include_directories(phong_test_process PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -143,6 +145,13 @@ phong_add_test(cli_inspect_test SOURCES cli_inspect_test.cpp
 target_compile_definitions(cli_inspect_test PRIVATE PHONG_DEMO_EXE="$<TARGET_FILE:phong-demo>"
                                                     PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(cli_inspect_test phong-demo)
+
+# lessons: one PNG per step, a step = its --set paths, a split = the two models' halves.
+phong_add_test(cli_lesson_test SOURCES cli_lesson_test.cpp
+  LIBS phong_assets phong_test_process LABELS cli)
+target_compile_definitions(cli_lesson_test PRIVATE PHONG_DEMO_EXE="$<TARGET_FILE:phong-demo>"
+                                                   PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(cli_lesson_test phong-demo)
 
 # grade: full marks for the project's shader, every known mistake named first, exit 2 at the line.
 add_test(NAME grade_test

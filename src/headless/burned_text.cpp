@@ -83,7 +83,8 @@ void drawLine(ImageRGBA8& image, int x, int y, const std::string& text, const Te
     if (glyph == nullptr) continue;
     const int gx0 = int(pen + glyph->X0), gy0 = int(float(y) + glyph->Y0);
     const int gw = int(glyph->X1 - glyph->X0), gh = int(glyph->Y1 - glyph->Y0);
-    const int u0 = int(glyph->U0 * f.atlas_width + 0.5f), v0 = int(glyph->V0 * f.atlas_height + 0.5f);
+    const int u0 = int(glyph->U0 * f.atlas_width + 0.5f),
+              v0 = int(glyph->V0 * f.atlas_height + 0.5f);
     for (int j = 0; j < gh; ++j) {
       const int py = gy0 + j;
       if (py < 0 || py >= image.height) continue;

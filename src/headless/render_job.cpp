@@ -14,8 +14,8 @@
 #include "headless/split_view.h"
 #include "input/lesson_input.h"
 #include "input/load_input.h"
-#include "util/error.h"
 #include "scene/lesson.h"
+#include "util/error.h"
 #include "util/files.h"
 
 namespace phong {

@@ -28,7 +28,7 @@ struct RenderJob {
   // Scene files (.json), lessons (.json with "steps": one PNG per step into out_dir, named
   // 01-<title>.png ...) or models (.gltf, .glb).
   std::vector<std::string> inputs;
-  std::vector<std::string> outputs;  // one PNG path per input (a lesson's is unused)
+  std::vector<std::string> outputs;             // one PNG path per input (a lesson's is unused)
   std::string out_dir;                          // made first when not empty (the outputs lie in it)
   int width = 0, height = 0;                    // 0: the scene's own size
   std::optional<LightingModel> lighting_model;  // unset: the scene's own
@@ -37,8 +37,8 @@ struct RenderJob {
   HeadlessOptions headless;    // which backend, which EGL device
   std::optional<MapSpec> map;  // set: the false-colour map instead of the shaded frame
   std::optional<SequenceOutputs> sequence;  // set: inputs[0] as a sequence, outputs unused
-  std::optional<LightingModel> split;  // set: each frame split, this model on the right half
-  bool captions = false;               // a lesson's step title and caption burnt into its PNG
+  std::optional<LightingModel> split;       // set: each frame split, this model on the right half
+  bool captions = false;                    // a lesson's step title and caption burnt into its PNG
   bool verbose = false;  // backend, GL_RENDERER, GL_VERSION and each stage's time on stderr
 };
 

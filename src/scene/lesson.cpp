@@ -85,8 +85,8 @@ Comparison readComparison(const LessonReader& r, const json& value, const std::s
     return out;
   }
   if (!value.is_number_integer()) {
-    r.fail(path, std::string("must be a lighting model (") + kLightingModelNames +
-                     ") or a step number");
+    r.fail(path,
+           std::string("must be a lighting model (") + kLightingModelNames + ") or a step number");
   }
   const long long number = value.get<long long>();
   if (number < 1 || number > step_count) {

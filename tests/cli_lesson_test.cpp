@@ -1,0 +1,125 @@
+// `phong-demo render LESSON --out-dir` and `render --split` through the real binary: one PNG per
+// step, named by number and title; a step is the scene its "set" paths make on the command line;
+// a split frame is the two lighting models' frames, half each; captions change only the bottom
+// band; a bad lesson writes nothing.
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "assets/image.h"
+#include "support/run_process.h"
+#include "support/temp_path.h"
+
+namespace phong {
+namespace {
+
+namespace fs = std::filesystem;
+using test::runProcess;
+
+const std::string kExe = PHONG_DEMO_EXE;
+const std::string kSource = PHONG_SOURCE_DIR;
+const std::string kLesson = kSource + "/assets/lessons/report.json";
+const std::string kReport = kSource + "/assets/scenes/report.json";
+constexpr int kWidth = 320, kHeight = 180;
+
+class LessonCli : public ::testing::Test {
+ protected:
+  void SetUp() override { fs::create_directories(dir_); }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  fs::path dir_ = test::uniqueTempPath("phong_lesson_cli");
+};
+
+std::vector<std::string> sized(std::vector<std::string> args) {
+  args.insert(args.end(), {"--width", std::to_string(kWidth), "--height", std::to_string(kHeight)});
+  return args;
+}
+
+// The largest channel difference between two frames in rows [y0, y1) and columns [x0, x1).
+int maxDifference(const ImageRGBA8& a, const ImageRGBA8& b, int x0, int x1, int y0, int y1) {
+  int worst = 0;
+  for (int y = y0; y < y1; ++y) {
+    for (int x = x0; x < x1; ++x) {
+      for (int k = 0; k < 3; ++k)
+        worst = std::max(worst, std::abs(a.pixel(x, y)[k] - b.pixel(x, y)[k]));
+    }
+  }
+  return worst;
+}
+
+std::vector<std::string> filesIn(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+TEST_F(LessonCli, OnePngPerStepEachTheSceneItsSetPathsMake) {
+  const auto r = runProcess(sized({kExe, "render", kLesson, "--out-dir", path("slides")}));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::vector<std::string> names = filesIn(dir_ / "slides");
+  ASSERT_EQ(names.size(), 15u);
+  EXPECT_EQ(names.front(), "01-the-guided-light-alone.png");
+  EXPECT_EQ(names[9].substr(0, 3), "10-");
+  // Step 1 is the report's scene with the lesson's three "set" paths, given to --set instead.
+  const auto direct = runProcess(
+      sized({kExe, "render", kReport, "-o", path("step1.png"), "--set", "lights[1].enabled=false",
+             "--set", "lights[2].enabled=false", "--set", "lights[3].enabled=false"}));
+  ASSERT_EQ(direct.exit_code, 0) << direct.err;
+  const ImageRGBA8 slide = readPng(path("slides/" + names.front()));
+  EXPECT_EQ(maxDifference(slide, readPng(path("step1.png")), 0, kWidth, 0, kHeight), 0);
+}
+
+TEST_F(LessonCli, ASplitFrameIsEachModelsFrameHalfEach) {
+  for (const auto& [name, extra] : std::vector<std::pair<std::string, std::vector<std::string>>>{
+           {"split.png", {"--split", "report-exact"}},
+           {"corrected.png", {}},
+           {"exact.png", {"--lighting-model", "report-exact"}}}) {
+    std::vector<std::string> args = sized({kExe, "render", kReport, "-o", path(name)});
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = runProcess(args);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const ImageRGBA8 split = readPng(path("split.png"));
+  const ImageRGBA8 corrected = readPng(path("corrected.png"));
+  const ImageRGBA8 exact = readPng(path("exact.png"));
+  // Below the labels (the top eighth), away from the 2-px divider.
+  const int top = kHeight / 8, half = kWidth / 2;
+  EXPECT_EQ(maxDifference(split, corrected, 0, half - 1, top, kHeight), 0);
+  EXPECT_EQ(maxDifference(split, exact, half + 1, kWidth, top, kHeight), 0);
+  EXPECT_GT(maxDifference(corrected, exact, half + 1, kWidth, top, kHeight), 20)
+      << "the two models should differ on the report's scene";
+  EXPECT_EQ(split.pixel(half, kHeight / 2)[0], 255);  // the divider
+}
+
+TEST_F(LessonCli, CaptionsChangeOnlyTheBottomBand) {
+  ASSERT_EQ(runProcess(sized({kExe, "render", kLesson, "--out-dir", path("plain")})).exit_code, 0);
+  const auto r =
+      runProcess(sized({kExe, "render", kLesson, "--out-dir", path("captioned"), "--captions"}));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string first = "01-the-guided-light-alone.png";
+  const ImageRGBA8 plain = readPng(path("plain/" + first));
+  const ImageRGBA8 captioned = readPng(path("captioned/" + first));
+  EXPECT_EQ(maxDifference(plain, captioned, 0, kWidth, 0, kHeight / 2), 0);
+  EXPECT_GT(maxDifference(plain, captioned, 0, kWidth, kHeight * 3 / 4, kHeight), 100);
+}
+
+TEST_F(LessonCli, ABadLessonWritesNothing) {
+  const std::string lesson = path("bad.json");
+  std::ofstream(lesson) << R"({"title": "t", "steps": [{"title": "a", "caption": "b.", "scene": ")"
+                        << kReport
+                        << R"("}, {"title": "c", "caption": "d.", "set": {"ambient": 7}}]})";
+  const auto r = runProcess(sized({kExe, "render", lesson, "--out-dir", path("out")}));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err.rfind("phong-demo: error: " + lesson + ": steps[1].set: ", 0), 0u) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(path("out")) && !fs::is_empty(path("out")));
+  const auto to_one = runProcess(sized({kExe, "render", kLesson, "-o", path("one.png")}));
+  EXPECT_EQ(to_one.exit_code, 1);
+  EXPECT_NE(to_one.err.find("give --out-dir DIR"), std::string::npos) << to_one.err;
+  EXPECT_FALSE(fs::exists(path("one.png")));
+}
+
+}  // namespace
+}  // namespace phong

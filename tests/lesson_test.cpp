@@ -1,0 +1,135 @@
+// Lesson files: the shipped report lesson reads and resolves to its steps' scenes; each step is
+// the previous one with its "set" applied; every malformed file is one error naming the file and
+// the field; a step file name is its number and its title.
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "input/lesson_input.h"
+#include "scene/lesson.h"
+#include "support/temp_path.h"
+#include "util/error.h"
+
+namespace phong {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kSource = PHONG_SOURCE_DIR;
+
+std::string errorOf(const std::string& text) {
+  try {
+    parseLesson(text, "lesson.json");
+  } catch (const Error& error) {
+    return error.what();
+  }
+  return "";
+}
+
+const char kScene[] = R"("scene": "../scenes/report.json")";
+
+TEST(Lesson, TheReportLessonResolvesStepByStep) {
+  const std::string path = kSource + "/assets/lessons/report.json";
+  ASSERT_TRUE(isLessonFile(path));
+  EXPECT_FALSE(isLessonFile(kSource + "/assets/scenes/report.json"));
+  const Lesson lesson = loadLesson(path);
+  ASSERT_GE(lesson.steps.size(), 11u);
+  std::map<std::string, ModelData> models;
+  const std::vector<LessonSlide> slides = loadLessonSlides(lesson, models);
+  ASSERT_EQ(slides.size(), lesson.steps.size());
+  EXPECT_EQ(models.size(), 1u);  // one mesh, loaded once for every step
+  // Step 1: the guided light alone; step 2 keeps step 1's changes and adds its own.
+  EXPECT_TRUE(slides[0].scene.lights[0].enabled);
+  EXPECT_FALSE(slides[0].scene.lights[1].enabled);
+  EXPECT_FALSE(slides[1].scene.lights[0].enabled);
+  EXPECT_TRUE(slides[1].scene.lights[1].enabled);
+  EXPECT_FALSE(slides[1].scene.lights[2].enabled);
+  // The attenuation steps: the report's (0, 0, -6) then (0, 0, -12), C = (1, 0.3, 0).
+  EXPECT_EQ(slides[2].scene.lights[1].position, glm::vec3(0, 0, -6));
+  EXPECT_EQ(slides[3].scene.lights[1].position, glm::vec3(0, 0, -12));
+  EXPECT_EQ(slides[3].scene.lights[1].attenuation, glm::vec3(1, 0.3f, 0));
+  // The report's directional light as written: from (0, 0, 6), w = 0.
+  EXPECT_EQ(slides[0].scene.lights[2].direction, glm::vec3(0, 0, -6));
+  int compared = 0;
+  for (const LessonSlide& slide : slides) {
+    if (!slide.compare) continue;
+    ++compared;
+    EXPECT_EQ(slide.scene.lighting_model, LightingModel::Corrected);
+    EXPECT_EQ(slide.compare->lighting_model, LightingModel::ReportExact);
+    EXPECT_EQ(slide.compare_label, "report-exact");
+  }
+  EXPECT_EQ(compared, 4);  // each place where the report's code departs from its equations
+  EXPECT_EQ(stepFileStem(lesson, 0), "01-the-guided-light-alone");
+}
+
+TEST(Lesson, AStepComparedWithAnotherCarriesThatStepsScene) {
+  const fs::path dir = test::uniqueTempPath("phong_lesson");
+  fs::create_directories(dir);
+  const std::string path = (dir / "two.json").string();
+  std::ofstream(path) << R"({"title": "t", "steps": [
+    {"title": "near", "caption": "Near.", "scene": ")"
+                      << kSource << R"(/assets/scenes/report.json", "compare": 2},
+    {"title": "far", "caption": "Far.", "set": {"lights[1].position": [0, 0, -12]}}]})";
+  std::map<std::string, ModelData> models;
+  const std::vector<LessonSlide> slides = loadLessonSlides(loadLesson(path), models);
+  ASSERT_TRUE(slides[0].compare.has_value());
+  EXPECT_EQ(slides[0].compare->lights[1].position, glm::vec3(0, 0, -12));
+  EXPECT_EQ(slides[0].compare_label, "step 2: far");
+  EXPECT_EQ(slides[0].label, "step 1");
+  fs::remove_all(dir);
+}
+
+TEST(Lesson, EveryMalformedFileIsOneErrorNamingTheField) {
+  const std::string scene = kScene;
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"[]", "lesson.json: top level: must be an object"},
+      {R"({"title": "t"})", "lesson.json: steps: must be an array"},
+      {R"({"title": "t", "steps": []})", "lesson.json: steps: must hold at least one step"},
+      {R"({"title": "t", "steps": [{"title": "a", "caption": "b."}]})",
+       "lesson.json: steps[0]: the first step needs a scene"},
+      {R"({"title": "t", "steps": [{"title": "a", )" + scene + "}]}",
+       "lesson.json: steps[0]: needs a caption"},
+      {R"({"title": "t", "steps": [{"title": 3, "caption": "b.", )" + scene + "}]}",
+       "lesson.json: steps[0].title: must be a string"},
+      {R"({"title": "t", "steps": [{"title": "a", "caption": "A. B. C. D.", )" + scene + "}]}",
+       "lesson.json: steps[0].caption: has 4 sentences; a caption has one to three"},
+      {R"({"title": "t", "steps": [{"title": "a", "caption": "b.", "colour": 1, )" + scene + "}]}",
+       "lesson.json: steps[0].colour: unknown key"},
+      {R"({"title": "t", "steps": [{"title": "a", "caption": "b.", "compare": 1, )" + scene + "}]}",
+       "lesson.json: steps[0].compare: a step cannot be compared with itself"},
+      {R"({"title": "t", "steps": [{"title": "a", "caption": "b.", "compare": 5, )" + scene + "}]}",
+       "lesson.json: steps[0].compare: step 5 does not exist (steps 1 to 1)"},
+      {R"({"title": "t", "steps": [{"title": "a", "caption": "b.", "compare": "blinn", )" + scene +
+           "}]}",
+       "lesson.json: steps[0].compare: must be a lighting model"},
+      {R"({"title": "t", "steps": [{"title": "a", "caption": "b.", "set": {"lights[": 1}, )" +
+           scene + "}]}",
+       "lesson.json: steps[0].set: "},
+      {R"({"title": "t", "title": "u", "steps": []})", "lesson.json: "},
+  };
+  for (const auto& [text, expected] : cases) {
+    const std::string error = errorOf(text);
+    EXPECT_EQ(error.rfind(expected, 0), 0u) << text << "\n  gave: " << error;
+    EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+  }
+}
+
+TEST(Lesson, ASetOnAFieldTheSceneLacksNamesTheStep) {
+  const fs::path dir = test::uniqueTempPath("phong_lesson");
+  fs::create_directories(dir);
+  const std::string path = (dir / "bad.json").string();
+  std::ofstream(path) << R"({"title": "t", "steps": [{"title": "a", "caption": "b.", "scene": ")"
+                      << kSource << R"(/assets/scenes/report.json",
+    "set": {"lights[9].enabled": false}}]})";
+  std::map<std::string, ModelData> models;
+  try {
+    loadLessonSlides(loadLesson(path), models);
+    ADD_FAILURE() << "a light past the last one was accepted";
+  } catch (const Error& error) {
+    EXPECT_EQ(std::string(error.what()).rfind(path + ": steps[0].set: ", 0), 0u) << error.what();
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace phong
