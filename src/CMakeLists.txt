@@ -39,6 +39,8 @@ add_library(phong_assets STATIC
   assets/image_decode.cpp
   assets/image_diff.cpp
   assets/ui_font.cpp
+  assets/burned_text.cpp
+  assets/split_view.cpp
   assets/mipmaps.cpp
   assets/video_encoder.cpp
   assets/gltf_loader.cpp
@@ -53,7 +55,7 @@ add_library(phong_assets STATIC
 target_link_libraries(phong_assets
   PUBLIC phong_util glm::glm
   PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json PkgConfig::STB ZLIB::ZLIB
-          PkgConfig::SPNG PkgConfig::TURBOJPEG ${CMAKE_DL_LIBS})
+          PkgConfig::SPNG PkgConfig::TURBOJPEG PkgConfig::IMGUI ${CMAKE_DL_LIBS})
 
 # The video encoders, a module opened on first use (assets/video_encoder.h): FFmpeg's libraries
 # would otherwise load at every start of the program. Beside phong-demo in the build tree.
@@ -109,11 +111,10 @@ endif()
 # --- the sessions over the renderer ---------------------------------------------------------------
 add_library(phong_headless STATIC
   headless/headless_renderer.cpp headless/render_job.cpp headless/sequence.cpp
-  headless/inspect.cpp headless/false_colour.cpp headless/grade.cpp headless/burned_text.cpp
-  headless/split_view.cpp)
+  headless/inspect.cpp headless/false_colour.cpp headless/grade.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(phong_headless PUBLIC phong_render phong_platform phong_input Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json PkgConfig::IMGUI)
+  PRIVATE nlohmann_json::nlohmann_json)
 if(PHONG_BUILD_VIEWER)
   add_subdirectory(viewer)
 endif()

@@ -81,9 +81,12 @@ if(PHONG_BUILD_VIEWER)
   add_test(NAME viewer_hot_reload_test
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer_hot_reload_test.py
             $<TARGET_FILE:phong-demo> ${CMAKE_SOURCE_DIR})
-  set_tests_properties(viewer_e2e_test viewer_hot_reload_test PROPERTIES LABELS viewer-window
-                       TIMEOUT 180)
-  phong_test_environment(viewer_e2e_test viewer_hot_reload_test)
+  add_test(NAME viewer_lesson_test
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer_lesson_test.py
+            $<TARGET_FILE:phong-demo>)
+  set_tests_properties(viewer_e2e_test viewer_hot_reload_test viewer_lesson_test PROPERTIES
+                       LABELS viewer-window TIMEOUT 180)
+  phong_test_environment(viewer_e2e_test viewer_hot_reload_test viewer_lesson_test)
 endif()
 phong_add_test(cli_compare_test SOURCES cli_compare_test.cpp
   LIBS phong_assets phong_test_process nlohmann_json::nlohmann_json LABELS compare)

@@ -1,18 +1,6 @@
 #include "assets/ui_font.h"
 
-#include <cstdlib>
-#include <filesystem>
-
 namespace phong {
-
-std::string uiFontPath() {
-  if (const char* chosen = std::getenv("PHONG_UI_FONT"); chosen != nullptr && *chosen != '\0') {
-    return chosen;
-  }
-  const char* debian = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
-  std::error_code ec;
-  return std::filesystem::is_regular_file(debian, ec) ? debian : "";
-}
 
 const unsigned short* uiFontGlyphRanges() {
   static const unsigned short ranges[] = {

@@ -1,18 +1,16 @@
-// The one typeface of what phong-demo writes as text on pixels (captions, split-view labels, the
-// viewer's lecture overlay): DejaVu Sans from Debian's fonts-dejavu-core, a declared dependency
-// (scripts/install-deps.sh), so the same file on every machine it runs on. It covers the
-// equations' Greek letters and symbols (θ, ε, α, ·, ², →), which ImGui's embedded font lacks.
+// The typefaces of what phong-demo writes as text on pixels: DejaVu Sans (captions, split-view
+// labels, the lecture overlay) and DejaVu Sans Mono (the panel, whose columns line up), from
+// Debian's fonts-dejavu-core, a declared dependency (scripts/install-deps.sh): the same files on
+// every machine phong-demo runs on. They cover the equations' Greek letters and symbols
+// (θ, ε, α, ·, ², →), which ImGui's embedded font lacks.
 #pragma once
-
-#include <string>
 
 namespace phong {
 
-// PHONG_UI_FONT when set, else DejaVu Sans where Debian puts it; "" when that file is missing
-// (callers then fall back to ImGui's embedded ProggyClean, Latin only).
-std::string uiFontPath();
+constexpr char kUiFontPath[] = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+constexpr char kUiMonoFontPath[] = "/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf";
 
-// The characters loaded from it (ImGui glyph ranges: pairs, 0-terminated): Latin, Greek,
+// The characters loaded from them (ImGui glyph ranges: pairs, 0-terminated): Latin, Greek,
 // punctuation, super- and subscripts, arrows, mathematical operators.
 const unsigned short* uiFontGlyphRanges();
 

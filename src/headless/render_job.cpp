@@ -8,10 +8,10 @@
 #include <memory>
 
 #include "assets/image.h"
-#include "headless/burned_text.h"
+#include "assets/burned_text.h"
 #include "headless/headless_renderer.h"
 #include "headless/sequence.h"
-#include "headless/split_view.h"
+#include "assets/split_view.h"
 #include "input/lesson_input.h"
 #include "input/load_input.h"
 #include "scene/lesson.h"

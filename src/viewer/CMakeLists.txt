@@ -36,6 +36,8 @@ add_library(phong_viewer STATIC
   shader_watch.cpp
   viewer_app.cpp
   viewer_main.cpp
-  viewer_options.cpp)
+  viewer_options.cpp
+  viewer_state.cpp
+  lesson_overlay.cpp)
 target_link_libraries(phong_viewer
   PUBLIC phong_render phong_platform phong_input phong_shading phong_imgui_backends)

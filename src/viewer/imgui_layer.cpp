@@ -8,6 +8,7 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
+#include "assets/ui_font.h"
 #include "util/error.h"
 #include "util/files.h"
 #include "viewer/overlay_cache.h"
@@ -15,14 +16,10 @@
 namespace phong {
 namespace {
 
-// The panel writes the equations as the report does (· ² Σ α ε θ − →). ImGui's built-in font has
-// ASCII only; DejaVu Sans Mono (fonts-dejavu-core, which scripts/install-deps.sh installs) has
-// them all, and keeps the light list's columns aligned.
-constexpr char kPanelFontPath[] = "/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf";
+// The panel writes the equations as the report does (· ² Σ α ε θ − →): assets/ui_font.h's
+// monospaced face has them all, and keeps the light list's columns aligned.
+constexpr const char* kPanelFontPath = kUiMonoFontPath;
 constexpr float kPanelFontPixels = 14.0f;
-// Basic Latin and Latin-1, Greek, punctuation (− is in Math Operators), arrows, math operators.
-const ImWchar kPanelGlyphRanges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2010, 0x2027,
-                                     0x2190, 0x21FF, 0x2200, 0x22FF, 0};
 
 // The cache only saves time: without it ImGui draws straight into the frame.
 void warnPanelDrawnEveryFrame(const Error& error) {
@@ -42,7 +39,7 @@ bool loadPanelFont() {
     ImFontConfig config;
     config.FontDataOwnedByAtlas = false;
     if (io.Fonts->AddFontFromMemoryTTF(font.data(), int(font.size()), kPanelFontPixels, &config,
-                                       kPanelGlyphRanges) != nullptr) {
+                                       uiFontGlyphRanges()) != nullptr) {
       return true;
     }
     why = "not a font ImGui can read";
@@ -57,12 +54,35 @@ bool loadPanelFont() {
   return false;
 }
 
+namespace {
+
+LectureFonts loadLectureFonts() {
+  ImGuiIO& io = ImGui::GetIO();
+  static std::vector<std::uint8_t> font;
+  try {
+    font = readFileBytes(kUiFontPath, 64 * kMiB, "fonts");
+  } catch (const Error&) {
+    return {io.Fonts->Fonts[0], io.Fonts->Fonts[0]};  // loadPanelFont has said why
+  }
+  const auto add = [&](float pixels) {
+    ImFontConfig config;
+    config.FontDataOwnedByAtlas = false;
+    ImFont* loaded = io.Fonts->AddFontFromMemoryTTF(font.data(), int(font.size()), pixels, &config,
+                                                    uiFontGlyphRanges());
+    return loaded != nullptr ? loaded : io.Fonts->Fonts[0];
+  };
+  return {add(34.0f), add(24.0f)};
+}
+
+}  // namespace
+
 ImGuiLayer::ImGuiLayer(GLFWwindow* window, const std::string& shader_dir, bool cache) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;  // no imgui.ini dropped in the user's current folder
-  loadPanelFont();
+  loadPanelFont();           // first: the default font of every window
+  lecture_fonts_ = loadLectureFonts();
   ImGui::StyleColorsDark();
   ImGui::GetStyle().Alpha = 0.95f;
   if (!ImGui_ImplGlfw_InitForOpenGL(window, /*install_callbacks=*/true)) {

@@ -8,6 +8,7 @@
 #include <string>
 
 struct GLFWwindow;
+struct ImFont;
 
 namespace phong {
 
@@ -16,6 +17,13 @@ class OverlayCache;
 // Into the current ImGui context: DejaVu Sans Mono with the Greek letters and symbols of the
 // panel's equations. False (and ImGui's ASCII font, a warning on stderr) when it cannot be read.
 bool loadPanelFont();
+
+// The lecture overlay's faces (assets/ui_font.h's DejaVu Sans), large enough to read from the back
+// of a room at 720p; the overlay scales them with the window. ImGui's default font when missing.
+struct LectureFonts {
+  ImFont* title = nullptr;
+  ImFont* caption = nullptr;
+};
 
 class ImGuiLayer {
  public:
@@ -37,7 +45,10 @@ class ImGuiLayer {
   bool wantsKeyboard() const;
   bool wantsMouse() const;
 
+  const LectureFonts& lectureFonts() const { return lecture_fonts_; }
+
  private:
+  LectureFonts lecture_fonts_;
   std::unique_ptr<OverlayCache> cache_;  // null: no cache
   long direct_renders_ = 0;
 };

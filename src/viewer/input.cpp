@@ -157,6 +157,15 @@ std::vector<KeyBinding> buildBindings() {
   t.push_back(bind(Key::F11, Command::WindowScreenshot, "F11",
                    "screenshot of the whole window, panel and gizmos included"));
   t.push_back(bind(Key::F5, Command::ReloadShaders, "F5", "reload the shaders now"));
+  const char* next_what = "a lesson's next / previous step (as written: edits are dropped)";
+  t.push_back(bind(Key::PageDown, Command::NextStep, "PageDown / PageUp", next_what));
+  t.push_back(bind(Key::PageUp, Command::PreviousStep, "PageDown / PageUp", next_what));
+  t.push_back(
+      withMods(bind(Key::Right, Command::NextStep, "Ctrl+Right / Ctrl+Left", next_what), kModCtrl));
+  t.push_back(withMods(bind(Key::Left, Command::PreviousStep, "Ctrl+Right / Ctrl+Left", next_what),
+                       kModCtrl));
+  t.push_back(bind(Key::B, Command::ToggleSplit, "B",
+                   "split view: this lighting model left, the other right (drag the divider)"));
   t.push_back(bind(Key::Escape, Command::Quit, "Esc", "quit (exit code 0)"));
   return t;
 }
@@ -235,6 +244,9 @@ bool editsScene(Command command) {
     case Command::Screenshot:
     case Command::WindowScreenshot:
     case Command::ReloadShaders:
+    case Command::NextStep:
+    case Command::PreviousStep:
+    case Command::ToggleSplit:
     case Command::Quit:
       return false;
     default:
@@ -308,6 +320,16 @@ CommandResult dispatch(const ViewerCommand& c, ViewerState& state) {
       return {Effect::WindowScreenshot, ""};
     case Command::ReloadShaders:
       return {Effect::ReloadShaders, ""};
+    case Command::NextStep:
+      return {Effect::None, goToStep(state, state.step + 1)};
+    case Command::PreviousStep:
+      return {Effect::None, goToStep(state, state.step - 1)};
+    case Command::ToggleSplit:
+      state.split = !state.split;
+      state.split_divider = 0.5f;
+      return {Effect::None,
+              state.split ? "split view: " + splitLeftLabel(state) + " | " + splitRightLabel(state)
+                          : "split view off"};
     case Command::Quit:
       return {Effect::Quit, ""};
   }

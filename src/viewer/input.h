@@ -43,6 +43,9 @@ enum class Command {
   Screenshot,
   WindowScreenshot,
   ReloadShaders,
+  NextStep,
+  PreviousStep,
+  ToggleSplit,
   Quit,
 };
 

@@ -49,7 +49,9 @@ Effect Panel::draw(ViewerState& state, const PanelInfo& info) {
       ImVec2(std::max(250.0f, io.DisplaySize.x - 20.0f),
              std::max(100.0f, io.DisplaySize.y - 20.0f)));
   Effect effect = Effect::None;
-  if (!ImGui::Begin("phong-demo (P hides, H helps)", &state.show_panel)) {
+  const bool open = ImGui::Begin("phong-demo (P hides, H helps)", &state.show_panel);
+  left_ = ImGui::GetWindowPos().x - 10.0f;
+  if (!open) {
     ImGui::End();
     return effect;
   }

@@ -35,6 +35,9 @@ class Panel {
   Effect draw(ViewerState& state, const PanelInfo& info);
   // The help overlay: keys and mouse, centred on the window.
   void drawHelp(ViewerState& state);
+  // Where the panel's window began last frame (window pixels): the 3-D view left of it is what
+  // the lecture overlay may cover.
+  float left() const { return left_; }
 
  private:
   bool drawSceneSection(ViewerState& state);
@@ -43,6 +46,7 @@ class Panel {
   bool drawLightEditor(ViewerState& state);
   void drawPlots(const ViewerState& state);
 
+  float left_ = 0.0f;
   float plot_max_distance_ = 20.0f;
   CurveSamples attenuation_samples_{};
   CurveSamples falloff_samples_{};

@@ -2,10 +2,13 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 
+#include "assets/split_view.h"
 #include "gl/gl.h"
 #include "render/renderer.h"
 #include "scene/scene_json.h"
@@ -14,6 +17,7 @@
 #include "viewer/frame_capture.h"
 #include "viewer/gizmos.h"
 #include "viewer/imgui_layer.h"
+#include "viewer/lesson_overlay.h"
 #include "viewer/scene_edit.h"
 
 namespace phong {
@@ -60,6 +64,7 @@ ViewerApp::ViewerApp(const ViewOptions& options, const std::string& opened_path,
   gizmos_ = std::make_unique<GizmoRenderer>(shaderDirectory());
   imgui_ = std::make_unique<ImGuiLayer>(window_.handle(), shaderDirectory(), options.panel_cache);
 
+  uploaded_mesh_ = scene.mesh_path;
   state_.scene = std::move(scene);
   state_.home_camera = state_.scene.camera;
   clampSelection(state_);
@@ -74,7 +79,47 @@ ViewerApp::ViewerApp(const ViewOptions& options, const std::string& opened_path,
   events_.reserve(256);
 }
 
+ViewerApp::ViewerApp(const ViewOptions& options, const std::string& opened_path,
+                     std::shared_ptr<const ViewerLesson> lesson,
+                     std::map<std::string, ModelData> models)
+    : ViewerApp(options, opened_path, lesson->slides.front().scene,
+                models.at(lesson->slides.front().scene.mesh_path)) {
+  models_ = std::move(models);
+  state_.lesson = std::move(lesson);
+  panel_info_.status = goToStep(state_, 0);
+}
+
 ViewerApp::~ViewerApp() = default;
+
+void ViewerApp::useModelOf(const Scene& scene) {
+  if (scene.mesh_path == uploaded_mesh_) return;
+  const auto found = models_.find(scene.mesh_path);
+  if (found == models_.end()) return;  // not a lesson: the one model was uploaded at start
+  renderer_->setModel(found->second);
+  uploaded_mesh_ = scene.mesh_path;
+}
+
+bool ViewerApp::dragDivider(const InputEvent& event) {
+  if (!state_.split) return false;
+  const float width = float(window_.windowSize().width);
+  if (const auto* button = std::get_if<MouseButtonEvent>(&event)) {
+    if (button->button != MouseButton::Left) return false;
+    if (!button->pressed) {
+      const bool was = dragging_divider_;
+      dragging_divider_ = false;
+      return was;
+    }
+    // A press within 8 px of the divider takes it; elsewhere the camera turns as usual.
+    dragging_divider_ = std::abs(cursor_x_ - double(state_.split_divider * width)) <= 8.0;
+    return dragging_divider_;
+  }
+  if (const auto* cursor = std::get_if<CursorEvent>(&event)) {
+    if (!dragging_divider_ || width <= 0.0f) return false;
+    state_.split_divider = std::clamp(float(cursor->x) / width, 0.05f, 0.95f);
+    return true;
+  }
+  return false;
+}
 
 int ViewerApp::run() {
   std::vector<double> benchmark_ms;
@@ -125,6 +170,8 @@ void ViewerApp::processEvents() {
   const bool ui_mouse = imgui_->wantsMouse();
   const float window_height = float(window_.windowSize().height);
   for (const InputEvent& event : events_) {
+    if (const auto* cursor = std::get_if<CursorEvent>(&event)) cursor_x_ = cursor->x;
+    if (!ui_mouse && dragDivider(event)) continue;
     if (const auto* key = std::get_if<KeyEvent>(&event)) {
       if (ui_keys) continue;  // typing into a panel field
       const CommandResult result = handleKey(*key, state_);
@@ -186,11 +233,31 @@ void ViewerApp::reloadShaders(const char* why) {
   }
 }
 
-void ViewerApp::drawFrame(const PixelSize& framebuffer) {
+void ViewerApp::drawScene(const PixelSize& framebuffer) {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  useModelOf(state_.scene);
   std::string shader_error;
-  if (!renderer_->drawOrFallBack(state_.scene, framebuffer.width, framebuffer.height,
-                                 &shader_error)) {
+  bool drawn = true;
+  if (state_.split) {
+    // Each half through the scissor: the renderer's clear and draw stay inside it.
+    const int split = int(state_.split_divider * float(framebuffer.width) + 0.5f);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, 0, split, framebuffer.height);
+    drawn = renderer_->drawOrFallBack(state_.scene, framebuffer.width, framebuffer.height,
+                                      &shader_error);
+    const Scene right = splitRightScene(state_);
+    useModelOf(right);
+    glScissor(split, 0, framebuffer.width - split, framebuffer.height);
+    std::string right_error;
+    drawn = renderer_->drawOrFallBack(right, framebuffer.width, framebuffer.height, &right_error) &&
+            drawn;
+    if (shader_error.empty()) shader_error = right_error;
+    glDisable(GL_SCISSOR_TEST);
+  } else {
+    drawn = renderer_->drawOrFallBack(state_.scene, framebuffer.width, framebuffer.height,
+                                      &shader_error);
+  }
+  if (!drawn) {
     // A program not built before (another lighting model, light count or specular mask) does
     // not build from the phong.frag on disk: the last good program drew this frame. The error
     // is said once per variant; it is not compiled again before the next reload.
@@ -206,12 +273,19 @@ void ViewerApp::drawFrame(const PixelSize& framebuffer) {
       panel_info_.status = "this scene's program does not build: the last good one draws";
     }
   }
+}
+
+void ViewerApp::drawFrame(const PixelSize& framebuffer) {
+  drawScene(framebuffer);
   if (state_.show_gizmos) {
     gizmos_->draw(state_.scene, state_.selected_light, framebuffer.width, framebuffer.height);
   }
   imgui_->beginFrame();
   Effect panel_effect = Effect::None;
+  drawSplitOverlay(state_, imgui_->lectureFonts());
   if (state_.show_panel) panel_effect = panel_.draw(state_, panel_info_);
+  drawLessonCaption(state_, imgui_->lectureFonts(),
+                    state_.show_panel ? panel_.left() : float(window_.windowSize().width));
   if (state_.show_help) panel_.drawHelp(state_);
   imgui_->endFrame(framebuffer.width, framebuffer.height);
   keepValid(state_.scene, state_.home_camera);
@@ -258,8 +332,15 @@ void ViewerApp::saveScreenshot() {
                                ? nextNumberedPath(".", "phong-demo", &screenshot_number_)
                                : options_.screenshot_to;
   try {
-    const ImageRGBA8 image =
-        captureSceneOffscreen(*renderer_, state_.scene, size.width, size.height);
+    // What is shown: in the split view both halves, labelled as `render --split` labels them.
+    ImageRGBA8 image = captureSceneOffscreen(*renderer_, state_.scene, size.width, size.height);
+    if (state_.split) {
+      const Scene right = splitRightScene(state_);
+      useModelOf(right);
+      image = composeSplit(image, captureSceneOffscreen(*renderer_, right, size.width, size.height),
+                           splitLeftLabel(state_), splitRightLabel(state_), state_.split_divider);
+      useModelOf(state_.scene);
+    }
     writePngAtomic(image, path);
     report("3-D view " + std::to_string(size.width) + "x" + std::to_string(size.height) +
            " written to " + path);

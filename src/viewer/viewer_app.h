@@ -5,6 +5,7 @@
 
 #include <array>
 #include <chrono>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,6 +31,9 @@ class ViewerApp {
   // Opens the window and builds the GL side; throws phong::Error (no display, bad shaders).
   ViewerApp(const ViewOptions& options, const std::string& opened_path, Scene scene,
             const ModelData& model);
+  // A lesson: its first step shown; `models` holds every mesh its steps use, by mesh path.
+  ViewerApp(const ViewOptions& options, const std::string& opened_path,
+            std::shared_ptr<const ViewerLesson> lesson, std::map<std::string, ModelData> models);
   ~ViewerApp();
 
   // Runs until Esc or the window closes (or the benchmark's frames are done); the exit code.
@@ -40,6 +44,9 @@ class ViewerApp {
   void perform(Effect effect);
   void reloadShaders(const char* why);
   void drawFrame(const PixelSize& framebuffer);
+  void drawScene(const PixelSize& framebuffer);  // one scene, or the split view's two halves
+  void useModelOf(const Scene& scene);           // a lesson step on another mesh: upload it
+  bool dragDivider(const InputEvent& event);     // true: the event moved the split's divider
   void saveScene();
   void saveScreenshot();
   void saveWindowScreenshot(const PixelSize& framebuffer);
@@ -59,6 +66,10 @@ class ViewerApp {
   ShaderWatch shader_watch_;
 
   ViewerState state_;
+  std::map<std::string, ModelData> models_;  // a lesson's meshes, by path ("" otherwise)
+  std::string uploaded_mesh_;                // the mesh_path the renderer holds
+  bool dragging_divider_ = false;
+  double cursor_x_ = 0.0;  // window pixels
   MouseCameraControl mouse_;
   Panel panel_;
   PanelInfo panel_info_;

@@ -1,7 +1,11 @@
 #include "viewer/viewer_main.h"
 
+#include <memory>
+
+#include "input/lesson_input.h"
 #include "input/load_input.h"
 #include "platform/glfw_window.h"
+#include "scene/lesson.h"
 #include "util/paths.h"
 #include "viewer/viewer_app.h"
 
@@ -11,6 +15,15 @@ int runViewer(const ViewOptions& options) {
   // Said before anything else is loaded: without a display nothing here can work.
   requireDisplay();
   const std::string input = options.input.empty() ? defaultScenePath() : options.input;
+  if (isLessonFile(input)) {
+    // Every step read (and every mesh loaded) now: a step change then only swaps scenes.
+    auto lesson = std::make_shared<ViewerLesson>();
+    lesson->lesson = loadLesson(input);
+    std::map<std::string, ModelData> models;
+    lesson->slides = loadLessonSlides(lesson->lesson, models, options.load);
+    ViewerApp app(options, input, std::move(lesson), std::move(models));
+    return app.run();
+  }
   LoadedInput loaded = loadInput(input, options.load);
   ViewerApp app(options, input, std::move(loaded.scene), loaded.model);
   return app.run();

@@ -1,10 +1,22 @@
 // What the viewer edits and shows, as plain data: the scene, which light is selected, which
-// overlays are on. The input mapping and the panel change it; the frame loop draws it.
+// overlays are on, and, for a lesson, its steps and which one is shown. The input mapping and the
+// panel change it; the frame loop draws it.
 #pragma once
 
+#include <memory>
+#include <vector>
+
+#include "input/lesson_input.h"
+#include "scene/lesson.h"
 #include "scene/scene.h"
 
 namespace phong {
+
+// A lesson opened in the viewer: its steps as written (docs/lessons.md).
+struct ViewerLesson {
+  Lesson lesson;
+  std::vector<LessonSlide> slides;
+};
 
 struct ViewerState {
   Scene scene;
@@ -14,6 +26,24 @@ struct ViewerState {
   bool show_help = false;
   bool show_gizmos = true;
   bool unsaved_changes = false;
+
+  std::shared_ptr<const ViewerLesson> lesson;  // null: a scene or model, not a lesson
+  int step = 0;                                // the lesson's step shown, 0-based
+
+  // The split view: `scene` left of the divider; right of it the same scene in the other
+  // lighting model, or the step's comparison (split_scene) when it compares two steps.
+  bool split = false;
+  float split_divider = 0.5f;  // where the right side starts, as a fraction of the width
 };
+
+// The scene drawn right of the divider: the step's other step, else `scene` in the other model.
+Scene splitRightScene(const ViewerState& state);
+// The labels of the two sides: "corrected" / "report-exact", or "step 3" / "step 4: <title>".
+std::string splitLeftLabel(const ViewerState& state);
+std::string splitRightLabel(const ViewerState& state);
+
+// Shows step `step` of the lesson as written (edits made during the step before are dropped) and
+// turns the split view on when the step has a comparison. Returns the status line.
+std::string goToStep(ViewerState& state, int step);
 
 }  // namespace phong

@@ -1,8 +1,8 @@
-#include "headless/split_view.h"
+#include "assets/split_view.h"
 
 #include <algorithm>
 
-#include "headless/burned_text.h"
+#include "assets/burned_text.h"
 
 namespace phong {
 

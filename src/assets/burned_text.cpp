@@ -1,4 +1,4 @@
-#include "headless/burned_text.h"
+#include "assets/burned_text.h"
 
 #include <algorithm>
 #include <map>
@@ -10,12 +10,15 @@
 #include <imgui_internal.h>  // ImTextCharFromUtf8
 
 #include "assets/ui_font.h"
+#include "util/error.h"
+#include "util/files.h"
 
 namespace phong {
 namespace {
 
 // One atlas per size, built on first use: rasterising a font takes milliseconds.
 struct SizedFont {
+  std::vector<std::uint8_t> ttf;  // the atlas points into it
   ImFontAtlas atlas;
   ImFont* font = nullptr;
   unsigned char* alpha = nullptr;
@@ -34,10 +37,15 @@ const SizedFont& fontOfSize(int size_px) {
     // One atlas texel per image pixel: glyphs are copied, not resampled.
     config.OversampleH = config.OversampleV = 1;
     config.PixelSnapH = true;
-    const std::string path = uiFontPath();
-    if (!path.empty()) {
-      entry->font = entry->atlas.AddFontFromFileTTF(path.c_str(), float(size_px), &config,
-                                                    uiFontGlyphRanges());
+    // Read through the one reader: ImGui asserts on a file it cannot open. Without the font
+    // (fonts-dejavu-core not installed) ImGui's embedded one still writes Latin text.
+    try {
+      entry->ttf = readFileBytes(kUiFontPath, 64 * kMiB, "fonts");
+      config.FontDataOwnedByAtlas = false;
+      entry->font = entry->atlas.AddFontFromMemoryTTF(entry->ttf.data(), int(entry->ttf.size()),
+                                                      float(size_px), &config, uiFontGlyphRanges());
+    } catch (const Error&) {
+      entry->font = nullptr;
     }
     if (entry->font == nullptr) entry->font = entry->atlas.AddFontDefault(&config);
     entry->atlas.GetTexDataAsAlpha8(&entry->alpha, &entry->atlas_width, &entry->atlas_height);

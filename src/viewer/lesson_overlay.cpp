@@ -1,0 +1,69 @@
+#include "viewer/lesson_overlay.h"
+
+#include <algorithm>
+#include <string>
+
+#include <imgui.h>
+
+namespace phong {
+namespace {
+
+constexpr ImGuiWindowFlags kOverlayFlags =
+    ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+    ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoInputs;
+
+// The fonts are made for a 720-pixel-high window; larger windows (a projector) scale them up.
+float overlayScale() { return std::max(1.0f, ImGui::GetIO().DisplaySize.y / 720.0f); }
+
+}  // namespace
+
+void drawLessonCaption(const ViewerState& state, const LectureFonts& fonts, float view_width) {
+  if (!state.lesson) return;
+  const LessonStep& step = state.lesson->lesson.steps.at(std::size_t(state.step));
+  const ImGuiIO& io = ImGui::GetIO();
+  const float scale = overlayScale();
+  ImGui::SetNextWindowPos(ImVec2(0.0f, io.DisplaySize.y), ImGuiCond_Always, ImVec2(0.0f, 1.0f));
+  ImGui::SetNextWindowSize(ImVec2(view_width, 0.0f), ImGuiCond_Always);
+  ImGui::SetNextWindowBgAlpha(0.65f);
+  ImGui::Begin("##lesson", nullptr, kOverlayFlags | ImGuiWindowFlags_AlwaysAutoResize);
+  ImGui::PushFont(fonts.title);
+  ImGui::SetWindowFontScale(scale);
+  ImGui::TextColored(ImVec4(1.0f, 0.86f, 0.47f, 1.0f), "%s", step.title.c_str());
+  const std::string counter = "step " + std::to_string(state.step + 1) + " / " +
+                              std::to_string(state.lesson->slides.size());
+  ImGui::SameLine(std::max(ImGui::GetCursorPosX() + 20.0f,
+                           view_width - ImGui::CalcTextSize(counter.c_str()).x - 20.0f));
+  ImGui::TextDisabled("%s", counter.c_str());
+  ImGui::PopFont();
+  ImGui::PushFont(fonts.caption);
+  ImGui::SetWindowFontScale(scale);
+  ImGui::PushTextWrapPos(view_width - 20.0f);
+  ImGui::TextUnformatted(step.caption.c_str());
+  ImGui::PopTextWrapPos();
+  ImGui::PopFont();
+  ImGui::End();
+}
+
+void drawSplitOverlay(const ViewerState& state, const LectureFonts& fonts) {
+  if (!state.split) return;
+  const ImGuiIO& io = ImGui::GetIO();
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();  // under the panel and the caption
+  const float x = state.split_divider * io.DisplaySize.x;
+  draw->AddRectFilled(ImVec2(x - 1.0f, 0.0f), ImVec2(x + 1.0f, io.DisplaySize.y),
+                      IM_COL32(255, 255, 255, 255));
+  const float size = fonts.caption->FontSize * overlayScale();
+  const float margin = size * 0.5f;
+  const auto label = [&](const std::string& text, float left) {
+    const ImVec2 extent = fonts.caption->CalcTextSizeA(size, 1e9f, 0.0f, text.c_str());
+    draw->AddRectFilled(ImVec2(left - 6.0f, margin - 3.0f),
+                        ImVec2(left + extent.x + 6.0f, margin + extent.y + 3.0f),
+                        IM_COL32(0, 0, 0, 160));
+    draw->AddText(fonts.caption, size, ImVec2(left, margin), IM_COL32(255, 255, 255, 255),
+                  text.c_str());
+  };
+  label(splitLeftLabel(state), margin);
+  label(splitRightLabel(state),
+        x + margin);  // beside the divider: the panel may cover the right edge
+}
+
+}  // namespace phong

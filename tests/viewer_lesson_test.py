@@ -1,0 +1,90 @@
+#!/usr/bin/python3
+"""A lesson in the viewer, in a real window under Xvfb, stepped with real X key events.
+
+Opens assets/lessons/report.json and asserts, each F12 screenshot against `phong-demo render` of
+the lesson (one PNG per step, at the screenshot's size, 3/255 on 99.9 % of pixels):
+
+- the lesson opens on step 1, and Page Down shows step 2;
+- an edit made during a step (D moves the selected light) shows, and is dropped when the step is
+  left: Page Up then Page Down shows step 2 as written;
+- Ctrl+Right steps forward like Page Down; a step with a comparison opens in the split view, and
+  F12 writes what is shown: the split frame `render` writes for that step;
+- B turns the split view off; Esc quits with exit code 0.
+
+usage: viewer_lesson_test.py PHONG_DEMO_EXE
+"""
+
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from viewer_test_support import (Viewer, Xvfb, check, png_size, require_tools,  # noqa: E402
+                                 run_test, take_file)
+
+SOURCE_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+LESSON = os.path.join(SOURCE_DIR, "assets", "lessons", "report.json")
+
+
+def compare(exe, expected, actual, label, same=True):
+    done = subprocess.run([exe, "compare", expected, actual, "--tolerance", "3",
+                           "--max-bad-percent", "0.1"], capture_output=True, text=True,
+                          timeout=120)
+    check((done.returncode == 0) == same,
+          f"{label}: {actual} {'is not' if same else 'should differ from'} {expected}:\n"
+          f"{done.stdout}{done.stderr}")
+
+
+def main():
+    exe = os.path.abspath(sys.argv[1])
+    require_tools()
+    work = tempfile.mkdtemp(prefix="phong_viewer_lesson_")
+    shot_path = os.path.join(work, "shot.png")
+    xvfb = Xvfb()
+    viewer = None
+    try:
+        viewer = Viewer(exe, [LESSON, "--screenshot-to", shot_path, "--width", "640",
+                              "--height", "360"], xvfb)
+        viewer.wait_for_window()
+        viewer.keys("F12")
+        first = take_file(shot_path, 60, viewer)
+        width, height = png_size(first)
+        slides = os.path.join(work, "slides")
+        done = subprocess.run([exe, "render", LESSON, "--out-dir", slides, "--width", str(width),
+                               "--height", str(height)], capture_output=True, text=True,
+                              timeout=300)
+        check(done.returncode == 0, f"render of the lesson failed: {done.stderr}")
+        steps = sorted(os.listdir(slides))
+        step = lambda n: os.path.join(slides, steps[n - 1])  # noqa: E731
+        compare(exe, step(1), first, "the lesson opens on step 1")
+
+        viewer.keys("Next", "F12")
+        compare(exe, step(2), take_file(shot_path, 30, viewer), "Page Down shows step 2")
+        viewer.keys("d", "d", "d", "d", "F12")
+        compare(exe, step(2), take_file(shot_path, 30, viewer), "D moves the light in step 2",
+                same=False)
+        viewer.keys("Prior", "Next", "F12")
+        compare(exe, step(2), take_file(shot_path, 30, viewer),
+                "going back and forth shows step 2 as written")
+
+        split_step = next(n for n in range(1, len(steps) + 1) if "report-s-code" in steps[n - 1])
+        viewer.keys(*["ctrl+Right"] * (split_step - 2), "F12")
+        compare(exe, step(split_step), take_file(shot_path, 30, viewer),
+                f"Ctrl+Right reaches step {split_step}, shown split as render splits it")
+        viewer.keys("b", "F12")
+        compare(exe, step(split_step), take_file(shot_path, 30, viewer), "B ends the split view",
+                same=False)
+        viewer.keys("Escape")
+        check(viewer.wait_exit() == 0, f"exit code {viewer.process.returncode}")
+        check("GL error" not in viewer.stderr_text(), viewer.stderr_text())
+    finally:
+        if viewer is not None:
+            viewer.kill()
+        xvfb.stop()
+    shutil.rmtree(work, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    run_test(main)
