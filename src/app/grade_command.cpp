@@ -5,6 +5,7 @@
 #include "app/command_line.h"
 #include "app/commands.h"
 #include "headless/grade.h"
+#include "headless/grade_report_html.h"
 #include "util/files.h"
 
 namespace phong {
@@ -15,7 +16,8 @@ const char kDescription[] =
     "Builds STUDENT.frag in place of shaders/phong.frag (same inputs, uniforms and outputs),\n"
     "renders every case with it and with the project's shader, and compares them. For the cases\n"
     "that fail, it names the known mistake (shaders/mistakes.json, or the report's own code)\n"
-    "whose frames match (docs/grading.md).\n"
+    "whose frames match (docs/grading.md). --report DIR writes the same as an HTML page, with\n"
+    "the failing cases' frames under a slider.\n"
     "\n"
     "exit codes: 0 every case passes, 1 some fail, 2 the shader does not build or bad usage";
 
@@ -36,9 +38,15 @@ int runGradeCommand(const std::vector<std::string>& args) {
   std::string junit;
   app.add_option("--junit", junit, "also write JUnit XML (one testcase per case) for CI")
       ->type_name("OUT.xml");
+  std::string report_dir;
+  app.add_option("--report", report_dir,
+                 "also write an HTML report into DIR: DIR/index.html (the summary table, the "
+                 "diagnosis, each failing case's frames under a slider) and DIR/<case>/*.png")
+      ->type_name("DIR");
   if (!parseCommandLine(app, "grade", args)) return kExitOk;
   if (inputs.size() != 1) throw UsageError("grade", "needs one STUDENT.frag");
   job.student = inputs.front();
+  job.keep_frames = !report_dir.empty();  // only the report shows frames
   GradeReport report;
   try {
     report = gradeShader(job);
@@ -51,6 +59,7 @@ int runGradeCommand(const std::vector<std::string>& args) {
     const std::string xml = formatGradeReportJunit(report);
     writeFileAtomic(junit, std::vector<std::uint8_t>(xml.begin(), xml.end()));
   }
+  if (!report_dir.empty()) writeGradeReport(report, job, report_dir);
   std::cout << (json ? formatGradeReportJson(report) : formatGradeReport(report));
   return report.failing == 0 ? kExitOk : kExitFailure;
 }

@@ -18,6 +18,7 @@
 #include "util/error.h"
 #include "util/files.h"
 #include "util/paths.h"
+#include "util/text.h"
 
 namespace phong {
 namespace {
@@ -109,11 +110,12 @@ GradeReport gradeShader(const GradeJob& job) {
   std::vector<std::size_t> failing;
   std::vector<ImageRGBA8> student_frames(scenes.size());
   for (std::size_t i = 0; i < scenes.size(); ++i) {
-    const ImageRGBA8 expected = render(reference, scenes[i], &reference_mesh);
+    ImageRGBA8 expected = render(reference, scenes[i], &reference_mesh);
     student_frames[i] = render(student, scenes[i], &student_mesh);
     const ImageDiff diff = compareImages(expected, student_frames[i], job.tolerance);
     CaseGrade grade;
     grade.name = fs::path(files[i]).stem().string();
+    grade.file = files[i];
     grade.passed = diff.passes(job.max_bad_percent);
     grade.bad_pixels = diff.bad_pixels;
     grade.max_difference = diff.max_channel_diff;
@@ -123,6 +125,10 @@ GradeReport gradeShader(const GradeJob& job) {
     grade.box_y1 = diff.box_y1;
     report.passed += grade.passed;
     if (!grade.passed) failing.push_back(i);
+    if (!grade.passed && job.keep_frames) {
+      grade.expected = std::move(expected);
+      grade.actual = student_frames[i];  // the diagnosis below still needs its own
+    }
     report.cases.push_back(grade);
   }
   report.failing = int(failing.size());
@@ -177,6 +183,12 @@ GradeReport gradeShader(const GradeJob& job) {
   return report;
 }
 
+std::string changedRegionText(const CaseGrade& c) {
+  if (c.box_x1 < 0) return "";
+  return "x " + std::to_string(c.box_x0) + ".." + std::to_string(c.box_x1) + ", y " +
+         std::to_string(c.box_y0) + ".." + std::to_string(c.box_y1);
+}
+
 std::string formatGradeReport(const GradeReport& r) {
   std::string out;
   char line[256];
@@ -184,28 +196,34 @@ std::string formatGradeReport(const GradeReport& r) {
                 "max diff", "where");
   out += line;
   for (const CaseGrade& c : r.cases) {
-    std::string where =
-        c.box_x1 < 0 ? ""
-                     : "x " + std::to_string(c.box_x0) + ".." + std::to_string(c.box_x1) + ", y " +
-                           std::to_string(c.box_y0) + ".." + std::to_string(c.box_y1);
+    const std::string where = changedRegionText(c);
     std::snprintf(line, sizeof line, "%-28s %-6s %12lld %5d/255  %s\n", c.name.c_str(),
                   c.passed ? "pass" : "FAIL", c.bad_pixels, c.max_difference, where.c_str());
     out += line;
   }
   out += "score: " + std::to_string(r.passed) + "/" + std::to_string(r.cases.size()) + "\n";
-  if (r.failing == 0) return out;
+  const std::vector<std::string> sentences = diagnosisSentences(r);
+  for (std::size_t i = 0; i < sentences.size(); ++i) {
+    out += std::string(i == 0 ? "diagnosis: " : "     also: ") + sentences[i] + "\n";
+  }
+  return out;
+}
+
+std::vector<std::string> diagnosisSentences(const GradeReport& r) {
+  if (r.failing == 0) return {};
   if (r.matches.empty()) {
-    out += "diagnosis: no known mistake matches; the failing cases say which terms differ:";
+    std::string out = "no known mistake matches; the failing cases say which terms differ:";
     for (const CaseGrade& c : r.cases) {
       if (!c.passed) out += " " + c.name;
     }
-    return out + "\n";
+    return {out};
   }
+  std::vector<std::string> out;
   for (std::size_t i = 0; i < r.matches.size() && i < 3; ++i) {
     const MistakeMatch& m = r.matches[i];
-    out += std::string(i == 0 ? "diagnosis: " : "     also: ") + "your frames match " + m.name +
-           " (" + m.says + ") in " + std::to_string(m.matched) + " of " +
-           std::to_string(r.failing) + " failing cases\n";
+    out.push_back("your frames match " + m.name + " (" + m.says + ") in " +
+                  std::to_string(m.matched) + " of " + std::to_string(r.failing) +
+                  " failing cases");
   }
   return out;
 }
@@ -232,33 +250,6 @@ std::string formatGradeReportJson(const GradeReport& r) {
   return out.dump() + "\n";
 }
 
-namespace {
-
-std::string xmlEscaped(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
-}  // namespace
-
 std::string formatGradeReportJunit(const GradeReport& r) {
   std::string diagnosis = r.matches.empty()
                               ? "no known mistake matches the failing cases"
@@ -270,12 +261,12 @@ std::string formatGradeReportJunit(const GradeReport& r) {
   out += "<testsuite name=\"phong-demo grade\" tests=\"" + std::to_string(r.cases.size()) +
          "\" failures=\"" + std::to_string(r.failing) + "\">\n";
   for (const CaseGrade& c : r.cases) {
-    out += "  <testcase classname=\"grade\" name=\"" + xmlEscaped(c.name) + "\"";
+    out += "  <testcase classname=\"grade\" name=\"" + markupEscaped(c.name) + "\"";
     if (c.passed) {
       out += "/>\n";
       continue;
     }
-    out += ">\n    <failure message=\"" + xmlEscaped(diagnosis) + "\">" +
+    out += ">\n    <failure message=\"" + markupEscaped(diagnosis) + "\">" +
            std::to_string(c.bad_pixels) + " pixels over the tolerance, at most " +
            std::to_string(c.max_difference) + "/255</failure>\n  </testcase>\n";
   }

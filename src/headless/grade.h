@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "assets/image.h"
 #include "headless/render_job.h"
 #include "util/error.h"
 
@@ -17,15 +18,20 @@ struct GradeJob {
   int width = 160, height = 120;
   int tolerance = 3;             // per channel, out of 255
   double max_bad_percent = 0.1;  // as the frame suite's default
+  // Keep the failing cases' frames in CaseGrade, for `--report DIR` (grade_report_html.h); off,
+  // grading copies no frame it does not need.
+  bool keep_frames = false;
   HeadlessOptions headless;
 };
 
 struct CaseGrade {
   std::string name;  // the scene file's name without .json
+  std::string file;  // the scene file, as listed
   bool passed = false;
   long long bad_pixels = 0;
   int max_difference = 0;
   int box_x0 = 0, box_y0 = 0, box_x1 = -1, box_y1 = -1;  // where it differs (image pixels)
+  ImageRGBA8 expected, actual;  // the project's frame and the student's: failing, keep_frames
 };
 
 struct MistakeMatch {
@@ -51,6 +57,11 @@ class StudentShaderError : public Error {
 GradeReport gradeShader(const GradeJob& job);
 
 std::string formatGradeReport(const GradeReport& report);
+// Where a case differs, "x 40..119, y 30..89" (image pixels, inclusive); "" where nothing does.
+std::string changedRegionText(const CaseGrade& grade);
+// The diagnosis as sentences, best match first (at most three), as the table's text prints them
+// after "diagnosis:" and "also:"; empty when every case passes.
+std::vector<std::string> diagnosisSentences(const GradeReport& report);
 std::string formatGradeReportJson(const GradeReport& report);
 // JUnit XML, as CI systems display it: one testcase per case, a failing one carrying the
 // diagnosis in its failure message.

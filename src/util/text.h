@@ -1,4 +1,4 @@
-// Text from files, made safe to put in a one-line message.
+// Text from files, made safe to put in a one-line message or in markup (HTML, XML).
 #pragma once
 
 #include <string>
@@ -9,5 +9,8 @@ namespace phong {
 // At most 80 characters of `text`, control characters (a newline, say) shown as '?', in quotes
 // when `quoted`: a message built from a file's content stays one line whatever the file holds.
 std::string printable(std::string_view text, bool quoted = true);
+
+// `text` as XML or HTML character data or a quoted attribute value: & < > " ' as entities.
+std::string markupEscaped(std::string_view text);
 
 }  // namespace phong
