@@ -8,11 +8,18 @@
 - The report's code as written (REPORT_EXACT forced on) is named as report_exact.
 - A file that does not compile is exit 2, with the driver's message at the student's file and
   line; --json is one object whose score agrees with the table's.
+- --report DIR: index.html with the summary table (a row per case), the diagnosis, and a section
+  with the slider per failing case, whose expected/actual/diff PNGs decode at the grader's size;
+  none for the project's shader; all or nothing (a place it cannot write, a folder in the way
+  part-way: one stderr line, nothing left), never over the student's file.
 
 usage: grade_test.py PHONG_DEMO_EXE SOURCE_DIR
 """
 import json
 import os
+import re
+import shutil
+import struct
 import xml.etree.ElementTree as ElementTree
 import subprocess
 import tempfile
@@ -23,6 +30,85 @@ from script_checks import check, run_script
 
 def run(exe, *args):
     return subprocess.run([exe, "grade", *args], capture_output=True, text=True, timeout=300)
+
+
+def png_size(path):
+    """(width, height) from the IHDR of a PNG file, None when it is not one."""
+    try:
+        with open(path, "rb") as f:
+            head = f.read(24)
+    except OSError:
+        return None
+    if len(head) < 24 or head[:8] != b"\x89PNG\r\n\x1a\n" or head[12:16] != b"IHDR":
+        return None
+    return struct.unpack(">II", head[16:24])
+
+
+def check_report(exe, source, tmp, student):
+    """--report on a mistaken shader, on the project's own, and where it cannot be written."""
+    report = os.path.join(tmp, "report")
+    done = run(exe, student, "--report", report)
+    failing = [line.split()[0] for line in done.stdout.splitlines() if " FAIL " in line]
+    cases = len([line for line in done.stdout.splitlines()[1:]
+                 if re.match(r"\S+ +(pass|FAIL) ", line)])
+    try:
+        with open(os.path.join(report, "index.html"), encoding="utf-8") as f:
+            page = f.read()
+    except OSError as e:
+        check("--report writes index.html", False, f"{e}; {done.stderr}")
+        return
+    rows = re.findall(r'<tr data-case="([^"]+)"', page)
+    check("--report: the summary table first, a row per case",
+          done.returncode == 1 and len(rows) == cases > len(failing) > 0 and
+          page.index('<table class="summary"') < page.index("<h2>Diagnosis</h2>"),
+          f"{len(rows)} rows, {cases} cases")
+    check("--report: the diagnosis", "your frames match blinn_phong (" in page)
+    check("--report: a section with the slider per failing case",
+          all(f'<div class="case" id="case-{name}">' in page for name in failing) and
+          page.count('<div class="compare" data-compare>') == len(failing))
+    sizes = {png_size(os.path.join(report, name, role + ".png"))
+             for name in failing for role in ("expected", "actual", "diff")}
+    check("--report: each failing case's expected, actual and diff PNGs, 160x120",
+          sizes == {(160, 120)}, str(sizes))
+    for name in ("report.css", "compare.js"):
+        with open(os.path.join(source, "assets", "report", name), encoding="utf-8") as f:
+            check(f"--report inlines assets/report/{name}", f.read() in page)
+
+    own = os.path.join(tmp, "own_report")
+    done = run(exe, os.path.join(source, "shaders", "phong.frag"), "--report", own)
+    with open(os.path.join(own, "index.html"), encoding="utf-8") as f:
+        page = f.read()
+    check("--report on the project's shader: every row passes, no failing section",
+          done.returncode == 0 and 'class="case"' not in page and
+          len(re.findall(r'<tr data-case="[^"]+"><td>[^<]+</td><td class="passed">', page)) ==
+          cases and os.listdir(own) == ["index.html"], str(os.listdir(own)))
+
+    blocker = os.path.join(tmp, "a_file")
+    with open(blocker, "w", encoding="utf-8") as f:
+        f.write("not a folder\n")
+    done = run(exe, student, "--report", os.path.join(blocker, "report"))
+    check("--report under a regular file: one line naming it, non-zero",
+          done.returncode != 0 and len(done.stderr.splitlines()) == 1 and
+          f"{blocker}: is a regular file" in done.stderr, done.stderr)
+    # Part-way: the last failing case's folder is a file; the folders made before it go again.
+    partway = os.path.join(tmp, "partway")
+    os.makedirs(partway)
+    with open(os.path.join(partway, failing[-1]), "w", encoding="utf-8") as f:
+        f.write("in the way\n")
+    done = run(exe, student, "--report", partway)
+    check("--report blocked part-way leaves nothing",
+          done.returncode != 0 and len(done.stderr.splitlines()) == 1 and
+          os.listdir(partway) == [failing[-1]], f"{done.stderr} {os.listdir(partway)}")
+    # A report where the student's file is: refused, the file as it was.
+    mine = os.path.join(tmp, "mine")
+    os.makedirs(mine)
+    shutil.copyfile(student, os.path.join(mine, "index.html"))
+    done = run(exe, os.path.join(mine, "index.html"), "--report", mine)
+    with open(os.path.join(mine, "index.html"), "rb") as f, open(student, "rb") as g:
+        same = f.read() == g.read()
+    check("--report over the student's file is refused",
+          done.returncode != 0 and "output is the input" in done.stderr and same and
+          os.listdir(mine) == ["index.html"], done.stderr)
 
 
 def main(exe, source):
@@ -82,6 +168,8 @@ def main(exe, source):
                   all("blinn_phong" in case.find("failure").get("message") for case in failed))
         except (OSError, ElementTree.ParseError) as e:
             check("--junit writes XML", False, str(e))
+
+        check_report(exe, source, tmp, os.path.join(tmp, "blinn_phong.frag"))
 
         done = run(exe, os.path.join(tmp, "blinn_phong.frag"), "--json")
         try:

@@ -69,3 +69,9 @@ foreach(test_case determinism mutated_shader missing_reference update_rewrites_o
                        ENVIRONMENT "${SUITE_ENV}" TIMEOUT 120)
   phong_test_environment(regression.${test_case})
 endforeach()
+
+# The report's own test (frames_report.py alone, no phong-demo): the summary table, the slider, the
+# shared style and script of assets/report/.
+add_test(NAME frames_report COMMAND ${FRAMES_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/report_test.py -v)
+set_tests_properties(frames_report PROPERTIES LABELS regression TIMEOUT 60)
+phong_test_environment(frames_report)

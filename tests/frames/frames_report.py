@@ -1,25 +1,68 @@
-"""The one HTML report of a frame-suite run: each failing case with expected / actual / diff side by
-side and the compare figures beside them, then the cases that passed. Standard library only."""
+"""The one HTML report of a frame-suite run: a summary table of every case first, then each failing
+case with expected / actual / diff side by side, the two frames under a slider and a flicker
+button, and the compare figures beside them, then the cases that passed. Standard library only."""
 
 import datetime
 import html
 import os
 
-from frames_common import renderer_label, write_text_atomic
+from frames_common import REPO, SuiteError, renderer_label, write_text_atomic
 
-STYLE = """
-body { font: 14px/1.4 sans-serif; margin: 1.5em; background: #fafafa; color: #222; }
-h1 { font-size: 1.4em; } h2 { font-size: 1.15em; margin-top: 1.6em; }
-.case { background: #fff; border: 1px solid #ddd; border-left: 6px solid #c62828;
-        margin: 1em 0; padding: 0.8em; }
-.case.missing { border-left-color: #ef6c00; }
-.row { display: flex; gap: 1em; flex-wrap: wrap; align-items: flex-start; }
-figure { margin: 0; } figcaption { font-size: 0.85em; color: #555; text-align: center; }
-img { image-rendering: pixelated; border: 1px solid #ccc; background: #000; }
-table.figures td { padding: 0 0.6em 0 0; vertical-align: top; }
-pre { background: #f0f0f0; padding: 0.4em; overflow-x: auto; }
-.passed { color: #2e7d32; } .note { color: #ef6c00; }
-"""
+# The one style and compare script of phong-demo's reports, shared with `phong-demo grade --report`
+# (src/headless/grade_report_html.cpp), inlined so that the report is one self-contained page.
+ASSETS = os.path.join(REPO, "assets", "report")
+
+
+def _asset(name, closing_tag):
+    path = os.path.join(ASSETS, name)
+    try:
+        with open(path, encoding="utf-8") as f:
+            text = f.read()
+    except OSError as e:
+        raise SuiteError(f"{path}: cannot read: {e.strerror}")
+    if closing_tag in text.lower():
+        raise SuiteError(f"{path}: holds {closing_tag}, which would end the report's inlined copy")
+    return text
+
+
+def _summary_table(results):
+    """First in the report: one row per case, failing ones linked to their section."""
+    rows = []
+    for r in results:
+        f = r.figures or {}
+        name = html.escape(r.name)
+        cell = name if r.ok else f"<a href='#{name}'>{name}</a>"
+        over = (f"{f.get('bad_pixels')} ({f.get('bad_percent', 0):.4f}%)"
+                if "bad_pixels" in f else "—")
+        most = f"{f.get('max_channel_diff')}/255" if "max_channel_diff" in f else "—"
+        css = "" if r.ok else " class='failed'"
+        rows.append(f"<tr data-case='{name}'{css}><td>{cell}</td>"
+                    f"<td class='{'passed' if r.ok else 'failed'}'>{html.escape(r.status)}</td>"
+                    f"<td class='number'>{html.escape(most)}</td>"
+                    f"<td class='number'>{html.escape(over)}</td>"
+                    f"<td class='number'>{r.tolerance}/255, {r.max_bad_percent:g}%</td></tr>")
+    return ("<table class='summary'><thead><tr><th>case</th><th>status</th><th>max diff</th>"
+            "<th>pixels over tolerance</th><th>tolerance</th></tr></thead><tbody>"
+            + "".join(rows) + "</tbody></table>")
+
+
+def _compare(result, report_dir):
+    """The slider and flicker view (assets/report/compare.js): actual over expected."""
+    expected, actual = result.images.get("expected"), result.images.get("actual")
+    if not (expected and actual and os.path.isfile(expected) and os.path.isfile(actual)):
+        return ""
+    src = {role: html.escape(os.path.relpath(path, report_dir))
+           for role, path in (("expected", expected), ("actual", actual))}
+    return ("<div class='compare' data-compare><div class='compare-view'>"
+            f"<img src='{src['expected']}' alt='expected' class='compare-expected'>"
+            f"<img src='{src['actual']}' alt='actual' class='compare-actual'>"
+            "<div class='compare-handle' hidden></div></div>"
+            "<div class='compare-controls' hidden><span>actual</span>"
+            "<input type='range' class='compare-slider' min='0' max='100' value='50' "
+            "aria-label='where the actual frame gives way to the expected one'>"
+            "<span>expected</span><button type='button' class='compare-flicker' "
+            "aria-pressed='false'>flicker</button>"
+            "<span class='compare-showing' aria-live='polite'></span></div></div>")
 
 
 def _figures_table(result):
@@ -63,7 +106,8 @@ def _case_block(result, accept, report_dir):
     return (f"<div class='{css}' id='{html.escape(result.name)}'>"
             f"<h3>{html.escape(result.name)}: {html.escape(result.status.upper())}</h3>"
             f"<p>{html.escape(result.shows)}</p>{message}"
-            f"<div class='row'>{images}<div>{_figures_table(result)}</div></div>"
+            f"<div class='row'>{_compare(result, report_dir)}{images}"
+            f"<div>{_figures_table(result)}</div></div>"
             f"<p>accept this frame:</p><pre>{html.escape(accept)}</pre></div>")
 
 
@@ -74,12 +118,13 @@ def write_report(path, results, paths, gl_info, note):
     good = [r for r in results if r.ok]
     when = datetime.datetime.now().isoformat(timespec="seconds")
     parts = [f"<!doctype html><html><head><meta charset='utf-8'><title>phong-demo frames</title>"
-             f"<style>{STYLE}</style></head><body>",
+             f"<style>\n{_asset('report.css', '</style')}</style></head><body>",
              "<h1>phong-demo reference frames</h1>",
              f"<p>{len(results)} cases checked, <b>{len(bad)} failing</b>, {len(good)} passing "
              f"({html.escape(when)}). Rendered by {html.escape(renderer_label(gl_info))}.</p>"]
     if note:
         parts.append(f"<p class='note'>{html.escape(note)}</p>")
+    parts.append("<h2>Summary</h2>" + _summary_table(results))
     if bad:
         parts.append("<p>Accept every changed frame with one command:</p>"
                      f"<pre>{html.escape(paths.accept_command())}</pre>")
@@ -92,5 +137,5 @@ def write_report(path, results, paths, gl_info, note):
                   f"{f.get('bad_percent', 0):.4f}% over {r.tolerance}" if f else "")
         parts.append(f"<li><span class='passed'>{html.escape(r.name)}</span>: "
                      f"{html.escape(r.status)}{html.escape(detail)}</li>")
-    parts.append("</ul></body></html>\n")
+    parts.append(f"</ul><script>\n{_asset('compare.js', '</script')}</script></body></html>\n")
     write_text_atomic(path, "".join(parts))

@@ -128,6 +128,11 @@ class SuiteTest(unittest.TestCase):
             report = f.read()
         for name in failed:
             self.assertIn(f"id='{name}'", report)
+        # The summary table first, a row per case; the slider on each failing case.
+        self.assertLess(report.index("<table class='summary'"), report.index("<h2>Failing</h2>"))
+        for name in results:
+            self.assertIn(f"<tr data-case='{name}'", report)
+        self.assertEqual(report.count("<div class='compare' data-compare>"), len(failed))
         self.assertIn("max channel difference", output)
         self.assertIn("accept this frame:", output)
         self.assertIn(os.path.join(work, "report.html"), output)
