@@ -129,7 +129,7 @@ GradeReport gradeShader(const GradeJob& job) {
       grade.expected = std::move(expected);
       grade.actual = student_frames[i];  // the diagnosis below still needs its own
     }
-    report.cases.push_back(grade);
+    report.cases.push_back(std::move(grade));
   }
   report.failing = int(failing.size());
   if (failing.empty()) return report;
