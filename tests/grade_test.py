@@ -6,6 +6,7 @@
   student's file, fails (exit 1) and is named first in the diagnosis: the catalogue's mistakes
   are each told apart by the cases.
 - The report's code as written (REPORT_EXACT forced on) is named as report_exact.
+- `--cases LESSON.json` grades each step of a lesson; a mistake is named there too.
 - A file that does not compile is exit 2, with the driver's message at the student's file and
   line; --json is one object whose score agrees with the table's.
 - --report DIR: index.html with the summary table (a row per case), the diagnosis, and a section
@@ -170,6 +171,26 @@ def main(exe, source):
             check("--junit writes XML", False, str(e))
 
         check_report(exe, source, tmp, os.path.join(tmp, "blinn_phong.frag"))
+
+        # A lesson as the cases: one case per step, named by its number and title.
+        lesson = os.path.join(source, "assets", "lessons", "report.json")
+        with open(lesson, encoding="utf-8") as f:
+            step_count = len(json.load(f)["steps"])
+        done = run(exe, shader, "--cases", lesson, "--json")
+        graded = json.loads(done.stdout) if done.returncode == 0 else {}
+        check("--cases LESSON.json: one case per step, full marks for the project's shader",
+              graded.get("score") == [step_count, step_count] and
+              graded["cases"][0]["name"] == "01-the-guided-light-alone",
+              done.stdout[:300] + done.stderr)
+        done = run(exe, os.path.join(tmp, "distance_from_eye.frag"), "--cases", lesson)
+        check("--cases LESSON.json: a mistake is still named",
+              done.returncode == 1 and "diagnosis: your frames match distance_from_eye" in
+              done.stdout, done.stdout[-400:])
+        done = run(exe, shader, "--cases", os.path.join(source, "README.md"))
+        check("--cases that is neither a folder nor a lesson: one line, exit 1",
+              done.returncode == 1 and len(done.stderr.splitlines()) == 1 and
+              "README.md: is neither a folder of scene files nor a lesson" in done.stderr,
+              done.stderr)
 
         done = run(exe, os.path.join(tmp, "blinn_phong.frag"), "--json")
         try:

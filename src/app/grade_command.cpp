@@ -31,9 +31,9 @@ int runGradeCommand(const std::vector<std::string>& args) {
   setUpCommand(app, kUsage, kDescription);
   app.add_option("student", inputs, "the student's fragment shader")->type_name("STUDENT.frag");
   app.add_option("--cases", job.cases_dir,
-                 "a folder of scene files to grade on (default: the frame suite's scenes, else "
-                 "assets/scenes)")
-      ->type_name("DIR");
+                 "a folder of scene files to grade on, or a lesson whose steps are the cases "
+                 "(default: the frame suite's scenes, else assets/scenes)")
+      ->type_name("DIR|LESSON.json");
   app.add_flag("--json", json, "print one JSON object");
   std::string junit;
   app.add_option("--junit", junit, "also write JUnit XML (one testcase per case) for CI")

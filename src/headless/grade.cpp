@@ -12,8 +12,10 @@
 #include "assets/image_diff.h"
 #include "gl/gl.h"
 #include "gl/read_pixels.h"
+#include "input/lesson_input.h"
 #include "input/load_input.h"
 #include "render/renderer.h"
+#include "scene/lesson.h"
 #include "scene/strict_json.h"
 #include "util/error.h"
 #include "util/files.h"
@@ -56,6 +58,39 @@ std::vector<std::string> caseFiles(const std::string& folder) {
   return files;
 }
 
+struct GradeCase {
+  std::string name;  // the scene file's stem, or the lesson step's "01-<title>"
+  std::string file;  // the file it was read from
+  Scene scene;
+};
+
+// `cases` is a folder of scene files, or a lesson whose every step is a case.
+std::vector<GradeCase> loadCases(const std::string& cases, const GradeJob& job,
+                                 std::map<std::string, ModelData>& models) {
+  const LoadOptions quiet{true, true, -1, false};
+  std::vector<GradeCase> out;
+  std::error_code ec;
+  if (!fs::is_directory(cases, ec) && isLessonFile(cases)) {
+    const Lesson lesson = loadLesson(cases);
+    std::vector<LessonSlide> slides = loadLessonSlides(lesson, models, quiet);
+    for (std::size_t i = 0; i < slides.size(); ++i) {
+      out.push_back({stepFileStem(lesson, int(i)), cases, std::move(slides[i].scene)});
+    }
+  } else {
+    if (!fs::is_directory(cases, ec)) {
+      throw Error(cases, "is neither a folder of scene files nor a lesson (docs/lessons.md)");
+    }
+    for (const std::string& file : caseFiles(cases)) {
+      out.push_back({fs::path(file).stem().string(), file, loadInputShared(file, models, quiet)});
+    }
+  }
+  for (GradeCase& c : out) {
+    c.scene.render.width = job.width;
+    c.scene.render.height = job.height;
+  }
+  return out;
+}
+
 std::string defaultCases() {
   const std::string suite = dataDirectory() + "/tests/frames/scenes";
   return fs::is_directory(suite) ? suite : dataDirectory() + "/assets/scenes";
@@ -73,8 +108,10 @@ ImageRGBA8 draw(Renderer& renderer, const Scene& scene) {
 GradeReport gradeShader(const GradeJob& job) {
   const std::string shaders = shaderDirectory();
   const ShaderFiles project = phongShaderFiles(shaders);
-  const std::vector<std::string> files =
-      caseFiles(job.cases_dir.empty() ? defaultCases() : job.cases_dir);
+  // The cases, their meshes loaded once (each uploaded once per renderer when it changes).
+  std::map<std::string, ModelData> models;
+  const std::vector<GradeCase> cases =
+      loadCases(job.cases_dir.empty() ? defaultCases() : job.cases_dir, job, models);
   checkReadable(job.student, kMiB, "shader files");
 
   std::unique_ptr<HeadlessContext> context =
@@ -88,15 +125,8 @@ GradeReport gradeShader(const GradeJob& job) {
   }
   Renderer& student = *built;
 
-  // The cases, each with its model uploaded once per renderer when it changes.
   std::vector<Scene> scenes;
-  std::map<std::string, ModelData> models;
-  for (const std::string& file : files) {
-    Scene scene = loadInputShared(file, models, LoadOptions{true, true, -1, false});
-    scene.render.width = job.width;
-    scene.render.height = job.height;
-    scenes.push_back(std::move(scene));
-  }
+  for (const GradeCase& c : cases) scenes.push_back(c.scene);
   const auto render = [&](Renderer& renderer, const Scene& scene, std::string* uploaded) {
     if (*uploaded != scene.mesh_path) {
       renderer.setModel(models.at(scene.mesh_path));
@@ -114,8 +144,8 @@ GradeReport gradeShader(const GradeJob& job) {
     student_frames[i] = render(student, scenes[i], &student_mesh);
     const ImageDiff diff = compareImages(expected, student_frames[i], job.tolerance);
     CaseGrade grade;
-    grade.name = fs::path(files[i]).stem().string();
-    grade.file = files[i];
+    grade.name = cases[i].name;
+    grade.file = cases[i].file;
     grade.passed = diff.passes(job.max_bad_percent);
     grade.bad_pixels = diff.bad_pixels;
     grade.max_difference = diff.max_channel_diff;
@@ -191,14 +221,18 @@ std::string changedRegionText(const CaseGrade& c) {
 
 std::string formatGradeReport(const GradeReport& r) {
   std::string out;
-  char line[256];
-  std::snprintf(line, sizeof line, "%-28s %-6s %12s %9s  %s\n", "case", "result", "over tol.",
-                "max diff", "where");
+  char line[512];
+  int name_width = 28;  // the frame suite's names fit; a lesson's step names may be longer
+  for (const CaseGrade& c : r.cases) name_width = std::max(name_width, int(c.name.size()));
+  name_width = std::min(name_width, 200);
+  std::snprintf(line, sizeof line, "%-*s %-6s %12s %9s  %s\n", name_width, "case", "result",
+                "over tol.", "max diff", "where");
   out += line;
   for (const CaseGrade& c : r.cases) {
     const std::string where = changedRegionText(c);
-    std::snprintf(line, sizeof line, "%-28s %-6s %12lld %5d/255  %s\n", c.name.c_str(),
-                  c.passed ? "pass" : "FAIL", c.bad_pixels, c.max_difference, where.c_str());
+    std::snprintf(line, sizeof line, "%-*s %-6s %12lld %5d/255  %s\n", name_width,
+                  c.name.c_str(), c.passed ? "pass" : "FAIL", c.bad_pixels, c.max_difference,
+                  where.c_str());
     out += line;
   }
   out += "score: " + std::to_string(r.passed) + "/" + std::to_string(r.cases.size()) + "\n";

@@ -14,7 +14,9 @@ namespace phong {
 
 struct GradeJob {
   std::string student;    // the student's fragment shader, in place of shaders/phong.frag
-  std::string cases_dir;  // scene files (*.json); "" : the frame suite's, else assets/scenes
+  // A folder of scene files (*.json), or a lesson (each step a case); "" : the frame suite's
+  // scenes, else assets/scenes.
+  std::string cases_dir;
   int width = 160, height = 120;
   int tolerance = 3;             // per channel, out of 255
   double max_bad_percent = 0.1;  // as the frame suite's default
