@@ -230,9 +230,8 @@ std::string formatGradeReport(const GradeReport& r) {
   out += line;
   for (const CaseGrade& c : r.cases) {
     const std::string where = changedRegionText(c);
-    std::snprintf(line, sizeof line, "%-*s %-6s %12lld %5d/255  %s\n", name_width,
-                  c.name.c_str(), c.passed ? "pass" : "FAIL", c.bad_pixels, c.max_difference,
-                  where.c_str());
+    std::snprintf(line, sizeof line, "%-*s %-6s %12lld %5d/255  %s\n", name_width, c.name.c_str(),
+                  c.passed ? "pass" : "FAIL", c.bad_pixels, c.max_difference, where.c_str());
     out += line;
   }
   out += "score: " + std::to_string(r.passed) + "/" + std::to_string(r.cases.size()) + "\n";

@@ -13,7 +13,7 @@
 namespace phong {
 
 struct GradeJob {
-  std::string student;    // the student's fragment shader, in place of shaders/phong.frag
+  std::string student;  // the student's fragment shader, in place of shaders/phong.frag
   // A folder of scene files (*.json), or a lesson (each step a case); "" : the frame suite's
   // scenes, else assets/scenes.
   std::string cases_dir;

@@ -7,11 +7,11 @@
 #include <map>
 #include <memory>
 
-#include "assets/image.h"
 #include "assets/burned_text.h"
+#include "assets/image.h"
+#include "assets/split_view.h"
 #include "headless/headless_renderer.h"
 #include "headless/sequence.h"
-#include "assets/split_view.h"
 #include "input/lesson_input.h"
 #include "input/load_input.h"
 #include "scene/lesson.h"

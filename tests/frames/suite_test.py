@@ -116,9 +116,10 @@ class SuiteTest(unittest.TestCase):
         print(f"\nmutated shader: {len(failed)} of {len(results)} cases failed: "
               f"{', '.join(failed)}")
         self.assertGreaterEqual(len(failed), 5, output)
-        # Cases that never reach the corrected model's lights must not move: the suite says
-        # where it broke (no lights at all, or the report's code, which has its own).
-        for name in ("ambient_only", "emissive_only", "report_directional_green", "report_exact"):
+        # Cases whose lights never reach that line must not move: the suite says where it broke
+        # (no lights at all). The report's directional light, written as the report writes it,
+        # (0, 0, -6), is not of unit length, so the report-exact cases do reach it.
+        for name in ("ambient_only", "emissive_only"):
             self.assertEqual(results[name]["status"], "passed", name)
         # Each failure leaves its evidence and the one command that accepts it.
         for name in failed:
