@@ -68,6 +68,8 @@ if(PHONG_BUILD_VIEWER)
   # viewer-logic: the viewer's pure parts, no window and no GL; viewer-window: GL and windows.
   phong_add_test(viewer_input_test SOURCES viewer_input_test.cpp LIBS phong_viewer
     LABELS viewer-logic)
+  phong_add_test(pixel_inspector_test SOURCES pixel_inspector_test.cpp LIBS phong_viewer
+    LABELS viewer-logic)
   phong_add_test(viewer_logic_test SOURCES viewer_logic_test.cpp LIBS phong_viewer
     LABELS viewer-logic)
   phong_add_test(viewer_gl_test SOURCES viewer_gl_test.cpp LIBS phong_viewer phong_headless
@@ -84,9 +86,13 @@ if(PHONG_BUILD_VIEWER)
   add_test(NAME viewer_lesson_test
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer_lesson_test.py
             $<TARGET_FILE:phong-demo>)
-  set_tests_properties(viewer_e2e_test viewer_hot_reload_test viewer_lesson_test PROPERTIES
-                       LABELS viewer-window TIMEOUT 180)
-  phong_test_environment(viewer_e2e_test viewer_hot_reload_test viewer_lesson_test)
+  add_test(NAME viewer_inspector_test
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer_inspector_test.py
+            $<TARGET_FILE:phong-demo>)
+  set_tests_properties(viewer_e2e_test viewer_hot_reload_test viewer_lesson_test
+                       viewer_inspector_test PROPERTIES LABELS viewer-window TIMEOUT 180)
+  phong_test_environment(viewer_e2e_test viewer_hot_reload_test viewer_lesson_test
+                         viewer_inspector_test)
 endif()
 phong_add_test(cli_compare_test SOURCES cli_compare_test.cpp
   LIBS phong_assets phong_test_process nlohmann_json::nlohmann_json LABELS compare)

@@ -49,6 +49,13 @@ std::optional<ViewOptions> parseViewCommand(const std::vector<std::string>& args
                  "and 95th-percentile frame time, exit")
       ->check(integerIn(1, 1000000))
       ->type_name("N");
+  std::vector<int> pick;
+  app.add_option("--pick", pick,
+                 "open with the inspector on the surface point at pixel X Y of the 3-D view "
+                 "(from its top-left corner), as Ctrl + click there")
+      ->expected(2)
+      ->check(CLI::NonNegativeNumber)
+      ->type_name("X Y");
   app.add_flag("--no-vsync", no_vsync, "do not wait for the display's refresh");
   app.add_flag("--no-panel-cache", no_panel_cache,
                "draw the panel every frame, not only when it changes (the same pixels, slower: "
@@ -61,6 +68,7 @@ std::optional<ViewOptions> parseViewCommand(const std::vector<std::string>& args
   }
   if (!inputs.empty()) options.input = inputs.front();
   options.vsync = !no_vsync;
+  if (pick.size() == 2) options.pick = std::array<int, 2>{pick[0], pick[1]};
   options.panel_cache = !no_panel_cache;
   return options;
 }

@@ -107,12 +107,6 @@ std::optional<std::pair<float, float>> mapRange(const MapSpec& spec) {
   }
 }
 
-std::array<int, 3> eightBitColour(const glm::vec3& colour) {
-  std::array<int, 3> out{};
-  for (int c = 0; c < 3; ++c) out[c] = int(std::lround(std::clamp(colour[c], 0.0f, 1.0f) * 255.0f));
-  return out;
-}
-
 glm::vec3 viridis(float t) {
   // A 6th-degree polynomial fit of matplotlib's viridis (public domain, by mattz on Shadertoy).
   t = std::clamp(t, 0.0f, 1.0f);

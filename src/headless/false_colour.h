@@ -49,10 +49,6 @@ std::optional<std::pair<float, float>> mapRange(const MapSpec& spec);
 // The map's colour at a point, 0..1.
 glm::vec3 mapColour(const MapSpec& spec, const ShadeTerms& terms);
 
-// A 0..1 colour as GL stores it in an 8-bit target: round(c · 255), c clamped to [0, 1]. The
-// inspector's reference_8bit and every map pixel are made by this one rounding.
-std::array<int, 3> eightBitColour(const glm::vec3& colour);
-
 // Viridis (matplotlib's perceptual map, as a polynomial fit), t in [0, 1].
 glm::vec3 viridis(float t);
 

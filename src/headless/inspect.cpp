@@ -155,6 +155,7 @@ std::string formatPixelReportJson(const PixelReport& r) {
                         {"attenuation_c", vec(l.attenuation_c)},
                         {"attenuation", l.attenuation},
                         {"spot", l.spot ? json(*l.spot) : json(nullptr)},
+                        {"cos_theta", l.cos_theta ? json(*l.cos_theta) : json(nullptr)},
                         {"n_dot_l", l.n_dot_l},
                         {"n_dot_l_clamped", l.clamps_n_dot_l},
                         {"lambert", l.lambert},

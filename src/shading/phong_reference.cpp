@@ -44,7 +44,8 @@ void correctedLight(const Scene& scene, const glm::mat4& view, const Light& ligh
     t.attenuation = attenuationFactor(light.attenuation, *t.distance);
     if (light.type == LightType::Spot) {
       const glm::vec3 d = glm::normalize(eyeDirection(view, light.direction));
-      t.spot = spotFactor(glm::dot(d, -t.l_eye), light.cutoff_deg, light.exponent);
+      t.cos_theta = glm::dot(d, -t.l_eye);
+      t.spot = spotFactor(*t.cos_theta, light.cutoff_deg, light.exponent);
     }
   }
   phongTerms(scene, light, n, v, kd, true, true, t);
@@ -58,8 +59,8 @@ void reportExactLight(const Scene& scene, const glm::mat4& view, const Light& li
     // 4: D is the eye-space light position normalised; lp·Il·Kd, no N·L, no attenuation.
     const glm::vec3 light_eye = eyePoint(view, light.position);
     t.l_eye = glm::normalize(light_eye - p);
-    t.spot =
-        spotFactor(glm::dot(glm::normalize(light_eye), -t.l_eye), light.cutoff_deg, light.exponent);
+    t.cos_theta = glm::dot(glm::normalize(light_eye), -t.l_eye);
+    t.spot = spotFactor(*t.cos_theta, light.cutoff_deg, light.exponent);
     t.lambert = false;
     phongTerms(scene, light, n, v, kd, false, false, t);
     return;
@@ -125,6 +126,12 @@ ShadeTerms explainShade(const Scene& scene, const glm::mat4& view, const Surface
 
 glm::vec3 shadeReference(const Scene& scene, const glm::mat4& view, const SurfaceSample& sample) {
   return explainShade(scene, view, sample).clamped;
+}
+
+std::array<int, 3> eightBitColour(const glm::vec3& colour) {
+  std::array<int, 3> out{};
+  for (int c = 0; c < 3; ++c) out[c] = int(std::lround(std::clamp(colour[c], 0.0f, 1.0f) * 255.0f));
+  return out;
 }
 
 }  // namespace phong

@@ -2,6 +2,7 @@
 // compare shade() with. It must stay a plain transcription of the equations, not of the shader.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -30,20 +31,21 @@ struct LightTerms {
   int index = 0;  // in scene.lights
   LightType type = LightType::Point;
   bool enabled = true;
-  glm::vec3 l_eye{0.0f};          // L, unit, from the point towards the light
-  std::optional<float> distance;  // d, as f_att takes it; none for a light at infinity
-  glm::vec3 attenuation_c{0.0f};  // the C that f_att used
-  float attenuation = 1.0f;       // f_att
-  std::optional<float> spot;      // s (the report's lp); spots only
-  float n_dot_l = 0.0f;           // N·L, before any clamp
-  bool lambert = true;            // false: the report's spot, which adds Il·Kd without N·L
-  bool clamps_n_dot_l = true;     // false: the report's code, which uses N·L as it is
-  glm::vec3 r_eye{0.0f};          // R = reflect(−L, N)
-  float r_dot_v = 0.0f;           // max(R·V, 0); 0 where N·L <= 0 (no specular there)
-  float specular_power = 0.0f;    // max(R·V, 0)^α
-  glm::vec3 diffuse{0.0f};        // Il·Kd·max(N·L, 0) (the report: N·L unclamped), if summed
-  glm::vec3 specular{0.0f};       // Is·Ks·max(R·V, 0)^α, if summed
-  glm::vec3 contribution{0.0f};   // f_att · s · (diffuse + specular); 0 when disabled
+  glm::vec3 l_eye{0.0f};           // L, unit, from the point towards the light
+  std::optional<float> distance;   // d, as f_att takes it; none for a light at infinity
+  glm::vec3 attenuation_c{0.0f};   // the C that f_att used
+  float attenuation = 1.0f;        // f_att
+  std::optional<float> spot;       // s (the report's lp); spots only
+  std::optional<float> cos_theta;  // cos θ = D·(−L), the angle s is taken at; spots only
+  float n_dot_l = 0.0f;            // N·L, before any clamp
+  bool lambert = true;             // false: the report's spot, which adds Il·Kd without N·L
+  bool clamps_n_dot_l = true;      // false: the report's code, which uses N·L as it is
+  glm::vec3 r_eye{0.0f};           // R = reflect(−L, N)
+  float r_dot_v = 0.0f;            // max(R·V, 0); 0 where N·L <= 0 (no specular there)
+  float specular_power = 0.0f;     // max(R·V, 0)^α
+  glm::vec3 diffuse{0.0f};         // Il·Kd·max(N·L, 0) (the report: N·L unclamped), if summed
+  glm::vec3 specular{0.0f};        // Is·Ks·max(R·V, 0)^α, if summed
+  glm::vec3 contribution{0.0f};    // f_att · s · (diffuse + specular); 0 when disabled
 };
 
 // The whole sum at one point: I = Ia·Ka + Ke + Σ contributions, then clamped.
@@ -64,5 +66,10 @@ ShadeTerms explainShade(const Scene& scene, const glm::mat4& view, const Surface
 // I = Ia·Ka + Ke + Σ f_att · s · (Il·Kd·max(N·L, 0) + Is·Ks·max(R·V, 0)^α), clamped to [0, 1];
 // or the report's code as written when scene.lighting_model is ReportExact.
 glm::vec3 shadeReference(const Scene& scene, const glm::mat4& view, const SurfaceSample& sample);
+
+// A 0..1 colour as GL stores it in an 8-bit target: round(c · 255), c clamped to [0, 1]. The
+// inspector's reference_8bit (headless and in the viewer) and every map pixel are made by this
+// one rounding.
+std::array<int, 3> eightBitColour(const glm::vec3& colour);
 
 }  // namespace phong

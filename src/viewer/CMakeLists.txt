@@ -38,6 +38,8 @@ add_library(phong_viewer STATIC
   viewer_main.cpp
   viewer_options.cpp
   viewer_state.cpp
-  lesson_overlay.cpp)
+  lesson_overlay.cpp
+  pixel_inspector.cpp
+  pixel_panel.cpp)
 target_link_libraries(phong_viewer
   PUBLIC phong_render phong_platform phong_input phong_shading phong_imgui_backends)

@@ -25,9 +25,12 @@ GizmoRenderer::GizmoRenderer(const std::string& shader_dir)
 
 std::string GizmoRenderer::reload() { return program_.reload(); }
 
-void GizmoRenderer::draw(const Scene& scene, int selected_light, int width, int height) {
+void GizmoRenderer::draw(const Scene& scene, int selected_light, int width, int height, bool lights,
+                         const std::vector<GizmoVertex>* extra) {
   if (width <= 0 || height <= 0) return;
-  buildGizmoLines(scene, selected_light, lines_);
+  lines_.clear();
+  if (lights) buildGizmoLines(scene, selected_light, lines_);
+  if (extra != nullptr) lines_.insert(lines_.end(), extra->begin(), extra->end());
   if (lines_.empty()) return;
   const glm::mat4 view_projection =
       scene.camera.projection(float(width) / float(height)) * scene.camera.view();

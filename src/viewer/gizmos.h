@@ -20,8 +20,10 @@ class GizmoRenderer {
   // Rebuilds the program; on failure keeps the old one and returns the error, else "".
   std::string reload();
 
-  // Lines over whatever is in the bound framebuffer (no depth test: always visible).
-  void draw(const Scene& scene, int selected_light, int width, int height);
+  // Lines over whatever is in the bound framebuffer (no depth test: always visible): the light
+  // gizmos when `lights` is true, then `extra` (the inspector's arrows), in one draw.
+  void draw(const Scene& scene, int selected_light, int width, int height, bool lights = true,
+            const std::vector<GizmoVertex>* extra = nullptr);
 
  private:
   ReloadableProgram program_;  // uniform: viewProjection

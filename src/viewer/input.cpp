@@ -164,6 +164,13 @@ std::vector<KeyBinding> buildBindings() {
       withMods(bind(Key::Right, Command::NextStep, "Ctrl+Right / Ctrl+Left", next_what), kModCtrl));
   t.push_back(withMods(bind(Key::Left, Command::PreviousStep, "Ctrl+Right / Ctrl+Left", next_what),
                        kModCtrl));
+  t.push_back(
+      bind(Key::T, Command::PickPoint, "T / Shift+T",
+           "inspect the surface point under the mouse (as Ctrl + click) / stop inspecting"));
+  t.push_back(withMods(bind(Key::T, Command::ClearPick, "T / Shift+T",
+                            "inspect the surface point under the mouse (as Ctrl + click) / stop "
+                            "inspecting"),
+                       kModShift));
   t.push_back(bind(Key::B, Command::ToggleSplit, "B",
                    "split view: this lighting model left, the other right (drag the divider)"));
   t.push_back(bind(Key::Escape, Command::Quit, "Esc", "quit (exit code 0)"));
@@ -247,6 +254,8 @@ bool editsScene(Command command) {
     case Command::NextStep:
     case Command::PreviousStep:
     case Command::ToggleSplit:
+    case Command::PickPoint:
+    case Command::ClearPick:
     case Command::Quit:
       return false;
     default:
@@ -330,6 +339,10 @@ CommandResult dispatch(const ViewerCommand& c, ViewerState& state) {
       return {Effect::None,
               state.split ? "split view: " + splitLeftLabel(state) + " | " + splitRightLabel(state)
                           : "split view off"};
+    case Command::PickPoint:
+      return {Effect::PickUnderCursor, ""};
+    case Command::ClearPick:
+      return {Effect::ClearPick, "inspector off"};
     case Command::Quit:
       return {Effect::Quit, ""};
   }
@@ -368,7 +381,9 @@ const std::vector<HelpRow>& mouseHelpRows() {
   static const std::vector<HelpRow> rows = {
       {"left drag", "orbit the camera around its target"},
       {"right or middle drag", "pan (move camera and target together)"},
-      {"wheel", "zoom towards / away from the target"}};
+      {"wheel", "zoom towards / away from the target"},
+      {"Ctrl + left click", "inspect the surface point clicked: the panel's Pixel section"},
+      {"drag the split divider", "move it (within 8 px of it)"}};
   return rows;
 }
 

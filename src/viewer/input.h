@@ -46,6 +46,8 @@ enum class Command {
   NextStep,
   PreviousStep,
   ToggleSplit,
+  PickPoint,
+  ClearPick,
   Quit,
 };
 
@@ -88,7 +90,16 @@ struct ViewerCommand {
 std::optional<ViewerCommand> mapKey(const KeyEvent& event);
 
 // What the frame loop must do after a command; scene changes are already made.
-enum class Effect { None, SaveScene, Screenshot, WindowScreenshot, ReloadShaders, Quit };
+enum class Effect {
+  None,
+  SaveScene,
+  Screenshot,
+  WindowScreenshot,
+  ReloadShaders,
+  PickUnderCursor,  // the inspector: the surface point under the mouse
+  ClearPick,
+  Quit
+};
 
 struct CommandResult {
   Effect effect = Effect::None;

@@ -6,6 +6,7 @@
 #include <imgui.h>
 
 #include "shading/phong_reference.h"
+#include "viewer/pixel_panel.h"
 #include "viewer/scene_edit.h"
 
 namespace phong {
@@ -85,6 +86,11 @@ Effect Panel::draw(ViewerState& state, const PanelInfo& info) {
     changed |= ImGui::Checkbox("specular (C)", &terms.specular);
     ImGui::SameLine();
     changed |= ImGui::Checkbox("emissive (V)", &terms.emissive);
+  }
+  hovered_light_ = -1;
+  if (info.inspection != nullptr &&
+      ImGui::CollapsingHeader("Pixel", ImGuiTreeNodeFlags_DefaultOpen)) {
+    hovered_light_ = drawPixelSection(*info.inspection, state.scene);
   }
   if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) {
     changed |= drawLightList(state);

@@ -10,6 +10,7 @@
 #include "viewer/curves.h"
 #include "viewer/frame_stats.h"
 #include "viewer/input.h"
+#include "viewer/pixel_inspector.h"
 #include "viewer/viewer_state.h"
 
 namespace phong {
@@ -23,7 +24,8 @@ struct PanelInfo {
   std::string save_path;
   std::string shader_log;  // "" when the last build was fine
   std::string shader_status;
-  std::string status;  // the last message of a key or action
+  std::string status;                           // the last message of a key or action
+  const PixelInspection* inspection = nullptr;  // the picked point's breakdown; null: none
 };
 
 // The equations the panel writes out for a lighting model (UTF-8: · ² Σ α ε θ).
@@ -38,6 +40,9 @@ class Panel {
   // Where the panel's window began last frame (window pixels): the 3-D view left of it is what
   // the lecture overlay may cover.
   float left() const { return left_; }
+  // The light whose row in the Pixel section the mouse was over last frame, or -1: the 3-D view
+  // highlights its arrows.
+  int hoveredLight() const { return hovered_light_; }
 
  private:
   bool drawSceneSection(ViewerState& state);
@@ -47,6 +52,7 @@ class Panel {
   void drawPlots(const ViewerState& state);
 
   float left_ = 0.0f;
+  int hovered_light_ = -1;
   float plot_max_distance_ = 20.0f;
   CurveSamples attenuation_samples_{};
   CurveSamples falloff_samples_{};

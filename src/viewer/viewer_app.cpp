@@ -5,11 +5,15 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+
+#include <imgui.h>
 #include <cstdio>
 #include <ctime>
 
 #include "assets/split_view.h"
 #include "gl/gl.h"
+#include "platform/input_events.h"
 #include "render/renderer.h"
 #include "scene/scene_json.h"
 #include "util/error.h"
@@ -65,6 +69,7 @@ ViewerApp::ViewerApp(const ViewOptions& options, const std::string& opened_path,
   imgui_ = std::make_unique<ImGuiLayer>(window_.handle(), shaderDirectory(), options.panel_cache);
 
   uploaded_mesh_ = scene.mesh_path;
+  model_radius_ = std::max(model.bounds.radius(), 1e-3f);
   state_.scene = std::move(scene);
   state_.home_camera = state_.scene.camera;
   clampSelection(state_);
@@ -170,8 +175,17 @@ void ViewerApp::processEvents() {
   const bool ui_mouse = imgui_->wantsMouse();
   const float window_height = float(window_.windowSize().height);
   for (const InputEvent& event : events_) {
-    if (const auto* cursor = std::get_if<CursorEvent>(&event)) cursor_x_ = cursor->x;
+    if (const auto* cursor = std::get_if<CursorEvent>(&event)) {
+      cursor_x_ = cursor->x;
+      cursor_y_ = cursor->y;
+    }
     if (!ui_mouse && dragDivider(event)) continue;
+    if (const auto* button = std::get_if<MouseButtonEvent>(&event);
+        button != nullptr && !ui_mouse && button->pressed && button->button == MouseButton::Left &&
+        (button->mods & kModCtrl) != 0) {
+      pickUnderCursor();  // Ctrl + click inspects; it does not start an orbit
+      continue;
+    }
     if (const auto* key = std::get_if<KeyEvent>(&event)) {
       if (ui_keys) continue;  // typing into a panel field
       const CommandResult result = handleKey(*key, state_);
@@ -205,6 +219,13 @@ void ViewerApp::perform(Effect effect) {
       break;
     case Effect::ReloadShaders:
       reloadShaders("F5");
+      break;
+    case Effect::PickUnderCursor:
+      pickUnderCursor();
+      break;
+    case Effect::ClearPick:
+      picked_.reset();
+      panel_info_.inspection = nullptr;
       break;
     case Effect::Quit:
       quit_ = true;
@@ -275,14 +296,105 @@ void ViewerApp::drawScene(const PixelSize& framebuffer) {
   }
 }
 
+void ViewerApp::pickUnderCursor() {
+  const PixelSize window = window_.windowSize();
+  const PixelSize framebuffer = window_.framebufferSize();
+  if (window.empty() || framebuffer.empty()) return;
+  // Cursor positions are screen coordinates; the probe reads framebuffer pixels (HiDPI: 2×).
+  pickAt(int(cursor_x_ * framebuffer.width / window.width),
+         int(cursor_y_ * framebuffer.height / window.height));
+}
+
+void ViewerApp::pickAt(int x, int y) {
+  const PixelSize framebuffer = window_.framebufferSize();
+  if (x < 0 || y < 0 || x >= framebuffer.width || y >= framebuffer.height) return;
+  try {
+    // In the split view, the side under the cursor is the scene probed.
+    const bool right = state_.split && float(x) >= state_.split_divider * float(framebuffer.width);
+    const Scene probed = right ? splitRightScene(state_) : state_.scene;
+    useModelOf(probed);
+    const std::optional<SurfaceSample> sample =
+        renderer_->probeSurface(probed, framebuffer.width, framebuffer.height, x, y);
+    useModelOf(state_.scene);
+    if (!sample) {
+      report("pixel " + std::to_string(x) + " " + std::to_string(y) +
+             " shows the background: nothing to inspect");
+      return;
+    }
+    picked_ = pickedPoint(*sample, probed.camera.view());
+    announce_pick_ = true;  // said on stderr with the GPU's pixel, after the next frame
+  } catch (const Error& error) {
+    report(std::string("cannot inspect: ") + error.what());
+  }
+}
+
+void ViewerApp::updateInspection(const PixelSize& framebuffer) {
+  if (!picked_) return;
+  inspection_ = inspectPoint(*picked_, state_.scene, framebuffer.width, framebuffer.height);
+  // The GPU's pixel at the point, from the frame just drawn (before gizmos and panel): one
+  // pixel, so the readback costs a sync and a few bytes. In the split view the right half may
+  // show another scene: not read.
+  if (inspection_.pixel && !state_.split) {
+    std::uint8_t rgba[4] = {0, 0, 0, 0};
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(inspection_.pixel->x, framebuffer.height - 1 - inspection_.pixel->y, 1, 1, GL_RGBA,
+                 GL_UNSIGNED_BYTE, rgba);
+    inspection_.gpu_8bit = std::array<int, 3>{rgba[0], rgba[1], rgba[2]};
+  }
+  if (announce_pick_ && inspection_.pixel) {
+    announce_pick_ = false;
+    const auto text = [](const std::array<int, 3>& c) {
+      return std::to_string(c[0]) + "," + std::to_string(c[1]) + "," + std::to_string(c[2]);
+    };
+    report("inspecting pixel " + std::to_string(inspection_.pixel->x) + " " +
+           std::to_string(inspection_.pixel->y) + ": the equations give " +
+           text(inspection_.reference_8bit) + ", the GPU drew " +
+           (inspection_.gpu_8bit ? text(*inspection_.gpu_8bit) : std::string("(not read)")));
+  }
+  const float length = 0.35f * model_radius_ * std::max(state_.scene.transform.scale.x, 1e-3f);
+  buildInspectorArrows(inspection_, state_.scene, length, panel_.hoveredLight(), arrow_lines_,
+                       arrow_labels_);
+  panel_info_.inspection = &inspection_;
+}
+
+void ViewerApp::drawInspectorLabels() {
+  if (!picked_) return;
+  const PixelSize framebuffer = window_.framebufferSize();
+  const PixelSize window = window_.windowSize();
+  if (framebuffer.empty() || window.empty()) return;
+  ImDrawList* draw = ImGui::GetForegroundDrawList();
+  // Framebuffer pixels → ImGui's window coordinates.
+  const float sx = float(window.width) / float(framebuffer.width);
+  const float sy = float(window.height) / float(framebuffer.height);
+  if (inspection_.pixel) {
+    const ImVec2 at(float(inspection_.pixel->x) * sx, float(inspection_.pixel->y) * sy);
+    draw->AddCircle(at, 7.0f, IM_COL32(255, 255, 0, 255), 16, 2.0f);  // the marker
+  }
+  for (const ArrowLabel& label : arrow_labels_) {
+    const std::optional<glm::ivec2> tip =
+        projectToPixel(label.tip_world, state_.scene.camera, framebuffer.width, framebuffer.height);
+    if (!tip) continue;
+    const ImU32 colour = IM_COL32(int(label.colour.r * 255), int(label.colour.g * 255),
+                                  int(label.colour.b * 255), 255);
+    const ImVec2 at(float(tip->x) * sx + 3.0f, float(tip->y) * sy - 8.0f);
+    draw->AddText(ImVec2(at.x + 1, at.y + 1), IM_COL32(0, 0, 0, 255), label.text.c_str());
+    draw->AddText(at, colour, label.text.c_str());
+  }
+}
+
 void ViewerApp::drawFrame(const PixelSize& framebuffer) {
+  if (options_.pick && first_frame_) pickAt((*options_.pick)[0], (*options_.pick)[1]);
+  first_frame_ = false;
   drawScene(framebuffer);
-  if (state_.show_gizmos) {
-    gizmos_->draw(state_.scene, state_.selected_light, framebuffer.width, framebuffer.height);
+  updateInspection(framebuffer);
+  if (state_.show_gizmos || picked_) {
+    gizmos_->draw(state_.scene, state_.selected_light, framebuffer.width, framebuffer.height,
+                  state_.show_gizmos, picked_ ? &arrow_lines_ : nullptr);
   }
   imgui_->beginFrame();
   Effect panel_effect = Effect::None;
   drawSplitOverlay(state_, imgui_->lectureFonts());
+  drawInspectorLabels();
   if (state_.show_panel) panel_effect = panel_.draw(state_, panel_info_);
   drawLessonCaption(state_, imgui_->lectureFonts(),
                     state_.show_panel ? panel_.left() : float(window_.windowSize().width));

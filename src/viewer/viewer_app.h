@@ -7,6 +7,7 @@
 #include <chrono>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include "viewer/frame_stats.h"
 #include "viewer/input.h"
 #include "viewer/panel.h"
+#include "viewer/pixel_inspector.h"
 #include "viewer/shader_watch.h"
 #include "viewer/viewer_options.h"
 #include "viewer/viewer_state.h"
@@ -47,6 +49,12 @@ class ViewerApp {
   void drawScene(const PixelSize& framebuffer);  // one scene, or the split view's two halves
   void useModelOf(const Scene& scene);           // a lesson step on another mesh: upload it
   bool dragDivider(const InputEvent& event);     // true: the event moved the split's divider
+  // The inspector: probe the frame at framebuffer pixel (x, y) (top-left origin) and keep the
+  // surface point there; then each frame its breakdown, the GPU's pixel, the arrows.
+  void pickAt(int x, int y);
+  void pickUnderCursor();
+  void updateInspection(const PixelSize& framebuffer);
+  void drawInspectorLabels();
   void saveScene();
   void saveScreenshot();
   void saveWindowScreenshot(const PixelSize& framebuffer);
@@ -69,7 +77,14 @@ class ViewerApp {
   std::map<std::string, ModelData> models_;  // a lesson's meshes, by path ("" otherwise)
   std::string uploaded_mesh_;                // the mesh_path the renderer holds
   bool dragging_divider_ = false;
-  double cursor_x_ = 0.0;  // window pixels
+  double cursor_x_ = 0.0, cursor_y_ = 0.0;  // window pixels
+  std::optional<PickedPoint> picked_;
+  PixelInspection inspection_;
+  std::vector<GizmoVertex> arrow_lines_;
+  std::vector<ArrowLabel> arrow_labels_;
+  float model_radius_ = 1.0f;  // the arrows' size: a third of it
+  bool first_frame_ = true;
+  bool announce_pick_ = false;
   MouseCameraControl mouse_;
   Panel panel_;
   PanelInfo panel_info_;

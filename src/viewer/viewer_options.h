@@ -2,6 +2,8 @@
 // screenshots go by default.
 #pragma once
 
+#include <array>
+#include <optional>
 #include <string>
 
 #include "input/load_input.h"
@@ -16,6 +18,9 @@ struct ViewOptions {
   int width = 1280, height = 720;    // window size at start, screen coordinates
   int benchmark_frames = 0;          // > 0: render that many frames, print timings, exit
   bool vsync = true;
+  // --pick X Y: the inspector on the surface point at framebuffer pixel (X, Y) from the first
+  // frame, as a Ctrl + click there would (tests and the benchmark); none: nothing picked.
+  std::optional<std::array<int, 2>> pick;
   bool panel_cache = true;
   LoadOptions load;  // a model's own lights and camera (--default-lights, --default-camera,
                      // --camera)  // false: ImGui draws the panel every frame (--no-panel-cache)

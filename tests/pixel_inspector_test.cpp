@@ -1,0 +1,99 @@
+// The viewer's pixel inspector without a window: a probed sample kept in world space gives back
+// the same eye-space breakdown as explainShade, stays on its pixel, follows a moved light and a
+// moved camera; the arrows are N, V, L and R of the lit lights, each labelled.
+#include <gtest/gtest.h>
+
+#include "shading/phong_reference.h"
+#include "viewer/pixel_inspector.h"
+
+namespace phong {
+namespace {
+
+Scene twoLights() {
+  Scene scene;
+  scene.camera.position = {0, 0, 5};
+  Light point;
+  point.position = {2, 3, 4};
+  point.diffuse = glm::vec3(0.8f);
+  point.specular = glm::vec3(1.0f);
+  point.attenuation = {1, 0.1f, 0};
+  Light spot;
+  spot.type = LightType::Spot;
+  spot.position = {0, 0, 3};
+  spot.direction = {0, 0, -1};
+  spot.diffuse = {0.2f, 0.5f, 0};
+  spot.cutoff_deg = 20;
+  scene.lights = {point, spot};
+  return scene;
+}
+
+// The sample the probe would read at the sphere's front point (0, 0, 1), seen from (0, 0, 5).
+SurfaceSample frontOfSphere(const Scene& scene) {
+  SurfaceSample sample;
+  sample.position_eye = glm::vec3(scene.camera.view() * glm::vec4(0, 0, 1, 1));
+  sample.normal_eye = glm::vec3(scene.camera.view() * glm::vec4(0, 0, 1, 0));
+  sample.kd = {0.5f, 0.6f, 0.7f};
+  return sample;
+}
+
+TEST(PixelInspector, TheBreakdownIsTheReferencesAtTheProbedPoint) {
+  const Scene scene = twoLights();
+  const SurfaceSample sample = frontOfSphere(scene);
+  const PickedPoint point = pickedPoint(sample, scene.camera.view());
+  EXPECT_NEAR(glm::length(point.position_world - glm::vec3(0, 0, 1)), 0.0f, 1e-5f);
+  const PixelInspection inspection = inspectPoint(point, scene, 640, 480);
+  const ShadeTerms expected = explainShade(scene, scene.camera.view(), sample);
+  EXPECT_NEAR(glm::length(inspection.terms.clamped - expected.clamped), 0.0f, 1e-6f);
+  ASSERT_EQ(inspection.terms.lights.size(), 2u);
+  EXPECT_TRUE(inspection.terms.lights[1].cos_theta.has_value());  // the spot's angle is there
+  EXPECT_EQ(inspection.reference_8bit, eightBitColour(expected.clamped));
+  // The front point is the middle of the frame.
+  ASSERT_TRUE(inspection.pixel.has_value());
+  EXPECT_EQ(*inspection.pixel, glm::ivec2(320, 240));
+}
+
+TEST(PixelInspector, ItFollowsTheSceneAsItIsNow) {
+  Scene scene = twoLights();
+  const PickedPoint point = pickedPoint(frontOfSphere(scene), scene.camera.view());
+  const PixelInspection before = inspectPoint(point, scene, 640, 480);
+  scene.lights[0].position.x += 1.0f;  // D, four times
+  const PixelInspection after = inspectPoint(point, scene, 640, 480);
+  EXPECT_NE(before.terms.lights[0].l_eye, after.terms.lights[0].l_eye);
+  // The camera orbits: the point stays where it is in the world, so its pixel moves, and the
+  // eye-space P is the point seen from the new camera.
+  scene.camera.position = {3, 0, 4};
+  const PixelInspection turned = inspectPoint(point, scene, 640, 480);
+  ASSERT_TRUE(turned.pixel.has_value());
+  EXPECT_NE(*turned.pixel, *before.pixel);
+  EXPECT_NEAR(glm::length(turned.terms.p_eye), glm::length(glm::vec3(3, 0, 4) - glm::vec3(0, 0, 1)),
+              1e-4f);
+  // Behind the camera: no pixel.
+  scene.camera.position = {0, 0, -5};
+  scene.camera.target = {0, 0, -10};
+  EXPECT_FALSE(inspectPoint(point, scene, 640, 480).pixel.has_value());
+}
+
+TEST(PixelInspector, ArrowsAreNVAndEachLitLightsLAndR) {
+  Scene scene = twoLights();
+  const PixelInspection inspection =
+      inspectPoint(pickedPoint(frontOfSphere(scene), scene.camera.view()), scene, 640, 480);
+  std::vector<GizmoVertex> lines;
+  std::vector<ArrowLabel> labels;
+  buildInspectorArrows(inspection, scene, 0.5f, -1, lines, labels);
+  std::vector<std::string> names;
+  for (const ArrowLabel& label : labels) names.push_back(label.text);
+  EXPECT_EQ(names, (std::vector<std::string>{"N", "V", "L1", "R1", "L2", "R2"}));
+  EXPECT_EQ(lines.size(), labels.size() * 6);  // a shaft and a two-line head each
+  // N at the front of the sphere points along +Z in the world, and is `length` long.
+  EXPECT_NEAR(glm::length(lines[1].position - (glm::vec3(0, 0, 1) + glm::vec3(0, 0, 0.5f))), 0.0f,
+              1e-4f);
+  // A light that is off gets no arrow; the hovered light's is longer.
+  scene.lights[1].enabled = false;
+  buildInspectorArrows(inspectPoint(inspection.point, scene, 640, 480), scene, 0.5f, 0, lines,
+                       labels);
+  ASSERT_EQ(labels.size(), 4u);
+  EXPECT_GT(glm::length(labels[2].tip_world - inspection.point.position_world), 0.5f * 1.3f);
+}
+
+}  // namespace
+}  // namespace phong

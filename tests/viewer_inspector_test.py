@@ -1,0 +1,97 @@
+#!/usr/bin/python3
+"""The viewer's pixel inspector in a real window under Xvfb, with real X mouse and key events.
+
+Opens the report's scene and asserts:
+
+- Ctrl + left click on the sphere (the panel hidden: a click over it is the panel's) inspects the pixel clicked (the line the viewer writes names
+  it), and the GPU's pixel read back there agrees with the equations' 8-bit colour within 3/255;
+- the equations' colour is the `reference_8bit` that `phong-demo inspect` gives for the same
+  pixel and size (within 1/255: the same CPU reference, probed by two processes);
+- after D moves light 1 by four steps, T over the same point gives the colour `inspect` gives
+  with that light moved by --set: the breakdown follows the scene as it is now;
+- a click on the background says there is nothing to inspect; Esc exits 0, no GL error.
+
+usage: viewer_inspector_test.py PHONG_DEMO_EXE
+"""
+
+import json
+import os
+import re
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from viewer_test_support import Viewer, Xvfb, check, require_tools, run_test  # noqa: E402
+
+SOURCE_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SCENE = os.path.join(SOURCE_DIR, "assets", "scenes", "report.json")
+WIDTH, HEIGHT = 640, 480
+X, Y = 300, 215  # on the sphere, left of its highlight
+LINE = re.compile(r"inspecting pixel (\d+) (\d+): the equations give (\d+),(\d+),(\d+), "
+                  r"the GPU drew (\d+),(\d+),(\d+)")
+
+
+def headless_reference(exe, *extra):
+    done = subprocess.run([exe, "inspect", SCENE, "--pixel", str(X), str(Y), "--width",
+                           str(WIDTH), "--height", str(HEIGHT), "--json", *extra],
+                          capture_output=True, text=True, timeout=120)
+    check(done.returncode == 0, f"inspect failed: {done.stderr}")
+    return json.loads(done.stdout)["reference_8bit"]
+
+
+def next_pick(viewer, since):
+    _, line = viewer.wait_for_line(lambda text: LINE.search(text) is not None, 30, since)
+    values = [int(v) for v in LINE.search(line).groups()]
+    return values[0:2], values[2:5], values[5:8], line
+
+
+def close(a, b, tolerance):
+    return all(abs(p - q) <= tolerance for p, q in zip(a, b))
+
+
+def main():
+    exe = os.path.abspath(sys.argv[1])
+    require_tools()
+    xvfb = Xvfb()
+    viewer = None
+    try:
+        viewer = Viewer(exe, [SCENE, "--width", str(WIDTH), "--height", str(HEIGHT)], xvfb)
+        viewer.wait_for_window()
+        viewer.keys("p")  # the panel off: at 640 px it covers the sphere's right half
+        time.sleep(0.5)
+        since = time.monotonic()
+        subprocess.run(["xdotool", "mousemove", "--window", viewer.window, str(X), str(Y),
+                        "keydown", "ctrl", "click", "1", "keyup", "ctrl"], env=xvfb.env(),
+                       check=True, timeout=30)
+        pixel, equations, gpu, line = next_pick(viewer, since)
+        check(pixel == [X, Y], f"Ctrl + click inspected another pixel: {line}")
+        check(close(equations, gpu, 3), f"the GPU and the equations disagree: {line}")
+        expected = headless_reference(exe)
+        check(close(equations, expected, 1),
+              f"the viewer's breakdown {equations} is not inspect's {expected}")
+
+        since = time.monotonic()
+        viewer.keys("1", "d", "d", "d", "d", "t")
+        _, moved, moved_gpu, line = next_pick(viewer, since)
+        expected = headless_reference(exe, "--set", "lights[0].position=[1,4,6]")
+        check(moved != equations, f"moving the light changed nothing: {line}")
+        check(close(moved, expected, 1) and close(moved, moved_gpu, 3),
+              f"after D ×4 the breakdown {moved} is not inspect's {expected}: {line}")
+
+        since = time.monotonic()
+        subprocess.run(["xdotool", "mousemove", "--window", viewer.window, "20", "20"],
+                       env=xvfb.env(), check=True, timeout=30)
+        viewer.keys("t")
+        viewer.wait_for_line(lambda text: "nothing to inspect" in text, 30, since)
+        viewer.keys("Escape")
+        check(viewer.wait_exit() == 0, f"exit code {viewer.process.returncode}")
+        check("GL error" not in viewer.stderr_text(), viewer.stderr_text())
+    finally:
+        if viewer is not None:
+            viewer.kill()
+        xvfb.stop()
+
+
+if __name__ == "__main__":
+    run_test(main)
