@@ -28,3 +28,10 @@ add_executable(grade_bench grade_bench.cpp)
 target_link_libraries(grade_bench PRIVATE benchmark::benchmark phong_headless phong_warnings
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(grade_bench PRIVATE PHONG_SOURCE_TREE="${CMAKE_SOURCE_DIR}")
+
+# The viewer's pixel inspector: the CPU breakdown and arrows of one picked point, per frame.
+if(PHONG_BUILD_VIEWER)
+  add_executable(inspector_bench inspector_bench.cpp)
+  target_link_libraries(inspector_bench PRIVATE benchmark::benchmark phong_viewer phong_warnings)
+  target_compile_definitions(inspector_bench PRIVATE PHONG_SOURCE_TREE="${CMAKE_SOURCE_DIR}")
+endif()

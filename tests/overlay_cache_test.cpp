@@ -43,7 +43,9 @@ class OverlayCacheTest : public ::testing::Test {
   }
 
   // One UI frame: a window with text, a plot and a button, at a fixed place.
-  static const ImDrawData& buildUi(const char* text) {
+  // `label`: also a text on the foreground list far from the window, as the inspector's arrow
+  // labels are drawn.
+  static const ImDrawData& buildUi(const char* text, bool label = false) {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui::NewFrame();
     ImGui::SetNextWindowPos(ImVec2(150, 20));
@@ -54,6 +56,7 @@ class OverlayCacheTest : public ::testing::Test {
     ImGui::PlotLines("##curve", curve, 6, 0, nullptr, 0.0f, 1.0f, ImVec2(120, 40));
     ImGui::Button("a button");
     ImGui::End();
+    if (label) ImGui::GetForegroundDrawList()->AddText(ImVec2(10, 210), IM_COL32_WHITE, "L1");
     ImGui::Render();
     return *ImGui::GetDrawData();
   }
@@ -159,6 +162,26 @@ TEST_F(OverlayCacheTest, BoundsHoldEveryPixelTheUiTouches) {
   EXPECT_GE(bounds.y0, touched.y0 - kSlack);
   EXPECT_LE(bounds.x1, touched.x1 + kSlack);
   EXPECT_LE(bounds.y1, touched.y1 + kSlack);
+}
+
+// A label far from the panel is a region of its own: the cache blends two small rectangles, not
+// the box around both, and the picture is still what ImGui draws straight into the frame.
+TEST_F(OverlayCacheTest, DrawListsFarApartAreSeparateRegions) {
+  OverlayCache cache(shaderDirectory());
+  const ImDrawData& data = buildUi("regions", true);
+  const std::vector<PixelRect> regions = drawDataRegions(data);
+  ASSERT_EQ(regions.size(), 2u);
+  const PixelRect all = drawDataBounds(data);
+  long area = 0;
+  for (const PixelRect& r : regions) area += long(r.width()) * r.height();
+  EXPECT_LT(area, long(all.width()) * all.height());
+  const auto overlaps = [](const PixelRect& a, const PixelRect& b) {
+    return a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1;
+  };
+  EXPECT_FALSE(overlaps(regions[0], regions[1]));
+  const ImageRGBA8 straight = drawnStraight(data);
+  const ImageRGBA8 cached = drawnCached(cache, data);
+  EXPECT_EQ(compareImages(straight, cached, 2).bad_pixels, 0);
 }
 
 TEST_F(OverlayCacheTest, AnEmptyUiDrawsNothing) {

@@ -60,41 +60,88 @@ void drawDataSignature(const ImDrawData& data, std::vector<unsigned char>& out) 
   }
 }
 
-PixelRect drawDataBounds(const ImDrawData& data) {
+namespace {
+
+// What one draw list can touch, in float framebuffer pixels, y down.
+FloatRect listBounds(const ImDrawData& data, const ImDrawList& list) {
   const ImVec2 scale = data.FramebufferScale;
+  FloatRect all;
+  for (const ImDrawCmd& cmd : list.CmdBuffer) {
+    if (cmd.UserCallback != nullptr || cmd.ElemCount == 0) continue;
+    FloatRect vertices;
+    for (unsigned i = 0; i < cmd.ElemCount; ++i) {
+      const unsigned index = cmd.VtxOffset + list.IdxBuffer[int(cmd.IdxOffset + i)];
+      const ImVec2 pos = list.VtxBuffer[int(index)].pos;
+      vertices.add((pos.x - data.DisplayPos.x) * scale.x, (pos.y - data.DisplayPos.y) * scale.y);
+    }
+    // What the backend's scissor lets through of those vertices.
+    const float x0 = std::max(vertices.x0, (cmd.ClipRect.x - data.DisplayPos.x) * scale.x);
+    const float y0 = std::max(vertices.y0, (cmd.ClipRect.y - data.DisplayPos.y) * scale.y);
+    const float x1 = std::min(vertices.x1, (cmd.ClipRect.z - data.DisplayPos.x) * scale.x);
+    const float y1 = std::min(vertices.y1, (cmd.ClipRect.w - data.DisplayPos.y) * scale.y);
+    if (x1 <= x0 || y1 <= y0) continue;
+    all.add(x0, y0);
+    all.add(x1, y1);
+  }
+  return all;
+}
+
+// Every pixel whose centre a triangle inside the float bounds can cover; GL's y counts up.
+PixelRect toPixels(const FloatRect& r, const ImDrawData& data) {
   // Whole pixels, as the OpenGL 3 backend sizes its viewport.
-  const float fb_width = float(int(data.DisplaySize.x * scale.x));
-  const float fb_height = float(int(data.DisplaySize.y * scale.y));
+  const float fb_width = float(int(data.DisplaySize.x * data.FramebufferScale.x));
+  const float fb_height = float(int(data.DisplaySize.y * data.FramebufferScale.y));
+  PixelRect pixels;
+  if (!(r.x1 > r.x0 && r.y1 > r.y0)) return pixels;
+  const auto clampTo = [](float v, float hi) { return int(std::clamp(v, 0.0f, hi)); };
+  pixels.x0 = clampTo(std::floor(r.x0), fb_width);
+  pixels.x1 = clampTo(std::ceil(r.x1), fb_width);
+  pixels.y0 = clampTo(std::floor(fb_height - r.y1), fb_height);
+  pixels.y1 = clampTo(std::ceil(fb_height - r.y0), fb_height);
+  return pixels;
+}
+
+bool overlap(const PixelRect& a, const PixelRect& b) {
+  return a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1;
+}
+
+PixelRect unite(const PixelRect& a, const PixelRect& b) {
+  return {std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1), std::max(a.y1, b.y1)};
+}
+
+}  // namespace
+
+PixelRect drawDataBounds(const ImDrawData& data) {
   FloatRect all;
   for (int n = 0; n < data.CmdListsCount; ++n) {
-    const ImDrawList& list = *data.CmdLists[n];
-    for (const ImDrawCmd& cmd : list.CmdBuffer) {
-      if (cmd.UserCallback != nullptr || cmd.ElemCount == 0) continue;
-      FloatRect vertices;
-      for (unsigned i = 0; i < cmd.ElemCount; ++i) {
-        const unsigned index = cmd.VtxOffset + list.IdxBuffer[int(cmd.IdxOffset + i)];
-        const ImVec2 pos = list.VtxBuffer[int(index)].pos;
-        vertices.add((pos.x - data.DisplayPos.x) * scale.x, (pos.y - data.DisplayPos.y) * scale.y);
-      }
-      // What the backend's scissor lets through of those vertices.
-      const float x0 = std::max(vertices.x0, (cmd.ClipRect.x - data.DisplayPos.x) * scale.x);
-      const float y0 = std::max(vertices.y0, (cmd.ClipRect.y - data.DisplayPos.y) * scale.y);
-      const float x1 = std::min(vertices.x1, (cmd.ClipRect.z - data.DisplayPos.x) * scale.x);
-      const float y1 = std::min(vertices.y1, (cmd.ClipRect.w - data.DisplayPos.y) * scale.y);
-      if (x1 <= x0 || y1 <= y0) continue;
-      all.add(x0, y0);
-      all.add(x1, y1);
-    }
+    const FloatRect list = listBounds(data, *data.CmdLists[n]);
+    if (!(list.x1 > list.x0 && list.y1 > list.y0)) continue;
+    all.add(list.x0, list.y0);
+    all.add(list.x1, list.y1);
   }
-  PixelRect pixels;
-  if (!(all.x1 > all.x0 && all.y1 > all.y0)) return pixels;
-  // Every pixel whose centre a triangle inside the float bounds can cover; GL's y counts up.
-  const auto clampTo = [](float v, float hi) { return int(std::clamp(v, 0.0f, hi)); };
-  pixels.x0 = clampTo(std::floor(all.x0), fb_width);
-  pixels.x1 = clampTo(std::ceil(all.x1), fb_width);
-  pixels.y0 = clampTo(std::floor(fb_height - all.y1), fb_height);
-  pixels.y1 = clampTo(std::ceil(fb_height - all.y0), fb_height);
-  return pixels;
+  return toPixels(all, data);
+}
+
+std::vector<PixelRect> drawDataRegions(const ImDrawData& data) {
+  std::vector<PixelRect> regions;
+  for (int n = 0; n < data.CmdListsCount; ++n) {
+    PixelRect rect = toPixels(listBounds(data, *data.CmdLists[n]), data);
+    if (rect.empty()) continue;
+    // Absorb every region it overlaps, again until none does: the result never overlaps.
+    for (bool merged = true; merged;) {
+      merged = false;
+      for (std::size_t i = 0; i < regions.size(); ++i) {
+        if (overlap(rect, regions[i])) {
+          rect = unite(rect, regions[i]);
+          regions.erase(regions.begin() + std::ptrdiff_t(i));
+          merged = true;
+          break;
+        }
+      }
+    }
+    regions.push_back(rect);
+  }
+  return regions;
 }
 
 OverlayCache::OverlayCache(const std::string& shader_dir)
@@ -132,27 +179,29 @@ void OverlayCache::resize(int width, int height) {
 }
 
 void OverlayCache::renderIntoCache(const ImDrawData& data) {
-  const PixelRect bounds = drawDataBounds(data);
+  std::vector<PixelRect> regions = drawDataRegions(data);
   GLint previous = 0;
   glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.get());
-  if (!bounds.empty()) {
-    // Only the new bounds are ever shown: clear them to transparent, then let ImGui draw.
+  if (!regions.empty()) {
+    // Only the new regions are ever shown: clear them to transparent, then let ImGui draw.
     GLfloat clear_colour[4];
     GLint scissor_box[4];
     glGetFloatv(GL_COLOR_CLEAR_VALUE, clear_colour);
     glGetIntegerv(GL_SCISSOR_BOX, scissor_box);
     glEnable(GL_SCISSOR_TEST);
-    glScissor(bounds.x0, bounds.y0, bounds.width(), bounds.height());
     glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
+    for (const PixelRect& r : regions) {
+      glScissor(r.x0, r.y0, r.width(), r.height());
+      glClear(GL_COLOR_BUFFER_BIT);
+    }
     glDisable(GL_SCISSOR_TEST);
     glScissor(scissor_box[0], scissor_box[1], scissor_box[2], scissor_box[3]);
     glClearColor(clear_colour[0], clear_colour[1], clear_colour[2], clear_colour[3]);
     ImGui_ImplOpenGL3_RenderDrawData(const_cast<ImDrawData*>(&data));
   }
   glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));
-  bounds_ = bounds;
+  regions_.swap(regions);
   ++renders_;
 }
 
@@ -165,7 +214,7 @@ void OverlayCache::draw(const ImDrawData& data, int width, int height) {
     signature_.swap(next_signature_);
     valid_ = true;
   }
-  if (bounds_.empty()) return;
+  if (regions_.empty()) return;
 
   glViewport(0, 0, width, height);
   glDisable(GL_DEPTH_TEST);
@@ -176,12 +225,14 @@ void OverlayCache::draw(const ImDrawData& data, int width, int height) {
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied "over"
   glUseProgram(program_.get());
   const auto ndc = [](int pixel, int size) { return 2.0f * float(pixel) / float(size) - 1.0f; };
-  glUniform4f(program_.uniform(), ndc(bounds_.x0, width), ndc(bounds_.y0, height),
-              ndc(bounds_.x1, width), ndc(bounds_.y1, height));
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, texture_.get());
   glBindVertexArray(empty_vertex_array_.get());
-  glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+  for (const PixelRect& r : regions_) {  // disjoint: no pixel is blended twice
+    glUniform4f(program_.uniform(), ndc(r.x0, width), ndc(r.y0, height), ndc(r.x1, width),
+                ndc(r.y1, height));
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+  }
   glBindVertexArray(0);
   glBindTexture(GL_TEXTURE_2D, 0);
   glUseProgram(0);

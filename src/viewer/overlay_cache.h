@@ -29,6 +29,10 @@ struct PixelRect {
   int height() const { return y1 - y0; }
 };
 PixelRect drawDataBounds(const ImDrawData& data);
+// The same per draw list (the panel, the inspector's labels, ...), those that overlap merged
+// into one: disjoint rectangles, so that the cache blends a few small areas, not the box around
+// a panel and a label across the view.
+std::vector<PixelRect> drawDataRegions(const ImDrawData& data);
 
 class OverlayCache {
  public:
@@ -55,7 +59,7 @@ class OverlayCache {
   GlTexture texture_;
   GlFramebuffer framebuffer_;
   int width_ = 0, height_ = 0;
-  PixelRect bounds_;  // what the cached texture holds
+  std::vector<PixelRect> regions_;  // what the cached texture holds
   std::vector<unsigned char> signature_, next_signature_;
   bool valid_ = false;
   long renders_ = 0;

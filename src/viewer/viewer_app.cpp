@@ -234,6 +234,7 @@ void ViewerApp::perform(Effect effect) {
 }
 
 void ViewerApp::reloadShaders(const char* why) {
+  read_back_.reset();  // the same scene, drawn by another program
   const Clock::time_point start = Clock::now();
   std::string errors = renderer_->reloadShaders();
   for (const std::string& error : {gizmos_->reload(), imgui_->reloadShaders()}) {
@@ -334,12 +335,26 @@ void ViewerApp::updateInspection(const PixelSize& framebuffer) {
   // The GPU's pixel at the point, from the frame just drawn (before gizmos and panel): one
   // pixel, so the readback costs a sync and a few bytes. In the split view the right half may
   // show another scene: not read.
+  // A readback waits for the frame to finish, which on llvmpipe costs more than the rest of the
+  // inspector together (bench/inspector_frames.sh): read again only when what was drawn there
+  // may have changed.
   if (inspection_.pixel && !state_.split) {
-    std::uint8_t rgba[4] = {0, 0, 0, 0};
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(inspection_.pixel->x, framebuffer.height - 1 - inspection_.pixel->y, 1, 1, GL_RGBA,
-                 GL_UNSIGNED_BYTE, rgba);
-    inspection_.gpu_8bit = std::array<int, 3>{rgba[0], rgba[1], rgba[2]};
+    const bool same = read_back_ && read_back_->scene == state_.scene &&
+                      read_back_->pixel == *inspection_.pixel &&
+                      read_back_->width == framebuffer.width &&
+                      read_back_->height == framebuffer.height;
+    if (!same) {
+      std::uint8_t rgba[4] = {0, 0, 0, 0};
+      glPixelStorei(GL_PACK_ALIGNMENT, 1);
+      glReadPixels(inspection_.pixel->x, framebuffer.height - 1 - inspection_.pixel->y, 1, 1,
+                   GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+      read_back_ = ReadBack{state_.scene,
+                            *inspection_.pixel,
+                            framebuffer.width,
+                            framebuffer.height,
+                            {rgba[0], rgba[1], rgba[2]}};
+    }
+    inspection_.gpu_8bit = read_back_->rgb;
   }
   if (announce_pick_ && inspection_.pixel) {
     announce_pick_ = false;

@@ -85,6 +85,14 @@ class ViewerApp {
   float model_radius_ = 1.0f;  // the arrows' size: a third of it
   bool first_frame_ = true;
   bool announce_pick_ = false;
+  // The GPU's pixel at the inspected point, and what it was read back from.
+  struct ReadBack {
+    Scene scene;
+    glm::ivec2 pixel{0};
+    int width = 0, height = 0;
+    std::array<int, 3> rgb{};
+  };
+  std::optional<ReadBack> read_back_;
   MouseCameraControl mouse_;
   Panel panel_;
   PanelInfo panel_info_;
