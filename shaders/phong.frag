@@ -90,6 +90,8 @@ struct Incidence {
   vec3 Il;         // diffuse intensity
   vec3 Is;         // specular intensity
   bool lambert;    // false: the report's spot, which adds Il·Kd without N·L
+  float fatt;      // f_att and s apart, as the false-colour maps show them (on or off)
+  float s;
 };
 
 vec3 eyeDirection(vec3 d) { return vec3(view * vec4(d, 0.0)); }
@@ -102,12 +104,14 @@ Incidence corrected(int i, vec3 P) {
   vec4 lightEye = view * vec4(light.position.xyz, isDirectional(i) ? 0.0 : 1.0);
   vec3 toLight = lightEye.xyz - P * lightEye.w;  // w = 0: already the way towards the light
   vec3 L = normalize(toLight);
-  float weight = attenuation(light.attenuation, length(toLight) * lightEye.w);
+  float fatt = attenuation(light.attenuation, length(toLight) * lightEye.w);
+  float s = 1.0;
   if (isSpot(i)) {
-    weight *= spotFalloff(dot(normalize(eyeDirection(light.direction)), -L), light.cosCutoff,
-                          light.exponent);
+    s = spotFalloff(dot(normalize(eyeDirection(light.direction)), -L), light.cosCutoff,
+                    light.exponent);
   }
-  return Incidence(L, light.enabled ? weight : 0.0, light.diffuse, light.specular, true);
+  float weight = fatt * s;
+  return Incidence(L, light.enabled ? weight : 0.0, light.diffuse, light.specular, true, fatt, s);
 }
 
 // Light i as the report's code computes it (docs/lighting.md, "The report's code as written").
@@ -119,17 +123,18 @@ Incidence reportExact(int i, vec3 P) {
     // of the vector it wrote the light as.
     float fatt = attenuation(vec3(1.0, 0.3, 0.0), length(light.position.xyz));
     return Incidence(normalize(lightEye.xyz), light.enabled ? fatt : 0.0, light.diffuse,
-                     light.specular, true);
+                     light.specular, true, fatt, 1.0);
   }
   vec3 L = normalize(lightEye.xyz - P);
   if (isSpot(i)) {
     // D = normalize(view · (Pl4, 1)), then lp·Il4·Kd with no N·L, no attenuation, no specular.
     float lp = spotFalloff(dot(normalize(lightEye.xyz), -L), light.cosCutoff, light.exponent);
-    return Incidence(L, light.enabled ? lp : 0.0, light.diffuse, vec3(0.0), false);
+    return Incidence(L, light.enabled ? lp : 0.0, light.diffuse, vec3(0.0), false, 1.0, lp);
   }
   // d measured from the eye (length(Pl)), not from the fragment.
   float weight = attenuation(light.attenuation, length(lightEye.xyz));
-  return Incidence(L, light.enabled ? weight : 0.0, light.diffuse, light.specular, true);
+  return Incidence(L, light.enabled ? weight : 0.0, light.diffuse, light.specular, true, weight,
+                   1.0);
 }
 
 Incidence incidence(int i, vec3 P) { return CORRECTED ? corrected(i, P) : reportExact(i, P); }
@@ -165,10 +170,40 @@ vec3 shade(vec3 P, vec3 N, vec3 Kd, vec3 Ke) {
   return clamp(color, 0.0, 1.0);
 }
 
+#ifdef SHOW_MAP
+// False-colour maps (docs/inspector.md): one quantity of the sum instead of the colour, from the
+// functions above. SHOW_MAP is 1 N·L, 2 f_att, 3 s, 4 max(R·V, 0) (0 where N·L <= 0), each of
+// light mapLight, or 5 the normals as (N + 1) / 2; a value goes through the colour table the C++
+// side makes from the CPU's (shading/false_colour.h), over mapRange.
+uniform int mapLight;
+uniform vec2 mapRange;
+uniform sampler2D mapColours;
+
+vec3 showMap(vec3 P, vec3 N) {
+  if (SHOW_MAP == 5) return 0.5 * (N + 1.0);
+  Incidence light = incidence(mapLight, P);
+  float NdotL = dot(N, light.L);
+  float value = NdotL;
+  if (SHOW_MAP == 2) value = light.fatt;
+  if (SHOW_MAP == 3) value = light.s;
+  if (SHOW_MAP == 4) {
+    value = light.lambert && NdotL > 0.0 ? max(dot(reflect(-light.L, N), normalize(-P)), 0.0)
+                                         : 0.0;
+  }
+  float t = clamp((value - mapRange.x) / (mapRange.y - mapRange.x), 0.0, 1.0);
+  float size = float(textureSize(mapColours, 0).x);
+  return texture(mapColours, vec2((t * (size - 1.0) + 0.5) / size, 0.5)).rgb;
+}
+#endif
+
 void main() {
   vec3 Kd = texture(colorTex, vTexcoord).rgb * baseColorFactor.rgb;
   vec3 Ke = texture(emissiveTex, vTexcoord).rgb * emissiveFactor;
   vec3 N = normalize(vNormalEye);
   if (doubleSided && !gl_FrontFacing) N = -N;
+#ifdef SHOW_MAP
+  fragColor = vec4(showMap(vPositionEye, N), 1.0);
+#else
   fragColor = vec4(shade(vPositionEye, N, Kd, Ke), 1.0);
+#endif
 }

@@ -66,7 +66,7 @@ set_target_properties(phong_encoders PROPERTIES OUTPUT_NAME phong-encoders PREFI
 target_include_directories(phong_encoders PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phong_encoders PRIVATE phong_warnings glm::glm PkgConfig::FFMPEG GIF::GIF)
 
-add_library(phong_shading STATIC shading/phong_reference.cpp)
+add_library(phong_shading STATIC shading/phong_reference.cpp shading/false_colour.cpp)
 target_link_libraries(phong_shading PUBLIC phong_scene)
 
 add_library(phong_input STATIC input/load_input.cpp input/model_lights.cpp input/lesson_input.cpp)

@@ -155,6 +155,10 @@ target_compile_definitions(cli_inspect_test PRIVATE PHONG_DEMO_EXE="$<TARGET_FIL
                                                     PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(cli_inspect_test phong-demo)
 
+# The GPU's false-colour maps (the viewer's) against the CPU reference's (render --show).
+phong_add_test(gpu_map_test SOURCES gpu_map_test.cpp LIBS phong_headless LABELS gl)
+target_compile_definitions(gpu_map_test PRIVATE PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
 # lessons: one PNG per step, a step = its --set paths, a split = the two models' halves.
 phong_add_test(cli_lesson_test SOURCES cli_lesson_test.cpp
   LIBS phong_assets phong_test_process LABELS cli)

@@ -9,6 +9,8 @@ Opens the report's scene and asserts:
   pixel and size (within 1/255: the same CPU reference, probed by two processes);
 - after D moves light 1 by four steps, T over the same point gives the colour `inspect` gives
   with that light moved by --set: the breakdown follows the scene as it is now;
+- F shows the false-colour map N·L of the selected light on the GPU, and F12 writes it: the map
+  `render --show n_dot_l:0` writes from the CPU reference, within 3/255 on 99.5 % of pixels;
 - a click on the background says there is nothing to inspect; Esc exits 0, no GL error.
 
 usage: viewer_inspector_test.py PHONG_DEMO_EXE
@@ -17,12 +19,15 @@ usage: viewer_inspector_test.py PHONG_DEMO_EXE
 import json
 import os
 import re
+import shutil
 import subprocess
 import sys
+import tempfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from viewer_test_support import Viewer, Xvfb, check, require_tools, run_test  # noqa: E402
+from viewer_test_support import (Viewer, Xvfb, check, require_tools, run_test,  # noqa: E402
+                                 take_file)
 
 SOURCE_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCENE = os.path.join(SOURCE_DIR, "assets", "scenes", "report.json")
@@ -55,8 +60,12 @@ def main():
     require_tools()
     xvfb = Xvfb()
     viewer = None
+    work = None
     try:
-        viewer = Viewer(exe, [SCENE, "--width", str(WIDTH), "--height", str(HEIGHT)], xvfb)
+        work = tempfile.mkdtemp(prefix="phong_viewer_inspector_")
+        shot = os.path.join(work, "shot.png")
+        viewer = Viewer(exe, [SCENE, "--width", str(WIDTH), "--height", str(HEIGHT),
+                              "--screenshot-to", shot], xvfb)
         viewer.wait_for_window()
         viewer.keys("p")  # the panel off: at 640 px it covers the sphere's right half
         time.sleep(0.5)
@@ -79,6 +88,21 @@ def main():
         check(close(moved, expected, 1) and close(moved, moved_gpu, 3),
               f"after D ×4 the breakdown {moved} is not inspect's {expected}: {line}")
 
+        viewer.keys("f", "F12")
+        shown = take_file(shot, 30, viewer)
+        expected_map = os.path.join(work, "map.png")
+        done = subprocess.run([exe, "render", SCENE, "-o", expected_map, "--width", str(WIDTH),
+                               "--height", str(HEIGHT), "--set", "lights[0].position=[1,4,6]",
+                               "--show", "n_dot_l:0"], capture_output=True, text=True,
+                              timeout=120)
+        check(done.returncode == 0, done.stderr)
+        compared = subprocess.run([exe, "compare", expected_map, shown, "--tolerance", "3",
+                                   "--max-bad-percent", "0.5"], capture_output=True, text=True,
+                                  timeout=120)
+        check(compared.returncode == 0,
+              f"F then F12 is not render --show n_dot_l:0:\n{compared.stdout}")
+        viewer.keys("shift+f")
+
         since = time.monotonic()
         subprocess.run(["xdotool", "mousemove", "--window", viewer.window, "20", "20"],
                        env=xvfb.env(), check=True, timeout=30)
@@ -91,6 +115,8 @@ def main():
         if viewer is not None:
             viewer.kill()
         xvfb.stop()
+    if work:
+        shutil.rmtree(work, ignore_errors=True)
 
 
 if __name__ == "__main__":

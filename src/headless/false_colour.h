@@ -1,56 +1,14 @@
-// False-colour maps (`render --show MAP`): what one quantity of the equations looks like over
-// the whole surface. Every value comes from the CPU reference at each pixel's probed surface
-// point (shading/phong_reference.h), the numbers `inspect` prints there.
-//
-//   n_dot_l[:K]    N·L of light K (default 0), −1 .. 1        through viridis
-//   attenuation[:K] f_att of light K, 0 .. 1                   through viridis
-//   spot[:K]       s of spot light K, 0 .. 1                   through viridis
-//   r_dot_v[:K]    max(R·V, 0) of light K, 0 .. 1              through viridis
-//   light:K        light K's contribution, as its colour (clamped to [0, 1])
-//   term:T         one term of the sum alone (ambient, diffuse, specular, emissive), as its colour
-//   normals        N in eye space as a colour, (N + 1) / 2
-// The background keeps the scene's background colour.
+// `render --show MAP`: the false-colour map of a frame, every pixel evaluated by the CPU
+// reference at its probed surface point (shading/false_colour.h says what each map shows).
 #pragma once
-
-#include <array>
-#include <optional>
-#include <string>
-
-#include <glm/glm.hpp>
 
 #include "assets/image.h"
 #include "scene/scene.h"
-#include "shading/phong_reference.h"
+#include "shading/false_colour.h"
 
 namespace phong {
 
 class HeadlessRenderer;
-
-struct MapSpec {
-  enum class Kind { NdotL, Attenuation, Spot, RdotV, Light, Term, Normals };
-  Kind kind = Kind::NdotL;
-  int light = 0;
-  std::string term;  // Term: ambient, diffuse, specular, emissive
-  std::string text;  // as given
-};
-
-// Throws phong::Error("--show", ...) naming what is wrong.
-MapSpec parseMapSpec(const std::string& text);
-
-// Throws phong::Error(file, ...) when the map asks for a light the scene lacks, or a spot
-// factor of a light that is not a spot.
-void checkMapSpec(const MapSpec& spec, const Scene& scene, const std::string& file);
-
-// The scalar the map shows at a point, and the range its colours span; nullopt for the maps
-// shown as colours (light:K, term:T, normals).
-std::optional<float> mapValue(const MapSpec& spec, const ShadeTerms& terms);
-std::optional<std::pair<float, float>> mapRange(const MapSpec& spec);
-
-// The map's colour at a point, 0..1.
-glm::vec3 mapColour(const MapSpec& spec, const ShadeTerms& terms);
-
-// Viridis (matplotlib's perceptual map, as a polynomial fit), t in [0, 1].
-glm::vec3 viridis(float t);
 
 // The map of the scene's frame.
 ImageRGBA8 renderMap(HeadlessRenderer& renderer, const Scene& scene, const MapSpec& spec);

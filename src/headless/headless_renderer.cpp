@@ -88,6 +88,15 @@ ImageRGBA8 HeadlessRenderer::render(const Scene& scene) {
   return image;
 }
 
+ImageRGBA8 HeadlessRenderer::renderGpuMap(const Scene& scene, const MapSpec& spec) {
+  prepare(scene);
+  renderer_->drawMap(scene, scene.render.width, scene.render.height, spec);
+  glFinish();
+  ImageRGBA8 image = readPixels(scene.render.width, scene.render.height);
+  checkGlError("drawing the map");
+  return image;
+}
+
 std::string HeadlessRenderer::glRenderer() const { return glRendererName(); }
 std::string HeadlessRenderer::glVersion() const { return glVersionName(); }
 

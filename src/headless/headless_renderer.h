@@ -12,6 +12,7 @@
 #include "assets/model_data.h"
 #include "platform/headless_context.h"
 #include "scene/scene.h"
+#include "shading/false_colour.h"
 #include "shading/phong_reference.h"
 
 namespace phong {
@@ -34,6 +35,10 @@ class HeadlessRenderer {
 
   // Renders at scene.render.width × height; throws phong::Error on bad meshes or GL errors.
   ImageRGBA8 render(const Scene& scene);
+
+  // The false-colour map drawn on the GPU (Renderer::drawMap), as the viewer shows it; the
+  // CPU's, which `render --show` writes, is renderMap (headless/false_colour.h).
+  ImageRGBA8 renderGpuMap(const Scene& scene, const MapSpec& spec);
 
   // What shade() is given at pixel (x, y) of the scene's frame (the inspector's probe).
   std::optional<SurfaceSample> probeSurface(const Scene& scene, int x, int y);

@@ -123,7 +123,78 @@ ShaderVariant Renderer::currentVariant() const {
 
 LightingModel Renderer::currentLightingModel() const { return currentVariant().lighting_model; }
 
-void Renderer::drawWith(Variant& v, const Scene& scene, int width, int height, float clear_alpha) {
+namespace {
+
+// SHOW_MAP of phong.frag for the maps it draws itself; 0 for those drawn as a shaded frame.
+int showMapCode(MapSpec::Kind kind) {
+  switch (kind) {
+    case MapSpec::Kind::NdotL:
+      return 1;
+    case MapSpec::Kind::Attenuation:
+      return 2;
+    case MapSpec::Kind::Spot:
+      return 3;
+    case MapSpec::Kind::RdotV:
+      return 4;
+    case MapSpec::Kind::Normals:
+      return 5;
+    default:
+      return 0;
+  }
+}
+
+// light:K and term:T are sums the shaded frame already makes: the scene with only that light
+// (and no ambient or emissive term), or only that term, as mapColour takes them.
+Scene sceneForColourMap(const Scene& scene, const MapSpec& spec) {
+  Scene out = scene;
+  if (spec.kind == MapSpec::Kind::Light) {
+    for (std::size_t k = 0; k < out.lights.size(); ++k) {
+      out.lights[k].enabled = out.lights[k].enabled && int(k) == spec.light;
+    }
+    out.terms.ambient = out.terms.emissive = false;
+  } else {
+    out.terms.ambient = out.terms.ambient && spec.term == "ambient";
+    out.terms.diffuse = out.terms.diffuse && spec.term == "diffuse";
+    out.terms.specular = out.terms.specular && spec.term == "specular";
+    out.terms.emissive = out.terms.emissive && spec.term == "emissive";
+  }
+  return out;
+}
+
+constexpr int kMapColourEntries = 1024;  // linear between entries: within 1/255 of viridis()
+
+}  // namespace
+
+void Renderer::drawMap(const Scene& scene, int width, int height, const MapSpec& spec) {
+  checkMapSpec(spec, scene, "--show");
+  const int code = showMapCode(spec.kind);
+  if (code == 0) {
+    draw(sceneForColourMap(scene, spec), width, height);
+    return;
+  }
+  if (!map_colours_) {
+    std::vector<float> table;
+    for (int i = 0; i < kMapColourEntries; ++i) {
+      const glm::vec3 c = viridis(float(i) / float(kMapColourEntries - 1));
+      table.insert(table.end(), {c.r, c.g, c.b, 1.0f});
+    }
+    map_colours_ = GlTexture(genTexture());
+    glBindTexture(GL_TEXTURE_2D, map_colours_.get());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, kMapColourEntries, 1, 0, GL_RGBA, GL_FLOAT,
+                 table.data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+  }
+  ShaderVariant key = variantFor(scene);
+  key.map = code;
+  drawWith(variant(key), scene, width, height, 1.0f, &spec);
+}
+
+void Renderer::drawWith(Variant& v, const Scene& scene, int width, int height, float clear_alpha,
+                        const MapSpec* map) {
   glViewport(0, 0, width, height);
   const glm::vec3& background = scene.render.background;
   glClearColor(background.r, background.g, background.b, clear_alpha);
@@ -136,6 +207,17 @@ void Renderer::drawWith(Variant& v, const Scene& scene, int width, int height, f
   glUseProgram(v.program.get());
   const glm::mat4 model_matrix = scene.transform.matrix();
   v.uniforms.setScene(scene, model_matrix, float(width) / float(height));
+  if (map != nullptr) {
+    const GLuint program = v.program.get();
+    const std::pair<float, float> range = mapRange(*map).value_or(std::make_pair(0.0f, 1.0f));
+    const std::vector<int> order = shaderLightOrder(scene);
+    const int light = map->light < int(order.size()) ? order[std::size_t(map->light)] : 0;
+    glUniform1i(glGetUniformLocation(program, "mapLight"), std::max(light, 0));
+    glUniform2f(glGetUniformLocation(program, "mapRange"), range.first, range.second);
+    glUniform1i(glGetUniformLocation(program, "mapColours"), 2);
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_2D, map_colours_.get());
+  }
   // A mirroring model transform (negative scale) turns counter-clockwise faces clockwise.
   glFrontFace(glm::determinant(glm::mat3(model_matrix)) < 0.0f ? GL_CW : GL_CCW);
   glCullFace(GL_BACK);

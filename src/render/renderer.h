@@ -13,6 +13,7 @@
 #include "render/phong_uniforms.h"
 #include "render/shader_program.h"
 #include "scene/scene.h"
+#include "shading/false_colour.h"
 #include "shading/phong_reference.h"
 
 namespace phong {
@@ -51,6 +52,14 @@ class Renderer {
   // The lighting model of the program last built or drawn with.
   LightingModel currentLightingModel() const;
 
+  // The false-colour map `spec` of the frame (shading/false_colour.h) instead of the shaded
+  // colour, on the GPU: N·L, f_att, s, R·V and the normals from phong.frag's own functions
+  // (SHOW_MAP) through the CPU's colour table; light:K and term:T are the frame with only that
+  // light or term summed. What `render --show` writes from the CPU reference, within 3/255.
+  // Throws phong::Error when the map's program does not build (a student's phong.frag without
+  // showMap) or the spec does not fit the scene.
+  void drawMap(const Scene& scene, int width, int height, const MapSpec& spec);
+
   // What shade() is given at pixel (x, y) of a width × height frame of `scene` (x, y from the
   // top-left corner, as image viewers count): P and N in eye space, Kd and Ke; nullopt where
   // the pixel shows the background. Draws into its own float framebuffer (shaders/surface.frag)
@@ -83,7 +92,8 @@ class Renderer {
   // nullptr when it does not build; `*new_error` set on its first failure only.
   Variant* tryVariant(const ShaderVariant& key, std::string* new_error);
   // `clear_alpha`: the background's alpha (the probe clears to 0 to tell it from the surface).
-  void drawWith(Variant& v, const Scene& scene, int width, int height, float clear_alpha = 1.0f);
+  void drawWith(Variant& v, const Scene& scene, int width, int height, float clear_alpha = 1.0f,
+                const MapSpec* map = nullptr);
   // The probe drawn, and the samples of the region (image coordinates, top row first) read back.
   std::vector<std::optional<SurfaceSample>> probeRegion(const Scene& scene, int width, int height,
                                                         int x0, int y0, int region_width,
@@ -98,6 +108,7 @@ class Renderer {
   std::optional<ShaderVariant> current_;         // the variant last built or used
   std::unique_ptr<GpuModel> model_;
   std::unique_ptr<Variant> probe_;  // shaders/surface.frag, built on first use
+  GlTexture map_colours_;           // viridis from shading/false_colour.h, made on first use
 };
 
 }  // namespace phong

@@ -34,6 +34,8 @@ struct ShaderVariant {
   // does not need is compiled out: llvmpipe runs both sides of a branch, so only a constant removes
   // the R·V and pow whose product is 0 anyway.
   unsigned spot_lights = 0, directional_lights = 0, specular_lights = 0;
+  // 0: the shaded colour; else SHOW_MAP, a false-colour map (phong.frag's showMap).
+  int map = 0;
 
   ShaderVariant(LightingModel model = LightingModel::Corrected) : lighting_model(model) {}
   bool fixedCounts() const { return light_count >= 0; }
@@ -41,7 +43,8 @@ struct ShaderVariant {
 };
 
 // The text prepended to every stage: version, MAX_LIGHTS, REPORT_EXACT, and with the lights
-// compiled in, LIGHT_COUNT, SPOT_LIGHTS, DIRECTIONAL_LIGHTS and SPECULAR_LIGHTS.
+// compiled in, LIGHT_COUNT, SPOT_LIGHTS, DIRECTIONAL_LIGHTS and SPECULAR_LIGHTS; SHOW_MAP for a
+// map.
 std::string shaderPreamble(const ShaderVariant& variant);
 
 // Compiles and links. On failure throws phong::Error whose file is "<shaders/phong.frag>:LINE"

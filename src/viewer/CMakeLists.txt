@@ -40,6 +40,7 @@ add_library(phong_viewer STATIC
   viewer_state.cpp
   lesson_overlay.cpp
   pixel_inspector.cpp
-  pixel_panel.cpp)
+  pixel_panel.cpp
+  map_legend.cpp)
 target_link_libraries(phong_viewer
   PUBLIC phong_render phong_platform phong_input phong_shading phong_imgui_backends)

@@ -6,11 +6,16 @@
 #include "util/error.h"
 
 namespace phong {
-ImageRGBA8 captureSceneOffscreen(Renderer& renderer, const Scene& scene, int width, int height) {
+ImageRGBA8 captureSceneOffscreen(Renderer& renderer, const Scene& scene, int width, int height,
+                                 const MapSpec* map) {
   // Made for each shot and dropped after: screenshots are rare, and nothing stays allocated at
   // the size of a window that may be resized in between.
   const OffscreenFramebuffer framebuffer(width, height);
-  renderer.draw(scene, width, height);
+  if (map != nullptr) {
+    renderer.drawMap(scene, width, height, *map);
+  } else {
+    renderer.draw(scene, width, height);
+  }
   ImageRGBA8 image = readPixels(width, height);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   checkGlError("taking the screenshot");

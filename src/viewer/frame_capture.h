@@ -6,6 +6,7 @@
 
 #include "assets/image.h"
 #include "scene/scene.h"
+#include "shading/false_colour.h"
 
 namespace phong {
 
@@ -13,7 +14,9 @@ class Renderer;
 
 // Leaves the default framebuffer bound. Throws phong::Error on a GL error or an incomplete
 // framebuffer.
-ImageRGBA8 captureSceneOffscreen(Renderer& renderer, const Scene& scene, int width, int height);
+// With `map`, the false-colour map the viewer shows instead (Renderer::drawMap).
+ImageRGBA8 captureSceneOffscreen(Renderer& renderer, const Scene& scene, int width, int height,
+                                 const MapSpec* map = nullptr);
 
 // The back buffer of the default framebuffer, after everything of this frame is drawn and before
 // the swap.

@@ -171,6 +171,13 @@ std::vector<KeyBinding> buildBindings() {
                             "inspect the surface point under the mouse (as Ctrl + click) / stop "
                             "inspecting"),
                        kModShift));
+  t.push_back(bind(Key::F, Command::CycleMap, "F / Shift+F",
+                   "false-colour maps of the selected light: N·L, f_att, s, R·V, its share, "
+                   "then the terms and the normals / back to the shaded frame"));
+  t.push_back(withMods(bind(Key::F, Command::MapOff, "F / Shift+F",
+                            "false-colour maps of the selected light: N·L, f_att, s, R·V, its "
+                            "share, then the terms and the normals / back to the shaded frame"),
+                       kModShift));
   t.push_back(bind(Key::B, Command::ToggleSplit, "B",
                    "split view: this lighting model left, the other right (drag the divider)"));
   t.push_back(bind(Key::Escape, Command::Quit, "Esc", "quit (exit code 0)"));
@@ -256,6 +263,8 @@ bool editsScene(Command command) {
     case Command::ToggleSplit:
     case Command::PickPoint:
     case Command::ClearPick:
+    case Command::CycleMap:
+    case Command::MapOff:
     case Command::Quit:
       return false;
     default:
@@ -341,6 +350,11 @@ CommandResult dispatch(const ViewerCommand& c, ViewerState& state) {
                           : "split view off"};
     case Command::PickPoint:
       return {Effect::PickUnderCursor, ""};
+    case Command::CycleMap:
+      return {Effect::None, cycleMap(state)};
+    case Command::MapOff:
+      state.map.reset();
+      return {Effect::None, "false-colour map off"};
     case Command::ClearPick:
       return {Effect::ClearPick, "inspector off"};
     case Command::Quit:

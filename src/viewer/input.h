@@ -48,6 +48,8 @@ enum class Command {
   ToggleSplit,
   PickPoint,
   ClearPick,
+  CycleMap,
+  MapOff,
   Quit,
 };
 

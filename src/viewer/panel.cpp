@@ -92,6 +92,7 @@ Effect Panel::draw(ViewerState& state, const PanelInfo& info) {
       ImGui::CollapsingHeader("Pixel", ImGuiTreeNodeFlags_DefaultOpen)) {
     hovered_light_ = drawPixelSection(*info.inspection, state.scene);
   }
+  if (ImGui::CollapsingHeader("False-colour map (F)")) drawMapSelector(state);
   if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) {
     changed |= drawLightList(state);
     changed |= drawLightEditor(state);
@@ -279,6 +280,21 @@ void Panel::drawPlots(const ViewerState& state) {
   ImGui::PlotLines("##spot", falloff_samples_.data(), kCurveSamples, 0, overlay, 0.0f, 1.05f,
                    plotSize(90.0f));
   ImGui::Text("θ = 0 … %.1f° from the spot's axis", double(max_theta));
+}
+
+void Panel::drawMapSelector(ViewerState& state) {
+  const std::vector<MapSpec> maps = viewerMaps(state);
+  const std::string shown = state.map ? mapTitle(*state.map) : "off: the shaded frame";
+  if (ImGui::BeginCombo("map", shown.c_str())) {
+    if (ImGui::Selectable("off: the shaded frame", !state.map)) state.map.reset();
+    for (const MapSpec& spec : maps) {
+      const bool selected = state.map && state.map->text == spec.text;
+      if (ImGui::Selectable(mapTitle(spec).c_str(), selected)) state.map = spec;
+    }
+    ImGui::EndCombo();
+  }
+  ImGui::TextDisabled("of the selected light; render --show %s writes it headless",
+                      state.map ? state.map->text.c_str() : "MAP");
 }
 
 void Panel::drawHelp(ViewerState& state) {

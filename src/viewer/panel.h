@@ -50,6 +50,7 @@ class Panel {
   bool drawLightList(ViewerState& state);
   bool drawLightEditor(ViewerState& state);
   void drawPlots(const ViewerState& state);
+  void drawMapSelector(ViewerState& state);
 
   float left_ = 0.0f;
   int hovered_light_ = -1;

@@ -12,6 +12,7 @@
 #include <glm/glm.hpp>
 
 #include "scene/scene.h"
+#include "shading/false_colour.h"
 #include "shading/phong_reference.h"
 #include "viewer/gizmo_geometry.h"
 
@@ -32,6 +33,10 @@ struct PixelInspection {
   std::optional<glm::ivec2> pixel;      // where the point is on screen (framebuffer pixels from
                                         // the top-left); none when behind the camera or outside
   std::optional<std::array<int, 3>> gpu_8bit;  // the frame's pixel there, read back
+  // A false-colour map shown: which, and the value it shows there (reference_8bit is then the
+  // map's colour); none for the maps shown as colours.
+  std::optional<MapSpec> map;
+  std::optional<float> map_value;
 };
 
 // The probe's eye-space sample, brought into world space with the view it was taken with.

@@ -1,5 +1,7 @@
 #include "viewer/pixel_panel.h"
 
+#include "viewer/viewer_state.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -122,7 +124,13 @@ int drawPixelSection(const PixelInspection& inspection, const Scene& scene) {
   row("Ke", vec(t.emissive));
   row("sum", vec(t.sum) + "  before the clamp");
   row("clamped", vec(t.clamped));
-  row("8-bit", eightBit(inspection.reference_8bit) + "  the equations'");
+  if (inspection.map) {
+    row("map", mapTitle(*inspection.map));
+    if (inspection.map_value) row("map value", num(*inspection.map_value));
+    row("8-bit", eightBit(inspection.reference_8bit) + "  the map's colour");
+  } else {
+    row("8-bit", eightBit(inspection.reference_8bit) + "  the equations'");
+  }
   if (inspection.gpu_8bit) {
     const std::array<int, 3>& g = *inspection.gpu_8bit;
     const std::array<int, 3>& r = inspection.reference_8bit;

@@ -22,6 +22,7 @@
 #include "viewer/gizmos.h"
 #include "viewer/imgui_layer.h"
 #include "viewer/lesson_overlay.h"
+#include "viewer/map_legend.h"
 #include "viewer/scene_edit.h"
 
 namespace phong {
@@ -260,6 +261,17 @@ void ViewerApp::drawScene(const PixelSize& framebuffer) {
   useModelOf(state_.scene);
   std::string shader_error;
   bool drawn = true;
+  if (state_.map) {
+    // The map of the scene as it is, on the GPU; a program that does not build (a student's
+    // phong.frag without showMap) turns the map off, said once.
+    try {
+      renderer_->drawMap(state_.scene, framebuffer.width, framebuffer.height, *state_.map);
+      return;
+    } catch (const Error& error) {
+      state_.map.reset();
+      report(std::string("no false-colour map: ") + error.what());
+    }
+  }
   if (state_.split) {
     // Each half through the scissor: the renderer's clear and draw stay inside it.
     const int split = int(state_.split_divider * float(framebuffer.width) + 0.5f);
@@ -338,8 +350,15 @@ void ViewerApp::updateInspection(const PixelSize& framebuffer) {
   // A readback waits for the frame to finish, which on llvmpipe costs more than the rest of the
   // inspector together (bench/inspector_frames.sh): read again only when what was drawn there
   // may have changed.
+  if (state_.map) {
+    // On a map the inspector explains the value shown, and the pixel is the map's colour.
+    inspection_.map = *state_.map;
+    inspection_.map_value = mapValue(*state_.map, inspection_.terms);
+    inspection_.reference_8bit = eightBitColour(mapColour(*state_.map, inspection_.terms));
+  }
   if (inspection_.pixel && !state_.split) {
-    const bool same = read_back_ && read_back_->scene == state_.scene &&
+    const std::string map = state_.map ? state_.map->text : "";
+    const bool same = read_back_ && read_back_->scene == state_.scene && read_back_->map == map &&
                       read_back_->pixel == *inspection_.pixel &&
                       read_back_->width == framebuffer.width &&
                       read_back_->height == framebuffer.height;
@@ -348,11 +367,9 @@ void ViewerApp::updateInspection(const PixelSize& framebuffer) {
       glPixelStorei(GL_PACK_ALIGNMENT, 1);
       glReadPixels(inspection_.pixel->x, framebuffer.height - 1 - inspection_.pixel->y, 1, 1,
                    GL_RGBA, GL_UNSIGNED_BYTE, rgba);
-      read_back_ = ReadBack{state_.scene,
-                            *inspection_.pixel,
-                            framebuffer.width,
-                            framebuffer.height,
-                            {rgba[0], rgba[1], rgba[2]}};
+      read_back_ = ReadBack{state_.scene,       map,
+                            *inspection_.pixel, framebuffer.width,
+                            framebuffer.height, {rgba[0], rgba[1], rgba[2]}};
     }
     inspection_.gpu_8bit = read_back_->rgb;
   }
@@ -408,7 +425,8 @@ void ViewerApp::drawFrame(const PixelSize& framebuffer) {
   }
   imgui_->beginFrame();
   Effect panel_effect = Effect::None;
-  drawSplitOverlay(state_, imgui_->lectureFonts());
+  if (!state_.map) drawSplitOverlay(state_, imgui_->lectureFonts());
+  drawMapLegend(state_, imgui_->lectureFonts());
   drawInspectorLabels();
   if (state_.show_panel) panel_effect = panel_.draw(state_, panel_info_);
   drawLessonCaption(state_, imgui_->lectureFonts(),
@@ -460,8 +478,10 @@ void ViewerApp::saveScreenshot() {
                                : options_.screenshot_to;
   try {
     // What is shown: in the split view both halves, labelled as `render --split` labels them.
-    ImageRGBA8 image = captureSceneOffscreen(*renderer_, state_.scene, size.width, size.height);
-    if (state_.split) {
+    const MapSpec* map = state_.map ? &*state_.map : nullptr;
+    ImageRGBA8 image =
+        captureSceneOffscreen(*renderer_, state_.scene, size.width, size.height, map);
+    if (state_.split && map == nullptr) {
       const Scene right = splitRightScene(state_);
       useModelOf(right);
       image = composeSplit(image, captureSceneOffscreen(*renderer_, right, size.width, size.height),

@@ -88,6 +88,7 @@ class ViewerApp {
   // The GPU's pixel at the inspected point, and what it was read back from.
   struct ReadBack {
     Scene scene;
+    std::string map;  // the map shown, "" none
     glm::ivec2 pixel{0};
     int width = 0, height = 0;
     std::array<int, 3> rgb{};

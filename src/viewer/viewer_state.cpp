@@ -1,5 +1,7 @@
 #include "viewer/viewer_state.h"
 
+#include <cstdio>
+
 #include "viewer/scene_edit.h"
 
 namespace phong {
@@ -40,6 +42,65 @@ std::string splitLeftLabel(const ViewerState& state) {
 std::string splitRightLabel(const ViewerState& state) {
   return comparesSteps(state) ? currentSlide(state)->compare_label
                               : toString(otherModel(state.scene.lighting_model));
+}
+
+std::vector<MapSpec> viewerMaps(const ViewerState& state) {
+  std::vector<std::string> names;
+  const int k = state.selected_light;
+  if (k >= 0 && k < int(state.scene.lights.size())) {
+    const std::string light = std::to_string(k);
+    names = {"n_dot_l:" + light, "attenuation:" + light};
+    if (state.scene.lights[std::size_t(k)].type == LightType::Spot)
+      names.push_back("spot:" + light);
+    names.insert(names.end(), {"r_dot_v:" + light, "light:" + light});
+  }
+  names.insert(names.end(), {"term:diffuse", "term:specular", "normals"});
+  std::vector<MapSpec> maps;
+  for (const std::string& name : names) maps.push_back(parseMapSpec(name));
+  return maps;
+}
+
+std::string mapTitle(const MapSpec& spec) {
+  const std::string light = "light " + std::to_string(spec.light + 1);
+  std::string range;
+  if (const auto r = mapRange(spec)) {
+    char text[48];
+    std::snprintf(text, sizeof text, ", %g .. %g", double(r->first), double(r->second));
+    range = text;
+  }
+  switch (spec.kind) {
+    case MapSpec::Kind::NdotL:
+      return "N·L of " + light + range;
+    case MapSpec::Kind::Attenuation:
+      return "f_att of " + light + range;
+    case MapSpec::Kind::Spot:
+      return "s of " + light + range;
+    case MapSpec::Kind::RdotV:
+      return "max(R·V, 0) of " + light + range;
+    case MapSpec::Kind::Light:
+      return "the contribution of " + light;
+    case MapSpec::Kind::Term:
+      return "the " + spec.term + " term alone";
+    default:
+      return "the normals, (N + 1) / 2";
+  }
+}
+
+std::string cycleMap(ViewerState& state) {
+  const std::vector<MapSpec> maps = viewerMaps(state);
+  std::size_t next = 0;
+  if (state.map) {
+    next = maps.size();  // a map no longer in the list (another light selected): off
+    for (std::size_t i = 0; i < maps.size(); ++i) {
+      if (maps[i].text == state.map->text) next = i + 1;
+    }
+  }
+  if (next >= maps.size()) {
+    state.map.reset();
+    return "false-colour map off";
+  }
+  state.map = maps[next];
+  return "false-colour map: " + mapTitle(*state.map) + " (F: next)";
 }
 
 std::string goToStep(ViewerState& state, int step) {

@@ -4,11 +4,14 @@
 #pragma once
 
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "input/lesson_input.h"
 #include "scene/lesson.h"
 #include "scene/scene.h"
+#include "shading/false_colour.h"
 
 namespace phong {
 
@@ -34,7 +37,18 @@ struct ViewerState {
   // lighting model, or the step's comparison (split_scene) when it compares two steps.
   bool split = false;
   float split_divider = 0.5f;  // where the right side starts, as a fraction of the width
+
+  // A false-colour map shown instead of the shaded frame (F cycles them; the panel's Maps).
+  std::optional<MapSpec> map;
 };
+
+// The maps F steps through for the selected light, in order: N·L, f_att, s (a spot only), R·V,
+// the light's contribution, the diffuse and specular terms, the normals.
+std::vector<MapSpec> viewerMaps(const ViewerState& state);
+// The next map after the one shown (or the first), none after the last. Returns the status line.
+std::string cycleMap(ViewerState& state);
+// "N·L of light 2, -1 .. 1": what the map shows, for the colour bar and the status line.
+std::string mapTitle(const MapSpec& spec);
 
 // The scene drawn right of the divider: the step's other step, else `scene` in the other model.
 Scene splitRightScene(const ViewerState& state);
