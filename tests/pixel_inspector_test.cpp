@@ -97,3 +97,37 @@ TEST(PixelInspector, ArrowsAreNVAndEachLitLightsLAndR) {
 
 }  // namespace
 }  // namespace phong
+
+namespace phong {
+namespace {
+
+// The spot's cone gizmo is drawn along the axis the shading uses: the scene's direction in the
+// corrected model, the eye → light line in report-exact (docs/lighting.md, item 4).
+TEST(Gizmos, TheSpotConeFollowsTheAxisTheModelUses) {
+  Scene scene;
+  scene.camera.position = {0, 0, 4};
+  Light spot;
+  spot.type = LightType::Spot;
+  spot.position = {0, 0, 5};    // behind the camera: the eye → light line is +Z
+  spot.direction = {0, 0, -1};  // the scene's axis: -Z
+  scene.lights = {spot};
+  const auto farthestZ = [&](LightingModel model) {
+    scene.lighting_model = model;
+    std::vector<GizmoVertex> lines;
+    buildGizmoLines(scene, 0, lines);
+    float lowest = 1e9f, highest = -1e9f;
+    for (const GizmoVertex& v : lines) {
+      lowest = std::min(lowest, v.position.z);
+      highest = std::max(highest, v.position.z);
+    }
+    return std::make_pair(lowest, highest);
+  };
+  const auto corrected = farthestZ(LightingModel::Corrected);
+  const auto report = farthestZ(LightingModel::ReportExact);
+  // The cone reaches past the star's size on one side only: -Z corrected, +Z report-exact.
+  EXPECT_LT(corrected.first, report.first - 0.2f);
+  EXPECT_GT(report.second, corrected.second + 0.2f);
+}
+
+}  // namespace
+}  // namespace phong

@@ -128,7 +128,12 @@ void buildGizmoLines(const Scene& scene, int selected_light, std::vector<GizmoVe
     star(sink, light.position, radius);
     if (selected) box(sink, light.position, radius * 1.2f);
     if (light.type == LightType::Spot) {
-      cone(sink, light.position, light.direction, light.cutoff_deg, radius * 6.0f);
+      // The axis the shading uses: in report-exact the report's D runs from the eye through the
+      // light, whatever the scene's direction says (docs/lighting.md, item 4).
+      const glm::vec3 axis = scene.lighting_model == LightingModel::ReportExact
+                                 ? light.position - camera.position
+                                 : light.direction;
+      cone(sink, light.position, axis, light.cutoff_deg, radius * 6.0f);
     }
   }
 }

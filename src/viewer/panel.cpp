@@ -248,9 +248,37 @@ bool Panel::drawLightEditor(ViewerState& state) {
   return changed;
 }
 
+namespace {
+
+// The f_att the report's code applies to light `index`, from the CPU reference: one value for
+// every fragment (d from the eye; a directional light's fatt3 over |Pl3|), so any point will do.
+float reportExactAttenuation(const Scene& scene, int index) {
+  SurfaceSample anywhere;
+  anywhere.position_eye = glm::vec3(scene.camera.view() * glm::vec4(scene.camera.target, 1.0f));
+  return explainShade(scene, scene.camera.view(), anywhere)
+      .lights.at(std::size_t(index))
+      .attenuation;
+}
+
+}  // namespace
+
 void Panel::drawPlots(const ViewerState& state) {
   const Light* light = selectedLight(state);
-  if (light == nullptr || light->type == LightType::Directional) return;
+  if (light == nullptr) return;
+  const bool report = state.scene.lighting_model == LightingModel::ReportExact;
+  if (light->type == LightType::Directional) {
+    ImGui::Separator();
+    if (report) {
+      ImGui::TextWrapped(
+          "report-exact: the directional light is attenuated as if at |Pl3| = %.2f with C = "
+          "(1, 0.3, 0): f_att = %.3f everywhere (corrected: 1, a light at infinity)",
+          double(glm::length(light->direction)),
+          double(reportExactAttenuation(state.scene, state.selected_light)));
+    } else {
+      ImGui::TextWrapped("a light at infinity: f_att = 1, no plot");
+    }
+    return;
+  }
   ImGui::Separator();
   ImGui::SliderFloat("d max", &plot_max_distance_, 1.0f, 100.0f, "%.0f",
                      ImGuiSliderFlags_Logarithmic);
@@ -265,12 +293,12 @@ void Panel::drawPlots(const ViewerState& state) {
   ImGui::TextWrapped("d = 0 … %.0f; at the camera target (d = %.2f): f_att = %.3f",
                      double(plot_max_distance_), double(to_target),
                      double(attenuationFactor(light->attenuation, to_target)));
-  if (state.scene.lighting_model == LightingModel::ReportExact) {
+  if (report) {
     const float eye = glm::length(light->position - state.scene.camera.position);
     ImGui::TextWrapped(
         "report-exact: d is the eye-light distance %.2f for every fragment: "
         "f_att = %.3f everywhere",
-        double(eye), double(attenuationFactor(light->attenuation, eye)));
+        double(eye), double(reportExactAttenuation(state.scene, state.selected_light)));
   }
   if (light->type != LightType::Spot) return;
   const float max_theta = std::min(90.0f, light->cutoff_deg * 1.5f + 2.0f);
