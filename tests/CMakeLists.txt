@@ -70,6 +70,8 @@ if(PHONG_BUILD_VIEWER)
     LABELS viewer-logic)
   phong_add_test(pixel_inspector_test SOURCES pixel_inspector_test.cpp LIBS phong_viewer
     LABELS viewer-logic)
+  phong_add_test(scene_history_test SOURCES scene_history_test.cpp LIBS phong_viewer
+    LABELS viewer-logic)
   phong_add_test(viewer_logic_test SOURCES viewer_logic_test.cpp LIBS phong_viewer
     LABELS viewer-logic)
   phong_add_test(viewer_gl_test SOURCES viewer_gl_test.cpp LIBS phong_viewer phong_headless

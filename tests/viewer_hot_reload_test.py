@@ -139,6 +139,9 @@ def main():
         saved_at = save_like_an_editor(gizmo_frag, good_gizmo)
         viewer.wait_for_line(lambda l: "shaders reloaded" in l, 10, saved_at)
 
+        since = time.monotonic()
+        viewer.keys("Escape")  # unsaved changes: the first Esc asks
+        viewer.wait_for_line(lambda l: "Esc again quits without saving" in l, 10, since)
         viewer.keys("Escape")
         code = viewer.wait_exit()
         check(code == 0, f"Esc ended the viewer with exit code {code}:\n{viewer.stderr_text()}")

@@ -108,6 +108,9 @@ def main():
                        env=xvfb.env(), check=True, timeout=30)
         viewer.keys("t")
         viewer.wait_for_line(lambda text: "nothing to inspect" in text, 30, since)
+        since = time.monotonic()
+        viewer.keys("Escape")  # unsaved changes: the first Esc asks
+        viewer.wait_for_line(lambda l: "Esc again quits without saving" in l, 10, since)
         viewer.keys("Escape")
         check(viewer.wait_exit() == 0, f"exit code {viewer.process.returncode}")
         check("GL error" not in viewer.stderr_text(), viewer.stderr_text())

@@ -138,5 +138,6 @@ long ImGuiLayer::panelRenders() const { return cache_ ? cache_->renders() : dire
 
 bool ImGuiLayer::wantsKeyboard() const { return ImGui::GetIO().WantCaptureKeyboard; }
 bool ImGuiLayer::wantsMouse() const { return ImGui::GetIO().WantCaptureMouse; }
+bool ImGuiLayer::editing() const { return ImGui::IsAnyItemActive(); }
 
 }  // namespace phong

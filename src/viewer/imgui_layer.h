@@ -44,6 +44,7 @@ class ImGuiLayer {
   // What the UI took last frame: keys typed into a field, drags over the panel.
   bool wantsKeyboard() const;
   bool wantsMouse() const;
+  bool editing() const;  // a widget is being dragged or typed into: not an edit to settle yet
 
   const LectureFonts& lectureFonts() const { return lecture_fonts_; }
 

@@ -180,7 +180,16 @@ std::vector<KeyBinding> buildBindings() {
                        kModShift));
   t.push_back(bind(Key::B, Command::ToggleSplit, "B",
                    "split view: this lighting model left, the other right (drag the divider)"));
-  t.push_back(bind(Key::Escape, Command::Quit, "Esc", "quit (exit code 0)"));
+  const char* undo_what = "undo / redo the last edit (keys, panel, camera)";
+  t.push_back(withMods(bind(Key::Z, Command::Undo, "Ctrl+Z / Ctrl+Y", undo_what), kModCtrl));
+  t.push_back(withMods(bind(Key::Y, Command::Redo, "Ctrl+Z / Ctrl+Y", undo_what), kModCtrl));
+  t.push_back(withMods(bind(Key::Z, Command::Redo, "Ctrl+Shift+Z", "redo, as Ctrl+Y"),
+                       kModCtrl | kModShift));
+  t.push_back(withMods(bind(Key::R, Command::ReloadFromDisk, "Ctrl+R",
+                            "read the opened file again from disk (edits are dropped)"),
+                       kModCtrl));
+  t.push_back(bind(Key::Escape, Command::Quit, "Esc",
+                   "quit (exit code 0); with unsaved changes a second Esc quits without saving"));
   return t;
 }
 
@@ -265,6 +274,9 @@ bool editsScene(Command command) {
     case Command::ClearPick:
     case Command::CycleMap:
     case Command::MapOff:
+    case Command::Undo:
+    case Command::Redo:
+    case Command::ReloadFromDisk:
     case Command::Quit:
       return false;
     default:
@@ -357,7 +369,21 @@ CommandResult dispatch(const ViewerCommand& c, ViewerState& state) {
       return {Effect::None, "false-colour map off"};
     case Command::ClearPick:
       return {Effect::ClearPick, "inspector off"};
+    case Command::Undo:
+      if (!state.history.undo(state.scene)) return {Effect::None, "nothing to undo"};
+      state.unsaved_changes = true;
+      return {Effect::None, "undone (" + std::to_string(state.history.undoSteps()) + " more)"};
+    case Command::Redo:
+      if (!state.history.redo(state.scene)) return {Effect::None, "nothing to redo"};
+      state.unsaved_changes = true;
+      return {Effect::None, "redone (" + std::to_string(state.history.redoSteps()) + " more)"};
+    case Command::ReloadFromDisk:
+      return {Effect::ReloadFromDisk, ""};
     case Command::Quit:
+      if (state.unsaved_changes && !state.quit_asked) {
+        state.quit_asked = true;
+        return {Effect::None, "unsaved changes: Esc again quits without saving, Ctrl+S saves them"};
+      }
       return {Effect::Quit, ""};
   }
   return {};

@@ -50,6 +50,9 @@ enum class Command {
   ClearPick,
   CycleMap,
   MapOff,
+  Undo,
+  Redo,
+  ReloadFromDisk,
   Quit,
 };
 
@@ -100,6 +103,7 @@ enum class Effect {
   ReloadShaders,
   PickUnderCursor,  // the inspector: the surface point under the mouse
   ClearPick,
+  ReloadFromDisk,  // the opened scene, model or lesson read again
   Quit
 };
 

@@ -44,6 +44,29 @@ void drawLessonCaption(const ViewerState& state, const LectureFonts& fonts, floa
   ImGui::End();
 }
 
+void drawShaderBanner(const std::string& log, const LectureFonts& fonts, float view_width) {
+  if (log.empty()) return;
+  const float scale = overlayScale() * 0.75f;
+  ImGui::SetNextWindowPos(ImVec2(0.0f, 0.0f), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(view_width, 0.0f), ImGuiCond_Always);
+  ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0.45f, 0.02f, 0.02f, 0.9f));
+  ImGui::Begin("##shader-error", nullptr, kOverlayFlags | ImGuiWindowFlags_AlwaysAutoResize);
+  ImGui::PushFont(fonts.caption);
+  ImGui::SetWindowFontScale(scale);
+  ImGui::TextUnformatted("The shader does not build: the last good program draws.");
+  ImGui::PushTextWrapPos(view_width - 20.0f);
+  // At most the first six lines: the rest is in the panel's Shaders section.
+  std::size_t end = 0;
+  for (int line = 0; line < 6 && end != std::string::npos; ++line) {
+    end = log.find('\n', end + (line > 0 ? 1 : 0));
+  }
+  ImGui::TextUnformatted(log.substr(0, end).c_str());
+  ImGui::PopTextWrapPos();
+  ImGui::PopFont();
+  ImGui::End();
+  ImGui::PopStyleColor();
+}
+
 void drawSplitOverlay(const ViewerState& state, const LectureFonts& fonts) {
   if (!state.split) return;
   const ImGuiIO& io = ImGui::GetIO();

@@ -13,8 +13,11 @@
 
 #include "assets/split_view.h"
 #include "gl/gl.h"
+#include "input/lesson_input.h"
+#include "input/load_input.h"
 #include "platform/input_events.h"
 #include "render/renderer.h"
+#include "scene/lesson.h"
 #include "scene/scene_json.h"
 #include "util/error.h"
 #include "util/paths.h"
@@ -74,6 +77,7 @@ ViewerApp::ViewerApp(const ViewOptions& options, const std::string& opened_path,
   state_.scene = std::move(scene);
   state_.home_camera = state_.scene.camera;
   clampSelection(state_);
+  state_.history.reset(state_.scene);
   if (options_.benchmark_frames > 0) state_.show_panel = true;
 
   panel_info_.gl_renderer = glRendererName() + " | " + glVersionName();
@@ -132,8 +136,16 @@ int ViewerApp::run() {
   benchmark_ms.reserve(std::size_t(options_.benchmark_frames));
   Clock::time_point previous = Clock::now();
   const double cpu_start_ms = processCpuMs();
-  while (!quit_ && !window_.shouldClose()) {
+  while (!quit_) {
     window_.pollEvents();
+    if (window_.shouldClose()) {
+      // The close button is Esc: with unsaved changes it asks first.
+      window_.cancelClose();
+      const CommandResult result = applyCommand(ViewerCommand{Command::Quit}, state_);
+      if (!result.message.empty()) report(result.message);
+      perform(result.effect);
+      if (quit_) break;
+    }
     processEvents();
     if (quit_) break;
     if (shader_watch_.poll()) reloadShaders("saved on disk");
@@ -189,8 +201,11 @@ void ViewerApp::processEvents() {
     }
     if (const auto* key = std::get_if<KeyEvent>(&event)) {
       if (ui_keys) continue;  // typing into a panel field
+      const bool asked = state_.quit_asked;
       const CommandResult result = handleKey(*key, state_);
       if (!result.message.empty()) panel_info_.status = result.message;
+      // Asking before quitting is said where the user looks when the window does not close.
+      if (state_.quit_asked && !asked) report(result.message);
       perform(result.effect);
     } else if (const auto* button = std::get_if<MouseButtonEvent>(&event)) {
       mouse_.onButton(*button, ui_mouse);
@@ -224,6 +239,9 @@ void ViewerApp::perform(Effect effect) {
     case Effect::PickUnderCursor:
       pickUnderCursor();
       break;
+    case Effect::ReloadFromDisk:
+      reloadFromDisk();
+      break;
     case Effect::ClearPick:
       picked_.reset();
       panel_info_.inspection = nullptr;
@@ -231,6 +249,40 @@ void ViewerApp::perform(Effect effect) {
     case Effect::Quit:
       quit_ = true;
       break;
+  }
+}
+
+void ViewerApp::reloadFromDisk() {
+  try {
+    if (state_.lesson) {
+      auto lesson = std::make_shared<ViewerLesson>();
+      lesson->lesson = loadLesson(opened_path_);
+      std::map<std::string, ModelData> models;
+      lesson->slides = loadLessonSlides(lesson->lesson, models, options_.load);
+      models_ = std::move(models);
+      uploaded_mesh_.clear();  // uploaded again from the new models
+      const int step = std::min(state_.step, int(lesson->slides.size()) - 1);
+      state_.lesson = std::move(lesson);
+      goToStep(state_, step);
+    } else {
+      LoadedInput loaded = loadInput(opened_path_, options_.load);
+      renderer_->setModel(loaded.model);
+      uploaded_mesh_ = loaded.scene.mesh_path;
+      model_radius_ = std::max(loaded.model.bounds.radius(), 1e-3f);
+      state_.scene = std::move(loaded.scene);
+      state_.home_camera = state_.scene.camera;
+      clampSelection(state_);
+      state_.history.reset(state_.scene);
+      state_.unsaved_changes = false;
+    }
+    picked_.reset();
+    panel_info_.inspection = nullptr;
+    read_back_.reset();
+    title_path_ = opened_path_;
+    report("read " + opened_path_ + " again from disk");
+  } catch (const Error& error) {
+    // The file as it is now is broken: the scene shown stays, and so do its edits.
+    report(std::string("not reloaded: ") + error.what());
   }
 }
 
@@ -431,10 +483,14 @@ void ViewerApp::drawFrame(const PixelSize& framebuffer) {
   if (state_.show_panel) panel_effect = panel_.draw(state_, panel_info_);
   drawLessonCaption(state_, imgui_->lectureFonts(),
                     state_.show_panel ? panel_.left() : float(window_.windowSize().width));
+  drawShaderBanner(panel_info_.shader_log, imgui_->lectureFonts(),
+                   state_.show_panel ? panel_.left() : float(window_.windowSize().width));
   if (state_.show_help) panel_.drawHelp(state_);
   imgui_->endFrame(framebuffer.width, framebuffer.height);
   keepValid(state_.scene, state_.home_camera);
   clampSelection(state_);
+  // One undo step per settled edit: a drag (camera or widget) is one step, when it ends.
+  state_.history.settle(state_.scene, mouse_.dragging() || imgui_->editing());
   if (window_screenshot_pending_) {
     window_screenshot_pending_ = false;
     saveWindowScreenshot(framebuffer);

@@ -45,6 +45,7 @@ class ViewerApp {
   void processEvents();
   void perform(Effect effect);
   void reloadShaders(const char* why);
+  void reloadFromDisk();
   void drawFrame(const PixelSize& framebuffer);
   void drawScene(const PixelSize& framebuffer);  // one scene, or the split view's two halves
   void useModelOf(const Scene& scene);           // a lesson step on another mesh: upload it

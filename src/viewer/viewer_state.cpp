@@ -116,6 +116,7 @@ std::string goToStep(ViewerState& state, int step) {
   state.split = slide.compare.has_value();
   state.split_divider = 0.5f;
   state.unsaved_changes = false;
+  state.history.reset(slide.scene);
   state.selected_light = 0;
   for (std::size_t i = 0; i < slide.scene.lights.size(); ++i) {
     if (slide.scene.lights[i].enabled) {

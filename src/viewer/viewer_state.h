@@ -12,6 +12,7 @@
 #include "scene/lesson.h"
 #include "scene/scene.h"
 #include "shading/false_colour.h"
+#include "viewer/scene_history.h"
 
 namespace phong {
 
@@ -40,6 +41,9 @@ struct ViewerState {
 
   // A false-colour map shown instead of the shaded frame (F cycles them; the panel's Maps).
   std::optional<MapSpec> map;
+
+  SceneHistory history;     // Ctrl+Z / Ctrl+Y
+  bool quit_asked = false;  // Esc with unsaved changes: a second Esc quits without saving
 };
 
 // The maps F steps through for the selected light, in order: N·L, f_att, s (a spot only), R·V,
