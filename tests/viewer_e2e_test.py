@@ -11,7 +11,8 @@ shoots again; Esc. Asserts:
 - each F12 screenshot equals `phong-demo render` of the scene saved with it, at the
   screenshot's size, within 3/255 on 99.9 % of pixels;
 - F11 wrote the window as shown (the same size, not the 3-D view alone);
-- after a resize, F12 has the new framebuffer size and still equals the headless render;
+- F12 is the 3-D view left of the docked panel (the whole window with the panel hidden); after a
+  resize it has the new height and still equals the headless render;
 - Esc ends the program with exit code 0, and no GL error was reported;
 - a bare .gltf opens in its default view, and Ctrl+S writes a scene whose mesh leads back to it;
 - with no scene named, Ctrl+S writes default.saved.json in the current folder (not into the data
@@ -126,8 +127,12 @@ def main():
         check(s1["lighting_model"] == "corrected", "the lighting model changed on its own")
         check(os.path.exists(os.path.join(work, os.path.normpath(s1["mesh"]))),
               f"the saved mesh path {s1['mesh']} does not lead to the model from {work}")
-        check(png_size(shot1) == (640, 480), f"F12 shot is {png_size(shot1)}, not the 640x480 "
-              "framebuffer")
+        # The panel is docked: the 3-D view, and so F12, is the window left of it.
+        width1, height1 = png_size(shot1)
+        check(height1 == 480 and 160 <= width1 < 640,
+              f"F12 shot is {png_size(shot1)}, not the 3-D view left of the docked panel")
+        check(f"3-D view {width1}x{height1} written to" in viewer.stderr_text(),
+              "the F12 line does not give the shot's size")
         render_and_compare(exe, saved1, shot1, work, "phase1")
 
         # Phase 2: the other keys. M report-exact, Z ambient off, 3 + ] ] cut-off +2, Alt+D spot
@@ -164,8 +169,14 @@ def main():
         viewer.resize(480, 360)
         viewer.keys("F12")
         shot3 = take_file(shot_path, 30, viewer)
-        check(png_size(shot3) == (480, 360),
+        width3, height3 = png_size(shot3)
+        check(height3 == 360 and 120 <= width3 < 480,
               f"after resizing to 480x360 the F12 shot is {png_size(shot3)}")
+        # With the panel hidden the 3-D view is the whole window.
+        viewer.keys("p", "F12")
+        check(png_size(take_file(shot_path, 30, viewer)) == (480, 360),
+              "with the panel hidden F12 is not the whole 480x360 window")
+        viewer.keys("p")
         render_and_compare(exe, saved2, shot3, work, "resized")
 
         viewer.keys("Escape")

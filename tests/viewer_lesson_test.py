@@ -9,7 +9,10 @@ the lesson (one PNG per step, at the screenshot's size, 3/255 on 99.9 % of pixel
   left: Page Up then Page Down shows step 2 as written;
 - Ctrl+Right steps forward like Page Down; a step with a comparison opens in the split view, and
   F12 writes what is shown: the split frame `render` writes for that step;
-- B turns the split view off; Esc quits with exit code 0.
+- B turns the split view off; Esc quits with exit code 0;
+- `--ui-scale 2` rasterises the panel's font at 28 px (twice 14) and doubles the panel's width:
+  the docked panel then takes twice the strip it took at scale 1 (F12, the 3-D view left of it,
+  says how much); Ctrl+= scales by a quarter more.
 
 usage: viewer_lesson_test.py PHONG_DEMO_EXE
 """
@@ -19,6 +22,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from viewer_test_support import (Viewer, Xvfb, check, png_size, require_tools,  # noqa: E402
@@ -79,6 +83,27 @@ def main():
         viewer.keys("Escape")
         check(viewer.wait_exit() == 0, f"exit code {viewer.process.returncode}")
         check("GL error" not in viewer.stderr_text(), viewer.stderr_text())
+        panel = {}
+        for scale in ("1", "2"):
+            viewer = Viewer(exe, [LESSON, "--screenshot-to", shot_path, "--width", "1280",
+                                  "--height", "720", "--ui-scale", scale], xvfb)
+            viewer.wait_for_window()
+            time.sleep(0.5)
+            viewer.keys("F12")
+            width, _ = png_size(take_file(shot_path, 30, viewer))
+            panel[scale] = 1280 - width
+            if scale == "2":
+                check("UI scale 2.00: the panel's font 28 px" in viewer.stderr_text(),
+                      viewer.stderr_text())
+                since = time.monotonic()
+                viewer.keys("ctrl+equal")
+                viewer.wait_for_line(lambda l: "UI scale 2.50: the panel's font 35 px" in l, 10,
+                                     since)
+            viewer.keys("Escape")
+            check(viewer.wait_exit() == 0, f"exit code {viewer.process.returncode}")
+        # The strip is the panel and its 10-px margins: 390 + 20 at scale 1, 780 + 20 at 2.
+        check(abs((panel["2"] - 20) - 2 * (panel["1"] - 20)) <= 4,
+              f"the docked panel takes {panel['1']} px at scale 1 and {panel['2']} at 2")
     finally:
         if viewer is not None:
             viewer.kill()

@@ -49,6 +49,11 @@ std::optional<ViewOptions> parseViewCommand(const std::vector<std::string>& args
                  "and 95th-percentile frame time, exit")
       ->check(integerIn(1, 1000000))
       ->type_name("N");
+  app.add_option("--ui-scale", options.ui_scale,
+                 "the panel's size: 2 doubles its fonts, widgets and plots, for a projector "
+                 "(default: the monitor's content scale; Ctrl + / Ctrl - change it)")
+      ->check(numberIn(0.5, 4.0))
+      ->type_name("S");
   std::vector<int> pick;
   app.add_option("--pick", pick,
                  "open with the inspector on the surface point at pixel X Y of the 3-D view "

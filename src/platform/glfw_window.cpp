@@ -1,5 +1,6 @@
 #include "platform/glfw_window.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <utility>
 
@@ -184,6 +185,12 @@ void GlfwWindow::onScroll(GLFWwindow* window, double dx, double dy) {
 }
 
 bool GlfwWindow::shouldClose() const { return glfwWindowShouldClose(window_) == GLFW_TRUE; }
+float GlfwWindow::contentScale() const {
+  float x = 1.0f, y = 1.0f;
+  glfwGetWindowContentScale(window_, &x, &y);
+  return std::max(x, y) > 0.0f ? std::max(x, y) : 1.0f;
+}
+
 void GlfwWindow::cancelClose() { glfwSetWindowShouldClose(window_, GLFW_FALSE); }
 void GlfwWindow::requestClose() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
 void GlfwWindow::pollEvents() { glfwPollEvents(); }

@@ -40,7 +40,9 @@ class GlfwWindow {
   GLFWwindow* handle() const { return window_; }
 
   bool shouldClose() const;
-  void cancelClose();  // the close button was pressed, but the program asks first
+  void cancelClose();
+  float contentScale() const;  // the monitor's: 2 on a HiDPI screen, 1 under Xvfb  // the close
+                               // button was pressed, but the program asks first
   void requestClose();
   void pollEvents();
   void waitEvents(double timeout_s);  // sleeps until an event or the timeout (minimised window)

@@ -28,7 +28,7 @@ void warnPanelDrawnEveryFrame(const Error& error) {
 
 }  // namespace
 
-bool loadPanelFont() {
+bool loadPanelFont(float pixels) {
   ImGuiIO& io = ImGui::GetIO();
   // Read through the one reader (ImGui asserts on a missing file); the atlas keeps pointing at
   // the bytes, so they live as long as the program.
@@ -38,7 +38,7 @@ bool loadPanelFont() {
     font = readFileBytes(kPanelFontPath, 64 * kMiB, "fonts");
     ImFontConfig config;
     config.FontDataOwnedByAtlas = false;
-    if (io.Fonts->AddFontFromMemoryTTF(font.data(), int(font.size()), kPanelFontPixels, &config,
+    if (io.Fonts->AddFontFromMemoryTTF(font.data(), int(font.size()), pixels, &config,
                                        uiFontGlyphRanges()) != nullptr) {
       return true;
     }
@@ -50,7 +50,9 @@ bool loadPanelFont() {
                "phong-demo: warning: %s: %s; the panel's Greek letters and symbols show as '?' "
                "(install fonts-dejavu-core)\n",
                kPanelFontPath, why.c_str());
-  io.Fonts->AddFontDefault();
+  ImFontConfig fallback;
+  fallback.SizePixels = 13.0f * pixels / kPanelFontPixels;
+  io.Fonts->AddFontDefault(&fallback);
   return false;
 }
 
@@ -80,8 +82,8 @@ ImGuiLayer::ImGuiLayer(GLFWwindow* window, const std::string& shader_dir, bool c
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
-  io.IniFilename = nullptr;  // no imgui.ini dropped in the user's current folder
-  loadPanelFont();           // first: the default font of every window
+  io.IniFilename = nullptr;         // no imgui.ini dropped in the user's current folder
+  loadPanelFont(kPanelFontPixels);  // first: the default font of every window
   lecture_fonts_ = loadLectureFonts();
   ImGui::StyleColorsDark();
   ImGui::GetStyle().Alpha = 0.95f;
@@ -132,6 +134,25 @@ void ImGuiLayer::endFrame(int width, int height) {
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   ++direct_renders_;
 }
+
+void ImGuiLayer::setUiScale(float scale) {
+  if (scale == ui_scale_) return;
+  ui_scale_ = scale;
+  // The fonts rasterised again at the new size (crisp, not stretched), then the widgets' sizes.
+  ImGuiIO& io = ImGui::GetIO();
+  io.Fonts->Clear();
+  loadPanelFont(kPanelFontPixels * scale);
+  lecture_fonts_ = loadLectureFonts();
+  ImGui_ImplOpenGL3_DestroyFontsTexture();
+  ImGui_ImplOpenGL3_CreateFontsTexture();
+  ImGuiStyle style;
+  ImGui::StyleColorsDark(&style);
+  style.Alpha = 0.95f;
+  style.ScaleAllSizes(scale);
+  ImGui::GetStyle() = style;
+}
+
+float ImGuiLayer::panelFontPixels() const { return kPanelFontPixels * ui_scale_; }
 
 std::string ImGuiLayer::reloadShaders() { return cache_ ? cache_->reload() : ""; }
 long ImGuiLayer::panelRenders() const { return cache_ ? cache_->renders() : direct_renders_; }

@@ -16,7 +16,7 @@ class OverlayCache;
 
 // Into the current ImGui context: DejaVu Sans Mono with the Greek letters and symbols of the
 // panel's equations. False (and ImGui's ASCII font, a warning on stderr) when it cannot be read.
-bool loadPanelFont();
+bool loadPanelFont(float pixels = 14.0f);
 
 // The lecture overlay's faces (assets/ui_font.h's DejaVu Sans), large enough to read from the back
 // of a room at 720p; the overlay scales them with the window. ImGui's default font when missing.
@@ -48,8 +48,15 @@ class ImGuiLayer {
 
   const LectureFonts& lectureFonts() const { return lecture_fonts_; }
 
+  // The panel's size: its fonts rasterised at 14 px × scale, its widgets scaled with them. Between
+  // frames only (it rebuilds the font atlas).
+  void setUiScale(float scale);
+  float uiScale() const { return ui_scale_; }
+  float panelFontPixels() const;
+
  private:
   LectureFonts lecture_fonts_;
+  float ui_scale_ = 1.0f;
   std::unique_ptr<OverlayCache> cache_;  // null: no cache
   long direct_renders_ = 0;
 };

@@ -1,5 +1,6 @@
 #include "viewer/input.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -180,6 +181,11 @@ std::vector<KeyBinding> buildBindings() {
                        kModShift));
   t.push_back(bind(Key::B, Command::ToggleSplit, "B",
                    "split view: this lighting model left, the other right (drag the divider)"));
+  const char* scale_what = "the panel bigger / smaller (fonts, widgets and plots together)";
+  t.push_back(withMods(
+      withIndex(bind(Key::Equal, Command::ScaleUi, "Ctrl+= / Ctrl+-", scale_what), 1), kModCtrl));
+  t.push_back(withMods(
+      withIndex(bind(Key::Minus, Command::ScaleUi, "Ctrl+= / Ctrl+-", scale_what), -1), kModCtrl));
   const char* undo_what = "undo / redo the last edit (keys, panel, camera)";
   t.push_back(withMods(bind(Key::Z, Command::Undo, "Ctrl+Z / Ctrl+Y", undo_what), kModCtrl));
   t.push_back(withMods(bind(Key::Y, Command::Redo, "Ctrl+Z / Ctrl+Y", undo_what), kModCtrl));
@@ -276,6 +282,7 @@ bool editsScene(Command command) {
     case Command::MapOff:
     case Command::Undo:
     case Command::Redo:
+    case Command::ScaleUi:
     case Command::ReloadFromDisk:
     case Command::Quit:
       return false;
@@ -379,6 +386,13 @@ CommandResult dispatch(const ViewerCommand& c, ViewerState& state) {
       return {Effect::None, "redone (" + std::to_string(state.history.redoSteps()) + " more)"};
     case Command::ReloadFromDisk:
       return {Effect::ReloadFromDisk, ""};
+    case Command::ScaleUi: {
+      const float factor = c.index > 0 ? kUiScaleStep : 1.0f / kUiScaleStep;
+      state.ui_scale = std::clamp(state.ui_scale * factor, kMinUiScale, kMaxUiScale);
+      char text[48];
+      std::snprintf(text, sizeof text, "UI scale %.2f", double(state.ui_scale));
+      return {Effect::None, text};
+    }
     case Command::Quit:
       if (state.unsaved_changes && !state.quit_asked) {
         state.quit_asked = true;

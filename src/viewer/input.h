@@ -18,6 +18,8 @@ constexpr float kMoveStep = 0.25f;  // world units per press or repeat
 constexpr float kMoveShiftStep = 1.0f;
 constexpr float kTiltStepDeg = 5.0f;  // Alt + move keys, and move keys on a directional light
 constexpr float kTiltShiftStepDeg = 15.0f;
+constexpr float kUiScaleStep = 1.25f;  // Ctrl + / Ctrl -: a quarter bigger or smaller
+constexpr float kMinUiScale = 0.5f, kMaxUiScale = 4.0f;
 
 enum class Command {
   SelectLight,
@@ -52,6 +54,7 @@ enum class Command {
   MapOff,
   Undo,
   Redo,
+  ScaleUi,
   ReloadFromDisk,
   Quit,
 };

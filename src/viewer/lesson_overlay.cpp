@@ -67,11 +67,11 @@ void drawShaderBanner(const std::string& log, const LectureFonts& fonts, float v
   ImGui::PopStyleColor();
 }
 
-void drawSplitOverlay(const ViewerState& state, const LectureFonts& fonts) {
+void drawSplitOverlay(const ViewerState& state, const LectureFonts& fonts, float view_width) {
   if (!state.split) return;
   const ImGuiIO& io = ImGui::GetIO();
   ImDrawList* draw = ImGui::GetBackgroundDrawList();  // under the panel and the caption
-  const float x = state.split_divider * io.DisplaySize.x;
+  const float x = state.split_divider * view_width;
   draw->AddRectFilled(ImVec2(x - 1.0f, 0.0f), ImVec2(x + 1.0f, io.DisplaySize.y),
                       IM_COL32(255, 255, 255, 255));
   const float size = fonts.caption->FontSize * overlayScale();

@@ -12,7 +12,7 @@ namespace phong {
 
 // `view_width`: the 3-D view's width in window pixels (the part the panel does not cover).
 void drawLessonCaption(const ViewerState& state, const LectureFonts& fonts, float view_width);
-void drawSplitOverlay(const ViewerState& state, const LectureFonts& fonts);
+void drawSplitOverlay(const ViewerState& state, const LectureFonts& fonts, float view_width);
 // A shader that does not build: its log (file:line and message) as a red banner across the top
 // of the 3-D view, until a reload builds; the picture under it is the last good program's.
 void drawShaderBanner(const std::string& log, const LectureFonts& fonts, float view_width);

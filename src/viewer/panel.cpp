@@ -31,7 +31,10 @@ namespace {
 bool colour(const char* label, glm::vec3& c) { return ImGui::ColorEdit3(label, &c.x); }
 
 // ImGui 1.86's plots take a width as it is: -1 ("the rest of the line") would draw nothing.
-ImVec2 plotSize(float height) { return ImVec2(ImGui::GetContentRegionAvail().x, height); }
+// Heights are given for the 14-px font; they grow with the UI scale.
+ImVec2 plotSize(float height) {
+  return ImVec2(ImGui::GetContentRegionAvail().x, height * ImGui::GetFontSize() / 14.0f);
+}
 
 bool vec3Drag(const char* label, glm::vec3& v, float speed) {
   return ImGui::DragFloat3(label, &v.x, speed, 0.0f, 0.0f, "%.3f");
@@ -44,7 +47,12 @@ Effect Panel::draw(ViewerState& state, const PanelInfo& info) {
   // Docked to the right edge, and never taller or wider than the window: it follows resizes.
   ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 10.0f, 10.0f), ImGuiCond_Always,
                           ImVec2(1.0f, 0.0f));
-  ImGui::SetNextWindowSize(ImVec2(390.0f, io.DisplaySize.y - 20.0f), ImGuiCond_FirstUseEver);
+  // 390 px at the 14-px font; a new UI scale sets the width again (the user's resize stands
+  // otherwise).
+  const float scale = ImGui::GetFontSize() / 14.0f;
+  ImGui::SetNextWindowSize(ImVec2(390.0f * scale, io.DisplaySize.y - 20.0f),
+                           scale != sized_for_scale_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver);
+  sized_for_scale_ = scale;
   ImGui::SetNextWindowSizeConstraints(
       ImVec2(std::min(250.0f, io.DisplaySize.x), std::min(100.0f, io.DisplaySize.y)),
       ImVec2(std::max(250.0f, io.DisplaySize.x - 20.0f),

@@ -53,6 +53,7 @@ class Panel {
   void drawMapSelector(ViewerState& state);
 
   float left_ = 0.0f;
+  float sized_for_scale_ = 1.0f;
   int hovered_light_ = -1;
   float plot_max_distance_ = 20.0f;
   CurveSamples attenuation_samples_{};

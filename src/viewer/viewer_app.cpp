@@ -78,6 +78,7 @@ ViewerApp::ViewerApp(const ViewOptions& options, const std::string& opened_path,
   state_.home_camera = state_.scene.camera;
   clampSelection(state_);
   state_.history.reset(state_.scene);
+  state_.ui_scale = options.ui_scale > 0.0f ? options.ui_scale : window_.contentScale();
   if (options_.benchmark_frames > 0) state_.show_panel = true;
 
   panel_info_.gl_renderer = glRendererName() + " | " + glVersionName();
@@ -111,7 +112,7 @@ void ViewerApp::useModelOf(const Scene& scene) {
 
 bool ViewerApp::dragDivider(const InputEvent& event) {
   if (!state_.split) return false;
-  const float width = float(window_.windowSize().width);
+  const float width = view_window_width_;
   if (const auto* button = std::get_if<MouseButtonEvent>(&event)) {
     if (button->button != MouseButton::Left) return false;
     if (!button->pressed) {
@@ -308,16 +309,26 @@ void ViewerApp::reloadShaders(const char* why) {
   }
 }
 
-void ViewerApp::drawScene(const PixelSize& framebuffer) {
+void ViewerApp::drawScene(const PixelSize& view) {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   useModelOf(state_.scene);
+  // The panel's strip, right of the 3-D view: cleared to the background, drawn over by the panel.
+  const PixelSize framebuffer = window_.framebufferSize();
+  if (view.width < framebuffer.width) {
+    const glm::vec3& background = state_.scene.render.background;
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(view.width, 0, framebuffer.width - view.width, framebuffer.height);
+    glClearColor(background.r, background.g, background.b, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+  }
   std::string shader_error;
   bool drawn = true;
   if (state_.map) {
     // The map of the scene as it is, on the GPU; a program that does not build (a student's
     // phong.frag without showMap) turns the map off, said once.
     try {
-      renderer_->drawMap(state_.scene, framebuffer.width, framebuffer.height, *state_.map);
+      renderer_->drawMap(state_.scene, view.width, view.height, *state_.map);
       return;
     } catch (const Error& error) {
       state_.map.reset();
@@ -326,22 +337,19 @@ void ViewerApp::drawScene(const PixelSize& framebuffer) {
   }
   if (state_.split) {
     // Each half through the scissor: the renderer's clear and draw stay inside it.
-    const int split = int(state_.split_divider * float(framebuffer.width) + 0.5f);
+    const int split = int(state_.split_divider * float(view.width) + 0.5f);
     glEnable(GL_SCISSOR_TEST);
-    glScissor(0, 0, split, framebuffer.height);
-    drawn = renderer_->drawOrFallBack(state_.scene, framebuffer.width, framebuffer.height,
-                                      &shader_error);
+    glScissor(0, 0, split, view.height);
+    drawn = renderer_->drawOrFallBack(state_.scene, view.width, view.height, &shader_error);
     const Scene right = splitRightScene(state_);
     useModelOf(right);
-    glScissor(split, 0, framebuffer.width - split, framebuffer.height);
+    glScissor(split, 0, view.width - split, view.height);
     std::string right_error;
-    drawn = renderer_->drawOrFallBack(right, framebuffer.width, framebuffer.height, &right_error) &&
-            drawn;
+    drawn = renderer_->drawOrFallBack(right, view.width, view.height, &right_error) && drawn;
     if (shader_error.empty()) shader_error = right_error;
     glDisable(GL_SCISSOR_TEST);
   } else {
-    drawn = renderer_->drawOrFallBack(state_.scene, framebuffer.width, framebuffer.height,
-                                      &shader_error);
+    drawn = renderer_->drawOrFallBack(state_.scene, view.width, view.height, &shader_error);
   }
   if (!drawn) {
     // A program not built before (another lighting model, light count or specular mask) does
@@ -370,8 +378,17 @@ void ViewerApp::pickUnderCursor() {
          int(cursor_y_ * framebuffer.height / window.height));
 }
 
+PixelSize ViewerApp::viewSize(const PixelSize& framebuffer) const {
+  const PixelSize window = window_.windowSize();
+  if (!state_.show_panel || window.empty() || panel_.left() <= 0.0f) return framebuffer;
+  // Left of the panel, in framebuffer pixels; never under a quarter of the window (a panel
+  // wider than that, on a narrow window, then lies over the view).
+  const int left = int(panel_.left() * float(framebuffer.width) / float(window.width));
+  return {std::clamp(left, framebuffer.width / 4, framebuffer.width), framebuffer.height};
+}
+
 void ViewerApp::pickAt(int x, int y) {
-  const PixelSize framebuffer = window_.framebufferSize();
+  const PixelSize framebuffer = viewSize(window_.framebufferSize());
   if (x < 0 || y < 0 || x >= framebuffer.width || y >= framebuffer.height) return;
   try {
     // In the split view, the side under the cursor is the scene probed.
@@ -393,9 +410,9 @@ void ViewerApp::pickAt(int x, int y) {
   }
 }
 
-void ViewerApp::updateInspection(const PixelSize& framebuffer) {
+void ViewerApp::updateInspection(const PixelSize& view) {
   if (!picked_) return;
-  inspection_ = inspectPoint(*picked_, state_.scene, framebuffer.width, framebuffer.height);
+  inspection_ = inspectPoint(*picked_, state_.scene, view.width, view.height);
   // The GPU's pixel at the point, from the frame just drawn (before gizmos and panel): one
   // pixel, so the readback costs a sync and a few bytes. In the split view the right half may
   // show another scene: not read.
@@ -411,17 +428,15 @@ void ViewerApp::updateInspection(const PixelSize& framebuffer) {
   if (inspection_.pixel && !state_.split) {
     const std::string map = state_.map ? state_.map->text : "";
     const bool same = read_back_ && read_back_->scene == state_.scene && read_back_->map == map &&
-                      read_back_->pixel == *inspection_.pixel &&
-                      read_back_->width == framebuffer.width &&
-                      read_back_->height == framebuffer.height;
+                      read_back_->pixel == *inspection_.pixel && read_back_->width == view.width &&
+                      read_back_->height == view.height;
     if (!same) {
       std::uint8_t rgba[4] = {0, 0, 0, 0};
       glPixelStorei(GL_PACK_ALIGNMENT, 1);
-      glReadPixels(inspection_.pixel->x, framebuffer.height - 1 - inspection_.pixel->y, 1, 1,
-                   GL_RGBA, GL_UNSIGNED_BYTE, rgba);
-      read_back_ = ReadBack{state_.scene,       map,
-                            *inspection_.pixel, framebuffer.width,
-                            framebuffer.height, {rgba[0], rgba[1], rgba[2]}};
+      glReadPixels(inspection_.pixel->x, view.height - 1 - inspection_.pixel->y, 1, 1, GL_RGBA,
+                   GL_UNSIGNED_BYTE, rgba);
+      read_back_ = ReadBack{state_.scene, map,         *inspection_.pixel,
+                            view.width,   view.height, {rgba[0], rgba[1], rgba[2]}};
     }
     inspection_.gpu_8bit = read_back_->rgb;
   }
@@ -447,6 +462,7 @@ void ViewerApp::drawInspectorLabels() {
   const PixelSize window = window_.windowSize();
   if (framebuffer.empty() || window.empty()) return;
   ImDrawList* draw = ImGui::GetForegroundDrawList();
+  const PixelSize view = viewSize(framebuffer);
   // Framebuffer pixels → ImGui's window coordinates.
   const float sx = float(window.width) / float(framebuffer.width);
   const float sy = float(window.height) / float(framebuffer.height);
@@ -456,7 +472,7 @@ void ViewerApp::drawInspectorLabels() {
   }
   for (const ArrowLabel& label : arrow_labels_) {
     const std::optional<glm::ivec2> tip =
-        projectToPixel(label.tip_world, state_.scene.camera, framebuffer.width, framebuffer.height);
+        projectToPixel(label.tip_world, state_.scene.camera, view.width, view.height);
     if (!tip) continue;
     const ImU32 colour = IM_COL32(int(label.colour.r * 255), int(label.colour.g * 255),
                                   int(label.colour.b * 255), 255);
@@ -469,22 +485,31 @@ void ViewerApp::drawInspectorLabels() {
 void ViewerApp::drawFrame(const PixelSize& framebuffer) {
   if (options_.pick && first_frame_) pickAt((*options_.pick)[0], (*options_.pick)[1]);
   first_frame_ = false;
-  drawScene(framebuffer);
-  updateInspection(framebuffer);
+  // The 3-D view is the window left of the docked panel: nothing is drawn under the panel.
+  const PixelSize view = viewSize(framebuffer);
+  view_window_width_ =
+      float(view.width) * float(window_.windowSize().width) / float(std::max(framebuffer.width, 1));
+  drawScene(view);
+  updateInspection(view);
   if (state_.show_gizmos || picked_) {
-    gizmos_->draw(state_.scene, state_.selected_light, framebuffer.width, framebuffer.height,
-                  state_.show_gizmos, picked_ ? &arrow_lines_ : nullptr);
+    gizmos_->draw(state_.scene, state_.selected_light, view.width, view.height, state_.show_gizmos,
+                  picked_ ? &arrow_lines_ : nullptr);
+  }
+  if (state_.ui_scale != imgui_->uiScale()) {
+    imgui_->setUiScale(state_.ui_scale);
+    char text[96];
+    std::snprintf(text, sizeof text, "UI scale %.2f: the panel's font %.0f px",
+                  double(state_.ui_scale), double(imgui_->panelFontPixels()));
+    report(text);
   }
   imgui_->beginFrame();
   Effect panel_effect = Effect::None;
-  if (!state_.map) drawSplitOverlay(state_, imgui_->lectureFonts());
+  if (!state_.map) drawSplitOverlay(state_, imgui_->lectureFonts(), view_window_width_);
   drawMapLegend(state_, imgui_->lectureFonts());
   drawInspectorLabels();
   if (state_.show_panel) panel_effect = panel_.draw(state_, panel_info_);
-  drawLessonCaption(state_, imgui_->lectureFonts(),
-                    state_.show_panel ? panel_.left() : float(window_.windowSize().width));
-  drawShaderBanner(panel_info_.shader_log, imgui_->lectureFonts(),
-                   state_.show_panel ? panel_.left() : float(window_.windowSize().width));
+  drawLessonCaption(state_, imgui_->lectureFonts(), view_window_width_);
+  drawShaderBanner(panel_info_.shader_log, imgui_->lectureFonts(), view_window_width_);
   if (state_.show_help) panel_.drawHelp(state_);
   imgui_->endFrame(framebuffer.width, framebuffer.height);
   keepValid(state_.scene, state_.home_camera);
@@ -523,8 +548,9 @@ void ViewerApp::saveScene() {
 
 void ViewerApp::saveScreenshot() {
   // The size now, even when the resize has not been drawn yet; minimised: the last one drawn.
+  // The 3-D view as shown (left of the docked panel): what `render` makes at that size.
   const PixelSize current = window_.framebufferSize();
-  const PixelSize size = current.empty() ? last_framebuffer_ : current;
+  const PixelSize size = viewSize(current.empty() ? last_framebuffer_ : current);
   if (size.empty()) {
     report("no screenshot: the window has no size yet");
     return;

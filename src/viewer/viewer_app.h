@@ -53,6 +53,7 @@ class ViewerApp {
   // The inspector: probe the frame at framebuffer pixel (x, y) (top-left origin) and keep the
   // surface point there; then each frame its breakdown, the GPU's pixel, the arrows.
   void pickAt(int x, int y);
+  PixelSize viewSize(const PixelSize& framebuffer) const;  // the 3-D view: left of the panel
   void pickUnderCursor();
   void updateInspection(const PixelSize& framebuffer);
   void drawInspectorLabels();
@@ -85,6 +86,7 @@ class ViewerApp {
   std::vector<ArrowLabel> arrow_labels_;
   float model_radius_ = 1.0f;  // the arrows' size: a third of it
   bool first_frame_ = true;
+  float view_window_width_ = 1.0f;  // the 3-D view's width in window coordinates
   bool announce_pick_ = false;
   // The GPU's pixel at the inspected point, and what it was read back from.
   struct ReadBack {

@@ -18,6 +18,7 @@ struct ViewOptions {
   int width = 1280, height = 720;    // window size at start, screen coordinates
   int benchmark_frames = 0;          // > 0: render that many frames, print timings, exit
   bool vsync = true;
+  float ui_scale = 0.0f;  // --ui-scale; 0: the monitor's content scale
   // --pick X Y: the inspector on the surface point at framebuffer pixel (X, Y) from the first
   // frame, as a Ctrl + click there would (tests and the benchmark); none: nothing picked.
   std::optional<std::array<int, 2>> pick;

@@ -44,6 +44,7 @@ struct ViewerState {
 
   SceneHistory history;     // Ctrl+Z / Ctrl+Y
   bool quit_asked = false;  // Esc with unsaved changes: a second Esc quits without saving
+  float ui_scale = 1.0f;    // the panel's size (--ui-scale, Ctrl + / Ctrl -)
 };
 
 // The maps F steps through for the selected light, in order: N·L, f_att, s (a spot only), R·V,
