@@ -10,7 +10,8 @@
 // The C++ side prepends `#version 330 core`, `#define MAX_LIGHTS`, `REPORT_EXACT` (0 or 1) and
 // `#line 1`. The viewer, which draws one scene many times, also compiles the scene in:
 // `LIGHT_COUNT`, and the bit masks `SPOT_LIGHTS` and `DIRECTIONAL_LIGHTS` (light i is a spot, a
-// directional light) and `SPECULAR_LIGHTS` (light i has Is·Ks ≠ 0). The loop then unrolls, each light is read at a constant index, and
+// directional light), `SPECULAR_LIGHTS` (light i has Is·Ks ≠ 0) and `ENABLED_LIGHTS` (light i is
+// on: one that is off adds nothing, and costs nothing). The loop then unrolls, each light is read at a constant index, and
 // what is constant for a light (its type, a zero specular term) is compiled out: about twice as
 // fast per pixel on llvmpipe. Without them (one-frame `render`) one program serves every scene.
 
@@ -50,6 +51,10 @@ bool isDirectional(int i) { return lights[i].position.w == 0.0; }
 #define SPECULAR_LIGHTS -1  // every light: the mask is only a shortcut
 #endif
 bool hasSpecular(int i) { return ((SPECULAR_LIGHTS >> i) & 1) != 0; }
+#ifndef ENABLED_LIGHTS
+#define ENABLED_LIGHTS -1  // the viewer's: a light that is off adds 0 and is compiled out
+#endif
+bool mayBeOn(int i) { return ((ENABLED_LIGHTS >> i) & 1) != 0; }
 
 uniform vec3 ambient;        // I_a
 uniform vec3 Ks;             // specular reflectance
@@ -165,7 +170,7 @@ vec3 shade(vec3 P, vec3 N, vec3 Kd, vec3 Ke) {
   if (useEmissive) color += Ke;
   // One loop, one copy of the Phong terms (llvmpipe's JIT time grows with every inlined copy).
   for (int i = 0; i < LIGHT_COUNT; ++i) {
-    color += contribution(incidence(i, P), N, V, Kd, hasSpecular(i));
+    if (mayBeOn(i)) color += contribution(incidence(i, P), N, V, Kd, hasSpecular(i));
   }
   return clamp(color, 0.0, 1.0);
 }

@@ -90,8 +90,10 @@ ShaderFiles phongShaderFiles(const std::string& shader_dir) {
 
 bool ShaderVariant::operator<(const ShaderVariant& other) const {
   return std::tie(lighting_model, light_count, spot_lights, directional_lights, specular_lights,
-                  map) < std::tie(other.lighting_model, other.light_count, other.spot_lights,
-                                  other.directional_lights, other.specular_lights, other.map);
+                  enabled_lights, map) <
+         std::tie(other.lighting_model, other.light_count, other.spot_lights,
+                  other.directional_lights, other.specular_lights, other.enabled_lights,
+                  other.map);
 }
 
 std::string shaderPreamble(const ShaderVariant& variant) {
@@ -104,6 +106,7 @@ std::string shaderPreamble(const ShaderVariant& variant) {
     text += "#define SPOT_LIGHTS " + std::to_string(variant.spot_lights) + "\n";
     text += "#define DIRECTIONAL_LIGHTS " + std::to_string(variant.directional_lights) + "\n";
     text += "#define SPECULAR_LIGHTS " + std::to_string(variant.specular_lights) + "\n";
+    text += "#define ENABLED_LIGHTS " + std::to_string(variant.enabled_lights) + "\n";
   }
   if (variant.map != 0) text += "#define SHOW_MAP " + std::to_string(variant.map) + "\n";
   return text + "#line 1\n";

@@ -33,7 +33,7 @@ struct ShaderVariant {
   // (DIRECTIONAL_LIGHTS); it has a specular term, Is ≠ 0 and Ks ≠ 0 (SPECULAR_LIGHTS). What a light
   // does not need is compiled out: llvmpipe runs both sides of a branch, so only a constant removes
   // the R·V and pow whose product is 0 anyway.
-  unsigned spot_lights = 0, directional_lights = 0, specular_lights = 0;
+  unsigned spot_lights = 0, directional_lights = 0, specular_lights = 0, enabled_lights = 0;
   // 0: the shaded colour; else SHOW_MAP, a false-colour map (phong.frag's showMap).
   int map = 0;
 

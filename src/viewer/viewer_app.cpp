@@ -176,6 +176,7 @@ int ViewerApp::run() {
       benchmark_ms.push_back(frame_ms);
       if (int(benchmark_ms.size()) == options_.benchmark_frames) {
         printBenchmark(benchmark_ms, framebuffer, processCpuMs() - cpu_start_ms);
+        printBareBenchmark(framebuffer, summarizeFrameTimes(benchmark_ms).median_ms);
         break;
       }
     }
@@ -600,6 +601,32 @@ void ViewerApp::updateTitle() {
   if (state_.unsaved_changes == title_shows_changes_) return;
   title_shows_changes_ = state_.unsaved_changes;
   window_.setTitle(windowTitle(title_path_, title_shows_changes_));
+}
+
+void ViewerApp::printBareBenchmark(const PixelSize& framebuffer, double viewer_median_ms) {
+  // The limit the viewer is measured against: the same mesh, the same compiled shade() variant,
+  // the same 3-D view in the same window, and nothing else: no panel, gizmos, overlays, strip
+  // clear or readback; only the draw (with its one clear) and the swap.
+  const PixelSize view = viewSize(framebuffer);
+  std::vector<double> bare_ms;
+  bare_ms.reserve(std::size_t(options_.benchmark_frames));
+  renderer_->draw(state_.scene, view.width, view.height);  // the variant built and JIT-ed
+  window_.swapBuffers();
+  Clock::time_point previous = Clock::now();
+  for (int i = 0; i < options_.benchmark_frames; ++i) {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    renderer_->draw(state_.scene, view.width, view.height);
+    window_.swapBuffers();
+    const Clock::time_point now = Clock::now();
+    bare_ms.push_back(msBetween(previous, now));
+    previous = now;
+  }
+  const BenchmarkSummary bare = summarizeFrameTimes(bare_ms);
+  std::printf("bare frame: median %.2f ms (%.0f FPS): the scene alone, %dx%d, the same program\n",
+              bare.median_ms, bare.fps_median, view.width, view.height);
+  std::printf("viewer overhead over the bare frame: %+.1f %%\n",
+              bare.median_ms > 0.0 ? 100.0 * (viewer_median_ms / bare.median_ms - 1.0) : 0.0);
+  std::fflush(stdout);
 }
 
 void ViewerApp::printBenchmark(const std::vector<double>& frame_ms, const PixelSize& framebuffer,
