@@ -5,6 +5,7 @@
 
 #include "shading/phong_reference.h"
 #include "viewer/pixel_inspector.h"
+#include "viewer/plot.h"
 
 namespace phong {
 namespace {
@@ -127,6 +128,22 @@ TEST(Gizmos, TheSpotConeFollowsTheAxisTheModelUses) {
   // The cone reaches past the star's size on one side only: -Z corrected, +Z report-exact.
   EXPECT_LT(corrected.first, report.first - 0.2f);
   EXPECT_GT(report.second, corrected.second + 0.2f);
+}
+
+}  // namespace
+}  // namespace phong
+
+
+namespace phong {
+namespace {
+
+// The plots' ticks: 1, 2 or 5 times a power of ten, about as many as asked.
+TEST(Plot, TickStepsAreRoundNumbers) {
+  EXPECT_FLOAT_EQ(niceTickStep(20.0f, 5), 5.0f);
+  EXPECT_FLOAT_EQ(niceTickStep(90.0f, 5), 20.0f);
+  EXPECT_FLOAT_EQ(niceTickStep(1.05f, 4), 0.5f);
+  EXPECT_FLOAT_EQ(niceTickStep(100.0f, 5), 20.0f);
+  EXPECT_FLOAT_EQ(niceTickStep(3.0f, 4), 1.0f);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include "shading/phong_reference.h"
 #include "viewer/pixel_panel.h"
+#include "viewer/plot.h"
 #include "viewer/scene_edit.h"
 
 namespace phong {
@@ -104,7 +105,7 @@ Effect Panel::draw(ViewerState& state, const PanelInfo& info) {
   if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) {
     changed |= drawLightList(state);
     changed |= drawLightEditor(state);
-    drawPlots(state);
+    drawPlots(state, info);
   }
   if (ImGui::CollapsingHeader("Scene and material")) changed |= drawSceneSection(state);
   if (ImGui::CollapsingHeader("Camera")) changed |= drawCameraSection(state);
@@ -270,7 +271,7 @@ float reportExactAttenuation(const Scene& scene, int index) {
 
 }  // namespace
 
-void Panel::drawPlots(const ViewerState& state) {
+void Panel::drawPlots(const ViewerState& state, const PanelInfo& info) {
   const Light* light = selectedLight(state);
   if (light == nullptr) return;
   const bool report = state.scene.lighting_model == LightingModel::ReportExact;
@@ -291,31 +292,73 @@ void Panel::drawPlots(const ViewerState& state) {
   ImGui::SliderFloat("d max", &plot_max_distance_, 1.0f, 100.0f, "%.0f",
                      ImGuiSliderFlags_Logarithmic);
   sampleAttenuation(light->attenuation, plot_max_distance_, attenuation_samples_);
-  char overlay[96];
-  std::snprintf(overlay, sizeof overlay, "f_att(d) = 1/(%.2f + %.2f·d + %.3f·d²)",
-                double(light->attenuation.x), double(light->attenuation.y),
-                double(light->attenuation.z));
-  ImGui::PlotLines("##fatt", attenuation_samples_.data(), kCurveSamples, 0, overlay, 0.0f,
-                   attenuation_samples_[0] * 1.05f, plotSize(90.0f));
-  const float to_target = glm::length(light->position - state.scene.camera.target);
-  ImGui::TextWrapped("d = 0 … %.0f; at the camera target (d = %.2f): f_att = %.3f",
-                     double(plot_max_distance_), double(to_target),
-                     double(attenuationFactor(light->attenuation, to_target)));
+  ImGui::SameLine();
+  ImGui::Checkbox("report's curves", &show_report_curves_);
+  // Where the plots' markers stand: at the inspected point when there is one (its d and θ, from
+  // the breakdown), else at the camera target (the CPU reference there).
+  const LightTerms* at_point = nullptr;
+  if (info.inspection != nullptr &&
+      state.selected_light < int(info.inspection->terms.lights.size())) {
+    at_point = &info.inspection->terms.lights[std::size_t(state.selected_light)];
+  }
+  SurfaceSample target;
+  target.position_eye =
+      glm::vec3(state.scene.camera.view() * glm::vec4(state.scene.camera.target, 1.0f));
+  const ShadeTerms at_target = explainShade(state.scene, state.scene.camera.view(), target);
+  const LightTerms& here =
+      at_point != nullptr ? *at_point : at_target.lights[std::size_t(state.selected_light)];
+  const char* where = at_point != nullptr ? "the inspected point" : "the camera target";
+  std::vector<PlotSeries> curves;
+  float y_max = attenuation_samples_[0];  // f_att(0) = 1/c0: above 1 when c0 < 1, shown whole
+  if (show_report_curves_) {
+    // The report's four attenuation choices (docs/lessons.md, steps 5 to 8).
+    const glm::vec3 report_c[4] = {{1, 0, 0}, {1, 1, 0}, {1, 0, 1}, {1, 0.3f, 0}};
+    const char* names[4] = {"C=(1,0,0)", "C=(1,1,0)", "C=(1,0,1)", "C=(1,0.3,0)"};
+    const ImU32 colours[4] = {IM_COL32(120, 160, 255, 255), IM_COL32(255, 140, 90, 255),
+                              IM_COL32(200, 120, 255, 255), IM_COL32(110, 220, 140, 255)};
+    for (int k = 0; k < 4; ++k) {
+      sampleAttenuation(report_c[k], plot_max_distance_, report_samples_[std::size_t(k)]);
+      curves.push_back(
+          {report_samples_[std::size_t(k)].data(), kCurveSamples, colours[k], names[k]});
+      y_max = std::max(y_max, report_samples_[std::size_t(k)][0]);
+    }
+  }
+  char label[96];
+  std::snprintf(label, sizeof label, "this light C=(%.2g,%.2g,%.2g)", double(light->attenuation.x),
+                double(light->attenuation.y), double(light->attenuation.z));
+  curves.push_back(
+      {attenuation_samples_.data(), kCurveSamples, IM_COL32(255, 255, 255, 255), label});
+  std::vector<PlotMarker> markers;
+  if (here.distance) {
+    char text[48];
+    std::snprintf(text, sizeof text, "d=%.2f", double(*here.distance));
+    markers.push_back({*here.distance, text});
+  }
+  drawPlot("##fatt", 130.0f, {0.0f, plot_max_distance_, 0.0f, y_max * 1.05f, "d", "f_att"}, curves,
+           markers);
+  ImGui::TextWrapped("f_att(d) = 1/(c0 + c1·d + c2·d²); at %s: d = %.2f, f_att = %.3f", where,
+                     double(here.distance.value_or(0.0f)), double(here.attenuation));
   if (report) {
-    const float eye = glm::length(light->position - state.scene.camera.position);
     ImGui::TextWrapped(
-        "report-exact: d is the eye-light distance %.2f for every fragment: "
-        "f_att = %.3f everywhere",
-        double(eye), double(reportExactAttenuation(state.scene, state.selected_light)));
+        "report-exact: d is the eye-light distance for every fragment: f_att = %.3f everywhere",
+        double(reportExactAttenuation(state.scene, state.selected_light)));
   }
   if (light->type != LightType::Spot) return;
-  const float max_theta = std::min(90.0f, light->cutoff_deg * 1.5f + 2.0f);
-  sampleSpotFalloff(light->cutoff_deg, light->exponent, max_theta, falloff_samples_);
-  std::snprintf(overlay, sizeof overlay, "s(θ), ε = %.1f°, n = %.2f", double(light->cutoff_deg),
+  // θ from 0 to 90° always: the axis stays put while ε changes.
+  constexpr float kMaxTheta = 90.0f;
+  sampleSpotFalloff(light->cutoff_deg, light->exponent, kMaxTheta, falloff_samples_);
+  std::vector<PlotMarker> angle_markers{{light->cutoff_deg, "ε"}};
+  if (here.cos_theta) {
+    const float theta = glm::degrees(std::acos(std::clamp(*here.cos_theta, -1.0f, 1.0f)));
+    char text[32];
+    std::snprintf(text, sizeof text, "θ=%.1f°", double(theta));
+    angle_markers.push_back({theta, text});
+  }
+  std::snprintf(label, sizeof label, "s(θ): ε=%.1f°, n=%.2f", double(light->cutoff_deg),
                 double(light->exponent));
-  ImGui::PlotLines("##spot", falloff_samples_.data(), kCurveSamples, 0, overlay, 0.0f, 1.05f,
-                   plotSize(90.0f));
-  ImGui::Text("θ = 0 … %.1f° from the spot's axis", double(max_theta));
+  drawPlot("##spot", 110.0f, {0.0f, kMaxTheta, 0.0f, 1.05f, "θ from the axis (degrees)", "s"},
+           {{falloff_samples_.data(), kCurveSamples, IM_COL32(255, 255, 255, 255), label}},
+           angle_markers);
 }
 
 void Panel::drawMapSelector(ViewerState& state) {

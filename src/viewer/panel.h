@@ -49,7 +49,7 @@ class Panel {
   bool drawCameraSection(ViewerState& state);
   bool drawLightList(ViewerState& state);
   bool drawLightEditor(ViewerState& state);
-  void drawPlots(const ViewerState& state);
+  void drawPlots(const ViewerState& state, const PanelInfo& info);
   void drawMapSelector(ViewerState& state);
 
   float left_ = 0.0f;
@@ -58,6 +58,8 @@ class Panel {
   float plot_max_distance_ = 20.0f;
   CurveSamples attenuation_samples_{};
   CurveSamples falloff_samples_{};
+  std::array<CurveSamples, 4> report_samples_{};
+  bool show_report_curves_ = false;
   std::string type_refusal_;
 };
 
