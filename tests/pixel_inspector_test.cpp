@@ -6,6 +6,7 @@
 #include "shading/phong_reference.h"
 #include "viewer/pixel_inspector.h"
 #include "viewer/plot.h"
+#include "viewer/scene_edit.h"
 
 namespace phong {
 namespace {
@@ -133,7 +134,6 @@ TEST(Gizmos, TheSpotConeFollowsTheAxisTheModelUses) {
 }  // namespace
 }  // namespace phong
 
-
 namespace phong {
 namespace {
 
@@ -144,6 +144,37 @@ TEST(Plot, TickStepsAreRoundNumbers) {
   EXPECT_FLOAT_EQ(niceTickStep(1.05f, 4), 0.5f);
   EXPECT_FLOAT_EQ(niceTickStep(100.0f, 5), 20.0f);
   EXPECT_FLOAT_EQ(niceTickStep(3.0f, 4), 1.0f);
+}
+
+}  // namespace
+}  // namespace phong
+
+namespace phong {
+namespace {
+
+// A light outside the view is pointed at from the view's edge, the way it lies; one in view,
+// or at infinity, is not. "+ point" puts its light in view.
+TEST(Gizmos, LightsOutsideTheViewGetAnEdgeMarker) {
+  Camera camera;  // at (0, 0, 6), looking at the origin
+  Light light;
+  light.position = {0, 0, 0};
+  EXPECT_FALSE(offscreenMarker(light, camera, 4.0f / 3.0f).has_value());
+  light.position = {50, 0, 0};  // far to the right
+  auto marker = offscreenMarker(light, camera, 4.0f / 3.0f);
+  ASSERT_TRUE(marker.has_value());
+  EXPECT_GT(marker->direction.x, 0.99f);
+  EXPECT_NEAR(marker->at_ndc.x, 0.92f, 1e-4f);
+  light.position = {-1, 0, 20};  // behind the camera, a little to the left: the left edge
+  marker = offscreenMarker(light, camera, 4.0f / 3.0f);
+  ASSERT_TRUE(marker.has_value());
+  EXPECT_LT(marker->direction.x, 0.0f);
+  light.type = LightType::Directional;
+  EXPECT_FALSE(offscreenMarker(light, camera, 4.0f / 3.0f).has_value());
+
+  ViewerState state;
+  ASSERT_TRUE(addLight(state, LightType::Point));
+  EXPECT_FALSE(offscreenMarker(state.scene.lights.back(), state.scene.camera, 16.0f / 9.0f));
+  EXPECT_TRUE(projectToPixel(state.scene.lights.back().position, state.scene.camera, 640, 360));
 }
 
 }  // namespace

@@ -106,6 +106,28 @@ glm::vec3 gizmoColour(const Light& light, bool selected) {
   return light.enabled ? colour : colour * 0.35f;
 }
 
+std::optional<EdgeMarker> offscreenMarker(const Light& light, const Camera& camera, float aspect,
+                                          float margin) {
+  if (light.type == LightType::Directional) return std::nullopt;
+  const glm::vec4 clip =
+      camera.projection(aspect) * camera.view() * glm::vec4(light.position, 1.0f);
+  // Behind the camera (w < 0) clip x and y keep the side the light is on; dividing by w would
+  // mirror it.
+  glm::vec2 towards = glm::vec2(clip);
+  if (clip.w > 0.0f) {
+    const glm::vec3 ndc = glm::vec3(clip) / clip.w;
+    if (std::fabs(ndc.x) <= 1.0f && std::fabs(ndc.y) <= 1.0f) return std::nullopt;
+    towards = glm::vec2(ndc);
+  } else if (glm::length(towards) < 1e-6f) {
+    towards = glm::vec2(0.0f, -1.0f);  // right behind: point down
+  }
+  const glm::vec2 direction = glm::normalize(towards);
+  // From the middle along the direction to the inset box's edge.
+  const float limit = 1.0f - margin;
+  const float scale = limit / std::max(std::fabs(direction.x), std::fabs(direction.y));
+  return EdgeMarker{direction * scale, direction};
+}
+
 void buildGizmoLines(const Scene& scene, int selected_light, std::vector<GizmoVertex>& lines) {
   lines.clear();
   const Camera& camera = scene.camera;

@@ -5,6 +5,7 @@
 // gizmos keep about the same size on screen.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -24,5 +25,15 @@ void buildGizmoLines(const Scene& scene, int selected_light, std::vector<GizmoVe
 // The colour a light's gizmo is drawn in: its diffuse colour, lifted so a dark light stays
 // visible, dimmed when off, white-hot when selected.
 glm::vec3 gizmoColour(const Light& light, bool selected);
+
+// Where to point at a light outside the view: a place on the view's edge (normalised device
+// coordinates, inset by `margin`) in the light's direction from the middle, and that direction
+// (a unit vector, y up); nothing for a light in view or one at infinity.
+struct EdgeMarker {
+  glm::vec2 at_ndc;
+  glm::vec2 direction;
+};
+std::optional<EdgeMarker> offscreenMarker(const Light& light, const Camera& camera, float aspect,
+                                          float margin = 0.08f);
 
 }  // namespace phong

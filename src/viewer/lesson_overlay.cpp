@@ -5,6 +5,8 @@
 
 #include <imgui.h>
 
+#include "viewer/gizmo_geometry.h"
+
 namespace phong {
 namespace {
 
@@ -42,6 +44,32 @@ void drawLessonCaption(const ViewerState& state, const LectureFonts& fonts, floa
   ImGui::PopTextWrapPos();
   ImGui::PopFont();
   ImGui::End();
+}
+
+void drawOffscreenLights(const ViewerState& state, float view_width, float view_height) {
+  if (!state.show_gizmos || view_width <= 0.0f || view_height <= 0.0f) return;
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  const Scene& scene = state.scene;
+  for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+    const std::optional<EdgeMarker> marker =
+        offscreenMarker(scene.lights[i], scene.camera, view_width / view_height);
+    if (!marker) continue;
+    const bool selected = int(i) == state.selected_light;
+    const glm::vec3 c = gizmoColour(scene.lights[i], selected);
+    const ImU32 colour = IM_COL32(int(c.r * 255), int(c.g * 255), int(c.b * 255), 255);
+    const ImVec2 tip((marker->at_ndc.x * 0.5f + 0.5f) * view_width,
+                     (0.5f - marker->at_ndc.y * 0.5f) * view_height);
+    const ImVec2 d(marker->direction.x, -marker->direction.y);  // y down on screen
+    const ImVec2 side(-d.y, d.x);
+    const float size = (selected ? 22.0f : 15.0f) * overlayScale();
+    const ImVec2 back(tip.x - d.x * size, tip.y - d.y * size);
+    draw->AddTriangleFilled(
+        tip, ImVec2(back.x + side.x * size * 0.5f, back.y + side.y * size * 0.5f),
+        ImVec2(back.x - side.x * size * 0.5f, back.y - side.y * size * 0.5f), colour);
+    const std::string number = std::to_string(i + 1);
+    draw->AddText(ImVec2(back.x - d.x * size * 0.6f - 4.0f, back.y - d.y * size * 0.6f - 7.0f),
+                  colour, number.c_str());
+  }
 }
 
 void drawShaderBanner(const std::string& log, const LectureFonts& fonts, float view_width) {

@@ -13,6 +13,9 @@ namespace phong {
 // `view_width`: the 3-D view's width in window pixels (the part the panel does not cover).
 void drawLessonCaption(const ViewerState& state, const LectureFonts& fonts, float view_width);
 void drawSplitOverlay(const ViewerState& state, const LectureFonts& fonts, float view_width);
+// An arrow at the 3-D view's edge for each light outside it, in its colour, with its number (the
+// selected one larger), pointing the way to it.
+void drawOffscreenLights(const ViewerState& state, float view_width, float view_height);
 // A shader that does not build: its log (file:line and message) as a red banner across the top
 // of the 3-D view, until a reload builds; the picture under it is the last good program's.
 void drawShaderBanner(const std::string& log, const LectureFonts& fonts, float view_width);

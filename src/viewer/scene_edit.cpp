@@ -1,5 +1,7 @@
 #include "viewer/scene_edit.h"
 
+#include "viewer/gizmo_geometry.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -128,16 +130,34 @@ void clampSelection(ViewerState& state) {
   }
 }
 
+void selectLightInView(ViewerState& state, float aspect) {
+  const std::vector<Light>& lights = state.scene.lights;
+  int first_on = -1;
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    if (!lights[i].enabled) continue;
+    if (first_on < 0) first_on = int(i);
+    if (!offscreenMarker(lights[i], state.scene.camera, aspect)) {
+      state.selected_light = int(i);
+      return;
+    }
+  }
+  state.selected_light = std::max(first_on, 0);
+  clampSelection(state);
+}
+
 bool addLight(ViewerState& state, LightType type) {
   Scene& scene = state.scene;
   if (countLights(scene, type) >= kMaxLightsPerType) return false;
   Light light;
   light.type = type;
   light.name = std::string("new ") + toString(type) + " light";
-  // Where the camera is, a little above: the new light shows on the side of the mesh in view.
+  // Between the camera and its target, a little above the line of sight: in view (about 17°
+  // above the axis of a 45° view), in front of the model, lighting the side that is seen.
   const Camera& camera = scene.camera;
   const glm::vec3 up = glm::normalize(camera.up);
-  light.position = camera.position + up * 0.5f * glm::length(camera.position - camera.target);
+  const float distance = glm::length(camera.position - camera.target);
+  light.position =
+      camera.target + (camera.position - camera.target) * 0.6f + up * (0.12f * distance);
   const glm::vec3 aim = camera.target - light.position;
   light.direction = glm::length(aim) > 1e-6f ? glm::normalize(aim) : glm::vec3(0, 0, -1);
   light.diffuse = glm::vec3(0.8f);

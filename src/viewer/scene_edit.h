@@ -33,6 +33,9 @@ void clampSelection(ViewerState& state);
 // Adds a light of `type` (refused when the scene has kMaxLightsPerType of that type already)
 // placed where it shows on the mesh; selects it. Returns false when refused.
 bool addLight(ViewerState& state, LightType type);
+// Selects the first light that is on and in view (a directional light's arrow always is), else
+// the first that is on, else light 0: what a scene or a lesson step opens with.
+void selectLightInView(ViewerState& state, float aspect);
 void removeSelectedLight(ViewerState& state);
 
 // Changes the type of light `index`, keeping its other fields; refused (false) when that type is

@@ -78,6 +78,7 @@ ViewerApp::ViewerApp(const ViewOptions& options, const std::string& opened_path,
   state_.home_camera = state_.scene.camera;
   clampSelection(state_);
   state_.history.reset(state_.scene);
+  selectLightInView(state_, float(options.width) / float(std::max(options.height, 1)));
   state_.ui_scale = options.ui_scale > 0.0f ? options.ui_scale : window_.contentScale();
   if (options_.benchmark_frames > 0) state_.show_panel = true;
 
@@ -508,6 +509,7 @@ void ViewerApp::drawFrame(const PixelSize& framebuffer) {
   if (!state_.map) drawSplitOverlay(state_, imgui_->lectureFonts(), view_window_width_);
   drawMapLegend(state_, imgui_->lectureFonts());
   drawInspectorLabels();
+  drawOffscreenLights(state_, view_window_width_, float(window_.windowSize().height));
   if (state_.show_panel) panel_effect = panel_.draw(state_, panel_info_);
   drawLessonCaption(state_, imgui_->lectureFonts(), view_window_width_);
   drawShaderBanner(panel_info_.shader_log, imgui_->lectureFonts(), view_window_width_);

@@ -117,14 +117,7 @@ std::string goToStep(ViewerState& state, int step) {
   state.split_divider = 0.5f;
   state.unsaved_changes = false;
   state.history.reset(slide.scene);
-  state.selected_light = 0;
-  for (std::size_t i = 0; i < slide.scene.lights.size(); ++i) {
-    if (slide.scene.lights[i].enabled) {
-      state.selected_light = int(i);  // the first light the step shows
-      break;
-    }
-  }
-  clampSelection(state);
+  selectLightInView(state, 16.0f / 9.0f);  // the first light the step shows, in view if one is
   return "step " + std::to_string(step + 1) + " / " + std::to_string(count) + ": " +
          state.lesson->lesson.steps[std::size_t(step)].title;
 }
