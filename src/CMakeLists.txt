@@ -90,6 +90,7 @@ add_library(phong_render STATIC
   render/shader_program.cpp
   render/gpu_model.cpp
   render/phong_uniforms.cpp
+  render/difference_map.cpp
   render/renderer.cpp)
 target_link_libraries(phong_render PUBLIC phong_gl phong_scene phong_assets phong_shading)
 

@@ -9,7 +9,7 @@ the lesson (one PNG per step, at the screenshot's size, 3/255 on 99.9 % of pixel
   left: Page Up then Page Down shows step 2 as written;
 - Ctrl+Right steps forward like Page Down; a step with a comparison opens in the split view, and
   F12 writes what is shown: the split frame `render` writes for that step;
-- B turns the split view off; Esc quits with exit code 0;
+- Shift+B shows the split's difference instead of its halves; B turns the split view off; Esc quits with exit code 0;
 - `--ui-scale 2` rasterises the panel's font at 28 px (twice 14) and doubles the panel's width:
   the docked panel then takes twice the strip it took at scale 1 (F12, the 3-D view left of it,
   says how much); Ctrl+= scales by a quarter more.
@@ -77,6 +77,10 @@ def main():
         viewer.keys(*["ctrl+Right"] * (split_step - 2), "F12")
         compare(exe, step(split_step), take_file(shot_path, 30, viewer),
                 f"Ctrl+Right reaches step {split_step}, shown split as render splits it")
+        viewer.keys("shift+b", "F12")
+        compare(exe, step(split_step), take_file(shot_path, 30, viewer),
+                "Shift+B shows the difference, not the halves", same=False)
+        viewer.keys("shift+b")
         viewer.keys("b", "F12")
         compare(exe, step(split_step), take_file(shot_path, 30, viewer), "B ends the split view",
                 same=False)

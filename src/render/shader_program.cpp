@@ -92,8 +92,7 @@ bool ShaderVariant::operator<(const ShaderVariant& other) const {
   return std::tie(lighting_model, light_count, spot_lights, directional_lights, specular_lights,
                   enabled_lights, map) <
          std::tie(other.lighting_model, other.light_count, other.spot_lights,
-                  other.directional_lights, other.specular_lights, other.enabled_lights,
-                  other.map);
+                  other.directional_lights, other.specular_lights, other.enabled_lights, other.map);
 }
 
 std::string shaderPreamble(const ShaderVariant& variant) {

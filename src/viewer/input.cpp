@@ -181,6 +181,10 @@ std::vector<KeyBinding> buildBindings() {
                        kModShift));
   t.push_back(bind(Key::B, Command::ToggleSplit, "B",
                    "split view: this lighting model left, the other right (drag the divider)"));
+  t.push_back(
+      withMods(bind(Key::B, Command::ToggleSplitDifference, "Shift+B",
+                    "the split view's difference: a heat map of abs(left - right), with its scale"),
+               kModShift));
   const char* scale_what = "the panel bigger / smaller (fonts, widgets and plots together)";
   t.push_back(withMods(
       withIndex(bind(Key::Equal, Command::ScaleUi, "Ctrl+= / Ctrl+-", scale_what), 1), kModCtrl));
@@ -280,6 +284,7 @@ bool editsScene(Command command) {
     case Command::ClearPick:
     case Command::CycleMap:
     case Command::MapOff:
+    case Command::ToggleSplitDifference:
     case Command::Undo:
     case Command::Redo:
     case Command::ScaleUi:
@@ -361,7 +366,19 @@ CommandResult dispatch(const ViewerCommand& c, ViewerState& state) {
       return {Effect::None, goToStep(state, state.step + 1)};
     case Command::PreviousStep:
       return {Effect::None, goToStep(state, state.step - 1)};
+    case Command::ToggleSplitDifference:
+      if (!state.split) {
+        state.split = true;
+        state.split_difference = true;
+      } else {
+        state.split_difference = !state.split_difference;
+      }
+      return {Effect::None,
+              state.split_difference
+                  ? "difference: |" + splitLeftLabel(state) + " - " + splitRightLabel(state) + "|"
+                  : "split view: " + splitLeftLabel(state) + " | " + splitRightLabel(state)};
     case Command::ToggleSplit:
+      state.split_difference = false;
       state.split = !state.split;
       state.split_divider = 0.5f;
       return {Effect::None,

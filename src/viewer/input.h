@@ -52,6 +52,7 @@ enum class Command {
   ClearPick,
   CycleMap,
   MapOff,
+  ToggleSplitDifference,
   Undo,
   Redo,
   ScaleUi,

@@ -9,23 +9,21 @@
 
 namespace phong {
 
-void drawMapLegend(const ViewerState& state, const LectureFonts& fonts) {
-  if (!state.map) return;
+void drawColourScale(const std::string& title, bool bar, const std::string& lo,
+                     const std::string& hi, const LectureFonts& fonts) {
   const ImGuiIO& io = ImGui::GetIO();
   ImDrawList* draw = ImGui::GetBackgroundDrawList();
   const float size = fonts.caption->FontSize * std::max(1.0f, io.DisplaySize.y / 720.0f) * 0.75f;
   const float margin = size * 0.6f;
-  const std::string title = mapTitle(*state.map);
   const ImVec2 origin(margin, margin);
   const ImVec2 extent = fonts.caption->CalcTextSizeA(size, 1e9f, 0.0f, title.c_str());
-  const std::optional<std::pair<float, float>> range = mapRange(*state.map);
   const float bar_width = std::max(extent.x, 16.0f * size), bar_height = size * 0.8f;
-  const float box_height = extent.y + (range ? bar_height + extent.y + margin : 0.0f);
+  const float box_height = extent.y + (bar ? bar_height + extent.y + margin : 0.0f);
   draw->AddRectFilled(ImVec2(origin.x - 8, origin.y - 6),
                       ImVec2(origin.x + bar_width + 8, origin.y + box_height + 6),
                       IM_COL32(0, 0, 0, 170));
   draw->AddText(fonts.caption, size, origin, IM_COL32_WHITE, title.c_str());
-  if (!range) return;
+  if (!bar) return;
   // The bar: the colour table in 64 steps, each as viridis gives it at its left edge.
   const float top = origin.y + extent.y + margin * 0.5f;
   constexpr int kSteps = 64;
@@ -36,14 +34,22 @@ void drawMapLegend(const ViewerState& state, const LectureFonts& fonts) {
     draw->AddRectFilled(ImVec2(x0, top), ImVec2(x1, top + bar_height),
                         IM_COL32(int(c.r * 255), int(c.g * 255), int(c.b * 255), 255));
   }
-  char lo[16], hi[16];
-  std::snprintf(lo, sizeof lo, "%g", double(range->first));
-  std::snprintf(hi, sizeof hi, "%g", double(range->second));
   const float label_y = top + bar_height + 2.0f;
-  draw->AddText(fonts.caption, size, ImVec2(origin.x, label_y), IM_COL32_WHITE, lo);
-  const float hi_width = fonts.caption->CalcTextSizeA(size, 1e9f, 0.0f, hi).x;
+  draw->AddText(fonts.caption, size, ImVec2(origin.x, label_y), IM_COL32_WHITE, lo.c_str());
+  const float hi_width = fonts.caption->CalcTextSizeA(size, 1e9f, 0.0f, hi.c_str()).x;
   draw->AddText(fonts.caption, size, ImVec2(origin.x + bar_width - hi_width, label_y),
-                IM_COL32_WHITE, hi);
+                IM_COL32_WHITE, hi.c_str());
+}
+
+void drawMapLegend(const ViewerState& state, const LectureFonts& fonts) {
+  if (!state.map) return;
+  const std::optional<std::pair<float, float>> range = mapRange(*state.map);
+  char lo[16] = "", hi[16] = "";
+  if (range) {
+    std::snprintf(lo, sizeof lo, "%g", double(range->first));
+    std::snprintf(hi, sizeof hi, "%g", double(range->second));
+  }
+  drawColourScale(mapTitle(*state.map), range.has_value(), lo, hi, fonts);
 }
 
 }  // namespace phong

@@ -12,6 +12,7 @@
 #include <ctime>
 
 #include "assets/split_view.h"
+#include "gl/framebuffer.h"
 #include "gl/gl.h"
 #include "input/lesson_input.h"
 #include "input/load_input.h"
@@ -102,6 +103,48 @@ ViewerApp::ViewerApp(const ViewOptions& options, const std::string& opened_path,
 }
 
 ViewerApp::~ViewerApp() = default;
+
+const ImageRGBA8& ViewerApp::splitDifference(const PixelSize& view) {
+  const Scene right = splitRightScene(state_);
+  if (!difference_ || difference_->left != state_.scene || difference_->right != right ||
+      difference_->width != view.width || difference_->height != view.height) {
+    useModelOf(state_.scene);
+    const ImageRGBA8 a = captureSceneOffscreen(*renderer_, state_.scene, view.width, view.height);
+    useModelOf(right);
+    const ImageRGBA8 b = captureSceneOffscreen(*renderer_, right, view.width, view.height);
+    useModelOf(state_.scene);
+    difference_ = Difference{state_.scene, right, view.width, view.height, differenceMap(a, b)};
+    ++difference_version_;
+  }
+  return difference_->map.image;
+}
+
+void ViewerApp::drawImage(const ImageRGBA8& image) {
+  // Uploaded once per new image into a texture-backed framebuffer, then blitted flipped (the
+  // image's top row first) into the default framebuffer each frame.
+  if (&image != image_shown_ || image_version_ != difference_version_) {
+    image_texture_ = GlTexture(genTexture());
+    glBindTexture(GL_TEXTURE_2D, image_texture_.get());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA,
+                 GL_UNSIGNED_BYTE, image.pixels.data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    GLuint name = 0;
+    glGenFramebuffers(1, &name);
+    image_framebuffer_ = GlFramebuffer(name);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, name);
+    glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
+                           image_texture_.get(), 0);
+    image_shown_ = &image;
+    image_version_ = difference_version_;
+  }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, image_framebuffer_.get());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  glBlitFramebuffer(0, 0, image.width, image.height, 0, image.height, image.width, 0,
+                    GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
 
 void ViewerApp::useModelOf(const Scene& scene) {
   if (scene.mesh_path == uploaded_mesh_) return;
@@ -337,6 +380,10 @@ void ViewerApp::drawScene(const PixelSize& view) {
       report(std::string("no false-colour map: ") + error.what());
     }
   }
+  if (state_.split && state_.split_difference) {
+    drawImage(splitDifference(view));
+    return;
+  }
   if (state_.split) {
     // Each half through the scissor: the renderer's clear and draw stay inside it.
     const int split = int(state_.split_divider * float(view.width) + 0.5f);
@@ -506,8 +553,14 @@ void ViewerApp::drawFrame(const PixelSize& framebuffer) {
   }
   imgui_->beginFrame();
   Effect panel_effect = Effect::None;
-  if (!state_.map) drawSplitOverlay(state_, imgui_->lectureFonts(), view_window_width_);
+  if (!state_.map && !state_.split_difference) {
+    drawSplitOverlay(state_, imgui_->lectureFonts(), view_window_width_);
+  }
   drawMapLegend(state_, imgui_->lectureFonts());
+  if (state_.split && state_.split_difference && difference_) {
+    drawColourScale("|" + splitLeftLabel(state_) + " − " + splitRightLabel(state_) + "|", true, "0",
+                    std::to_string(difference_->map.largest) + "/255", imgui_->lectureFonts());
+  }
   drawInspectorLabels();
   drawOffscreenLights(state_, view_window_width_, float(window_.windowSize().height));
   if (state_.show_panel) panel_effect = panel_.draw(state_, panel_info_);
@@ -566,7 +619,9 @@ void ViewerApp::saveScreenshot() {
     const MapSpec* map = state_.map ? &*state_.map : nullptr;
     ImageRGBA8 image =
         captureSceneOffscreen(*renderer_, state_.scene, size.width, size.height, map);
-    if (state_.split && map == nullptr) {
+    if (state_.split && state_.split_difference && map == nullptr) {
+      image = splitDifference(size);
+    } else if (state_.split && map == nullptr) {
       const Scene right = splitRightScene(state_);
       useModelOf(right);
       image = composeSplit(image, captureSceneOffscreen(*renderer_, right, size.width, size.height),

@@ -12,7 +12,9 @@
 #include <vector>
 
 #include "assets/model_data.h"
+#include "gl/gl_objects.h"
 #include "platform/glfw_window.h"
+#include "render/difference_map.h"
 #include "viewer/camera_control.h"
 #include "viewer/frame_stats.h"
 #include "viewer/input.h"
@@ -49,7 +51,11 @@ class ViewerApp {
   void drawFrame(const PixelSize& framebuffer);
   void drawScene(const PixelSize& framebuffer);  // one scene, or the split view's two halves
   void useModelOf(const Scene& scene);           // a lesson step on another mesh: upload it
-  bool dragDivider(const InputEvent& event);     // true: the event moved the split's divider
+  // The split view's difference mode: both sides drawn offscreen (again only when they changed),
+  // |left − right| made on the CPU and shown. Returns it for F12.
+  const ImageRGBA8& splitDifference(const PixelSize& view);
+  void drawImage(const ImageRGBA8& image);    // into the bound default framebuffer, top-left
+  bool dragDivider(const InputEvent& event);  // true: the event moved the split's divider
   // The inspector: probe the frame at framebuffer pixel (x, y) (top-left origin) and keep the
   // surface point there; then each frame its breakdown, the GPU's pixel, the arrows.
   void pickAt(int x, int y);
@@ -98,6 +104,17 @@ class ViewerApp {
     std::array<int, 3> rgb{};
   };
   std::optional<ReadBack> read_back_;
+  struct Difference {
+    Scene left, right;
+    int width = 0, height = 0;
+    DifferenceMap map;
+  };
+  std::optional<Difference> difference_;
+  long difference_version_ = 0;
+  GlTexture image_texture_;  // drawImage's upload of the image last shown
+  GlFramebuffer image_framebuffer_;
+  const ImageRGBA8* image_shown_ = nullptr;
+  long image_version_ = -1;
   MouseCameraControl mouse_;
   Panel panel_;
   PanelInfo panel_info_;

@@ -37,7 +37,8 @@ struct ViewerState {
   // The split view: `scene` left of the divider; right of it the same scene in the other
   // lighting model, or the step's comparison (split_scene) when it compares two steps.
   bool split = false;
-  float split_divider = 0.5f;  // where the right side starts, as a fraction of the width
+  float split_divider = 0.5f;     // where the right side starts, as a fraction of the width
+  bool split_difference = false;  // Shift+B: |left − right| as a heat map instead of the halves
 
   // A false-colour map shown instead of the shaded frame (F cycles them; the panel's Maps).
   std::optional<MapSpec> map;
