@@ -92,10 +92,14 @@ if(PHONG_BUILD_VIEWER)
   add_test(NAME viewer_inspector_test
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer_inspector_test.py
             $<TARGET_FILE:phong-demo>)
+  add_test(NAME viewer_files_test
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer_files_test.py
+            $<TARGET_FILE:phong-demo>)
   set_tests_properties(viewer_e2e_test viewer_hot_reload_test viewer_lesson_test
-                       viewer_inspector_test PROPERTIES LABELS viewer-window TIMEOUT 180)
+                       viewer_inspector_test viewer_files_test PROPERTIES
+                       LABELS viewer-window TIMEOUT 180)
   phong_test_environment(viewer_e2e_test viewer_hot_reload_test viewer_lesson_test
-                         viewer_inspector_test)
+                         viewer_inspector_test viewer_files_test)
 endif()
 phong_add_test(cli_compare_test SOURCES cli_compare_test.cpp
   LIBS phong_assets phong_test_process nlohmann_json::nlohmann_json LABELS compare)

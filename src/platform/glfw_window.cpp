@@ -144,6 +144,7 @@ GlfwWindow::GlfwWindow(const WindowConfig& config) {
   glfwSetMouseButtonCallback(window_, onMouseButton);
   glfwSetCursorPosCallback(window_, onCursor);
   glfwSetScrollCallback(window_, onScroll);
+  glfwSetDropCallback(window_, onDrop);
 }
 
 GlfwWindow::~GlfwWindow() {
@@ -178,6 +179,12 @@ void GlfwWindow::onMouseButton(GLFWwindow* window, int button, int action, int m
 
 void GlfwWindow::onCursor(GLFWwindow* window, double x, double y) {
   owner(window).queue_.emplace_back(CursorEvent{x, y});
+}
+
+void GlfwWindow::onDrop(GLFWwindow* window, int count, const char** paths) {
+  DropEvent event;
+  for (int i = 0; i < count; ++i) event.paths.emplace_back(paths[i]);
+  owner(window).queue_.emplace_back(std::move(event));
 }
 
 void GlfwWindow::onScroll(GLFWwindow* window, double dx, double dy) {

@@ -62,6 +62,7 @@ class GlfwWindow {
   static void onMouseButton(GLFWwindow* window, int button, int action, int mods);
   static void onCursor(GLFWwindow* window, double x, double y);
   static void onScroll(GLFWwindow* window, double dx, double dy);
+  static void onDrop(GLFWwindow* window, int count, const char** paths);
   static GlfwWindow& owner(GLFWwindow* window);
 
   GLFWwindow* window_ = nullptr;

@@ -3,7 +3,9 @@
 // consumes them.
 #pragma once
 
+#include <string>
 #include <variant>
+#include <vector>
 
 namespace phong {
 
@@ -114,7 +116,12 @@ struct ScrollEvent {
   double dx = 0.0, dy = 0.0;
 };
 
-using InputEvent = std::variant<KeyEvent, MouseButtonEvent, CursorEvent, ScrollEvent>;
+// Files dropped onto the window, as the system names them.
+struct DropEvent {
+  std::vector<std::string> paths;
+};
+
+using InputEvent = std::variant<KeyEvent, MouseButtonEvent, CursorEvent, ScrollEvent, DropEvent>;
 
 // "A", "F12", "Esc", "[": what the help overlay and messages print.
 const char* keyName(Key key);

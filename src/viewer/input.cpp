@@ -190,6 +190,10 @@ std::vector<KeyBinding> buildBindings() {
       withIndex(bind(Key::Equal, Command::ScaleUi, "Ctrl+= / Ctrl+-", scale_what), 1), kModCtrl));
   t.push_back(withMods(
       withIndex(bind(Key::Minus, Command::ScaleUi, "Ctrl+= / Ctrl+-", scale_what), -1), kModCtrl));
+  t.push_back(withMods(bind(Key::O, Command::OpenFile, "Ctrl+O",
+                            "open another scene, lesson or model: those in the opened file's "
+                            "folder and in the data folder (or drop a file on the window)"),
+                       kModCtrl));
   const char* undo_what = "undo / redo the last edit (keys, panel, camera)";
   t.push_back(withMods(bind(Key::Z, Command::Undo, "Ctrl+Z / Ctrl+Y", undo_what), kModCtrl));
   t.push_back(withMods(bind(Key::Y, Command::Redo, "Ctrl+Z / Ctrl+Y", undo_what), kModCtrl));
@@ -288,6 +292,7 @@ bool editsScene(Command command) {
     case Command::Undo:
     case Command::Redo:
     case Command::ScaleUi:
+    case Command::OpenFile:
     case Command::ReloadFromDisk:
     case Command::Quit:
       return false;
@@ -403,6 +408,9 @@ CommandResult dispatch(const ViewerCommand& c, ViewerState& state) {
       return {Effect::None, "redone (" + std::to_string(state.history.redoSteps()) + " more)"};
     case Command::ReloadFromDisk:
       return {Effect::ReloadFromDisk, ""};
+    case Command::OpenFile:
+      state.show_open = !state.show_open;
+      return {Effect::None, state.show_open ? "open: pick a file in the list" : ""};
     case Command::ScaleUi: {
       const float factor = c.index > 0 ? kUiScaleStep : 1.0f / kUiScaleStep;
       state.ui_scale = std::clamp(state.ui_scale * factor, kMinUiScale, kMaxUiScale);

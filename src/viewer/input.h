@@ -56,6 +56,7 @@ enum class Command {
   Undo,
   Redo,
   ScaleUi,
+  OpenFile,
   ReloadFromDisk,
   Quit,
 };

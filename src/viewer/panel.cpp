@@ -376,6 +376,28 @@ void Panel::drawMapSelector(ViewerState& state) {
                       state.map ? state.map->text.c_str() : "MAP");
 }
 
+void Panel::drawOpenList(ViewerState& state, const PanelInfo& info) {
+  if (!state.show_open || info.open_candidates == nullptr) return;
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f),
+                          ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowSize(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.6f),
+                           ImGuiCond_Appearing);
+  if (!ImGui::Begin("Open (Ctrl+O closes)", &state.show_open, ImGuiWindowFlags_NoCollapse)) {
+    ImGui::End();
+    return;
+  }
+  ImGui::TextDisabled("scenes and lessons (.json), models (.gltf, .glb); or drop a file here");
+  for (const std::string& path : *info.open_candidates) {
+    if (ImGui::Selectable(path.c_str())) {
+      state.open_request = path;
+      state.show_open = false;
+    }
+  }
+  if (info.open_candidates->empty()) ImGui::TextUnformatted("no files found");
+  ImGui::End();
+}
+
 void Panel::drawHelp(ViewerState& state) {
   const ImGuiIO& io = ImGui::GetIO();
   ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f),

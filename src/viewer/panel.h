@@ -6,6 +6,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 #include "viewer/curves.h"
 #include "viewer/frame_stats.h"
@@ -26,6 +27,7 @@ struct PanelInfo {
   std::string shader_status;
   std::string status;                           // the last message of a key or action
   const PixelInspection* inspection = nullptr;  // the picked point's breakdown; null: none
+  const std::vector<std::string>* open_candidates = nullptr;  // Ctrl+O's list
 };
 
 // The equations the panel writes out for a lighting model (UTF-8: · ² Σ α ε θ).
@@ -37,6 +39,8 @@ class Panel {
   Effect draw(ViewerState& state, const PanelInfo& info);
   // The help overlay: keys and mouse, centred on the window.
   void drawHelp(ViewerState& state);
+  // Ctrl+O's list: a click sets state.open_request.
+  void drawOpenList(ViewerState& state, const PanelInfo& info);
   // Where the panel's window began last frame (window pixels): the 3-D view left of it is what
   // the lecture overlay may cover.
   float left() const { return left_; }

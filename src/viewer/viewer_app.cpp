@@ -259,6 +259,8 @@ void ViewerApp::processEvents() {
       if (mouse_.onCursor(*cursor, state_.scene.camera, window_height)) {
         state_.unsaved_changes = true;
       }
+    } else if (const auto* drop = std::get_if<DropEvent>(&event)) {
+      if (!drop->paths.empty()) state_.open_request = drop->paths.front();
     } else if (const auto* scroll = std::get_if<ScrollEvent>(&event)) {
       if (mouse_.onScroll(*scroll, state_.scene.camera, ui_mouse)) state_.unsaved_changes = true;
     }
@@ -298,9 +300,30 @@ void ViewerApp::perform(Effect effect) {
   }
 }
 
-void ViewerApp::reloadFromDisk() {
+void ViewerApp::openFile(const std::string& path) {
+  // Unsaved edits are not dropped silently: the first request says so, the same one again opens.
+  if (state_.unsaved_changes && open_asked_ != path) {
+    open_asked_ = path;
+    report("unsaved changes: open " + path + " again to drop them, or Ctrl+S first");
+    return;
+  }
+  open_asked_.clear();
+  const std::string previous = opened_path_;
+  opened_path_ = path;
+  if (!reloadFromDisk()) {
+    opened_path_ = previous;  // the file does not open: the one shown stays the opened one
+    return;
+  }
+  save_path_ = options_.save_to.empty() ? defaultSavePath(path) : options_.save_to;
+  title_path_ = path;
+  panel_info_.scene_file = path;
+  panel_info_.save_path = save_path_;
+  window_.setTitle(windowTitle(path, false));
+}
+
+bool ViewerApp::reloadFromDisk() {
   try {
-    if (state_.lesson) {
+    if (isLessonFile(opened_path_)) {
       auto lesson = std::make_shared<ViewerLesson>();
       lesson->lesson = loadLesson(opened_path_);
       std::map<std::string, ModelData> models;
@@ -315,9 +338,12 @@ void ViewerApp::reloadFromDisk() {
       renderer_->setModel(loaded.model);
       uploaded_mesh_ = loaded.scene.mesh_path;
       model_radius_ = std::max(loaded.model.bounds.radius(), 1e-3f);
+      state_.lesson.reset();
+      models_.clear();
+      state_.split = false;
       state_.scene = std::move(loaded.scene);
       state_.home_camera = state_.scene.camera;
-      clampSelection(state_);
+      selectLightInView(state_, 16.0f / 9.0f);
       state_.history.reset(state_.scene);
       state_.unsaved_changes = false;
     }
@@ -325,10 +351,12 @@ void ViewerApp::reloadFromDisk() {
     panel_info_.inspection = nullptr;
     read_back_.reset();
     title_path_ = opened_path_;
-    report("read " + opened_path_ + " again from disk");
+    report("read " + opened_path_ + " from disk");
+    return true;
   } catch (const Error& error) {
     // The file as it is now is broken: the scene shown stays, and so do its edits.
-    report(std::string("not reloaded: ") + error.what());
+    report(std::string("not opened: ") + error.what());
+    return false;
   }
 }
 
@@ -567,9 +595,18 @@ void ViewerApp::drawFrame(const PixelSize& framebuffer) {
   drawLessonCaption(state_, imgui_->lectureFonts(), view_window_width_);
   drawShaderBanner(panel_info_.shader_log, imgui_->lectureFonts(), view_window_width_);
   if (state_.show_help) panel_.drawHelp(state_);
+  if (state_.show_open && open_candidates_.empty()) open_candidates_ = openCandidates(opened_path_);
+  if (!state_.show_open) open_candidates_.clear();
+  panel_info_.open_candidates = &open_candidates_;
+  panel_.drawOpenList(state_, panel_info_);
   imgui_->endFrame(framebuffer.width, framebuffer.height);
   keepValid(state_.scene, state_.home_camera);
   clampSelection(state_);
+  if (!state_.open_request.empty()) {
+    const std::string path = std::move(state_.open_request);
+    state_.open_request.clear();
+    openFile(path);
+  }
   // One undo step per settled edit: a drag (camera or widget) is one step, when it ends.
   state_.history.settle(state_.scene, mouse_.dragging() || imgui_->editing());
   if (window_screenshot_pending_) {

@@ -47,7 +47,8 @@ class ViewerApp {
   void processEvents();
   void perform(Effect effect);
   void reloadShaders(const char* why);
-  void reloadFromDisk();
+  bool reloadFromDisk();  // opened_path_ read again; false (said) when it does not load
+  void openFile(const std::string& path);  // another scene, lesson or model (Ctrl+O, a drop)
   void drawFrame(const PixelSize& framebuffer);
   void drawScene(const PixelSize& framebuffer);  // one scene, or the split view's two halves
   void useModelOf(const Scene& scene);           // a lesson step on another mesh: upload it
@@ -93,7 +94,9 @@ class ViewerApp {
   std::vector<ArrowLabel> arrow_labels_;
   float model_radius_ = 1.0f;  // the arrows' size: a third of it
   bool first_frame_ = true;
-  float view_window_width_ = 1.0f;  // the 3-D view's width in window coordinates
+  std::vector<std::string> open_candidates_;  // Ctrl+O's list, read when it opens
+  std::string open_asked_;                    // a file asked to open over unsaved changes
+  float view_window_width_ = 1.0f;            // the 3-D view's width in window coordinates
   bool announce_pick_ = false;
   // The GPU's pixel at the inspected point, and what it was read back from.
   struct ReadBack {

@@ -1,5 +1,6 @@
 #include "viewer/viewer_options.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -10,6 +11,28 @@ namespace phong {
 std::string defaultSavePath(const std::string& opened_path) {
   const std::filesystem::path path(opened_path);
   return resolvePath(parentDirectory(opened_path), path.stem().string() + ".saved.json");
+}
+
+std::vector<std::string> openCandidates(const std::string& opened_path) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> folders = {parentDirectory(opened_path)};
+  for (const char* sub : {"/assets/scenes", "/assets/lessons", "/assets/models"}) {
+    folders.push_back(dataDirectory() + sub);
+  }
+  std::vector<std::string> out;
+  for (const std::string& folder : folders) {
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(folder.empty() ? "." : folder, ec)) {
+      const std::string ext = entry.path().extension().string();
+      if (ext != ".json" && ext != ".gltf" && ext != ".glb") continue;
+      if (!entry.is_regular_file(ec)) continue;
+      out.push_back(fs::absolute(entry.path(), ec).lexically_normal().string());
+    }
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  if (out.size() > 500) out.resize(500);
+  return out;
 }
 
 std::string savePath(const ViewOptions& options, const std::string& opened_path) {

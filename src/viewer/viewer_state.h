@@ -43,9 +43,11 @@ struct ViewerState {
   // A false-colour map shown instead of the shaded frame (F cycles them; the panel's Maps).
   std::optional<MapSpec> map;
 
-  SceneHistory history;     // Ctrl+Z / Ctrl+Y
-  bool quit_asked = false;  // Esc with unsaved changes: a second Esc quits without saving
-  float ui_scale = 1.0f;    // the panel's size (--ui-scale, Ctrl + / Ctrl -)
+  SceneHistory history;      // Ctrl+Z / Ctrl+Y
+  bool quit_asked = false;   // Esc with unsaved changes: a second Esc quits without saving
+  float ui_scale = 1.0f;     // the panel's size (--ui-scale, Ctrl + / Ctrl -)
+  bool show_open = false;    // Ctrl+O: the list of files to open
+  std::string open_request;  // a file to open (the list, or one dropped on the window)
 };
 
 // The maps F steps through for the selected light, in order: N·L, f_att, s (a spot only), R·V,
