@@ -6,6 +6,7 @@
 #include <imgui.h>
 
 #include "viewer/gizmo_geometry.h"
+#include "viewer/overlay_list.h"
 
 namespace phong {
 namespace {
@@ -48,12 +49,12 @@ void drawLessonCaption(const ViewerState& state, const LectureFonts& fonts, floa
 
 void drawOffscreenLights(const ViewerState& state, float view_width, float view_height) {
   if (!state.show_gizmos || view_width <= 0.0f || view_height <= 0.0f) return;
-  ImDrawList* draw = ImGui::GetBackgroundDrawList();
   const Scene& scene = state.scene;
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
     const std::optional<EdgeMarker> marker =
         offscreenMarker(scene.lights[i], scene.camera, view_width / view_height);
     if (!marker) continue;
+    const OverlayList draw(("##edge" + std::to_string(i)).c_str());  // one small region each
     const bool selected = int(i) == state.selected_light;
     const glm::vec3 c = gizmoColour(scene.lights[i], selected);
     const ImU32 colour = IM_COL32(int(c.r * 255), int(c.g * 255), int(c.b * 255), 255);
@@ -98,13 +99,16 @@ void drawShaderBanner(const std::string& log, const LectureFonts& fonts, float v
 void drawSplitOverlay(const ViewerState& state, const LectureFonts& fonts, float view_width) {
   if (!state.split) return;
   const ImGuiIO& io = ImGui::GetIO();
-  ImDrawList* draw = ImGui::GetBackgroundDrawList();  // under the panel and the caption
   const float x = state.split_divider * view_width;
-  draw->AddRectFilled(ImVec2(x - 1.0f, 0.0f), ImVec2(x + 1.0f, io.DisplaySize.y),
-                      IM_COL32(255, 255, 255, 255));
+  {
+    const OverlayList divider("##split-divider");  // each piece its own small region
+    divider->AddRectFilled(ImVec2(x - 1.0f, 0.0f), ImVec2(x + 1.0f, io.DisplaySize.y),
+                           IM_COL32(255, 255, 255, 255));
+  }
   const float size = fonts.caption->FontSize * overlayScale();
   const float margin = size * 0.5f;
   const auto label = [&](const std::string& text, float left) {
+    const OverlayList draw(left < x ? "##split-left" : "##split-right");
     const ImVec2 extent = fonts.caption->CalcTextSizeA(size, 1e9f, 0.0f, text.c_str());
     draw->AddRectFilled(ImVec2(left - 6.0f, margin - 3.0f),
                         ImVec2(left + extent.x + 6.0f, margin + extent.y + 3.0f),

@@ -6,13 +6,14 @@
 #include <imgui.h>
 
 #include "shading/false_colour.h"
+#include "viewer/overlay_list.h"
 
 namespace phong {
 
 void drawColourScale(const std::string& title, bool bar, const std::string& lo,
                      const std::string& hi, const LectureFonts& fonts) {
   const ImGuiIO& io = ImGui::GetIO();
-  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  const OverlayList draw("##colour-scale");
   const float size = fonts.caption->FontSize * std::max(1.0f, io.DisplaySize.y / 720.0f) * 0.75f;
   const float margin = size * 0.6f;
   const ImVec2 origin(margin, margin);

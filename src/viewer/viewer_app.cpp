@@ -221,6 +221,7 @@ int ViewerApp::run() {
       if (int(benchmark_ms.size()) == options_.benchmark_frames) {
         printBenchmark(benchmark_ms, framebuffer, processCpuMs() - cpu_start_ms);
         printBareBenchmark(framebuffer, summarizeFrameTimes(benchmark_ms).median_ms);
+        if (state_.lesson) printStepBenchmark(framebuffer);
         break;
       }
     }
@@ -695,6 +696,25 @@ void ViewerApp::updateTitle() {
   if (state_.unsaved_changes == title_shows_changes_) return;
   title_shows_changes_ = state_.unsaved_changes;
   window_.setTitle(windowTitle(title_path_, title_shows_changes_));
+}
+
+void ViewerApp::printStepBenchmark(const PixelSize& framebuffer) {
+  // A step change as Page Down makes it: the step's scene, then one whole viewer frame (the
+  // first with a program not drawn before includes llvmpipe's JIT of it), until it is shown.
+  for (const char* pass : {"first visit", "again"}) {
+    std::vector<double> step_ms;
+    for (int step = 0; step < int(state_.lesson->slides.size()); ++step) {
+      const Clock::time_point start = Clock::now();
+      goToStep(state_, step);
+      drawFrame(framebuffer);
+      glFinish();
+      step_ms.push_back(msBetween(start, Clock::now()));
+    }
+    const BenchmarkSummary s = summarizeFrameTimes(step_ms);
+    std::printf("step change (%s): median %.1f ms, slowest %.1f ms over %zu steps\n", pass,
+                s.median_ms, *std::max_element(step_ms.begin(), step_ms.end()), s.frames);
+  }
+  std::fflush(stdout);
 }
 
 void ViewerApp::printBareBenchmark(const PixelSize& framebuffer, double viewer_median_ms) {

@@ -69,6 +69,7 @@ class ViewerApp {
   void saveWindowScreenshot(const PixelSize& framebuffer);
   void report(const std::string& message);  // status line + stderr
   void updateTitle();
+  void printStepBenchmark(const PixelSize& framebuffer);
   void printBareBenchmark(const PixelSize& framebuffer, double viewer_median_ms);
   void printBenchmark(const std::vector<double>& frame_ms, const PixelSize& framebuffer,
                       double cpu_ms) const;
