@@ -1,6 +1,7 @@
 #include "viewer/lesson_overlay.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <string>
 
 #include <imgui.h>
@@ -45,6 +46,33 @@ void drawLessonCaption(const ViewerState& state, const LectureFonts& fonts, floa
   ImGui::PopTextWrapPos();
   ImGui::PopFont();
   ImGui::End();
+}
+
+void drawHud(const ViewerState& state, const LectureFonts& fonts, float view_width) {
+  if (state.show_panel) return;
+  std::string text;
+  const int k = state.selected_light;
+  if (k >= 0 && k < int(state.scene.lights.size())) {
+    const Light& light = state.scene.lights[std::size_t(k)];
+    text = "light " + std::to_string(k + 1) + " (" + toString(light.type) +
+           (light.enabled ? "" : ", off") + ")";
+  } else {
+    text = "no light";
+  }
+  text += "  ·  " + std::filesystem::path(state.scene.mesh_path).filename().string();
+  if (state.lesson) {
+    text += "  ·  step " + std::to_string(state.step + 1) + " / " +
+            std::to_string(state.lesson->slides.size());
+  }
+  text += "  ·  " + std::string(toString(state.scene.lighting_model));
+  const OverlayList draw("##hud");
+  const float size = fonts.caption->FontSize * overlayScale() * 0.7f;
+  const ImVec2 extent = fonts.caption->CalcTextSizeA(size, 1e9f, 0.0f, text.c_str());
+  const ImVec2 at(view_width - extent.x - size * 0.6f, size * 0.4f);
+  draw->AddRectFilled(ImVec2(at.x - 6.0f, at.y - 3.0f),
+                      ImVec2(at.x + extent.x + 6.0f, at.y + extent.y + 3.0f),
+                      IM_COL32(0, 0, 0, 150));
+  draw->AddText(fonts.caption, size, at, IM_COL32(230, 230, 230, 255), text.c_str());
 }
 
 void drawOffscreenLights(const ViewerState& state, float view_width, float view_height) {

@@ -13,6 +13,9 @@ namespace phong {
 // `view_width`: the 3-D view's width in window pixels (the part the panel does not cover).
 void drawLessonCaption(const ViewerState& state, const LectureFonts& fonts, float view_width);
 void drawSplitOverlay(const ViewerState& state, const LectureFonts& fonts, float view_width);
+// With the panel hidden: a small line at the top right naming the selected light, the model
+// and, in a lesson, the step.
+void drawHud(const ViewerState& state, const LectureFonts& fonts, float view_width);
 // An arrow at the 3-D view's edge for each light outside it, in its colour, with its number (the
 // selected one larger), pointing the way to it.
 void drawOffscreenLights(const ViewerState& state, float view_width, float view_height);

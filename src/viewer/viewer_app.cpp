@@ -592,6 +592,7 @@ void ViewerApp::drawFrame(const PixelSize& framebuffer) {
   }
   drawInspectorLabels();
   drawOffscreenLights(state_, view_window_width_, float(window_.windowSize().height));
+  drawHud(state_, imgui_->lectureFonts(), view_window_width_);
   if (state_.show_panel) panel_effect = panel_.draw(state_, panel_info_);
   drawLessonCaption(state_, imgui_->lectureFonts(), view_window_width_);
   drawShaderBanner(panel_info_.shader_log, imgui_->lectureFonts(), view_window_width_);
