@@ -38,7 +38,7 @@ def main():
     require_tools()
     work = tempfile.mkdtemp(prefix="phong_viewer_files_")
     mesh = os.path.join(SOURCE_DIR, "assets", "models", "sphere.gltf")
-    other = os.path.join(work, "a_other.json")   # sorts first in the list
+    other = os.path.join(work, "a_other.json")   # the list starts with the opened folder, sorted
     opened = os.path.join(work, "b_opened.json")
     for path, x in ((other, -3), (opened, 3)):
         with open(path, "w") as f:

@@ -19,18 +19,23 @@ std::vector<std::string> openCandidates(const std::string& opened_path) {
   for (const char* sub : {"/assets/scenes", "/assets/lessons", "/assets/models"}) {
     folders.push_back(dataDirectory() + sub);
   }
+  // The opened file's folder first (what the user works in), then the data folder's; each
+  // folder's files sorted, and a file in two of them listed once.
   std::vector<std::string> out;
   for (const std::string& folder : folders) {
+    std::vector<std::string> files;
     std::error_code ec;
     for (const auto& entry : fs::directory_iterator(folder.empty() ? "." : folder, ec)) {
       const std::string ext = entry.path().extension().string();
       if (ext != ".json" && ext != ".gltf" && ext != ".glb") continue;
       if (!entry.is_regular_file(ec)) continue;
-      out.push_back(fs::absolute(entry.path(), ec).lexically_normal().string());
+      files.push_back(fs::absolute(entry.path(), ec).lexically_normal().string());
+    }
+    std::sort(files.begin(), files.end());
+    for (std::string& file : files) {
+      if (std::find(out.begin(), out.end(), file) == out.end()) out.push_back(std::move(file));
     }
   }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
   if (out.size() > 500) out.resize(500);
   return out;
 }

@@ -47,8 +47,8 @@ std::string windowTitle(const std::string& path, bool unsaved_changes);
 // "<folder>/<prefix>-NNNN.png" with the first number from `*counter` on that names no file yet;
 // advances the counter past it.
 // What Ctrl+O offers: the scene files, lessons (.json) and models (.gltf, .glb) in the opened
-// file's folder and in the data folder's assets/scenes, assets/lessons and assets/models; sorted,
-// each once, at most 500.
+// file's folder, then in the data folder's assets/scenes, assets/lessons and assets/models; each
+// folder's sorted, each file once, at most 500.
 std::vector<std::string> openCandidates(const std::string& opened_path);
 
 std::string nextNumberedPath(const std::string& folder, const std::string& prefix, int* counter);
