@@ -12,7 +12,9 @@ the lesson (one PNG per step, at the screenshot's size, 3/255 on 99.9 % of pixel
 - Shift+B shows the split's difference instead of its halves; B turns the split view off; Esc quits with exit code 0;
 - `--ui-scale 2` rasterises the panel's font at 28 px (twice 14) and doubles the panel's width:
   the docked panel then takes twice the strip it took at scale 1 (F12, the 3-D view left of it,
-  says how much); Ctrl+= scales by a quarter more.
+  says how much); Ctrl+= scales by a quarter more;
+- the panel's collapse arrow makes it a narrow strip, and the 3-D view grows to nearly the whole
+  window; the arrow again gives back the panel and the view as they were.
 
 usage: viewer_lesson_test.py PHONG_DEMO_EXE
 """
@@ -96,6 +98,22 @@ def main():
             viewer.keys("F12")
             width, _ = png_size(take_file(shot_path, 30, viewer))
             panel[scale] = 1280 - width
+            if scale == "1":
+                # The title bar's arrow collapses the panel to a strip; the view grows beside it.
+                arrow = ["xdotool", "mousemove", "--window", viewer.window, "891", "20",
+                         "click", "1"]
+                subprocess.run(arrow, env=xvfb.env(), check=True, timeout=30)
+                time.sleep(0.3)
+                viewer.keys("F12")
+                collapsed, _ = png_size(take_file(shot_path, 30, viewer))
+                check(1280 - 80 <= collapsed < 1280,
+                      f"collapsed, the panel leaves a {collapsed}-px view of 1280")
+                arrow[4] = str(1280 - 10 - 44 + 11)  # the strip's arrow
+                subprocess.run(arrow, env=xvfb.env(), check=True, timeout=30)
+                time.sleep(0.3)
+                viewer.keys("F12")
+                expanded, _ = png_size(take_file(shot_path, 30, viewer))
+                check(expanded == width, f"expanded again the view is {expanded}, not {width}")
             if scale == "2":
                 check("UI scale 2.00: the panel's font 28 px" in viewer.stderr_text(),
                       viewer.stderr_text())

@@ -51,16 +51,24 @@ Effect Panel::draw(ViewerState& state, const PanelInfo& info) {
   // 390 px at the 14-px font; a new UI scale sets the width again (the user's resize stands
   // otherwise).
   const float scale = ImGui::GetFontSize() / 14.0f;
-  ImGui::SetNextWindowSize(ImVec2(390.0f * scale, io.DisplaySize.y - 20.0f),
-                           scale != sized_for_scale_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver);
-  sized_for_scale_ = scale;
-  ImGui::SetNextWindowSizeConstraints(
-      ImVec2(std::min(250.0f, io.DisplaySize.x), std::min(100.0f, io.DisplaySize.y)),
-      ImVec2(std::max(250.0f, io.DisplaySize.x - 20.0f),
-             std::max(100.0f, io.DisplaySize.y - 20.0f)));
+  if (collapsed_) {
+    // Collapsed (its title bar's arrow): a narrow strip at the edge, the 3-D view beside it.
+    ImGui::SetNextWindowSize(ImVec2(kStripWidth * scale, 0.0f), ImGuiCond_Always);
+  } else {
+    ImGui::SetNextWindowSize(ImVec2(390.0f * scale, io.DisplaySize.y - 20.0f),
+                             scale != sized_for_scale_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver);
+    sized_for_scale_ = scale;
+    ImGui::SetNextWindowSizeConstraints(
+        ImVec2(std::min(250.0f, io.DisplaySize.x), std::min(100.0f, io.DisplaySize.y)),
+        ImVec2(std::max(250.0f, io.DisplaySize.x - 20.0f),
+               std::max(100.0f, io.DisplaySize.y - 20.0f)));
+  }
   Effect effect = Effect::None;
   const bool open = ImGui::Begin("phong-demo (P hides, H helps)", &state.show_panel);
   left_ = ImGui::GetWindowPos().x - 10.0f;
+  const bool collapsed = ImGui::IsWindowCollapsed();
+  if (collapsed_ && !collapsed) sized_for_scale_ = 0.0f;  // expanded: its width again
+  collapsed_ = collapsed;
   if (!open) {
     ImGui::End();
     return effect;

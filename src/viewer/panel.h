@@ -58,6 +58,8 @@ class Panel {
 
   float left_ = 0.0f;
   float sized_for_scale_ = 1.0f;
+  bool collapsed_ = false;
+  static constexpr float kStripWidth = 44.0f;  // the collapsed panel, at the 14-px font
   int hovered_light_ = -1;
   float plot_max_distance_ = 20.0f;
   CurveSamples attenuation_samples_{};
