@@ -4,7 +4,8 @@
 Opens assets/lessons/report.json and asserts, each F12 screenshot against `phong-demo render` of
 the lesson (one PNG per step, at the screenshot's size, 3/255 on 99.9 % of pixels):
 
-- the lesson opens on step 1, and Page Down shows step 2;
+- the lesson opens on step 1, and Page Down shows step 2; then every step, Page Down after Page
+  Down, is its PNG of `render LESSON --out-dir`;
 - an edit made during a step (D moves the selected light) shows, and is dropped when the step is
   left: Page Up then Page Down shows step 2 as written;
 - Ctrl+Right steps forward like Page Down; a step with a comparison opens in the split view, and
@@ -86,6 +87,12 @@ def main():
         viewer.keys("b", "F12")
         compare(exe, step(split_step), take_file(shot_path, 30, viewer), "B ends the split view",
                 same=False)
+        # Every step, from the first: F12 is the PNG `render LESSON --out-dir` wrote for it.
+        viewer.keys(*["Prior"] * (split_step - 1))
+        for n in range(1, len(steps) + 1):
+            viewer.keys("F12")
+            compare(exe, step(n), take_file(shot_path, 30, viewer), f"step {n} as written")
+            viewer.keys("Next")
         viewer.keys("Escape")
         check(viewer.wait_exit() == 0, f"exit code {viewer.process.returncode}")
         check("GL error" not in viewer.stderr_text(), viewer.stderr_text())
