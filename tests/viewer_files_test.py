@@ -15,7 +15,6 @@ usage: viewer_files_test.py PHONG_DEMO_EXE
 import json
 import os
 import shutil
-import subprocess
 import sys
 import tempfile
 import time
@@ -67,14 +66,13 @@ def main():
         since = time.monotonic()
         viewer.keys("ctrl+o")
         time.sleep(0.5)
-        click = ["xdotool", "mousemove", "--window", viewer.window, "240", "152", "click", "1"]
-        subprocess.run(click, env=xvfb.env(), check=True, timeout=30)
+        viewer.click(240, 152)  # the list's first row
         viewer.wait_for_line(lambda l: "unsaved changes: open" in l and "a_other.json" in l,
                              30, since)
         viewer.keys("ctrl+o")
         time.sleep(0.5)
         since = time.monotonic()
-        subprocess.run(click, env=xvfb.env(), check=True, timeout=30)
+        viewer.click(240, 152)
         viewer.wait_for_line(lambda l: "from disk" in l and "a_other.json" in l, 30, since)
         viewer.keys("F12")
         render_and_compare(exe, other, take_file(shot, 30, viewer), work, "opened")

@@ -70,9 +70,7 @@ def main():
         viewer.keys("p")  # the panel off: at 640 px it covers the sphere's right half
         time.sleep(0.5)
         since = time.monotonic()
-        subprocess.run(["xdotool", "mousemove", "--window", viewer.window, str(X), str(Y),
-                        "keydown", "ctrl", "click", "1", "keyup", "ctrl"], env=xvfb.env(),
-                       check=True, timeout=30)
+        viewer.click(X, Y, "ctrl")
         pixel, equations, gpu, line = next_pick(viewer, since)
         check(pixel == [X, Y], f"Ctrl + click inspected another pixel: {line}")
         check(close(equations, gpu, 3), f"the GPU and the equations disagree: {line}")
@@ -104,8 +102,7 @@ def main():
         viewer.keys("shift+f")
 
         since = time.monotonic()
-        subprocess.run(["xdotool", "mousemove", "--window", viewer.window, "20", "20"],
-                       env=xvfb.env(), check=True, timeout=30)
+        viewer.move(20, 20)
         viewer.keys("t")
         viewer.wait_for_line(lambda text: "nothing to inspect" in text, 30, since)
         since = time.monotonic()

@@ -107,16 +107,13 @@ def main():
             panel[scale] = 1280 - width
             if scale == "1":
                 # The title bar's arrow collapses the panel to a strip; the view grows beside it.
-                arrow = ["xdotool", "mousemove", "--window", viewer.window, "891", "20",
-                         "click", "1"]
-                subprocess.run(arrow, env=xvfb.env(), check=True, timeout=30)
+                viewer.click(891, 20)
                 time.sleep(0.3)
                 viewer.keys("F12")
                 collapsed, _ = png_size(take_file(shot_path, 30, viewer))
                 check(1280 - 80 <= collapsed < 1280,
                       f"collapsed, the panel leaves a {collapsed}-px view of 1280")
-                arrow[4] = str(1280 - 10 - 44 + 11)  # the strip's arrow
-                subprocess.run(arrow, env=xvfb.env(), check=True, timeout=30)
+                viewer.click(1280 - 10 - 44 + 11, 20)  # the strip's arrow
                 time.sleep(0.3)
                 viewer.keys("F12")
                 expanded, _ = png_size(take_file(shot_path, 30, viewer))

@@ -136,6 +136,18 @@ class Viewer:
         subprocess.run(["xdotool", "key", "--delay", "40", *keys], env=self.xvfb.env(),
                        check=True, timeout=60)
 
+    def move(self, x, y):
+        """The pointer to (x, y) of the window, in window pixels (XTEST motion)."""
+        subprocess.run(["xdotool", "mousemove", "--window", self.window, str(x), str(y)],
+                       env=self.xvfb.env(), check=True, timeout=30)
+
+    def click(self, x, y, modifier=None):
+        """A left click at (x, y) of the window, with a modifier key held (\"ctrl\") if given."""
+        held = ["keydown", modifier] if modifier else []
+        released = ["keyup", modifier] if modifier else []
+        subprocess.run(["xdotool", "mousemove", "--window", self.window, str(x), str(y), *held,
+                        "click", "1", *released], env=self.xvfb.env(), check=True, timeout=30)
+
     def wait_exit(self, timeout=30):
         try:
             self.process.wait(timeout=timeout)

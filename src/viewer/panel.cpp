@@ -267,14 +267,13 @@ bool Panel::drawLightEditor(ViewerState& state) {
 
 namespace {
 
-// The f_att the report's code applies to light `index`, from the CPU reference: one value for
-// every fragment (d from the eye; a directional light's fatt3 over |Pl3|), so any point will do.
-float reportExactAttenuation(const Scene& scene, int index) {
-  SurfaceSample anywhere;
-  anywhere.position_eye = glm::vec3(scene.camera.view() * glm::vec4(scene.camera.target, 1.0f));
-  return explainShade(scene, scene.camera.view(), anywhere)
-      .lights.at(std::size_t(index))
-      .attenuation;
+// Light `index`'s terms at the camera target, from the CPU reference: the plots' markers when no
+// point is inspected, and in report-exact its one f_att (d from the eye; a directional light's
+// fatt3 over |Pl3|), the same at every fragment.
+LightTerms lightTermsAtTarget(const Scene& scene, int index) {
+  SurfaceSample target;
+  target.position_eye = glm::vec3(scene.camera.view() * glm::vec4(scene.camera.target, 1.0f));
+  return explainShade(scene, scene.camera.view(), target).lights.at(std::size_t(index));
 }
 
 }  // namespace
@@ -283,14 +282,14 @@ void Panel::drawPlots(const ViewerState& state, const PanelInfo& info) {
   const Light* light = selectedLight(state);
   if (light == nullptr) return;
   const bool report = state.scene.lighting_model == LightingModel::ReportExact;
+  const LightTerms at_target = lightTermsAtTarget(state.scene, state.selected_light);
   if (light->type == LightType::Directional) {
     ImGui::Separator();
     if (report) {
       ImGui::TextWrapped(
           "report-exact: the directional light is attenuated as if at |Pl3| = %.2f with C = "
           "(1, 0.3, 0): f_att = %.3f everywhere (corrected: 1, a light at infinity)",
-          double(glm::length(light->direction)),
-          double(reportExactAttenuation(state.scene, state.selected_light)));
+          double(glm::length(light->direction)), double(at_target.attenuation));
     } else {
       ImGui::TextWrapped("a light at infinity: f_att = 1, no plot");
     }
@@ -309,12 +308,7 @@ void Panel::drawPlots(const ViewerState& state, const PanelInfo& info) {
       state.selected_light < int(info.inspection->terms.lights.size())) {
     at_point = &info.inspection->terms.lights[std::size_t(state.selected_light)];
   }
-  SurfaceSample target;
-  target.position_eye =
-      glm::vec3(state.scene.camera.view() * glm::vec4(state.scene.camera.target, 1.0f));
-  const ShadeTerms at_target = explainShade(state.scene, state.scene.camera.view(), target);
-  const LightTerms& here =
-      at_point != nullptr ? *at_point : at_target.lights[std::size_t(state.selected_light)];
+  const LightTerms& here = at_point != nullptr ? *at_point : at_target;
   const char* where = at_point != nullptr ? "the inspected point" : "the camera target";
   std::vector<PlotSeries> curves;
   float y_max = attenuation_samples_[0];  // f_att(0) = 1/c0: above 1 when c0 < 1, shown whole
@@ -349,7 +343,7 @@ void Panel::drawPlots(const ViewerState& state, const PanelInfo& info) {
   if (report) {
     ImGui::TextWrapped(
         "report-exact: d is the eye-light distance for every fragment: f_att = %.3f everywhere",
-        double(reportExactAttenuation(state.scene, state.selected_light)));
+        double(at_target.attenuation));
   }
   if (light->type != LightType::Spot) return;
   // θ from 0 to 90° always: the axis stays put while ε changes.

@@ -14,7 +14,6 @@
 #include "assets/split_view.h"
 #include "gl/framebuffer.h"
 #include "gl/gl.h"
-#include "input/lesson_input.h"
 #include "input/load_input.h"
 #include "platform/input_events.h"
 #include "render/renderer.h"
@@ -325,10 +324,9 @@ void ViewerApp::openFile(const std::string& path) {
 bool ViewerApp::reloadFromDisk() {
   try {
     if (isLessonFile(opened_path_)) {
-      auto lesson = std::make_shared<ViewerLesson>();
-      lesson->lesson = loadLesson(opened_path_);
       std::map<std::string, ModelData> models;
-      lesson->slides = loadLessonSlides(lesson->lesson, models, options_.load);
+      std::shared_ptr<const ViewerLesson> lesson =
+          loadViewerLesson(opened_path_, options_.load, models);
       models_ = std::move(models);
       uploaded_mesh_.clear();  // uploaded again from the new models
       const int step = std::min(state_.step, int(lesson->slides.size()) - 1);
@@ -597,8 +595,12 @@ void ViewerApp::drawFrame(const PixelSize& framebuffer) {
   drawLessonCaption(state_, imgui_->lectureFonts(), view_window_width_);
   drawShaderBanner(panel_info_.shader_log, imgui_->lectureFonts(), view_window_width_);
   if (state_.show_help) panel_.drawHelp(state_);
-  if (state_.show_open && open_candidates_.empty()) open_candidates_ = openCandidates(opened_path_);
-  if (!state_.show_open) open_candidates_.clear();
+  // The folders are read once when the list opens, not every frame it is shown.
+  if (state_.show_open && !open_candidates_read_) {
+    open_candidates_ = openCandidates(opened_path_);
+    open_candidates_read_ = true;
+  }
+  if (!state_.show_open) open_candidates_read_ = false;
   panel_info_.open_candidates = &open_candidates_;
   panel_.drawOpenList(state_, panel_info_);
   imgui_->endFrame(framebuffer.width, framebuffer.height);

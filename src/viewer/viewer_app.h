@@ -96,8 +96,9 @@ class ViewerApp {
   float model_radius_ = 1.0f;  // the arrows' size: a third of it
   bool first_frame_ = true;
   std::vector<std::string> open_candidates_;  // Ctrl+O's list, read when it opens
-  std::string open_asked_;                    // a file asked to open over unsaved changes
-  float view_window_width_ = 1.0f;            // the 3-D view's width in window coordinates
+  bool open_candidates_read_ = false;
+  std::string open_asked_;          // a file asked to open over unsaved changes
+  float view_window_width_ = 1.0f;  // the 3-D view's width in window coordinates
   bool announce_pick_ = false;
   // The GPU's pixel at the inspected point, and what it was read back from.
   struct ReadBack {

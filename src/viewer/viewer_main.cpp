@@ -2,7 +2,6 @@
 
 #include <memory>
 
-#include "input/lesson_input.h"
 #include "input/load_input.h"
 #include "platform/glfw_window.h"
 #include "scene/lesson.h"
@@ -17,10 +16,8 @@ int runViewer(const ViewOptions& options) {
   const std::string input = options.input.empty() ? defaultScenePath() : options.input;
   if (isLessonFile(input)) {
     // Every step read (and every mesh loaded) now: a step change then only swaps scenes.
-    auto lesson = std::make_shared<ViewerLesson>();
-    lesson->lesson = loadLesson(input);
     std::map<std::string, ModelData> models;
-    lesson->slides = loadLessonSlides(lesson->lesson, models, options.load);
+    std::shared_ptr<const ViewerLesson> lesson = loadViewerLesson(input, options.load, models);
     ViewerApp app(options, input, std::move(lesson), std::move(models));
     return app.run();
   }

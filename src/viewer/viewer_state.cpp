@@ -28,6 +28,15 @@ LightingModel otherModel(LightingModel model) {
 
 }  // namespace
 
+std::shared_ptr<const ViewerLesson> loadViewerLesson(const std::string& path,
+                                                     const LoadOptions& options,
+                                                     std::map<std::string, ModelData>& models) {
+  auto lesson = std::make_shared<ViewerLesson>();
+  lesson->lesson = loadLesson(path);
+  lesson->slides = loadLessonSlides(lesson->lesson, models, options);
+  return lesson;
+}
+
 Scene splitRightScene(const ViewerState& state) {
   if (comparesSteps(state)) return *currentSlide(state)->compare;
   Scene right = state.scene;  // live: the edits of the left side show on both

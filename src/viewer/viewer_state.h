@@ -3,6 +3,7 @@
 // panel change it; the frame loop draws it.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -57,6 +58,12 @@ std::vector<MapSpec> viewerMaps(const ViewerState& state);
 std::string cycleMap(ViewerState& state);
 // "N·L of light 2, -1 .. 1": what the map shows, for the colour bar and the status line.
 std::string mapTitle(const MapSpec& spec);
+
+// Reads a lesson and every step's scene (each mesh loaded once, into `models`): what the viewer
+// opens, and Ctrl+R reads again. Throws phong::Error naming the file and the field.
+std::shared_ptr<const ViewerLesson> loadViewerLesson(const std::string& path,
+                                                     const LoadOptions& options,
+                                                     std::map<std::string, ModelData>& models);
 
 // The scene drawn right of the divider: the step's other step, else `scene` in the other model.
 Scene splitRightScene(const ViewerState& state);
