@@ -10,8 +10,9 @@ packages=(
   libglfw3-dev libglm-dev libosmesa6-dev libegl-dev libegl-mesa0 libtinygltf-dev libstb-dev nlohmann-json3-dev zlib1g-dev
   libimgui-dev libgtest-dev libbenchmark-dev libcli11-dev libspng-dev libturbojpeg0-dev
   libavcodec-dev libavformat-dev libswscale-dev libgif-dev
-  # tests: a display for the viewer's window tests, real X key events, GL for GLX
-  xvfb xauth xdotool libgl1 libglx-mesa0 libgl1-mesa-dri x11-utils python3
+  # tests: a display for the viewer's window tests, real X key events, GL for GLX, xwd (x11-apps)
+  # to read what a window shows
+  xvfb xauth xdotool libgl1 libglx-mesa0 libgl1-mesa-dri x11-utils x11-apps python3
   # tests: ffprobe reads the videos back
   ffmpeg
   # run time: the panel's font, which has the Greek letters of the equations

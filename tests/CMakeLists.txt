@@ -95,11 +95,16 @@ if(PHONG_BUILD_VIEWER)
   add_test(NAME viewer_files_test
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer_files_test.py
             $<TARGET_FILE:phong-demo>)
+  # What the window shows on the screen (xwd reads it from the X server), where the viewer
+  # presents only the part of a frame that changed.
+  add_test(NAME viewer_screen_test
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer_screen_test.py
+            $<TARGET_FILE:phong-demo>)
   set_tests_properties(viewer_e2e_test viewer_hot_reload_test viewer_lesson_test
-                       viewer_inspector_test viewer_files_test PROPERTIES
+                       viewer_inspector_test viewer_files_test viewer_screen_test PROPERTIES
                        LABELS viewer-window TIMEOUT 180)
   phong_test_environment(viewer_e2e_test viewer_hot_reload_test viewer_lesson_test
-                         viewer_inspector_test viewer_files_test)
+                         viewer_inspector_test viewer_files_test viewer_screen_test)
 endif()
 phong_add_test(cli_compare_test SOURCES cli_compare_test.cpp
   LIBS phong_assets phong_test_process nlohmann_json::nlohmann_json LABELS compare)

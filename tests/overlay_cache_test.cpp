@@ -126,6 +126,66 @@ TEST_F(OverlayCacheTest, RedrawsOnlyWhenTheUiChanged) {
   EXPECT_EQ(compareImages(straight, cached, 2).bad_pixels, 0);
 }
 
+// The docked panel's strip: the cache holds it composited, ImGui over the background colour, and
+// writes it whole (what a scissored clear and ImGui straight into the frame give); told that the
+// window still shows it, it writes it only when it changed, and never touches it otherwise.
+TEST_F(OverlayCacheTest, TheBackdropIsTheColourWithTheUiOverItWrittenOnlyWhenChanged) {
+  OverlayCache cache(shaderDirectory());
+  Backdrop strip;
+  strip.rect = {140, 0, kWidth, kHeight};  // the panel window lies in it, at x 150..300
+  strip.colour[0] = 0.25f, strip.colour[1] = 0.5f, strip.colour[2] = 0.75f;
+  const auto clearStrip = [&] {
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(strip.rect.x0, strip.rect.y0, strip.rect.width(), strip.rect.height());
+    glClearColor(strip.colour[0], strip.colour[1], strip.colour[2], 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+  };
+  const ImDrawData& data = buildUi("the panel", /*label=*/true);
+  drawBackground();
+  clearStrip();
+  ImGui_ImplOpenGL3_RenderDrawData(const_cast<ImDrawData*>(&data));
+  glFinish();
+  const ImageRGBA8 straight = readPixels(kWidth, kHeight);
+
+  drawBackground();
+  EXPECT_TRUE(cache.draw(data, kWidth, kHeight, strip, /*backdrop_on_screen=*/false));
+  glFinish();
+  const ImageRGBA8 cached = readPixels(kWidth, kHeight);
+  ASSERT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  // Over the strip ImGui blends as it does straight into the frame; the label over the
+  // quadrants is blended from the cache: one more rounding.
+  const ImageDiff diff = compareImages(straight, cached, 2);
+  EXPECT_EQ(diff.bad_pixels, 0) << formatDiffText(diff, 2);
+
+  // Unchanged and on screen: nothing is written into the strip; the label is still blended.
+  drawBackground();
+  EXPECT_FALSE(cache.draw(buildUi("the panel", true), kWidth, kHeight, strip, true));
+  glFinish();
+  const ImageRGBA8 kept = readPixels(kWidth, kHeight);
+  drawBackground();
+  glFinish();
+  const ImageRGBA8 background = readPixels(kWidth, kHeight);
+  int strip_changed = 0, label_changed = 0;
+  for (int y = 0; y < kHeight; ++y) {
+    for (int x = 0; x < kWidth; ++x) {
+      const std::size_t i = 4 * (std::size_t(y) * kWidth + std::size_t(x));
+      const bool differs = !std::equal(&kept.pixels[i], &kept.pixels[i] + 3, &background.pixels[i]);
+      // readPixels' rows run top down; the strip is x >= 140 on every row.
+      (x >= strip.rect.x0 ? strip_changed : label_changed) += differs ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(strip_changed, 0);
+  EXPECT_GT(label_changed, 10) << "the label over the view is blended every frame";
+  EXPECT_EQ(cache.renders(), 1);
+
+  // A change (new text, or another colour) is written even though the window shows the strip.
+  EXPECT_TRUE(cache.draw(buildUi("the panel, changed", true), kWidth, kHeight, strip, true));
+  strip.colour[0] = 0.0f;
+  EXPECT_TRUE(cache.draw(buildUi("the panel, changed", true), kWidth, kHeight, strip, true));
+  EXPECT_EQ(cache.renders(), 3);
+}
+
 // The invariant the cache relies on, whatever the machine: every pixel the UI changes lies inside
 // the bounds, and the bounds are not much larger than what is drawn. Not fixed numbers: ImGui's
 // anti-aliased fringes are placed with ImRsqrt, which is SSE's rsqrtss, an approximation whose

@@ -10,6 +10,13 @@
 #include "gl/gl.h"
 #include "util/error.h"
 
+// GLFW's native accessors (glfw3native.h), declared here with X11's types as plain integers and
+// pointers: that header would bring <GL/glx.h>, whose GL declarations clash with glad's.
+extern "C" {
+void* glfwGetX11Display(void);
+unsigned long glfwGetGLXWindow(GLFWwindow* window);
+}
+
 namespace phong {
 namespace {
 
@@ -137,6 +144,17 @@ GlfwWindow::GlfwWindow(const WindowConfig& config) {
     throw;
   }
   glfwSwapInterval(config.vsync ? 1 : 0);
+  const bool waits_for_display = config.vsync && (glfwExtensionSupported("GLX_EXT_swap_control") ||
+                                                  glfwExtensionSupported("GLX_MESA_swap_control") ||
+                                                  glfwExtensionSupported("GLX_SGI_swap_control"));
+  if (!waits_for_display && glfwExtensionSupported("GLX_MESA_copy_sub_buffer")) {
+    x_display_ = glfwGetX11Display();
+    glx_window_ = glfwGetGLXWindow(window_);
+    if (x_display_ != nullptr && glx_window_ != 0) {
+      copy_sub_buffer_ =
+          reinterpret_cast<CopySubBuffer>(glfwGetProcAddress("glXCopySubBufferMESA"));
+    }
+  }
   queue_.reserve(256);
 
   glfwSetWindowUserPointer(window_, this);
@@ -145,6 +163,11 @@ GlfwWindow::GlfwWindow(const WindowConfig& config) {
   glfwSetCursorPosCallback(window_, onCursor);
   glfwSetScrollCallback(window_, onScroll);
   glfwSetDropCallback(window_, onDrop);
+  glfwSetWindowSizeCallback(window_, onWindowSize);
+  glfwSetFramebufferSizeCallback(window_, onFramebufferSize);
+  glfwSetWindowRefreshCallback(window_, onRefresh);
+  glfwGetWindowSize(window_, &window_size_.width, &window_size_.height);
+  glfwGetFramebufferSize(window_, &framebuffer_size_.width, &framebuffer_size_.height);
 }
 
 GlfwWindow::~GlfwWindow() {
@@ -187,6 +210,16 @@ void GlfwWindow::onDrop(GLFWwindow* window, int count, const char** paths) {
   owner(window).queue_.emplace_back(std::move(event));
 }
 
+void GlfwWindow::onWindowSize(GLFWwindow* window, int width, int height) {
+  owner(window).window_size_ = {width, height};
+}
+
+void GlfwWindow::onFramebufferSize(GLFWwindow* window, int width, int height) {
+  owner(window).framebuffer_size_ = {width, height};
+}
+
+void GlfwWindow::onRefresh(GLFWwindow* window) { owner(window).refresh_requested_ = true; }
+
 void GlfwWindow::onScroll(GLFWwindow* window, double dx, double dy) {
   owner(window).queue_.emplace_back(ScrollEvent{dx, dy});
 }
@@ -204,23 +237,21 @@ void GlfwWindow::pollEvents() { glfwPollEvents(); }
 void GlfwWindow::waitEvents(double timeout_s) { glfwWaitEventsTimeout(timeout_s); }
 void GlfwWindow::swapBuffers() { glfwSwapBuffers(window_); }
 void GlfwWindow::setSwapInterval(int interval) { glfwSwapInterval(interval); }
+
+void GlfwWindow::presentRegion(int x, int y, int width, int height) {
+  if (copy_sub_buffer_ == nullptr || width <= 0 || height <= 0) {
+    swapBuffers();
+    return;
+  }
+  copy_sub_buffer_(x_display_, glx_window_, x, y, width, height);  // flushes the context first
+}
+
+bool GlfwWindow::takeRefreshRequest() { return std::exchange(refresh_requested_, false); }
 void GlfwWindow::setTitle(const std::string& title) { glfwSetWindowTitle(window_, title.c_str()); }
 
 void GlfwWindow::takeEvents(std::vector<InputEvent>& events) {
   events.clear();
   std::swap(events, queue_);
-}
-
-PixelSize GlfwWindow::framebufferSize() const {
-  PixelSize size;
-  glfwGetFramebufferSize(window_, &size.width, &size.height);
-  return size;
-}
-
-PixelSize GlfwWindow::windowSize() const {
-  PixelSize size;
-  glfwGetWindowSize(window_, &size.width, &size.height);
-  return size;
 }
 
 }  // namespace phong

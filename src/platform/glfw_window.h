@@ -40,22 +40,32 @@ class GlfwWindow {
   GLFWwindow* handle() const { return window_; }
 
   bool shouldClose() const;
-  void cancelClose();
-  float contentScale() const;  // the monitor's: 2 on a HiDPI screen, 1 under Xvfb  // the close
-                               // button was pressed, but the program asks first
+  void cancelClose();          // the close button was pressed, but the program asks first
+  float contentScale() const;  // the monitor's: 2 on a HiDPI screen, 1 under Xvfb
   void requestClose();
   void pollEvents();
   void waitEvents(double timeout_s);  // sleeps until an event or the timeout (minimised window)
   void swapBuffers();
   void setSwapInterval(int interval);
+  // Partial presentation (GLX_MESA_copy_sub_buffer, which Mesa's GLX drivers have, llvmpipe's
+  // included): copies one rectangle of the back buffer (GL pixels, origin bottom left) to the
+  // window, leaving the rest of it as last shown. Offered only where it cannot skip a wait for
+  // the display: vsync off, or no swap control to wait with (Mesa's software GLX).
+  bool presentsRegions() const { return copy_sub_buffer_ != nullptr; }
+  void presentRegion(int x, int y, int width, int height);
+  // True once after the window system asked for the window to be drawn again (an Expose: what
+  // it showed may be lost, so the next frame presents it whole).
+  bool takeRefreshRequest();
   void setTitle(const std::string& title);
 
   // Moves the queued events into `events` (cleared first); capacity is kept on both sides so a
   // frame allocates nothing.
   void takeEvents(std::vector<InputEvent>& events);
 
-  PixelSize framebufferSize() const;  // GL pixels: what glViewport and readPixels use
-  PixelSize windowSize() const;       // screen coordinates: what cursor positions use
+  // As of the last pollEvents: kept from GLFW's size callbacks, since asking GLFW is a round
+  // trip to the X server (XGetWindowAttributes), and a frame asks several times.
+  PixelSize framebufferSize() const { return framebuffer_size_; }  // GL pixels: glViewport's
+  PixelSize windowSize() const { return window_size_; }  // screen coordinates: the cursor's
 
  private:
   static void onKey(GLFWwindow* window, int key, int scancode, int action, int mods);
@@ -63,10 +73,20 @@ class GlfwWindow {
   static void onCursor(GLFWwindow* window, double x, double y);
   static void onScroll(GLFWwindow* window, double dx, double dy);
   static void onDrop(GLFWwindow* window, int count, const char** paths);
+  static void onWindowSize(GLFWwindow* window, int width, int height);
+  static void onFramebufferSize(GLFWwindow* window, int width, int height);
+  static void onRefresh(GLFWwindow* window);
   static GlfwWindow& owner(GLFWwindow* window);
 
   GLFWwindow* window_ = nullptr;
   std::vector<InputEvent> queue_;
+  PixelSize window_size_, framebuffer_size_;
+  using CopySubBuffer = void (*)(void* display, unsigned long drawable, int x, int y, int width,
+                                 int height);
+  CopySubBuffer copy_sub_buffer_ = nullptr;  // glXCopySubBufferMESA, when offered
+  void* x_display_ = nullptr;                // its Display* and GLXDrawable
+  unsigned long glx_window_ = 0;
+  bool refresh_requested_ = false;
 };
 
 }  // namespace phong

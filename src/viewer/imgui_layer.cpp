@@ -118,12 +118,12 @@ void ImGuiLayer::beginFrame() {
   ImGui::NewFrame();
 }
 
-void ImGuiLayer::endFrame(int width, int height) {
+bool ImGuiLayer::endFrame(int width, int height, const Backdrop& backdrop,
+                          bool backdrop_on_screen) {
   ImGui::Render();
   if (cache_) {
     try {
-      cache_->draw(*ImGui::GetDrawData(), width, height);
-      return;
+      return cache_->draw(*ImGui::GetDrawData(), width, height, backdrop, backdrop_on_screen);
     } catch (const Error& error) {
       // A size its framebuffer cannot take: from now on ImGui draws straight into the frame.
       warnPanelDrawnEveryFrame(error);
@@ -131,8 +131,17 @@ void ImGuiLayer::endFrame(int width, int height) {
       cache_.reset();
     }
   }
+  if (!backdrop.rect.empty()) {
+    const PixelRect& r = backdrop.rect;
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(r.x0, r.y0, r.width(), r.height());
+    glClearColor(backdrop.colour[0], backdrop.colour[1], backdrop.colour[2], 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+  }
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   ++direct_renders_;
+  return !backdrop.rect.empty();
 }
 
 void ImGuiLayer::setUiScale(float scale) {

@@ -7,12 +7,12 @@
 #include <memory>
 #include <string>
 
+#include "viewer/overlay_cache.h"
+
 struct GLFWwindow;
 struct ImFont;
 
 namespace phong {
-
-class OverlayCache;
 
 // Into the current ImGui context: DejaVu Sans Mono with the Greek letters and symbols of the
 // panel's equations. False (and ImGui's ASCII font, a warning on stderr) when it cannot be read.
@@ -35,7 +35,11 @@ class ImGuiLayer {
   ImGuiLayer& operator=(const ImGuiLayer&) = delete;
 
   void beginFrame();
-  void endFrame(int width, int height);  // over the bound framebuffer of that size
+  // Over the bound framebuffer of that size; the backdrop (the docked panel's strip) is
+  // written whole: its colour with the UI over it, or, with `backdrop_on_screen`, only when it
+  // changed (OverlayCache::draw). Returns whether the backdrop was written.
+  bool endFrame(int width, int height, const Backdrop& backdrop = {},
+                bool backdrop_on_screen = false);
 
   std::string reloadShaders();  // "" or the error; the old program stays on failure
   long panelRenders() const;    // how often the UI was drawn (with the cache: when it changed)

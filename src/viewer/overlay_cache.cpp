@@ -105,6 +105,10 @@ bool overlap(const PixelRect& a, const PixelRect& b) {
   return a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1;
 }
 
+bool inside(const PixelRect& a, const PixelRect& b) {
+  return a.x0 >= b.x0 && a.x1 <= b.x1 && a.y0 >= b.y0 && a.y1 <= b.y1;
+}
+
 PixelRect unite(const PixelRect& a, const PixelRect& b) {
   return {std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1), std::max(a.y1, b.y1)};
 }
@@ -178,13 +182,16 @@ void OverlayCache::resize(int width, int height) {
   valid_ = false;
 }
 
-void OverlayCache::renderIntoCache(const ImDrawData& data) {
+void OverlayCache::renderIntoCache(const ImDrawData& data, const Backdrop& backdrop) {
   std::vector<PixelRect> regions = drawDataRegions(data);
+  const PixelRect opaque = backdrop.rect;
   GLint previous = 0;
   glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.get());
-  if (!regions.empty()) {
-    // Only the new regions are ever shown: clear them to transparent, then let ImGui draw.
+  if (!regions.empty() || !opaque.empty()) {
+    // Only the new regions are ever shown: clear them to transparent, the backdrop to its
+    // colour (opaque), then let ImGui draw. Over the backdrop ImGui blends as it would straight
+    // into the frame; elsewhere it accumulates premultiplied colour, blended over the scene.
     GLfloat clear_colour[4];
     GLint scissor_box[4];
     glGetFloatv(GL_COLOR_CLEAR_VALUE, clear_colour);
@@ -195,48 +202,70 @@ void OverlayCache::renderIntoCache(const ImDrawData& data) {
       glScissor(r.x0, r.y0, r.width(), r.height());
       glClear(GL_COLOR_BUFFER_BIT);
     }
+    if (!opaque.empty()) {
+      glScissor(opaque.x0, opaque.y0, opaque.width(), opaque.height());
+      glClearColor(backdrop.colour[0], backdrop.colour[1], backdrop.colour[2], 1.0f);
+      glClear(GL_COLOR_BUFFER_BIT);
+    }
     glDisable(GL_SCISSOR_TEST);
     glScissor(scissor_box[0], scissor_box[1], scissor_box[2], scissor_box[3]);
     glClearColor(clear_colour[0], clear_colour[1], clear_colour[2], clear_colour[3]);
-    ImGui_ImplOpenGL3_RenderDrawData(const_cast<ImDrawData*>(&data));
+    if (!regions.empty()) ImGui_ImplOpenGL3_RenderDrawData(const_cast<ImDrawData*>(&data));
   }
   glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));
+  // A region wholly on the backdrop is written with it; one reaching out of it is blended whole
+  // (on the backdrop its alpha is 1, so the blend gives the cached pixel as it is).
+  regions.erase(std::remove_if(regions.begin(), regions.end(),
+                               [&](const PixelRect& r) { return inside(r, opaque); }),
+                regions.end());
   regions_.swap(regions);
+  backdrop_ = opaque;
   ++renders_;
 }
 
-void OverlayCache::draw(const ImDrawData& data, int width, int height) {
-  if (width <= 0 || height <= 0) return;
+void OverlayCache::drawRect(const PixelRect& r, int width, int height) {
+  const auto ndc = [](int pixel, int size) { return 2.0f * float(pixel) / float(size) - 1.0f; };
+  glUniform4f(program_.uniform(), ndc(r.x0, width), ndc(r.y0, height), ndc(r.x1, width),
+              ndc(r.y1, height));
+  glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+}
+
+bool OverlayCache::draw(const ImDrawData& data, int width, int height, const Backdrop& backdrop,
+                        bool backdrop_on_screen) {
+  if (width <= 0 || height <= 0) return false;
   if (width != width_ || height != height_) resize(width, height);
   drawDataSignature(data, next_signature_);
+  append(next_signature_, backdrop.rect);
+  append(next_signature_, backdrop.colour);
+  bool changed = false;
   if (!valid_ || next_signature_ != signature_) {
-    renderIntoCache(data);
+    renderIntoCache(data, backdrop);
     signature_.swap(next_signature_);
     valid_ = true;
+    changed = true;
   }
-  if (regions_.empty()) return;
+  const bool write_backdrop = !backdrop_.empty() && (changed || !backdrop_on_screen);
+  if (regions_.empty() && !write_backdrop) return false;
 
   glViewport(0, 0, width, height);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
   glDisable(GL_SCISSOR_TEST);
-  glEnable(GL_BLEND);
-  glBlendEquation(GL_FUNC_ADD);
-  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied "over"
+  glDisable(GL_BLEND);
   glUseProgram(program_.get());
-  const auto ndc = [](int pixel, int size) { return 2.0f * float(pixel) / float(size) - 1.0f; };
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, texture_.get());
   glBindVertexArray(empty_vertex_array_.get());
-  for (const PixelRect& r : regions_) {  // disjoint: no pixel is blended twice
-    glUniform4f(program_.uniform(), ndc(r.x0, width), ndc(r.y0, height), ndc(r.x1, width),
-                ndc(r.y1, height));
-    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
-  }
+  if (write_backdrop) drawRect(backdrop_, width, height);  // opaque: written, not blended
+  glEnable(GL_BLEND);
+  glBlendEquation(GL_FUNC_ADD);
+  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);                     // premultiplied "over"
+  for (const PixelRect& r : regions_) drawRect(r, width, height);  // disjoint: each pixel once
   glBindVertexArray(0);
   glBindTexture(GL_TEXTURE_2D, 0);
   glUseProgram(0);
   glDisable(GL_BLEND);
+  return write_backdrop;
 }
 
 }  // namespace phong

@@ -34,6 +34,15 @@ PixelRect drawDataBounds(const ImDrawData& data);
 // a panel and a label across the view.
 std::vector<PixelRect> drawDataRegions(const ImDrawData& data);
 
+// An opaque rectangle under the UI: the docked panel's strip beside the 3-D view, which shows
+// the background colour and the panel over it, nothing of the scene. The cache holds it
+// composited (ImGui drawn over the colour), so that a frame writes it once, not a clear and then
+// a blend: each is a pass over ~300k pixels on llvmpipe.
+struct Backdrop {
+  PixelRect rect;  // empty: none
+  float colour[3] = {0.0f, 0.0f, 0.0f};
+};
+
 class OverlayCache {
  public:
   // Builds shaders/overlay.{vert,frag}; throws phong::Error when they do not build. Needs the
@@ -44,22 +53,28 @@ class OverlayCache {
   std::string reload();
 
   // Blends the draw data over the bound framebuffer of `width` × `height` pixels, rendering it
-  // into the cache first when it changed (or the size did).
-  void draw(const ImDrawData& data, int width, int height);
+  // into the cache first when it changed (or the size or the backdrop did). The backdrop's
+  // rectangle is written whole: the background colour with the UI over it; with
+  // `backdrop_on_screen` (the window still shows it as last drawn, and the caller presents only
+  // the rest of the frame) it is written only when it changed. Returns whether it was written.
+  bool draw(const ImDrawData& data, int width, int height, const Backdrop& backdrop = {},
+            bool backdrop_on_screen = false);
 
   // How many times the draw data was rendered into the cache so far (benchmark, tests).
   long renders() const { return renders_; }
 
  private:
   void resize(int width, int height);
-  void renderIntoCache(const ImDrawData& data);
+  void renderIntoCache(const ImDrawData& data, const Backdrop& backdrop);
+  void drawRect(const PixelRect& r, int width, int height);
 
   ReloadableProgram program_;         // uniform: rectNdc
   GlVertexArray empty_vertex_array_;  // core profile draws need one bound, even with no attributes
   GlTexture texture_;
   GlFramebuffer framebuffer_;
   int width_ = 0, height_ = 0;
-  std::vector<PixelRect> regions_;  // what the cached texture holds
+  std::vector<PixelRect> regions_;  // what the cached texture holds, outside the backdrop
+  PixelRect backdrop_;              // the opaque rectangle it holds
   std::vector<unsigned char> signature_, next_signature_;
   bool valid_ = false;
   long renders_ = 0;

@@ -176,10 +176,11 @@ bool ViewerApp::dragDivider(const InputEvent& event) {
 }
 
 int ViewerApp::run() {
-  std::vector<double> benchmark_ms;
+  std::vector<double> benchmark_ms, bare_ms;
   benchmark_ms.reserve(std::size_t(options_.benchmark_frames));
+  bare_ms.reserve(std::size_t(options_.benchmark_frames));
   Clock::time_point previous = Clock::now();
-  const double cpu_start_ms = processCpuMs();
+  double viewer_cpu_ms = 0.0, bare_cpu_ms = 0.0, cpu_mark_ms = processCpuMs();
   while (!quit_) {
     window_.pollEvents();
     if (window_.shouldClose()) {
@@ -216,10 +217,19 @@ int ViewerApp::run() {
     }
     updateTitle();
     if (options_.benchmark_frames > 0) {
+      // Each viewer frame is followed by one bare frame, timed apart: the two columns see the
+      // same machine, frame by frame, however its load changes during the run.
       benchmark_ms.push_back(frame_ms);
+      const double cpu_now_ms = processCpuMs();
+      viewer_cpu_ms += cpu_now_ms - cpu_mark_ms;
+      bare_ms.push_back(drawBareFrame(framebuffer));
+      cpu_mark_ms = processCpuMs();
+      bare_cpu_ms += cpu_mark_ms - cpu_now_ms;
+      previous = Clock::now();
       if (int(benchmark_ms.size()) == options_.benchmark_frames) {
-        printBenchmark(benchmark_ms, framebuffer, processCpuMs() - cpu_start_ms);
-        printBareBenchmark(framebuffer, summarizeFrameTimes(benchmark_ms).median_ms);
+        printBenchmark(benchmark_ms, framebuffer, viewer_cpu_ms);
+        printBareBenchmark(framebuffer, bare_ms, bare_cpu_ms,
+                           summarizeFrameTimes(benchmark_ms).median_ms);
         if (state_.lesson) printStepBenchmark(framebuffer);
         break;
       }
@@ -384,16 +394,6 @@ void ViewerApp::reloadShaders(const char* why) {
 void ViewerApp::drawScene(const PixelSize& view) {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   useModelOf(state_.scene);
-  // The panel's strip, right of the 3-D view: cleared to the background, drawn over by the panel.
-  const PixelSize framebuffer = window_.framebufferSize();
-  if (view.width < framebuffer.width) {
-    const glm::vec3& background = state_.scene.render.background;
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(view.width, 0, framebuffer.width - view.width, framebuffer.height);
-    glClearColor(background.r, background.g, background.b, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
-    glDisable(GL_SCISSOR_TEST);
-  }
   std::string shader_error;
   bool drawn = true;
   if (state_.map) {
@@ -603,7 +603,19 @@ void ViewerApp::drawFrame(const PixelSize& framebuffer) {
   if (!state_.show_open) open_candidates_read_ = false;
   panel_info_.open_candidates = &open_candidates_;
   panel_.drawOpenList(state_, panel_info_);
-  imgui_->endFrame(framebuffer.width, framebuffer.height);
+  // The panel's strip, right of the 3-D view: the background with the panel over it.
+  Backdrop strip;
+  strip.rect = {view.width, 0, framebuffer.width, framebuffer.height};
+  const glm::vec3& background = state_.scene.render.background;
+  std::copy(&background.r, &background.r + 3, strip.colour);
+  // Where the window can present a part of the frame, the strip is drawn only when the panel
+  // changed, and otherwise only the 3-D view is presented: on llvmpipe the strip is a pass over
+  // ~300k pixels a frame (bench/viewer_frames.sh).
+  const bool refresh = window_.takeRefreshRequest();
+  const bool strip_kept =
+      window_.presentsRegions() && strip_on_screen_ && !refresh && !window_screenshot_pending_;
+  const bool strip_drawn =
+      imgui_->endFrame(framebuffer.width, framebuffer.height, strip, strip_kept);
   keepValid(state_.scene, state_.home_camera);
   clampSelection(state_);
   if (!state_.open_request.empty()) {
@@ -617,7 +629,12 @@ void ViewerApp::drawFrame(const PixelSize& framebuffer) {
     window_screenshot_pending_ = false;
     saveWindowScreenshot(framebuffer);
   }
-  window_.swapBuffers();
+  if (strip_drawn || strip.rect.empty() || !window_.presentsRegions()) {
+    window_.swapBuffers();
+    strip_on_screen_ = !strip.rect.empty();
+  } else {
+    window_.presentRegion(0, 0, view.width, view.height);  // the panel shows as it was
+  }
   if (const GLenum error = glGetError(); error != GL_NO_ERROR) {
     char text[64];
     std::snprintf(text, sizeof text, "GL error 0x%04x in a frame", error);
@@ -720,27 +737,31 @@ void ViewerApp::printStepBenchmark(const PixelSize& framebuffer) {
   std::fflush(stdout);
 }
 
-void ViewerApp::printBareBenchmark(const PixelSize& framebuffer, double viewer_median_ms) {
+double ViewerApp::drawBareFrame(const PixelSize& framebuffer) {
   // The limit the viewer is measured against: the same mesh, the same compiled shade() variant,
   // the same 3-D view in the same window, and nothing else: no panel, gizmos, overlays, strip
   // clear or readback; only the draw (with its one clear) and the swap.
+  const Clock::time_point start = Clock::now();
   const PixelSize view = viewSize(framebuffer);
-  std::vector<double> bare_ms;
-  bare_ms.reserve(std::size_t(options_.benchmark_frames));
-  renderer_->draw(state_.scene, view.width, view.height);  // the variant built and JIT-ed
-  window_.swapBuffers();
-  Clock::time_point previous = Clock::now();
-  for (int i = 0; i < options_.benchmark_frames; ++i) {
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    renderer_->draw(state_.scene, view.width, view.height);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  renderer_->draw(state_.scene, view.width, view.height);
+  // Presented as the viewer presents the view; the strip beside it stays as it was shown.
+  if (window_.presentsRegions() && view.width < framebuffer.width) {
+    window_.presentRegion(0, 0, view.width, view.height);
+  } else {
     window_.swapBuffers();
-    const Clock::time_point now = Clock::now();
-    bare_ms.push_back(msBetween(previous, now));
-    previous = now;
   }
+  return msBetween(start, Clock::now());
+}
+
+void ViewerApp::printBareBenchmark(const PixelSize& framebuffer, const std::vector<double>& bare_ms,
+                                   double cpu_ms, double viewer_median_ms) {
+  const PixelSize view = viewSize(framebuffer);
   const BenchmarkSummary bare = summarizeFrameTimes(bare_ms);
   std::printf("bare frame: median %.2f ms (%.0f FPS): the scene alone, %dx%d, the same program\n",
               bare.median_ms, bare.fps_median, view.width, view.height);
+  std::printf("bare CPU: %.2f ms per frame, all threads\n",
+              bare.frames > 0 ? cpu_ms / double(bare.frames) : 0.0);
   std::printf("viewer overhead over the bare frame: %+.1f %%\n",
               bare.median_ms > 0.0 ? 100.0 * (viewer_median_ms / bare.median_ms - 1.0) : 0.0);
   std::fflush(stdout);

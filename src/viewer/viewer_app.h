@@ -70,7 +70,9 @@ class ViewerApp {
   void report(const std::string& message);  // status line + stderr
   void updateTitle();
   void printStepBenchmark(const PixelSize& framebuffer);
-  void printBareBenchmark(const PixelSize& framebuffer, double viewer_median_ms);
+  double drawBareFrame(const PixelSize& framebuffer);  // its time in ms
+  void printBareBenchmark(const PixelSize& framebuffer, const std::vector<double>& bare_ms,
+                          double cpu_ms, double viewer_median_ms);
   void printBenchmark(const std::vector<double>& frame_ms, const PixelSize& framebuffer,
                       double cpu_ms) const;
 
@@ -131,6 +133,7 @@ class ViewerApp {
   std::vector<InputEvent> events_;
   bool quit_ = false;
   bool window_screenshot_pending_ = false;
+  bool strip_on_screen_ = false;  // the window shows the panel's strip as last drawn
   bool title_shows_changes_ = false;
   int screenshot_number_ = 1;
   int window_screenshot_number_ = 1;
