@@ -11,9 +11,11 @@
 // `#line 1`. The viewer, which draws one scene many times, also compiles the scene in:
 // `LIGHT_COUNT`, and the bit masks `SPOT_LIGHTS` and `DIRECTIONAL_LIGHTS` (light i is a spot, a
 // directional light), `SPECULAR_LIGHTS` (light i has Is·Ks ≠ 0) and `ENABLED_LIGHTS` (light i is
-// on: one that is off adds nothing, and costs nothing). The loop then unrolls, each light is read at a constant index, and
-// what is constant for a light (its type, a zero specular term) is compiled out: about twice as
-// fast per pixel on llvmpipe. Without them (one-frame `render`) one program serves every scene.
+// on: one that is off adds nothing, and costs nothing), and `NO_COLOR_TEXTURE` /
+// `NO_EMISSIVE_TEXTURE` where the model has no such texture (main). The loop then unrolls, each
+// light is read at a constant index, and what is constant for a light (its type, a zero specular
+// term) is compiled out: about twice as fast per pixel on llvmpipe. Without them (one-frame
+// `render`) one program serves every scene.
 
 in vec3 vPositionEye;
 in vec3 vNormalEye;
@@ -202,8 +204,18 @@ vec3 showMap(vec3 P, vec3 N) {
 #endif
 
 void main() {
+  // NO_COLOR_TEXTURE / NO_EMISSIVE_TEXTURE (the viewer's, where no primitive has that texture):
+  // the white texture's 1 · factor is the factor, without the sample.
+#ifdef NO_COLOR_TEXTURE
+  vec3 Kd = baseColorFactor.rgb;
+#else
   vec3 Kd = texture(colorTex, vTexcoord).rgb * baseColorFactor.rgb;
+#endif
+#ifdef NO_EMISSIVE_TEXTURE
+  vec3 Ke = emissiveFactor;
+#else
   vec3 Ke = texture(emissiveTex, vTexcoord).rgb * emissiveFactor;
+#endif
   vec3 N = normalize(vNormalEye);
   if (doubleSided && !gl_FrontFacing) N = -N;
 #ifdef SHOW_MAP

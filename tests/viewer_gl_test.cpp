@@ -2,6 +2,7 @@
 // gizmo and panel programs) leak no programs and raise no GL errors, the gizmo shaders build with
 // the shared preamble and draw, and the F12 path (offscreen framebuffer) gives the same pixels as
 // the headless renderer.
+#include <algorithm>
 #include <fstream>
 #include <string>
 
@@ -105,6 +106,54 @@ TEST(ViewerGl, OffscreenScreenshotEqualsTheHeadlessRender) {
       captureSceneOffscreen(renderer, scene, scene.render.width, scene.render.height);
   const ImageDiff diff = compareImages(expected, actual, 3);
   EXPECT_TRUE(diff.passes(0.1)) << formatDiffText(diff, 3);
+}
+
+// The lesson's steps are built ahead (Renderer::prewarm): that touches pixel (0, 0) only, leaves
+// the program in use as it was, and the step drawn afterwards is the step drawn without it.
+TEST(ViewerGl, APrewarmedSceneTouchesOnePixelAndDrawsAsWithoutIt) {
+  const int width = 96, height = 72;
+  OsMesaContext context(width, height);
+  const Scene shown = loadScene(defaultScenePath());
+  Scene next = shown;
+  next.lighting_model = LightingModel::ReportExact;
+  next.lights[1].enabled = false;
+  const ModelData model = loadGltf(shown.mesh_path);
+  const auto drawn = [&](Renderer& renderer, const Scene& scene) {
+    renderer.draw(scene, width, height);
+    glFinish();
+    return readPixels(width, height);
+  };
+  ImageRGBA8 next_alone;
+  {
+    Renderer fresh(shaderDirectory(), LightCounts::CompiledIn);
+    fresh.setModel(model);
+    next_alone = drawn(fresh, next);
+  }
+  Renderer renderer(shaderDirectory(), LightCounts::CompiledIn);
+  renderer.setModel(model);
+  const ImageRGBA8 before = drawn(renderer, shown);
+  ASSERT_TRUE(renderer.prewarm(next, width, height));
+  glFinish();
+  const ImageRGBA8 after = readPixels(width, height);
+  ASSERT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  EXPECT_EQ(renderer.currentLightingModel(), LightingModel::Corrected);
+  GLboolean scissor = GL_TRUE;
+  glGetBooleanv(GL_SCISSOR_TEST, &scissor);
+  EXPECT_FALSE(scissor) << "the scissor test is left on";
+  int changed = 0;
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const bool same = std::equal(before.pixel(x, y), before.pixel(x, y) + 4, after.pixel(x, y));
+      // readPixels' rows run top down: GL's pixel (0, 0) is the image's bottom-left.
+      if (!same) {
+        EXPECT_TRUE(x == 0 && y == height - 1) << "pixel " << x << " " << y;
+      }
+      changed += same ? 0 : 1;
+    }
+  }
+  EXPECT_LE(changed, 1);
+  const ImageDiff diff = compareImages(next_alone, drawn(renderer, next), 0);
+  EXPECT_EQ(diff.bad_pixels, 0) << formatDiffText(diff, 0);
 }
 
 }  // namespace

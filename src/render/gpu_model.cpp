@@ -1,5 +1,6 @@
 #include "render/gpu_model.h"
 
+#include <algorithm>
 #include <cstddef>
 
 namespace phong {
@@ -83,6 +84,18 @@ GpuModel::GpuModel(const ModelData& model) {
     gpu.emissive_texture = textureOrWhite(gpu.material.emissive_texture, primitive.has_texcoords);
     primitives_.push_back(std::move(gpu));
   }
+}
+
+bool GpuModel::samplesColorTexture() const {
+  return std::any_of(primitives_.begin(), primitives_.end(), [this](const GpuPrimitive& p) {
+    return p.color_texture != white_texture_.get();
+  });
+}
+
+bool GpuModel::samplesEmissiveTexture() const {
+  return std::any_of(primitives_.begin(), primitives_.end(), [this](const GpuPrimitive& p) {
+    return p.emissive_texture != white_texture_.get();
+  });
 }
 
 }  // namespace phong

@@ -22,6 +22,10 @@ class GpuModel {
  public:
   explicit GpuModel(const ModelData& model);
   const std::vector<GpuPrimitive>& primitives() const { return primitives_; }
+  // Whether some primitive samples a texture of the file (not the white one) for K_d, for K_e.
+  // Where none does, white · factor is the factor, exactly: a program may skip the sample.
+  bool samplesColorTexture() const;
+  bool samplesEmissiveTexture() const;
 
  private:
   GlTexture white_texture_;

@@ -49,6 +49,8 @@ ShaderVariant Renderer::variantFor(const Scene& scene) const {
       if (light.enabled) key.enabled_lights |= bit;
       ++key.light_count;
     }
+    key.color_texture = !model_ || model_->samplesColorTexture();
+    key.emissive_texture = !model_ || model_->samplesEmissiveTexture();
   }
   return key;
 }
@@ -116,6 +118,23 @@ bool Renderer::drawOrFallBack(const Scene& scene, int width, int height, std::st
   // The last program that built; the constructor built one, so there is always one.
   drawWith(variant(currentVariant()), scene, width, height);
   return false;
+}
+
+bool Renderer::prewarm(const Scene& scene, int width, int height) {
+  const std::optional<ShaderVariant> in_use = current_;
+  Variant* v = tryVariant(variantFor(scene), nullptr);
+  current_ = in_use;
+  if (v == nullptr) return false;
+  GLboolean scissor = GL_FALSE;
+  GLint box[4];
+  glGetBooleanv(GL_SCISSOR_TEST, &scissor);
+  glGetIntegerv(GL_SCISSOR_BOX, box);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(0, 0, 1, 1);  // the clear and the draw touch this pixel only
+  drawWith(*v, scene, width, height);
+  glScissor(box[0], box[1], box[2], box[3]);
+  if (!scissor) glDisable(GL_SCISSOR_TEST);
+  return true;
 }
 
 ShaderVariant Renderer::currentVariant() const {

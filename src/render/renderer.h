@@ -49,6 +49,12 @@ class Renderer {
   // `*new_error` is the compile error the first time a variant fails, "" otherwise: a variant
   // that failed is not compiled again until the next reload.
   bool drawOrFallBack(const Scene& scene, int width, int height, std::string* new_error);
+  // Builds the scene's program and has the driver compile it for drawing (llvmpipe generates a
+  // program's machine code at its first draw: 100–250 ms) by drawing into one pixel, (0, 0), of
+  // the bound framebuffer: a later draw of that scene starts at once. The program in use and the
+  // rest of the framebuffer stay as they were; a program that does not build is left for the
+  // real draw to report. False when it did not build.
+  bool prewarm(const Scene& scene, int width, int height);
   // The lighting model of the program last built or drawn with.
   LightingModel currentLightingModel() const;
 

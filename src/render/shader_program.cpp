@@ -90,9 +90,10 @@ ShaderFiles phongShaderFiles(const std::string& shader_dir) {
 
 bool ShaderVariant::operator<(const ShaderVariant& other) const {
   return std::tie(lighting_model, light_count, spot_lights, directional_lights, specular_lights,
-                  enabled_lights, map) <
+                  enabled_lights, color_texture, emissive_texture, map) <
          std::tie(other.lighting_model, other.light_count, other.spot_lights,
-                  other.directional_lights, other.specular_lights, other.enabled_lights, other.map);
+                  other.directional_lights, other.specular_lights, other.enabled_lights,
+                  other.color_texture, other.emissive_texture, other.map);
 }
 
 std::string shaderPreamble(const ShaderVariant& variant) {
@@ -106,6 +107,8 @@ std::string shaderPreamble(const ShaderVariant& variant) {
     text += "#define DIRECTIONAL_LIGHTS " + std::to_string(variant.directional_lights) + "\n";
     text += "#define SPECULAR_LIGHTS " + std::to_string(variant.specular_lights) + "\n";
     text += "#define ENABLED_LIGHTS " + std::to_string(variant.enabled_lights) + "\n";
+    if (!variant.color_texture) text += "#define NO_COLOR_TEXTURE 1\n";
+    if (!variant.emissive_texture) text += "#define NO_EMISSIVE_TEXTURE 1\n";
   }
   if (variant.map != 0) text += "#define SHOW_MAP " + std::to_string(variant.map) + "\n";
   return text + "#line 1\n";

@@ -34,6 +34,11 @@ struct ShaderVariant {
   // does not need is compiled out: llvmpipe runs both sides of a branch, so only a constant removes
   // the R·V and pow whose product is 0 anyway.
   unsigned spot_lights = 0, directional_lights = 0, specular_lights = 0, enabled_lights = 0;
+  // With the lights compiled in: false where no primitive of the model has a K_d (K_e) texture,
+  // so that the program takes the factor alone (NO_COLOR_TEXTURE, NO_EMISSIVE_TEXTURE) instead of
+  // sampling the white texture: the same value, and on llvmpipe a texture sample is a fifth of a
+  // frame's shading.
+  bool color_texture = true, emissive_texture = true;
   // 0: the shaded colour; else SHOW_MAP, a false-colour map (phong.frag's showMap).
   int map = 0;
 
@@ -43,8 +48,8 @@ struct ShaderVariant {
 };
 
 // The text prepended to every stage: version, MAX_LIGHTS, REPORT_EXACT, and with the lights
-// compiled in, LIGHT_COUNT, SPOT_LIGHTS, DIRECTIONAL_LIGHTS and SPECULAR_LIGHTS; SHOW_MAP for a
-// map.
+// compiled in, LIGHT_COUNT, SPOT_LIGHTS, DIRECTIONAL_LIGHTS, SPECULAR_LIGHTS, ENABLED_LIGHTS and
+// NO_COLOR_TEXTURE / NO_EMISSIVE_TEXTURE where they apply; SHOW_MAP for a map.
 std::string shaderPreamble(const ShaderVariant& variant);
 
 // Compiles and links. On failure throws phong::Error whose file is "<shaders/phong.frag>:LINE"

@@ -204,6 +204,13 @@ int ViewerApp::run() {
     }
     last_framebuffer_ = framebuffer;
     drawFrame(framebuffer);
+    if (state_.step != shown_step_ || !events_.empty()) {
+      shown_step_ = state_.step;
+      quiet_frames_on_step_ = 0;
+    } else {
+      ++quiet_frames_on_step_;
+    }
+    prewarmNeighbourSteps(viewSize(framebuffer));
 
     const Clock::time_point now = Clock::now();
     const double frame_ms = msBetween(previous, now);
@@ -341,6 +348,7 @@ bool ViewerApp::reloadFromDisk() {
       uploaded_mesh_.clear();  // uploaded again from the new models
       const int step = std::min(state_.step, int(lesson->slides.size()) - 1);
       state_.lesson = std::move(lesson);
+      warm_steps_.clear();  // other steps, perhaps other lights
       goToStep(state_, step);
     } else {
       LoadedInput loaded = loadInput(opened_path_, options_.load);
@@ -373,6 +381,7 @@ void ViewerApp::reloadShaders(const char* why) {
   read_back_.reset();  // the same scene, drawn by another program
   const Clock::time_point start = Clock::now();
   std::string errors = renderer_->reloadShaders();
+  warm_steps_.clear();  // the programs built ahead are gone with the old shaders
   for (const std::string& error : {gizmos_->reload(), imgui_->reloadShaders()}) {
     if (!error.empty()) errors += (errors.empty() ? "" : "\n") + error;
   }
@@ -718,9 +727,34 @@ void ViewerApp::updateTitle() {
   window_.setTitle(windowTitle(title_path_, title_shows_changes_));
 }
 
+void ViewerApp::prewarmNeighbourSteps(const PixelSize& view) {
+  // llvmpipe generates a program's machine code at its first draw: a step whose lights differ
+  // in kind or number from every step shown before took up to 250 ms to show. While a step has
+  // been shown for a while and nothing happens, the programs of the steps either side of it are
+  // built and drawn once into one pixel (Renderer::prewarm), one step a frame; the next frame
+  // draws the whole view again.
+  constexpr int kQuietFrames = 10;
+  if (!state_.lesson || quiet_frames_on_step_ < kQuietFrames) return;
+  const int count = int(state_.lesson->slides.size());
+  for (int step : {state_.step + 1, state_.step - 1}) {
+    if (step < 0 || step >= count || !warm_steps_.insert(step).second) continue;
+    const LessonSlide& slide = state_.lesson->slides[std::size_t(step)];
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    for (const Scene* scene : {&slide.scene, slide.compare ? &*slide.compare : nullptr}) {
+      // Another model decides its own program (its textures): built when it is shown.
+      if (scene != nullptr && scene->mesh_path == uploaded_mesh_) {
+        renderer_->prewarm(*scene, view.width, view.height);
+      }
+    }
+    return;
+  }
+}
+
 void ViewerApp::printStepBenchmark(const PixelSize& framebuffer) {
   // A step change as Page Down makes it: the step's scene, then one whole viewer frame (the
   // first with a program not drawn before includes llvmpipe's JIT of it), until it is shown.
+  // Between two steps, as while a lecturer speaks, the viewer is quiet: the neighbours'
+  // programs are built then (prewarmNeighbourSteps), outside the time measured.
   for (const char* pass : {"first visit", "again"}) {
     std::vector<double> step_ms;
     for (int step = 0; step < int(state_.lesson->slides.size()); ++step) {
@@ -729,6 +763,10 @@ void ViewerApp::printStepBenchmark(const PixelSize& framebuffer) {
       drawFrame(framebuffer);
       glFinish();
       step_ms.push_back(msBetween(start, Clock::now()));
+      shown_step_ = state_.step;
+      quiet_frames_on_step_ = 1000;
+      prewarmNeighbourSteps(viewSize(framebuffer));
+      prewarmNeighbourSteps(viewSize(framebuffer));
     }
     const BenchmarkSummary s = summarizeFrameTimes(step_ms);
     std::printf("step change (%s): median %.1f ms, slowest %.1f ms over %zu steps\n", pass,

@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -70,6 +71,7 @@ class ViewerApp {
   void report(const std::string& message);  // status line + stderr
   void updateTitle();
   void printStepBenchmark(const PixelSize& framebuffer);
+  void prewarmNeighbourSteps(const PixelSize& view);
   double drawBareFrame(const PixelSize& framebuffer);  // its time in ms
   void printBareBenchmark(const PixelSize& framebuffer, const std::vector<double>& bare_ms,
                           double cpu_ms, double viewer_median_ms);
@@ -97,6 +99,10 @@ class ViewerApp {
   std::vector<ArrowLabel> arrow_labels_;
   float model_radius_ = 1.0f;  // the arrows' size: a third of it
   bool first_frame_ = true;
+  // The lesson steps whose programs were built ahead (since the last shader reload or opening),
+  // and how many quiet frames the current step has been shown for.
+  std::set<int> warm_steps_;
+  int shown_step_ = -1, quiet_frames_on_step_ = 0;
   std::vector<std::string> open_candidates_;  // Ctrl+O's list, read when it opens
   bool open_candidates_read_ = false;
   std::string open_asked_;          // a file asked to open over unsaved changes
