@@ -35,3 +35,7 @@ if(PHONG_BUILD_VIEWER)
   target_link_libraries(inspector_bench PRIVATE benchmark::benchmark phong_viewer phong_warnings)
   target_compile_definitions(inspector_bench PRIVATE PHONG_SOURCE_TREE="${CMAKE_SOURCE_DIR}")
 endif()
+
+# A generated torus of a million triangles (issue 14's layout), for bench/big_model_bench.sh.
+add_executable(make_big_mesh make_big_mesh.cpp)
+target_link_libraries(make_big_mesh PRIVATE phong_warnings)

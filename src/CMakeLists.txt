@@ -17,7 +17,7 @@ pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavut
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # Requires: stb, whose -lstb it adds
 find_package(GIF REQUIRED)
 
-add_library(phong_util STATIC util/files.cpp util/paths.cpp util/text.cpp)
+add_library(phong_util STATIC util/files.cpp util/memory.cpp util/paths.cpp util/text.cpp)
 target_include_directories(phong_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phong_util PUBLIC phong_warnings)
 

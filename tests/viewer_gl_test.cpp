@@ -14,6 +14,7 @@
 #include "gl/read_pixels.h"
 #include "headless/headless_renderer.h"
 #include "platform/osmesa_context.h"
+#include "render/gpu_model.h"
 #include "render/renderer.h"
 #include "scene/scene_json.h"
 #include "util/paths.h"
@@ -154,6 +155,45 @@ TEST(ViewerGl, APrewarmedSceneTouchesOnePixelAndDrawsAsWithoutIt) {
   EXPECT_LE(changed, 1);
   const ImageDiff diff = compareImages(next_alone, drawn(renderer, next), 0);
   EXPECT_EQ(diff.bad_pixels, 0) << formatDiffText(diff, 0);
+}
+
+// A primitive whose indices are 0, 1, 2, ... (each triangle its own vertices, as a model without
+// normals is loaded) is drawn with glDrawArrays and no index buffer: the same pixels as the same
+// triangles drawn through indices.
+TEST(GpuModel, SequentialIndicesDrawAsArraysWithTheSamePixels) {
+  const int width = 120, height = 90;
+  OsMesaContext context(width, height);
+  const Scene scene = loadScene(defaultScenePath());
+  const ModelData indexed = loadGltf(scene.mesh_path);  // the cube: 24 vertices, shared
+  ModelData unrolled = indexed;
+  for (PrimitiveData& primitive : unrolled.primitives) {
+    std::vector<Vertex> vertices;
+    for (std::uint32_t index : primitive.indices) vertices.push_back(primitive.vertices[index]);
+    primitive.vertices = std::move(vertices);
+    for (std::uint32_t i = 0; i < primitive.indices.size(); ++i) primitive.indices[i] = i;
+  }
+  EXPECT_TRUE(GpuModel(indexed).primitives()[0].indexed);
+  EXPECT_FALSE(GpuModel(unrolled).primitives()[0].indexed);
+  Renderer renderer(shaderDirectory(), LightCounts::CompiledIn);
+  const auto drawn = [&](const ModelData& model) {
+    renderer.setModel(model);
+    renderer.draw(scene, width, height);
+    glFinish();
+    return readPixels(width, height);
+  };
+  const ImageRGBA8 by_indices = drawn(indexed);
+  const ImageRGBA8 by_arrays = drawn(unrolled);
+  ASSERT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  const ImageDiff diff = compareImages(by_indices, by_arrays, 0);
+  EXPECT_EQ(diff.bad_pixels, 0) << formatDiffText(diff, 0);
+  // The cube is there: most of its pixels are not the background's colour.
+  const std::uint8_t* corner = by_indices.pixel(0, 0);  // the background
+  int cube = 0;
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x)
+      cube += std::equal(corner, corner + 3, by_indices.pixel(x, y)) ? 0 : 1;
+  }
+  EXPECT_GT(cube, width * height / 10);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include "assets/gltf_element_names.h"
 #include "assets/gltf_validate.h"
 #include "util/error.h"
+#include "util/memory.h"
 
 namespace phong::gltf {
 namespace {
@@ -65,7 +66,9 @@ std::vector<T> readAccessor(const Model& model, int index, const std::string& pa
   const std::size_t component = elementSize(accessor) / width;
   const int type = accessor.componentType;
   // Without a bufferView the accessor is all zeros, perhaps patched by its sparse part (§3.6.2.3).
-  std::vector<T> values(accessor.count * width, T(0));
+  std::vector<T> values;
+  reserveLarge(values, accessor.count * width);
+  values.resize(accessor.count * width, T(0));
   if (accessor.bufferView != -1) {
     const std::uint8_t* base = viewData(model, accessor.bufferView, accessor.byteOffset);
     const std::size_t stride = model.bufferViews[accessor.bufferView].byteStride != 0

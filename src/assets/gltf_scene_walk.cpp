@@ -13,6 +13,7 @@
 
 #include "assets/gltf_validate.h"
 #include "util/error.h"
+#include "util/memory.h"
 
 namespace phong::gltf {
 namespace {
@@ -130,38 +131,47 @@ PrimitiveData bake(const MeshPrimitive& local, const glm::dmat4& world, const st
   PrimitiveData out;
   out.material = local.material;
   out.has_texcoords = local.texcoords != nullptr;
+  // Most models place their meshes with no transform: then a position is copied as it is (the
+  // product by the identity is exact), which on a million-triangle model is most of the bake.
+  const bool identity = world == glm::dmat4(1.0);
   const auto vertex = [&](std::uint32_t i) {
     Vertex v;
     const float* p = &(*local.positions)[3 * std::size_t(i)];
-    v.position = glm::vec3(world * glm::dvec4(p[0], p[1], p[2], 1.0));
+    v.position =
+        identity ? glm::make_vec3(p) : glm::vec3(world * glm::dvec4(p[0], p[1], p[2], 1.0));
     if (!std::isfinite(v.position.x) || !std::isfinite(v.position.y) ||
         !std::isfinite(v.position.z)) {
       throw Error(path, name + ": node transform makes positions non-finite");
     }
     if (local.normals) {
       const float* n = &(*local.normals)[3 * std::size_t(i)];
-      v.normal = unitOrZ(normal_matrix * glm::dvec3(n[0], n[1], n[2]));
+      const glm::dvec3 normal(n[0], n[1], n[2]);
+      v.normal = unitOrZ(identity ? normal : normal_matrix * normal);
     }
     if (out.has_texcoords) v.texcoord = glm::make_vec2(&(*local.texcoords)[2 * std::size_t(i)]);
     return v;
   };
+  // Only the vertices the triangles use, in file order (primitives often share one big
+  // accessor), each placed once.
+  std::vector<Vertex> placed;
+  reserveLarge(placed, local.vertices.size());
+  for (std::uint32_t i : local.vertices) placed.push_back(vertex(i));
   if (local.normals) {
-    // Only the vertices the triangles use, in file order: primitives often share one big accessor.
-    out.vertices.reserve(local.vertices.size());
-    for (std::uint32_t i : local.vertices) out.vertices.push_back(vertex(i));
+    out.vertices = std::move(placed);
     out.indices = std::move(triangles);
     return out;
   }
   // No normals: each triangle gets its own three vertices and its face normal (flat shading).
-  const std::vector<std::uint32_t>& used = local.vertices;
-  out.vertices.reserve(triangles.size());
+  reserveLarge(out.vertices, triangles.size());
   for (std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
-    Vertex a = vertex(used[triangles[t]]), b = vertex(used[triangles[t + 1]]),
-           c = vertex(used[triangles[t + 2]]);
+    Vertex a = placed[triangles[t]], b = placed[triangles[t + 1]], c = placed[triangles[t + 2]];
     a.normal = b.normal = c.normal = unitOrZ(
         glm::cross(glm::dvec3(b.position - a.position), glm::dvec3(c.position - a.position)));
-    out.vertices.insert(out.vertices.end(), {a, b, c});
+    out.vertices.push_back(a);
+    out.vertices.push_back(b);
+    out.vertices.push_back(c);
   }
+  reserveLarge(out.indices, out.vertices.size());
   out.indices.resize(out.vertices.size());
   std::iota(out.indices.begin(), out.indices.end(), 0u);
   return out;

@@ -11,8 +11,11 @@ namespace phong {
 struct GpuPrimitive {
   GlVertexArray vertex_array;
   GlBuffer vertex_buffer;
-  GlBuffer index_buffer;
+  GlBuffer index_buffer;  // none when the indices are 0, 1, 2, ... (a flat-shaded model's)
   GLsizei index_count = 0;
+  bool indexed = true;  // false: drawn with glDrawArrays, the same triangles in the same order
+
+  void draw() const;
   MaterialData material;
   GLuint color_texture = 0;     // a texture of GpuModel, or its white texture
   GLuint emissive_texture = 0;  // idem

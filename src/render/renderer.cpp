@@ -255,8 +255,7 @@ void Renderer::drawWith(Variant& v, const Scene& scene, int width, int height, f
     glBindTexture(GL_TEXTURE_2D, primitive.color_texture);
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, primitive.emissive_texture);
-    glBindVertexArray(primitive.vertex_array.get());
-    glDrawElements(GL_TRIANGLES, primitive.index_count, GL_UNSIGNED_INT, nullptr);
+    primitive.draw();
   }
   glBindVertexArray(0);
   glActiveTexture(GL_TEXTURE0);

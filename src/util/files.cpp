@@ -11,6 +11,7 @@
 #include <random>
 
 #include "util/error.h"
+#include "util/memory.h"
 
 namespace phong {
 namespace {
@@ -206,7 +207,9 @@ std::vector<std::uint8_t> readFileBytes(const std::string& path, std::uint64_t m
                                         const char* what) {
   std::uint64_t size = 0;
   Descriptor file{openChecked(path, max_bytes, what, &size)};
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
+  std::vector<std::uint8_t> bytes;
+  reserveLarge(bytes, static_cast<std::size_t>(size));
+  bytes.resize(static_cast<std::size_t>(size));
   std::size_t done = 0;
   while (done < bytes.size()) {
     const ssize_t n = ::read(file.fd, bytes.data() + done, bytes.size() - done);
