@@ -1,8 +1,11 @@
 // The panel drawn once and shown many times. ImGui's draw lists are rendered into a texture only
-// when they differ from the last ones drawn; every frame blends that texture over the scene with
-// one rectangle. On llvmpipe at 1280×720 the panel's thousands of small text triangles cost
-// about 1.5 ms a frame; the one rectangle costs a fraction of that, and most frames change
-// nothing in the panel (the FPS readout refreshes four times a second: viewer_app.cpp).
+// when they differ from the last ones drawn. Every frame then writes the docked panel's strip
+// (the backdrop: the background with the panel over it, composited in the cache) and blends the
+// overlays over the 3-D view, one rectangle each. On llvmpipe at 1280×720 the panel's thousands
+// of small text triangles cost about 1.5 ms a frame; a rectangle costs a fraction of that, and
+// most frames change nothing in the panel (the FPS readout refreshes four times a second:
+// viewer_app.cpp). Where the window keeps what it showed of the strip (partial presentation),
+// the strip is not written at all until it changes.
 #pragma once
 
 #include <string>
