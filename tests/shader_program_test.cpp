@@ -12,6 +12,7 @@
 #include "render/phong_uniforms.h"
 #include "render/renderer.h"
 #include "render/shader_program.h"
+#include "scene/scene.h"
 #include "support/temp_path.h"
 #include "util/error.h"
 #include "util/paths.h"
@@ -116,6 +117,31 @@ TEST_F(ShaderTest, CompileErrorNamesFileAndLine) {
         << what;
     EXPECT_NE(what.find('Q'), std::string::npos) << what;
   }
+  fs::remove_all(dir);
+}
+
+// The viewer builds a lesson's next steps ahead (Renderer::prewarm). A program that does not
+// build there is not reported there, and not remembered either: the step's own draw then
+// compiles it, reports its error once, and falls back to the last program that built.
+TEST_F(ShaderTest, APrewarmThatFailsLeavesTheErrorToTheDraw) {
+  const fs::path dir = copyShaders("phong_shader_prewarm");
+  const int line = lineOf(dir / "phong.frag", "const bool CORRECTED");
+  ASSERT_GT(line, 0);
+  replaceLine(dir / "phong.frag", line,
+              "#if REPORT_EXACT == 1\nbroken_in_report_exact;\n#endif\n"
+              "const bool CORRECTED = (REPORT_EXACT == 0);");
+  Renderer renderer(phongShaderFiles(dir.string()), LightCounts::CompiledIn);  // corrected: builds
+  Scene scene;
+  scene.lighting_model = LightingModel::ReportExact;
+  EXPECT_FALSE(renderer.prewarm(scene, 16, 16));
+  std::string error;
+  EXPECT_FALSE(renderer.drawOrFallBack(scene, 16, 16, &error));
+  EXPECT_NE(error.find("phong.frag:"), std::string::npos) << error;
+  EXPECT_FALSE(renderer.drawOrFallBack(scene, 16, 16, &error));
+  EXPECT_EQ(error, "") << "said once per variant";
+  scene.lighting_model = LightingModel::Corrected;
+  EXPECT_TRUE(renderer.prewarm(scene, 16, 16));
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
   fs::remove_all(dir);
 }
 

@@ -122,9 +122,15 @@ bool Renderer::drawOrFallBack(const Scene& scene, int width, int height, std::st
 
 bool Renderer::prewarm(const Scene& scene, int width, int height) {
   const std::optional<ShaderVariant> in_use = current_;
-  Variant* v = tryVariant(variantFor(scene), nullptr);
+  const ShaderVariant key = variantFor(scene);
+  const bool failed_before = failed_.count(key) != 0;
+  Variant* v = tryVariant(key, nullptr);
   current_ = in_use;
-  if (v == nullptr) return false;
+  if (v == nullptr) {
+    // Not remembered as failed: the real draw compiles it again and reports the error, once.
+    if (!failed_before) failed_.erase(key);
+    return false;
+  }
   GLboolean scissor = GL_FALSE;
   GLint box[4];
   glGetBooleanv(GL_SCISSOR_TEST, &scissor);
