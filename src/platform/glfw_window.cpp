@@ -1,5 +1,7 @@
 #include "platform/glfw_window.h"
 
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <utility>
@@ -9,13 +11,6 @@
 
 #include "gl/gl.h"
 #include "util/error.h"
-
-// GLFW's native accessors (glfw3native.h), declared here with X11's types as plain integers and
-// pointers: that header would bring <GL/glx.h>, whose GL declarations clash with glad's.
-extern "C" {
-void* glfwGetX11Display(void);
-unsigned long glfwGetGLXWindow(GLFWwindow* window);
-}
 
 namespace phong {
 namespace {
@@ -148,8 +143,15 @@ GlfwWindow::GlfwWindow(const WindowConfig& config) {
                                                   glfwExtensionSupported("GLX_MESA_swap_control") ||
                                                   glfwExtensionSupported("GLX_SGI_swap_control"));
   if (!waits_for_display && glfwExtensionSupported("GLX_MESA_copy_sub_buffer")) {
-    x_display_ = glfwGetX11Display();
-    glx_window_ = glfwGetGLXWindow(window_);
+    // GLFW's native accessors (glfw3native.h), looked up rather than linked: a GLFW built
+    // without X11 has none (and then no GLX either), and that header would bring <GL/glx.h>,
+    // whose GL declarations clash with glad's. X11's types as plain pointers and integers.
+    using GetDisplay = void* (*)();
+    using GetGlxWindow = unsigned long (*)(GLFWwindow*);
+    const auto get_display = reinterpret_cast<GetDisplay>(dlsym(RTLD_DEFAULT, "glfwGetX11Display"));
+    const auto get_window = reinterpret_cast<GetGlxWindow>(dlsym(RTLD_DEFAULT, "glfwGetGLXWindow"));
+    x_display_ = get_display != nullptr ? get_display() : nullptr;
+    glx_window_ = get_window != nullptr ? get_window(window_) : 0;
     if (x_display_ != nullptr && glx_window_ != 0) {
       copy_sub_buffer_ =
           reinterpret_cast<CopySubBuffer>(glfwGetProcAddress("glXCopySubBufferMESA"));
