@@ -1,6 +1,5 @@
 #include "render/gpu_model.h"
 
-#include <algorithm>
 #include <cstddef>
 
 namespace phong {
@@ -104,20 +103,11 @@ GpuModel::GpuModel(const ModelData& model) {
     if (primitive.material >= 0) gpu.material = model.materials[std::size_t(primitive.material)];
     gpu.color_texture = textureOrWhite(gpu.material.base_color_texture, primitive.has_texcoords);
     gpu.emissive_texture = textureOrWhite(gpu.material.emissive_texture, primitive.has_texcoords);
+    samples_color_texture_ = samples_color_texture_ || gpu.color_texture != white_texture_.get();
+    samples_emissive_texture_ =
+        samples_emissive_texture_ || gpu.emissive_texture != white_texture_.get();
     primitives_.push_back(std::move(gpu));
   }
-}
-
-bool GpuModel::samplesColorTexture() const {
-  return std::any_of(primitives_.begin(), primitives_.end(), [this](const GpuPrimitive& p) {
-    return p.color_texture != white_texture_.get();
-  });
-}
-
-bool GpuModel::samplesEmissiveTexture() const {
-  return std::any_of(primitives_.begin(), primitives_.end(), [this](const GpuPrimitive& p) {
-    return p.emissive_texture != white_texture_.get();
-  });
 }
 
 }  // namespace phong

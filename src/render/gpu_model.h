@@ -27,13 +27,15 @@ class GpuModel {
   const std::vector<GpuPrimitive>& primitives() const { return primitives_; }
   // Whether some primitive samples a texture of the file (not the white one) for K_d, for K_e.
   // Where none does, white · factor is the factor, exactly: a program may skip the sample.
-  bool samplesColorTexture() const;
-  bool samplesEmissiveTexture() const;
+  // Known at upload: the renderer asks for every draw (Renderer::variantFor).
+  bool samplesColorTexture() const { return samples_color_texture_; }
+  bool samplesEmissiveTexture() const { return samples_emissive_texture_; }
 
  private:
   GlTexture white_texture_;
   std::vector<GlTexture> textures_;
   std::vector<GpuPrimitive> primitives_;
+  bool samples_color_texture_ = false, samples_emissive_texture_ = false;
 };
 
 }  // namespace phong
