@@ -83,7 +83,7 @@ add_library(phong_glad STATIC ${GLAD_DIR}/src/gl.c)
 target_include_directories(phong_glad SYSTEM PUBLIC ${GLAD_DIR}/include)
 set_target_properties(phong_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-add_library(phong_gl STATIC gl/gl.cpp gl/framebuffer.cpp gl/read_pixels.cpp)
+add_library(phong_gl STATIC gl/gl.cpp gl/framebuffer.cpp gl/read_pixels.cpp gl/static_buffer.cpp)
 target_link_libraries(phong_gl PUBLIC phong_glad phong_assets)
 
 add_library(phong_render STATIC

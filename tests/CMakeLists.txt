@@ -52,6 +52,8 @@ target_compile_definitions(cli_render_test PRIVATE PHONG_DEMO_EXE="$<TARGET_FILE
 add_dependencies(cli_render_test phong-demo)
 phong_add_test(shader_program_test SOURCES shader_program_test.cpp
   LIBS phong_render phong_platform LABELS gl)
+phong_add_test(static_buffer_test SOURCES static_buffer_test.cpp
+  LIBS phong_render phong_platform LABELS gl)
 phong_add_test(gltf_loader_test
   SOURCES gltf_loader_test.cpp gltf_malformed_test.cpp gltf_hostile_input_test.cpp
     gltf_shared_samples_test.cpp support/gltf_builders.cpp

@@ -28,7 +28,7 @@ class Stopwatch {
 }  // namespace
 
 void HeadlessRenderer::adoptModel(const std::string& mesh_path, ModelData model) {
-  models_[mesh_path] = std::move(model);
+  models_[mesh_path] = std::make_shared<const ModelData>(std::move(model));
 }
 
 HeadlessRenderer::HeadlessRenderer(int width, int height, const HeadlessOptions& options) {
@@ -54,7 +54,10 @@ void HeadlessRenderer::prepare(const Scene& scene) {
   Stopwatch watch;
   auto model = models_.find(scene.mesh_path);
   if (model == models_.end()) {
-    model = models_.emplace(scene.mesh_path, loadModel(scene.mesh_path)).first;
+    model =
+        models_
+            .emplace(scene.mesh_path, std::make_shared<const ModelData>(loadModel(scene.mesh_path)))
+            .first;
   }
   times_.mesh_load_ms = watch.lapMs();
   if (uploaded_mesh_ != scene.mesh_path) {

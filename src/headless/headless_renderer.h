@@ -59,7 +59,8 @@ class HeadlessRenderer {
   std::string fallback_note_;
   std::unique_ptr<Renderer> renderer_;
   std::string uploaded_mesh_;  // mesh_path of the model the renderer holds
-  std::map<std::string, ModelData> models_;
+  // Shared with the renderer's GpuModel, which may draw from their vectors (gl/static_buffer.h).
+  std::map<std::string, std::shared_ptr<const ModelData>> models_;
   StageTimes times_;
 };
 

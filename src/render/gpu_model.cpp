@@ -42,25 +42,23 @@ bool sequential(const std::vector<std::uint32_t>& indices) {
   return true;
 }
 
-GpuPrimitive uploadPrimitive(const PrimitiveData& primitive) {
+// `owner`, when not null, keeps `primitive` alive: its vectors may serve as the buffers' stores.
+GpuPrimitive uploadPrimitive(const PrimitiveData& primitive, BufferUpload upload,
+                             const std::shared_ptr<const ModelData>& owner) {
   GpuPrimitive gpu;
   gpu.vertex_array = GlVertexArray(genVertexArray());
-  gpu.vertex_buffer = GlBuffer(genBuffer());
   gpu.index_count = GLsizei(primitive.indices.size());
   // Indices 0, 1, 2, ... (each triangle its own vertices): no index buffer to fetch through.
   // On llvmpipe a million such triangles draw 12 % faster with glDrawArrays.
   gpu.indexed =
       !sequential(primitive.indices) || primitive.indices.size() > primitive.vertices.size();
   glBindVertexArray(gpu.vertex_array.get());
-  glBindBuffer(GL_ARRAY_BUFFER, gpu.vertex_buffer.get());
-  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(primitive.vertices.size() * sizeof(Vertex)),
-               primitive.vertices.data(), GL_STATIC_DRAW);
+  gpu.vertex_buffer = StaticBuffer(GL_ARRAY_BUFFER, primitive.vertices.data(),
+                                   primitive.vertices.size() * sizeof(Vertex), upload, owner);
   if (gpu.indexed) {
-    gpu.index_buffer = GlBuffer(genBuffer());
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.index_buffer.get());
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
-                 GLsizeiptr(primitive.indices.size() * sizeof(std::uint32_t)),
-                 primitive.indices.data(), GL_STATIC_DRAW);
+    gpu.index_buffer =
+        StaticBuffer(GL_ELEMENT_ARRAY_BUFFER, primitive.indices.data(),
+                     primitive.indices.size() * sizeof(std::uint32_t), upload, owner);
   }
   // Locations match shaders/phong.vert: 0 position, 1 normal, 2 texcoord.
   const auto attribute = [](GLuint location, GLint size, std::size_t offset) {
@@ -86,7 +84,14 @@ void GpuPrimitive::draw() const {
   }
 }
 
-GpuModel::GpuModel(const ModelData& model) {
+GpuModel::GpuModel(const ModelData& model, BufferUpload upload)
+    : GpuModel(model, upload, nullptr) {}
+
+GpuModel::GpuModel(std::shared_ptr<const ModelData> model, BufferUpload upload)
+    : GpuModel(*model, upload, model) {}
+
+GpuModel::GpuModel(const ModelData& model, BufferUpload upload,
+                   const std::shared_ptr<const ModelData>& owner) {
   ImageRGBA8 white;
   white.width = white.height = 1;
   white.pixels = {255, 255, 255, 255};
@@ -99,7 +104,7 @@ GpuModel::GpuModel(const ModelData& model) {
     return index >= 0 && has_texcoords ? textures_[std::size_t(index)].get() : white_texture_.get();
   };
   for (const PrimitiveData& primitive : model.primitives) {
-    GpuPrimitive gpu = uploadPrimitive(primitive);
+    GpuPrimitive gpu = uploadPrimitive(primitive, upload, owner);
     if (primitive.material >= 0) gpu.material = model.materials[std::size_t(primitive.material)];
     gpu.color_texture = textureOrWhite(gpu.material.base_color_texture, primitive.has_texcoords);
     gpu.emissive_texture = textureOrWhite(gpu.material.emissive_texture, primitive.has_texcoords);
@@ -108,6 +113,24 @@ GpuModel::GpuModel(const ModelData& model) {
         samples_emissive_texture_ || gpu.emissive_texture != white_texture_.get();
     primitives_.push_back(std::move(gpu));
   }
+}
+
+std::size_t GpuModel::pinnedBytes() const {
+  std::size_t bytes = 0;
+  for (const GpuPrimitive& primitive : primitives_) {
+    bytes += primitive.vertex_buffer.pinnedBytes() + primitive.index_buffer.pinnedBytes();
+  }
+  return bytes;
+}
+
+std::size_t GpuModel::sharedBytes() const {
+  std::size_t bytes = 0;
+  for (const GpuPrimitive& primitive : primitives_) {
+    for (const StaticBuffer* buffer : {&primitive.vertex_buffer, &primitive.index_buffer}) {
+      if (buffer->sharesStore()) bytes += buffer->pinnedBytes();
+    }
+  }
+  return bytes;
 }
 
 }  // namespace phong

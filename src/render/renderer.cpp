@@ -27,8 +27,15 @@ Renderer::Renderer(ShaderFiles files, LightCounts counts)
 
 Renderer::~Renderer() = default;
 
-void Renderer::setModel(const ModelData& model) {
-  model_ = std::make_unique<GpuModel>(model);
+void Renderer::setModel(const ModelData& model, BufferUpload upload) {
+  model_.reset();  // the old model's memory goes before the new one's is taken
+  model_ = std::make_unique<GpuModel>(model, upload);
+  checkGlError("uploading the model");
+}
+
+void Renderer::setModel(std::shared_ptr<const ModelData> model) {
+  model_.reset();
+  model_ = std::make_unique<GpuModel>(std::move(model));
   checkGlError("uploading the model");
 }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "assets/model_data.h"
+#include "gl/static_buffer.h"
 #include "render/phong_uniforms.h"
 #include "render/shader_program.h"
 #include "scene/scene.h"
@@ -38,7 +39,10 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  void setModel(const ModelData& model);
+  // Copied (`upload`: how, gl/static_buffer.h): `model` may go afterwards.
+  void setModel(const ModelData& model, BufferUpload upload = BufferUpload::Auto);
+  // Shared: where the driver can read the model's own vectors, it does (render/gpu_model.h).
+  void setModel(std::shared_ptr<const ModelData> model);
 
   // Viewport (0, 0, width, height), clear to the background, draw the model lit by the scene.
   // Throws phong::Error when the scene's program does not build.

@@ -2,7 +2,10 @@
 
 #include <sys/mman.h>
 
+#include <unistd.h>
+
 #include <cstdint>
+#include <utility>
 
 namespace phong {
 
@@ -16,6 +19,41 @@ void adviseHugePages(void* data, std::size_t bytes) {
     // The result is ignored on purpose: advice the kernel may not take (no THP) changes nothing.
     (void)::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
   }
+}
+
+HostPages::HostPages(std::size_t bytes) {
+  if (bytes == 0) return;
+  const auto page = std::size_t(::sysconf(_SC_PAGESIZE));
+  const std::size_t mapped = (bytes + page - 1) / page * page;
+  void* data = ::mmap(nullptr, mapped, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (data == MAP_FAILED) return;
+  adviseHugePages(data, mapped);
+  data_ = data;
+  size_ = bytes;
+  mapped_ = mapped;
+}
+
+HostPages::~HostPages() { release(); }
+
+HostPages::HostPages(HostPages&& other) noexcept
+    : data_(std::exchange(other.data_, nullptr)),
+      size_(std::exchange(other.size_, 0)),
+      mapped_(std::exchange(other.mapped_, 0)) {}
+
+HostPages& HostPages::operator=(HostPages&& other) noexcept {
+  if (this != &other) {
+    release();
+    data_ = std::exchange(other.data_, nullptr);
+    size_ = std::exchange(other.size_, 0);
+    mapped_ = std::exchange(other.mapped_, 0);
+  }
+  return *this;
+}
+
+void HostPages::release() {
+  if (data_ != nullptr) ::munmap(data_, mapped_);
+  data_ = nullptr;
+  size_ = mapped_ = 0;
 }
 
 }  // namespace phong

@@ -13,6 +13,28 @@ namespace phong {
 // for a small buffer, or where the kernel does not take the advice.
 void adviseHugePages(void* data, std::size_t bytes);
 
+// Whole pages of anonymous memory, page-aligned and advised as above: a store a driver can take
+// as a GL buffer's own (GL_AMD_pinned_memory, gl/static_buffer.h). Move-only; empty when the
+// kernel refused the mapping.
+class HostPages {
+ public:
+  HostPages() = default;
+  explicit HostPages(std::size_t bytes);
+  ~HostPages();
+  HostPages(const HostPages&) = delete;
+  HostPages& operator=(const HostPages&) = delete;
+  HostPages(HostPages&& other) noexcept;
+  HostPages& operator=(HostPages&& other) noexcept;
+  void* data() const { return data_; }
+  std::size_t size() const { return size_; }  // the bytes asked for
+  explicit operator bool() const { return data_ != nullptr; }
+
+ private:
+  void release();
+  void* data_ = nullptr;
+  std::size_t size_ = 0, mapped_ = 0;
+};
+
 // reserve(count), with the new buffer advised before anything is written to it.
 template <class T>
 void reserveLarge(std::vector<T>& values, std::size_t count) {
