@@ -39,6 +39,11 @@ HeadlessRenderer::HeadlessRenderer(int width, int height, const HeadlessOptions&
   times_.shader_compile_ms = watch.lapMs();
 }
 
+void HeadlessRenderer::prewarmBeforeModel(LightingModel lighting_model) {
+  renderer_->prewarmBeforeModel(lighting_model, context_->width(), context_->height());
+  glFinish();
+}
+
 HeadlessRenderer::~HeadlessRenderer() {
   renderer_.reset();  // GL objects go before their context
 }

@@ -28,6 +28,10 @@ class HeadlessRenderer {
  public:
   // Context (EGL or OSMesa, as `options` asks) + shaders; throws phong::Error.
   HeadlessRenderer(int width, int height, const HeadlessOptions& options = {});
+  // While the inputs are still being read: the driver compiles its code for drawing a model
+  // without textures (Renderer::prewarmBeforeModel) into pixel (0, 0) of the context, which the
+  // first frame clears.
+  void prewarmBeforeModel(LightingModel lighting_model);
   ~HeadlessRenderer();
 
   // Gives the renderer a model already loaded for `mesh_path`.

@@ -156,6 +156,11 @@ void runRenderJob(const RenderJob& job) {
     preparing.get();
     throw;
   }
+  // Time this thread would spend waiting: the driver compiles what the first draw of a model
+  // without textures needs (a big model is the one whose reading takes longest).
+  if (preparing.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+    headless->prewarmBeforeModel(job.lighting_model.value_or(LightingModel::Corrected));
+  }
   PreparedInputs prepared = preparing.get();
   refuseOutputsOverInputs(job, prepared);
   if (!job.out_dir.empty()) {

@@ -150,6 +150,21 @@ bool Renderer::prewarm(const Scene& scene, int width, int height) {
   return true;
 }
 
+void Renderer::prewarmBeforeModel(LightingModel lighting_model, int width, int height) {
+  if (model_) return;
+  PrimitiveData triangle;
+  triangle.vertices = {Vertex{{-1.0f, -1.0f, 0.0f}}, Vertex{{1.0f, -1.0f, 0.0f}},
+                       Vertex{{0.0f, 1.0f, 0.0f}}};
+  triangle.indices = {0, 1, 2};
+  ModelData placeholder;
+  placeholder.primitives.push_back(std::move(triangle));
+  Scene scene;
+  scene.lighting_model = lighting_model;
+  setModel(placeholder, BufferUpload::Copy);
+  prewarm(scene, width, height);
+  model_.reset();
+}
+
 ShaderVariant Renderer::currentVariant() const {
   return current_ ? *current_ : variantFor(Scene{});
 }

@@ -59,6 +59,12 @@ class Renderer {
   // rest of the framebuffer stay as they were; a program that does not build is left for the
   // real draw to report. False when it did not build.
   bool prewarm(const Scene& scene, int width, int height);
+  // The same before any model is there (`render` while its input is still being read): a
+  // triangle of a placeholder model without textures is drawn into pixel (0, 0) with the
+  // program of `lighting_model`. The driver's code for the vertex layout, and for any model
+  // without textures, is then ready; a model with textures still has its own compiled at its
+  // first draw. Does nothing once a model is set.
+  void prewarmBeforeModel(LightingModel lighting_model, int width, int height);
   // The lighting model of the program last built or drawn with.
   LightingModel currentLightingModel() const;
 

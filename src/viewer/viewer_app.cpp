@@ -58,7 +58,7 @@ std::string clockTime() {
 }  // namespace
 
 ViewerApp::ViewerApp(const ViewOptions& options, const std::string& opened_path, Scene scene,
-                     const ModelData& model)
+                     ModelData model)
     : options_(options),
       opened_path_(opened_path),
       save_path_(savePath(options, opened_path)),
@@ -68,12 +68,13 @@ ViewerApp::ViewerApp(const ViewOptions& options, const std::string& opened_path,
       shader_watch_(shaderDirectory()) {
   // Many frames of one scene: the light counts compiled in make each frame about twice as fast.
   renderer_ = std::make_unique<Renderer>(shaderDirectory(), LightCounts::CompiledIn);
-  renderer_->setModel(model);
+  model_radius_ = std::max(model.bounds.radius(), 1e-3f);
+  // Shared, not copied: where the driver reads our memory (llvmpipe), it reads these vectors.
+  renderer_->setModel(std::make_shared<const ModelData>(std::move(model)));
   gizmos_ = std::make_unique<GizmoRenderer>(shaderDirectory());
   imgui_ = std::make_unique<ImGuiLayer>(window_.handle(), shaderDirectory(), options.panel_cache);
 
   uploaded_mesh_ = scene.mesh_path;
-  model_radius_ = std::max(model.bounds.radius(), 1e-3f);
   state_.scene = std::move(scene);
   state_.home_camera = state_.scene.camera;
   clampSelection(state_);
@@ -352,9 +353,9 @@ bool ViewerApp::reloadFromDisk() {
       goToStep(state_, step);
     } else {
       LoadedInput loaded = loadInput(opened_path_, options_.load);
-      renderer_->setModel(loaded.model);
-      uploaded_mesh_ = loaded.scene.mesh_path;
       model_radius_ = std::max(loaded.model.bounds.radius(), 1e-3f);
+      renderer_->setModel(std::make_shared<const ModelData>(std::move(loaded.model)));
+      uploaded_mesh_ = loaded.scene.mesh_path;
       state_.lesson.reset();
       models_.clear();
       state_.split = false;

@@ -35,7 +35,7 @@ class ViewerApp {
  public:
   // Opens the window and builds the GL side; throws phong::Error (no display, bad shaders).
   ViewerApp(const ViewOptions& options, const std::string& opened_path, Scene scene,
-            const ModelData& model);
+            ModelData model);
   // A lesson: its first step shown; `models` holds every mesh its steps use, by mesh path.
   ViewerApp(const ViewOptions& options, const std::string& opened_path,
             std::shared_ptr<const ViewerLesson> lesson, std::map<std::string, ModelData> models);

@@ -22,7 +22,7 @@ int runViewer(const ViewOptions& options) {
     return app.run();
   }
   LoadedInput loaded = loadInput(input, options.load);
-  ViewerApp app(options, input, std::move(loaded.scene), loaded.model);
+  ViewerApp app(options, input, std::move(loaded.scene), std::move(loaded.model));
   return app.run();
 }
 
