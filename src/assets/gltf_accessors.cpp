@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <cstring>
 #include <numeric>
+#include <type_traits>
 
 #include "assets/gltf_element_names.h"
 #include "assets/gltf_validate.h"
@@ -68,18 +69,29 @@ std::vector<T> readAccessor(const Model& model, int index, const std::string& pa
   // Without a bufferView the accessor is all zeros, perhaps patched by its sparse part (§3.6.2.3).
   std::vector<T> values;
   reserveLarge(values, accessor.count * width);
-  values.resize(accessor.count * width, T(0));
   if (accessor.bufferView != -1) {
     const std::uint8_t* base = viewData(model, accessor.bufferView, accessor.byteOffset);
     const std::size_t stride = model.bufferViews[accessor.bufferView].byteStride != 0
                                    ? model.bufferViews[accessor.bufferView].byteStride
                                    : width * component;
-    for (std::size_t i = 0; i < accessor.count; ++i) {
-      for (std::size_t c = 0; c < width; ++c) {
-        values[i * width + c] =
-            T(readComponent(base + i * stride + c * component, type, accessor.normalized));
+    // Floats read as floats, unsigned ints as unsigned ints, packed: the bytes are the values
+    // (readComponent's round trip through double is exact for both), copied in one go.
+    const bool same_type =
+        (std::is_same_v<T, float> && type == TINYGLTF_COMPONENT_TYPE_FLOAT) ||
+        (std::is_same_v<T, std::uint32_t> && type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT);
+    if (same_type && component == sizeof(T) && stride == width * component) {
+      values.resize(accessor.count * width);
+      std::memcpy(values.data(), base, values.size() * sizeof(T));
+    } else {
+      for (std::size_t i = 0; i < accessor.count; ++i) {
+        for (std::size_t c = 0; c < width; ++c) {
+          values.push_back(
+              T(readComponent(base + i * stride + c * component, type, accessor.normalized)));
+        }
       }
     }
+  } else {
+    values.resize(accessor.count * width, T(0));
   }
   if (!accessor.sparse.isSparse) return values;
   const auto& sparse = accessor.sparse;
@@ -113,8 +125,8 @@ const char* modeName(int mode) {
 }
 
 // Exactly the triangles of glTF 2.0 §3.7.2.1, winding included.
-std::vector<std::uint32_t> triangleList(const std::vector<std::uint32_t>& v, int mode) {
-  if (mode == TINYGLTF_MODE_TRIANGLES) return v;
+std::vector<std::uint32_t> triangleList(std::vector<std::uint32_t> v, int mode) {
+  if (mode == TINYGLTF_MODE_TRIANGLES) return v;  // moved, not copied
   std::vector<std::uint32_t> out;
   if (v.size() < 3) return out;
   out.reserve(3 * (v.size() - 2));
@@ -196,7 +208,7 @@ MeshPrimitive readPrimitive(const Model& model, int mesh, int index, AttributeCa
     indices.resize(vertex_count);
     std::iota(indices.begin(), indices.end(), 0u);
   }
-  out.triangles = triangleList(indices, primitive.mode);
+  out.triangles = triangleList(std::move(indices), primitive.mode);
   if (out.triangles.empty()) {
     warnings.push_back(name + ": skipped (no complete triangle)");
     return out;

@@ -104,7 +104,7 @@ ModelData load(const std::string& path) {
   std::map<int, glm::dmat4> skins;
   gltf::AttributeCache attributes(model, path);
   std::map<std::pair<int, int>, gltf::MeshPrimitive> cache;
-  bool morphed = false;
+  bool morphed = false, have_bounds = false;
   for (int index : gltf::drawOrder(model)) {
     const tinygltf::Node& node = model.nodes[index];
     if (node.mesh == -1) continue;
@@ -131,22 +131,22 @@ ModelData load(const std::string& path) {
                      .first;
       }
       if (!cached->second.drawn) continue;
-      out.primitives.push_back(
-          gltf::bake(cached->second, placement, gltf::primitiveName(node.mesh, p), path));
+      gltf::BakedPrimitive baked =
+          gltf::bake(cached->second, placement, gltf::primitiveName(node.mesh, p), path);
+      if (!baked.primitive.vertices.empty()) {
+        out.bounds.min =
+            have_bounds ? glm::min(out.bounds.min, baked.bounds.min) : baked.bounds.min;
+        out.bounds.max =
+            have_bounds ? glm::max(out.bounds.max, baked.bounds.max) : baked.bounds.max;
+        have_bounds = true;
+      }
+      out.primitives.push_back(std::move(baked.primitive));
     }
   }
   if (!skins.empty()) out.warnings.push_back("skins are ignored (drawn in the bind pose)");
   if (morphed) out.warnings.push_back("morph targets are ignored (base geometry)");
   if (out.primitives.empty()) throw Error(path, "no triangle primitives in the drawn scene");
 
-  bool first = true;
-  for (const PrimitiveData& primitive : out.primitives) {
-    for (const Vertex& vertex : primitive.vertices) {
-      out.bounds.min = first ? vertex.position : glm::min(out.bounds.min, vertex.position);
-      out.bounds.max = first ? vertex.position : glm::max(out.bounds.max, vertex.position);
-      first = false;
-    }
-  }
   gltf::convertMaterials(model, out);
   return out;
 }

@@ -116,19 +116,21 @@ glm::dmat4 skinPlacement(const Model& model, int index, const std::vector<glm::d
   return placement;
 }
 
-PrimitiveData bake(const MeshPrimitive& local, const glm::dmat4& world, const std::string& name,
-                   const std::string& path) {
+BakedPrimitive bake(const MeshPrimitive& local, const glm::dmat4& world, const std::string& name,
+                    const std::string& path) {
   const glm::dmat3 linear(world);
   const glm::dmat3 normal_matrix = glm::inverseTranspose(linear);
-  std::vector<std::uint32_t> triangles = local.triangles;
   // A mirroring transform turns counter-clockwise faces clockwise (§3.7.2.1); baked, they must
-  // be turned back.
-  if (glm::determinant(linear) < 0.0) {
-    for (std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
-      std::swap(triangles[t + 1], triangles[t + 2]);
-    }
+  // be turned back. Otherwise the triangles are read where they are.
+  const bool mirrored = glm::determinant(linear) < 0.0;
+  std::vector<std::uint32_t> turned;
+  if (mirrored) {
+    turned = local.triangles;
+    for (std::size_t t = 0; t + 2 < turned.size(); t += 3) std::swap(turned[t + 1], turned[t + 2]);
   }
-  PrimitiveData out;
+  const std::vector<std::uint32_t>& triangles = mirrored ? turned : local.triangles;
+  BakedPrimitive baked;
+  PrimitiveData& out = baked.primitive;
   out.material = local.material;
   out.has_texcoords = local.texcoords != nullptr;
   // Most models place their meshes with no transform: then a position is copied as it is (the
@@ -156,13 +158,24 @@ PrimitiveData bake(const MeshPrimitive& local, const glm::dmat4& world, const st
   std::vector<Vertex> placed;
   reserveLarge(placed, local.vertices.size());
   for (std::uint32_t i : local.vertices) placed.push_back(vertex(i));
+  // Over the vertices placed once: the flat expansion below only repeats them.
+  if (!placed.empty()) baked.bounds = {placed.front().position, placed.front().position};
+  for (const Vertex& v : placed) {
+    baked.bounds.min = glm::min(baked.bounds.min, v.position);
+    baked.bounds.max = glm::max(baked.bounds.max, v.position);
+  }
   if (local.normals) {
     out.vertices = std::move(placed);
-    out.indices = std::move(triangles);
-    return out;
+    out.indices = mirrored ? std::move(turned) : triangles;
+    return baked;
   }
   // No normals: each triangle gets its own three vertices and its face normal (flat shading).
   reserveLarge(out.vertices, triangles.size());
+  // The second half of the vertices' pages is mapped on another thread while this one fills
+  // the first: on a million triangles the kernel's zeroing of fresh pages is most of the bake.
+  const std::size_t half = triangles.size() / 2;
+  const PopulateInBackground second_half(out.vertices.data() + half,
+                                         (triangles.size() - half) * sizeof(Vertex));
   for (std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
     Vertex a = placed[triangles[t]], b = placed[triangles[t + 1]], c = placed[triangles[t + 2]];
     a.normal = b.normal = c.normal = unitOrZ(
@@ -174,7 +187,7 @@ PrimitiveData bake(const MeshPrimitive& local, const glm::dmat4& world, const st
   reserveLarge(out.indices, out.vertices.size());
   out.indices.resize(out.vertices.size());
   std::iota(out.indices.begin(), out.indices.end(), 0u);
-  return out;
+  return baked;
 }
 
 }  // namespace phong::gltf

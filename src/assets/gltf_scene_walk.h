@@ -26,9 +26,15 @@ glm::dmat4 skinPlacement(const tinygltf::Model& model, int index,
                          const std::vector<glm::dmat4>& world, const std::string& path,
                          std::vector<std::string>& warnings);
 
+// A primitive baked, and the bounds of its positions.
+struct BakedPrimitive {
+  PrimitiveData primitive;
+  Bounds bounds;
+};
+
 // `local` placed by `world`: positions transformed, normals by the inverse transpose, winding kept
 // counter-clockwise. Throws phong::Error naming `name` when a position becomes non-finite.
-PrimitiveData bake(const MeshPrimitive& local, const glm::dmat4& world, const std::string& name,
-                   const std::string& path);
+BakedPrimitive bake(const MeshPrimitive& local, const glm::dmat4& world, const std::string& name,
+                    const std::string& path);
 
 }  // namespace phong::gltf

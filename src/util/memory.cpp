@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cstdint>
+#include <system_error>
 #include <utility>
 
 namespace phong {
@@ -19,6 +20,32 @@ void adviseHugePages(void* data, std::size_t bytes) {
     // The result is ignored on purpose: advice the kernel may not take (no THP) changes nothing.
     (void)::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
   }
+}
+
+PopulateInBackground::PopulateInBackground(void* data, std::size_t bytes) {
+  constexpr std::size_t kFromBytes = std::size_t(16) << 20;
+#ifdef MADV_POPULATE_WRITE
+  if (data == nullptr || bytes < kFromBytes) return;
+  const auto page = std::uintptr_t(::sysconf(_SC_PAGESIZE));
+  const auto begin = (reinterpret_cast<std::uintptr_t>(data) + page - 1) & ~(page - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(page - 1);
+  try {
+    done_ = std::async(std::launch::async, [begin, end] {
+      // The result is ignored on purpose: pages the kernel does not map now fault as usual.
+      (void)::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE);
+    });
+  } catch (const std::system_error&) {
+    // No thread to spare: the pages fault in as they are written.
+  }
+#else
+  (void)data;
+  (void)bytes;
+  (void)kFromBytes;
+#endif
+}
+
+PopulateInBackground::~PopulateInBackground() {
+  if (done_.valid()) done_.wait();
 }
 
 HostPages::HostPages(std::size_t bytes) {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <future>
 #include <vector>
 
 namespace phong {
@@ -33,6 +34,22 @@ class HostPages {
   void release();
   void* data_ = nullptr;
   std::size_t size_ = 0, mapped_ = 0;
+};
+
+// Has the kernel map the pages of [data, data + bytes) (MADV_POPULATE_WRITE, Linux 5.14) on a
+// second thread, from construction until destruction, which waits for it: a buffer about to be
+// filled gets its fresh pages zeroed on two cores, not one. It writes nothing into the memory,
+// which the caller may fill meanwhile; advice only (nothing happens below 16 MiB, or where the
+// kernel lacks it).
+class PopulateInBackground {
+ public:
+  PopulateInBackground(void* data, std::size_t bytes);
+  ~PopulateInBackground();
+  PopulateInBackground(const PopulateInBackground&) = delete;
+  PopulateInBackground& operator=(const PopulateInBackground&) = delete;
+
+ private:
+  std::future<void> done_;
 };
 
 // reserve(count), with the new buffer advised before anything is written to it.
