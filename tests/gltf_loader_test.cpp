@@ -138,7 +138,7 @@ TEST(GltfLoader, MissingNormalsGiveFlatFaces) {
   expectWellFormed(model);
   const PrimitiveData& quad = model.primitives[0];
   ASSERT_EQ(quad.vertices.size(), 6u);
-  EXPECT_EQ(quad.indices, (std::vector<std::uint32_t>{0, 1, 2, 3, 4, 5}));
+  EXPECT_TRUE(quad.indices.empty());  // three by three
   const int corners[] = {0, 1, 2, 0, 2, 3};
   for (int i = 0; i < 6; ++i) {
     const float* p = &kPositions[3 * corners[i]];

@@ -51,7 +51,9 @@ TEST(GltfLoader, SharedSampleSpecifics) {
   }
   const ModelData scenes = load("MultipleScenes.gltf");  // "scene": 1, the square
   ASSERT_EQ(scenes.primitives.size(), 1u);
-  EXPECT_EQ(scenes.primitives[0].indices.size(), 6u);
+  // Two triangles; no normals, so shaded flat: six vertices three by three, no indices.
+  EXPECT_EQ(scenes.primitives[0].vertices.size(), 6u);
+  EXPECT_TRUE(scenes.primitives[0].indices.empty());
   const ModelData sparse = load("SimpleSparseAccessor.gltf");
   // The base grid lies in y = 0..1; the sparse values move vertices 8, 10, 12 up to y = 2, 3, 4.
   EXPECT_FLOAT_EQ(sparse.bounds.max.y, 4.0f);

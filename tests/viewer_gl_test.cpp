@@ -157,9 +157,9 @@ TEST(ViewerGl, APrewarmedSceneTouchesOnePixelAndDrawsAsWithoutIt) {
   EXPECT_EQ(diff.bad_pixels, 0) << formatDiffText(diff, 0);
 }
 
-// A primitive whose indices are 0, 1, 2, ... (each triangle its own vertices, as a model without
-// normals is loaded) is drawn with glDrawArrays and no index buffer: the same pixels as the same
-// triangles drawn through indices.
+// A primitive whose indices are 0, 1, 2, ..., or that has none (each triangle its own vertices,
+// as a model without normals is loaded), is drawn with glDrawArrays and no index buffer: the same
+// pixels as the same triangles drawn through indices.
 TEST(GpuModel, SequentialIndicesDrawAsArraysWithTheSamePixels) {
   const int width = 120, height = 90;
   OsMesaContext context(width, height);
@@ -172,8 +172,13 @@ TEST(GpuModel, SequentialIndicesDrawAsArraysWithTheSamePixels) {
     primitive.vertices = std::move(vertices);
     for (std::uint32_t i = 0; i < primitive.indices.size(); ++i) primitive.indices[i] = i;
   }
+  ModelData three_by_three = unrolled;
+  for (PrimitiveData& primitive : three_by_three.primitives) primitive.indices.clear();
   EXPECT_TRUE(GpuModel(indexed).primitives()[0].indexed);
   EXPECT_FALSE(GpuModel(unrolled).primitives()[0].indexed);
+  EXPECT_FALSE(GpuModel(three_by_three).primitives()[0].indexed);
+  EXPECT_EQ(GpuModel(three_by_three).primitives()[0].index_count,
+            GLsizei(indexed.primitives[0].indices.size()));
   Renderer renderer(shaderDirectory(), LightCounts::CompiledIn);
   const auto drawn = [&](const ModelData& model) {
     renderer.setModel(model);
@@ -183,9 +188,12 @@ TEST(GpuModel, SequentialIndicesDrawAsArraysWithTheSamePixels) {
   };
   const ImageRGBA8 by_indices = drawn(indexed);
   const ImageRGBA8 by_arrays = drawn(unrolled);
+  const ImageRGBA8 without_indices = drawn(three_by_three);
   ASSERT_EQ(glGetError(), GLenum(GL_NO_ERROR));
-  const ImageDiff diff = compareImages(by_indices, by_arrays, 0);
-  EXPECT_EQ(diff.bad_pixels, 0) << formatDiffText(diff, 0);
+  for (const ImageRGBA8* image : {&by_arrays, &without_indices}) {
+    const ImageDiff diff = compareImages(by_indices, *image, 0);
+    EXPECT_EQ(diff.bad_pixels, 0) << formatDiffText(diff, 0);
+  }
   // The cube is there: most of its pixels are not the background's colour.
   const std::uint8_t* corner = by_indices.pixel(0, 0);  // the background
   int cube = 0;

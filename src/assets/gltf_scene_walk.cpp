@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <numeric>
 #include <utility>
 
 #include <glm/gtc/matrix_inverse.hpp>
@@ -184,10 +183,7 @@ BakedPrimitive bake(const MeshPrimitive& local, const glm::dmat4& world, const s
     out.vertices.push_back(b);
     out.vertices.push_back(c);
   }
-  reserveLarge(out.indices, out.vertices.size());
-  out.indices.resize(out.vertices.size());
-  std::iota(out.indices.begin(), out.indices.end(), 0u);
-  return baked;
+  return baked;  // no indices: three by three
 }
 
 }  // namespace phong::gltf

@@ -48,9 +48,11 @@ struct MaterialData {
 
 struct PrimitiveData {
   std::vector<Vertex> vertices;
-  std::vector<std::uint32_t> indices;  // triangle list; every value < vertices.size()
-  int material = -1;                   // index into ModelData::materials, -1 = glTF default
-  bool has_texcoords = true;           // false: textures are not sampled (factor alone)
+  // Triangle list; every value < vertices.size(). Empty: the vertices taken three by three, each
+  // triangle its own (a model without normals, shaded flat), as glTF's primitive without indices.
+  std::vector<std::uint32_t> indices;
+  int material = -1;          // index into ModelData::materials, -1 = glTF default
+  bool has_texcoords = true;  // false: textures are not sampled (factor alone)
 };
 
 struct Bounds {

@@ -47,11 +47,13 @@ GpuPrimitive uploadPrimitive(const PrimitiveData& primitive, BufferUpload upload
                              const std::shared_ptr<const ModelData>& owner) {
   GpuPrimitive gpu;
   gpu.vertex_array = GlVertexArray(genVertexArray());
-  gpu.index_count = GLsizei(primitive.indices.size());
-  // Indices 0, 1, 2, ... (each triangle its own vertices): no index buffer to fetch through.
-  // On llvmpipe a million such triangles draw 12 % faster with glDrawArrays.
-  gpu.indexed =
-      !sequential(primitive.indices) || primitive.indices.size() > primitive.vertices.size();
+  // No indices, or 0, 1, 2, ... (each triangle its own vertices): no index buffer to fetch
+  // through. On llvmpipe a million such triangles draw 12 % faster with glDrawArrays.
+  const bool three_by_three = primitive.indices.empty();
+  gpu.index_count =
+      GLsizei(three_by_three ? primitive.vertices.size() / 3 * 3 : primitive.indices.size());
+  gpu.indexed = !three_by_three && (!sequential(primitive.indices) ||
+                                    primitive.indices.size() > primitive.vertices.size());
   glBindVertexArray(gpu.vertex_array.get());
   gpu.vertex_buffer = StaticBuffer(GL_ARRAY_BUFFER, primitive.vertices.data(),
                                    primitive.vertices.size() * sizeof(Vertex), upload, owner);

@@ -14,7 +14,7 @@ struct GpuPrimitive {
   GlVertexArray vertex_array;
   StaticBuffer vertex_buffer;
   StaticBuffer index_buffer;  // none when the indices are 0, 1, 2, ... (a flat-shaded model's)
-  GLsizei index_count = 0;
+  GLsizei index_count = 0;    // the vertices drawn, through indices or not
   bool indexed = true;  // false: drawn with glDrawArrays, the same triangles in the same order
 
   void draw() const;

@@ -182,8 +182,11 @@ std::vector<std::uint8_t> glbBytes(Asset asset, std::uint32_t version, int bin_s
 
 void expectWellFormed(const ModelData& model) {
   for (const PrimitiveData& primitive : model.primitives) {
-    ASSERT_FALSE(primitive.indices.empty());
-    EXPECT_EQ(primitive.indices.size() % 3, 0u);
+    // No indices: the vertices three by three (a flat-shaded model's).
+    ASSERT_FALSE(primitive.indices.empty() && primitive.vertices.empty());
+    const std::size_t corners =
+        primitive.indices.empty() ? primitive.vertices.size() : primitive.indices.size();
+    EXPECT_EQ(corners % 3, 0u);
     for (std::uint32_t index : primitive.indices) ASSERT_LT(index, primitive.vertices.size());
     for (const Vertex& v : primitive.vertices) {
       for (int c = 0; c < 3; ++c) ASSERT_TRUE(std::isfinite(v.position[c]));
