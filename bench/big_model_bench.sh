@@ -4,9 +4,10 @@
 # (22 MB; the loader computes flat normals, so each triangle gets three vertices of its own) and
 # once with smooth normals as well (28 MB).
 #
-# - `render` from process start to the PNG at 800×600, beside the default scene, interleaved RUNS
-#   times (medians), and the stage times `render --verbose` prints for the big model (load:
-#   read, parse, validate, bake; upload; the first draw, which includes llvmpipe's JIT);
+# - `render` from process start to the PNG at 800×600, beside the default scene, with Mesa's shader
+#   cache on and off, interleaved RUNS times (medians), and the stage times `render --verbose`
+#   prints for the big model (load: read, parse, validate, bake; upload; the first draw, which
+#   includes llvmpipe's JIT);
 # - the viewer at 1280×720 (`view --benchmark-frames`, under Xvfb), with the bare frame beside
 #   it: the same mesh and program, draw and present only. On llvmpipe the vertex stage (one
 #   thread: vertex shader, clipping, triangle setup and binning) is the limit of that bare frame.
@@ -33,22 +34,31 @@ ms_of() { # command...: wall time in ms
 }
 median() { sort -n | awk '{ a[NR] = $1 } END { print a[int((NR + 1) / 2)] }'; }
 results=$work/results
+# Mesa's on-disk shader cache on (a second run: llvmpipe's machine code comes from the cache) and
+# off (a first run: it is generated at the first draw, about 0.15 s for the Phong program).
 for run in $(seq "$runs"); do
-  for input in assets/scenes/default.json "$work/flat.gltf" "$work/smooth.gltf"; do
-    echo "$(basename "$input") $(ms_of "$exe" render "$input" -o "$work/out.png")" >>"$results"
+  for cache in on off; do
+    for input in assets/scenes/default.json "$work/flat.gltf" "$work/smooth.gltf"; do
+      disable=false
+      [ "$cache" = off ] && disable=true
+      echo "$cache $(basename "$input") $(ms_of env MESA_SHADER_CACHE_DISABLE=$disable "$exe" \
+        render "$input" -o "$work/out.png")" >>"$results"
+    done
   done
 done
-echo "render, process start to PNG, 800x600, median of $runs:"
-default_ms=$(awk '$1 == "default.json" { print $2 }' "$results" | median)
-for name in default.json flat.gltf smooth.gltf; do
-  ms=$(awk -v n="$name" '$1 == n { print $2 }' "$results" | median)
-  awk -v n="$name" -v ms="$ms" -v d="$default_ms" \
-    'BEGIN { printf "  %-13s %5d ms  (%.1f x the default scene)\n", n, ms, ms / d }'
+for cache in on off; do
+  echo "render, process start to PNG, 800x600, shader cache $cache, median of $runs:"
+  default_ms=$(awk -v c="$cache" '$1 == c && $2 == "default.json" { print $3 }' "$results" | median)
+  for name in default.json flat.gltf smooth.gltf; do
+    ms=$(awk -v c="$cache" -v n="$name" '$1 == c && $2 == n { print $3 }' "$results" | median)
+    awk -v n="$name" -v ms="$ms" -v d="$default_ms" \
+      'BEGIN { printf "  %-13s %5d ms  (%.1f x the default scene)\n", n, ms, ms / d }'
+  done
 done
 for name in flat smooth; do
   echo "render --verbose, $name.gltf (one run):"
   "$exe" render "$work/$name.gltf" -o "$work/out.png" --verbose 2>&1 >/dev/null |
-    grep -E "mesh load|upload" | sed "s|$work/||; s/^/  /"
+    grep -E "mesh load|upload|driver code" | sed "s|$work/||; s/^/  /"
 done
 
 if command -v Xvfb >/dev/null; then

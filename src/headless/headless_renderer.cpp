@@ -40,8 +40,10 @@ HeadlessRenderer::HeadlessRenderer(int width, int height, const HeadlessOptions&
 }
 
 void HeadlessRenderer::prewarmBeforeModel(LightingModel lighting_model) {
+  Stopwatch watch;
   renderer_->prewarmBeforeModel(lighting_model, context_->width(), context_->height());
   glFinish();
+  times_.prewarm_ms = watch.lapMs();
 }
 
 HeadlessRenderer::~HeadlessRenderer() {

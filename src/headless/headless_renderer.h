@@ -22,6 +22,7 @@ class Renderer;
 struct StageTimes {
   double context_ms = 0, shader_compile_ms = 0, mesh_load_ms = 0, upload_ms = 0, draw_ms = 0,
          readback_ms = 0;
+  double prewarm_ms = -1;  // prewarmBeforeModel's; -1: not done
 };
 
 class HeadlessRenderer {

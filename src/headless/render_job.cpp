@@ -179,6 +179,12 @@ void runRenderJob(const RenderJob& job) {
     // compile stage here is the front end, the JIT is in the first scene's draw.
     std::fprintf(stderr, "context: %.1f ms\nshader compile: %.1f ms (GLSL front end)\n",
                  headless->times().context_ms, headless->times().shader_compile_ms);
+    if (headless->times().prewarm_ms >= 0) {
+      std::fprintf(stderr,
+                   "driver code for a model without textures: %.1f ms (compiled while the "
+                   "inputs were still being read)\n",
+                   headless->times().prewarm_ms);
+    }
   }
   for (auto& [mesh_path, model] : prepared.models) {
     headless->adoptModel(mesh_path, std::move(model));
