@@ -54,6 +54,7 @@ phong_add_test(shader_program_test SOURCES shader_program_test.cpp
   LIBS phong_render phong_platform LABELS gl)
 phong_add_test(static_buffer_test SOURCES static_buffer_test.cpp
   LIBS phong_render phong_platform LABELS gl)
+phong_add_test(memory_test SOURCES memory_test.cpp LIBS phong_util)
 phong_add_test(gltf_loader_test
   SOURCES gltf_loader_test.cpp gltf_malformed_test.cpp gltf_hostile_input_test.cpp
     gltf_shared_samples_test.cpp support/gltf_builders.cpp
