@@ -20,8 +20,7 @@ runs=${2:-5}
 frames=${3:-30}
 exe=$build/phong-demo
 work=$(mktemp -d /tmp/phong_big_model.XXXXXX)
-xvfb=
-trap 'kill ${xvfb:-} 2>/dev/null || true; rm -rf "$work"' EXIT
+trap 'kill ${BENCH_XVFB:-} 2>/dev/null || true; rm -rf "$work"' EXIT
 "$build/make_big_mesh" "$work/flat.gltf" 1000000
 "$build/make_big_mesh" "$work/smooth.gltf" 1000000 --normals
 
@@ -62,12 +61,11 @@ for name in flat smooth; do
 done
 
 if command -v Xvfb >/dev/null; then
-  Xvfb :77 -screen 0 1600x1000x24 -nolisten tcp >/dev/null 2>&1 &
-  xvfb=$!
-  sleep 1
+  . bench/xvfb.sh
+  start_xvfb 1600x1000x24
   for name in flat smooth; do
     echo "viewer, $name.gltf, 1280x720, $frames frames:"
-    DISPLAY=:77 "$exe" view "$work/$name.gltf" --benchmark-frames "$frames" 2>/dev/null |
+    DISPLAY=$BENCH_DISPLAY "$exe" view "$work/$name.gltf" --benchmark-frames "$frames" 2>/dev/null |
       grep -E "^frame time|^bare frame|^viewer overhead" | sed 's/^/  /'
   done
 else

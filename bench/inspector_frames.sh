@@ -10,12 +10,12 @@ exe=$(realpath "${1:-build}")/phong-demo
 runs=${2:-5}
 frames=${3:-300}
 command -v Xvfb >/dev/null || { echo "inspector_frames: needs Xvfb" >&2; exit 2; }
-Xvfb :77 -screen 0 1600x1000x24 -nolisten tcp >/dev/null 2>&1 &
-xvfb=$!
-trap 'kill $xvfb 2>/dev/null || true' EXIT
-sleep 1
+. bench/xvfb.sh
+BENCH_XVFB=
+trap 'kill ${BENCH_XVFB:-} 2>/dev/null || true' EXIT
+start_xvfb 1600x1000x24
 median_of() { # view arguments...; prints the run's median frame time in ms
-  DISPLAY=:77 "$exe" view assets/scenes/report.json --benchmark-frames "$frames" --width 1280 \
+  DISPLAY=$BENCH_DISPLAY "$exe" view assets/scenes/report.json --benchmark-frames "$frames" --width 1280 \
     --height 720 "$@" | awk '/^frame time:/ { gsub("ms,", "", $4); print $4 }'
 }
 off=() on=()

@@ -11,13 +11,13 @@ exe=$(realpath "${1:-build}")/phong-demo
 runs=${2:-3}
 frames=${3:-300}
 command -v Xvfb >/dev/null || { echo "viewer_frames: needs Xvfb" >&2; exit 2; }
-Xvfb :76 -screen 0 2000x1200x24 -nolisten tcp >/dev/null 2>&1 &
-xvfb=$!
+. bench/xvfb.sh
+BENCH_XVFB=
 busy=
-trap 'kill $xvfb ${busy:-} 2>/dev/null || true' EXIT
-sleep 1
+trap 'kill ${BENCH_XVFB:-} ${busy:-} 2>/dev/null || true' EXIT
+start_xvfb 2000x1200x24
 one() { # label input width height
-  DISPLAY=:76 "$exe" view "$2" --benchmark-frames "$frames" --width "$3" --height "$4" 2>/dev/null |
+  DISPLAY=$BENCH_DISPLAY "$exe" view "$2" --benchmark-frames "$frames" --width "$3" --height "$4" 2>/dev/null |
     awk -v label="$1" '/^frame time:/ { gsub(",", "", $4); viewer = $4 }
       /^bare frame:/ { bare = $4 }
       /^step change \(first/ { step = $6 }
