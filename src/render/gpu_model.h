@@ -13,7 +13,7 @@ namespace phong {
 struct GpuPrimitive {
   GlVertexArray vertex_array;
   StaticBuffer vertex_buffer;
-  StaticBuffer index_buffer;  // none when the indices are 0, 1, 2, ... (a flat-shaded model's)
+  StaticBuffer index_buffer;  // none without indices, or with 0, 1, 2, ... (a flat model's)
   GLsizei index_count = 0;    // the vertices drawn, through indices or not
   bool indexed = true;  // false: drawn with glDrawArrays, the same triangles in the same order
 
