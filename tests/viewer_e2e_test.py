@@ -131,8 +131,9 @@ def main():
         width1, height1 = png_size(shot1)
         check(height1 == 480 and 160 <= width1 < 640,
               f"F12 shot is {png_size(shot1)}, not the 3-D view left of the docked panel")
-        check(f"3-D view {width1}x{height1} written to" in viewer.stderr_text(),
-              "the F12 line does not give the shot's size")
+        # The line follows the file: the PNG is renamed into place, then the viewer says so.
+        shot_line = f"3-D view {width1}x{height1} written to"
+        viewer.wait_for_line(lambda line: shot_line in line, 10)
         render_and_compare(exe, saved1, shot1, work, "phase1")
 
         # Phase 2: the other keys. M report-exact, Z ambient off, 3 + ] ] cut-off +2, Alt+D spot
