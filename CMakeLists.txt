@@ -20,7 +20,27 @@ find_package(glm REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(ZLIB REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# OSMesa, the second headless backend, is opened at run time; building it needs its header only.
+# AUTO builds it where pkg-config finds osmesa (Debian 12 and 13: libosmesa6-dev); OFF builds
+# without it, as a distribution with Mesa 25.1 or later (which removed OSMesa) must: EGL then
+# renders everything, `--backend osmesa` says this build has none, and its tests skip.
+set(PHONG_OSMESA AUTO CACHE STRING "Build the OSMesa backend: AUTO, ON or OFF")
+set_property(CACHE PHONG_OSMESA PROPERTY STRINGS AUTO ON OFF)
+set(PHONG_HAVE_OSMESA 0)
+if(PHONG_OSMESA STREQUAL "ON")
+  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+  set(PHONG_HAVE_OSMESA 1)
+elseif(NOT PHONG_OSMESA STREQUAL "OFF")
+  pkg_check_modules(OSMESA QUIET IMPORTED_TARGET osmesa)
+  if(OSMESA_FOUND)
+    set(PHONG_HAVE_OSMESA 1)
+  endif()
+endif()
+if(PHONG_HAVE_OSMESA)
+  message(STATUS "OSMesa backend: built (osmesa ${OSMESA_VERSION})")
+else()
+  message(STATUS "OSMesa backend: not built (PHONG_OSMESA=${PHONG_OSMESA}); EGL renders everything")
+endif()
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_program(GLAD_EXECUTABLE glad REQUIRED DOC "Debian's python3-glad (glad 2)")
 

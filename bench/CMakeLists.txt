@@ -1,18 +1,20 @@
 # Benchmarks (not tests): they print figures, they assert nothing.
 find_package(benchmark REQUIRED)
 
-# The baseline `render` is measured against: context + 4-light shader + one frame, in bare C.
-add_executable(bare_osmesa bare_osmesa.c)
-target_link_libraries(bare_osmesa PRIVATE PkgConfig::OSMESA)
+if(PHONG_HAVE_OSMESA)
+  # The baseline `render` is measured against: context + 4-light shader + one frame, in bare C.
+  add_executable(bare_osmesa bare_osmesa.c)
+  target_link_libraries(bare_osmesa PRIVATE PkgConfig::OSMESA)
 
-# Process start → PNG on disk, `phong-demo render` beside bare_osmesa, plus the stage times.
-add_executable(render_bench render_bench.cpp)
-target_link_libraries(render_bench PRIVATE benchmark::benchmark phong_warnings)
-target_compile_definitions(render_bench PRIVATE
-  PHONG_DEMO_EXE="$<TARGET_FILE:phong-demo>"
-  BARE_OSMESA_EXE="$<TARGET_FILE:bare_osmesa>"
-  PHONG_SOURCE_TREE="${CMAKE_SOURCE_DIR}")
-add_dependencies(render_bench phong-demo bare_osmesa)
+  # Process start → PNG on disk, `phong-demo render` beside bare_osmesa, plus the stage times.
+  add_executable(render_bench render_bench.cpp)
+  target_link_libraries(render_bench PRIVATE benchmark::benchmark phong_warnings)
+  target_compile_definitions(render_bench PRIVATE
+    PHONG_DEMO_EXE="$<TARGET_FILE:phong-demo>"
+    BARE_OSMESA_EXE="$<TARGET_FILE:bare_osmesa>"
+    PHONG_SOURCE_TREE="${CMAKE_SOURCE_DIR}")
+  add_dependencies(render_bench phong-demo bare_osmesa)
+endif()
 
 # EGL beside OSMesa (a warm frame, process start → PNG) and 720p sequences to PNG and MP4.
 add_executable(headless_bench headless_bench.cpp)

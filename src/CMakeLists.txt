@@ -95,11 +95,13 @@ add_library(phong_render STATIC
 target_link_libraries(phong_render PUBLIC phong_gl phong_scene phong_assets phong_shading)
 
 # --- platforms: OSMesa (headless) and, with the viewer, the GLFW window --------------------------
-# OSMesa's header only: the library is opened at run time (platform/osmesa_context.h).
+# OSMesa's header only, where it is built (PHONG_OSMESA): the library is opened at run time
+# (platform/osmesa_context.h). PHONG_HAVE_OSMESA is public: `--version` and the tests read it.
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 add_library(phong_platform STATIC
   platform/headless_context.cpp platform/egl_context.cpp platform/osmesa_context.cpp)
 target_include_directories(phong_platform PRIVATE ${OSMESA_INCLUDE_DIRS})
+target_compile_definitions(phong_platform PUBLIC PHONG_HAVE_OSMESA=${PHONG_HAVE_OSMESA})
 target_link_libraries(phong_platform PUBLIC phong_gl PkgConfig::EGL ${CMAKE_DL_LIBS})
 if(PHONG_BUILD_VIEWER)
   find_package(glfw3 3.3 REQUIRED)
@@ -130,9 +132,18 @@ add_library(phong_app STATIC
   app/inspect_command.cpp
   app/grade_command.cpp
   app/render_command.cpp
-  app/compare_command.cpp)
+  app/compare_command.cpp
+  app/version_text.cpp)
 target_link_libraries(phong_app PUBLIC phong_headless CLI11::CLI11)
-target_compile_definitions(phong_app PRIVATE PHONG_VERSION="${PROJECT_VERSION}")
+# --version: the versions this build was compiled against, from the find_package and pkg-config
+# calls above (the one place they are known).
+if(PHONG_HAVE_OSMESA)
+  set(PHONG_OSMESA_VERSION "${OSMESA_VERSION}")
+else()
+  set(PHONG_OSMESA_VERSION "")
+endif()
+configure_file(app/build_info.h.in ${CMAKE_BINARY_DIR}/generated/app/build_info.h @ONLY)
+target_include_directories(phong_app PRIVATE ${CMAKE_BINARY_DIR}/generated)
 if(PHONG_BUILD_VIEWER)
   target_sources(phong_app PRIVATE app/view_command.cpp)
   target_link_libraries(phong_app PUBLIC phong_viewer)

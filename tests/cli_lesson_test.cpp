@@ -2,6 +2,7 @@
 // step, named by number and title; a step is the scene its "set" paths make on the command line;
 // a split frame is the two lighting models' frames, half each; captions change only the bottom
 // band; a bad lesson writes nothing.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 

@@ -7,6 +7,9 @@
   Mesa 25.1 machine), `render` still renders through EGL, `--backend osmesa` fails with one line
   that says what is missing, and `--backend auto --verbose` says which backend it used.
 - `--backend egl` and `--backend osmesa` render the same scene within the suite's tolerance.
+- In a build without OSMesa (PHONG_OSMESA=OFF), `--version` says so, everything renders through
+  EGL, and `--backend osmesa` says in one line that this build has none; the comparison of the
+  two backends is skipped, with that reason.
 - `--list-devices` lists at least Mesa's software device; `--device` past the last one, or with
   --backend osmesa, is refused in one line.
 
@@ -17,7 +20,7 @@ import shutil
 import subprocess
 import tempfile
 
-from script_checks import check, run_script
+from script_checks import check, osmesa_built, run_script, skip
 
 
 
@@ -38,6 +41,7 @@ def main(exe, source):
         closure = subprocess.run(["ldd", exe], capture_output=True, text=True, env=plain).stdout
         check("ldd: nothing loads libOSMesa", "libOSMesa" not in closure, closure)
 
+    built = osmesa_built(exe)
     with tempfile.TemporaryDirectory(prefix="phong_backends_") as tmp:
         no_osmesa = {"PHONG_OSMESA_LIBRARY": os.path.join(tmp, "absent", "libOSMesa.so.8")}
         out = os.path.join(tmp, "auto.png")
@@ -50,19 +54,27 @@ def main(exe, source):
         done = run(exe, "render", scene, "-o", os.path.join(tmp, "o.png"), "--backend", "osmesa",
                    env=no_osmesa)
         lines = done.stderr.splitlines()
+        why = ("this build has no OSMesa backend" if not built else "libOSMesa is not installed")
         check("without OSMesa, --backend osmesa fails in one line",
               done.returncode == 1 and len(lines) == 1 and
-              lines[0].startswith("phong-demo: error: OSMesa: libOSMesa is not installed"),
+              lines[0].startswith("phong-demo: error: OSMesa: " + why),
               done.stderr)
         check("... and writes nothing", not os.path.exists(os.path.join(tmp, "o.png")))
 
-        frames = {}
-        for backend in ("egl", "osmesa"):
-            frames[backend] = os.path.join(tmp, backend + ".png")
-            done = run(exe, "render", scene, "-o", frames[backend], "--backend", backend)
-            check(f"--backend {backend} renders", done.returncode == 0, done.stderr)
-        done = run(exe, "compare", frames["osmesa"], frames["egl"])
-        check("EGL and OSMesa agree within 3/255", done.returncode == 0, done.stdout + done.stderr)
+        if built:
+            frames = {}
+            for backend in ("egl", "osmesa"):
+                frames[backend] = os.path.join(tmp, backend + ".png")
+                done = run(exe, "render", scene, "-o", frames[backend], "--backend", backend)
+                check(f"--backend {backend} renders", done.returncode == 0, done.stderr)
+            done = run(exe, "compare", frames["osmesa"], frames["egl"])
+            check("EGL and OSMesa agree within 3/255", done.returncode == 0,
+                  done.stdout + done.stderr)
+        else:
+            skip("EGL against OSMesa: this build has no OSMesa backend (PHONG_OSMESA=OFF)")
+            done = run(exe, "render", scene, "-o", os.path.join(tmp, "egl.png"))
+            check("without OSMesa built, render renders through EGL", done.returncode == 0,
+                  done.stderr)
 
         done = run(exe, "render", "--list-devices")
         check("--list-devices lists a device", done.returncode == 0 and "0: " in done.stdout,

@@ -1,4 +1,4 @@
-// The viewer's cached panel (viewer/overlay_cache.h) on an OSMesa context with the real ImGui
+// The viewer's cached panel (viewer/overlay_cache.h) on a headless context with the real ImGui
 // OpenGL 3 backend: the cached image blended over a frame gives the pixels ImGui draws straight
 // into it (within 2/255: one more 8-bit rounding), the cache redraws exactly when the UI changed,
 // and the bounds hold every pixel the UI touches.
@@ -12,7 +12,7 @@
 #include "assets/image_diff.h"
 #include "gl/gl.h"
 #include "gl/read_pixels.h"
-#include "platform/osmesa_context.h"
+#include "support/headless_gl.h"
 #include "util/paths.h"
 #include "viewer/overlay_cache.h"
 
@@ -24,7 +24,7 @@ constexpr int kWidth = 320, kHeight = 240;
 class OverlayCacheTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    context_ = std::make_unique<OsMesaContext>(kWidth, kHeight);
+    context_ = test::makeTestContext(kWidth, kHeight);
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;
@@ -91,7 +91,7 @@ class OverlayCacheTest : public ::testing::Test {
     return readPixels(kWidth, kHeight);
   }
 
-  std::unique_ptr<OsMesaContext> context_;
+  std::unique_ptr<HeadlessContext> context_;
 };
 
 TEST_F(OverlayCacheTest, CachedImageMatchesImGuiDrawingStraightIntoTheFrame) {

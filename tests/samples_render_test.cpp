@@ -1,6 +1,7 @@
 // Every Khronos sample model in ../shared/gltf-samples/ renders through the real renderer (or is
 // refused with an error naming a feature the README lists as unsupported). Skips when the folder
 // is absent, as it is in a user's clone.
+#include <algorithm>
 #include <filesystem>
 
 #include <gtest/gtest.h>

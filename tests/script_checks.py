@@ -4,6 +4,7 @@ that prints the failures and sets the exit code ctest reads.
 
 Python 3 standard library only.
 """
+import subprocess
 import sys
 
 failures = []
@@ -24,6 +25,14 @@ def fail(line):
 
 def skip(line):
     skipped.append(line)
+
+
+def osmesa_built(exe):
+    """Whether this build has the OSMesa backend (CMake's PHONG_OSMESA): `--version` says."""
+    version = subprocess.run([exe, "--version"], capture_output=True, text=True,
+                             timeout=30).stdout
+    return not any(line.split()[:3] == ["OSMesa", "not", "built"]
+                   for line in version.splitlines())
 
 
 def run_script(main, usage):

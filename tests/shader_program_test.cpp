@@ -8,11 +8,11 @@
 #include <gtest/gtest.h>
 
 #include "gl/gl.h"
-#include "platform/osmesa_context.h"
 #include "render/phong_uniforms.h"
 #include "render/renderer.h"
 #include "render/shader_program.h"
 #include "scene/scene.h"
+#include "support/headless_gl.h"
 #include "support/temp_path.h"
 #include "util/error.h"
 #include "util/paths.h"
@@ -24,11 +24,11 @@ namespace fs = std::filesystem;
 
 class ShaderTest : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { context_ = new OsMesaContext(16, 16); }
+  static void SetUpTestSuite() { context_ = test::makeTestContext(16, 16).release(); }
   static void TearDownTestSuite() { delete context_; }
-  static OsMesaContext* context_;
+  static HeadlessContext* context_;
 };
-OsMesaContext* ShaderTest::context_ = nullptr;
+HeadlessContext* ShaderTest::context_ = nullptr;
 
 // A copy of shaders/ the test may break.
 fs::path copyShaders(const std::string& name) {

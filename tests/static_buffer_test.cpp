@@ -1,4 +1,4 @@
-// Buffers filled once (gl/static_buffer.h) on a real OSMesa context: on llvmpipe, which offers
+// Buffers filled once (gl/static_buffer.h) on a real headless context: on llvmpipe, which offers
 // GL_AMD_pinned_memory, a large buffer is made over our own pages or over the caller's store,
 // holds exactly the bytes given, keeps the store alive as long as it lives, and a model uploaded
 // that way draws exactly the pixels of one copied with glBufferData.
@@ -15,10 +15,10 @@
 #include "gl/gl.h"
 #include "gl/read_pixels.h"
 #include "gl/static_buffer.h"
-#include "platform/osmesa_context.h"
 #include "render/gpu_model.h"
 #include "render/renderer.h"
 #include "scene/scene_json.h"
+#include "support/headless_gl.h"
 #include "util/paths.h"
 
 namespace phong {
@@ -45,7 +45,7 @@ std::vector<std::uint8_t> pattern(std::size_t bytes) {
 }
 
 TEST(StaticBuffer, ALargeBufferIsPinnedOverItsOwnPagesAndHoldsTheBytesGiven) {
-  OsMesaContext context(8, 8);
+  const auto context = test::makeTestContext(8, 8);
   const std::size_t bytes = 3u << 20;
   std::vector<std::uint8_t> source = pattern(bytes);
   const StaticBuffer buffer(GL_ARRAY_BUFFER, source.data(), bytes, BufferUpload::Auto);
@@ -59,7 +59,7 @@ TEST(StaticBuffer, ALargeBufferIsPinnedOverItsOwnPagesAndHoldsTheBytesGiven) {
 }
 
 TEST(StaticBuffer, SmallBuffersAndCopyAreCopied) {
-  OsMesaContext context(8, 8);
+  const auto context = test::makeTestContext(8, 8);
   const std::vector<std::uint8_t> small = pattern(4096), large = pattern(2u << 20);
   const StaticBuffer a(GL_ARRAY_BUFFER, small.data(), small.size(), BufferUpload::Auto);
   const StaticBuffer b(GL_ARRAY_BUFFER, large.data(), large.size(), BufferUpload::Copy);
@@ -70,7 +70,7 @@ TEST(StaticBuffer, SmallBuffersAndCopyAreCopied) {
 }
 
 TEST(StaticBuffer, ASharedStoreIsReadInPlaceAndKeptAliveUntilTheBufferGoes) {
-  OsMesaContext context(8, 8);
+  const auto context = test::makeTestContext(8, 8);
   if (!expectPinning()) GTEST_SKIP() << "no GL_AMD_pinned_memory on a CPU renderer here";
   const std::size_t bytes = 2u << 20;
   auto store = std::make_shared<std::vector<std::uint8_t>>(pattern(bytes));
@@ -118,7 +118,7 @@ ModelData wavySheet() {
 
 TEST(GpuModel, PinnedAndSharedUploadsDrawThePixelsOfACopy) {
   const int width = 160, height = 120;
-  OsMesaContext context(width, height);
+  const auto context = test::makeTestContext(width, height);
   const Scene scene = loadScene(defaultScenePath());
   Renderer renderer(shaderDirectory());
   const auto drawn = [&] {

@@ -1,4 +1,4 @@
-// The viewer's GL parts on an OSMesa context (no window): a thousand shader reloads (Phong,
+// The viewer's GL parts on a headless context (no window): a thousand shader reloads (Phong,
 // gizmo and panel programs) leak no programs and raise no GL errors, the gizmo shaders build with
 // the shared preamble and draw, and the F12 path (offscreen framebuffer) gives the same pixels as
 // the headless renderer.
@@ -13,10 +13,10 @@
 #include "gl/gl.h"
 #include "gl/read_pixels.h"
 #include "headless/headless_renderer.h"
-#include "platform/osmesa_context.h"
 #include "render/gpu_model.h"
 #include "render/renderer.h"
 #include "scene/scene_json.h"
+#include "support/headless_gl.h"
 #include "util/paths.h"
 #include "viewer/frame_capture.h"
 #include "viewer/gizmos.h"
@@ -41,7 +41,7 @@ long residentKb() {
 }
 
 TEST(ViewerGl, AThousandReloadsLeakNothing) {
-  OsMesaContext context(64, 64);
+  const auto context = test::makeTestContext(64, 64);
   Renderer renderer(shaderDirectory());
   GizmoRenderer gizmos(shaderDirectory());
   OverlayCache panel(shaderDirectory());
@@ -71,7 +71,7 @@ TEST(ViewerGl, AThousandReloadsLeakNothing) {
 
 TEST(ViewerGl, GizmosDrawOverTheSceneWithoutGlErrors) {
   const int width = 160, height = 120;
-  OsMesaContext context(width, height);
+  const auto context = test::makeTestContext(width, height);
   GizmoRenderer gizmos(shaderDirectory());
   Scene scene = loadScene(defaultScenePath());
   glClearColor(0, 0, 0, 1);
@@ -100,7 +100,8 @@ TEST(ViewerGl, OffscreenScreenshotEqualsTheHeadlessRender) {
     expected = headless.render(scene);
   }
 
-  OsMesaContext context(32, 32);  // smaller than the shot: the framebuffer sets the size
+  const auto context =
+      test::makeTestContext(32, 32);  // smaller than the shot: the framebuffer sets the size
   Renderer renderer(shaderDirectory());
   renderer.setModel(loadGltf(scene.mesh_path));
   const ImageRGBA8 actual =
@@ -113,7 +114,7 @@ TEST(ViewerGl, OffscreenScreenshotEqualsTheHeadlessRender) {
 // the program in use as it was, and the step drawn afterwards is the step drawn without it.
 TEST(ViewerGl, APrewarmedSceneTouchesOnePixelAndDrawsAsWithoutIt) {
   const int width = 96, height = 72;
-  OsMesaContext context(width, height);
+  const auto context = test::makeTestContext(width, height);
   const Scene shown = loadScene(defaultScenePath());
   Scene next = shown;
   next.lighting_model = LightingModel::ReportExact;
@@ -162,7 +163,7 @@ TEST(ViewerGl, APrewarmedSceneTouchesOnePixelAndDrawsAsWithoutIt) {
 // pixels as the same triangles drawn through indices.
 TEST(GpuModel, SequentialIndicesDrawAsArraysWithTheSamePixels) {
   const int width = 120, height = 90;
-  OsMesaContext context(width, height);
+  const auto context = test::makeTestContext(width, height);
   const Scene scene = loadScene(defaultScenePath());
   const ModelData indexed = loadGltf(scene.mesh_path);  // the cube: 24 vertices, shared
   ModelData unrolled = indexed;

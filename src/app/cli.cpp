@@ -9,6 +9,7 @@
 
 #include "app/command_line.h"
 #include "app/commands.h"
+#include "app/version_text.h"
 #include "util/error.h"
 #include "util/paths.h"
 
@@ -28,7 +29,7 @@ const char kMainHelp[] =
     "  grade STUDENT.frag                          grade a student's shade(), name the mistake\n"
     "\n"
     "  phong-demo COMMAND --help   options of one command\n"
-    "  phong-demo --version\n"
+    "  phong-demo --version        the version, and the libraries it was built against\n"
     "\n"
     "exit codes: 0 done, 1 bad input, failed render or images differ, 2 bad usage\n";
 
@@ -78,7 +79,7 @@ int dispatch(std::vector<std::string> args) {
     return kExitOk;
   }
   if (first == "--version") {
-    std::cout << "phong-demo " << PHONG_VERSION << "\n";
+    std::cout << versionText();
     return kExitOk;
   }
   for (const Command& command : kCommands) {

@@ -6,6 +6,8 @@
 #include <iostream>
 #include <sstream>
 
+#include "app/version_text.h"
+
 namespace phong {
 namespace {
 
@@ -49,6 +51,8 @@ void setUpCommand(CLI::App& app, const std::string& usage, const std::string& de
   app.formatter(std::make_shared<CommandFormatter>());
   app.get_formatter()->column_width(28);
   app.set_help_flag("-h,--help", "this text");
+  app.set_version_flag("--version", versionText(),
+                       "the version, and the libraries it was built against");
   app.allow_extras(true);  // reported by parseCommandLine in the project's words
   app.positionals_at_end(false);
 }
@@ -59,6 +63,9 @@ bool parseCommandLine(CLI::App& app, const std::string& command, std::vector<std
     app.parse(args);
   } catch (const CLI::CallForHelp&) {
     std::cout << app.help();
+    return false;
+  } catch (const CLI::CallForVersion&) {
+    std::cout << versionText();
     return false;
   } catch (const CLI::ArgumentMismatch& error) {
     // "--width: 1 required INT missing": say it plainly.

@@ -141,6 +141,31 @@ bool writeWholeFile(std::string* err, const std::string&, const std::vector<unsi
   return false;
 }
 
+// tinygltf 2.8 and later ask an external file's size before reading it. The size of anything
+// but a regular file is given as 0: readWholeFile then refuses it by what it is, and enforces
+// the size limit for regular files, so the two callbacks never disagree.
+bool fileSize(std::size_t* size, std::string* err, const std::string& file, void* user_data) {
+  LoadContext& context = *static_cast<LoadContext*>(user_data);
+  if (file.empty() || file[0] != '/' || !insideFolder(file, context.folder)) {
+    refuse(context, file);
+    if (err) *err += "outside the model's folder";
+    return false;
+  }
+  struct stat info {};
+  *size = ::stat(file.c_str(), &info) == 0 && S_ISREG(info.st_mode) ? std::size_t(info.st_size) : 0;
+  return true;
+}
+
+// FsCallbacks::GetFileSizeInBytes exists from tinygltf 2.8 (Debian 13 has 2.9.5), not in 2.7
+// (Debian 12): the one place the two versions differ, told apart by the member itself.
+template <typename Callbacks>
+auto setFileSizeCallback(Callbacks& callbacks, int)
+    -> decltype(callbacks.GetFileSizeInBytes = &fileSize, void()) {
+  callbacks.GetFileSizeInBytes = &fileSize;
+}
+template <typename Callbacks>
+void setFileSizeCallback(Callbacks&, long) {}
+
 }  // namespace
 
 GlbLayout checkGlbContainer(const std::vector<std::uint8_t>& file, const std::string& path) {
@@ -232,8 +257,14 @@ void checkDocument(std::string_view json, const std::string& path) {
 }
 
 tinygltf::FsCallbacks confinedFileSystem(LoadContext& context) {
-  return tinygltf::FsCallbacks{&fileExists, &expandFilePath, &readWholeFile, &writeWholeFile,
-                               &context};
+  tinygltf::FsCallbacks callbacks{};
+  callbacks.FileExists = &fileExists;
+  callbacks.ExpandFilePath = &expandFilePath;
+  callbacks.ReadWholeFile = &readWholeFile;
+  callbacks.WriteWholeFile = &writeWholeFile;
+  setFileSizeCallback(callbacks, 0);
+  callbacks.user_data = &context;
+  return callbacks;
 }
 
 }  // namespace phong::gltf

@@ -4,6 +4,7 @@
 #include <initializer_list>
 #include <map>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "assets/gltf_element_names.h"
@@ -13,6 +14,17 @@
 
 namespace phong::gltf {
 namespace {
+
+// A sparse accessor's byteOffset is an int in tinygltf 2.7 (Debian 12) and a size_t in 2.9
+// (Debian 13): negative only where it can be.
+template <typename Offset>
+bool negative(Offset offset) {
+  if constexpr (std::is_signed_v<Offset>) {
+    return offset < 0;
+  } else {
+    return false;
+  }
+}
 
 using tinygltf::Accessor;
 using tinygltf::Model;
@@ -187,7 +199,7 @@ class DataValidator : public ModelChecker {
     if (index_type != kUnsignedByte && index_type != kUnsignedShort && index_type != kUnsignedInt) {
       fail(where, "indices must be unsigned byte, short or int, not " + componentName(index_type));
     }
-    if (sparse.indices.byteOffset < 0 || sparse.values.byteOffset < 0) {
+    if (negative(sparse.indices.byteOffset) || negative(sparse.values.byteOffset)) {
       fail(where, "negative byteOffset");
     }
     checkPacked(where + ".indices", sparse.indices.bufferView,

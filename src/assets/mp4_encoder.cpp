@@ -14,12 +14,20 @@ extern "C" {
 namespace phong {
 namespace {
 
+// FFmpeg 7 (libavformat 61, Debian 13) passes avio_alloc_context's write_packet its data as
+// const; FFmpeg 5 (libavformat 59, Debian 12) does not. The one place the versions differ.
+#if LIBAVFORMAT_VERSION_MAJOR >= 61
+using PacketBytes = const std::uint8_t*;
+#else
+using PacketBytes = std::uint8_t*;
+#endif
+
 // An MP4 written into memory: the muxer writes, then seeks back to fill in sizes.
 struct MemoryFile {
   std::vector<std::uint8_t> bytes;
   std::size_t position = 0;
 
-  static int write(void* opaque, std::uint8_t* data, int size) {
+  static int write(void* opaque, PacketBytes data, int size) {
     auto* file = static_cast<MemoryFile*>(opaque);
     const std::size_t end = file->position + std::size_t(size);
     if (end > file->bytes.size()) file->bytes.resize(end);

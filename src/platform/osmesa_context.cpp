@@ -5,11 +5,12 @@
 #include <cstdlib>
 #include <string>
 
-// Types and constants only: every OSMesa function is looked up in the library opened below.
-#include <GL/osmesa.h>
-
 #include "gl/gl_loader.h"
 #include "util/error.h"
+
+#if PHONG_HAVE_OSMESA
+// Types and constants only: every OSMesa function is looked up in the library opened below.
+#include <GL/osmesa.h>
 
 namespace phong {
 namespace {
@@ -110,3 +111,17 @@ void OsMesaContext::resize(int width, int height) {
 }
 
 }  // namespace phong
+
+#else  // built without OSMesa's header (PHONG_OSMESA=OFF, or no libosmesa6-dev / Mesa >= 25.1)
+
+namespace phong {
+
+struct OsMesaContext::Handle {};
+
+OsMesaContext::OsMesaContext(int, int) { throw Error("OSMesa", kOsMesaNotBuilt); }
+OsMesaContext::~OsMesaContext() = default;
+void OsMesaContext::resize(int, int) { throw Error("OSMesa", kOsMesaNotBuilt); }
+
+}  // namespace phong
+
+#endif

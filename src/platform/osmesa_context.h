@@ -12,11 +12,17 @@
 
 namespace phong {
 
+// PHONG_HAVE_OSMESA (CMake's PHONG_OSMESA): whether this build has the OSMesa backend at all.
+constexpr bool kOsMesaBuilt = PHONG_HAVE_OSMESA != 0;
+constexpr char kOsMesaNotBuilt[] =
+    "this build has no OSMesa backend (configured with PHONG_OSMESA=OFF or without osmesa.pc); "
+    "use --backend egl";
+
 class OsMesaContext : public HeadlessContext {
  public:
-  // Throws phong::Error("OSMesa", ...) when libOSMesa is not there, no context can be made, or
-  // the size is beyond what OSMesa can render. After construction the context is current and GL
-  // functions are loaded.
+  // Throws phong::Error("OSMesa", ...) when this build has no OSMesa (kOsMesaBuilt), libOSMesa
+  // is not there, no context can be made, or the size is beyond what OSMesa can render. After
+  // construction the context is current and GL functions are loaded.
   OsMesaContext(int width, int height);
   ~OsMesaContext() override;
   OsMesaContext(const OsMesaContext&) = delete;

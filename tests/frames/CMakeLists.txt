@@ -45,7 +45,15 @@ function(phong_frames_suite prefix backend work_dir labels)
   endforeach()
 endfunction()
 phong_frames_suite(frames "" ${CMAKE_CURRENT_BINARY_DIR} frames)
-phong_frames_suite(frames_osmesa osmesa ${CMAKE_CURRENT_BINARY_DIR}/osmesa "frames;osmesa")
+if(PHONG_HAVE_OSMESA)
+  phong_frames_suite(frames_osmesa osmesa ${CMAKE_CURRENT_BINARY_DIR}/osmesa "frames;osmesa")
+else()
+  # Said, not silent: ctest lists it as skipped, with the reason in its output.
+  add_test(NAME frames_osmesa.skipped COMMAND ${FRAMES_PYTHON} -c
+           "print('skipped: this build has no OSMesa backend (PHONG_OSMESA=OFF or no osmesa.pc)'); raise SystemExit(77)")
+  set_tests_properties(frames_osmesa.skipped PROPERTIES SKIP_RETURN_CODE 77
+                       LABELS "frames;osmesa")
+endif()
 
 # One command accepts every changed frame (and prints which): cmake --build <dir> --target
 # frames-update. frames-docs refreshes the report's figures in docs/images/figures/.

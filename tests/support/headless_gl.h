@@ -1,20 +1,28 @@
-// One OSMesa context and one compiled Renderer shared by every test of a suite: making them costs
-// more than a whole table of frames. Derive a fixture from WithHeadlessGl<gtest base, W, H>.
+// The GL tests' context, and one context and one compiled Renderer shared by every test of a
+// suite: making them costs more than a whole table of frames. Derive a fixture from
+// WithHeadlessGl<gtest base, W, H>.
 #pragma once
 
 #include <memory>
 
-#include "platform/osmesa_context.h"
+#include "platform/headless_context.h"
 #include "render/renderer.h"
 #include "util/paths.h"
 
 namespace phong::test {
 
+// The default headless backend, as `render` draws: EGL (Mesa's surfaceless platform), OSMesa
+// only where EGL cannot make a context. The GL tests never need OSMesa: a build without it
+// (PHONG_OSMESA=OFF, Mesa 25.1 and later) runs them all.
+inline std::unique_ptr<HeadlessContext> makeTestContext(int width, int height) {
+  return makeHeadlessContext(width, height, HeadlessOptions{});
+}
+
 template <typename TestBase, int Width, int Height>
 class WithHeadlessGl : public TestBase {
  protected:
   static void SetUpTestSuite() {
-    gl().context = std::make_unique<OsMesaContext>(Width, Height);
+    gl().context = makeTestContext(Width, Height);
     gl().renderer = std::make_unique<Renderer>(shaderDirectory());
     gl().compiled_in = std::make_unique<Renderer>(shaderDirectory(), LightCounts::CompiledIn);
   }
@@ -30,7 +38,7 @@ class WithHeadlessGl : public TestBase {
 
  private:
   struct Shared {
-    std::unique_ptr<OsMesaContext> context;
+    std::unique_ptr<HeadlessContext> context;
     std::unique_ptr<Renderer> renderer;
     std::unique_ptr<Renderer> compiled_in;
   };
