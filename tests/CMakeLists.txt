@@ -187,3 +187,11 @@ add_test(NAME grade_test
           $<TARGET_FILE:phong-demo> ${CMAKE_SOURCE_DIR})
 set_tests_properties(grade_test PROPERTIES LABELS cli TIMEOUT 600)
 phong_test_environment(grade_test)
+
+# Every output flag of every command, pointed at every kind of input it reads, is refused and
+# leaves the input as it was (in a copy of the data folder).
+add_test(NAME outputs_over_inputs_test
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/outputs_over_inputs_test.py
+          $<TARGET_FILE:phong-demo> ${CMAKE_SOURCE_DIR})
+set_tests_properties(outputs_over_inputs_test PROPERTIES LABELS cli TIMEOUT 300)
+phong_test_environment(outputs_over_inputs_test)

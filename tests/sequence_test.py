@@ -8,7 +8,8 @@
 - Away from a terminal, the progress is one summary line on stderr; on a terminal (a pty here),
   a bar redrawn in place, then the summary.
 - A bad spec is bad usage (2); a frame that fails the scene's checks, or an odd size for H.264,
-  is one line (1) and nothing is written; Ctrl+C stops the render and leaves nothing either.
+  is one line (1) and nothing is written; Ctrl+C, SIGTERM and SIGHUP stop the render and leave
+  nothing either, not even the output folder the run made.
 
 usage: sequence_test.py PHONG_DEMO_EXE SOURCE_DIR
 """
@@ -114,30 +115,34 @@ def main(exe, source):
         check("a frame past the checks fails in one line",
               done.returncode == 1 and len(done.stderr.splitlines()) == 1 and
               "lights[3].cutoff_deg: must be in (0, 90]" in done.stderr, done.stderr)
-        check("... and writes nothing", not os.listdir(nothing) and
-              not os.path.exists(os.path.join(tmp, "n.mp4")))
+        check("... and writes nothing, not even the folder it would have made",
+              not os.path.exists(nothing) and not os.path.exists(os.path.join(tmp, "n.mp4")))
         done = run(exe, "render", scene, "--width", "63", "--height", "48", "--animate", sweep,
                    "--frames", "2", "--video", os.path.join(tmp, "odd.mp4"))
         check("an odd width for H.264 is one line",
               done.returncode == 1 and "even width and height" in done.stderr, done.stderr)
 
-        stopped = os.path.join(tmp, "stopped")
-        process = subprocess.Popen([exe, "render", scene, *size, "--animate", "orbit:camera",
-                                    "--frames", "100000", "--out-dir", stopped, "--video",
-                                    os.path.join(tmp, "s.mp4")],
-                                   stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-        time.sleep(2.0)
-        process.send_signal(signal.SIGINT)
-        try:
-            _, err = process.communicate(timeout=60)
-            check("Ctrl+C stops the sequence with one line",
-                  process.returncode == 1 and "interrupted" in err, err)
-        except subprocess.TimeoutExpired:
-            process.kill()
-            check("Ctrl+C stops the sequence", False, "still running 60 s after SIGINT")
-        left = os.listdir(stopped) if os.path.isdir(stopped) else []
-        check("... and leaves nothing behind", not left and
-              not os.path.exists(os.path.join(tmp, "s.mp4")), str(left[:5]))
+        # Ctrl+C, `kill` and a closed terminal: each stops the sequence and cleans up alike.
+        for sig, name in ((signal.SIGINT, "Ctrl+C"), (signal.SIGTERM, "SIGTERM"),
+                          (signal.SIGHUP, "SIGHUP")):
+            stopped = os.path.join(tmp, "stopped")
+            process = subprocess.Popen([exe, "render", scene, *size, "--animate", "orbit:camera",
+                                        "--frames", "100000", "--out-dir", stopped, "--video",
+                                        os.path.join(tmp, "s.mp4")],
+                                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+            time.sleep(2.0)
+            process.send_signal(sig)
+            try:
+                _, err = process.communicate(timeout=60)
+                check(f"{name} stops the sequence with one line",
+                      process.returncode == 1 and f"interrupted ({name})" in err, err)
+            except subprocess.TimeoutExpired:
+                process.kill()
+                check(f"{name} stops the sequence", False, f"still running 60 s after {name}")
+            left = os.listdir(stopped) if os.path.isdir(stopped) else []
+            check(f"... and leaves nothing behind, not even the folder it made",
+                  not os.path.exists(stopped) and not os.path.exists(os.path.join(tmp, "s.mp4")),
+                  str(left[:5]))
         temporaries = [n for n in os.listdir(tmp) if ".tmp-" in n]
         check("no temporaries anywhere", not temporaries, str(temporaries))
 

@@ -47,6 +47,9 @@ int runGradeCommand(const std::vector<std::string>& args) {
   if (inputs.size() != 1) throw UsageError("grade", "needs one STUDENT.frag");
   job.student = inputs.front();
   job.keep_frames = !report_dir.empty();  // only the report shows frames
+  // Before any case is drawn: no output may replace an input (the writer checks again).
+  if (!junit.empty()) refuseOverwritingInputs(junit, gradeInputs(job));
+  if (!report_dir.empty()) refuseOverwritingInputs(report_dir + "/index.html", gradeInputs(job));
   GradeReport report;
   try {
     report = gradeShader(job);

@@ -124,16 +124,23 @@ bool loadImage(tinygltf::Image* image, int image_index, std::string* err, std::s
     if (image->bufferView >= 0) {
       std::tie(data, length) = bufferViewBytes(*context.model, image->bufferView, element);
     }
-    // decodeImage() judges each image alone; the sum over the model is judged here, from the
-    // header, before anything is allocated.
+    // The pixel budgets (util/limits.h), judged from the header before anything is allocated:
+    // a 1 MB PNG may declare 16384 × 16384. decodeImage() then checks the edges and the data.
     int width = 0, height = 0;
     if (data != nullptr && length > 0 && length <= std::size_t(INT32_MAX) &&
-        imageSize(data, length, &width, &height) && width > 0 && height > 0 &&
-        width <= kMaxImageEdge && height <= kMaxImageEdge) {
-      context.decoded_image_bytes += std::uint64_t(width) * std::uint64_t(height) * 4;
-      if (context.decoded_image_bytes > kMaxDecodedImageBytes) {
-        throw Error(element, "images of the model exceed " +
-                                 std::to_string(kMaxDecodedImageBytes >> 20) + " MiB decoded");
+        imageSize(data, length, &width, &height) && width > 0 && height > 0) {
+      const std::uint64_t pixels = std::uint64_t(width) * std::uint64_t(height);
+      if (pixels > kMaxTexturePixels) {
+        throw Error(element, "declares " + std::to_string(width) + "x" + std::to_string(height) +
+                                 " pixels; a texture may have at most " +
+                                 std::to_string(kMaxTexturePixels >> 20) +
+                                 " Mpx (8192x8192, 256 MiB decoded)");
+      }
+      context.decoded_image_pixels += pixels;
+      if (context.decoded_image_pixels > kMaxModelTexturePixels) {
+        throw Error(element, "the model's textures exceed " +
+                                 std::to_string(kMaxModelTexturePixels >> 20) +
+                                 " Mpx together (1 GiB decoded)");
       }
     }
     ImageRGBA8 decoded = decodeImage(data, length, element);

@@ -75,6 +75,11 @@ ModelLight readLight(const tinygltf::Model& model, int index, const tinygltf::No
   if (!std::isfinite(light.intensity) || light.intensity < 0) {
     throw Error(path, element + ".intensity: must be >= 0");
   }
+  // Phong's f_att is computed in float: 1e308 candela would be infinite there, and f_att 1.
+  if (!std::isfinite(float(light.intensity))) {
+    throw Error(path, element + ".intensity: " + std::to_string(light.intensity) +
+                          " is beyond what a float holds (3.4e38)");
+  }
   out.intensity = float(light.intensity);
   if (!std::isfinite(light.range) || light.range < 0) {
     throw Error(path, element + ".range: must be > 0 when given");
@@ -92,8 +97,22 @@ ModelLight readLight(const tinygltf::Model& model, int index, const tinygltf::No
     out.outer_cone = float(outer);
   }
   out.position = glm::vec3(world[3]);
-  // The light shines along its node's −Z; a scaled parent stretches the axis, not its way.
-  out.direction = unit(-column(world, 2), glm::vec3(0.0f, 0.0f, -1.0f));
+  if (!std::isfinite(out.position.x) || !std::isfinite(out.position.y) ||
+      !std::isfinite(out.position.z)) {
+    throw Error(path, "nodes[" + std::to_string(node_index) + "] (" + out.name +
+                          "): the light's position is not finite");
+  }
+  // The light shines along its node's −Z; a scaled parent stretches the axis, not its way. A
+  // node scaled to 0 along Z (or a singular matrix) has no −Z: said, and −Z of the world taken.
+  const glm::vec3 axis = -column(world, 2);
+  const float axis_length = glm::length(axis);
+  if (!(axis_length > 1e-12f && std::isfinite(axis_length)) &&
+      out.type != ModelLight::Type::Point) {
+    warnings.push_back("nodes[" + std::to_string(node_index) + "] (" + out.name +
+                       "): a zero scale or singular transform leaves the light no direction; "
+                       "it shines along -Z");
+  }
+  out.direction = unit(axis, glm::vec3(0.0f, 0.0f, -1.0f));
   return out;
 }
 

@@ -239,6 +239,26 @@ void checkDocument(std::string_view json, const std::string& path) {
       }
     }
   }
+  // tinygltf reads an absent range and "range": 0 alike (0); glTF says a range, when given,
+  // is > 0, and a light that reaches nowhere is a mistake to name, not a light to draw.
+  const auto extensions = document.find("extensions");
+  if (extensions != document.end() && extensions->is_object()) {
+    const auto punctual = extensions->find("KHR_lights_punctual");
+    if (punctual != extensions->end() && punctual->is_object()) {
+      const auto lights = punctual->find("lights");
+      if (lights != punctual->end() && lights->is_array()) {
+        for (std::size_t i = 0; i < lights->size(); ++i) {
+          const nlohmann::json& light = (*lights)[i];
+          if (!light.is_object()) continue;
+          const auto range = light.find("range");
+          if (range != light.end() && range->is_number() && !(range->get<double>() > 0)) {
+            throw Error(path, "KHR_lights_punctual.lights[" + std::to_string(i) +
+                                  "].range: must be > 0 when given, not " + range->dump());
+          }
+        }
+      }
+    }
+  }
   for (const char* array : {"buffers", "images"}) {
     const auto elements = document.find(array);
     if (elements == document.end() || !elements->is_array()) continue;

@@ -32,7 +32,7 @@ struct LoadContext {
   std::string folder;                      // absolute and normal: external files must lie inside
   const tinygltf::Model* model = nullptr;  // being parsed: buffers and views precede images
   std::string refused;                     // why the file-system callbacks refused a path
-  std::uint64_t decoded_image_bytes = 0;
+  std::uint64_t decoded_image_pixels = 0;
 };
 
 // File access confined to context.folder; a refusal is recorded in context.refused.

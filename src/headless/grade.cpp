@@ -105,6 +105,21 @@ ImageRGBA8 draw(Renderer& renderer, const Scene& scene) {
 
 }  // namespace
 
+std::vector<std::string> gradeInputs(const GradeJob& job) {
+  const std::string shaders = shaderDirectory();
+  const ShaderFiles project = phongShaderFiles(shaders);
+  const std::string cases = job.cases_dir.empty() ? defaultCases() : job.cases_dir;
+  std::vector<std::string> inputs = {job.student, cases, project.vertex_path, project.fragment_path,
+                                     shaders + "/mistakes.json"};
+  std::error_code ec;
+  if (fs::is_directory(cases, ec)) {
+    for (const auto& entry : fs::directory_iterator(cases, ec)) {
+      if (entry.path().extension() == ".json") inputs.push_back(entry.path().string());
+    }
+  }
+  return inputs;
+}
+
 GradeReport gradeShader(const GradeJob& job) {
   const std::string shaders = shaderDirectory();
   const ShaderFiles project = phongShaderFiles(shaders);

@@ -58,6 +58,11 @@ class StudentShaderError : public Error {
 // Throws StudentShaderError, or phong::Error for anything else (a case that does not load).
 GradeReport gradeShader(const GradeJob& job);
 
+// The files grading `job` reads that a command line can name: the student's shader, the cases
+// (a lesson, or a folder and its scene files), the project's shaders and the mistake catalogue.
+// `grade` checks its outputs against them before any case is drawn.
+std::vector<std::string> gradeInputs(const GradeJob& job);
+
 std::string formatGradeReport(const GradeReport& report);
 // Where a case differs, "x 40..119, y 30..89" (image pixels, inclusive); "" where nothing does.
 std::string changedRegionText(const CaseGrade& grade);

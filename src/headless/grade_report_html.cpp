@@ -106,50 +106,6 @@ std::string caseSection(const CaseGrade& c) {
   return out + "</div></div>\n";
 }
 
-// The folders a report makes, removed again with what is in them unless kept: a failure after
-// them leaves the tree as it was.
-class MadeFolders {
- public:
-  MadeFolders() = default;
-  MadeFolders(const MadeFolders&) = delete;
-  MadeFolders& operator=(const MadeFolders&) = delete;
-  ~MadeFolders() {
-    for (auto it = made_.rbegin(); it != made_.rend(); ++it) {
-      std::error_code ec;
-      fs::remove_all(*it, ec);
-    }
-  }
-
-  void make(const std::string& folder) {
-    std::vector<fs::path> missing;
-    for (fs::path at = folder; !at.empty(); at = at.parent_path()) {
-      std::error_code ec;
-      const fs::file_status status = fs::status(at, ec);
-      if (fs::exists(status)) {
-        if (!fs::is_directory(status)) {
-          throw Error(at.string(), "is " + describeFileType(at.string()) +
-                                       ", not a folder: the report cannot go there");
-        }
-        break;
-      }
-      missing.push_back(at);
-      if (at == at.parent_path()) break;  // the root
-    }
-    for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
-      std::error_code ec;
-      if (fs::create_directory(*it, ec)) {
-        made_.push_back(*it);
-      } else if (ec) {
-        throw Error(it->string(), "cannot create the report's folder: " + ec.message());
-      }
-    }
-  }
-  void keep() { made_.clear(); }
-
- private:
-  std::vector<fs::path> made_;
-};
-
 }  // namespace
 
 std::string formatGradeReportHtml(const GradeReport& r, const GradeJob& job, const std::string& css,
@@ -214,7 +170,7 @@ void writeGradeReport(const GradeReport& report, const GradeJob& job, const std:
   for (const CaseGrade& c : report.cases) inputs.push_back(c.file);
   for (const auto& file : files) refuseOverwritingInputs(file.first, inputs);
 
-  MadeFolders made;
+  MadeFolders made("the report");
   for (const std::string& folder : folders) made.make(folder);
   StagedFiles staged;
   for (auto& file : files) staged.add(file.first, std::move(file.second));

@@ -163,11 +163,9 @@ void runRenderJob(const RenderJob& job) {
   }
   PreparedInputs prepared = preparing.get();
   refuseOutputsOverInputs(job, prepared);
-  if (!job.out_dir.empty()) {
-    std::error_code error;
-    std::filesystem::create_directories(job.out_dir, error);
-    if (error) throw Error(job.out_dir, "cannot create the output folder: " + error.message());
-  }
+  // An output folder this run makes is removed again if the run fails: nothing half-made stays.
+  MadeFolders made_out_dir("the frames");
+  if (!job.out_dir.empty()) made_out_dir.make(job.out_dir);
   if (job.verbose) {
     if (!headless->fallbackNote().empty()) {
       std::fprintf(stderr, "backend: EGL passed over: %s\n", headless->fallbackNote().c_str());
@@ -194,6 +192,7 @@ void runRenderJob(const RenderJob& job) {
       throw Error(job.inputs.front(), "a lesson has several steps: it cannot be a sequence");
     }
     renderSequence(*headless, prepared.frames.front().scene, job);
+    made_out_dir.keep();
     return;
   }
   // All or nothing: a failure at the last input leaves no PNG of the first ones either.
@@ -218,6 +217,7 @@ void runRenderJob(const RenderJob& job) {
     }
   }
   pngs.commit();
+  made_out_dir.keep();
 }
 
 }  // namespace phong

@@ -1,7 +1,9 @@
 #include "headless/sequence.h"
 
+#include <sys/statvfs.h>
 #include <unistd.h>
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -19,21 +21,65 @@
 namespace phong {
 namespace {
 
-std::atomic<bool> interrupted{false};
-extern "C" void onInterrupt(int) { interrupted = true; }
+// The signal that asked the loop to stop (SIGINT, SIGTERM or SIGHUP), 0 while none has.
+std::atomic<int> interrupted{0};
+extern "C" void onInterrupt(int signal) { interrupted = signal; }
 
-// Ctrl+C asks the loop to stop; the handler is the process's only while a sequence renders.
+// Ctrl+C, `kill` and a closed terminal all ask the loop to stop, so that the frames' temporaries
+// are removed as the error unwinds; the handlers are the process's only while a sequence renders.
 class InterruptGuard {
  public:
   InterruptGuard() {
-    interrupted = false;
-    previous_ = std::signal(SIGINT, onInterrupt);
+    interrupted = 0;
+    struct sigaction action {};
+    action.sa_handler = onInterrupt;
+    sigemptyset(&action.sa_mask);
+    for (std::size_t i = 0; i < kSignals.size(); ++i) {
+      ::sigaction(kSignals[i], &action, &previous_[i]);
+    }
   }
-  ~InterruptGuard() { std::signal(SIGINT, previous_); }
+  ~InterruptGuard() {
+    for (std::size_t i = 0; i < kSignals.size(); ++i) {
+      ::sigaction(kSignals[i], &previous_[i], nullptr);
+    }
+  }
+  InterruptGuard(const InterruptGuard&) = delete;
+  InterruptGuard& operator=(const InterruptGuard&) = delete;
+
+  static constexpr std::array<int, 3> kSignals = {SIGINT, SIGTERM, SIGHUP};
 
  private:
-  void (*previous_)(int);
+  std::array<struct sigaction, 3> previous_{};
 };
+
+std::string interruptedMessage() {
+  const int signal = interrupted;
+  const char* name = signal == SIGINT    ? "Ctrl+C"
+                     : signal == SIGTERM ? "SIGTERM"
+                     : signal == SIGHUP  ? "SIGHUP"
+                                         : "a signal";
+  return std::string("interrupted (") + name + "): nothing was written";
+}
+
+// Every frame is held as a temporary until the last one is done (all or nothing), so the whole
+// sequence must fit at once: judged from the first frame's PNG, before the second is drawn.
+void checkRoomForFrames(const std::string& out_dir, std::size_t first_frame_bytes, int frames) {
+  struct statvfs disk {};
+  if (::statvfs(out_dir.c_str(), &disk) != 0) return;  // unknown: the writes will tell
+  const double available = double(disk.f_bavail) * double(disk.f_frsize);
+  // Frames of one sequence differ little in size; a tenth more, and 1 MiB, for the others'
+  // sizes and the file system's own blocks.
+  const double needed = double(first_frame_bytes) * frames * 1.1 + double(kMiB);
+  if (needed > available) {
+    char message[200];
+    std::snprintf(message, sizeof message,
+                  "the sequence needs about %.0f MiB (%d frames of %.0f KiB), and the disk has "
+                  "%.0f MiB free: nothing was written",
+                  needed / double(kMiB), frames, double(first_frame_bytes) / 1024.0,
+                  available / double(kMiB));
+    throw Error(out_dir, message);
+  }
+}
 
 // Frames from the render loop to the encoding thread; at most `capacity` wait, so that a slow
 // encoder holds the renderer back rather than filling memory.
@@ -127,7 +173,8 @@ void renderSequence(HeadlessRenderer& renderer, const Scene& scene, const Render
 
   StagedFiles files;
   FrameQueue queue(3);
-  std::string encode_error;
+  std::string encode_error;                // the encoder thread's, read after join()
+  std::atomic<bool> encode_failed{false};  // read by the render loop while it runs
   // Encoding overlaps rendering: PNG, H.264 and GIF work here while the next frame is drawn.
   std::thread encoder([&] {
     int index = 0;
@@ -135,7 +182,9 @@ void renderSequence(HeadlessRenderer& renderer, const Scene& scene, const Render
       while (std::optional<ImageRGBA8> frame = queue.pop()) {
         if (sequence.pngs) {
           const std::string path = job.out_dir + "/" + sequenceFrameName(index, sequence.frames);
-          files.add(path, encodePngChecked(*frame, path));
+          std::vector<std::uint8_t> png = encodePngChecked(*frame, path);
+          if (index == 0) checkRoomForFrames(job.out_dir, png.size(), sequence.frames);
+          files.add(path, std::move(png));
         }
         if (encoders.mp4) encoders.mp4->add(*frame);
         if (encoders.gif) encoders.gif->add(*frame);
@@ -145,6 +194,7 @@ void renderSequence(HeadlessRenderer& renderer, const Scene& scene, const Render
       if (encoders.gif) files.add(sequence.gif, encoders.gif->finish());
     } catch (const Error& error) {
       encode_error = error.what();
+      encode_failed = true;
       queue.close();
       while (queue.pop()) {
       }
@@ -154,7 +204,8 @@ void renderSequence(HeadlessRenderer& renderer, const Scene& scene, const Render
   Progress progress(sequence.frames);
   try {
     for (int i = 0; i < sequence.frames; ++i) {
-      if (interrupted) throw Error("", "interrupted (Ctrl+C): nothing was written");
+      if (interrupted != 0) throw Error("", interruptedMessage());
+      if (encode_failed) break;  // the encoder stopped (a failed write, no room): say why
       const Scene frame_scene =
           sceneAtFrame(scene, sequence.specs, i, sequence.frames, job.inputs.front());
       queue.push(renderer.render(frame_scene));
@@ -172,9 +223,9 @@ void renderSequence(HeadlessRenderer& renderer, const Scene& scene, const Render
     progress.abandon();
     throw Error("", encode_error);
   }
-  if (interrupted) {
+  if (interrupted != 0) {
     progress.abandon();
-    throw Error("", "interrupted (Ctrl+C): nothing was written");
+    throw Error("", interruptedMessage());
   }
   files.commit();
   std::string written = sequence.pngs ? job.out_dir + "/" : "";

@@ -1,5 +1,6 @@
 #include "input/load_input.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "assets/gltf_loader.h"
@@ -7,6 +8,7 @@
 #include "scene/default_view.h"
 #include "scene/scene_json.h"
 #include "util/paths.h"
+#include "util/text.h"
 
 namespace phong {
 namespace {
@@ -16,8 +18,26 @@ bool isModelFile(const std::string& path) {
   return ext == ".gltf" || ext == ".glb";
 }
 
-void warn(const std::string& file, const std::string& warning) {
-  std::fprintf(stderr, "phong-demo: warning: %s: %s\n", file.c_str(), warning.c_str());
+// Warnings of one kind (the same text but for numbers and names: a thousand lights past the
+// limit, every node of a skin) are one line, with a count, in the order they first came.
+void printWarnings(const std::string& file, const std::vector<std::string>& warnings) {
+  std::vector<std::pair<std::string, int>> firsts;  // first warning of each shape, count
+  std::vector<std::string> shapes;
+  for (const std::string& warning : warnings) {
+    const std::string shape = messageShape(warning);
+    const auto seen = std::find(shapes.begin(), shapes.end(), shape);
+    if (seen != shapes.end()) {
+      ++firsts[std::size_t(seen - shapes.begin())].second;
+    } else {
+      shapes.push_back(shape);
+      firsts.emplace_back(warning, 1);
+    }
+  }
+  for (const auto& [warning, count] : firsts) {
+    std::fprintf(stderr, "phong-demo: warning: %s: %s", file.c_str(), warning.c_str());
+    if (count > 1) std::fprintf(stderr, " (and %d more like it)", count - 1);
+    std::fprintf(stderr, "\n");
+  }
 }
 
 // The model's lights in place of the scene's, their mapping's warnings said.
@@ -27,7 +47,7 @@ void takeModelLights(Scene& scene, const ModelData& model, const std::string& me
   scene.lights = phongLightsFromModel(model, warnings);
   scene.lights_from_model = false;  // from here on, ordinary scene lights (Ctrl+S writes them)
   if (print_warnings) {
-    for (const std::string& warning : warnings) warn(mesh_path, warning);
+    printWarnings(mesh_path, warnings);
   }
 }
 
@@ -58,7 +78,7 @@ ModelData loadModel(const std::string& mesh_path, bool print_warnings) {
   ModelData model = loadGltf(mesh_path);
   if (print_warnings) {
     // Parts of the model that are not drawn (points, lines, skins...) are said, not hidden.
-    for (const std::string& warning : model.warnings) warn(mesh_path, warning);
+    printWarnings(mesh_path, model.warnings);
   }
   prepareMipmaps(model);
   return model;

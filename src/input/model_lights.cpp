@@ -97,12 +97,22 @@ std::vector<Light> phongLightsFromModel(const ModelData& model,
   }
   for (LightType type : {LightType::Point, LightType::Directional, LightType::Spot}) {
     int count = 0;
-    for (std::size_t i = 0; i < lights.size(); ++i) {
-      if (lights[i].type == type && ++count > kMaxLightsPerType) {
-        warnings.push_back("more than " + std::to_string(kMaxLightsPerType) + " " + toString(type) +
-                           " lights: " + lights[i].name + " and later ones dropped");
-        lights.erase(lights.begin() + std::ptrdiff_t(i--));
+    std::string first_dropped;
+    std::vector<Light> kept;
+    for (Light& light : lights) {
+      if (light.type == type && ++count > kMaxLightsPerType) {
+        if (first_dropped.empty()) first_dropped = light.name;
+        continue;
       }
+      kept.push_back(std::move(light));
+    }
+    lights = std::move(kept);
+    if (count > kMaxLightsPerType) {
+      // One line for all of them: a model with 10 000 lights gets one warning, not 9 992.
+      warnings.push_back(std::to_string(count) + " " + toString(type) + " lights, at most " +
+                         std::to_string(kMaxLightsPerType) + " are drawn: " + first_dropped +
+                         " and the " + std::to_string(count - kMaxLightsPerType - 1) +
+                         " after it are dropped");
     }
   }
   return lights;

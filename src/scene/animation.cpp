@@ -8,6 +8,7 @@
 
 #include "scene/scene_json.h"
 #include "scene/scene_overrides.h"
+#include "scene/strict_json.h"
 #include "util/error.h"
 #include "util/text.h"
 
@@ -24,8 +25,8 @@ using nlohmann::json;
 json sweepEnd(const std::string& text, const std::string& spec) {
   json value;
   try {
-    value = json::parse(text);
-  } catch (const json::exception&) {
+    value = parseStrictJson(text, "--animate");
+  } catch (const Error&) {
     bad(spec, "'" + text + "' is not a number or an array of numbers");
   }
   const auto numeric = [](const json& v) { return v.is_number(); };
@@ -42,8 +43,8 @@ json sweepEnd(const std::string& text, const std::string& spec) {
 glm::vec3 vector3(const std::string& text, const std::string& spec, const char* what) {
   json value;
   try {
-    value = json::parse("[" + text + "]");
-  } catch (const json::exception&) {
+    value = parseStrictJson("[" + text + "]", "--animate");
+  } catch (const Error&) {
     bad(spec, std::string(what) + " must be X,Y,Z");
   }
   if (value.size() != 3 || !value[0].is_number() || !value[1].is_number() ||

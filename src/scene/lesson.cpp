@@ -140,7 +140,7 @@ LessonStep readStep(const LessonReader& r, const json& value, const std::string&
 
 bool isLessonFile(const std::string& path) {
   try {
-    const json doc = json::parse(readFileText(path, kMaxSceneFileBytes, "lesson files"));
+    const json doc = parseStrictJson(readFileText(path, kMaxSceneFileBytes, "lesson files"), path);
     return doc.is_object() && doc.contains("steps");
   } catch (const std::exception&) {
     return false;

@@ -49,6 +49,8 @@ std::vector<json> parsePath(const std::string& path, const std::string& what) {
 json parseValue(const std::string& value, const std::string& what) {
   try {
     return parseStrictJson(value, what);
+  } catch (const JsonTooDeep&) {
+    throw;
   } catch (const Error&) {
     const bool word = !value.empty() && value.find_first_of("[]{},:\"") == std::string::npos;
     if (word) return json(value);
@@ -91,9 +93,9 @@ void setAt(json& document, const std::string& path, const json& value, const std
 std::string vectorJson(const std::string& xyz, const std::string& option) {
   std::string text = "[" + xyz + "]";
   try {
-    const json parsed = json::parse(text);
+    const json parsed = parseStrictJson(text, option);
     if (parsed.size() == 3) return text;
-  } catch (const json::exception&) {
+  } catch (const Error&) {
   }
   throw Error(option, "must be X,Y,Z (three numbers), not " + printable(xyz));
 }
@@ -149,7 +151,8 @@ std::vector<Assignment> assignments(const SceneOverrides& overrides) {
     }
   }
   for (const auto& [path, value] : overrides.sets) {
-    const std::string what = "--set " + path + "=" + value;
+    // Named as given, but never longer than a line: a value may be megabytes.
+    const std::string what = "--set " + printable(path + "=" + value, false);
     parsePath(path, what);  // a malformed path is said now, before any scene is read
     out.push_back({path, parseValue(value, what), what});
   }

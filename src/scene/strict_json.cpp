@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "util/error.h"
+#include "util/limits.h"
 #include "util/text.h"
 
 namespace phong {
@@ -15,7 +16,13 @@ using nlohmann::json;
 class PathTracker {
  public:
   // nlohmann's parser callback: called for every event, in document order.
-  bool onEvent(int /*depth*/, json::parse_event_t event, const json& parsed) {
+  bool onEvent(int depth, json::parse_event_t event, const json& parsed) {
+    // `depth` is that of the container opening (0 for the top level): refused before it is
+    // built, as nlohmann's serializer recurses once per level.
+    if ((event == json::parse_event_t::object_start || event == json::parse_event_t::array_start) &&
+        depth >= kMaxJsonDepth) {
+      throw TooDeep{printable(path(), false)};
+    }
     switch (event) {
       case json::parse_event_t::object_start:
         frames_.push_back({false, "", 0, {}});
@@ -57,6 +64,12 @@ class PathTracker {
   struct DuplicateKey {
     std::string path;
   };
+  struct TooDeep {
+    std::string path;
+  };
+  struct TooLong {
+    std::string path;
+  };
 
  private:
   struct Frame {
@@ -67,7 +80,11 @@ class PathTracker {
   };
 
   void finishedValue() {
-    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+    if (!frames_.empty() && frames_.back().array) {
+      // Refused as it grows: nlohmann's callback parser takes time quadratic in the length of
+      // an array of objects (a 100 001-step lesson took 9 s to be refused).
+      if (++frames_.back().index > kMaxJsonArrayItems) throw TooLong{printable(path(), false)};
+    }
   }
 
   std::vector<Frame> frames_;
@@ -90,6 +107,13 @@ json parseStrictJson(const std::string& text, const std::string& file) {
     });
   } catch (const PathTracker::DuplicateKey& duplicate) {
     throw Error(file, duplicate.path + ": key given twice");
+  } catch (const PathTracker::TooLong& long_array) {
+    throw Error(file, (long_array.path.empty() ? "" : long_array.path + ": ") +
+                          "an array of more than " + std::to_string(kMaxJsonArrayItems) + " items");
+  } catch (const PathTracker::TooDeep& deep) {
+    throw JsonTooDeep(file, (deep.path.empty() ? "" : deep.path + ": ") +
+                                "JSON nested deeper than " + std::to_string(kMaxJsonDepth) +
+                                " levels");
   } catch (const json::out_of_range& e) {
     // 406: a number beyond double (1e309): nlohmann refuses it while the path is known.
     const std::string path = tracker.path();

@@ -8,6 +8,7 @@
 #include <climits>
 #include <cstring>
 #include <filesystem>
+#include <mutex>
 #include <random>
 
 #include "util/error.h"
@@ -71,6 +72,51 @@ struct Descriptor {
   }
 };
 
+// Every file this process has read through the one reader, by device and inode (whatever path
+// named it), so that the one writer can refuse to replace any of them: no output flag of any
+// command can overwrite an input, whether or not the command thought to check.
+class InputsRead {
+ public:
+  void add(const struct stat& info, const std::string& path) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const Input& input : inputs_) {
+      if (input.device == info.st_dev && input.inode == info.st_ino) return;
+    }
+    inputs_.push_back({info.st_dev, info.st_ino, path});
+  }
+  // The path an input was read as, or "" when `info` is no input.
+  std::string find(const struct stat& info) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const Input& input : inputs_) {
+      if (input.device == info.st_dev && input.inode == info.st_ino) return input.path;
+    }
+    return "";
+  }
+  void forget(const struct stat& info) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (auto it = inputs_.begin(); it != inputs_.end(); ++it) {
+      if (it->device == info.st_dev && it->inode == info.st_ino) {
+        inputs_.erase(it);
+        return;
+      }
+    }
+  }
+
+ private:
+  struct Input {
+    dev_t device;
+    ino_t inode;
+    std::string path;
+  };
+  std::mutex mutex_;
+  std::vector<Input> inputs_;
+};
+
+InputsRead& inputsRead() {
+  static InputsRead inputs;
+  return inputs;
+}
+
 // Opened without blocking (a FIFO with no writer would block open() itself), then checked on the
 // descriptor: what is read is what was checked.
 int openChecked(const std::string& path, std::uint64_t max_bytes, const char* what,
@@ -80,6 +126,7 @@ int openChecked(const std::string& path, std::uint64_t max_bytes, const char* wh
   struct stat info;
   if (::fstat(file.fd, &info) != 0) failRead(path, errno);
   requireRegular(path, info, max_bytes, what);
+  inputsRead().add(info, path);
   const int flags = ::fcntl(file.fd, F_GETFL);
   if (flags >= 0) ::fcntl(file.fd, F_SETFL, flags & ~O_NONBLOCK);
   *size = std::uint64_t(info.st_size);
@@ -253,8 +300,23 @@ StagedFiles::~StagedFiles() {
   }
 }
 
+void refuseReplacingInputsRead(const std::string& path) {
+  struct stat info;
+  if (::stat(path.c_str(), &info) != 0 || !S_ISREG(info.st_mode)) return;
+  const std::string input = inputsRead().find(info);
+  if (!input.empty()) {
+    throw Error(path, "output is an input of this command (" + input + "); nothing was written");
+  }
+}
+
+void allowReplacingInput(const std::string& path) {
+  struct stat info;
+  if (::stat(path.c_str(), &info) == 0) inputsRead().forget(info);
+}
+
 void StagedFiles::add(const std::string& path, std::vector<std::uint8_t> bytes) {
   if (path.empty()) throw Error("", "an output path is empty");
+  refuseReplacingInputsRead(path);
   const fs::path resolved = followLinks(path);
   mode_t mode = 0;
   Staged staged{"", path, resolved.string(), {}};
@@ -282,6 +344,38 @@ void StagedFiles::commit() {
         if (!staged[j].temporary.empty()) ::unlink(staged[j].temporary.c_str());
       }
       throw;
+    }
+  }
+}
+
+MadeFolders::~MadeFolders() {
+  for (auto it = made_.rbegin(); it != made_.rend(); ++it) {
+    std::error_code ec;
+    fs::remove_all(*it, ec);
+  }
+}
+
+void MadeFolders::make(const std::string& folder) {
+  std::vector<fs::path> missing;
+  for (fs::path at = folder; !at.empty(); at = at.parent_path()) {
+    std::error_code ec;
+    const fs::file_status status = fs::status(at, ec);
+    if (fs::exists(status)) {
+      if (!fs::is_directory(status)) {
+        throw Error(at.string(), "is " + describeFileType(at.string()) +
+                                     ", not a folder: " + what_ + " cannot go there");
+      }
+      break;
+    }
+    missing.push_back(at);
+    if (at == at.parent_path()) break;  // the root
+  }
+  for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
+    std::error_code ec;
+    if (fs::create_directory(*it, ec)) {
+      made_.push_back(it->string());
+    } else if (ec) {
+      throw Error(it->string(), "cannot create a folder for " + what_ + ": " + ec.message());
     }
   }
 }

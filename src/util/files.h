@@ -6,6 +6,11 @@
 // within the caller's size limit. A FIFO, a device, a folder or a symlink loop is refused by name,
 // never read (a FIFO would block forever, /dev/zero would never end).
 //
+// Every regular file read is remembered (by device and inode) for the rest of the process, and
+// the writer refuses to replace any of them: "output is an input of this command (<input>)".
+// Only a document's own save (the viewer's Ctrl+S onto the scene it opened, when asked to) says
+// so first, with allowReplacingInput.
+//
 // Writing is atomic: the bytes go to a temporary beside the target, then rename() puts them in
 // place, so a reader never sees half a file and a failure leaves the old file as it was. Only a
 // regular file (or nothing) is ever replaced: a symbolic link is written through to its target;
@@ -42,6 +47,14 @@ bool sameFile(const std::string& a, const std::string& b);
 // of `inputs`. Run before anything is written.
 void refuseOverwritingInputs(const std::string& output, const std::vector<std::string>& inputs);
 
+// Throws Error(path, "output is an input of this command (<input>)") when `path` is a regular
+// file this process has read. StagedFiles::add and writeFileAtomic call it; commands call it
+// (or refuseOverwritingInputs) before the work, for an early error.
+void refuseReplacingInputsRead(const std::string& path);
+
+// `path` (a file read earlier) may be replaced from now on: a saved document over its own file.
+void allowReplacingInput(const std::string& path);
+
 // Writes `bytes` to `path` atomically (see above). Throws phong::Error naming `path`; on failure
 // the target is as it was and no temporary is left.
 void writeFileAtomic(const std::string& path, const std::vector<std::uint8_t>& bytes);
@@ -68,6 +81,25 @@ class StagedFiles {
     std::vector<std::uint8_t> direct_bytes;
   };
   std::vector<Staged> staged_;
+};
+
+// The folders an output makes, removed again (with what was written into them) unless kept:
+// a failure after them leaves the tree as it was. `what` names what goes there in errors
+// ("the report", "the frames").
+class MadeFolders {
+ public:
+  explicit MadeFolders(std::string what) : what_(std::move(what)) {}
+  ~MadeFolders();
+  MadeFolders(const MadeFolders&) = delete;
+  MadeFolders& operator=(const MadeFolders&) = delete;
+
+  // Makes `folder` and the parents it lacks. Throws when a part is a file, or on failure.
+  void make(const std::string& folder);
+  void keep() { made_.clear(); }
+
+ private:
+  std::string what_;
+  std::vector<std::string> made_;
 };
 
 }  // namespace phong

@@ -13,6 +13,26 @@ std::string printable(std::string_view text, bool quoted) {
   return quoted ? out + "'" : out;
 }
 
+std::string messageShape(std::string_view text) {
+  std::string out;
+  char closing = 0;  // inside a quoted or parenthesised part: the character that ends it
+  for (const char c : text) {
+    if (closing != 0) {
+      if (c == closing) closing = 0;
+      continue;
+    }
+    if (c == '(' || c == '\'') {
+      closing = c == '(' ? ')' : '\'';
+      out += "(…)";
+    } else if (c >= '0' && c <= '9') {
+      if (out.empty() || out.back() != '#') out += '#';
+    } else if (!(c == '.' && !out.empty() && out.back() == '#')) {
+      out += c;  // "1.5" is one number
+    }
+  }
+  return out;
+}
+
 std::string markupEscaped(std::string_view text) {
   std::string out;
   out.reserve(text.size());

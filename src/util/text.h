@@ -10,6 +10,11 @@ namespace phong {
 // when `quoted`: a message built from a file's content stays one line whatever the file holds.
 std::string printable(std::string_view text, bool quoted = true);
 
+// What a message says without its particulars: digit runs as '#', quoted and parenthesised
+// parts as "(…)". Two warnings of one kind have one shape ("lights[3] (Lamp): intensity 0" and
+// "lights[12] (Sun): intensity 0").
+std::string messageShape(std::string_view text);
+
 // `text` as XML or HTML character data or a quoted attribute value: & < > " ' as entities.
 std::string markupEscaped(std::string_view text);
 

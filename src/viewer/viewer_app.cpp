@@ -20,6 +20,7 @@
 #include "scene/lesson.h"
 #include "scene/scene_json.h"
 #include "util/error.h"
+#include "util/files.h"
 #include "util/paths.h"
 #include "viewer/frame_capture.h"
 #include "viewer/gizmos.h"
@@ -658,6 +659,12 @@ void ViewerApp::saveScene() {
   saved.mesh = meshPathForSavedScene(saved.mesh_path, save_path_);
   try {
     validateScene(saved, save_path_);
+    // Saving a scene over the scene file it was opened from (--save-to naming it) is the one
+    // replacement of an input the writer allows; a model, a lesson or a texture stays refused.
+    if (fileExtensionLower(opened_path_) == ".json" && !isLessonFile(opened_path_) &&
+        sameFile(save_path_, opened_path_)) {
+      allowReplacingInput(save_path_);
+    }
     phong::saveScene(saved, save_path_);
     state_.unsaved_changes = false;
     // The window now shows the file that holds the scene as it is: the one just written.
