@@ -27,6 +27,8 @@ struct BadCase {
 
 const std::uint64_t kHuge = std::numeric_limits<std::uint64_t>::max() - 3;
 
+// clang-format off: a table laid out by hand (clang-format 14 and 19 break its lambdas apart
+// differently, and the tree must hold under both)
 const BadCase kBadCases[] = {
     {"AccessorPastView", [](Asset& a) { a.doc["accessors"][0]["count"] = 5; },
      "accessors[0]: range 0..60 exceeds bufferView 0 (length 48)"},
@@ -288,6 +290,7 @@ const BadCase kBadCases[] = {
      },
      "the accessors the scene reads decode to 1221 MiB"},
 };
+// clang-format on
 
 void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
 

@@ -66,14 +66,14 @@ TEST(PopulateInBackground, MapsThePagesAheadAndLeavesWhatIsWrittenMeanwhile) {
   const HostPages fresh(count * 4);
   const std::size_t pages = (count * 4) / pageSize();
   EXPECT_LT(residentPages(fresh.data(), count * 4), pages / 2);
-  { const PopulateInBackground all(fresh.data(), count * 4); }
+  PopulateInBackground(fresh.data(), count * 4);  // maps ahead, then joins as it goes
   if (kernel_populates) {
     EXPECT_GE(residentPages(fresh.data(), count * 4), pages - 2);
   }
 
   // Below 16 MiB it does nothing (a thread costs more than the faults).
   const HostPages small(1u << 20);
-  { const PopulateInBackground nothing(small.data(), 1u << 20); }
+  PopulateInBackground(small.data(), 1u << 20);
   EXPECT_LT(residentPages(small.data(), 1u << 20), (1u << 20) / pageSize() / 2);
 }
 

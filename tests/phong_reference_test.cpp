@@ -192,7 +192,8 @@ TEST(ShadeReportExact, DirectionalIsAttenuatedSpotHasNoNdotL) {
 
   Light spot;
   spot.type = LightType::Spot;
-  spot.position = {0, 0, 5};  // eye space (0, 0, −1): D = normalize(view·(Pl, 1)) = (0, 0, −1)
+  // Eye space (0, 0, −1): D = normalize(view·(Pl, 1)) = (0, 0, −1).
+  spot.position = {0, 0, 5};
   spot.direction = {1, 0, 0};  // ignored by the report's code
   spot.cutoff_deg = 18;
   spot.exponent = 0.5f;

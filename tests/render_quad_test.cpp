@@ -77,6 +77,8 @@ std::vector<QuadCase> quadCases() {
     edit(c);
     cases.push_back(std::move(c));
   };
+  // clang-format off: a table laid out by hand (clang-format 14 and 19 break its lambdas apart
+  // differently, and the tree must hold under both)
   add("AmbientOnly", [](QuadCase& c) { c.scene.ambient = glm::vec3(0.4f, 0.3f, 0.2f); });
   add("PointNoAttenuation", [](QuadCase& c) { c.scene.lights = {point({1, 1, 2}, {1, 1, 1})}; });
   // The attenuation forms the report discusses: C = (1,0,0), (1,1,0), (1,0,1), (1,0.3,0).
@@ -209,6 +211,7 @@ std::vector<QuadCase> quadCases() {
                       directional({0, 0, -6}, {0, 1, 0}), spot({0, 0, 5}, {0, 0, -1}, 18, 0.5f),
                       point({0, 0, -2}, {0.5f, 0.5f, 0.5f})};  // behind: subtracts colour
   });
+  // clang-format on
   return cases;
 }
 

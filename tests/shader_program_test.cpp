@@ -238,7 +238,9 @@ TEST_F(ShaderTest, RepeatedReloadsDeleteEveryReplacedProgram) {
     replaced.push_back(renderer.program(LightingModel::Corrected));
     ASSERT_EQ(renderer.reloadShaders(), "");
   }
-  for (GLuint name : replaced) EXPECT_FALSE(glIsProgram(name));
+  // Gone, or handed again to the program now in use: Mesa 25 reuses freed names, Mesa 22 not.
+  const GLuint current = renderer.program(LightingModel::Corrected);
+  for (GLuint name : replaced) EXPECT_FALSE(glIsProgram(name) && name != current) << name;
 }
 
 TEST(ShaderLog, ParsesDriverLineFormats) {

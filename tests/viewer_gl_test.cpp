@@ -46,24 +46,31 @@ TEST(ViewerGl, AThousandReloadsLeakNothing) {
   GizmoRenderer gizmos(shaderDirectory());
   OverlayCache panel(shaderDirectory());
   renderer.program(LightingModel::ReportExact);  // rebuilt on demand after each reload
+  // The programs alive among every name handed out so far. A driver may give a freed name to
+  // the next program (Mesa 25 does, Mesa 22 does not), so what must hold is that their number
+  // does not grow: one owner each, deleted once.
+  GLuint highest_name = 0;
+  const auto live_programs = [&] {
+    int live = 0;
+    for (GLuint name = 1; name <= highest_name + 64; ++name) live += glIsProgram(name) ? 1 : 0;
+    return live;
+  };
   long rss_after_warm_up = 0;
+  int live_after_warm_up = 0;
   for (int i = 0; i < 1000; ++i) {
-    const GLuint old_corrected = renderer.program(LightingModel::Corrected);
-    const GLuint old_report = renderer.program(LightingModel::ReportExact);
     ASSERT_EQ(renderer.reloadShaders(), "") << "reload " << i;
     ASSERT_EQ(gizmos.reload(), "") << "reload " << i;
     ASSERT_EQ(panel.reload(), "") << "reload " << i;
-    // The replaced programs are gone: one owner each, deleted once. (A driver may hand the
-    // freed name to the new program; only a name no longer in use must be no program.)
-    for (GLuint old : {old_corrected, old_report}) {
-      if (old != renderer.program(LightingModel::Corrected) &&
-          old != renderer.program(LightingModel::ReportExact)) {
-        ASSERT_FALSE(glIsProgram(old)) << "reload " << i;
-      }
-    }
+    highest_name = std::max({highest_name, renderer.program(LightingModel::Corrected),
+                             renderer.program(LightingModel::ReportExact)});
     ASSERT_EQ(glGetError(), GLenum(GL_NO_ERROR)) << "reload " << i;
-    if (i == 99) rss_after_warm_up = residentKb();
+    if (i == 99) {
+      rss_after_warm_up = residentKb();
+      live_after_warm_up = live_programs();
+    }
   }
+  EXPECT_LE(live_programs(), live_after_warm_up) << "programs alive after 1000 reloads";
+  EXPECT_LE(live_after_warm_up, 8) << "programs alive after 100 reloads";
   const long growth_kb = residentKb() - rss_after_warm_up;
   // 900 reloads of four programs: a leak of even one program per reload would be megabytes.
   EXPECT_LT(growth_kb, 4 * 1024) << "resident memory grew by " << growth_kb << " kB";

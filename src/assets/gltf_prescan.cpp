@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstring>
 #include <filesystem>
@@ -97,7 +98,7 @@ bool fileExists(const std::string& file, void* user_data) {
   }
   // Anything at the path "exists": readWholeFile then says what it is (a folder, a FIFO, a
   // symlink loop) instead of tinygltf's "File not found".
-  struct stat info {};
+  struct stat info = {};
   return ::lstat(file.c_str(), &info) == 0;
 }
 
@@ -151,7 +152,7 @@ bool fileSize(std::size_t* size, std::string* err, const std::string& file, void
     if (err) *err += "outside the model's folder";
     return false;
   }
-  struct stat info {};
+  struct stat info = {};
   *size = ::stat(file.c_str(), &info) == 0 && S_ISREG(info.st_mode) ? std::size_t(info.st_size) : 0;
   return true;
 }
@@ -165,6 +166,65 @@ auto setFileSizeCallback(Callbacks& callbacks, int)
 }
 template <typename Callbacks>
 void setFileSizeCallback(Callbacks&, long) {}
+
+// --- what tinygltf 2.9 (Debian 13) checks itself, in words of its own: said first, in ours ----
+
+// A non-negative integer member of `object`, or -1 where there is none.
+std::int64_t indexMember(const nlohmann::json& object, const char* key) {
+  const auto it = object.find(key);
+  if (it == object.end() || !it->is_number_integer()) return -1;
+  return it->get<std::int64_t>();
+}
+
+// A node's KHR_lights_punctual must name a light (tinygltf 2.9 refuses it as "Node has
+// extension KHR_lights_punctual, but does not reference a light source.").
+void checkLightNodes(const nlohmann::json& document, const std::string& path) {
+  const auto nodes = document.find("nodes");
+  if (nodes == document.end() || !nodes->is_array()) return;
+  for (std::size_t i = 0; i < nodes->size(); ++i) {
+    const nlohmann::json& node = (*nodes)[i];
+    if (!node.is_object()) continue;
+    const auto extensions = node.find("extensions");
+    if (extensions == node.end() || !extensions->is_object()) continue;
+    const auto light = extensions->find("KHR_lights_punctual");
+    if (light != extensions->end() && light->is_object() && !light->contains("light")) {
+      throw Error(path, "nodes[" + std::to_string(i) +
+                            "].extensions.KHR_lights_punctual: needs a light index");
+    }
+  }
+}
+
+// An image's bufferView lies within its buffer's declared byteLength (tinygltf 2.9 refuses it
+// as "image[0] bufferView \"4\" indexed out of bounds of its buffer.").
+void checkImageViews(const nlohmann::json& document, const std::string& path) {
+  const auto images = document.find("images");
+  const auto views = document.find("bufferViews");
+  const auto buffers = document.find("buffers");
+  if (images == document.end() || !images->is_array() || views == document.end() ||
+      !views->is_array() || buffers == document.end() || !buffers->is_array()) {
+    return;
+  }
+  for (std::size_t i = 0; i < images->size(); ++i) {
+    if (!(*images)[i].is_object()) continue;
+    const std::int64_t view_index = indexMember((*images)[i], "bufferView");
+    if (view_index < 0 || std::size_t(view_index) >= views->size()) continue;
+    const nlohmann::json& view = (*views)[std::size_t(view_index)];
+    if (!view.is_object()) continue;
+    const std::int64_t buffer = indexMember(view, "buffer");
+    if (buffer < 0 || std::size_t(buffer) >= buffers->size()) continue;
+    const std::int64_t length = indexMember((*buffers)[std::size_t(buffer)], "byteLength");
+    const std::int64_t offset = std::max<std::int64_t>(indexMember(view, "byteOffset"), 0);
+    const std::int64_t size = indexMember(view, "byteLength");
+    if (length < 0 || size < 0) continue;
+    if (offset > length || size > length - offset) {
+      throw Error(path, "images[" + std::to_string(i) + "]: bufferView " +
+                            std::to_string(view_index) + " (range " + std::to_string(offset) +
+                            ".." + std::to_string(std::uint64_t(offset) + std::uint64_t(size)) +
+                            ") exceeds buffer " + std::to_string(buffer) + " (length " +
+                            std::to_string(length) + ")");
+    }
+  }
+}
 
 }  // namespace
 
@@ -259,6 +319,8 @@ void checkDocument(std::string_view json, const std::string& path) {
       }
     }
   }
+  checkLightNodes(document, path);
+  checkImageViews(document, path);
   for (const char* array : {"buffers", "images"}) {
     const auto elements = document.find(array);
     if (elements == document.end() || !elements->is_array()) continue;

@@ -31,7 +31,7 @@ class InterruptGuard {
  public:
   InterruptGuard() {
     interrupted = 0;
-    struct sigaction action {};
+    struct sigaction action = {};
     action.sa_handler = onInterrupt;
     sigemptyset(&action.sa_mask);
     for (std::size_t i = 0; i < kSignals.size(); ++i) {
@@ -64,7 +64,7 @@ std::string interruptedMessage() {
 // Every frame is held as a temporary until the last one is done (all or nothing), so the whole
 // sequence must fit at once: judged from the first frame's PNG, before the second is drawn.
 void checkRoomForFrames(const std::string& out_dir, std::size_t first_frame_bytes, int frames) {
-  struct statvfs disk {};
+  struct statvfs disk = {};
   if (::statvfs(out_dir.c_str(), &disk) != 0) return;  // unknown: the writes will tell
   const double available = double(disk.f_bavail) * double(disk.f_frsize);
   // Frames of one sequence differ little in size; a tenth more, and 1 MiB, for the others'
