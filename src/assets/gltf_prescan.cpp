@@ -212,7 +212,18 @@ void checkImageViews(const nlohmann::json& document, const std::string& path) {
     if (!view.is_object()) continue;
     const std::int64_t buffer = indexMember(view, "buffer");
     if (buffer < 0 || std::size_t(buffer) >= buffers->size()) continue;
-    const std::int64_t length = indexMember((*buffers)[std::size_t(buffer)], "byteLength");
+    const nlohmann::json& buffer_element = (*buffers)[std::size_t(buffer)];
+    if (!buffer_element.is_object()) continue;
+    // An external buffer that is not there is the error to give; the loader gives it.
+    const auto uri = buffer_element.find("uri");
+    if (uri != buffer_element.end() && uri->is_string() &&
+        !tinygltf::IsDataURI(uri->get<std::string>())) {
+      std::error_code ec;
+      const std::filesystem::path file =
+          std::filesystem::path(path).parent_path() / urlDecode(uri->get<std::string>());
+      if (!std::filesystem::exists(file, ec)) continue;
+    }
+    const std::int64_t length = indexMember(buffer_element, "byteLength");
     const std::int64_t offset = std::max<std::int64_t>(indexMember(view, "byteOffset"), 0);
     const std::int64_t size = indexMember(view, "byteLength");
     if (length < 0 || size < 0) continue;
