@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <cstring>
 #include <utility>
 
 // GLFW_INCLUDE_NONE (set by src/viewer/CMakeLists.txt): GL itself comes through glad only.
@@ -14,6 +15,16 @@
 
 namespace phong {
 namespace {
+
+// Whether presenting part of a frame (glXCopySubBufferMESA) leaves the rest of the window as the
+// last whole frame left it. It does on Mesa 22 (Debian 12), where viewer_screen_test reads the
+// screen back; on Mesa 25.0 (Debian 13, GLFW 3.4) the window then never shows the panel's strip
+// at all, so there, and on any Mesa not checked, whole frames are presented.
+bool partialPresentationHolds() {
+  const char* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+  const char* mesa = version != nullptr ? std::strstr(version, "Mesa ") : nullptr;
+  return mesa != nullptr && std::atoi(mesa + 5) <= 22;
+}
 
 const char kRenderHint[] = "; use 'phong-demo render' to render headless";
 
@@ -142,7 +153,8 @@ GlfwWindow::GlfwWindow(const WindowConfig& config) {
   const bool waits_for_display = config.vsync && (glfwExtensionSupported("GLX_EXT_swap_control") ||
                                                   glfwExtensionSupported("GLX_MESA_swap_control") ||
                                                   glfwExtensionSupported("GLX_SGI_swap_control"));
-  if (!waits_for_display && glfwExtensionSupported("GLX_MESA_copy_sub_buffer")) {
+  if (!waits_for_display && glfwExtensionSupported("GLX_MESA_copy_sub_buffer") &&
+      partialPresentationHolds()) {
     // GLFW's native accessors (glfw3native.h), looked up rather than linked: a GLFW built
     // without X11 has none (and then no GLX either), and that header would bring <GL/glx.h>,
     // whose GL declarations clash with glad's. X11's types as plain pointers and integers.
