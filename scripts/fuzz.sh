@@ -4,13 +4,15 @@
 # New inputs go to build-fuzz/corpus/<target>/ (the seeds are not touched); a crash leaves its
 # input as build-fuzz/crash-* and ends the script with exit 1.
 #
-#   scripts/fuzz.sh [SECONDS] [TARGET...]     targets: scene gltf image compare
+#   scripts/fuzz.sh [SECONDS] [TARGET...]
+#
+# targets: scene gltf image compare lesson overrides animate catalogue lights (all by default)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(scene gltf image compare)
+[ ${#targets[@]} -gt 0 ] || targets=(scene gltf image compare lesson overrides animate catalogue lights)
 build_dir=${BUILD_DIR:-build-fuzz}
 
 scripts/install-deps.sh

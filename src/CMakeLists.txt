@@ -115,7 +115,7 @@ endif()
 add_library(phong_headless STATIC
   headless/headless_renderer.cpp headless/render_job.cpp headless/sequence.cpp
   headless/inspect.cpp headless/false_colour.cpp headless/grade.cpp
-  headless/grade_report_html.cpp)
+  headless/grade_report_html.cpp headless/mistake_catalogue.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(phong_headless PUBLIC phong_render phong_platform phong_input Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json)

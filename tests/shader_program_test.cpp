@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -87,7 +88,7 @@ TEST_F(ShaderTest, EveryProgramInShadersBuildsForBothLightingModels) {
 TEST_F(ShaderTest, EveryActiveUniformOfPhongIsOneTheCppSideSets) {
   for (LightingModel model : {LightingModel::Corrected, LightingModel::ReportExact}) {
     const GlProgram program = buildProgram(phongShaderFiles(shaderDirectory()), model);
-    const PhongUniforms uniforms = PhongUniforms::lookUp(program.get());
+    const PhongUniforms uniforms = PhongUniforms::lookUp(program.get(), "phong.frag");
     const std::set<std::string> known(uniforms.names.begin(), uniforms.names.end());
     const std::vector<std::string> active = activeUniformNames(program.get());
     EXPECT_GT(active.size(), 20u);
@@ -116,6 +117,53 @@ TEST_F(ShaderTest, CompileErrorNamesFileAndLine) {
               0u)
         << what;
     EXPECT_NE(what.find('Q'), std::string::npos) << what;
+  }
+  fs::remove_all(dir);
+}
+
+// A student's own `#version 330 core` is what the preamble says: taken, line numbers kept. Any
+// other version is refused in one sentence saying what to do, at its line.
+TEST_F(ShaderTest, AStudentsVersionLineIsTakenOrRefusedInWords) {
+  const fs::path dir = copyShaders("phong_shader_version");
+  const fs::path frag = dir / "phong.frag";
+  std::string source;
+  {
+    std::ifstream in(frag);
+    source.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const auto write = [&](const std::string& text) { std::ofstream(frag) << text; };
+  write("// a student's header comment\n#version 330 core\n" + source);
+  EXPECT_NO_THROW(buildProgram(phongShaderFiles(dir.string()), LightingModel::Corrected));
+  write("#version 450\n" + source);
+  try {
+    buildProgram(phongShaderFiles(dir.string()), LightingModel::Corrected);
+    FAIL() << "#version 450 built";
+  } catch (const Error& error) {
+    EXPECT_EQ(std::string(error.what()),
+              dir.filename().string() +
+                  "/phong.frag:1: remove the `#version 450` line: phong-demo adds `#version 330 "
+                  "core` itself");
+  }
+  fs::remove_all(dir);
+}
+
+// A uniform of the contract declared with another type compiles, but the program would set it
+// with the wrong call: the renderer refuses it by name and type.
+TEST_F(ShaderTest, AUniformOfAnotherTypeIsNamedWithBothTypes) {
+  const fs::path dir = copyShaders("phong_shader_uniform_type");
+  const int line = lineOf(dir / "phong.frag", "uniform vec3 ambient;");
+  ASSERT_GT(line, 0);
+  replaceLine(dir / "phong.frag", line, "uniform vec4 ambient;");
+  const int use = lineOf(dir / "phong.frag", "color += ambient * Kd;");
+  ASSERT_GT(use, 0);
+  replaceLine(dir / "phong.frag", use, "  if (useAmbient) color += ambient.rgb * Kd;");
+  try {
+    Renderer renderer(phongShaderFiles(dir.string()));
+    FAIL() << "a vec4 ambient was taken";
+  } catch (const Error& error) {
+    EXPECT_EQ(std::string(error.what()),
+              dir.filename().string() +
+                  "/phong.frag: `ambient` is vec4 in your shader; the program sets it as vec3");
   }
   fs::remove_all(dir);
 }

@@ -12,6 +12,7 @@
 #include "assets/image_diff.h"
 #include "gl/gl.h"
 #include "gl/read_pixels.h"
+#include "headless/mistake_catalogue.h"
 #include "input/lesson_input.h"
 #include "input/load_input.h"
 #include "render/renderer.h"
@@ -27,24 +28,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
-
-struct Mistake {
-  std::string name, says;
-  std::vector<std::pair<std::string, std::string>> replace;
-};
-
-std::vector<Mistake> readCatalogue(const std::string& path) {
-  const nlohmann::json doc = parseStrictJson(readFileText(path, kMiB, "mistake catalogues"), path);
-  std::vector<Mistake> out;
-  for (const auto& entry : doc.at("mistakes")) {
-    Mistake m{entry.at("name").get<std::string>(), entry.at("says").get<std::string>(), {}};
-    for (const auto& pair : entry.at("replace")) {
-      m.replace.emplace_back(pair.at(0).get<std::string>(), pair.at(1).get<std::string>());
-    }
-    out.push_back(std::move(m));
-  }
-  return out;
-}
 
 std::vector<std::string> caseFiles(const std::string& folder) {
   std::vector<std::string> files;
@@ -202,16 +185,8 @@ GradeReport gradeShader(const GradeJob& job) {
     }
     if (result.matched > 0) report.matches.push_back(result);
   };
-  for (const Mistake& mistake : readCatalogue(catalogue)) {
-    std::string text = source;
-    for (const auto& [from, to] : mistake.replace) {
-      const std::size_t at = text.find(from);
-      if (at == std::string::npos) {
-        throw Error(catalogue,
-                    mistake.name + ": its text is no longer in " + project.fragment_path);
-      }
-      text.replace(at, from.size(), to);
-    }
+  for (const Mistake& mistake : readMistakeCatalogue(catalogue)) {
+    const std::string text = applyMistake(mistake, source, catalogue, project.fragment_path);
     const std::string path = (folder / (mistake.name + ".frag")).string();
     writeFileAtomic(path, std::vector<std::uint8_t>(text.begin(), text.end()));
     Renderer variant(ShaderFiles{project.vertex_path, path});

@@ -4,55 +4,136 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "util/error.h"
+
 namespace phong {
 namespace {
 
+// Each uniform's name and the GLSL type the program sets it as (glUniform3fv sets a vec3): the
+// contract a student's shade() must keep.
 class Lookup {
  public:
-  Lookup(GLuint program, std::vector<std::string>& names) : program_(program), names_(names) {}
-  GLint operator()(const std::string& name) {
+  Lookup(GLuint program, std::vector<std::string>& names,
+         std::vector<std::pair<std::string, GLenum>>& types)
+      : program_(program), names_(names), types_(types) {}
+  GLint operator()(const std::string& name, GLenum type) {
     names_.push_back(name);
+    types_.emplace_back(name, type);
     return glGetUniformLocation(program_, name.c_str());
   }
 
  private:
   GLuint program_;
   std::vector<std::string>& names_;
+  std::vector<std::pair<std::string, GLenum>>& types_;
 };
+
+const char* glslTypeName(GLenum type) {
+  switch (type) {
+    case GL_FLOAT:
+      return "float";
+    case GL_FLOAT_VEC2:
+      return "vec2";
+    case GL_FLOAT_VEC3:
+      return "vec3";
+    case GL_FLOAT_VEC4:
+      return "vec4";
+    case GL_INT:
+      return "int";
+    case GL_INT_VEC2:
+      return "ivec2";
+    case GL_INT_VEC3:
+      return "ivec3";
+    case GL_INT_VEC4:
+      return "ivec4";
+    case GL_UNSIGNED_INT:
+      return "uint";
+    case GL_BOOL:
+      return "bool";
+    case GL_BOOL_VEC2:
+      return "bvec2";
+    case GL_BOOL_VEC3:
+      return "bvec3";
+    case GL_BOOL_VEC4:
+      return "bvec4";
+    case GL_FLOAT_MAT3:
+      return "mat3";
+    case GL_FLOAT_MAT4:
+      return "mat4";
+    case GL_SAMPLER_2D:
+      return "sampler2D";
+    default:
+      return "another type";
+  }
+}
+
+// A uniform the program sets, declared with another type, would be set with the wrong glUniform
+// call: GL_INVALID_OPERATION at the first draw, and a frame drawn without it. Said by name.
+void checkTypes(GLuint program, const std::vector<std::pair<std::string, GLenum>>& expected,
+                const std::string& file) {
+  GLint count = 0;
+  glGetProgramiv(program, GL_ACTIVE_UNIFORMS, &count);
+  for (GLint i = 0; i < count; ++i) {
+    char name[256];
+    GLsizei length = 0;
+    GLint size = 0;
+    GLenum type = 0;
+    glGetActiveUniform(program, GLuint(i), sizeof name, &length, &size, &type, name);
+    const std::string active(name, std::size_t(length));
+    for (const auto& [contract, contract_type] : expected) {
+      if (contract == active && contract_type != type) {
+        throw Error(file, "`" + active + "` is " + glslTypeName(type) +
+                              " in your shader; the program sets it as " +
+                              glslTypeName(contract_type));
+      }
+    }
+  }
+}
+
+}  // namespace
+
+PhongUniforms PhongUniforms::lookUp(GLuint program, const std::string& fragment_file) {
+  PhongUniforms u;
+  std::vector<std::pair<std::string, GLenum>> types;
+  Lookup at(program, u.names, types);
+  u.model = at("model", GL_FLOAT_MAT4);
+  u.view = at("view", GL_FLOAT_MAT4);
+  u.projection = at("projection", GL_FLOAT_MAT4);
+  u.normal_matrix = at("normalMatrix", GL_FLOAT_MAT3);
+  u.ambient = at("ambient", GL_FLOAT_VEC3);
+  u.ks = at("Ks", GL_FLOAT_VEC3);
+  u.shininess = at("shininess", GL_FLOAT);
+  u.base_color_factor = at("baseColorFactor", GL_FLOAT_VEC4);
+  u.emissive_factor = at("emissiveFactor", GL_FLOAT_VEC3);
+  u.color_tex = at("colorTex", GL_SAMPLER_2D);
+  u.emissive_tex = at("emissiveTex", GL_SAMPLER_2D);
+  u.double_sided = at("doubleSided", GL_BOOL);
+  u.use_ambient = at("useAmbient", GL_BOOL);
+  u.use_diffuse = at("useDiffuse", GL_BOOL);
+  u.use_specular = at("useSpecular", GL_BOOL);
+  u.use_emissive = at("useEmissive", GL_BOOL);
+  u.light_count = at("lightCount", GL_INT);
+  for (int i = 0; i < kMaxLights; ++i) {
+    const std::string light = "lights[" + std::to_string(i) + "].";
+    u.lights[std::size_t(i)] = {at(light + "enabled", GL_BOOL),
+                                at(light + "position", GL_FLOAT_VEC4),
+                                at(light + "direction", GL_FLOAT_VEC3),
+                                at(light + "diffuse", GL_FLOAT_VEC3),
+                                at(light + "specular", GL_FLOAT_VEC3),
+                                at(light + "attenuation", GL_FLOAT_VEC3),
+                                at(light + "spot", GL_BOOL),
+                                at(light + "cosCutoff", GL_FLOAT),
+                                at(light + "exponent", GL_FLOAT)};
+  }
+  checkTypes(program, types, fragment_file);
+  return u;
+}
+
+namespace {
 
 void set(GLint location, const glm::vec3& v) { glUniform3fv(location, 1, glm::value_ptr(v)); }
 
 }  // namespace
-
-PhongUniforms PhongUniforms::lookUp(GLuint program) {
-  PhongUniforms u;
-  Lookup at(program, u.names);
-  u.model = at("model");
-  u.view = at("view");
-  u.projection = at("projection");
-  u.normal_matrix = at("normalMatrix");
-  u.ambient = at("ambient");
-  u.ks = at("Ks");
-  u.shininess = at("shininess");
-  u.base_color_factor = at("baseColorFactor");
-  u.emissive_factor = at("emissiveFactor");
-  u.color_tex = at("colorTex");
-  u.emissive_tex = at("emissiveTex");
-  u.double_sided = at("doubleSided");
-  u.use_ambient = at("useAmbient");
-  u.use_diffuse = at("useDiffuse");
-  u.use_specular = at("useSpecular");
-  u.use_emissive = at("useEmissive");
-  u.light_count = at("lightCount");
-  for (int i = 0; i < kMaxLights; ++i) {
-    const std::string light = "lights[" + std::to_string(i) + "].";
-    u.lights[std::size_t(i)] = {
-        at(light + "enabled"), at(light + "position"),  at(light + "direction"),
-        at(light + "diffuse"), at(light + "specular"),  at(light + "attenuation"),
-        at(light + "spot"),    at(light + "cosCutoff"), at(light + "exponent")};
-  }
-  return u;
-}
 
 void PhongUniforms::setScene(const Scene& scene, const glm::mat4& model_matrix,
                              float aspect) const {

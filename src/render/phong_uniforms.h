@@ -33,7 +33,9 @@ struct PhongUniforms {
   // Every name looked up, for the agreement test.
   std::vector<std::string> names;
 
-  static PhongUniforms lookUp(GLuint program);
+  // Throws phong::Error(fragment_file, "`ambient` is vec4 in your shader; the program sets it
+  // as vec3") when a uniform the program sets is declared with another type.
+  static PhongUniforms lookUp(GLuint program, const std::string& fragment_file);
 
   // Lights, camera, ambient, material, switches: everything but the per-primitive material.
   void setScene(const Scene& scene, const glm::mat4& model_matrix, float aspect) const;

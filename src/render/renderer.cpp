@@ -69,12 +69,13 @@ Renderer::Variant* Renderer::tryVariant(const ShaderVariant& key, std::string* n
     Variant built;
     try {
       built.program = buildProgram(files_, key);
+      built.uniforms =
+          PhongUniforms::lookUp(built.program.get(), shaderDisplayName(files_.fragment_path));
     } catch (const Error& error) {
       failed_.emplace(key, error.what());
       if (new_error != nullptr) *new_error = error.what();
       return nullptr;
     }
-    built.uniforms = PhongUniforms::lookUp(built.program.get());
     it = variants_.emplace(key, std::move(built)).first;
   }
   current_ = key;
@@ -100,10 +101,11 @@ std::string Renderer::reloadShaders() {
   Variant rebuilt;
   try {
     rebuilt.program = buildProgram(files_, key);
+    rebuilt.uniforms =
+        PhongUniforms::lookUp(rebuilt.program.get(), shaderDisplayName(files_.fragment_path));
   } catch (const Error& error) {
     return error.what();
   }
-  rebuilt.uniforms = PhongUniforms::lookUp(rebuilt.program.get());
   variants_.clear();  // every old program is deleted here, exactly once
   variants_.emplace(key, std::move(rebuilt));
   failed_.clear();  // the files changed: what failed may build now
@@ -298,7 +300,8 @@ std::vector<std::optional<SurfaceSample>> Renderer::probeRegion(const Scene& sce
     probe_ = std::make_unique<Variant>();
     const ShaderFiles files{files_.vertex_path, parentOf(files_.fragment_path) + "/surface.frag"};
     probe_->program = buildProgram(files, ShaderVariant(scene.lighting_model));
-    probe_->uniforms = PhongUniforms::lookUp(probe_->program.get());
+    probe_->uniforms =
+        PhongUniforms::lookUp(probe_->program.get(), shaderDisplayName(files.fragment_path));
   }
   GLint previous = 0;
   glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);

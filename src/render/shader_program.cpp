@@ -1,5 +1,6 @@
 #include "render/shader_program.h"
 
+#include <algorithm>
 #include <regex>
 #include <sstream>
 #include <tuple>
@@ -16,13 +17,6 @@ constexpr std::uint64_t kMaxShaderFileBytes = kMiB;
 
 std::string readText(const std::string& path) {
   return readFileText(path, kMaxShaderFileBytes, "shader files");
-}
-
-// "shaders/phong.frag" rather than the absolute path: what the user edits and recognises.
-std::string displayName(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  const auto parent = slash == std::string::npos ? std::string::npos : path.rfind('/', slash - 1);
-  return parent == std::string::npos ? path : path.substr(parent + 1);
 }
 
 std::string infoLog(GLuint object, bool is_program) {
@@ -58,20 +52,52 @@ bool isWarning(const std::string& message) {
     int line = 0;
     std::string message;
     if (!parseShaderLogLine(line_text, &line, &message)) continue;
-    if (!isWarning(message)) throw Error(displayName(path) + ":" + std::to_string(line), message);
+    if (!isWarning(message))
+      throw Error(shaderDisplayName(path) + ":" + std::to_string(line), message);
     if (first_line == 0) {
       first_line = line;
       first_message = message;
     }
   }
   if (first_line > 0)
-    throw Error(displayName(path) + ":" + std::to_string(first_line), first_message);
+    throw Error(shaderDisplayName(path) + ":" + std::to_string(first_line), first_message);
   const auto newline = log.find('\n');
-  throw Error(displayName(path), log.empty() ? "does not compile" : log.substr(0, newline));
+  throw Error(shaderDisplayName(path), log.empty() ? "does not compile" : log.substr(0, newline));
+}
+
+// The file's own `#version` line, which the preamble's would make a second one ("#version must
+// appear on the first line"): `#version 330` and `#version 330 core`, what the preamble says,
+// are blanked (the line numbers stay); any other is refused in words a student can act on.
+std::string withoutOwnVersion(std::string text, const std::string& path) {
+  std::size_t at = 0;
+  while (at < text.size()) {  // skip blank lines and // comments before it
+    const std::size_t end = std::min(text.find('\n', at), text.size());
+    const std::size_t first = text.find_first_not_of(" \t\r", at);
+    if (first >= end) {
+      at = end + 1;
+      continue;
+    }
+    if (text.compare(first, 2, "//") == 0) {
+      at = end + 1;
+      continue;
+    }
+    if (text.compare(first, 8, "#version") != 0) return text;
+    std::string line = text.substr(first, end - first);
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+    static const std::regex ours(R"(^#version\s+330(\s+core)?$)");
+    if (!std::regex_match(line, ours)) {
+      const int number = int(std::count(text.begin(), text.begin() + std::ptrdiff_t(first), '\n'));
+      throw Error(shaderDisplayName(path) + ":" + std::to_string(number + 1),
+                  "remove the `" + line + "` line: phong-demo adds `#version 330 core` itself");
+    }
+    text.replace(first, end - first, std::string(end - first, ' '));
+    return text;
+  }
+  return text;
 }
 
 GlShader compileStage(GLenum stage, const std::string& path, const ShaderVariant& variant) {
-  const std::string source = shaderPreamble(variant) + readText(path);
+  const std::string source = shaderPreamble(variant) + withoutOwnVersion(readText(path), path);
   GlShader shader(glCreateShader(stage));
   const char* text = source.c_str();
   glShaderSource(shader.get(), 1, &text, nullptr);
@@ -83,6 +109,12 @@ GlShader compileStage(GLenum stage, const std::string& path, const ShaderVariant
 }
 
 }  // namespace
+
+std::string shaderDisplayName(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  const auto parent = slash == std::string::npos ? std::string::npos : path.rfind('/', slash - 1);
+  return parent == std::string::npos ? path : path.substr(parent + 1);
+}
 
 ShaderFiles phongShaderFiles(const std::string& shader_dir) {
   return {shader_dir + "/phong.vert", shader_dir + "/phong.frag"};
@@ -125,7 +157,7 @@ GlProgram buildProgram(const ShaderFiles& files, const ShaderVariant& variant) {
   glGetProgramiv(program.get(), GL_LINK_STATUS, &ok);
   if (ok != GL_TRUE) {
     const std::string log = infoLog(program.get(), true);
-    throw Error(displayName(files.fragment_path),
+    throw Error(shaderDisplayName(files.fragment_path),
                 "does not link: " + log.substr(0, log.find('\n')));
   }
   glDetachShader(program.get(), vertex.get());

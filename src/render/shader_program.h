@@ -16,6 +16,10 @@ struct ShaderFiles {
   std::string fragment_path;  // e.g. <data>/shaders/phong.frag
 };
 
+// How errors name a shader file: "shaders/phong.frag" rather than the absolute path, what the
+// user edits and recognises.
+std::string shaderDisplayName(const std::string& path);
+
 ShaderFiles phongShaderFiles(const std::string& shader_dir);
 
 // The shader's one light array holds every light (MAX_LIGHTS): the point lights first, then the

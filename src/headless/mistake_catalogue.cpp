@@ -1,0 +1,102 @@
+#include "headless/mistake_catalogue.h"
+
+#include <algorithm>
+#include <cctype>
+
+#include <nlohmann/json.hpp>
+
+#include "scene/strict_json.h"
+#include "util/error.h"
+#include "util/files.h"
+#include "util/text.h"
+
+namespace phong {
+namespace {
+
+using nlohmann::json;
+
+constexpr std::size_t kMaxMistakes = 256;
+
+const std::string& stringAt(const json& object, const char* key, const std::string& where,
+                            const std::string& file) {
+  const auto it = object.find(key);
+  if (it == object.end() || !it->is_string()) {
+    throw Error(file, where + "." + key + ": must be a string");
+  }
+  return it->get_ref<const std::string&>();
+}
+
+bool isIdentifier(const std::string& name) {
+  return !name.empty() && name.size() <= 64 &&
+         std::all_of(name.begin(), name.end(), [](unsigned char c) {
+           return std::islower(c) || std::isdigit(c) || c == '_';
+         });
+}
+
+}  // namespace
+
+std::vector<Mistake> parseMistakeCatalogue(const std::string& text, const std::string& file) {
+  const json doc = parseStrictJson(text, file);
+  if (!doc.is_object()) throw Error(file, "must be a JSON object with \"mistakes\"");
+  for (const auto& [key, value] : doc.items()) {
+    if (key != "about" && key != "mistakes") {
+      throw Error(file, printable(key, false) + ": unknown key (about, mistakes)");
+    }
+  }
+  const auto mistakes = doc.find("mistakes");
+  if (mistakes == doc.end() || !mistakes->is_array()) {
+    throw Error(file, "mistakes: must be an array");
+  }
+  if (mistakes->size() > kMaxMistakes) {
+    throw Error(file, "mistakes: at most " + std::to_string(kMaxMistakes));
+  }
+  std::vector<Mistake> out;
+  for (std::size_t i = 0; i < mistakes->size(); ++i) {
+    const std::string where = "mistakes[" + std::to_string(i) + "]";
+    const json& entry = (*mistakes)[i];
+    if (!entry.is_object()) throw Error(file, where + ": must be an object");
+    Mistake m{stringAt(entry, "name", where, file), stringAt(entry, "says", where, file), {}};
+    if (!isIdentifier(m.name)) {
+      throw Error(file, where + ".name: " + printable(m.name) +
+                            " must be lower-case letters, digits and _ (at most 64)");
+    }
+    for (const Mistake& earlier : out) {
+      if (earlier.name == m.name) throw Error(file, where + ".name: " + m.name + " given twice");
+    }
+    const auto replace = entry.find("replace");
+    if (replace == entry.end() || !replace->is_array() || replace->empty()) {
+      throw Error(file, where + ".replace: must be a non-empty array of [FROM, TO]");
+    }
+    for (std::size_t k = 0; k < replace->size(); ++k) {
+      const json& pair = (*replace)[k];
+      const std::string at = where + ".replace[" + std::to_string(k) + "]";
+      if (!pair.is_array() || pair.size() != 2 || !pair[0].is_string() || !pair[1].is_string()) {
+        throw Error(file, at + ": must be [FROM, TO], two strings");
+      }
+      if (pair[0].get_ref<const std::string&>().empty()) {
+        throw Error(file, at + ": FROM must not be empty");
+      }
+      m.replace.emplace_back(pair[0].get<std::string>(), pair[1].get<std::string>());
+    }
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
+std::vector<Mistake> readMistakeCatalogue(const std::string& path) {
+  return parseMistakeCatalogue(readFileText(path, kMiB, "mistake catalogues"), path);
+}
+
+std::string applyMistake(const Mistake& mistake, std::string source, const std::string& catalogue,
+                         const std::string& shader) {
+  for (const auto& [from, to] : mistake.replace) {
+    const std::size_t at = source.find(from);
+    if (at == std::string::npos) {
+      throw Error(catalogue, mistake.name + ": its text is no longer in " + shader);
+    }
+    source.replace(at, from.size(), to);
+  }
+  return source;
+}
+
+}  // namespace phong
