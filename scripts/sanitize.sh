@@ -2,6 +2,14 @@
 # Builds with clang and -fsanitize=address,undefined into build-sanitize/ and runs the whole
 # suite there. Extra arguments go to ctest (e.g. -L gl).
 #
+#   scripts/sanitize.sh            the whole suite, the viewer's window tests included
+#   scripts/sanitize.sh --quick    without the viewer (not built, its tests not run): the
+#                                  headless, CLI, glTF and frame tests, about half the build
+#
+# The build is -O1 with line tables only (what ASan's and UBSan's reports need), which compiles
+# about twice as fast as -O2 -g on this project's 2-core machine; build-sanitize/ is kept, so a
+# second run rebuilds only what changed.
+#
 # ASAN_OPTIONS: quarantine_size_mb=0, since the thousand-reloads test frees and reallocates
 # driver memory far beyond ASan's default quarantine; detect_leaks with the suppressions in
 # tests/sanitizer/lsan.supp, which name only Mesa's, GLFW's and X11's libraries (their own
@@ -10,15 +18,21 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir=${BUILD_DIR:-build-sanitize}
+viewer=ON
+if [ "${1:-}" = --quick ]; then
+  shift
+  viewer=OFF
+  build_dir=${BUILD_DIR:-build-sanitize-quick}
+fi
 
 scripts/install-deps.sh
 command -v clang++ >/dev/null || { echo "sanitize: clang++ not found (apt-get install clang)" >&2; exit 1; }
-cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+flags="-O1 -gline-tables-only -fsanitize=address,undefined -fno-omit-frame-pointer"
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=None \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-  -DCMAKE_C_FLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer" \
-  -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
+  -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags -fno-sanitize-recover=undefined" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DPHONG_BUILD_BENCHMARKS=OFF >/dev/null
+  -DPHONG_BUILD_BENCHMARKS=OFF -DPHONG_BUILD_VIEWER="$viewer" >/dev/null
 cmake --build "$build_dir" -j"$(nproc)"
 export ASAN_OPTIONS="quarantine_size_mb=0:detect_leaks=1:abort_on_error=0:${ASAN_OPTIONS:-}"
 export LSAN_OPTIONS="suppressions=$(pwd)/tests/sanitizer/lsan.supp:print_suppressions=0:${LSAN_OPTIONS:-}"

@@ -12,6 +12,7 @@
 #include "support/temp_path.h"
 #include "util/error.h"
 #include "util/paths.h"
+#include "util/text.h"
 
 namespace phong {
 namespace {
@@ -391,6 +392,24 @@ TEST(SceneOverrides, BadOnesAreTheFilesOwnErrorsNamingThePath) {
             "report.json: --only-light 4: the scene has 4 lights (lights[0] to lights[3])");
   EXPECT_EQ(splitSetArgument("a.b=[1,2]"), (std::pair<std::string, std::string>{"a.b", "[1,2]"}));
   EXPECT_THROW(splitSetArgument("ambient"), Error);
+}
+
+// What the fuzzers found (fuzz/fuzz_overrides.cpp, fuzz/fuzz_animate.cpp): text that is not
+// UTF-8 reached nlohmann's serializer, which threw its own exception past the project's errors.
+TEST(SceneOverrides, TextThatIsNotUtf8IsRefusedByName) {
+  try {
+    splitSetArgument("lights[0].name=\xff\xfe");
+    FAIL() << "invalid UTF-8 was taken";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.file(), "--set");
+    EXPECT_NE(error.message().find("not valid UTF-8"), std::string::npos) << error.what();
+  }
+  EXPECT_NO_THROW(splitSetArgument("lights[0].name=lumière \xce\xb1"));  // é and α
+  EXPECT_TRUE(validUtf8("plain, é, α, 😀"));
+  EXPECT_FALSE(validUtf8("\xc0\xaf"));          // overlong '/'
+  EXPECT_FALSE(validUtf8("\xed\xa0\x80"));      // a surrogate
+  EXPECT_FALSE(validUtf8("\xf4\x90\x80\x80"));  // past U+10FFFF
+  EXPECT_FALSE(validUtf8("\xe2\x82"));          // cut short
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -79,6 +80,32 @@ std::string defaultCases() {
   return fs::is_directory(suite) ? suite : dataDirectory() + "/assets/scenes";
 }
 
+// On a terminal, one line redrawn in place: which case or mistake is being drawn, so that a
+// student's shader that takes minutes (or never ends) shows where it is. Elsewhere, nothing.
+class GradeProgress {
+ public:
+  GradeProgress() : terminal_(::isatty(STDERR_FILENO) == 1) {}
+  ~GradeProgress() { clear(); }
+  GradeProgress(const GradeProgress&) = delete;
+  GradeProgress& operator=(const GradeProgress&) = delete;
+
+  void show(const char* stage, std::size_t done, std::size_t total, const std::string& name) {
+    if (!terminal_) return;
+    std::fprintf(stderr, "\r\033[Kgrading: %s %zu/%zu (%s)", stage, done + 1, total,
+                 printable(name, false).c_str());
+    std::fflush(stderr);
+    shown_ = true;
+  }
+  void clear() {
+    if (shown_) std::fprintf(stderr, "\r\033[K");
+    shown_ = false;
+  }
+
+ private:
+  bool terminal_;
+  bool shown_ = false;
+};
+
 ImageRGBA8 draw(Renderer& renderer, const Scene& scene) {
   renderer.draw(scene, scene.render.width, scene.render.height);
   ImageRGBA8 image = readPixels(scene.render.width, scene.render.height);
@@ -137,7 +164,9 @@ GradeReport gradeShader(const GradeJob& job) {
   std::string reference_mesh, student_mesh;
   std::vector<std::size_t> failing;
   std::vector<ImageRGBA8> student_frames(scenes.size());
+  GradeProgress progress;
   for (std::size_t i = 0; i < scenes.size(); ++i) {
+    progress.show("case", i, scenes.size(), cases[i].name);
     ImageRGBA8 expected = render(reference, scenes[i], &reference_mesh);
     student_frames[i] = render(student, scenes[i], &student_mesh);
     const ImageDiff diff = compareImages(expected, student_frames[i], job.tolerance);
@@ -185,7 +214,10 @@ GradeReport gradeShader(const GradeJob& job) {
     }
     if (result.matched > 0) report.matches.push_back(result);
   };
-  for (const Mistake& mistake : readMistakeCatalogue(catalogue)) {
+  const std::vector<Mistake> mistakes = readMistakeCatalogue(catalogue);
+  for (const Mistake& mistake : mistakes) {
+    progress.show("diagnosis, mistake", std::size_t(&mistake - mistakes.data()), mistakes.size(),
+                  mistake.name);
     const std::string text = applyMistake(mistake, source, catalogue, project.fragment_path);
     const std::string path = (folder / (mistake.name + ".frag")).string();
     writeFileAtomic(path, std::vector<std::uint8_t>(text.begin(), text.end()));

@@ -115,6 +115,7 @@ glm::vec3 turned(const glm::vec3& v, float angle, const glm::vec3& axis) {
 }  // namespace
 
 AnimationSpec parseAnimationSpec(const std::string& text) {
+  if (!validUtf8(text)) bad(text, "not valid UTF-8");
   if (text.rfind("orbit:", 0) == 0) return parseOrbit(text);
   const std::size_t equals = text.find('=');
   if (equals == std::string::npos || equals == 0) {

@@ -107,6 +107,7 @@ std::pair<std::string, std::string> splitSetArgument(const std::string& argument
   if (equals == std::string::npos || equals == 0) {
     throw Error("--set", "must be PATH=VALUE, not " + printable(argument));
   }
+  if (!validUtf8(argument)) throw Error("--set", printable(argument) + ": not valid UTF-8");
   return {argument.substr(0, equals), argument.substr(equals + 1)};
 }
 

@@ -1,5 +1,7 @@
 #include "util/text.h"
 
+#include <cstdint>
+
 namespace phong {
 
 std::string printable(std::string_view text, bool quoted) {
@@ -11,6 +13,36 @@ std::string printable(std::string_view text, bool quoted) {
   }
   if (text.size() > kMaxShown) out += "...";
   return quoted ? out + "'" : out;
+}
+
+bool validUtf8(std::string_view text) {
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    int extra = 0;
+    std::uint32_t code = 0, least = 0;
+    if (c < 0x80) {
+      ++i;
+      continue;
+    } else if ((c & 0xE0) == 0xC0) {
+      extra = 1, code = c & 0x1F, least = 0x80;
+    } else if ((c & 0xF0) == 0xE0) {
+      extra = 2, code = c & 0x0F, least = 0x800;
+    } else if ((c & 0xF8) == 0xF0) {
+      extra = 3, code = c & 0x07, least = 0x10000;
+    } else {
+      return false;
+    }
+    if (i + std::size_t(extra) >= text.size()) return false;  // cut short
+    for (int k = 1; k <= extra; ++k) {
+      const unsigned char next = static_cast<unsigned char>(text[i + std::size_t(k)]);
+      if ((next & 0xC0) != 0x80) return false;
+      code = (code << 6) | (next & 0x3F);
+    }
+    if (code < least || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return false;
+    i += std::size_t(extra) + 1;
+  }
+  return true;
 }
 
 std::string messageShape(std::string_view text) {

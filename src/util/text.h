@@ -10,6 +10,10 @@ namespace phong {
 // when `quoted`: a message built from a file's content stays one line whatever the file holds.
 std::string printable(std::string_view text, bool quoted = true);
 
+// Whether `text` is well-formed UTF-8 (no overlong forms, surrogates or code points past
+// U+10FFFF): what a JSON document may hold. Command-line text is checked before it reaches one.
+bool validUtf8(std::string_view text);
+
 // What a message says without its particulars: digit runs as '#', quoted and parenthesised
 // parts as "(…)". Two warnings of one kind have one shape ("lights[3] (Lamp): intensity 0" and
 // "lights[12] (Sun): intensity 0").
