@@ -13,6 +13,7 @@
 #include "shading/phong_reference.h"
 #include "support/gltf_builders.h"
 #include "util/error.h"
+#include "util/text.h"
 
 namespace phong {
 namespace {
@@ -130,6 +131,51 @@ TEST(GltfLights, MalformedExtensionsAreClearErrors) {
   Asset no_index = withLights(blenderLights(), json::array());
   no_index.doc["nodes"][0]["extensions"]["KHR_lights_punctual"] = {{"lite", 0}};
   EXPECT_EQ(refusal(no_index), "nodes[0].extensions.KHR_lights_punctual: needs a light index");
+}
+
+// Lights the loader cannot honour are refused or warned about once, in words (issue 21).
+TEST(GltfLights, LightsThatCannotBeHonouredAreRefusedOrWarnedAboutOnce) {
+  json reaches_nowhere = blenderLights();
+  reaches_nowhere[0]["range"] = 0;
+  EXPECT_EQ(refusal(withLights(reaches_nowhere, json::array({lightNode(0, {0, 0, 0})}))),
+            "KHR_lights_punctual.lights[0].range: must be > 0 when given, not 0");
+  json blinding = blenderLights();
+  blinding[0]["intensity"] = 1e308;
+  EXPECT_NE(refusal(withLights(blinding, json::array({lightNode(0, {0, 0, 0})})))
+                .find("KHR_lights_punctual.lights[0].intensity: 1"),
+            std::string::npos);
+  // A spot whose node is scaled to nothing along Z: drawn along -Z, said once.
+  json flat_node = lightNode(2, {0, 0, 0});
+  flat_node["scale"] = {1, 1, 0};
+  TempDir dir;
+  const ModelData model =
+      loadGltf(test::writeGltf(dir, withLights(blenderLights(), json::array({flat_node}))));
+  ASSERT_EQ(model.lights.size(), 1u);
+  EXPECT_EQ(model.lights[0].direction, glm::vec3(0, 0, -1));
+  ASSERT_EQ(model.warnings.size(), 1u);
+  EXPECT_NE(model.warnings[0].find("no direction; it shines along -Z"), std::string::npos)
+      << model.warnings[0];
+}
+
+// 10 000 lights in a file: the 9 992 past the shader's eight of a type are one warning.
+TEST(ModelLights, LightsPastTheLimitAreOneWarning) {
+  json lights = json::array(), nodes = json::array();
+  for (int i = 0; i < 100; ++i) {
+    lights.push_back({{"name", "P" + std::to_string(i)}, {"type", "point"}, {"intensity", 10}});
+    nodes.push_back(lightNode(i, {i, 0, 0}));
+  }
+  TempDir dir;
+  const ModelData model = loadGltf(test::writeGltf(dir, withLights(lights, nodes)));
+  std::vector<std::string> warnings;
+  EXPECT_EQ(phongLightsFromModel(model, warnings).size(), std::size_t(kMaxLightsPerType));
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0],
+            "100 point lights, at most 8 are drawn: P8 and the 91 after it are dropped");
+  // And warnings of one shape print as one line with a count (input/load_input.cpp).
+  EXPECT_EQ(messageShape("lights[3] (Lamp): intensity 0"),
+            messageShape("lights[12] (Sun.001): intensity 0"));
+  EXPECT_NE(messageShape("lights[3] (Lamp): intensity 0"),
+            messageShape("lights[3] (Lamp): range 2 is not mapped"));
 }
 
 TEST(ModelLights, TheMappingToPhongFollowsDocsLighting) {

@@ -98,6 +98,14 @@ const BadCase kBadCases[] = {
        a.poke<std::uint32_t>(4, 16, 0x204E0000u);
      },
      "images[0]: image size 20000x2 is outside 1..16384"},
+    {"ImageOverThePixelBudget",
+     [](Asset& a) {
+       // A small PNG whose header declares 16384 × 16384 (1 GiB decoded): refused from the
+       // header, before a pixel is decoded.
+       a.poke<std::uint32_t>(4, 16, 0x00400000u);
+       a.poke<std::uint32_t>(4, 20, 0x00400000u);
+     },
+     "images[0]: declares 16384x16384 pixels; a texture may have at most 64 Mpx"},
     {"ImageFileMissing",
      [](Asset& a) {
        a.doc["images"][0] = {{"uri", "missing.png"}};
