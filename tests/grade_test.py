@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """`phong-demo grade` through the real binary.
 
-- The project's own shaders/phong.frag scores full marks (exit 0).
+- The project's own shaders/phong.frag scores full marks (exit 0), and so do two correct shaders
+  written in other styles (tests/students/): the report-exact case is graded only on request.
 - Each known mistake of shaders/mistakes.json, applied to phong.frag and graded as if it were a
   student's file, fails (exit 1) and is named first in the diagnosis: the catalogue's mistakes
   are each told apart by the cases.
@@ -123,6 +124,25 @@ def main(exe, source):
     check("the project's shader scores full marks",
           done.returncode == 0 and "score:" in done.stdout and "FAIL" not in done.stdout,
           done.stdout[-400:] + done.stderr)
+    # Correct shaders written otherwise than the project's (their own helpers, R = 2(N·L)N − L,
+    # Horner's f_att, no REPORT_EXACT branch) score full marks: the graded suite is the exercise.
+    for other in ("correct_helpers.frag", "correct_inline.frag"):
+        student = os.path.join(source, "tests", "students", other)
+        done = run(exe, student)
+        check(f"{other}, a correct shader of another style, scores full marks",
+              done.returncode == 0 and "FAIL" not in done.stdout and
+              re.search(r"score: (\d+)/\1\n", done.stdout) is not None and
+              "not graded: 1 case(s) drawn with the report's code as written (report_exact)"
+              in done.stdout, done.stdout[-400:] + done.stderr)
+        done = run(exe, student, "--report-exact-cases")
+        check(f"{other}: --report-exact-cases grades the report's case too, which it fails",
+              done.returncode == 1 and " FAIL " in next(
+                  (l for l in done.stdout.splitlines() if l.startswith("report_exact ")), ""),
+              done.stdout[-400:])
+    done = run(exe, shader, "--report-exact-cases")
+    check("the project's shader passes the report's case too",
+          done.returncode == 0 and "FAIL" not in done.stdout, done.stdout[-300:])
+
     with tempfile.TemporaryDirectory(prefix="phong_grade_test_") as tmp:
         for mistake in catalogue:
             mistaken = text
@@ -143,7 +163,7 @@ def main(exe, source):
         with open(report, "w", encoding="utf-8") as f:
             f.write(text.replace("const bool CORRECTED = (REPORT_EXACT == 0);",
                                  "const bool CORRECTED = false;", 1))
-        done = run(exe, report)
+        done = run(exe, report, "--report-exact-cases")
         check("the report's code is named report_exact",
               done.returncode == 1 and "diagnosis: your frames match report_exact" in done.stdout,
               done.stdout[-300:])

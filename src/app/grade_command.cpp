@@ -34,6 +34,9 @@ int runGradeCommand(const std::vector<std::string>& args) {
                  "a folder of scene files to grade on, or a lesson whose steps are the cases "
                  "(default: the frame suite's scenes, else assets/scenes)")
       ->type_name("DIR|LESSON.json");
+  app.add_flag("--report-exact-cases", job.report_exact_cases,
+               "also grade the cases drawn with the report's code as written (lighting_model "
+               "report-exact): a student's shade() then needs the project's REPORT_EXACT branch");
   app.add_flag("--json", json, "print one JSON object");
   std::string junit;
   app.add_option("--junit", junit, "also write JUnit XML (one testcase per case) for CI")

@@ -50,7 +50,8 @@ struct GradeCase {
 
 // `cases` is a folder of scene files, or a lesson whose every step is a case.
 std::vector<GradeCase> loadCases(const std::string& cases, const GradeJob& job,
-                                 std::map<std::string, ModelData>& models) {
+                                 std::map<std::string, ModelData>& models,
+                                 std::vector<std::string>* not_graded) {
   const LoadOptions quiet{true, true, -1, false};
   std::vector<GradeCase> out;
   std::error_code ec;
@@ -71,6 +72,21 @@ std::vector<GradeCase> loadCases(const std::string& cases, const GradeJob& job,
   for (GradeCase& c : out) {
     c.scene.render.width = job.width;
     c.scene.render.height = job.height;
+  }
+  if (!job.report_exact_cases) {
+    for (const GradeCase& c : out) {
+      if (c.scene.lighting_model == LightingModel::ReportExact) not_graded->push_back(c.name);
+    }
+    out.erase(std::remove_if(out.begin(), out.end(),
+                             [](const GradeCase& c) {
+                               return c.scene.lighting_model == LightingModel::ReportExact;
+                             }),
+              out.end());
+    if (out.empty()) {
+      throw Error(cases,
+                  "every case is drawn with the report's code as written; "
+                  "--report-exact-cases grades them");
+    }
   }
   return out;
 }
@@ -135,8 +151,9 @@ GradeReport gradeShader(const GradeJob& job) {
   const ShaderFiles project = phongShaderFiles(shaders);
   // The cases, their meshes loaded once (each uploaded once per renderer when it changes).
   std::map<std::string, ModelData> models;
+  std::vector<std::string> not_graded;
   const std::vector<GradeCase> cases =
-      loadCases(job.cases_dir.empty() ? defaultCases() : job.cases_dir, job, models);
+      loadCases(job.cases_dir.empty() ? defaultCases() : job.cases_dir, job, models, &not_graded);
   checkReadable(job.student, kMiB, "shader files");
 
   std::unique_ptr<HeadlessContext> context =
@@ -161,6 +178,7 @@ GradeReport gradeShader(const GradeJob& job) {
   };
 
   GradeReport report;
+  report.not_graded = not_graded;
   std::string reference_mesh, student_mesh;
   std::vector<std::size_t> failing;
   std::vector<ImageRGBA8> student_frames(scenes.size());
@@ -257,6 +275,14 @@ std::string formatGradeReport(const GradeReport& r) {
     out += line;
   }
   out += "score: " + std::to_string(r.passed) + "/" + std::to_string(r.cases.size()) + "\n";
+  if (!r.not_graded.empty()) {
+    out += "not graded: " + std::to_string(r.not_graded.size()) +
+           " case(s) drawn with the report's code as written (";
+    for (std::size_t i = 0; i < r.not_graded.size(); ++i) {
+      out += (i > 0 ? ", " : "") + r.not_graded[i];
+    }
+    out += "); --report-exact-cases grades them\n";
+  }
   const std::vector<std::string> sentences = diagnosisSentences(r);
   for (std::size_t i = 0; i < sentences.size(); ++i) {
     out += std::string(i == 0 ? "diagnosis: " : "     also: ") + sentences[i] + "\n";
@@ -301,6 +327,7 @@ std::string formatGradeReportJson(const GradeReport& r) {
   const json out = {{"score", {r.passed, r.cases.size()}},
                     {"failing", r.failing},
                     {"cases", cases},
+                    {"not_graded", r.not_graded},
                     {"diagnosis", matches}};
   return out.dump() + "\n";
 }

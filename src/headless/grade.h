@@ -23,6 +23,10 @@ struct GradeJob {
   // Keep the failing cases' frames in CaseGrade, for `--report DIR` (grade_report_html.h); off,
   // grading copies no frame it does not need.
   bool keep_frames = false;
+  // Cases drawn with the report's code as written (`lighting_model: report-exact`) show the
+  // report's slips: the frame suite keeps them, but a correct shade() need not reproduce them.
+  // Graded only when the lecturer asks (--report-exact-cases).
+  bool report_exact_cases = false;
   HeadlessOptions headless;
 };
 
@@ -44,7 +48,8 @@ struct MistakeMatch {
 struct GradeReport {
   std::vector<CaseGrade> cases;
   int passed = 0;
-  std::vector<MistakeMatch> matches;  // best first; only those matching at least one case
+  std::vector<std::string> not_graded;  // report-exact cases left out (GradeJob)
+  std::vector<MistakeMatch> matches;    // best first; only those matching at least one case
   int failing = 0;
 };
 
