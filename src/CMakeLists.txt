@@ -115,7 +115,7 @@ endif()
 add_library(phong_headless STATIC
   headless/headless_renderer.cpp headless/render_job.cpp headless/sequence.cpp
   headless/inspect.cpp headless/false_colour.cpp headless/grade.cpp
-  headless/grade_report_html.cpp headless/mistake_catalogue.cpp)
+  headless/grade_report_html.cpp headless/mistake_catalogue.cpp headless/sandbox.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(phong_headless PUBLIC phong_render phong_platform phong_input Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json)
@@ -134,7 +134,7 @@ add_library(phong_app STATIC
   app/render_command.cpp
   app/compare_command.cpp
   app/version_text.cpp)
-target_link_libraries(phong_app PUBLIC phong_headless CLI11::CLI11)
+target_link_libraries(phong_app PUBLIC phong_headless CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
 # --version: the versions this build was compiled against, from the find_package and pkg-config
 # calls above (the one place they are known).
 if(PHONG_HAVE_OSMESA)

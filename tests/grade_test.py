@@ -10,6 +10,8 @@
 - `--cases LESSON.json` grades each step of a lesson; a mistake is named there too.
 - A file that does not compile is exit 2, with the driver's message at the student's file and
   line; --json is one object whose score agrees with the table's.
+- A shader that never ends is stopped at --timeout in a child process (exit 3, the case named,
+  no process left); a submission past --memory-limit is exit 3 too.
 - --report DIR: index.html with the summary table (a row per case), the diagnosis, and a section
   with the slider per failing case, whose expected/actual/diff PNGs decode at the grader's size;
   none for the project's shader; all or nothing (a place it cannot write, a folder in the way
@@ -144,6 +146,39 @@ def main(exe, source):
           done.returncode == 0 and "FAIL" not in done.stdout, done.stdout[-300:])
 
     with tempfile.TemporaryDirectory(prefix="phong_grade_test_") as tmp:
+        # A loop whose counter does not advance (llvmpipe has no watchdog): the child that draws
+        # it is stopped at --timeout, the grader says where, exit 3, and no process is left.
+        looping = os.path.join(tmp, "looping.frag")
+        with open(looping, "w", encoding="utf-8") as f:
+            f.write(text.replace("vec3 shade(vec3 P, vec3 N, vec3 Kd, vec3 Ke) {",
+                                 "vec3 shade(vec3 P, vec3 N, vec3 Kd, vec3 Ke) {\n"
+                                 "  for (int j = 0; j < lightCount;) { Kd = Kd * 0.5 + 0.1; }", 1))
+        done = run(exe, looping, "--timeout", "3")
+        lines = done.stderr.splitlines()
+        check("a shader that never ends times out in a named case, exit 3",
+              done.returncode == 3 and len(lines) == 1 and
+              re.match(r"phong-demo: error: .*looping\.frag: timed out after 3 s in case \w+",
+                       lines[0]) is not None and done.stdout == "", done.stderr)
+        survivors = []
+        for pid in filter(str.isdigit, os.listdir("/proc")):
+            try:
+                with open(f"/proc/{pid}/cmdline", "rb") as f:
+                    if looping.encode() in f.read():
+                        survivors.append(pid)
+            except OSError:
+                pass
+        check("... and leaves no process drawing it", not survivors, str(survivors))
+        done = run(exe, looping, "--timeout", "3", "--json")
+        check("--json says so too", done.returncode == 3 and
+              "timed out after 3 s" in json.loads(done.stdout or "{}").get("unfinished", ""),
+              done.stdout + done.stderr)
+        if "ASAN_OPTIONS" not in os.environ:  # ASan's shadow memory does not fit any limit
+            done = run(exe, shader, "--memory-limit", "256")
+            check("a submission past the memory limit is reported as such, exit 3",
+                  done.returncode == 3 and ("ran out of memory" in done.stderr or
+                                            "the memory limit is 256 MiB" in done.stderr),
+                  done.stderr)
+
         for mistake in catalogue:
             mistaken = text
             for before, after in mistake["replace"]:

@@ -1,11 +1,15 @@
 // `phong-demo grade STUDENT.frag`: the student's shade() against the project's, and the known
 // mistake its frames match (headless/grade.h).
 #include <iostream>
+#include <new>
+
+#include <nlohmann/json.hpp>
 
 #include "app/command_line.h"
 #include "app/commands.h"
 #include "headless/grade.h"
 #include "headless/grade_report_html.h"
+#include "headless/sandbox.h"
 #include "util/files.h"
 
 namespace phong {
@@ -19,7 +23,9 @@ const char kDescription[] =
     "whose frames match (docs/grading.md). --report DIR writes the same as an HTML page, with\n"
     "the failing cases' frames under a slider.\n"
     "\n"
-    "exit codes: 0 every case passes, 1 some fail, 2 the shader does not build or bad usage";
+    "exit codes: 0 every case passes, 1 some fail, 2 the shader does not build or bad usage,\n"
+    "3 the submission did not finish (timed out, crashed, out of memory: --timeout, "
+    "--memory-limit)";
 
 }  // namespace
 
@@ -41,6 +47,17 @@ int runGradeCommand(const std::vector<std::string>& args) {
   std::string junit;
   app.add_option("--junit", junit, "also write JUnit XML (one testcase per case) for CI")
       ->type_name("OUT.xml");
+  SandboxLimits limits;
+  app.add_option("--timeout", limits.timeout_s,
+                 "seconds the whole grading of a submission may take (default 20); past it the "
+                 "shader is stopped and the submission reported as timed out (exit 3)")
+      ->check(numberIn(0.1, 3600))
+      ->type_name("S");
+  double memory_mb = double(limits.memory_bytes >> 20);
+  app.add_option("--memory-limit", memory_mb,
+                 "MiB of address space a submission's grading may use (default 4096)")
+      ->check(numberIn(256, 1 << 20))
+      ->type_name("MB");
   std::string report_dir;
   app.add_option("--report", report_dir,
                  "also write an HTML report into DIR: DIR/index.html (the summary table, the "
@@ -49,25 +66,49 @@ int runGradeCommand(const std::vector<std::string>& args) {
   if (!parseCommandLine(app, "grade", args)) return kExitOk;
   if (inputs.size() != 1) throw UsageError("grade", "needs one STUDENT.frag");
   job.student = inputs.front();
+  limits.memory_bytes = std::uint64_t(memory_mb) << 20;
   job.keep_frames = !report_dir.empty();  // only the report shows frames
   // Before any case is drawn: no output may replace an input (the writer checks again).
   if (!junit.empty()) refuseOverwritingInputs(junit, gradeInputs(job));
   if (!report_dir.empty()) refuseOverwritingInputs(report_dir + "/index.html", gradeInputs(job));
-  GradeReport report;
-  try {
-    report = gradeShader(job);
-  } catch (const StudentShaderError& error) {
-    // Exit 2, not 1: nothing was graded.
-    std::cerr << "phong-demo: error: " << error.what() << "\n";
-    return kExitUsage;
+  // The whole grading of the submission runs in a child process of its own, bounded in time
+  // and memory: a shader that never ends, crashes the driver or exhausts memory ends the child,
+  // and says so (exit 3), never hangs or kills the grader.
+  const SandboxResult result = runSandboxed(
+      [&](const SandboxProgress& progress) {
+        job.on_progress = progress;
+        GradeReport report;
+        try {
+          report = gradeShader(job);
+        } catch (const StudentShaderError& error) {
+          // Exit 2, not 1: nothing was graded.
+          std::cerr << "phong-demo: error: " << error.what() << "\n";
+          return int(kExitUsage);
+        } catch (const Error& error) {
+          // The driver's own word for memory it could not get: the sandbox's limit, said so.
+          if (std::string(error.what()).find("GL_OUT_OF_MEMORY") != std::string::npos) {
+            throw std::bad_alloc();
+          }
+          std::cerr << "phong-demo: error: " << error.what() << "\n";
+          return int(kExitFailure);
+        }
+        if (!junit.empty()) {
+          const std::string xml = formatGradeReportJunit(report);
+          writeFileAtomic(junit, std::vector<std::uint8_t>(xml.begin(), xml.end()));
+        }
+        if (!report_dir.empty()) writeGradeReport(report, job, report_dir);
+        std::cout << (json ? formatGradeReportJson(report) : formatGradeReport(report));
+        std::cout.flush();
+        return report.failing == 0 ? int(kExitOk) : int(kExitFailure);
+      },
+      limits);
+  if (result.outcome == SandboxResult::Outcome::Finished) return result.exit_code;
+  const std::string what = describeUnfinished(result, limits);
+  if (json) {
+    std::cout << nlohmann::json({{"student", job.student}, {"unfinished", what}}).dump() << "\n";
   }
-  if (!junit.empty()) {
-    const std::string xml = formatGradeReportJunit(report);
-    writeFileAtomic(junit, std::vector<std::uint8_t>(xml.begin(), xml.end()));
-  }
-  if (!report_dir.empty()) writeGradeReport(report, job, report_dir);
-  std::cout << (json ? formatGradeReportJson(report) : formatGradeReport(report));
-  return report.failing == 0 ? kExitOk : kExitFailure;
+  std::cerr << "phong-demo: error: " << job.student << ": " << what << "; nothing was graded\n";
+  return kExitUnfinished;
 }
 
 }  // namespace phong

@@ -100,12 +100,14 @@ std::string defaultCases() {
 // student's shader that takes minutes (or never ends) shows where it is. Elsewhere, nothing.
 class GradeProgress {
  public:
-  GradeProgress() : terminal_(::isatty(STDERR_FILENO) == 1) {}
+  explicit GradeProgress(const std::function<void(const std::string&)>& tell)
+      : terminal_(::isatty(STDERR_FILENO) == 1), tell_(tell) {}
   ~GradeProgress() { clear(); }
   GradeProgress(const GradeProgress&) = delete;
   GradeProgress& operator=(const GradeProgress&) = delete;
 
   void show(const char* stage, std::size_t done, std::size_t total, const std::string& name) {
+    if (tell_) tell_(std::string(stage) + " " + printable(name, false));
     if (!terminal_) return;
     std::fprintf(stderr, "\r\033[Kgrading: %s %zu/%zu (%s)", stage, done + 1, total,
                  printable(name, false).c_str());
@@ -119,6 +121,7 @@ class GradeProgress {
 
  private:
   bool terminal_;
+  const std::function<void(const std::string&)>& tell_;
   bool shown_ = false;
 };
 
@@ -182,7 +185,7 @@ GradeReport gradeShader(const GradeJob& job) {
   std::string reference_mesh, student_mesh;
   std::vector<std::size_t> failing;
   std::vector<ImageRGBA8> student_frames(scenes.size());
-  GradeProgress progress;
+  GradeProgress progress(job.on_progress);
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     progress.show("case", i, scenes.size(), cases[i].name);
     ImageRGBA8 expected = render(reference, scenes[i], &reference_mesh);
@@ -234,7 +237,7 @@ GradeReport gradeShader(const GradeJob& job) {
   };
   const std::vector<Mistake> mistakes = readMistakeCatalogue(catalogue);
   for (const Mistake& mistake : mistakes) {
-    progress.show("diagnosis, mistake", std::size_t(&mistake - mistakes.data()), mistakes.size(),
+    progress.show("mistake", std::size_t(&mistake - mistakes.data()), mistakes.size(),
                   mistake.name);
     const std::string text = applyMistake(mistake, source, catalogue, project.fragment_path);
     const std::string path = (folder / (mistake.name + ".frag")).string();

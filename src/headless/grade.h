@@ -3,6 +3,7 @@
 // written) its frames match. All in one headless context: one program per shader.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,9 @@ struct GradeJob {
   // Graded only when the lecturer asks (--report-exact-cases).
   bool report_exact_cases = false;
   HeadlessOptions headless;
+  // Told where grading is ("case spot_only", "mistake blinn_phong") before each draw: the
+  // sandbox's progress pipe (headless/sandbox.h), so a timeout can say where it happened.
+  std::function<void(const std::string&)> on_progress;
 };
 
 struct CaseGrade {

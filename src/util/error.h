@@ -9,7 +9,8 @@ namespace phong {
 
 // The process's exit codes, the same for every command: 0 done; 1 bad input, a failed render, or
 // (compare, grade) a difference found; 2 bad usage, or an input that could not be read at all.
-enum ExitCode { kExitOk = 0, kExitFailure = 1, kExitUsage = 2 };
+// 3: `grade` only, a submission that did not finish (timed out, crashed, out of memory).
+enum ExitCode { kExitOk = 0, kExitFailure = 1, kExitUsage = 2, kExitUnfinished = 3 };
 
 class Error : public std::runtime_error {
  public:
