@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The build a distribution without OSMesa gets (Mesa 25.1 removed it; CMake's PHONG_OSMESA=OFF
 # stands for such a machine here): configures, builds and runs the suite with EGL rendering
-# everything. The OSMesa tests say they are skipped and why; everything else must pass. The
-# viewer and the benchmarks are left out (neither uses OSMesa), to keep the second build lean.
+# everything. The OSMesa tests say they are skipped and why; everything else must pass, the
+# viewer's window tests included. The benchmarks are left out, to keep the second build lean.
 # BUILD_DIR (default build-without-osmesa) is where it builds; extra arguments go to ctest.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -10,7 +10,7 @@ build_dir=${BUILD_DIR:-build-without-osmesa}
 
 scripts/install-deps.sh
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DPHONG_BUILD_TESTS=ON -DPHONG_OSMESA=OFF \
-  -DPHONG_BUILD_VIEWER=OFF -DPHONG_BUILD_BENCHMARKS=OFF >/dev/null
+  -DPHONG_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$build_dir" -j"$(nproc)"
 "$build_dir/phong-demo" --version | grep -q "OSMesa *not built" ||
   { echo "test-without-osmesa: the build has OSMesa after all" >&2; exit 1; }

@@ -113,10 +113,31 @@ TEST_F(ShaderTest, CompileErrorNamesFileAndLine) {
     FAIL() << "a broken shader built";
   } catch (const Error& error) {
     const std::string what = error.what();
-    EXPECT_EQ(what.rfind(dir.filename().string() + "/phong.frag:" + std::to_string(line) + ": ", 0),
-              0u)
+    // A file outside the data folder is named as given (a student's), not shortened.
+    EXPECT_EQ(what.rfind(dir.string() + "/phong.frag:" + std::to_string(line) + ": ", 0), 0u)
         << what;
     EXPECT_NE(what.find('Q'), std::string::npos) << what;
+  }
+  fs::remove_all(dir);
+}
+
+// A missing `;` is reported by the driver at the next line's first token: the message names the
+// line that lacks it, and what is missing.
+TEST_F(ShaderTest, AMissingSemicolonIsNamedAtItsOwnLine) {
+  const fs::path dir = copyShaders("phong_shader_semicolon");
+  const int line = lineOf(dir / "phong.frag", "vec3 V = normalize(-P);");
+  ASSERT_GT(line, 0);
+  replaceLine(dir / "phong.frag", line, "  vec3 V = normalize(-P)");
+  try {
+    buildProgram(phongShaderFiles(dir.string()), LightingModel::Corrected);
+    FAIL() << "a shader without its ; built";
+  } catch (const Error& error) {
+    const std::string what = error.what();
+    EXPECT_EQ(what.rfind(dir.string() + "/phong.frag:" + std::to_string(line) +
+                             ": a `;` is missing at the end of this line",
+                         0),
+              0u)
+        << what;
   }
   fs::remove_all(dir);
 }
@@ -140,7 +161,7 @@ TEST_F(ShaderTest, AStudentsVersionLineIsTakenOrRefusedInWords) {
     FAIL() << "#version 450 built";
   } catch (const Error& error) {
     EXPECT_EQ(std::string(error.what()),
-              dir.filename().string() +
+              dir.string() +
                   "/phong.frag:1: remove the `#version 450` line: phong-demo adds `#version 330 "
                   "core` itself");
   }
@@ -162,7 +183,7 @@ TEST_F(ShaderTest, AUniformOfAnotherTypeIsNamedWithBothTypes) {
     FAIL() << "a vec4 ambient was taken";
   } catch (const Error& error) {
     EXPECT_EQ(std::string(error.what()),
-              dir.filename().string() +
+              dir.string() +
                   "/phong.frag: `ambient` is vec4 in your shader; the program sets it as vec3");
   }
   fs::remove_all(dir);

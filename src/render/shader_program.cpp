@@ -1,6 +1,7 @@
 #include "render/shader_program.h"
 
 #include <algorithm>
+#include <cctype>
 #include <regex>
 #include <sstream>
 #include <tuple>
@@ -8,6 +9,7 @@
 
 #include "util/error.h"
 #include "util/files.h"
+#include "util/paths.h"
 
 namespace phong {
 namespace {
@@ -42,8 +44,39 @@ bool isWarning(const std::string& message) {
   return message.rfind("warning", 0) == 0 || message.rfind("WARNING", 0) == 0;
 }
 
+// The line a message is about. A missing `;` is reported by the driver at the token after it,
+// on the next line ("170: syntax error, unexpected BASIC_TYPE_TOK, expecting ',' or ';'" for a
+// `;` missing at the end of line 169): where the line before (blank lines and comments aside)
+// does not end a statement, that line is the one, and the message says what is missing.
+std::pair<int, std::string> aboutLine(int line, const std::string& message,
+                                      const std::string& source) {
+  if (message.find("syntax error") == std::string::npos ||
+      message.find("expecting") == std::string::npos || message.find("';'") == std::string::npos) {
+    return {line, message};
+  }
+  std::vector<std::string> lines;
+  std::istringstream in(source);
+  for (std::string text; std::getline(in, text);) lines.push_back(text);
+  for (int before = line - 1; before >= 1 && before <= int(lines.size()); --before) {
+    std::string text = lines[std::size_t(before - 1)];
+    const std::size_t comment = text.find("//");
+    if (comment != std::string::npos) text.erase(comment);
+    while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.pop_back();
+    if (text.find_first_not_of(" \t") == std::string::npos) continue;  // blank: look further up
+    const char last = text.back();
+    if (last == ';' || last == '{' || last == '}' || text[text.find_first_not_of(" \t")] == '#') {
+      return {line, message};
+    }
+    const std::string driver = message.rfind("error: ", 0) == 0 ? message.substr(7) : message;
+    return {before, "a `;` is missing at the end of this line (the driver: " + driver +
+                        ", at line " + std::to_string(line) + ")"};
+  }
+  return {line, message};
+}
+
 // The first error of the driver's log, not its first line: warnings may come before it.
-[[noreturn]] void throwCompileError(const std::string& path, const std::string& log) {
+[[noreturn]] void throwCompileError(const std::string& path, const std::string& log,
+                                    const std::string& source) {
   std::istringstream lines(log);
   std::string line_text;
   int first_line = 0;
@@ -52,8 +85,10 @@ bool isWarning(const std::string& message) {
     int line = 0;
     std::string message;
     if (!parseShaderLogLine(line_text, &line, &message)) continue;
-    if (!isWarning(message))
-      throw Error(shaderDisplayName(path) + ":" + std::to_string(line), message);
+    if (!isWarning(message)) {
+      const auto [about, said] = aboutLine(line, message, source);
+      throw Error(shaderDisplayName(path) + ":" + std::to_string(about), said);
+    }
     if (first_line == 0) {
       first_line = line;
       first_message = message;
@@ -97,23 +132,28 @@ std::string withoutOwnVersion(std::string text, const std::string& path) {
 }
 
 GlShader compileStage(GLenum stage, const std::string& path, const ShaderVariant& variant) {
-  const std::string source = shaderPreamble(variant) + withoutOwnVersion(readText(path), path);
+  const std::string own = withoutOwnVersion(readText(path), path);
+  const std::string source = shaderPreamble(variant) + own;
   GlShader shader(glCreateShader(stage));
   const char* text = source.c_str();
   glShaderSource(shader.get(), 1, &text, nullptr);
   glCompileShader(shader.get());
   GLint ok = GL_FALSE;
   glGetShaderiv(shader.get(), GL_COMPILE_STATUS, &ok);
-  if (ok != GL_TRUE) throwCompileError(path, infoLog(shader.get(), false));
+  if (ok != GL_TRUE) throwCompileError(path, infoLog(shader.get(), false), own);
   return shader;
 }
 
 }  // namespace
 
 std::string shaderDisplayName(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  const auto parent = slash == std::string::npos ? std::string::npos : path.rfind('/', slash - 1);
-  return parent == std::string::npos ? path : path.substr(parent + 1);
+  // The data folder's own shaders as "shaders/phong.frag"; any other file (a student's) as given.
+  try {
+    const std::string data = dataDirectory() + "/";
+    return path.rfind(data, 0) == 0 ? path.substr(data.size()) : path;
+  } catch (const Error&) {
+    return path;  // no data folder: nothing to shorten against
+  }
 }
 
 ShaderFiles phongShaderFiles(const std::string& shader_dir) {

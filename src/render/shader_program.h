@@ -16,8 +16,8 @@ struct ShaderFiles {
   std::string fragment_path;  // e.g. <data>/shaders/phong.frag
 };
 
-// How errors name a shader file: "shaders/phong.frag" rather than the absolute path, what the
-// user edits and recognises.
+// How errors name a shader file: the data folder's as "shaders/phong.frag" (what the user edits
+// and recognises), any other (a student's) by the path as given.
 std::string shaderDisplayName(const std::string& path);
 
 ShaderFiles phongShaderFiles(const std::string& shader_dir);
