@@ -8,7 +8,10 @@ Edits phong.frag as editors save (write a temporary file, rename it over the sha
   equals the one taken before the edit;
 - a valid edit (the colours inverted) replaces the program: the screenshot changes;
 - restoring the file brings the first picture back; a broken gizmo.frag is reported as well;
-- Esc still ends the program with exit code 0.
+- Esc still ends the program with exit code 0;
+- `view --shader FILE` draws a student's file from outside the data folder (a correct one: the
+  same picture as phong.frag's), watches it, and names a broken save by the path as given, at
+  the line that lacks its `;`.
 
 usage: viewer_hot_reload_test.py PHONG_DEMO_EXE SOURCE_DIR
 """
@@ -145,6 +148,8 @@ def main():
         viewer.keys("Escape")
         code = viewer.wait_exit()
         check(code == 0, f"Esc ended the viewer with exit code {code}:\n{viewer.stderr_text()}")
+        viewer = None
+        student_view(exe, source_dir, work, scene_path, data, good, xvfb)
     except Exception:
         print(f"artefacts kept in {work}", file=sys.stderr)
         raise
@@ -153,6 +158,44 @@ def main():
             viewer.kill()
         xvfb.stop()
     shutil.rmtree(work, ignore_errors=True)
+
+
+def student_view(exe, source_dir, work, scene_path, data, good, xvfb):
+    """`view --shader FILE`: a student's own shader, outside the data folder, drawn and watched."""
+    student_dir = os.path.join(work, "student")
+    os.makedirs(student_dir)
+    mine = os.path.join(student_dir, "mine.frag")
+    shutil.copy(os.path.join(source_dir, "tests", "students", "correct_inline.frag"), mine)
+    with open(mine) as f:
+        good_student = f.read()
+    shot_path = os.path.join(work, "student_shot.png")
+    viewer = Viewer(exe, [scene_path, "--shader", mine, "--screenshot-to", shot_path,
+                          "--width", "320", "--height", "240"], xvfb,
+                    {"PHONG_DEMO_DATA_DIR": data})
+    try:
+        viewer.wait_for_window()
+        viewer.keys("F12")
+        same, text = same_picture(exe, good, take_file(shot_path, 30, viewer))
+        check(same, f"view --shader with a correct shader differs from phong.frag's picture:\n{text}")
+        # A `;` dropped: named at the student's path as given, and at the line that lacks it.
+        lines = good_student.split("\n")
+        at = next(i for i, l in enumerate(lines) if l.strip() == "vec3 V = normalize(-P);")
+        lines[at] = lines[at].replace(";", "")
+        saved_at = save_like_an_editor(mine, "\n".join(lines))
+        pattern = re.compile("^" + re.escape(mine) + r":(\d+): a `;` is missing")
+        _, report = viewer.wait_for_line(pattern.match, timeout=10, since=saved_at)
+        check(int(pattern.match(report).group(1)) == at + 1,
+              f"the error names line {pattern.match(report).group(1)}, the `;` is missing on "
+              f"line {at + 1}: {report}")
+        viewer.keys("F12")
+        same, text = same_picture(exe, good, take_file(shot_path, 30, viewer))
+        check(same, f"after a broken edit of the student's file the picture changed:\n{text}")
+        viewer.keys("Escape")
+        code = viewer.wait_exit()
+        check(code == 0, f"Esc ended view --shader with exit code {code}")
+        print(f"view --shader: {report}")
+    finally:
+        viewer.kill()
 
 
 if __name__ == "__main__":

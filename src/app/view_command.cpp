@@ -4,6 +4,7 @@
 #include "app/model_view_options.h"
 #include "scene/scene_json.h"
 #include "util/error.h"
+#include "util/files.h"
 #include "viewer/viewer_main.h"
 
 namespace phong {
@@ -61,6 +62,10 @@ std::optional<ViewOptions> parseViewCommand(const std::vector<std::string>& args
       ->expected(2)
       ->check(CLI::NonNegativeNumber)
       ->type_name("X Y");
+  app.add_option("--shader", options.shader,
+                 "draw with this fragment shader in place of the data folder's "
+                 "shaders/phong.frag, and reload it whenever it is saved (a student's own)")
+      ->type_name("FILE.frag");
   app.add_flag("--no-vsync", no_vsync, "do not wait for the display's refresh");
   app.add_flag("--no-panel-cache", no_panel_cache,
                "draw the panel every frame, not only when it changes (the same pixels, slower: "
@@ -72,6 +77,7 @@ std::optional<ViewOptions> parseViewCommand(const std::vector<std::string>& args
                      "one scene or model at a time ('" + inputs[0] + "' and '" + inputs[1] + "')");
   }
   if (!inputs.empty()) options.input = inputs.front();
+  if (!options.shader.empty()) checkReadable(options.shader, kMiB, "shader files");
   options.vsync = !no_vsync;
   if (pick.size() == 2) options.pick = std::array<int, 2>{pick[0], pick[1]};
   options.panel_cache = !no_panel_cache;

@@ -6,17 +6,9 @@
 
 #include "render/gpu_model.h"
 #include "util/error.h"
+#include "util/paths.h"
 
 namespace phong {
-namespace {
-
-std::string parentOf(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  return slash == std::string::npos ? "." : path.substr(0, slash);
-}
-
-}  // namespace
-
 Renderer::Renderer(const std::string& shader_dir, LightCounts counts)
     : Renderer(phongShaderFiles(shader_dir), counts) {}
 
@@ -298,7 +290,10 @@ std::vector<std::optional<SurfaceSample>> Renderer::probeRegion(const Scene& sce
                                                                 int region_height) {
   if (!probe_) {
     probe_ = std::make_unique<Variant>();
-    const ShaderFiles files{files_.vertex_path, parentOf(files_.fragment_path) + "/surface.frag"};
+    // The data folder's surface.frag, beside phong.vert: the Phong fragment shader may be a
+    // student's file anywhere (view --shader).
+    const ShaderFiles files{files_.vertex_path,
+                            parentDirectory(files_.vertex_path) + "/surface.frag"};
     probe_->program = buildProgram(files, ShaderVariant(scene.lighting_model));
     probe_->uniforms =
         PhongUniforms::lookUp(probe_->program.get(), shaderDisplayName(files.fragment_path));

@@ -66,9 +66,15 @@ ViewerApp::ViewerApp(const ViewOptions& options, const std::string& opened_path,
       title_path_(opened_path),
       window_(WindowConfig{windowTitle(opened_path, false), options.width, options.height,
                            options.vsync && options.benchmark_frames == 0}),
-      shader_watch_(shaderDirectory()) {
+      shader_watch_(options.shader.empty() ? shaderDirectory() : parentDirectory(options.shader)) {
   // Many frames of one scene: the light counts compiled in make each frame about twice as fast.
-  renderer_ = std::make_unique<Renderer>(shaderDirectory(), LightCounts::CompiledIn);
+  // --shader: a student's own file in place of phong.frag, its folder watched for saves.
+  renderer_ =
+      options.shader.empty()
+          ? std::make_unique<Renderer>(shaderDirectory(), LightCounts::CompiledIn)
+          : std::make_unique<Renderer>(
+                ShaderFiles{phongShaderFiles(shaderDirectory()).vertex_path, options.shader},
+                LightCounts::CompiledIn);
   model_radius_ = std::max(model.bounds.radius(), 1e-3f);
   // Shared, not copied: where the driver reads our memory (llvmpipe), it reads these vectors.
   renderer_->setModel(std::make_shared<const ModelData>(std::move(model)));

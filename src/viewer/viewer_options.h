@@ -16,6 +16,7 @@ struct ViewOptions {
   std::string save_to;               // Ctrl+S; empty: savePath()
   std::string screenshot_to;         // F12; empty: a numbered file in the current folder
   std::string window_screenshot_to;  // F11; empty: a numbered file in the current folder
+  std::string shader;                // --shader: the fragment shader in place of phong.frag
   int width = 1280, height = 720;    // window size at start, screen coordinates
   int benchmark_frames = 0;          // > 0: render that many frames, print timings, exit
   bool vsync = true;
