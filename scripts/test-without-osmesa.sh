@@ -10,7 +10,7 @@ build_dir=${BUILD_DIR:-build-without-osmesa}
 
 scripts/install-deps.sh
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DPHONG_BUILD_TESTS=ON -DPHONG_OSMESA=OFF \
-  -DPHONG_BUILD_BENCHMARKS=OFF >/dev/null
+  -DPHONG_BUILD_VIEWER=ON -DPHONG_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$build_dir" -j"$(nproc)"
 "$build_dir/phong-demo" --version | grep -q "OSMesa *not built" ||
   { echo "test-without-osmesa: the build has OSMesa after all" >&2; exit 1; }

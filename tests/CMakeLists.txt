@@ -115,6 +115,11 @@ target_compile_definitions(cli_compare_test PRIVATE PHONG_DEMO_EXE="$<TARGET_FIL
 add_dependencies(cli_compare_test phong-demo)
 
 phong_add_test(cli_options_test SOURCES cli_options_test.cpp LIBS phong_app LABELS cli)
+if(PHONG_BUILD_VIEWER)
+  target_compile_definitions(cli_options_test PRIVATE PHONG_HAVE_VIEWER=1)
+else()
+  target_compile_definitions(cli_options_test PRIVATE PHONG_HAVE_VIEWER=0)
+endif()
 
 # The shape of src/: includes and link lines point down the layers; --self-test plants one of
 # each the other way and must see both.

@@ -9,11 +9,13 @@
 namespace phong {
 namespace {
 
+#if PHONG_HAVE_VIEWER  // a build without the viewer (PHONG_BUILD_VIEWER=OFF) has no view parser
 ViewOptions parseView(const std::vector<std::string>& args) {
   const std::optional<ViewOptions> options = parseViewCommand(args);
   if (!options) throw std::logic_error("help was printed");
   return *options;
 }
+#endif
 
 std::string usageMessage(const std::vector<std::string>& args) {
   try {
@@ -24,6 +26,7 @@ std::string usageMessage(const std::vector<std::string>& args) {
   return "(accepted)";
 }
 
+#if PHONG_HAVE_VIEWER
 TEST(ViewOptions, ParsesEveryOption) {
   const ViewOptions o =
       parseView({"scene.json", "--save-to", "out.json", "--screenshot-to", "a.png", "--width",
@@ -47,6 +50,7 @@ TEST(ViewOptions, ParsesEveryOption) {
   EXPECT_THROW(parseView({"--width", "0"}), UsageError);
   EXPECT_THROW(parseView({"--benchmark-frames"}), UsageError);
 }
+#endif
 
 TEST(RenderOptions, ParsesEveryOption) {
   const std::optional<RenderJob> job =
