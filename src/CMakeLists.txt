@@ -131,6 +131,7 @@ add_library(phong_app STATIC
   app/scene_options.cpp
   app/inspect_command.cpp
   app/grade_command.cpp
+  app/grade_class.cpp
   app/render_command.cpp
   app/compare_command.cpp
   app/version_text.cpp)

@@ -12,6 +12,10 @@
   line; --json is one object whose score agrees with the table's.
 - A shader that never ends is stopped at --timeout in a child process (exit 3, the case named,
   no process left); a submission past --memory-limit is exit 3 too.
+- grade DIR grades a class (--jobs 2): a line per student (full marks, the mistake, does not
+  build, no .frag), the class's distribution and mistakes, --csv and the class page of
+  --report; a folder with no submissions, a report folder that is a file, a CSV over a
+  submission: one line, nothing graded.
 - --report DIR: index.html with the summary table (a row per case), the diagnosis, and a section
   with the slider per failing case, whose expected/actual/diff PNGs decode at the grader's size;
   none for the project's shader; all or nothing (a place it cannot write, a folder in the way
@@ -113,6 +117,64 @@ def check_report(exe, source, tmp, student):
     check("--report over the student's file is refused",
           done.returncode != 0 and "output is the input" in done.stderr and same and
           os.listdir(mine) == ["index.html"], done.stderr)
+
+
+def check_class(exe, source, tmp, text, mistake):
+    """grade DIR: a class of five, two at a time; a line each, the class, the CSV, the page."""
+    subs = os.path.join(tmp, "class")
+    os.makedirs(os.path.join(subs, "dan"))
+    os.makedirs(os.path.join(subs, "eve"))
+    shutil.copy(os.path.join(source, "tests", "students", "correct_helpers.frag"),
+                os.path.join(subs, "ana.frag"))
+    shutil.copy(os.path.join(source, "tests", "students", "correct_inline.frag"),
+                os.path.join(subs, "dan", "phong.frag"))
+    mistaken = text
+    for before, after in mistake["replace"]:
+        mistaken = mistaken.replace(before, after, 1)
+    with open(os.path.join(subs, "bob.frag"), "w", encoding="utf-8") as f:
+        f.write(mistaken)
+    with open(os.path.join(subs, "cid.frag"), "w", encoding="utf-8") as f:
+        f.write(text.replace("vec3 V = normalize(-P);", "vec3 V = normalize(-P)", 1))
+    csv_path, page_dir = os.path.join(tmp, "class.csv"), os.path.join(tmp, "class_report")
+    done = run(exe, subs, "--jobs", "2", "--csv", csv_path, "--report", page_dir)
+    lines = {l.split()[0]: l for l in done.stdout.splitlines() if l and not l.startswith(" ")}
+    check("a class: one line per student, exit 1 as not all have full marks",
+          done.returncode == 1 and
+          re.match(r"ana +(\d+)/\1 +full marks", lines.get("ana", "")) is not None and
+          re.match(r"dan +(\d+)/\1 +full marks", lines.get("dan", "")) is not None and
+          f"  {mistake['name']} (" in lines.get("bob", "") and
+          "does not build: " in lines.get("cid", "") and
+          "a `;` is missing at the end of this line" in lines.get("cid", "") and
+          "not graded: holds no .frag file" in lines.get("eve", ""),
+          done.stdout + done.stderr)
+    check("... then the class: full marks, the distribution, the mistakes by count",
+          "class: 5 submissions, 2 with full marks" in done.stdout and
+          f"mistake {mistake['name']}: 1 student" in done.stdout and
+          "does not build: 1" in done.stdout, done.stdout)
+    with open(csv_path, encoding="utf-8") as f:
+        rows = f.read().splitlines()
+    check("--csv: a header and a row per student",
+          rows[0] == "student,file,passed,cases,outcome,diagnosis" and len(rows) == 6 and
+          rows[1].startswith("ana,") and ",graded,full marks" in rows[1], str(rows))
+    with open(os.path.join(page_dir, "index.html"), encoding="utf-8") as f:
+        page = f.read()
+    check("--report: the class page links each graded student's own page",
+          'href="ana/index.html"' in page and 'href="bob/index.html"' in page and
+          os.path.exists(os.path.join(page_dir, "bob", "index.html")) and
+          'href="cid/index.html"' not in page, page[:400])
+    empty = os.path.join(tmp, "no_submissions")
+    os.makedirs(empty)
+    done = run(exe, empty)
+    check("a folder with no submissions is one line, exit 1",
+          done.returncode == 1 and len(done.stderr.splitlines()) == 1 and
+          "holds no submissions" in done.stderr, done.stderr)
+    done = run(exe, subs, "--report", os.path.join(subs, "ana.frag"))
+    check("a class report folder that is a file is one line, nothing graded",
+          done.returncode == 1 and "not a folder" in done.stderr and done.stdout == "",
+          done.stdout + done.stderr)
+    done = run(exe, subs, "--csv", os.path.join(subs, "bob.frag"))
+    check("--csv onto a submission is refused", done.returncode == 1 and
+          "output is the input" in done.stderr and done.stdout == "", done.stderr)
 
 
 def main(exe, source):
@@ -226,6 +288,7 @@ def main(exe, source):
             check("--junit writes XML", False, str(e))
 
         check_report(exe, source, tmp, os.path.join(tmp, "blinn_phong.frag"))
+        check_class(exe, source, tmp, text, catalogue[0])
 
         # A lesson as the cases: one case per step, named by its number and title.
         lesson = os.path.join(source, "assets", "lessons", "report.json")

@@ -1,5 +1,6 @@
 // `phong-demo grade STUDENT.frag`: the student's shade() against the project's, and the known
 // mistake its frames match (headless/grade.h).
+#include <filesystem>
 #include <iostream>
 #include <new>
 
@@ -7,6 +8,7 @@
 
 #include "app/command_line.h"
 #include "app/commands.h"
+#include "app/grade_class.h"
 #include "headless/grade.h"
 #include "headless/grade_report_html.h"
 #include "headless/sandbox.h"
@@ -15,13 +17,20 @@
 namespace phong {
 namespace {
 
-const char kUsage[] = "usage: phong-demo grade STUDENT.frag [options]";
+const char kUsage[] =
+    "usage: phong-demo grade STUDENT.frag [options]\n"
+    "       phong-demo grade DIR [--jobs N] [--csv OUT.csv] [--report DIR] [options]   (a class)";
 const char kDescription[] =
     "Builds STUDENT.frag in place of shaders/phong.frag (same inputs, uniforms and outputs),\n"
     "renders every case with it and with the project's shader, and compares them. For the cases\n"
     "that fail, it names the known mistake (shaders/mistakes.json, or the report's own code)\n"
     "whose frames match (docs/grading.md). --report DIR writes the same as an HTML page, with\n"
-    "the failing cases' frames under a slider.\n"
+    "the failing cases' frames under a slider. Each submission is graded in a child process,\n"
+    "bounded by --timeout and --memory-limit.\n"
+    "\n"
+    "DIR (a class): every submission of DIR, a .frag each or a folder each holding one, --jobs\n"
+    "at a time; one line per student, then the score distribution and the mistakes by how many\n"
+    "made them (exit 0 when every student has full marks, else 1).\n"
     "\n"
     "exit codes: 0 every case passes, 1 some fail, 2 the shader does not build or bad usage,\n"
     "3 the submission did not finish (timed out, crashed, out of memory: --timeout, "
@@ -63,8 +72,37 @@ int runGradeCommand(const std::vector<std::string>& args) {
                  "also write an HTML report into DIR: DIR/index.html (the summary table, the "
                  "diagnosis, each failing case's frames under a slider) and DIR/<case>/*.png")
       ->type_name("DIR");
+  int jobs = 1;
+  app.add_option("--jobs", jobs, "a class (DIR): grade this many submissions at once (default 1)")
+      ->check(integerIn(1, 64))
+      ->type_name("N");
+  std::string csv;
+  app.add_option("--csv", csv, "a class (DIR): also write one row per student")
+      ->type_name("OUT.csv");
   if (!parseCommandLine(app, "grade", args)) return kExitOk;
-  if (inputs.size() != 1) throw UsageError("grade", "needs one STUDENT.frag");
+  if (inputs.size() != 1) throw UsageError("grade", "needs one STUDENT.frag, or a folder of them");
+  std::error_code ec;
+  if (std::filesystem::is_directory(inputs.front(), ec)) {
+    if (!junit.empty() || json) {
+      throw UsageError("grade", "--junit and --json grade one submission; a class takes --csv");
+    }
+    ClassOptions options;
+    options.folder = inputs.front();
+    options.jobs = jobs;
+    options.csv = csv;
+    options.report_dir = report_dir;
+    // What each student's own `grade` takes, as given here.
+    if (!job.cases_dir.empty())
+      options.grade_args.insert(options.grade_args.end(), {"--cases", job.cases_dir});
+    if (job.report_exact_cases) options.grade_args.push_back("--report-exact-cases");
+    options.grade_args.insert(options.grade_args.end(),
+                              {"--timeout", std::to_string(limits.timeout_s), "--memory-limit",
+                               std::to_string(long(memory_mb))});
+    return gradeClass(options);
+  }
+  if (jobs != 1 || !csv.empty()) {
+    throw UsageError("grade", "--jobs and --csv are for a class: give a folder of submissions");
+  }
   job.student = inputs.front();
   limits.memory_bytes = std::uint64_t(memory_mb) << 20;
   job.keep_frames = !report_dir.empty();  // only the report shows frames

@@ -19,6 +19,8 @@ namespace fs = std::filesystem;
 
 const char* const kRoles[] = {"expected", "actual", "diff"};
 
+}  // namespace
+
 // assets/report/<name>, the one style and script of both reports (not a copy of them here).
 std::string readReportAsset(const std::string& name, const std::string& closing_tag) {
   const std::string path = dataDirectory() + "/assets/report/" + name;
@@ -32,6 +34,8 @@ std::string readReportAsset(const std::string& name, const std::string& closing_
   }
   return text;
 }
+
+namespace {
 
 // A case name as one segment of a relative URL: any file stem is a valid case name.
 std::string urlSegment(const std::string& name) {

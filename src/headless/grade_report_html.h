@@ -12,6 +12,10 @@
 
 namespace phong {
 
+// assets/report/<name> (report.css, compare.js), to be inlined before `closing_tag`
+// ("</style", "</script"), which it must not hold. Throws phong::Error naming the file.
+std::string readReportAsset(const std::string& name, const std::string& closing_tag);
+
 // The page. `css` and `js` are inlined as they are; PNGs are linked as <case>/<role>.png.
 std::string formatGradeReportHtml(const GradeReport& report, const GradeJob& job,
                                   const std::string& css, const std::string& js);

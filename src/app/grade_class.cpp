@@ -1,0 +1,381 @@
+#include "app/grade_class.h"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <map>
+
+#include <nlohmann/json.hpp>
+
+#include "headless/grade_report_html.h"
+#include "util/error.h"
+#include "util/files.h"
+#include "util/text.h"
+
+extern char** environ;
+
+namespace phong {
+namespace {
+
+namespace fs = std::filesystem;
+
+// What one student's `grade FILE --json` said.
+struct StudentResult {
+  int passed = 0, cases = 0;
+  int exit_code = 0;
+  std::string outcome;                // "graded", "does not build", "did not finish", "failed"
+  std::string diagnosis;              // the best-matching mistake, or why it was not graded
+  std::vector<std::string> mistakes;  // every mistake named first in the diagnosis (a pair: two)
+};
+
+// A child `phong-demo grade` of one submission, its output gathered as it comes.
+struct Running {
+  std::size_t index = 0;
+  pid_t pid = -1;
+  int out = -1, err = -1;
+  std::string out_text, err_text;
+};
+
+std::string selfExecutable() {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) throw Error("/proc/self/exe", "cannot find the program itself: " + ec.message());
+  return self.string();
+}
+
+Running start(const std::string& exe, const std::vector<std::string>& args, std::size_t index) {
+  int out[2], err[2];
+  if (::pipe2(out, O_CLOEXEC) != 0 || ::pipe2(err, O_CLOEXEC) != 0) {
+    throw Error("", std::string("cannot make a pipe: ") + std::strerror(errno));
+  }
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, out[1], STDOUT_FILENO);
+  posix_spawn_file_actions_adddup2(&actions, err[1], STDERR_FILENO);
+  std::vector<std::string> argv_text = {exe};
+  argv_text.insert(argv_text.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& arg : argv_text) argv.push_back(arg.data());
+  argv.push_back(nullptr);
+  Running running;
+  running.index = index;
+  const int failed =
+      posix_spawn(&running.pid, exe.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(out[1]);
+  ::close(err[1]);
+  if (failed != 0) {
+    ::close(out[0]);
+    ::close(err[0]);
+    throw Error(exe, std::string("cannot start: ") + std::strerror(failed));
+  }
+  running.out = out[0];
+  running.err = err[0];
+  return running;
+}
+
+// Reads what is there; false once both pipes are at their end.
+bool drain(Running& running, int fd_ready) {
+  char buffer[4096];
+  for (int* fd : {&running.out, &running.err}) {
+    if (*fd < 0 || *fd != fd_ready) continue;
+    const ssize_t n = ::read(*fd, buffer, sizeof buffer);
+    if (n > 0) {
+      (fd == &running.out ? running.out_text : running.err_text).append(buffer, std::size_t(n));
+    } else if (n == 0 || errno != EINTR) {
+      ::close(*fd);
+      *fd = -1;
+    }
+  }
+  return running.out >= 0 || running.err >= 0;
+}
+
+StudentResult interpret(int exit_code, const std::string& out, const std::string& err) {
+  StudentResult result;
+  result.exit_code = exit_code;
+  const auto first_error = [&] {
+    std::string line = err.substr(0, err.find('\n'));
+    const std::string prefix = "phong-demo: error: ";
+    if (line.rfind(prefix, 0) == 0) line.erase(0, prefix.size());
+    return line;
+  };
+  const nlohmann::json doc = nlohmann::json::parse(out, nullptr, false);
+  if (exit_code == kExitUnfinished && doc.is_object() && doc.contains("unfinished")) {
+    result.outcome = "did not finish";
+    result.diagnosis = doc["unfinished"].get<std::string>();
+    return result;
+  }
+  if ((exit_code == kExitOk || exit_code == kExitFailure) && doc.is_object() &&
+      doc.contains("score")) {
+    result.outcome = "graded";
+    result.passed = doc["score"][0].get<int>();
+    result.cases = doc["score"][1].get<int>();
+    const nlohmann::json& diagnosis = doc["diagnosis"];
+    if (result.passed == result.cases) {
+      result.diagnosis = "full marks";
+    } else if (diagnosis.is_array() && !diagnosis.empty()) {
+      const nlohmann::json& best = diagnosis[0];
+      result.diagnosis = best["mistake"].get<std::string>() + " (" +
+                         std::to_string(best["matched"].get<int>()) + " of " +
+                         std::to_string(doc["failing"].get<int>()) + " failing cases)";
+      result.mistakes.push_back(best["mistake"].get<std::string>());
+    } else {
+      result.diagnosis = "no known mistake matches";
+    }
+    return result;
+  }
+  if (exit_code == kExitUsage) {
+    result.outcome = "does not build";
+    result.diagnosis = first_error();
+    return result;
+  }
+  result.outcome = "failed";
+  result.diagnosis = err.empty() ? "exit " + std::to_string(exit_code) : first_error();
+  return result;
+}
+
+std::string csvField(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::string percentEncoded(const std::string& segment) {
+  static const char kHex[] = "0123456789ABCDEF";
+  std::string out;
+  for (unsigned char c : segment) {
+    if (std::isalnum(c) || c == '-' || c == '_' || c == '.') {
+      out += char(c);
+    } else {
+      out += '%';
+      out += kHex[c >> 4];
+      out += kHex[c & 15];
+    }
+  }
+  return out;
+}
+
+std::string classPage(const std::vector<Submission>& submissions,
+                      const std::vector<StudentResult>& results, const std::string& summary) {
+  std::string rows;
+  for (std::size_t i = 0; i < submissions.size(); ++i) {
+    const StudentResult& r = results[i];
+    const bool page = r.outcome == "graded";
+    const std::string name = markupEscaped(submissions[i].student);
+    rows += "<tr class=\"" + std::string(r.passed == r.cases && page ? "pass" : "fail") +
+            "\"><td>" +
+            (page ? "<a href=\"" + percentEncoded(submissions[i].student) + "/index.html\">" +
+                        name + "</a>"
+                  : name) +
+            "</td><td>" +
+            (page ? std::to_string(r.passed) + "/" + std::to_string(r.cases) : "&mdash;") +
+            "</td><td>" +
+            markupEscaped(r.outcome == "graded" ? r.diagnosis : r.outcome + ": " + r.diagnosis) +
+            "</td></tr>\n";
+  }
+  return "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>phong-demo "
+         "grade: the class</title>\n<style>\n" +
+         readReportAsset("report.css", "</style") +
+         "\n</style></head><body>\n<h1>The class</h1>\n<pre>" + markupEscaped(summary) +
+         "</pre>\n<table class=\"summary\"><thead><tr><th>student</th><th>score</th>"
+         "<th>diagnosis</th></tr></thead><tbody>\n" +
+         rows + "</tbody></table>\n</body></html>\n";
+}
+
+// The class as the terminal shows it after the students' lines.
+std::string classSummary(const std::vector<Submission>& submissions,
+                         const std::vector<StudentResult>& results) {
+  std::map<std::string, int> scores, mistakes, outcomes;
+  int full = 0;
+  for (const StudentResult& r : results) {
+    if (r.outcome == "graded") {
+      scores[std::to_string(r.passed) + "/" + std::to_string(r.cases)] += 1;
+      full += r.passed == r.cases;
+    } else {
+      outcomes[r.outcome] += 1;
+    }
+    for (const std::string& m : r.mistakes) mistakes[m] += 1;
+  }
+  std::string out = "class: " + std::to_string(submissions.size()) + " submissions, " +
+                    std::to_string(full) + " with full marks\n";
+  std::vector<std::pair<std::string, int>> ordered(scores.begin(), scores.end());
+  std::sort(ordered.begin(), ordered.end(), [](const auto& a, const auto& b) {
+    const int x = std::stoi(a.first), y = std::stoi(b.first);
+    return x != y ? x > y : a.first < b.first;
+  });
+  for (const auto& [score, count] : ordered) {
+    out += "  " + score + std::string(std::max<std::size_t>(1, 8 - score.size()), ' ') +
+           std::string(std::size_t(std::min(count, 60)), '#') + " " + std::to_string(count) + "\n";
+  }
+  std::vector<std::pair<std::string, int>> by_count(mistakes.begin(), mistakes.end());
+  std::stable_sort(by_count.begin(), by_count.end(),
+                   [](const auto& a, const auto& b) { return a.second > b.second; });
+  for (const auto& [mistake, count] : by_count) {
+    out += "  mistake " + mistake + ": " + std::to_string(count) +
+           (count == 1 ? " student\n" : " students\n");
+  }
+  for (const auto& [outcome, count] : outcomes) {
+    out += "  " + outcome + ": " + std::to_string(count) + "\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<Submission> findSubmissions(const std::string& folder) {
+  std::vector<Submission> out;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(folder, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.empty() || name[0] == '.') continue;
+    if (entry.is_regular_file(ec) && entry.path().extension() == ".frag") {
+      out.push_back({entry.path().stem().string(), entry.path().string(), ""});
+    } else if (entry.is_directory(ec)) {
+      std::vector<std::string> frags;
+      for (const auto& inner : fs::directory_iterator(entry.path(), ec)) {
+        if (inner.is_regular_file(ec) && inner.path().extension() == ".frag") {
+          frags.push_back(inner.path().string());
+        }
+      }
+      std::sort(frags.begin(), frags.end());
+      Submission submission{name, frags.empty() ? "" : frags.front(), ""};
+      if (frags.empty()) submission.problem = "holds no .frag file";
+      if (frags.size() > 1) {
+        const auto phong = std::find_if(frags.begin(), frags.end(), [](const std::string& f) {
+          return fs::path(f).filename() == "phong.frag";
+        });
+        if (phong != frags.end()) {
+          submission.file = *phong;
+        } else {
+          submission.problem =
+              "holds " + std::to_string(frags.size()) + " .frag files and none is phong.frag";
+        }
+      }
+      out.push_back(std::move(submission));
+    }
+  }
+  if (ec) throw Error(folder, "cannot list the submissions: " + ec.message());
+  std::sort(out.begin(), out.end(),
+            [](const Submission& a, const Submission& b) { return a.student < b.student; });
+  if (out.empty()) {
+    throw Error(folder, "holds no submissions (a .frag each, or a folder each holding one)");
+  }
+  return out;
+}
+
+int gradeClass(const ClassOptions& options) {
+  const std::vector<Submission> submissions = findSubmissions(options.folder);
+  // The students' files are read by the children, not here: the outputs are checked against
+  // them by name before anything runs.
+  std::vector<std::string> inputs;
+  for (const Submission& s : submissions) inputs.push_back(s.file);
+  if (!options.csv.empty()) refuseOverwritingInputs(options.csv, inputs);
+  if (!options.report_dir.empty()) {
+    refuseOverwritingInputs(options.report_dir + "/index.html", inputs);
+    if (sameFile(options.report_dir, options.folder)) {
+      throw Error(options.report_dir, "is the submissions' folder: the report goes elsewhere");
+    }
+  }
+  const std::string exe = selfExecutable();
+  std::vector<StudentResult> results(submissions.size());
+  MadeFolders made("the report");
+  if (!options.report_dir.empty()) made.make(options.report_dir);
+
+  std::size_t name_width = 8;
+  for (const Submission& s : submissions) name_width = std::max(name_width, s.student.size());
+  const auto print = [&](std::size_t i) {
+    const StudentResult& r = results[i];
+    const std::string score =
+        r.outcome == "graded" ? std::to_string(r.passed) + "/" + std::to_string(r.cases) : "-";
+    std::printf("%-*s %7s  %s\n", int(name_width), submissions[i].student.c_str(), score.c_str(),
+                (r.outcome == "graded" ? r.diagnosis : r.outcome + ": " + r.diagnosis).c_str());
+    std::fflush(stdout);
+  };
+
+  std::vector<Running> running;
+  std::size_t next = 0;
+  const auto launch = [&](std::size_t i) {
+    const Submission& s = submissions[i];
+    if (!s.problem.empty()) {
+      results[i].outcome = "not graded";
+      results[i].diagnosis = s.problem;
+      print(i);
+      return;
+    }
+    std::vector<std::string> args = {"grade", s.file, "--json"};
+    args.insert(args.end(), options.grade_args.begin(), options.grade_args.end());
+    if (!options.report_dir.empty()) {
+      args.push_back("--report");
+      args.push_back(options.report_dir + "/" + s.student);
+    }
+    running.push_back(start(exe, args, i));
+  };
+  while (next < submissions.size() || !running.empty()) {
+    while (next < submissions.size() && int(running.size()) < options.jobs) launch(next++);
+    if (running.empty()) continue;
+    std::vector<pollfd> fds;
+    for (const Running& r : running) {
+      if (r.out >= 0) fds.push_back({r.out, POLLIN, 0});
+      if (r.err >= 0) fds.push_back({r.err, POLLIN, 0});
+    }
+    if (::poll(fds.data(), nfds_t(fds.size()), 1000) < 0 && errno != EINTR) {
+      throw Error("",
+                  std::string("cannot wait for the students' gradings: ") + std::strerror(errno));
+    }
+    for (const pollfd& ready : fds) {
+      if (ready.revents == 0) continue;
+      for (Running& r : running) drain(r, ready.fd);
+    }
+    for (auto it = running.begin(); it != running.end();) {
+      if (it->out >= 0 || it->err >= 0) {
+        ++it;
+        continue;
+      }
+      int status = 0;
+      while (::waitpid(it->pid, &status, 0) < 0 && errno == EINTR) {
+      }
+      const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      results[it->index] = interpret(code, it->out_text, it->err_text);
+      print(it->index);
+      it = running.erase(it);
+    }
+  }
+
+  const std::string summary = classSummary(submissions, results);
+  std::printf("%s", summary.c_str());
+  StagedFiles outputs;
+  if (!options.csv.empty()) {
+    std::string csv = "student,file,passed,cases,outcome,diagnosis\n";
+    for (std::size_t i = 0; i < submissions.size(); ++i) {
+      const StudentResult& r = results[i];
+      csv += csvField(submissions[i].student) + "," + csvField(submissions[i].file) + "," +
+             std::to_string(r.passed) + "," + std::to_string(r.cases) + "," + csvField(r.outcome) +
+             "," + csvField(r.diagnosis) + "\n";
+    }
+    outputs.add(options.csv, std::vector<std::uint8_t>(csv.begin(), csv.end()));
+  }
+  if (!options.report_dir.empty()) {
+    const std::string page = classPage(submissions, results, summary);
+    outputs.add(options.report_dir + "/index.html",
+                std::vector<std::uint8_t>(page.begin(), page.end()));
+  }
+  outputs.commit();
+  made.keep();
+  const bool all_full = std::all_of(results.begin(), results.end(), [](const StudentResult& r) {
+    return r.outcome == "graded" && r.passed == r.cases;
+  });
+  return all_full ? kExitOk : kExitFailure;
+}
+
+}  // namespace phong
