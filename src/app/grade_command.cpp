@@ -17,6 +17,10 @@
 namespace phong {
 namespace {
 
+void writeText(const std::string& path, const std::string& text) {
+  writeFileAtomic(path, std::vector<std::uint8_t>(text.begin(), text.end()));
+}
+
 const char kUsage[] =
     "usage: phong-demo grade STUDENT.frag [options]\n"
     "       phong-demo grade DIR [--jobs N] [--csv OUT.csv] [--report DIR] [options]   (a class)";
@@ -67,6 +71,12 @@ int runGradeCommand(const std::vector<std::string>& args) {
                  "MiB of address space a submission's grading may use (default 4096)")
       ->check(numberIn(256, 1 << 20))
       ->type_name("MB");
+  std::string gradescope;
+  app.add_option("--gradescope", gradescope,
+                 "also write Gradescope's autograder results.json (a test per case, the "
+                 "diagnosis as output), whatever happens: 0 points when it does not build or "
+                 "finish")
+      ->type_name("results.json");
   std::string report_dir;
   app.add_option("--report", report_dir,
                  "also write an HTML report into DIR: DIR/index.html (the summary table, the "
@@ -83,8 +93,9 @@ int runGradeCommand(const std::vector<std::string>& args) {
   if (inputs.size() != 1) throw UsageError("grade", "needs one STUDENT.frag, or a folder of them");
   std::error_code ec;
   if (std::filesystem::is_directory(inputs.front(), ec)) {
-    if (!junit.empty() || json) {
-      throw UsageError("grade", "--junit and --json grade one submission; a class takes --csv");
+    if (!junit.empty() || json || !gradescope.empty()) {
+      throw UsageError(
+          "grade", "--junit, --json and --gradescope grade one submission; a class takes --csv");
     }
     ClassOptions options;
     options.folder = inputs.front();
@@ -108,6 +119,7 @@ int runGradeCommand(const std::vector<std::string>& args) {
   job.keep_frames = !report_dir.empty();  // only the report shows frames
   // Before any case is drawn: no output may replace an input (the writer checks again).
   if (!junit.empty()) refuseOverwritingInputs(junit, gradeInputs(job));
+  if (!gradescope.empty()) refuseOverwritingInputs(gradescope, gradeInputs(job));
   if (!report_dir.empty()) refuseOverwritingInputs(report_dir + "/index.html", gradeInputs(job));
   // The whole grading of the submission runs in a child process of its own, bounded in time
   // and memory: a shader that never ends, crashes the driver or exhausts memory ends the child,
@@ -121,6 +133,10 @@ int runGradeCommand(const std::vector<std::string>& args) {
         } catch (const StudentShaderError& error) {
           // Exit 2, not 1: nothing was graded.
           std::cerr << "phong-demo: error: " << error.what() << "\n";
+          if (!gradescope.empty()) {
+            writeText(gradescope,
+                      formatGradescopeNotGraded(std::string("does not build: ") + error.what()));
+          }
           return int(kExitUsage);
         } catch (const Error& error) {
           // The driver's own word for memory it could not get: the sandbox's limit, said so.
@@ -135,6 +151,7 @@ int runGradeCommand(const std::vector<std::string>& args) {
           writeFileAtomic(junit, std::vector<std::uint8_t>(xml.begin(), xml.end()));
         }
         if (!report_dir.empty()) writeGradeReport(report, job, report_dir);
+        if (!gradescope.empty()) writeText(gradescope, formatGradeReportGradescope(report));
         std::cout << (json ? formatGradeReportJson(report) : formatGradeReport(report));
         std::cout.flush();
         return report.failing == 0 ? int(kExitOk) : int(kExitFailure);
@@ -144,6 +161,9 @@ int runGradeCommand(const std::vector<std::string>& args) {
   const std::string what = describeUnfinished(result, limits);
   if (json) {
     std::cout << nlohmann::json({{"student", job.student}, {"unfinished", what}}).dump() << "\n";
+  }
+  if (!gradescope.empty()) {
+    writeText(gradescope, formatGradescopeNotGraded("did not finish: " + what));
   }
   std::cerr << "phong-demo: error: " << job.student << ": " << what << "; nothing was graded\n";
   return kExitUnfinished;

@@ -358,4 +358,41 @@ std::string formatGradeReportJunit(const GradeReport& r) {
   return out + "</testsuite>\n";
 }
 
+std::string formatGradeReportGradescope(const GradeReport& r) {
+  json tests = json::array();
+  for (const CaseGrade& c : r.cases) {
+    std::string output = c.passed ? "passes"
+                                  : std::to_string(c.bad_pixels) +
+                                        " pixels over the tolerance, at most " +
+                                        std::to_string(c.max_difference) + "/255";
+    if (!c.passed && c.box_x1 >= 0) output += ", in " + changedRegionText(c);
+    tests.push_back({{"name", c.name},
+                     {"score", c.passed ? 1 : 0},
+                     {"max_score", 1},
+                     {"status", c.passed ? "passed" : "failed"},
+                     {"output", output},
+                     {"visibility", "visible"}});
+  }
+  std::string output = "score: " + std::to_string(r.passed) + "/" + std::to_string(r.cases.size());
+  for (const std::string& sentence : diagnosisSentences(r)) output += "\n" + sentence;
+  if (!r.not_graded.empty()) {
+    output += "\nnot graded (the report's code as written): ";
+    for (std::size_t i = 0; i < r.not_graded.size(); ++i) {
+      output += (i > 0 ? ", " : "") + r.not_graded[i];
+    }
+  }
+  const json out = {{"score", r.passed},       {"max_score", r.cases.size()},   {"output", output},
+                    {"visibility", "visible"}, {"stdout_visibility", "hidden"}, {"tests", tests}};
+  return out.dump(2) + "\n";
+}
+
+std::string formatGradescopeNotGraded(const std::string& why) {
+  const json out = {{"score", 0},
+                    {"output", why},
+                    {"visibility", "visible"},
+                    {"stdout_visibility", "hidden"},
+                    {"tests", json::array()}};
+  return out.dump(2) + "\n";
+}
+
 }  // namespace phong

@@ -82,5 +82,11 @@ std::string formatGradeReportJson(const GradeReport& report);
 // JUnit XML, as CI systems display it: one testcase per case, a failing one carrying the
 // diagnosis in its failure message.
 std::string formatGradeReportJunit(const GradeReport& report);
+// Gradescope's autograder results.json: one test per case (score 1 or 0 of max_score 1), the
+// diagnosis as the submission's output, everything visible to the student.
+std::string formatGradeReportGradescope(const GradeReport& report);
+// The same for a submission that was not graded (does not build, did not finish): score 0, the
+// reason as the output. Gradescope needs a results.json whatever happened.
+std::string formatGradescopeNotGraded(const std::string& why);
 
 }  // namespace phong

@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# The Gradescope bundle end to end, laid out as Gradescope lays it out: run as root in a bare
+# Debian or Ubuntu (../shared/tools/fresh-debian.sh 'tools/gradescope/test-bundle.sh'), from a
+# clone of this repository. Makes the bundle, unpacks it into /autograder/source, runs setup.sh
+# there, then grades four submissions through /autograder/run_autograder and checks each
+# /autograder/results/results.json: a correct shader (full marks), a known mistake (named), one
+# that does not build and one that never finishes (0 points, the reason said).
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+repo=$(pwd)
+bundle=$(scripts/make-gradescope-bundle.sh /tmp/phong-gradescope-bundle.zip)
+rm -rf /autograder
+mkdir -p /autograder/source /autograder/submission /autograder/results
+python3 - "$bundle" /autograder/source <<'PY'
+import os, sys, zipfile
+with zipfile.ZipFile(sys.argv[1]) as bundle:
+    for info in bundle.infolist():
+        path = bundle.extract(info, sys.argv[2])
+        mode = info.external_attr >> 16
+        if mode:
+            os.chmod(path, mode & 0o7777)  # as unzip keeps them
+PY
+cp /autograder/source/run_autograder /autograder/run_autograder
+(cd /autograder/source && bash ./setup.sh)
+
+submit() {  # NAME FILE: the submission holds FILE as phong.frag
+  rm -rf /autograder/submission/* /autograder/results/*
+  cp "$2" /autograder/submission/phong.frag
+  PHONG_GRADE_ARGS="--timeout 10" /autograder/run_autograder >/dev/null 2>&1
+  python3 - "$1" /autograder/results/results.json <<'PY'
+import json, sys
+name, path = sys.argv[1], sys.argv[2]
+r = json.load(open(path))
+checks = {
+    "correct": r["score"] == r["max_score"] and r["max_score"] >= 30 and len(r["tests"]) == r["max_score"],
+    "mistake": 0 < r["score"] < r["max_score"] and "blinn_phong" in r["output"],
+    "broken": r["score"] == 0 and r["output"].startswith("does not build: "),
+    "looping": r["score"] == 0 and "did not finish: timed out after 10 s" in r["output"],
+}
+ok = checks[name]
+print(f"{'ok  ' if ok else 'FAIL'} {name}: score {r['score']}"
+      f"{'/' + str(r['max_score']) if 'max_score' in r else ''}: {r['output'].splitlines()[0]}")
+sys.exit(0 if ok else 1)
+PY
+}
+
+work=$(mktemp -d)
+sed 's|vec3 R = reflect(-light.L, N);|vec3 H = normalize(light.L + V);|; s|pow(max(dot(R, V), 0.0), shininess)|pow(max(dot(N, H), 0.0), shininess)|' \
+  "$repo/shaders/phong.frag" >"$work/mistake.frag"
+sed 's|vec3 V = normalize(-P);|vec3 V = normalize(-P)|' "$repo/shaders/phong.frag" >"$work/broken.frag"
+sed 's|vec3 shade(vec3 P, vec3 N, vec3 Kd, vec3 Ke) {|&\n  for (int j = 0; j < lightCount;) { Kd = Kd * 0.5 + 0.1; }|' \
+  "$repo/shaders/phong.frag" >"$work/looping.frag"
+status=0
+submit correct "$repo/tests/students/correct_helpers.frag" || status=1
+submit mistake "$work/mistake.frag" || status=1
+submit broken "$work/broken.frag" || status=1
+submit looping "$work/looping.frag" || status=1
+rm -rf "$work"
+[ $status -eq 0 ] && echo "gradescope bundle: 4 of 4 submissions graded as expected"
+exit $status
