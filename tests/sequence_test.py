@@ -122,6 +122,15 @@ def main(exe, source):
         check("an odd width for H.264 is one line",
               done.returncode == 1 and "even width and height" in done.stderr, done.stderr)
 
+        # A video too large to be made in memory is refused before the first frame is drawn.
+        done = run(exe, "render", scene, "--animate", "orbit:camera", "--frames", "100000",
+                   "--gif", os.path.join(tmp, "huge.gif"))
+        check("a GIF past its pixel budget is refused at once, in one line",
+              done.returncode == 1 and len(done.stderr.splitlines()) == 1 and
+              "a GIF is made in memory, at most 2 Gpx" in done.stderr and
+              "nothing was rendered" in done.stderr and
+              not os.path.exists(os.path.join(tmp, "huge.gif")), done.stderr)
+
         # Ctrl+C, `kill` and a closed terminal: each stops the sequence and cleans up alike.
         for sig, name in ((signal.SIGINT, "Ctrl+C"), (signal.SIGTERM, "SIGTERM"),
                           (signal.SIGHUP, "SIGHUP")):

@@ -13,10 +13,12 @@
 #include <mutex>
 #include <optional>
 #include <thread>
+#include <tuple>
 
 #include "assets/video_encoder.h"
 #include "util/error.h"
 #include "util/files.h"
+#include "util/limits.h"
 
 namespace phong {
 namespace {
@@ -163,6 +165,23 @@ std::string sequenceFrameName(int index, int frames) {
 void renderSequence(HeadlessRenderer& renderer, const Scene& scene, const RenderJob& job) {
   const SequenceOutputs& sequence = *job.sequence;
   const int width = scene.render.width, height = scene.render.height;
+  // Before the first frame: a video too large to be made in memory is refused now, not after
+  // hours of rendering.
+  const std::uint64_t pixels =
+      std::uint64_t(sequence.frames) * std::uint64_t(width) * std::uint64_t(height);
+  for (const auto& [path, limit, what] :
+       {std::tuple<std::string, std::uint64_t, const char*>{sequence.gif, kMaxGifPixels, "a GIF"},
+        std::tuple<std::string, std::uint64_t, const char*>{sequence.video, kMaxMp4Pixels,
+                                                            "an MP4"}}) {
+    if (path.empty() || pixels <= limit) continue;
+    char message[240];
+    std::snprintf(message, sizeof message,
+                  "%d frames at %dx%d are %.1f Gpx; %s is made in memory, at most %.0f Gpx "
+                  "(fewer frames, or a smaller size): nothing was rendered",
+                  sequence.frames, width, height, double(pixels) / double(1u << 30), what,
+                  double(limit) / double(1u << 30));
+    throw Error(path, message);
+  }
   Encoders encoders;
   if (!sequence.video.empty()) {
     encoders.mp4 = makeFrameEncoder(VideoFormat::Mp4, width, height, sequence.fps, sequence.video);

@@ -23,4 +23,10 @@ constexpr std::uint64_t kMaxTexturePixels = std::uint64_t(8192) * 8192;
 // All the textures of one model together: 1 GiB decoded as RGBA8.
 constexpr std::uint64_t kMaxModelTexturePixels = std::uint64_t(256) << 20;
 
+// A sequence's video is made in memory before it is written (all or nothing): a GIF holds
+// about a byte a pixel, an H.264 MP4 far less. Frames × width × height, checked before the first
+// frame is drawn.
+constexpr std::uint64_t kMaxGifPixels = std::uint64_t(2) << 30;   // 800×600: 4 473 frames
+constexpr std::uint64_t kMaxMp4Pixels = std::uint64_t(16) << 30;  // 1080p: 8 283 frames
+
 }  // namespace phong
