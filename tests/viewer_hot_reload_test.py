@@ -8,6 +8,8 @@ Edits phong.frag as editors save (write a temporary file, rename it over the sha
   equals the one taken before the edit;
 - a valid edit (the colours inverted) replaces the program: the screenshot changes;
 - restoring the file brings the first picture back; a broken gizmo.frag is reported as well;
+- an edit whose loop never ends is tried in a process of its own first, times out there, and
+  the window keeps its last good program and its picture;
 - Esc still ends the program with exit code 0;
 - `view --shader FILE` draws a student's file from outside the data folder (a correct one: the
   same picture as phong.frag's), watches it, and names a broken save by the path as given, at
@@ -93,7 +95,8 @@ def main():
     viewer = None
     try:
         viewer = Viewer(exe, [scene_path, "--screenshot-to", shot_path, "--width", "320",
-                              "--height", "240"], xvfb, {"PHONG_DEMO_DATA_DIR": data})
+                              "--height", "240"], xvfb, {"PHONG_DEMO_DATA_DIR": data,
+                                                     "PHONG_SHADER_TRIAL_SECONDS": "1"})
         viewer.wait_for_window()
         viewer.keys("F12")
         good = take_file(shot_path, 30, viewer)
@@ -135,6 +138,32 @@ def main():
         viewer.keys("F12")
         same, text = same_picture(exe, good, take_file(shot_path, 30, viewer))
         check(same, f"after restoring phong.frag the picture is not the first one:\n{text}")
+
+        # An edit whose loop never ends draws once in a trial process first: it times out
+        # there, the window keeps drawing with the last good program and still answers.
+        looping = good_source.replace(
+            "vec3 shade(vec3 P, vec3 N, vec3 Kd, vec3 Ke) {",
+            "vec3 shade(vec3 P, vec3 N, vec3 Kd, vec3 Ke) {\n"
+            # Loops whose counters do not advance. llvmpipe ends any loop after 65 535 turns,
+            # so each takes seconds a frame, not forever: four of them, and a trial limit of
+            # 1 s (PHONG_SHADER_TRIAL_SECONDS), leave a margin of tens on any machine.
+            "  for (int n = 0; n < 4; ++n) {\n"
+            "    for (int j = 0; j < 1 + int(shininess);) {\n"
+            "      Kd = fract(sin(Kd * 12.9898 + 78.233) * 43758.5453);\n"
+            "      Kd = pow(Kd + 0.5, vec3(1.01));\n"
+            "    }\n"
+            "  }", 1)
+        check(looping != good_source, "phong.frag has no shade() to break")
+        saved_at = save_like_an_editor(frag, looping)
+        _, report = viewer.wait_for_line(
+            re.compile(r"^shaders/phong\.frag: timed out after \d+ s drawing one \d+x\d+ frame "
+                       r"in a trial process").match, 30, saved_at)
+        viewer.keys("F12")
+        same, text = same_picture(exe, good, take_file(shot_path, 30, viewer))
+        check(same, f"after a looping edit the picture changed (the old program must stay):\n{text}")
+        saved_at = save_like_an_editor(frag, good_source)
+        viewer.wait_for_line(lambda l: "shaders reloaded" in l, 10, saved_at)
+        print(f"looping edit refused: {report}")
 
         # The gizmo shaders reload with the others.
         saved_at = save_like_an_editor(gizmo_frag, good_gizmo + "\nnot glsl at all;\n")

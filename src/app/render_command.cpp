@@ -70,6 +70,10 @@ std::optional<RenderJob> parseRenderCommand(const std::vector<std::string>& args
   std::string video, gif;
   app.add_option("--video", video, "write the sequence as one H.264 MP4 too")->type_name("OUT.mp4");
   app.add_option("--gif", gif, "write the sequence as one looping GIF too")->type_name("OUT.gif");
+  app.add_option("--shader", job.fragment_shader,
+                 "draw with this fragment shader in place of the data folder's shaders/phong.frag "
+                 "(a student's own)")
+      ->type_name("FILE.frag");
   std::string split;
   app.add_option("--split", split,
                  "split each frame: the left half as the scene says, the right half in this "

@@ -31,11 +31,15 @@ void HeadlessRenderer::adoptModel(const std::string& mesh_path, ModelData model)
   models_[mesh_path] = std::make_shared<const ModelData>(std::move(model));
 }
 
-HeadlessRenderer::HeadlessRenderer(int width, int height, const HeadlessOptions& options) {
+HeadlessRenderer::HeadlessRenderer(int width, int height, const HeadlessOptions& options,
+                                   const std::string& fragment_shader) {
   Stopwatch watch;
   context_ = makeHeadlessContext(width, height, options, &fallback_note_);
   times_.context_ms = watch.lapMs();
-  renderer_ = std::make_unique<Renderer>(shaderDirectory());
+  renderer_ = fragment_shader.empty()
+                  ? std::make_unique<Renderer>(shaderDirectory())
+                  : std::make_unique<Renderer>(ShaderFiles{
+                        phongShaderFiles(shaderDirectory()).vertex_path, fragment_shader});
   times_.shader_compile_ms = watch.lapMs();
 }
 

@@ -27,8 +27,11 @@ struct StageTimes {
 
 class HeadlessRenderer {
  public:
-  // Context (EGL or OSMesa, as `options` asks) + shaders; throws phong::Error.
-  HeadlessRenderer(int width, int height, const HeadlessOptions& options = {});
+  // Context (EGL or OSMesa, as `options` asks) + shaders; throws phong::Error. A
+  // `fragment_shader` given is drawn with in place of the data folder's phong.frag (render
+  // --shader: a student's file, or the viewer's trial of an edit).
+  HeadlessRenderer(int width, int height, const HeadlessOptions& options = {},
+                   const std::string& fragment_shader = "");
   // While the inputs are still being read: the driver compiles its code for drawing a model
   // without textures (Renderer::prewarmBeforeModel) into pixel (0, 0) of the context, which the
   // first frame clears.

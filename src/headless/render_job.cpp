@@ -150,7 +150,8 @@ void runRenderJob(const RenderJob& job) {
   std::unique_ptr<HeadlessRenderer> headless;
   try {
     headless = std::make_unique<HeadlessRenderer>(job.width > 0 ? job.width : 1,
-                                                  job.height > 0 ? job.height : 1, job.headless);
+                                                  job.height > 0 ? job.height : 1, job.headless,
+                                                  job.fragment_shader);
   } catch (...) {
     preparing.wait();  // a bad input is the more useful error; report it first
     preparing.get();

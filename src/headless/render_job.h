@@ -32,10 +32,11 @@ struct RenderJob {
   std::string out_dir;                          // made first when not empty (the outputs lie in it)
   int width = 0, height = 0;                    // 0: the scene's own size
   std::optional<LightingModel> lighting_model;  // unset: the scene's own
-  LoadOptions load;            // a model's own lights and camera, or the default ones
-  SceneOverrides overrides;    // --set, --only-light, --terms, --camera-*: on every input
-  HeadlessOptions headless;    // which backend, which EGL device
-  std::optional<MapSpec> map;  // set: the false-colour map instead of the shaded frame
+  LoadOptions load;             // a model's own lights and camera, or the default ones
+  SceneOverrides overrides;     // --set, --only-light, --terms, --camera-*: on every input
+  HeadlessOptions headless;     // which backend, which EGL device
+  std::string fragment_shader;  // --shader: in place of the data folder's phong.frag
+  std::optional<MapSpec> map;   // set: the false-colour map instead of the shaded frame
   std::optional<SequenceOutputs> sequence;  // set: inputs[0] as a sequence, outputs unused
   std::optional<LightingModel> split;       // set: each frame split, this model on the right half
   bool captions = false;                    // a lesson's step title and caption burnt into its PNG

@@ -34,6 +34,7 @@ add_library(phong_viewer STATIC
   panel.cpp
   scene_edit.cpp
   shader_watch.cpp
+  shader_trial.cpp
   viewer_app.cpp
   viewer_main.cpp
   viewer_options.cpp

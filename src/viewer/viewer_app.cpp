@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 
 #include <imgui.h>
 #include <cstdio>
@@ -17,6 +18,7 @@
 #include "input/load_input.h"
 #include "platform/input_events.h"
 #include "render/renderer.h"
+#include "render/shader_program.h"
 #include "scene/lesson.h"
 #include "scene/scene_json.h"
 #include "util/error.h"
@@ -28,9 +30,19 @@
 #include "viewer/lesson_overlay.h"
 #include "viewer/map_legend.h"
 #include "viewer/scene_edit.h"
+#include "viewer/shader_trial.h"
 
 namespace phong {
 namespace {
+
+// How long an edited phong.frag may take to draw one frame in its trial process: llvmpipe draws
+// a normal one at 1080p in tens of milliseconds; the process itself costs a few hundred.
+// $PHONG_SHADER_TRIAL_SECONDS sets another limit (tests use a short one).
+double shaderTrialSeconds() {
+  const char* text = std::getenv("PHONG_SHADER_TRIAL_SECONDS");
+  const double seconds = text != nullptr ? std::atof(text) : 0.0;
+  return seconds > 0.0 ? seconds : 3.0;
+}
 
 using Clock = std::chrono::steady_clock;
 
@@ -388,7 +400,15 @@ bool ViewerApp::reloadFromDisk() {
 void ViewerApp::reloadShaders(const char* why) {
   read_back_.reset();  // the same scene, drawn by another program
   const Clock::time_point start = Clock::now();
-  std::string errors = renderer_->reloadShaders();
+  // The edit draws the scene once in a process of its own first (viewer/shader_trial.h): one
+  // that never finishes is not taken, and cannot freeze the window.
+  const std::string fragment =
+      options_.shader.empty() ? phongShaderFiles(shaderDirectory()).fragment_path : options_.shader;
+  const PixelSize view = viewSize(window_.framebufferSize());
+  const std::string trial =
+      trialShader(state_.scene, fragment, view.width, view.height, shaderTrialSeconds());
+  std::string errors =
+      trial.empty() ? renderer_->reloadShaders() : shaderDisplayName(fragment) + ": " + trial;
   warm_steps_.clear();  // the programs built ahead are gone with the old shaders
   for (const std::string& error : {gizmos_->reload(), imgui_->reloadShaders()}) {
     if (!error.empty()) errors += (errors.empty() ? "" : "\n") + error;
