@@ -151,21 +151,6 @@ std::string csvField(const std::string& text) {
   return out + "\"";
 }
 
-std::string percentEncoded(const std::string& segment) {
-  static const char kHex[] = "0123456789ABCDEF";
-  std::string out;
-  for (unsigned char c : segment) {
-    if (std::isalnum(c) || c == '-' || c == '_' || c == '.') {
-      out += char(c);
-    } else {
-      out += '%';
-      out += kHex[c >> 4];
-      out += kHex[c & 15];
-    }
-  }
-  return out;
-}
-
 std::string classPage(const std::vector<Submission>& submissions,
                       const std::vector<StudentResult>& results, const std::string& summary) {
   std::string rows;
@@ -175,7 +160,7 @@ std::string classPage(const std::vector<Submission>& submissions,
     const std::string name = markupEscaped(submissions[i].student);
     rows += "<tr class=\"" + std::string(r.passed == r.cases && page ? "pass" : "fail") +
             "\"><td>" +
-            (page ? "<a href=\"" + percentEncoded(submissions[i].student) + "/index.html\">" +
+            (page ? "<a href=\"" + urlPathSegment(submissions[i].student) + "/index.html\">" +
                         name + "</a>"
                   : name) +
             "</td><td>" +

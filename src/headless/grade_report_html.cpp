@@ -37,24 +37,6 @@ std::string readReportAsset(const std::string& name, const std::string& closing_
 
 namespace {
 
-// A case name as one segment of a relative URL: any file stem is a valid case name.
-std::string urlSegment(const std::string& name) {
-  static const char kHex[] = "0123456789ABCDEF";
-  std::string out;
-  for (unsigned char c : name) {
-    const bool plain = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                       c == '-' || c == '_' || c == '.' || c == '~';
-    if (plain) {
-      out += char(c);
-    } else {
-      out += '%';
-      out += kHex[c >> 4];
-      out += kHex[c & 15];
-    }
-  }
-  return out;
-}
-
 std::string imageTag(const std::string& src, const char* alt, const char* css,
                      const ImageRGBA8& image, int scale) {
   return "<img src=\"" + markupEscaped(src) + "\" alt=\"" + alt + "\"" +
@@ -70,9 +52,9 @@ std::string summaryTable(const GradeReport& r) {
   for (const CaseGrade& c : r.cases) {
     const std::string name = markupEscaped(c.name);
     out += "<tr data-case=\"" + name + "\"" + (c.passed ? "" : " class=\"failed\"") + "><td>" +
-           (c.passed
-                ? name
-                : "<a href=\"#case-" + markupEscaped(urlSegment(c.name)) + "\">" + name + "</a>") +
+           (c.passed ? name
+                     : "<a href=\"#case-" + markupEscaped(urlPathSegment(c.name)) + "\">" + name +
+                           "</a>") +
            "</td><td class=\"" + (c.passed ? "passed\">pass" : "failed\">FAIL") +
            "</td><td class=\"number\">" + std::to_string(c.bad_pixels) +
            "</td><td class=\"number\">" + std::to_string(c.max_difference) + "/255</td><td>" +
@@ -83,10 +65,10 @@ std::string summaryTable(const GradeReport& r) {
 }
 
 std::string caseSection(const CaseGrade& c) {
-  const std::string folder = urlSegment(c.name) + "/";
+  const std::string folder = urlPathSegment(c.name) + "/";
   // Small frames (the grader's 160×120) shown at twice their size, pixels kept square.
   const int scale = std::max(1, 320 / std::max(1, c.expected.width));
-  std::string out = "<div class=\"case\" id=\"case-" + markupEscaped(urlSegment(c.name)) +
+  std::string out = "<div class=\"case\" id=\"case-" + markupEscaped(urlPathSegment(c.name)) +
                     "\"><h3>" + markupEscaped(c.name) + ": FAIL</h3><p>" +
                     std::to_string(c.bad_pixels) + " pixels over the tolerance, at most " +
                     std::to_string(c.max_difference) + "/255";

@@ -71,15 +71,7 @@ const char* glslTypeName(GLenum type) {
 // call: GL_INVALID_OPERATION at the first draw, and a frame drawn without it. Said by name.
 void checkTypes(GLuint program, const std::vector<std::pair<std::string, GLenum>>& expected,
                 const std::string& file) {
-  GLint count = 0;
-  glGetProgramiv(program, GL_ACTIVE_UNIFORMS, &count);
-  for (GLint i = 0; i < count; ++i) {
-    char name[256];
-    GLsizei length = 0;
-    GLint size = 0;
-    GLenum type = 0;
-    glGetActiveUniform(program, GLuint(i), sizeof name, &length, &size, &type, name);
-    const std::string active(name, std::size_t(length));
+  for (const auto& [active, type] : activeUniforms(program)) {
     for (const auto& [contract, contract_type] : expected) {
       if (contract == active && contract_type != type) {
         throw Error(file, "`" + active + "` is " + glslTypeName(type) +

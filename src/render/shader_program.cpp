@@ -223,18 +223,24 @@ std::string ReloadableProgram::reload() {
   return "";
 }
 
-std::vector<std::string> activeUniformNames(GLuint program) {
+std::vector<std::pair<std::string, GLenum>> activeUniforms(GLuint program) {
   GLint count = 0;
   glGetProgramiv(program, GL_ACTIVE_UNIFORMS, &count);
-  std::vector<std::string> names;
+  std::vector<std::pair<std::string, GLenum>> uniforms;
   for (GLint i = 0; i < count; ++i) {
     char name[256];
     GLsizei length = 0;
     GLint size = 0;
     GLenum type = 0;
     glGetActiveUniform(program, GLuint(i), sizeof name, &length, &size, &type, name);
-    names.emplace_back(name, std::size_t(length));
+    uniforms.emplace_back(std::string(name, std::size_t(length)), type);
   }
+  return uniforms;
+}
+
+std::vector<std::string> activeUniformNames(GLuint program) {
+  std::vector<std::string> names;
+  for (const auto& uniform : activeUniforms(program)) names.push_back(uniform.first);
   return names;
 }
 

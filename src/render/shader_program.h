@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "gl/gl_objects.h"
@@ -82,6 +83,8 @@ class ReloadableProgram {
 // The names of the active uniforms of a linked program (arrays as "name[0]"). Used by tests to
 // check that the C++ side sets every uniform the shader declares.
 std::vector<std::string> activeUniformNames(GLuint program);
+// The same with each uniform's GLSL type (GL_FLOAT_VEC3, ...).
+std::vector<std::pair<std::string, GLenum>> activeUniforms(GLuint program);
 
 // "0:12(5): error: `foo' undeclared" (Mesa) or "ERROR: 0:12: ..." → ("12", "error: `foo' ...").
 // Returns false when the line has no recognisable line number.

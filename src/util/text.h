@@ -19,6 +19,10 @@ bool validUtf8(std::string_view text);
 // "lights[12] (Sun): intensity 0").
 std::string messageShape(std::string_view text);
 
+// `name` as one segment of a relative URL: letters, digits and - _ . ~ as they are, every other
+// byte %XX (any file stem is a valid case or student name).
+std::string urlPathSegment(std::string_view name);
+
 // `text` as XML or HTML character data or a quoted attribute value: & < > " ' as entities.
 std::string markupEscaped(std::string_view text);
 
