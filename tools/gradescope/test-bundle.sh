@@ -31,13 +31,13 @@ submit() {  # NAME FILE: the submission holds FILE as phong.frag
 import json, sys
 name, path = sys.argv[1], sys.argv[2]
 r = json.load(open(path))
-checks = {
-    "correct": r["score"] == r["max_score"] and r["max_score"] >= 30 and len(r["tests"]) == r["max_score"],
-    "mistake": 0 < r["score"] < r["max_score"] and "blinn_phong" in r["output"],
-    "broken": r["score"] == 0 and r["output"].startswith("does not build: "),
-    "looping": r["score"] == 0 and "did not finish: timed out after 10 s" in r["output"],
+checks = {  # evaluated for the one submission only: a result that was not graded has no max
+    "correct": lambda: r["score"] == r["max_score"] >= 30 and len(r["tests"]) == r["max_score"],
+    "mistake": lambda: 0 < r["score"] < r["max_score"] and "blinn_phong" in r["output"],
+    "broken": lambda: r["score"] == 0 and r["output"].startswith("does not build: "),
+    "looping": lambda: r["score"] == 0 and "did not finish: timed out after 10 s" in r["output"],
 }
-ok = checks[name]
+ok = checks[name]()
 print(f"{'ok  ' if ok else 'FAIL'} {name}: score {r['score']}"
       f"{'/' + str(r['max_score']) if 'max_score' in r else ''}: {r['output'].splitlines()[0]}")
 sys.exit(0 if ok else 1)
