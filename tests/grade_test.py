@@ -265,6 +265,14 @@ def main(exe, source):
               done.returncode == 1 and "diagnosis: your frames match report_exact" in done.stdout,
               done.stdout[-300:])
 
+        binary = os.path.join(tmp, "picture.frag")
+        shutil.copy(os.path.join(source, "assets", "models", "cube_color.png"), binary)
+        done = run(exe, binary)
+        check("a submission that is not a shader (a PNG) says so, exit 2",
+              done.returncode == 2 and len(done.stderr.splitlines()) == 1 and
+              "picture.frag: is not a GLSL shader: it holds binary data" in done.stderr,
+              done.stderr)
+
         broken = os.path.join(tmp, "broken.frag")
         lines = text.splitlines()
         lines[9] = "this is not GLSL;"  # line 10 of the student's file
