@@ -17,6 +17,19 @@
 namespace phong {
 namespace {
 
+// Built with AddressSanitizer (scripts/sanitize.sh): no address-space limit can hold its shadow.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
 // The child's exit code for a std::bad_alloc: outside what any command returns.
 constexpr int kChildOutOfMemory = 121;
 
@@ -32,9 +45,11 @@ void writeAll(int fd, const std::string& text) {
 
 [[noreturn]] void runChild(const std::function<int(const SandboxProgress&)>& work,
                            const SandboxLimits& limits, int progress_fd) {
-  ::setpgid(0, 0);  // its own group: the parent's kill reaches whatever it starts
-  const rlimit memory{rlim_t(limits.memory_bytes), rlim_t(limits.memory_bytes)};
-  ::setrlimit(RLIMIT_AS, &memory);
+  ::setpgid(0, 0);           // its own group: the parent's kill reaches whatever it starts
+  if (!kAddressSanitizer) {  // ASan's shadow memory is terabytes of address space
+    const rlimit memory{rlim_t(limits.memory_bytes), rlim_t(limits.memory_bytes)};
+    ::setrlimit(RLIMIT_AS, &memory);
+  }
   const rlimit no_core{0, 0};
   ::setrlimit(RLIMIT_CORE, &no_core);  // a crashing driver leaves no core file behind
   int code = kExitFailure;

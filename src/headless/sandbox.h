@@ -13,7 +13,9 @@ namespace phong {
 
 struct SandboxLimits {
   double timeout_s = 20.0;
-  std::uint64_t memory_bytes = std::uint64_t(4) << 30;  // the child's address space (RLIMIT_AS)
+  // The child's address space (RLIMIT_AS); not set in an AddressSanitizer build, whose shadow
+  // memory no such limit holds.
+  std::uint64_t memory_bytes = std::uint64_t(4) << 30;
 };
 
 struct SandboxResult {
