@@ -6,6 +6,8 @@
 #   scripts/sanitize.sh --quick    without the viewer (not built, its tests not run): the
 #                                  headless, CLI, glTF and frame tests, about half the build
 #
+# Both use build-sanitize/: the full run after a quick one compiles only the viewer's part.
+#
 # The build is -O1 with line tables only (what ASan's and UBSan's reports need), which compiles
 # about twice as fast as -O2 -g on this project's 2-core machine; build-sanitize/ is kept, so a
 # second run rebuilds only what changed.
@@ -22,7 +24,6 @@ viewer=ON
 if [ "${1:-}" = --quick ]; then
   shift
   viewer=OFF
-  build_dir=${BUILD_DIR:-build-sanitize-quick}
 fi
 
 scripts/install-deps.sh
