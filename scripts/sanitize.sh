@@ -8,9 +8,8 @@
 #
 # Both use build-sanitize/: the full run after a quick one compiles only the viewer's part.
 #
-# The build is -O1 with line tables only (what ASan's and UBSan's reports need), which compiles
-# about twice as fast as -O2 -g on this project's 2-core machine; build-sanitize/ is kept, so a
-# second run rebuilds only what changed.
+# The build is -O1 with line tables only (what ASan's and UBSan's reports need), lighter to
+# compile than -O2 -g; build-sanitize/ is kept, so a second run rebuilds only what changed.
 #
 # ASAN_OPTIONS: quarantine_size_mb=0, since the thousand-reloads test frees and reallocates
 # driver memory far beyond ASan's default quarantine; detect_leaks with the suppressions in
