@@ -265,6 +265,19 @@ def main(exe, source):
               done.returncode == 1 and "diagnosis: your frames match report_exact" in done.stdout,
               done.stdout[-300:])
 
+        # A mistake outside the catalogue: the failing cases drawn one light and one term at a
+        # time say where it is.
+        outside = os.path.join(tmp, "spot_squared.frag")
+        with open(outside, "w", encoding="utf-8") as f:
+            f.write(text.replace("return pow((cosTheta - cosCutoff) / (1.0 - cosCutoff), n);",
+                                 "return pow((cosTheta - cosCutoff) / (1.0 - cosCutoff), 2.0 * n);",
+                                 1))
+        done = run(exe, outside)
+        check("a mistake outside the catalogue is placed: only spot lights, the diffuse term",
+              done.returncode == 1 and "drawn one light and one term at a time: only spot lights "
+              "differ, in the diffuse term; point and directional lights" in done.stdout,
+              done.stdout[-500:])
+
         binary = os.path.join(tmp, "picture.frag")
         shutil.copy(os.path.join(source, "assets", "models", "cube_color.png"), binary)
         done = run(exe, binary)

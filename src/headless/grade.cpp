@@ -132,6 +132,98 @@ ImageRGBA8 draw(Renderer& renderer, const Scene& scene) {
   return image;
 }
 
+// The failing cases drawn again by both shaders with one light alone and one term alone: which
+// light types and which terms differ, in one sentence ("only spot lights differ, in their
+// diffuse term; point and directional lights, and the specular term, match").
+std::string isolateDifference(Renderer& reference, Renderer& student,
+                              const std::vector<Scene>& scenes,
+                              const std::vector<std::size_t>& failing, const GradeJob& job) {
+  // [type][term]: 0 not seen, 1 matches, 2 differs. Terms: diffuse, specular; and the two that
+  // need no light (ambient, emissive) under "no light".
+  enum Term { kDiffuse, kSpecular, kAmbient, kEmissive, kTerms };
+  int seen[3][kTerms] = {};
+  bool unlit_seen[kTerms] = {}, unlit_differs[kTerms] = {};
+  const auto differs = [&](const Scene& scene) {
+    reference.draw(scene, scene.render.width, scene.render.height);
+    const ImageRGBA8 expected = readPixels(scene.render.width, scene.render.height);
+    student.draw(scene, scene.render.width, scene.render.height);
+    const ImageRGBA8 actual = readPixels(scene.render.width, scene.render.height);
+    return !compareImages(expected, actual, job.tolerance).passes(job.max_bad_percent);
+  };
+  for (std::size_t i : failing) {
+    const Scene& base = scenes[i];
+    for (int term : {kAmbient, kEmissive}) {
+      Scene scene = base;
+      for (Light& light : scene.lights) light.enabled = false;
+      scene.terms = Terms{term == kAmbient, false, false, term == kEmissive};
+      if (!(term == kAmbient ? base.terms.ambient : base.terms.emissive)) continue;
+      unlit_seen[term] = true;
+      unlit_differs[term] = unlit_differs[term] || differs(scene);
+    }
+    for (std::size_t k = 0; k < base.lights.size(); ++k) {
+      if (!base.lights[k].enabled) continue;
+      for (int term : {kDiffuse, kSpecular}) {
+        if (!(term == kDiffuse ? base.terms.diffuse : base.terms.specular)) continue;
+        Scene scene = base;
+        for (std::size_t j = 0; j < scene.lights.size(); ++j) scene.lights[j].enabled = j == k;
+        scene.terms = Terms{false, term == kDiffuse, term == kSpecular, false};
+        int& cell = seen[int(base.lights[k].type)][term];
+        cell = std::max(cell, differs(scene) ? 2 : 1);
+      }
+    }
+  }
+  const char* type_names[] = {"point", "directional", "spot"};
+  const char* term_names[] = {"diffuse", "specular", "ambient", "emissive"};
+  std::vector<std::string> differing_types, matching_types, differing_terms, matching_terms;
+  for (int type = 0; type < 3; ++type) {
+    bool any = false, bad = false;
+    for (int term : {kDiffuse, kSpecular}) {
+      any = any || seen[type][term] != 0;
+      bad = bad || seen[type][term] == 2;
+    }
+    if (any) (bad ? differing_types : matching_types).push_back(type_names[type]);
+  }
+  for (int term : {kDiffuse, kSpecular}) {
+    bool any = false, bad = false;
+    for (int type = 0; type < 3; ++type) {
+      any = any || seen[type][term] != 0;
+      bad = bad || seen[type][term] == 2;
+    }
+    if (any) (bad ? differing_terms : matching_terms).push_back(term_names[term]);
+  }
+  for (int term : {kAmbient, kEmissive}) {
+    if (unlit_seen[term]) {
+      (unlit_differs[term] ? differing_terms : matching_terms).push_back(term_names[term]);
+    }
+  }
+  const auto list = [](const std::vector<std::string>& words) {
+    std::string out;
+    for (std::size_t i = 0; i < words.size(); ++i) {
+      out += (i == 0 ? "" : i + 1 == words.size() ? " and " : ", ") + words[i];
+    }
+    return out;
+  };
+  if (differing_types.empty() && differing_terms.empty()) {
+    return "each light and each term alone matches: the difference is in how they add up";
+  }
+  std::string out;
+  if (!differing_types.empty()) {
+    out += (matching_types.empty() ? "" : "only ") + list(differing_types) + " lights differ";
+  }
+  if (!differing_terms.empty()) {
+    out += std::string(out.empty() ? "the " : ", in the ") + list(differing_terms) +
+           (differing_terms.size() == 1 ? " term" : " terms") + (out.empty() ? " differs" : "");
+  }
+  std::vector<std::string> matching;
+  if (!matching_types.empty()) matching.push_back(list(matching_types) + " lights");
+  if (!matching_terms.empty()) {
+    matching.push_back("the " + list(matching_terms) +
+                       (matching_terms.size() == 1 ? " term" : " terms"));
+  }
+  if (!matching.empty()) out += "; " + list(matching) + " match";
+  return out;
+}
+
 }  // namespace
 
 std::vector<std::string> gradeInputs(const GradeJob& job) {
@@ -253,6 +345,10 @@ GradeReport gradeShader(const GradeJob& job) {
   std::stable_sort(
       report.matches.begin(), report.matches.end(),
       [](const MistakeMatch& a, const MistakeMatch& b) { return a.matched > b.matched; });
+  if (report.matches.empty() || report.matches.front().matched < report.failing) {
+    progress.show("isolating", 0, 1, "lights and terms");
+    report.isolated = isolateDifference(reference, student, scenes, failing, job);
+  }
   return report;
 }
 
@@ -296,7 +392,10 @@ std::string formatGradeReport(const GradeReport& r) {
 std::vector<std::string> diagnosisSentences(const GradeReport& r) {
   if (r.failing == 0) return {};
   if (r.matches.empty()) {
-    std::string out = "no known mistake matches; the failing cases say which terms differ:";
+    std::string out = "no known mistake matches";
+    if (!r.isolated.empty())
+      return {out + "; drawn one light and one term at a time: " + r.isolated};
+    out += "; the failing cases say which terms differ:";
     for (const CaseGrade& c : r.cases) {
       if (!c.passed) out += " " + c.name;
     }
@@ -309,6 +408,7 @@ std::vector<std::string> diagnosisSentences(const GradeReport& r) {
                   std::to_string(m.matched) + " of " + std::to_string(r.failing) +
                   " failing cases");
   }
+  if (!r.isolated.empty()) out.push_back("drawn one light and one term at a time: " + r.isolated);
   return out;
 }
 
@@ -327,11 +427,9 @@ std::string formatGradeReportJson(const GradeReport& r) {
   for (const MistakeMatch& m : r.matches) {
     matches.push_back({{"mistake", m.name}, {"says", m.says}, {"matched", m.matched}});
   }
-  const json out = {{"score", {r.passed, r.cases.size()}},
-                    {"failing", r.failing},
-                    {"cases", cases},
-                    {"not_graded", r.not_graded},
-                    {"diagnosis", matches}};
+  const json out = {
+      {"score", {r.passed, r.cases.size()}}, {"failing", r.failing},   {"cases", cases},
+      {"not_graded", r.not_graded},          {"isolated", r.isolated}, {"diagnosis", matches}};
   return out.dump() + "\n";
 }
 

@@ -53,7 +53,10 @@ struct GradeReport {
   std::vector<CaseGrade> cases;
   int passed = 0;
   std::vector<std::string> not_graded;  // report-exact cases left out (GradeJob)
-  std::vector<MistakeMatch> matches;    // best first; only those matching at least one case
+  // Where no known mistake explains every failing case: which light types and terms differ,
+  // found by drawing the failing cases again one light and one term at a time ("" otherwise).
+  std::string isolated;
+  std::vector<MistakeMatch> matches;  // best first; only those matching at least one case
   int failing = 0;
 };
 
