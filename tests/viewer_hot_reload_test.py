@@ -96,7 +96,7 @@ def main():
     try:
         viewer = Viewer(exe, [scene_path, "--screenshot-to", shot_path, "--width", "320",
                               "--height", "240"], xvfb, {"PHONG_DEMO_DATA_DIR": data,
-                                                     "PHONG_SHADER_TRIAL_SECONDS": "1"})
+                                                     "PHONG_SHADER_TRIAL_SECONDS": "8"})
         viewer.wait_for_window()
         viewer.keys("F12")
         good = take_file(shot_path, 30, viewer)
@@ -143,16 +143,16 @@ def main():
         # there, the window keeps drawing with the last good program and still answers.
         looping = good_source.replace(
             "vec3 shade(vec3 P, vec3 N, vec3 Kd, vec3 Ke) {",
-            "vec3 shade(vec3 P, vec3 N, vec3 Kd, vec3 Ke) {\n"
-            # Loops whose counters do not advance. llvmpipe ends any loop after 65 535 turns,
-            # so each takes seconds a frame, not forever: four of them, and a trial limit of
-            # 1 s (PHONG_SHADER_TRIAL_SECONDS), leave a margin of tens on any machine.
-            "  for (int n = 0; n < 4; ++n) {\n"
-            "    for (int j = 0; j < 1 + int(shininess);) {\n"
-            "      Kd = fract(sin(Kd * 12.9898 + 78.233) * 43758.5453);\n"
-            "      Kd = pow(Kd + 0.5, vec3(1.01));\n"
-            "    }\n"
-            "  }", 1)
+            "vec3 shade(vec3 P, vec3 N, vec3 Kd, vec3 Ke) {\n" +
+            # Loops whose counters do not advance. llvmpipe ends any loop after 65 535 turns, so
+            # one takes seconds a frame at 320x240, not forever: sixteen in a row take minutes
+            # here and still far more than the trial's 8 s (PHONG_SHADER_TRIAL_SECONDS) on a
+            # machine many times as fast, while a good edit's trial (a process, a context, a
+            # compile) finishes well within it, even under the sanitizers.
+            "".join("  for (int j = 0; j < 1 + int(shininess);) {\n"
+                    "    Kd = fract(sin(Kd * 12.9898 + 78.233) * 43758.5453);\n"
+                    "    Kd = pow(Kd + 0.5, vec3(1.01));\n"
+                    "  }\n" for _ in range(16)), 1)
         check(looping != good_source, "phong.frag has no shade() to break")
         saved_at = save_like_an_editor(frag, looping)
         _, report = viewer.wait_for_line(
