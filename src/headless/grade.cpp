@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 
@@ -135,19 +136,18 @@ ImageRGBA8 draw(Renderer& renderer, const Scene& scene) {
 // The failing cases drawn again by both shaders with one light alone and one term alone: which
 // light types and which terms differ, in one sentence ("only spot lights differ, in their
 // diffuse term; point and directional lights, and the specular term, match").
-std::string isolateDifference(Renderer& reference, Renderer& student,
-                              const std::vector<Scene>& scenes,
-                              const std::vector<std::size_t>& failing, const GradeJob& job) {
+// `draw_both` draws a scene with the project's shader and the student's, its model uploaded.
+std::string isolateDifference(
+    const std::function<std::pair<ImageRGBA8, ImageRGBA8>(const Scene&)>& draw_both,
+    const std::vector<Scene>& scenes, const std::vector<std::size_t>& failing,
+    const GradeJob& job) {
   // [type][term]: 0 not seen, 1 matches, 2 differs. Terms: diffuse, specular; and the two that
   // need no light (ambient, emissive) under "no light".
   enum Term { kDiffuse, kSpecular, kAmbient, kEmissive, kTerms };
   int seen[3][kTerms] = {};
   bool unlit_seen[kTerms] = {}, unlit_differs[kTerms] = {};
   const auto differs = [&](const Scene& scene) {
-    reference.draw(scene, scene.render.width, scene.render.height);
-    const ImageRGBA8 expected = readPixels(scene.render.width, scene.render.height);
-    student.draw(scene, scene.render.width, scene.render.height);
-    const ImageRGBA8 actual = readPixels(scene.render.width, scene.render.height);
+    const auto [expected, actual] = draw_both(scene);
     return !compareImages(expected, actual, job.tolerance).passes(job.max_bad_percent);
   };
   for (std::size_t i : failing) {
@@ -347,7 +347,14 @@ GradeReport gradeShader(const GradeJob& job) {
       [](const MistakeMatch& a, const MistakeMatch& b) { return a.matched > b.matched; });
   if (report.matches.empty() || report.matches.front().matched < report.failing) {
     progress.show("isolating", 0, 1, "lights and terms");
-    report.isolated = isolateDifference(reference, student, scenes, failing, job);
+    // Fresh upload trackers: the mistakes' draws have moved the reference's model.
+    std::string reference_uploaded, student_uploaded;
+    report.isolated = isolateDifference(
+        [&](const Scene& scene) {
+          return std::pair<ImageRGBA8, ImageRGBA8>{render(reference, scene, &reference_uploaded),
+                                                   render(student, scene, &student_uploaded)};
+        },
+        scenes, failing, job);
   }
   return report;
 }
