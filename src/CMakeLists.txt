@@ -115,6 +115,8 @@ endif()
 add_library(phong_headless STATIC
   headless/headless_renderer.cpp headless/render_job.cpp headless/sequence.cpp
   headless/inspect.cpp headless/false_colour.cpp headless/grade.cpp
+  headless/grade_cases.cpp headless/grade_diagnosis.cpp headless/grade_format.cpp
+  headless/mistake_matrix.cpp
   headless/grade_report_html.cpp headless/mistake_catalogue.cpp headless/sandbox.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(phong_headless PUBLIC phong_render phong_platform phong_input Threads::Threads

@@ -7,6 +7,10 @@
   student's file, fails (exit 1) and is named first in the diagnosis: the catalogue's mistakes
   are each told apart by the cases.
 - The report's code as written (REPORT_EXACT forced on) is named as report_exact.
+- Two mistakes at once are named as the pair; one outside the catalogue is placed by light type,
+  term and cone, with the worst pixel and the inspect command that explains it (run, it agrees).
+- `--mistake-matrix`: every mistake told apart from the correct shader and from every other; a
+  catalogue with a twin and a mistake no case sees fails.
 - `--cases LESSON.json` grades each step of a lesson; a mistake is named there too.
 - A file that does not compile is exit 2, with the driver's message at the student's file and
   line; --json is one object whose score agrees with the table's.
@@ -177,6 +181,67 @@ def check_class(exe, source, tmp, text, mistake):
           "output is the input" in done.stderr and done.stdout == "", done.stderr)
 
 
+def check_worst_pixel(exe, text):
+    """The worst pixel's line, and the inspect command it prints, which explains that pixel."""
+    worst = re.search(r"^worst pixel: \((\d+), (\d+)\) of (\w+), (\d+)/255 apart: yours "
+                      r"\((\d+), (\d+), (\d+)\), expected \((\d+), (\d+), (\d+)\)$", text, re.M)
+    check("the worst pixel: where, in which case, the student's colour and the expected one",
+          worst is not None and
+          max(abs(int(worst.group(5 + c)) - int(worst.group(8 + c))) for c in range(3)) ==
+          int(worst.group(4)), text[-1500:])
+    if worst is None:
+        return
+    command = re.search(r"^the expected colour there, as `phong-demo (inspect [^`]+)` explains it:$",
+                        text, re.M)
+    check("... with the inspect command that explains it", command is not None and
+          f"--pixel {worst.group(1)} {worst.group(2)}" in command.group(1), text[-1500:])
+    expected = "reference 8-bit (%s, %s, %s)" % worst.group(8, 9, 10)
+    check("... and the expected colour's breakdown there, as inspect gives it",
+          re.search(r"^    lights\[0\] ", text, re.M) is not None and
+          "    " + expected in text, text[-1500:])
+    if command is not None:
+        shown = subprocess.run([exe, *command.group(1).split()], capture_output=True, text=True,
+                               timeout=120)
+        check("... which, run, gives the same expected colour",
+              shown.returncode == 0 and expected in shown.stdout, shown.stdout + shown.stderr)
+
+
+def check_mistake_matrix(exe, source, tmp):
+    """Every mistake against the correct shader and every other, over the graded suite."""
+    done = subprocess.run([exe, "grade", "--mistake-matrix"], capture_output=True, text=True,
+                          timeout=300)
+    with open(os.path.join(source, "shaders", "mistakes.json"), encoding="utf-8") as f:
+        names = [m["name"] for m in json.load(f)["mistakes"]] + ["report_exact"]
+    rows = {line.split()[0]: line for line in done.stdout.splitlines()[1:]}
+    check("--mistake-matrix: every mistake is told apart from the correct shader and every "
+          "other over the graded suite (a name the grader gives is never a guess)",
+          done.returncode == 0 and all(name in rows for name in names) and
+          "CANNOT TELL" not in done.stdout and "every mistake is told apart" in done.stdout,
+          done.stdout + done.stderr)
+    # A catalogue with a mistake twice under two names: the matrix must say so, and fail.
+    data = os.path.join(tmp, "matrix_data")
+    for folder in ("shaders", "assets"):
+        shutil.copytree(os.path.join(source, folder), os.path.join(data, folder))
+    path = os.path.join(data, "shaders", "mistakes.json")
+    with open(path, encoding="utf-8") as f:
+        doc = json.load(f)
+    twin = dict(doc["mistakes"][0], name="blinn_phong_again")
+    invisible = {"name": "changes_nothing", "says": "a comment added",
+                 "replace": [["vec3 shade(", "// nothing\nvec3 shade("]]}
+    doc["mistakes"] += [twin, invisible]
+    with open(path, "w", encoding="utf-8") as f:
+        json.dump(doc, f)
+    done = subprocess.run([exe, "grade", "--mistake-matrix",
+                           "--cases", os.path.join(source, "tests", "frames", "scenes")],
+                          capture_output=True, text=True, timeout=300,
+                          env=dict(os.environ, PHONG_DEMO_DATA_DIR=data))
+    check("... and a catalogue it cannot tell apart fails, naming the twins and the invisible one",
+          done.returncode == 1 and
+          "CANNOT TELL: blinn_phong_again from blinn_phong" in done.stdout and
+          "CANNOT TELL: changes_nothing from the correct shader" in done.stdout,
+          done.stdout + done.stderr)
+
+
 def main(exe, source):
     shader = os.path.join(source, "shaders", "phong.frag")
     with open(shader, encoding="utf-8") as f:
@@ -273,10 +338,37 @@ def main(exe, source):
                                  "return pow((cosTheta - cosCutoff) / (1.0 - cosCutoff), 2.0 * n);",
                                  1))
         done = run(exe, outside)
-        check("a mistake outside the catalogue is placed: only spot lights, the diffuse term",
+        check("a mistake outside the catalogue is placed: only spot lights, the diffuse term, "
+              "inside the cone",
               done.returncode == 1 and "drawn one light and one term at a time: only spot lights "
-              "differ, in the diffuse term; point and directional lights" in done.stdout,
-              done.stdout[-500:])
+              "differ, in the diffuse term, inside the cone; point and directional lights"
+              in done.stdout, done.stdout[-500:])
+        check_worst_pixel(exe, done.stdout)
+
+        # Two mistakes at once: no single one explains every failing case; the pair does.
+        both = os.path.join(tmp, "two_at_once.frag")
+        mistaken = text
+        for mistake in catalogue:
+            if mistake["name"] in ("blinn_phong", "hard_edged_spot"):
+                for before, after in mistake["replace"]:
+                    mistaken = mistaken.replace(before, after, 1)
+        with open(both, "w", encoding="utf-8") as f:
+            f.write(mistaken)
+        done = run(exe, both)
+        first = next((line for line in done.stdout.splitlines()
+                      if line.startswith("diagnosis:")), "")
+        pair = re.search(r"two mistakes at once, (\w+) \(.*\) and (\w+) \(.*\), in (\d+) of (\d+) "
+                         r"failing cases$", first)
+        check("two mistakes at once are named as the pair that explains every failing case",
+              done.returncode == 1 and pair is not None and
+              sorted(pair.group(1, 2)) == ["blinn_phong", "hard_edged_spot"] and
+              pair.group(3) == pair.group(4), first or done.stdout[-400:])
+        graded = json.loads(run(exe, both, "--json").stdout or "{}")
+        check("... and --json lists both", sorted(
+            (graded.get("diagnosis") or [{}])[0].get("mistakes", [])) ==
+            ["blinn_phong", "hard_edged_spot"], str(graded.get("diagnosis"))[:300])
+
+        check_mistake_matrix(exe, source, tmp)
 
         binary = os.path.join(tmp, "picture.frag")
         shutil.copy(os.path.join(source, "assets", "models", "cube_color.png"), binary)

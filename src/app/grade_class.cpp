@@ -128,7 +128,10 @@ StudentResult interpret(int exit_code, const std::string& out, const std::string
       result.diagnosis = best["mistake"].get<std::string>() + " (" +
                          std::to_string(best["matched"].get<int>()) + " of " +
                          std::to_string(doc["failing"].get<int>()) + " failing cases)";
-      result.mistakes.push_back(best["mistake"].get<std::string>());
+      // A pair counts as each of its two mistakes in the class's summary.
+      for (const nlohmann::json& name : best["mistakes"]) {
+        result.mistakes.push_back(name.get<std::string>());
+      }
     } else {
       result.diagnosis = "no known mistake matches";
     }

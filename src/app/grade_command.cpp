@@ -11,6 +11,7 @@
 #include "app/grade_class.h"
 #include "headless/grade.h"
 #include "headless/grade_report_html.h"
+#include "headless/mistake_matrix.h"
 #include "headless/sandbox.h"
 #include "util/files.h"
 
@@ -23,7 +24,8 @@ void writeText(const std::string& path, const std::string& text) {
 
 const char kUsage[] =
     "usage: phong-demo grade STUDENT.frag [options]\n"
-    "       phong-demo grade DIR [--jobs N] [--csv OUT.csv] [--report DIR] [options]   (a class)";
+    "       phong-demo grade DIR [--jobs N] [--csv OUT.csv] [--report DIR] [options]   (a class)\n"
+    "       phong-demo grade --mistake-matrix [--cases DIR|LESSON.json]";
 const char kDescription[] =
     "Builds STUDENT.frag in place of shaders/phong.frag (same inputs, uniforms and outputs),\n"
     "renders every case with it and with the project's shader, and compares them. For the cases\n"
@@ -35,6 +37,9 @@ const char kDescription[] =
     "DIR (a class): every submission of DIR, a .frag each or a folder each holding one, --jobs\n"
     "at a time; one line per student, then the score distribution and the mistakes by how many\n"
     "made them (exit 0 when every student has full marks, else 1).\n"
+    "\n"
+    "--mistake-matrix: each known mistake against the correct shader and every other over the\n"
+    "cases; exit 1 when two cannot be told apart (a name the grader gives would be a guess).\n"
     "\n"
     "exit codes: 0 every case passes, 1 some fail, 2 the shader does not build or bad usage,\n"
     "3 the submission did not finish (timed out, crashed, out of memory: --timeout, "
@@ -89,7 +94,17 @@ int runGradeCommand(const std::vector<std::string>& args) {
   std::string csv;
   app.add_option("--csv", csv, "a class (DIR): also write one row per student")
       ->type_name("OUT.csv");
+  bool mistake_matrix = false;
+  app.add_flag("--mistake-matrix", mistake_matrix,
+               "draw each known mistake over the cases and say whether the grader can tell each "
+               "from the correct shader and from every other (docs/grading.md)");
   if (!parseCommandLine(app, "grade", args)) return kExitOk;
+  if (mistake_matrix) {
+    if (!inputs.empty()) throw UsageError("grade", "--mistake-matrix grades no submission");
+    const MistakeMatrix matrix = buildMistakeMatrix(job);
+    std::cout << formatMistakeMatrix(matrix);
+    return matrix.invisible().empty() && matrix.confused().empty() ? kExitOk : kExitFailure;
+  }
   if (inputs.size() != 1) throw UsageError("grade", "needs one STUDENT.frag, or a folder of them");
   std::error_code ec;
   if (std::filesystem::is_directory(inputs.front(), ec)) {

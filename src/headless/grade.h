@@ -4,10 +4,12 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "assets/image.h"
+#include "headless/grade_diagnosis.h"
 #include "headless/render_job.h"
 #include "util/error.h"
 
@@ -44,9 +46,11 @@ struct CaseGrade {
   ImageRGBA8 expected, actual;  // the project's frame and the student's: failing, keep_frames
 };
 
+// One known mistake, or two made at once, and how many failing cases it explains.
 struct MistakeMatch {
-  std::string name, says;
+  std::vector<std::string> names, says;  // one each; two for a pair
   int matched = 0;  // failing cases whose student frame matches this mistake's
+  std::string name() const;  // "blinn_phong", or "blinn_phong+hard_edged_spot"
 };
 
 struct GradeReport {
@@ -56,8 +60,11 @@ struct GradeReport {
   // Where no known mistake explains every failing case: which light types and terms differ,
   // found by drawing the failing cases again one light and one term at a time ("" otherwise).
   std::string isolated;
-  std::vector<MistakeMatch> matches;  // best first; only those matching at least one case
+  // Best first; only those matching at least one case. Where no single mistake explains every
+  // failing case, two made at once that do come first.
+  std::vector<MistakeMatch> matches;
   int failing = 0;
+  std::optional<WorstPixel> worst;  // where some case fails
 };
 
 // The student's file does not build: the driver's message at its file and line, as the viewer's
@@ -81,6 +88,12 @@ std::string changedRegionText(const CaseGrade& grade);
 // The diagnosis as sentences, best match first (at most three), as the table's text prints them
 // after "diagnosis:" and "also:"; empty when every case passes.
 std::vector<std::string> diagnosisSentences(const GradeReport& report);
+// "worst pixel: (81, 40) of spot_only, 212/255 apart: yours (...), expected (...)"; "" when
+// every case passes.
+std::string worstPixelSentence(const GradeReport& report);
+// The `phong-demo inspect` command that explains the worst pixel, where its case is a scene
+// file ("" otherwise).
+std::string worstPixelCommand(const GradeReport& report);
 std::string formatGradeReportJson(const GradeReport& report);
 // JUnit XML, as CI systems display it: one testcase per case, a failing one carrying the
 // diagnosis in its failure message.

@@ -120,8 +120,16 @@ std::string formatGradeReportHtml(const GradeReport& r, const GradeJob& job, con
       out += std::string("<p>") + (i == 0 ? "<b>diagnosis:</b> " : "also: ") +
              markupEscaped(sentences[i]) + "</p>";
     }
+    out += "</div>\n";
+    if (r.worst) {
+      out += "<h2>Worst pixel</h2>\n<p>" + markupEscaped(worstPixelSentence(r)) + ".";
+      const std::string command = worstPixelCommand(r);
+      if (!command.empty()) out += " <code>" + markupEscaped(command) + "</code> explains it.";
+      out += "</p>\n<pre class=\"breakdown\">" + markupEscaped(formatPixelReport(r.worst->breakdown)) +
+             "</pre>\n";
+    }
     out +=
-        "</div>\n<h2>Failing cases</h2>\n<p>Drag across a case's frames, or move its slider: "
+        "<h2>Failing cases</h2>\n<p>Drag across a case's frames, or move its slider: "
         "the student's frame (actual) shows left of it, the project's (expected) right. "
         "<i>flicker</i> alternates the two whole.</p>\n";
     for (const CaseGrade& c : r.cases) {

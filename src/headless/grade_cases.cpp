@@ -1,0 +1,138 @@
+#include "headless/grade_cases.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+
+#include "gl/gl.h"
+#include "gl/read_pixels.h"
+#include "headless/grade.h"
+#include "input/lesson_input.h"
+#include "input/load_input.h"
+#include "scene/lesson.h"
+#include "util/error.h"
+#include "util/files.h"
+#include "util/paths.h"
+
+namespace phong {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> caseFiles(const std::string& folder) {
+  std::vector<std::string> files;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(folder, ec)) {
+    if (entry.path().extension() == ".json") files.push_back(entry.path().string());
+  }
+  if (ec) throw Error(folder, "cannot list the cases: " + ec.message());
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw Error(folder, "holds no scene files (*.json)");
+  return files;
+}
+
+}  // namespace
+
+const char kReportExactName[] = "report_exact";
+const char kReportExactSays[] =
+    "the report's code as written: d from the eye, N·L unclamped, the directional light "
+    "attenuated, the spot without N·L or attenuation and its axis from the eye";
+
+std::string defaultGradeCases() {
+  const std::string suite = dataDirectory() + "/tests/frames/scenes";
+  return fs::is_directory(suite) ? suite : dataDirectory() + "/assets/scenes";
+}
+
+std::vector<GradeCase> loadGradeCases(const GradeJob& job, std::map<std::string, ModelData>& models,
+                                      std::vector<std::string>* not_graded) {
+  const std::string cases = job.cases_dir.empty() ? defaultGradeCases() : job.cases_dir;
+  const LoadOptions quiet{true, true, -1, false};
+  std::vector<GradeCase> out;
+  std::error_code ec;
+  if (!fs::is_directory(cases, ec) && isLessonFile(cases)) {
+    const Lesson lesson = loadLesson(cases);
+    std::vector<LessonSlide> slides = loadLessonSlides(lesson, models, quiet);
+    for (std::size_t i = 0; i < slides.size(); ++i) {
+      out.push_back({stepFileStem(lesson, int(i)), cases, std::move(slides[i].scene), true});
+    }
+  } else {
+    if (!fs::is_directory(cases, ec)) {
+      throw Error(cases, "is neither a folder of scene files nor a lesson (docs/lessons.md)");
+    }
+    for (const std::string& file : caseFiles(cases)) {
+      out.push_back({fs::path(file).stem().string(), file, loadInputShared(file, models, quiet)});
+    }
+  }
+  for (GradeCase& c : out) {
+    c.scene.render.width = job.width;
+    c.scene.render.height = job.height;
+  }
+  if (!job.report_exact_cases) {
+    const auto report_exact = [](const GradeCase& c) {
+      return c.scene.lighting_model == LightingModel::ReportExact;
+    };
+    for (const GradeCase& c : out) {
+      if (report_exact(c)) not_graded->push_back(c.name);
+    }
+    out.erase(std::remove_if(out.begin(), out.end(), report_exact), out.end());
+    if (out.empty()) {
+      throw Error(cases,
+                  "every case is drawn with the report's code as written; "
+                  "--report-exact-cases grades them");
+    }
+  }
+  return out;
+}
+
+void CaseDrawer::upload(const Scene& scene) {
+  if (uploaded_ == scene.mesh_path) return;
+  renderer_.setModel(models_.at(scene.mesh_path));
+  uploaded_ = scene.mesh_path;
+}
+
+ImageRGBA8 CaseDrawer::draw(const Scene& scene) {
+  upload(scene);
+  renderer_.draw(scene, scene.render.width, scene.render.height);
+  ImageRGBA8 image = readPixels(scene.render.width, scene.render.height);
+  checkGlError("grading");
+  return image;
+}
+
+std::vector<std::optional<SurfaceSample>> CaseDrawer::probe(const Scene& scene) {
+  upload(scene);
+  return renderer_.probeSurfaces(scene, scene.render.width, scene.render.height);
+}
+
+MistakeShaders::MistakeShaders()
+    : project_(phongShaderFiles(shaderDirectory())),
+      catalogue_path_(shaderDirectory() + "/mistakes.json"),
+      source_(readFileText(project_.fragment_path, kMiB, "shader files")),
+      mistakes_(readMistakeCatalogue(catalogue_path_)),
+      folder_(fs::temp_directory_path() / ("phong_grade_" + std::to_string(::getpid()))) {}
+
+MistakeShaders::~MistakeShaders() {
+  std::error_code ec;
+  fs::remove_all(folder_, ec);
+}
+
+std::unique_ptr<Renderer> MistakeShaders::build(const std::vector<const Mistake*>& made) {
+  std::string text = source_;
+  std::string name;
+  for (const Mistake* mistake : made) {
+    // Each alone must apply (a catalogue that no longer fits phong.frag is an error)...
+    applyMistake(*mistake, source_, catalogue_path_, project_.fragment_path);
+    // ... but two that replace the same text cannot be made together.
+    try {
+      text = applyMistake(*mistake, text, catalogue_path_, project_.fragment_path);
+    } catch (const Error&) {
+      return nullptr;
+    }
+    name += (name.empty() ? "" : "+") + mistake->name;
+  }
+  fs::create_directories(folder_);
+  const std::string path = (folder_ / (std::to_string(built_++) + "-" + name + ".frag")).string();
+  writeFileAtomic(path, std::vector<std::uint8_t>(text.begin(), text.end()));
+  return std::make_unique<Renderer>(ShaderFiles{project_.vertex_path, path});
+}
+
+}  // namespace phong

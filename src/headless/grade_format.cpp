@@ -1,0 +1,226 @@
+// The grade report's forms: the table a student reads, JSON, JUnit XML and Gradescope's
+// results.json (headless/grade.h).
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "headless/grade.h"
+#include "util/text.h"
+
+namespace phong {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+std::string rgb(const std::array<int, 3>& c) {
+  return "(" + std::to_string(c[0]) + ", " + std::to_string(c[1]) + ", " + std::to_string(c[2]) +
+         ")";
+}
+
+}  // namespace
+
+std::string changedRegionText(const CaseGrade& c) {
+  if (c.box_x1 < 0) return "";
+  return "x " + std::to_string(c.box_x0) + ".." + std::to_string(c.box_x1) + ", y " +
+         std::to_string(c.box_y0) + ".." + std::to_string(c.box_y1);
+}
+
+std::string formatGradeReport(const GradeReport& r) {
+  std::string out;
+  char line[512];
+  int name_width = 28;  // the frame suite's names fit; a lesson's step names may be longer
+  for (const CaseGrade& c : r.cases) name_width = std::max(name_width, int(c.name.size()));
+  name_width = std::min(name_width, 200);
+  std::snprintf(line, sizeof line, "%-*s %-6s %12s %9s  %s\n", name_width, "case", "result",
+                "over tol.", "max diff", "where");
+  out += line;
+  for (const CaseGrade& c : r.cases) {
+    const std::string where = changedRegionText(c);
+    std::snprintf(line, sizeof line, "%-*s %-6s %12lld %5d/255  %s\n", name_width, c.name.c_str(),
+                  c.passed ? "pass" : "FAIL", c.bad_pixels, c.max_difference, where.c_str());
+    out += line;
+  }
+  out += "score: " + std::to_string(r.passed) + "/" + std::to_string(r.cases.size()) + "\n";
+  if (!r.not_graded.empty()) {
+    out += "not graded: " + std::to_string(r.not_graded.size()) +
+           " case(s) drawn with the report's code as written (";
+    for (std::size_t i = 0; i < r.not_graded.size(); ++i) {
+      out += (i > 0 ? ", " : "") + r.not_graded[i];
+    }
+    out += "); --report-exact-cases grades them\n";
+  }
+  const std::vector<std::string> sentences = diagnosisSentences(r);
+  for (std::size_t i = 0; i < sentences.size(); ++i) {
+    out += std::string(i == 0 ? "diagnosis: " : "     also: ") + sentences[i] + "\n";
+  }
+  if (!r.worst) return out;
+  out += worstPixelSentence(r) + "\n";
+  // Where no known mistake explains it, the student needs the equations at that pixel.
+  if (r.matches.empty() || r.matches.front().matched < r.failing) {
+    const std::string command = worstPixelCommand(r);
+    out += "the expected colour there" +
+           (command.empty() ? std::string(":") : ", as `" + command + "` explains it:") + "\n";
+    std::string table = formatPixelReport(r.worst->breakdown);
+    for (std::size_t at = 0; at < table.size();) {
+      const std::size_t end = table.find('\n', at);
+      out += "    " + table.substr(at, end - at) + "\n";
+      at = end == std::string::npos ? table.size() : end + 1;
+    }
+  }
+  return out;
+}
+
+std::string matchSentence(const MistakeMatch& m, int failing) {
+  std::string what;
+  if (m.names.size() == 1) {
+    what = m.names[0] + " (" + m.says[0] + ")";
+  } else {
+    what = "two mistakes at once, ";
+    for (std::size_t i = 0; i < m.names.size(); ++i) {
+      what += (i == 0 ? "" : " and ") + m.names[i] + " (" + m.says[i] + ")";
+    }
+    what += ",";
+  }
+  return "your frames match " + what + " in " + std::to_string(m.matched) + " of " +
+         std::to_string(failing) + " failing cases";
+}
+
+std::vector<std::string> diagnosisSentences(const GradeReport& r) {
+  if (r.failing == 0) return {};
+  if (r.matches.empty()) {
+    std::string out = "no known mistake matches";
+    if (!r.isolated.empty())
+      return {out + "; drawn one light and one term at a time: " + r.isolated};
+    out += "; the failing cases say which terms differ:";
+    for (const CaseGrade& c : r.cases) {
+      if (!c.passed) out += " " + c.name;
+    }
+    return {out};
+  }
+  std::vector<std::string> out;
+  std::size_t i = 0;
+  // Two that explain as many cases: the cases cannot tell them apart, and the grader says so
+  // rather than guess (grade --mistake-matrix shows which suites can).
+  if (r.matches.size() > 1 && r.matches[1].matched == r.matches[0].matched) {
+    out.push_back(matchSentence(r.matches[0], r.failing) + ", and equally " + r.matches[1].name() +
+                  ": these cases cannot tell the two apart");
+    i = 2;
+  }
+  for (; i < r.matches.size() && out.size() < 3; ++i) {
+    out.push_back(matchSentence(r.matches[i], r.failing));
+  }
+  if (!r.isolated.empty()) out.push_back("drawn one light and one term at a time: " + r.isolated);
+  return out;
+}
+
+std::string worstPixelSentence(const GradeReport& r) {
+  if (!r.worst) return "";
+  const WorstPixel& w = *r.worst;
+  return "worst pixel: (" + std::to_string(w.x) + ", " + std::to_string(w.y) + ") of " + w.case_name +
+         ", " + std::to_string(w.difference) + "/255 apart: yours " + rgb(w.actual) +
+         ", expected " + rgb(w.expected) + (w.breakdown.surface ? "" : " (the background)");
+}
+
+std::string worstPixelCommand(const GradeReport& r) {
+  if (!r.worst || r.worst->scene_file.empty()) return "";
+  const WorstPixel& w = *r.worst;
+  return "phong-demo inspect " + std::filesystem::path(w.scene_file).lexically_normal().string() +
+         " --width " +
+         std::to_string(w.breakdown.scene.render.width) + " --height " +
+         std::to_string(w.breakdown.scene.render.height) + " --pixel " + std::to_string(w.x) +
+         " " + std::to_string(w.y);
+}
+
+std::string formatGradeReportJson(const GradeReport& r) {
+  json cases = json::array();
+  for (const CaseGrade& c : r.cases) {
+    cases.push_back(
+        {{"name", c.name},
+         {"passed", c.passed},
+         {"bad_pixels", c.bad_pixels},
+         {"max_difference", c.max_difference},
+         {"changed_region",
+          c.box_x1 < 0 ? json(nullptr) : json::array({c.box_x0, c.box_y0, c.box_x1, c.box_y1})}});
+  }
+  json matches = json::array();
+  for (const MistakeMatch& m : r.matches) {
+    std::string says;
+    for (const std::string& part : m.says) says += (says.empty() ? "" : "; and ") + part;
+    matches.push_back(
+        {{"mistake", m.name()}, {"mistakes", m.names}, {"says", says}, {"matched", m.matched}});
+  }
+  json out = {
+      {"score", {r.passed, r.cases.size()}}, {"failing", r.failing},   {"cases", cases},
+      {"not_graded", r.not_graded},          {"isolated", r.isolated}, {"diagnosis", matches}};
+  if (r.worst) {
+    const WorstPixel& w = *r.worst;
+    out["worst_pixel"] = {{"case", w.case_name},
+                          {"pixel", {w.x, w.y}},
+                          {"difference", w.difference},
+                          {"yours", w.actual},
+                          {"expected", w.expected},
+                          {"breakdown", json::parse(formatPixelReportJson(w.breakdown))}};
+  }
+  return out.dump() + "\n";
+}
+
+std::string formatGradeReportJunit(const GradeReport& r) {
+  const std::vector<std::string> sentences = diagnosisSentences(r);
+  const std::string diagnosis = sentences.empty() ? "" : sentences.front();
+  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  out += "<testsuite name=\"phong-demo grade\" tests=\"" + std::to_string(r.cases.size()) +
+         "\" failures=\"" + std::to_string(r.failing) + "\">\n";
+  for (const CaseGrade& c : r.cases) {
+    out += "  <testcase classname=\"grade\" name=\"" + markupEscaped(c.name) + "\"";
+    if (c.passed) {
+      out += "/>\n";
+      continue;
+    }
+    out += ">\n    <failure message=\"" + markupEscaped(diagnosis) + "\">" +
+           std::to_string(c.bad_pixels) + " pixels over the tolerance, at most " +
+           std::to_string(c.max_difference) + "/255</failure>\n  </testcase>\n";
+  }
+  return out + "</testsuite>\n";
+}
+
+std::string formatGradeReportGradescope(const GradeReport& r) {
+  json tests = json::array();
+  for (const CaseGrade& c : r.cases) {
+    std::string output = c.passed ? "passes"
+                                  : std::to_string(c.bad_pixels) +
+                                        " pixels over the tolerance, at most " +
+                                        std::to_string(c.max_difference) + "/255";
+    if (!c.passed && c.box_x1 >= 0) output += ", in " + changedRegionText(c);
+    tests.push_back({{"name", c.name},
+                     {"score", c.passed ? 1 : 0},
+                     {"max_score", 1},
+                     {"status", c.passed ? "passed" : "failed"},
+                     {"output", output},
+                     {"visibility", "visible"}});
+  }
+  std::string output = "score: " + std::to_string(r.passed) + "/" + std::to_string(r.cases.size());
+  for (const std::string& sentence : diagnosisSentences(r)) output += "\n" + sentence;
+  if (r.worst) output += "\n" + worstPixelSentence(r);
+  if (!r.not_graded.empty()) {
+    output += "\nnot graded (the report's code as written): ";
+    for (std::size_t i = 0; i < r.not_graded.size(); ++i) {
+      output += (i > 0 ? ", " : "") + r.not_graded[i];
+    }
+  }
+  const json out = {{"score", r.passed},       {"max_score", r.cases.size()},   {"output", output},
+                    {"visibility", "visible"}, {"stdout_visibility", "hidden"}, {"tests", tests}};
+  return out.dump(2) + "\n";
+}
+
+std::string formatGradescopeNotGraded(const std::string& why) {
+  const json out = {{"score", 0},
+                    {"output", why},
+                    {"visibility", "visible"},
+                    {"stdout_visibility", "hidden"},
+                    {"tests", json::array()}};
+  return out.dump(2) + "\n";
+}
+
+}  // namespace phong
