@@ -24,7 +24,9 @@ packages=(
 
 # Installed where the distribution has it: Mesa 25.1 removed OSMesa, and without its header the
 # build leaves the OSMesa backend out (CMake's PHONG_OSMESA) and EGL renders everything.
-optional=(libosmesa6-dev)
+# Debian's chromium opens the HTML reports in the tests; Ubuntu ships it as a snap only, and there
+# the browser test is skipped.
+optional=(libosmesa6-dev chromium)
 
 installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"; }
 # The optional packages not installed that apt knows of (from its lists as they are now).
@@ -56,7 +58,7 @@ read -r -a extra <<<"$(optional_missing | tr '\n' ' ')"
 missing+=("${extra[@]}")
 for package in "${optional[@]}"; do
   installed "$package" || [[ " ${missing[*]} " == *" $package "* ]] ||
-    echo "install-deps: $package is not in this distribution; building without it" >&2
+    echo "install-deps: $package is not in this distribution; going on without it" >&2
 done
 [ ${#missing[@]} -eq 0 ] && exit 0
 echo "install-deps: installing ${missing[*]}" >&2

@@ -193,6 +193,14 @@ add_test(NAME grade_test
 set_tests_properties(grade_test PROPERTIES LABELS cli TIMEOUT 600)
 phong_test_environment(grade_test)
 
+# The grade report and the frame suite's report in headless Chromium: the compare views' frames
+# the same size, keys, a mouse drag and flicker through the browser's own input events.
+add_test(NAME report_browser_test
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.py
+          $<TARGET_FILE:phong-demo> ${CMAKE_SOURCE_DIR})
+set_tests_properties(report_browser_test PROPERTIES LABELS cli TIMEOUT 300 SKIP_RETURN_CODE 77)
+phong_test_environment(report_browser_test)
+
 # Every output flag of every command, pointed at every kind of input it reads, is refused and
 # leaves the input as it was (in a copy of the data folder).
 add_test(NAME outputs_over_inputs_test

@@ -68,7 +68,14 @@
     button.addEventListener("click", function () {
       if (timer === null) startFlicker(); else stopFlicker();
     });
+    // A drag across the frames moves the line: the browser's own image drag (which would take
+    // the pointer away, and the line with it) is refused.
+    var images = view.querySelectorAll("img");
+    for (var i = 0; i < images.length; ++i) images[i].draggable = false;
+    view.addEventListener("dragstart", function (event) { event.preventDefault(); });
     view.addEventListener("pointerdown", function (event) {
+      if (event.button !== 0) return;
+      event.preventDefault();
       view.setPointerCapture(event.pointerId);
       fromPointer(event);
     });

@@ -49,8 +49,8 @@ struct CaseGrade {
 // One known mistake, or two made at once, and how many failing cases it explains.
 struct MistakeMatch {
   std::vector<std::string> names, says;  // one each; two for a pair
-  int matched = 0;  // failing cases whose student frame matches this mistake's
-  std::string name() const;  // "blinn_phong", or "blinn_phong+hard_edged_spot"
+  int matched = 0;                       // failing cases whose student frame matches this mistake's
+  std::string name() const;              // "blinn_phong", or "blinn_phong+hard_edged_spot"
 };
 
 struct GradeReport {

@@ -17,8 +17,8 @@ namespace phong {
 struct WorstPixel {
   std::string case_name;
   std::string scene_file;  // the case's scene file, for `inspect`; "" for a lesson's step
-  int x = 0, y = 0;     // from the image's top-left corner, as `inspect --pixel` takes them
-  int difference = 0;   // the largest channel difference there, out of 255
+  int x = 0, y = 0;        // from the image's top-left corner, as `inspect --pixel` takes them
+  int difference = 0;      // the largest channel difference there, out of 255
   std::array<int, 3> expected{}, actual{};  // the project's pixel and the student's
   PixelReport breakdown;  // the expected colour explained (surface false: the background)
 };

@@ -118,8 +118,8 @@ std::vector<std::string> diagnosisSentences(const GradeReport& r) {
 std::string worstPixelSentence(const GradeReport& r) {
   if (!r.worst) return "";
   const WorstPixel& w = *r.worst;
-  return "worst pixel: (" + std::to_string(w.x) + ", " + std::to_string(w.y) + ") of " + w.case_name +
-         ", " + std::to_string(w.difference) + "/255 apart: yours " + rgb(w.actual) +
+  return "worst pixel: (" + std::to_string(w.x) + ", " + std::to_string(w.y) + ") of " +
+         w.case_name + ", " + std::to_string(w.difference) + "/255 apart: yours " + rgb(w.actual) +
          ", expected " + rgb(w.expected) + (w.breakdown.surface ? "" : " (the background)");
 }
 
@@ -127,10 +127,9 @@ std::string worstPixelCommand(const GradeReport& r) {
   if (!r.worst || r.worst->scene_file.empty()) return "";
   const WorstPixel& w = *r.worst;
   return "phong-demo inspect " + std::filesystem::path(w.scene_file).lexically_normal().string() +
-         " --width " +
-         std::to_string(w.breakdown.scene.render.width) + " --height " +
-         std::to_string(w.breakdown.scene.render.height) + " --pixel " + std::to_string(w.x) +
-         " " + std::to_string(w.y);
+         " --width " + std::to_string(w.breakdown.scene.render.width) + " --height " +
+         std::to_string(w.breakdown.scene.render.height) + " --pixel " + std::to_string(w.x) + " " +
+         std::to_string(w.y);
 }
 
 std::string formatGradeReportJson(const GradeReport& r) {

@@ -125,8 +125,8 @@ std::string formatGradeReportHtml(const GradeReport& r, const GradeJob& job, con
       out += "<h2>Worst pixel</h2>\n<p>" + markupEscaped(worstPixelSentence(r)) + ".";
       const std::string command = worstPixelCommand(r);
       if (!command.empty()) out += " <code>" + markupEscaped(command) + "</code> explains it.";
-      out += "</p>\n<pre class=\"breakdown\">" + markupEscaped(formatPixelReport(r.worst->breakdown)) +
-             "</pre>\n";
+      out += "</p>\n<pre class=\"breakdown\">" +
+             markupEscaped(formatPixelReport(r.worst->breakdown)) + "</pre>\n";
     }
     out +=
         "<h2>Failing cases</h2>\n<p>Drag across a case's frames, or move its slider: "

@@ -107,8 +107,7 @@ std::string formatMistakeMatrix(const MistakeMatrix& m) {
     out += "CANNOT TELL: " + name + " from the correct shader: no case differs\n";
   }
   for (const auto& [a, b] : confused) {
-    out += "CANNOT TELL: " + a + " from " + b + ": " + b + " explains every case " + a +
-           " fails\n";
+    out += "CANNOT TELL: " + a + " from " + b + ": " + b + " explains every case " + a + " fails\n";
   }
   if (invisible.empty() && confused.empty()) {
     out += "every mistake is told apart from the correct shader and from every other, over " +
