@@ -76,6 +76,8 @@ if(PHONG_BUILD_VIEWER)
     LABELS viewer-logic)
   phong_add_test(scene_history_test SOURCES scene_history_test.cpp LIBS phong_viewer
     LABELS viewer-logic)
+  phong_add_test(redraw_schedule_test SOURCES redraw_schedule_test.cpp LIBS phong_viewer
+    LABELS viewer-logic)
   phong_add_test(viewer_logic_test SOURCES viewer_logic_test.cpp LIBS phong_viewer
     LABELS viewer-logic)
   phong_add_test(viewer_gl_test SOURCES viewer_gl_test.cpp LIBS phong_viewer phong_headless
@@ -103,11 +105,16 @@ if(PHONG_BUILD_VIEWER)
   add_test(NAME viewer_screen_test
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer_screen_test.py
             $<TARGET_FILE:phong-demo>)
+  # The viewer at rest: next to no CPU with no input; a key and a saved shader still drawn.
+  add_test(NAME viewer_rest_test
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer_rest_test.py
+            $<TARGET_FILE:phong-demo> ${CMAKE_SOURCE_DIR})
   set_tests_properties(viewer_e2e_test viewer_hot_reload_test viewer_lesson_test
-                       viewer_inspector_test viewer_files_test viewer_screen_test PROPERTIES
-                       LABELS viewer-window TIMEOUT 180)
+                       viewer_inspector_test viewer_files_test viewer_screen_test viewer_rest_test
+                       PROPERTIES LABELS viewer-window TIMEOUT 180)
   phong_test_environment(viewer_e2e_test viewer_hot_reload_test viewer_lesson_test
-                         viewer_inspector_test viewer_files_test viewer_screen_test)
+                         viewer_inspector_test viewer_files_test viewer_screen_test
+                         viewer_rest_test)
 endif()
 phong_add_test(cli_compare_test SOURCES cli_compare_test.cpp
   LIBS phong_assets phong_test_process nlohmann_json::nlohmann_json LABELS compare)

@@ -20,66 +20,17 @@ usage: viewer_screen_test.py PHONG_DEMO_EXE
 import json
 import os
 import shutil
-import struct
 import subprocess
 import sys
 import tempfile
 import time
-import zlib
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from viewer_test_support import (Viewer, Xvfb, check, require_tools, run_test,  # noqa: E402
-                                 take_file)
+                                 screen_png, take_file)
 
 # The panel's frame-rate text and frame-time plot: its first rows, at UI scale 1 (Xvfb's).
 READOUT_ROWS = 110
-
-
-def read_xwd(path):
-    """(width, height, rows of RGB bytes) of an xwd ZPixmap dump of a 24-bit TrueColor window."""
-    with open(path, "rb") as f:
-        data = f.read()
-    fields = struct.unpack(">25I", data[:100])
-    header_size, pixmap_format, depth = fields[0], fields[2], fields[3]
-    width, height, byte_order = fields[4], fields[5], fields[7]
-    bits_per_pixel, bytes_per_line = fields[11], fields[12]
-    red_mask, green_mask, blue_mask, ncolors = fields[14], fields[15], fields[16], fields[19]
-    check(pixmap_format == 2 and depth == 24 and bits_per_pixel == 32,
-          f"xwd: expected a 24-bit ZPixmap at 32 bits per pixel, got format {pixmap_format} "
-          f"depth {depth} bpp {bits_per_pixel}")
-    check((red_mask, green_mask, blue_mask) == (0xFF0000, 0xFF00, 0xFF),
-          f"xwd: unexpected colour masks {red_mask:x} {green_mask:x} {blue_mask:x}")
-    pixels = data[header_size + 12 * ncolors:]
-    order = "<" if byte_order == 0 else ">"
-    rows = []
-    for y in range(height):
-        line = pixels[y * bytes_per_line:y * bytes_per_line + 4 * width]
-        values = struct.unpack(f"{order}{width}I", line)
-        rows.append(b"".join(struct.pack("BBB", v >> 16 & 255, v >> 8 & 255, v & 255)
-                             for v in values))
-    return width, height, rows
-
-
-def write_png(path, width, height, rows):
-    def chunk(kind, body):
-        return (struct.pack(">I", len(body)) + kind + body +
-                struct.pack(">I", zlib.crc32(kind + body) & 0xFFFFFFFF))
-    raw = b"".join(b"\x00" + row for row in rows)
-    with open(path, "wb") as f:
-        f.write(b"\x89PNG\r\n\x1a\n")
-        f.write(chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)))
-        f.write(chunk(b"IDAT", zlib.compress(raw, 6)))
-        f.write(chunk(b"IEND", b""))
-
-
-def screen_png(viewer, path):
-    """The window as the X server shows it, as a PNG."""
-    dump = path + ".xwd"
-    subprocess.run(["xwd", "-silent", "-id", viewer.window, "-out", dump],
-                   env=viewer.xvfb.env(), check=True, timeout=30)
-    width, height, rows = read_xwd(dump)
-    write_png(path, width, height, rows)
-    return width, height, rows
 
 
 def compare(exe, expected, actual):

@@ -180,6 +180,9 @@ GlfwWindow::GlfwWindow(const WindowConfig& config) {
   glfwSetWindowSizeCallback(window_, onWindowSize);
   glfwSetFramebufferSizeCallback(window_, onFramebufferSize);
   glfwSetWindowRefreshCallback(window_, onRefresh);
+  glfwSetCharCallback(window_, onChar);
+  glfwSetWindowFocusCallback(window_, onFocus);
+  glfwSetCursorEnterCallback(window_, onCursorEnter);
   glfwGetWindowSize(window_, &window_size_.width, &window_size_.height);
   glfwGetFramebufferSize(window_, &framebuffer_size_.width, &framebuffer_size_.height);
 }
@@ -201,6 +204,7 @@ void GlfwWindow::onKey(GLFWwindow* window, int key, int /*scancode*/, int action
                                          : KeyAction::Release;
   event.mods = translateMods(mods);
   owner(window).queue_.emplace_back(event);
+  owner(window).changed_ = true;
 }
 
 void GlfwWindow::onMouseButton(GLFWwindow* window, int button, int action, int mods) {
@@ -212,30 +216,49 @@ void GlfwWindow::onMouseButton(GLFWwindow* window, int button, int action, int m
   event.pressed = action == GLFW_PRESS;
   event.mods = translateMods(mods);
   owner(window).queue_.emplace_back(event);
+  owner(window).changed_ = true;
 }
 
 void GlfwWindow::onCursor(GLFWwindow* window, double x, double y) {
   owner(window).queue_.emplace_back(CursorEvent{x, y});
+  owner(window).changed_ = true;
 }
 
 void GlfwWindow::onDrop(GLFWwindow* window, int count, const char** paths) {
   DropEvent event;
   for (int i = 0; i < count; ++i) event.paths.emplace_back(paths[i]);
   owner(window).queue_.emplace_back(std::move(event));
+  owner(window).changed_ = true;
 }
 
 void GlfwWindow::onWindowSize(GLFWwindow* window, int width, int height) {
   owner(window).window_size_ = {width, height};
+  owner(window).changed_ = true;
 }
 
 void GlfwWindow::onFramebufferSize(GLFWwindow* window, int width, int height) {
   owner(window).framebuffer_size_ = {width, height};
+  owner(window).changed_ = true;
 }
 
-void GlfwWindow::onRefresh(GLFWwindow* window) { owner(window).refresh_requested_ = true; }
+void GlfwWindow::onRefresh(GLFWwindow* window) {
+  owner(window).refresh_requested_ = true;
+  owner(window).changed_ = true;
+}
 
 void GlfwWindow::onScroll(GLFWwindow* window, double dx, double dy) {
   owner(window).queue_.emplace_back(ScrollEvent{dx, dy});
+  owner(window).changed_ = true;
+}
+
+void GlfwWindow::onChar(GLFWwindow* window, unsigned int /*codepoint*/) {
+  owner(window).changed_ = true;  // the text itself goes to ImGui, through its chained callback
+}
+
+void GlfwWindow::onFocus(GLFWwindow* window, int /*focused*/) { owner(window).changed_ = true; }
+
+void GlfwWindow::onCursorEnter(GLFWwindow* window, int /*entered*/) {
+  owner(window).changed_ = true;
 }
 
 bool GlfwWindow::shouldClose() const { return glfwWindowShouldClose(window_) == GLFW_TRUE; }
@@ -246,11 +269,9 @@ float GlfwWindow::contentScale() const {
 }
 
 void GlfwWindow::cancelClose() { glfwSetWindowShouldClose(window_, GLFW_FALSE); }
-void GlfwWindow::requestClose() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
 void GlfwWindow::pollEvents() { glfwPollEvents(); }
 void GlfwWindow::waitEvents(double timeout_s) { glfwWaitEventsTimeout(timeout_s); }
 void GlfwWindow::swapBuffers() { glfwSwapBuffers(window_); }
-void GlfwWindow::setSwapInterval(int interval) { glfwSwapInterval(interval); }
 
 void GlfwWindow::presentRegion(int x, int y, int width, int height) {
   if (copy_sub_buffer_ == nullptr || width <= 0 || height <= 0) {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "platform/input_events.h"
@@ -42,11 +43,10 @@ class GlfwWindow {
   bool shouldClose() const;
   void cancelClose();          // the close button was pressed, but the program asks first
   float contentScale() const;  // the monitor's: 2 on a HiDPI screen, 1 under Xvfb
-  void requestClose();
   void pollEvents();
-  void waitEvents(double timeout_s);  // sleeps until an event or the timeout (minimised window)
+  // Sleeps until an event or the timeout (the viewer at rest, or minimised).
+  void waitEvents(double timeout_s);
   void swapBuffers();
-  void setSwapInterval(int interval);
   // Partial presentation (GLX_MESA_copy_sub_buffer, which Mesa's GLX drivers have, llvmpipe's
   // included): copies one rectangle of the back buffer (GL pixels, origin bottom left) to the
   // window, leaving the rest of it as last shown. Offered only where it cannot skip a wait for
@@ -56,6 +56,10 @@ class GlfwWindow {
   // True once after the window system asked for the window to be drawn again (an Expose: what
   // it showed may be lost, so the next frame presents it whole).
   bool takeRefreshRequest();
+  // True once after anything came from the window system since the last call: an input event,
+  // typed text, focus, the cursor entering or leaving, a resize, an Expose. What the viewer
+  // draws may then differ (redraw_schedule.h). ImGui's own callbacks chain to these.
+  bool takeChanges() { return std::exchange(changed_, false); }
   void setTitle(const std::string& title);
 
   // Moves the queued events into `events` (cleared first); capacity is kept on both sides so a
@@ -76,6 +80,9 @@ class GlfwWindow {
   static void onWindowSize(GLFWwindow* window, int width, int height);
   static void onFramebufferSize(GLFWwindow* window, int width, int height);
   static void onRefresh(GLFWwindow* window);
+  static void onChar(GLFWwindow* window, unsigned int codepoint);
+  static void onFocus(GLFWwindow* window, int focused);
+  static void onCursorEnter(GLFWwindow* window, int entered);
   static GlfwWindow& owner(GLFWwindow* window);
 
   GLFWwindow* window_ = nullptr;
@@ -87,6 +94,7 @@ class GlfwWindow {
   void* x_display_ = nullptr;                // its Display* and GLXDrawable
   unsigned long glx_window_ = 0;
   bool refresh_requested_ = false;
+  bool changed_ = true;  // the first frame is a change
 };
 
 }  // namespace phong

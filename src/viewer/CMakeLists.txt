@@ -44,6 +44,7 @@ add_library(phong_viewer STATIC
   pixel_panel.cpp
   map_legend.cpp
   scene_history.cpp
-  plot.cpp)
+  plot.cpp
+  redraw_schedule.cpp)
 target_link_libraries(phong_viewer
   PUBLIC phong_render phong_platform phong_input phong_shading phong_imgui_backends)

@@ -167,6 +167,7 @@ std::string ImGuiLayer::reloadShaders() { return cache_ ? cache_->reload() : "";
 long ImGuiLayer::panelRenders() const { return cache_ ? cache_->renders() : direct_renders_; }
 
 bool ImGuiLayer::wantsKeyboard() const { return ImGui::GetIO().WantCaptureKeyboard; }
+bool ImGuiLayer::wantsTextInput() const { return ImGui::GetIO().WantTextInput; }
 bool ImGuiLayer::wantsMouse() const { return ImGui::GetIO().WantCaptureMouse; }
 bool ImGuiLayer::editing() const { return ImGui::IsAnyItemActive(); }
 

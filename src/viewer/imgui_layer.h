@@ -47,6 +47,7 @@ class ImGuiLayer {
 
   // What the UI took last frame: keys typed into a field, drags over the panel.
   bool wantsKeyboard() const;
+  bool wantsTextInput() const;  // a text field has the keyboard (its caret blinks)
   bool wantsMouse() const;
   bool editing() const;  // a widget is being dragged or typed into: not an edit to settle yet
 

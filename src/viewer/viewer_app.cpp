@@ -47,6 +47,10 @@ double shaderTrialSeconds() {
 using Clock = std::chrono::steady_clock;
 
 constexpr double kPanelStatsPeriodMs = 250.0;  // how often the panel's FPS readout changes
+// A text field's caret blinks: while one is typed in, frames at this period.
+constexpr std::chrono::milliseconds kCaretBlink{250};
+// At rest this long, the lesson's neighbour steps are built ahead (prewarmNeighbourStep).
+constexpr std::chrono::milliseconds kQuietBeforePrewarm{150};
 
 // User + system time of every thread of the process: on a shared machine, wall-clock frame
 // times follow the other load; CPU time per frame much less so.
@@ -201,8 +205,16 @@ int ViewerApp::run() {
   bare_ms.reserve(std::size_t(options_.benchmark_frames));
   Clock::time_point previous = Clock::now();
   double viewer_cpu_ms = 0.0, bare_cpu_ms = 0.0, cpu_mark_ms = processCpuMs();
+  // Drawing only what changed (redraw_schedule.h); the benchmark draws every frame.
+  schedule_.setContinuous(options_.benchmark_frames > 0);
   while (!quit_) {
-    window_.pollEvents();
+    const double wait_s = schedule_.waitSeconds(Clock::now());
+    if (wait_s > 0.0) {
+      window_.waitEvents(wait_s);
+    } else {
+      window_.pollEvents();
+    }
+    bool changed = window_.takeChanges();
     if (window_.shouldClose()) {
       // The close button is Esc: with unsaved changes it asks first.
       window_.cancelClose();
@@ -210,29 +222,35 @@ int ViewerApp::run() {
       if (!result.message.empty()) report(result.message);
       perform(result.effect);
       if (quit_) break;
+      changed = true;
     }
     processEvents();
     if (quit_) break;
-    if (shader_watch_.poll()) reloadShaders("saved on disk");
+    if (shader_watch_.poll()) {
+      reloadShaders("saved on disk");
+      changed = true;
+    }
+    Clock::time_point now = Clock::now();
+    if (changed) schedule_.changed(now);
+    // A text field being typed in: its caret blinks.
+    if (imgui_->wantsTextInput()) schedule_.requestAt(now + kCaretBlink);
 
     const PixelSize framebuffer = window_.framebufferSize();
-    if (framebuffer.empty()) {
-      // Minimised: nothing to draw into, and an aspect of w/0. Sleep until something happens.
-      window_.waitEvents(0.1);
+    if (framebuffer.empty() || !schedule_.shouldDraw(now)) {
+      // Minimised (nothing to draw into, and an aspect of w/0), or nothing changed: at rest,
+      // the lesson's neighbour steps are built ahead, one a pass, then the loop sleeps.
+      const std::optional<Clock::time_point> resting = schedule_.restingSince(now);
+      if (!framebuffer.empty() && resting && now - *resting >= kQuietBeforePrewarm) {
+        prewarmNeighbourStep(viewSize(framebuffer));
+      }
       previous = Clock::now();
       continue;
     }
     last_framebuffer_ = framebuffer;
     drawFrame(framebuffer);
-    if (state_.step != shown_step_ || !events_.empty()) {
-      shown_step_ = state_.step;
-      quiet_frames_on_step_ = 0;
-    } else {
-      ++quiet_frames_on_step_;
-    }
-    prewarmNeighbourSteps(viewSize(framebuffer));
+    schedule_.drawn(Clock::now());
 
-    const Clock::time_point now = Clock::now();
+    now = Clock::now();
     const double frame_ms = msBetween(previous, now);
     previous = now;
     frame_times_.add(frame_ms);
@@ -761,14 +779,13 @@ void ViewerApp::updateTitle() {
   window_.setTitle(windowTitle(title_path_, title_shows_changes_));
 }
 
-void ViewerApp::prewarmNeighbourSteps(const PixelSize& view) {
+void ViewerApp::prewarmNeighbourStep(const PixelSize& view) {
   // llvmpipe generates a program's machine code at its first draw: a step whose lights differ
-  // in kind or number from every step shown before took up to 250 ms to show. While a step has
-  // been shown for a while and nothing happens, the programs of the steps either side of it are
-  // built and drawn once into one pixel (Renderer::prewarm), one step a frame; the next frame
-  // draws the whole view again.
-  constexpr int kQuietFrames = 10;
-  if (!state_.lesson || quiet_frames_on_step_ < kQuietFrames) return;
+  // in kind or number from every step shown before took up to 250 ms to show. While the viewer
+  // rests on a step, the programs of the steps either side of it are built and drawn once into
+  // one pixel of the back buffer (Renderer::prewarm), one step a pass; the next frame draws the
+  // whole view again before it is shown.
+  if (!state_.lesson) return;
   const int count = int(state_.lesson->slides.size());
   for (int step : {state_.step + 1, state_.step - 1}) {
     if (step < 0 || step >= count || !warm_steps_.insert(step).second) continue;
@@ -797,10 +814,8 @@ void ViewerApp::printStepBenchmark(const PixelSize& framebuffer) {
       drawFrame(framebuffer);
       glFinish();
       step_ms.push_back(msBetween(start, Clock::now()));
-      shown_step_ = state_.step;
-      quiet_frames_on_step_ = 1000;
-      prewarmNeighbourSteps(viewSize(framebuffer));
-      prewarmNeighbourSteps(viewSize(framebuffer));
+      prewarmNeighbourStep(viewSize(framebuffer));
+      prewarmNeighbourStep(viewSize(framebuffer));
     }
     const BenchmarkSummary s = summarizeFrameTimes(step_ms);
     std::printf("step change (%s): median %.1f ms, slowest %.1f ms over %zu steps\n", pass,

@@ -21,6 +21,7 @@
 #include "viewer/input.h"
 #include "viewer/panel.h"
 #include "viewer/pixel_inspector.h"
+#include "viewer/redraw_schedule.h"
 #include "viewer/shader_watch.h"
 #include "viewer/viewer_options.h"
 #include "viewer/viewer_state.h"
@@ -71,7 +72,7 @@ class ViewerApp {
   void report(const std::string& message);  // status line + stderr
   void updateTitle();
   void printStepBenchmark(const PixelSize& framebuffer);
-  void prewarmNeighbourSteps(const PixelSize& view);
+  void prewarmNeighbourStep(const PixelSize& view);
   double drawBareFrame(const PixelSize& framebuffer);  // its time in ms
   void printBareBenchmark(const PixelSize& framebuffer, const std::vector<double>& bare_ms,
                           double cpu_ms, double viewer_median_ms);
@@ -99,10 +100,8 @@ class ViewerApp {
   std::vector<ArrowLabel> arrow_labels_;
   float model_radius_ = 1.0f;  // the arrows' size: a third of it
   bool first_frame_ = true;
-  // The lesson steps whose programs were built ahead (since the last shader reload or opening),
-  // and how many quiet frames the current step has been shown for.
+  // The lesson steps whose programs were built ahead (since the last shader reload or opening).
   std::set<int> warm_steps_;
-  int shown_step_ = -1, quiet_frames_on_step_ = 0;
   std::vector<std::string> open_candidates_;  // Ctrl+O's list, read when it opens
   bool open_candidates_read_ = false;
   std::string open_asked_;          // a file asked to open over unsaved changes
@@ -131,6 +130,7 @@ class ViewerApp {
   MouseCameraControl mouse_;
   Panel panel_;
   PanelInfo panel_info_;
+  RedrawSchedule schedule_;
   RollingFrameTimes frame_times_;
   // What the panel shows of frame_times_, refreshed four times a second: readable, and the panel
   // is then unchanged on most frames, which lets its cached image stand (overlay_cache.h).
