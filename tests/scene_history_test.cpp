@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "scene/scene_json.h"
-#include "viewer/input.h"
+#include "viewer/key_bindings.h"
 
 namespace phong {
 namespace {

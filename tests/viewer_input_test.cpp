@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "scene/scene_json.h"
-#include "viewer/input.h"
+#include "viewer/key_bindings.h"
 #include "viewer/scene_edit.h"
 
 namespace phong {
@@ -311,6 +311,34 @@ TEST(ViewerBindings, DocsListEveryHelpRow) {
     for (const HelpRow& row : *rows) {
       const std::string line = "| " + row.keys + " | " + row.what + " |";
       EXPECT_NE(text.str().find(line), std::string::npos) << "docs/viewer.md lacks: " << line;
+    }
+  }
+}
+
+// Whether a command edits the scene is said once per command (commands.h): a key whose command
+// does not edit never marks the scene unsaved, and every key whose command edits it, pressed on a
+// state where it applies, changes the scene.
+TEST(ViewerInput, EachCommandSaysWhetherItEditsTheScene) {
+  for (const KeyBinding& binding : keyBindings()) {
+    const CommandInfo& info = commandInfo(binding.command);
+    EXPECT_EQ(info.command, binding.command);
+    EXPECT_NE(std::string(info.name), "");
+    ViewerState state = testState();
+    state.selected_light = 2;  // the spot: every light command applies to it
+    state.scene.lights[2].attenuation = {1.0f, 0.5f, 0.1f};  // each constant can go up or down
+    const std::string before = sceneToJson(state.scene);
+    handleKey({binding.key, KeyAction::Press, binding.mods}, state);
+    const bool changed = sceneToJson(state.scene) != before;
+    if (binding.command == Command::Undo || binding.command == Command::Redo) {
+      continue;  // they restore a scene of the history, and say so themselves when they do
+    }
+    if (!info.edits_scene) {
+      EXPECT_FALSE(state.unsaved_changes) << binding.keys << ": " << info.name;
+    } else {
+      EXPECT_TRUE(state.unsaved_changes) << binding.keys << ": " << info.name;
+      if (binding.command != Command::ResetCamera) {  // the camera starts at home
+        EXPECT_TRUE(changed) << binding.keys << ": " << info.name;
+      }
     }
   }
 }

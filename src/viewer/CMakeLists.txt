@@ -29,7 +29,8 @@ add_library(phong_viewer STATIC
   gizmo_geometry.cpp
   gizmos.cpp
   imgui_layer.cpp
-  input.cpp
+  commands.cpp
+  key_bindings.cpp
   overlay_cache.cpp
   panel.cpp
   scene_edit.cpp

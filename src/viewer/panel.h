@@ -10,7 +10,7 @@
 
 #include "viewer/curves.h"
 #include "viewer/frame_stats.h"
-#include "viewer/input.h"
+#include "viewer/key_bindings.h"
 #include "viewer/pixel_inspector.h"
 #include "viewer/viewer_state.h"
 

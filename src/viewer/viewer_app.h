@@ -18,7 +18,7 @@
 #include "render/difference_map.h"
 #include "viewer/camera_control.h"
 #include "viewer/frame_stats.h"
-#include "viewer/input.h"
+#include "viewer/key_bindings.h"
 #include "viewer/panel.h"
 #include "viewer/pixel_inspector.h"
 #include "viewer/redraw_schedule.h"

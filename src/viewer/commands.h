@@ -1,19 +1,17 @@
-// The viewer's keyboard: one table of bindings (the help overlay and docs/viewer.md list it, the
-// mapper matches against it) and pure functions from key events to scene changes. No window, no
-// GL: unit-tested in tests/viewer_input_test.cpp.
+// The viewer's commands: what a key (or the close button) asks, applied to the ViewerState as pure
+// functions. Each command says in one table whether it edits the scene. The keys that trigger
+// them are viewer/key_bindings.h. No window, no GL: unit-tested in tests/viewer_input_test.cpp.
 #pragma once
 
-#include <optional>
 #include <string>
-#include <vector>
 
 #include <glm/glm.hpp>
 
-#include "platform/input_events.h"
 #include "viewer/viewer_state.h"
 
 namespace phong {
 
+// The amounts of the keys' steps (key_bindings.cpp binds them; a move tells Shift by its amount).
 constexpr float kMoveStep = 0.25f;  // world units per press or repeat
 constexpr float kMoveShiftStep = 1.0f;
 constexpr float kTiltStepDeg = 5.0f;  // Alt + move keys, and move keys on a directional light
@@ -61,32 +59,13 @@ enum class Command {
   Quit,
 };
 
-struct KeyBinding {
-  Key key = Key::Unknown;
-  unsigned mods = 0;  // Ctrl / Alt / Shift that must be held; others must not (Shift: see
-                      // shift_step)
-  Command command = Command::Quit;
-  glm::vec3 axis{0.0f};     // Move/Tilt: world axis; Orbit: (yaw, pitch) signs; Adjust: x = sign,
-                            // AdjustAttenuation: y = which constant (0, 1, 2)
-  int index = 0;            // SelectLight: the light; CycleLight: +1 or -1
-  float step = 0.0f;        // the amount of one press (units, degrees, ...)
-  float shift_step = 0.0f;  // with Shift held; 0: Shift is not a step modifier for this key
-  bool repeats = false;     // acts on key-repeat events too (moves, steps), not only on presses
-  const char* keys = "";    // help label: entries of one row share it
-  const char* what = "";
+struct CommandInfo {
+  Command command;
+  const char* name;
+  // True: the command changes the scene, which is then unsaved (the title's *) and one undo step.
+  bool edits_scene;
 };
-
-// Every binding, in the order the help lists them.
-const std::vector<KeyBinding>& keyBindings();
-
-// One row of the help: a label ("A / D") and what it does; consecutive bindings with the same
-// label make one row.
-struct HelpRow {
-  std::string keys;
-  std::string what;
-};
-const std::vector<HelpRow>& keyHelpRows();
-const std::vector<HelpRow>& mouseHelpRows();
+const CommandInfo& commandInfo(Command command);
 
 // A matched key: the binding's command with the amount that applies (Shift taken into account).
 struct ViewerCommand {
@@ -95,9 +74,6 @@ struct ViewerCommand {
   int index = 0;
   float amount = 0.0f;
 };
-
-// The binding an event triggers, if any: Release never does, Repeat only for repeating keys.
-std::optional<ViewerCommand> mapKey(const KeyEvent& event);
 
 // What the frame loop must do after a command; scene changes are already made.
 enum class Effect {
@@ -119,8 +95,5 @@ struct CommandResult {
 
 // Applies a command to the state: the pure half of the keyboard.
 CommandResult applyCommand(const ViewerCommand& command, ViewerState& state);
-
-// mapKey then applyCommand; an unbound key does nothing.
-CommandResult handleKey(const KeyEvent& event, ViewerState& state);
 
 }  // namespace phong
