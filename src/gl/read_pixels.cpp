@@ -23,4 +23,11 @@ ImageRGBA8 readPixels(int width, int height) {
   return image;
 }
 
+std::array<int, 3> readPixel(int x, int y, int height) {
+  std::uint8_t rgba[4] = {0, 0, 0, 0};
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(x, height - 1 - y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+  return {rgba[0], rgba[1], rgba[2]};
+}
+
 }  // namespace phong

@@ -46,6 +46,10 @@ add_library(phong_viewer STATIC
   map_legend.cpp
   scene_history.cpp
   plot.cpp
-  redraw_schedule.cpp)
+  redraw_schedule.cpp
+  scene_view.cpp
+  inspector_view.cpp
+  document.cpp
+  viewer_benchmark.cpp)
 target_link_libraries(phong_viewer
   PUBLIC phong_render phong_platform phong_input phong_shading phong_imgui_backends)

@@ -1,5 +1,6 @@
 // Orbit, pan and zoom of a scene Camera around its target: pure math on plain data, driven by the
-// mouse (MouseCameraControl) and by keys (input.h). The camera stays valid for validateScene.
+// mouse (MouseCameraControl) and by keys (viewer/key_bindings.h). The camera stays valid for
+// validateScene.
 #pragma once
 
 #include "platform/input_events.h"

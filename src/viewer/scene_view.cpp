@@ -1,0 +1,183 @@
+#include "viewer/scene_view.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "assets/split_view.h"
+#include "gl/gl.h"
+#include "render/shader_program.h"
+#include "scene/lesson.h"
+#include "util/error.h"
+#include "util/paths.h"
+#include "viewer/frame_capture.h"
+#include "viewer/viewer_state.h"
+
+namespace phong {
+
+SceneView::SceneView(const std::string& shader, ModelData model, const std::string& mesh_path)
+    // Many frames of one scene: the light counts compiled in make each frame about twice as
+    // fast. A student's own file (--shader) in place of phong.frag.
+    : renderer_(shader.empty()
+                    ? std::make_unique<Renderer>(shaderDirectory(), LightCounts::CompiledIn)
+                    : std::make_unique<Renderer>(
+                          ShaderFiles{phongShaderFiles(shaderDirectory()).vertex_path, shader},
+                          LightCounts::CompiledIn)) {
+  setModel(std::move(model), mesh_path);
+}
+
+void SceneView::setModel(ModelData model, const std::string& mesh_path) {
+  model_radius_ = std::max(model.bounds.radius(), 1e-3f);
+  // Shared, not copied: where the driver reads our memory (llvmpipe), it reads these vectors.
+  renderer_->setModel(std::make_shared<const ModelData>(std::move(model)));
+  uploaded_mesh_ = mesh_path;
+  models_.clear();
+}
+
+void SceneView::setModels(std::map<std::string, ModelData> models) {
+  models_ = std::move(models);
+  uploaded_mesh_.clear();  // uploaded again from the new models
+  warm_steps_.clear();     // other steps, perhaps other lights
+}
+
+void SceneView::useModelOf(const Scene& scene) {
+  if (scene.mesh_path == uploaded_mesh_) return;
+  const auto found = models_.find(scene.mesh_path);
+  if (found == models_.end()) return;  // not a lesson: the one model was uploaded at start
+  renderer_->setModel(found->second);
+  uploaded_mesh_ = scene.mesh_path;
+}
+
+const ImageRGBA8& SceneView::splitDifference(const ViewerState& state, PixelSize size) {
+  const Scene right = splitRightScene(state);
+  if (!difference_ || difference_->left != state.scene || difference_->right != right ||
+      difference_->width != size.width || difference_->height != size.height) {
+    useModelOf(state.scene);
+    const ImageRGBA8 a = captureSceneOffscreen(*renderer_, state.scene, size.width, size.height);
+    useModelOf(right);
+    const ImageRGBA8 b = captureSceneOffscreen(*renderer_, right, size.width, size.height);
+    useModelOf(state.scene);
+    difference_ = Difference{state.scene, right, size.width, size.height, differenceMap(a, b)};
+    ++difference_version_;
+  }
+  return difference_->map.image;
+}
+
+void SceneView::drawImage(const ImageRGBA8& image) {
+  // Uploaded once per new image into a texture-backed framebuffer, then blitted flipped (the
+  // image's top row first) into the default framebuffer each frame.
+  if (&image != image_shown_ || image_version_ != difference_version_) {
+    image_texture_ = GlTexture(genTexture());
+    glBindTexture(GL_TEXTURE_2D, image_texture_.get());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA,
+                 GL_UNSIGNED_BYTE, image.pixels.data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    GLuint name = 0;
+    glGenFramebuffers(1, &name);
+    image_framebuffer_ = GlFramebuffer(name);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, name);
+    glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
+                           image_texture_.get(), 0);
+    image_shown_ = &image;
+    image_version_ = difference_version_;
+  }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, image_framebuffer_.get());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  glBlitFramebuffer(0, 0, image.width, image.height, 0, image.height, image.width, 0,
+                    GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+DrawReport SceneView::draw(ViewerState& state, PixelSize size) {
+  DrawReport report;
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  useModelOf(state.scene);
+  std::string shader_error;
+  bool drawn = true;
+  if (state.map) {
+    // The map of the scene as it is, on the GPU; a program that does not build (a student's
+    // phong.frag without showMap) turns the map off, said once.
+    try {
+      renderer_->drawMap(state.scene, size.width, size.height, *state.map);
+      return report;
+    } catch (const Error& error) {
+      state.map.reset();
+      report.message = std::string("no false-colour map: ") + error.what();
+    }
+  }
+  if (state.split && state.split_difference) {
+    drawImage(splitDifference(state, size));
+    return report;
+  }
+  if (state.split) {
+    // Each half through the scissor: the renderer's clear and draw stay inside it.
+    const int split = int(state.split_divider * float(size.width) + 0.5f);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, 0, split, size.height);
+    drawn = renderer_->drawOrFallBack(state.scene, size.width, size.height, &shader_error);
+    const Scene right = splitRightScene(state);
+    useModelOf(right);
+    glScissor(split, 0, size.width - split, size.height);
+    std::string right_error;
+    drawn = renderer_->drawOrFallBack(right, size.width, size.height, &right_error) && drawn;
+    if (shader_error.empty()) shader_error = right_error;
+    glDisable(GL_SCISSOR_TEST);
+  } else {
+    drawn = renderer_->drawOrFallBack(state.scene, size.width, size.height, &shader_error);
+  }
+  if (!drawn) {
+    // A program not built before (another lighting model, light count or specular mask) does
+    // not build from the phong.frag on disk: the last good program drew this frame. The error
+    // is said once per variant; it is not compiled again before the next reload.
+    report.shader_log = shader_error;
+    if (state.scene.lighting_model != renderer_->currentLightingModel()) {
+      // M: the switch is refused, so that the panel shows the model that is drawn.
+      state.scene.lighting_model = renderer_->currentLightingModel();
+      report.status = "this lighting model's program does not build: see Shaders";
+    } else {
+      report.status = "this scene's program does not build: the last good one draws";
+    }
+  }
+  return report;
+}
+
+ImageRGBA8 SceneView::capture(const ViewerState& state, PixelSize size) {
+  // What is shown: in the split view both halves, labelled as `render --split` labels them.
+  const MapSpec* map = state.map ? &*state.map : nullptr;
+  ImageRGBA8 image = captureSceneOffscreen(*renderer_, state.scene, size.width, size.height, map);
+  if (state.split && state.split_difference && map == nullptr) {
+    image = splitDifference(state, size);
+  } else if (state.split && map == nullptr) {
+    const Scene right = splitRightScene(state);
+    useModelOf(right);
+    image = composeSplit(image, captureSceneOffscreen(*renderer_, right, size.width, size.height),
+                         splitLeftLabel(state), splitRightLabel(state), state.split_divider);
+    useModelOf(state.scene);
+  }
+  return image;
+}
+
+void SceneView::prewarmNeighbourStep(const ViewerState& state, PixelSize size) {
+  // llvmpipe generates a program's machine code at its first draw: a step whose lights differ
+  // in kind or number from every step shown before took up to 250 ms to show. While the viewer
+  // rests on a step, the programs of the steps either side of it are built and drawn once into
+  // one pixel of the back buffer (Renderer::prewarm), one step a pass; the next frame draws the
+  // whole view again before it is shown.
+  if (!state.lesson) return;
+  const int count = int(state.lesson->slides.size());
+  for (int step : {state.step + 1, state.step - 1}) {
+    if (step < 0 || step >= count || !warm_steps_.insert(step).second) continue;
+    const LessonSlide& slide = state.lesson->slides[std::size_t(step)];
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    for (const Scene* scene : {&slide.scene, slide.compare ? &*slide.compare : nullptr}) {
+      // Another model decides its own program (its textures): built when it is shown.
+      if (scene != nullptr && scene->mesh_path == uploaded_mesh_) {
+        renderer_->prewarm(*scene, size.width, size.height);
+      }
+    }
+    return;
+  }
+}
+
+}  // namespace phong

@@ -1,0 +1,83 @@
+// The viewer's scene view: the 3-D view left of the panel. It owns the renderer and the models it
+// draws (a lesson's, by mesh path), and draws the scene as the state asks: whole, split in two
+// through the scissor, the split's difference (both sides offscreen, |left − right| on the CPU),
+// or a false-colour map. It builds a lesson's neighbour steps ahead while the viewer rests, and
+// captures what it shows for F12. It says what went wrong as text; the app shows it.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+
+#include "assets/image.h"
+#include "assets/model_data.h"
+#include "gl/gl_objects.h"
+#include "platform/glfw_window.h"
+#include "render/difference_map.h"
+#include "render/renderer.h"
+
+namespace phong {
+
+struct ViewerState;
+
+// What a frame's drawing has to say: nothing, mostly.
+struct DrawReport {
+  std::string message;     // for the status line and stderr (a map that could not be drawn)
+  std::string shader_log;  // a program that does not build (the panel's Shaders section)
+  std::string status;      // for the status line only
+};
+
+class SceneView {
+ public:
+  // `shader` is a student's fragment shader in place of phong.frag ("" none); `model` is the one
+  // loaded for `mesh_path`.
+  SceneView(const std::string& shader, ModelData model, const std::string& mesh_path);
+
+  Renderer& renderer() { return *renderer_; }
+  // A scene file's one model, or a lesson's every model by mesh path: uploaded when drawn.
+  void setModel(ModelData model, const std::string& mesh_path);
+  void setModels(std::map<std::string, ModelData> models);
+  void useModelOf(const Scene& scene);
+  float modelRadius() const { return model_radius_; }
+
+  // Draws into the default framebuffer's `size` (bottom-left); may change state (a map that does
+  // not build is turned off; a lighting model whose program does not build is refused).
+  DrawReport draw(ViewerState& state, PixelSize size);
+  // The split view's difference image, made again only when a side changed.
+  const ImageRGBA8& splitDifference(const ViewerState& state, PixelSize size);
+  // What F12 writes: the view as shown (the split's two halves labelled, its difference, or the
+  // map), drawn offscreen at `size`.
+  ImageRGBA8 capture(const ViewerState& state, PixelSize size);
+  // The largest value of the difference image last made ("" before one).
+  int differenceLargest() const { return difference_ ? difference_->map.largest : 0; }
+  bool hasDifference() const { return difference_.has_value(); }
+
+  // One neighbour step of the lesson built ahead (Renderer::prewarm), if any is left.
+  void prewarmNeighbourStep(const ViewerState& state, PixelSize size);
+  // The programs built ahead are gone (shaders reloaded, another lesson opened).
+  void forgetPrewarm() { warm_steps_.clear(); }
+
+ private:
+  void drawImage(const ImageRGBA8& image);  // into the default framebuffer, top-left
+
+  std::unique_ptr<Renderer> renderer_;
+  std::map<std::string, ModelData> models_;  // a lesson's meshes, by path ("" otherwise)
+  std::string uploaded_mesh_;                // the mesh_path the renderer holds
+  float model_radius_ = 1.0f;
+  std::set<int> warm_steps_;  // the lesson steps whose programs were built ahead
+  struct Difference {
+    Scene left, right;
+    int width = 0, height = 0;
+    DifferenceMap map;
+  };
+  std::optional<Difference> difference_;
+  long difference_version_ = 0;
+  GlTexture image_texture_;  // drawImage's upload of the image last shown
+  GlFramebuffer image_framebuffer_;
+  const ImageRGBA8* image_shown_ = nullptr;
+  long image_version_ = -1;
+};
+
+}  // namespace phong
