@@ -45,8 +45,11 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_program(GLAD_EXECUTABLE glad REQUIRED DOC "Debian's python3-glad (glad 2)")
 
 # Our own code is warning-clean; third-party headers are included as SYSTEM where it matters.
+# PHONG_WERROR (scripts/test.sh turns it on) makes a warning fail the build: each compiler
+# release finds its own (GCC 13's -Wdangling-reference found a real one).
+option(PHONG_WERROR "Treat the project's own compiler warnings as errors" OFF)
 add_library(phong_warnings INTERFACE)
-target_compile_options(phong_warnings INTERFACE -Wall -Wextra)
+target_compile_options(phong_warnings INTERFACE -Wall -Wextra $<$<BOOL:${PHONG_WERROR}>:-Werror>)
 
 # Where shaders/ and assets/ live when nothing else says: the source tree this binary was built from.
 add_compile_definitions(PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "headless/headless_renderer.h"
-#include "input/load_input.h"
+#include "load/load_input.h"
 #include "util/paths.h"
 
 extern char** environ;

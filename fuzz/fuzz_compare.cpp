@@ -3,8 +3,8 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "assets/image.h"
-#include "assets/image_diff.h"
+#include "image/image.h"
+#include "image/image_diff.h"
 #include "util/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -21,7 +21,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const phong::ImageDiff diff = phong::compareImages(expected, actual, tolerance);
     (void)phong::formatDiffText(diff, tolerance);
     (void)phong::formatDiffJson(diff, tolerance, 0.1);
-    (void)phong::diffHeatMap(expected, actual, tolerance);
+    (void)phong::toleranceHeatMap(expected, actual, tolerance);
   } catch (const phong::Error&) {
   }
   return 0;

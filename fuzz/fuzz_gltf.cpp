@@ -8,7 +8,7 @@
 #include <cstring>
 #include <string>
 
-#include "assets/gltf_loader.h"
+#include "gltf/gltf_loader.h"
 #include "util/error.h"
 #include "util/files.h"
 

@@ -3,7 +3,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "assets/image.h"
+#include "image/image.h"
 #include "util/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -1,7 +1,7 @@
 // libFuzzer target: KHR_lights_punctual, as Blender writes it. The input is the JSON of the
 // extension's `lights` array and of the nodes that carry them ({"lights": [...], "nodes":
 // [...]}), put into a small valid glTF with one triangle; the model is loaded (the loader's
-// checks of lights and nodes) and its lights mapped to Phong's (input/model_lights.h). Anything may
+// checks of lights and nodes) and its lights mapped to Phong's (load/model_lights.h). Anything may
 // be refused with phong::Error; nothing else may escape, crash or trip a sanitizer.
 #include <unistd.h>
 
@@ -12,8 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "assets/gltf_loader.h"
-#include "input/model_lights.h"
+#include "gltf/gltf_loader.h"
+#include "load/model_lights.h"
 #include "util/error.h"
 #include "util/files.h"
 

@@ -5,15 +5,17 @@
 #   headless   viewer          the two sessions, side by side
 #   render     platform        the renderer; where contexts come from
 #   gl                         the GL base: loader, error check, move-only owners, readback
-#   input                      a scene or model path → Scene + ModelData, the model's lights
-#   shading    assets          the CPU reference; glTF and images (no GL)
+#   load                       a scene or model path → Scene + ModelData, the model's lights
+#   shading    gltf   video    the CPU reference; glTF → meshes; the MP4 and GIF encoders
+#              text            text drawn into images (captions, labels)
+#              image           images: decoding, PNG, comparison (no GL)
 #   scene                      the scene as plain data, its JSON (no GL)
 #   util                       errors, paths, the one reader and the one writer
 find_package(CLI11 REQUIRED)
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
-# ImGui: the viewer's panel, and its font atlas rasterises the text headless PNGs carry.
+# ImGui: the viewer's panel (the headless text is stb_truetype's, phong_text).
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # Requires: stb, whose -lstb it adds
 find_package(GIF REQUIRED)
 
@@ -34,33 +36,38 @@ add_library(phong_scene STATIC
   scene/lesson.cpp)
 target_link_libraries(phong_scene PUBLIC phong_util glm::glm nlohmann_json::nlohmann_json)
 
-add_library(phong_assets STATIC
-  assets/image.cpp
-  assets/image_decode.cpp
-  assets/image_diff.cpp
-  assets/ui_font.cpp
-  assets/burned_text.cpp
-  assets/split_view.cpp
-  assets/mipmaps.cpp
-  assets/video_encoder.cpp
-  assets/gltf_loader.cpp
-  assets/gltf_prescan.cpp
-  assets/gltf_validate.cpp
-  assets/gltf_validate_nodes.cpp
-  assets/gltf_accessors.cpp
-  assets/gltf_scene_walk.cpp
-  assets/gltf_images.cpp
-  assets/gltf_lights.cpp
-  assets/gltf_element_names.cpp)
-target_link_libraries(phong_assets
-  PUBLIC phong_util glm::glm
-  PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json PkgConfig::STB ZLIB::ZLIB
-          PkgConfig::SPNG PkgConfig::TURBOJPEG PkgConfig::IMGUI ${CMAKE_DL_LIBS})
+add_library(phong_image STATIC
+  image/image.cpp image/image_decode.cpp image/image_diff.cpp)
+target_link_libraries(phong_image
+  PUBLIC phong_util
+  PRIVATE PkgConfig::STB ZLIB::ZLIB PkgConfig::SPNG PkgConfig::TURBOJPEG)
 
-# The video encoders, a module opened on first use (assets/video_encoder.h): FFmpeg's libraries
-# would otherwise load at every start of the program. Beside phong-demo in the build tree.
+# Text drawn into images (captions, labels, the split view's halves), with stb_truetype.
+add_library(phong_text STATIC text/ui_font.cpp text/burned_text.cpp text/split_view.cpp)
+target_link_libraries(phong_text PUBLIC phong_image PRIVATE PkgConfig::STB)
+
+add_library(phong_gltf STATIC
+  gltf/gltf_loader.cpp
+  gltf/gltf_prescan.cpp
+  gltf/gltf_validate.cpp
+  gltf/gltf_validate_nodes.cpp
+  gltf/gltf_accessors.cpp
+  gltf/gltf_scene_walk.cpp
+  gltf/gltf_images.cpp
+  gltf/gltf_lights.cpp
+  gltf/gltf_element_names.cpp
+  gltf/mipmaps.cpp)
+target_link_libraries(phong_gltf
+  PUBLIC phong_image glm::glm
+  PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json PkgConfig::STB)
+
+# The video encoders: phong_video opens them on first use (video/video_encoder.h), a module,
+# since FFmpeg's libraries would otherwise load at every start of the program. Beside
+# phong-demo in the build tree.
+add_library(phong_video STATIC video/video_encoder.cpp)
+target_link_libraries(phong_video PUBLIC phong_image PRIVATE ${CMAKE_DL_LIBS})
 add_library(phong_encoders MODULE
-  assets/encoder_module.cpp assets/mp4_encoder.cpp assets/gif_encoder.cpp)
+  video/encoder_module.cpp video/mp4_encoder.cpp video/gif_encoder.cpp)
 set_target_properties(phong_encoders PROPERTIES OUTPUT_NAME phong-encoders PREFIX ""
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_include_directories(phong_encoders PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -69,8 +76,8 @@ target_link_libraries(phong_encoders PRIVATE phong_warnings glm::glm PkgConfig::
 add_library(phong_shading STATIC shading/phong_reference.cpp shading/false_colour.cpp)
 target_link_libraries(phong_shading PUBLIC phong_scene)
 
-add_library(phong_input STATIC input/load_input.cpp input/model_lights.cpp input/lesson_input.cpp)
-target_link_libraries(phong_input PUBLIC phong_scene phong_assets phong_shading)
+add_library(phong_load STATIC load/load_input.cpp load/model_lights.cpp load/lesson_input.cpp)
+target_link_libraries(phong_load PUBLIC phong_scene phong_gltf phong_shading)
 
 # --- GL: the loader, generated at build time by glad 2 (loads through the current context) ----
 set(GLAD_DIR ${CMAKE_BINARY_DIR}/glad)
@@ -84,15 +91,14 @@ target_include_directories(phong_glad SYSTEM PUBLIC ${GLAD_DIR}/include)
 set_target_properties(phong_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_library(phong_gl STATIC gl/gl.cpp gl/framebuffer.cpp gl/read_pixels.cpp gl/static_buffer.cpp)
-target_link_libraries(phong_gl PUBLIC phong_glad phong_assets)
+target_link_libraries(phong_gl PUBLIC phong_glad phong_image)
 
 add_library(phong_render STATIC
   render/shader_program.cpp
   render/gpu_model.cpp
   render/phong_uniforms.cpp
-  render/difference_map.cpp
   render/renderer.cpp)
-target_link_libraries(phong_render PUBLIC phong_gl phong_scene phong_assets phong_shading)
+target_link_libraries(phong_render PUBLIC phong_gl phong_scene phong_gltf phong_shading)
 
 # --- platforms: OSMesa (headless) and, with the viewer, the GLFW window --------------------------
 # OSMesa's header only, where it is built (PHONG_OSMESA): the library is opened at run time
@@ -114,12 +120,12 @@ endif()
 # --- the sessions over the renderer ---------------------------------------------------------------
 add_library(phong_headless STATIC
   headless/headless_renderer.cpp headless/render_job.cpp headless/sequence.cpp
-  headless/inspect.cpp headless/false_colour.cpp headless/grade.cpp
+  headless/inspect.cpp headless/cpu_map.cpp headless/grade.cpp
   headless/grade_cases.cpp headless/grade_diagnosis.cpp headless/grade_format.cpp
   headless/mistake_matrix.cpp
   headless/grade_report_html.cpp headless/mistake_catalogue.cpp headless/sandbox.cpp)
 find_package(Threads REQUIRED)
-target_link_libraries(phong_headless PUBLIC phong_render phong_platform phong_input Threads::Threads
+target_link_libraries(phong_headless PUBLIC phong_render phong_platform phong_load phong_text phong_video Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json)
 if(PHONG_BUILD_VIEWER)
   add_subdirectory(viewer)

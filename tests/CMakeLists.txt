@@ -21,9 +21,7 @@ function(phong_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE
-    PHONG_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-    PHONG_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+  target_compile_definitions(${name} PRIVATE PHONG_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
   set(properties ENVIRONMENT "${PHONG_TEST_ENVIRONMENT}"
       ENVIRONMENT_MODIFICATION "${PHONG_TEST_ENVIRONMENT_MODIFICATION}")
   if(ARG_LABELS)  # an empty value would make the next key a label
@@ -34,20 +32,19 @@ endfunction()
 
 add_library(phong_test_support STATIC support/quad_reference.cpp)
 target_include_directories(phong_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(phong_test_support PUBLIC phong_shading phong_assets)
+target_link_libraries(phong_test_support PUBLIC phong_shading phong_gltf phong_text phong_video)
 
 phong_add_test(render_quad_test SOURCES render_quad_test.cpp
   LIBS phong_render phong_platform phong_test_support LABELS gl)
-phong_add_test(scene_test SOURCES scene_test.cpp LIBS phong_scene phong_input)
+phong_add_test(scene_test SOURCES scene_test.cpp LIBS phong_scene phong_load)
 phong_add_test(phong_reference_test SOURCES phong_reference_test.cpp LIBS phong_shading)
-phong_add_test(lesson_test SOURCES lesson_test.cpp LIBS phong_input)
-phong_add_test(difference_map_test SOURCES difference_map_test.cpp LIBS phong_render)
+phong_add_test(lesson_test SOURCES lesson_test.cpp LIBS phong_load)
 target_compile_definitions(lesson_test PRIVATE PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_library(phong_test_process STATIC support/run_process.cpp)
 target_include_directories(phong_test_process PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 phong_add_test(cli_render_test SOURCES cli_render_test.cpp
-  LIBS phong_assets phong_test_process nlohmann_json::nlohmann_json LABELS cli)
+  LIBS phong_gltf phong_text phong_video phong_test_process nlohmann_json::nlohmann_json LABELS cli)
 target_compile_definitions(cli_render_test PRIVATE PHONG_DEMO_EXE="$<TARGET_FILE:phong-demo>")
 add_dependencies(cli_render_test phong-demo)
 phong_add_test(shader_program_test SOURCES shader_program_test.cpp
@@ -58,13 +55,13 @@ phong_add_test(memory_test SOURCES memory_test.cpp LIBS phong_util)
 phong_add_test(gltf_loader_test
   SOURCES gltf_loader_test.cpp gltf_malformed_test.cpp gltf_hostile_input_test.cpp
     gltf_shared_samples_test.cpp support/gltf_builders.cpp
-  LIBS phong_assets TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+  LIBS phong_gltf phong_text phong_video TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
 phong_add_test(gltf_lights_test SOURCES gltf_lights_test.cpp support/gltf_builders.cpp
-  LIBS phong_input TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+  LIBS phong_load TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
 phong_add_test(samples_render_test SOURCES samples_render_test.cpp
   LIBS phong_headless phong_test_support LABELS gl)
 phong_add_test(image_diff_test SOURCES image_diff_test.cpp
-  LIBS phong_assets nlohmann_json::nlohmann_json LABELS compare)
+  LIBS phong_gltf phong_text phong_video nlohmann_json::nlohmann_json LABELS compare)
 add_subdirectory(frames)
 
 # --- viewer (issue 3) ------------------------------------------------------------------------
@@ -77,6 +74,8 @@ if(PHONG_BUILD_VIEWER)
   phong_add_test(scene_history_test SOURCES scene_history_test.cpp LIBS phong_viewer
     LABELS viewer-logic)
   phong_add_test(redraw_schedule_test SOURCES redraw_schedule_test.cpp LIBS phong_viewer
+    LABELS viewer-logic)
+  phong_add_test(split_difference_test SOURCES split_difference_test.cpp LIBS phong_viewer
     LABELS viewer-logic)
   phong_add_test(viewer_logic_test SOURCES viewer_logic_test.cpp LIBS phong_viewer
     LABELS viewer-logic)
@@ -117,7 +116,7 @@ if(PHONG_BUILD_VIEWER)
                          viewer_rest_test)
 endif()
 phong_add_test(cli_compare_test SOURCES cli_compare_test.cpp
-  LIBS phong_assets phong_test_process nlohmann_json::nlohmann_json LABELS compare)
+  LIBS phong_gltf phong_text phong_video phong_test_process nlohmann_json::nlohmann_json LABELS compare)
 target_compile_definitions(cli_compare_test PRIVATE PHONG_DEMO_EXE="$<TARGET_FILE:phong-demo>")
 add_dependencies(cli_compare_test phong-demo)
 
@@ -177,7 +176,7 @@ phong_test_environment(sequence_test)
 
 # inspect: the breakdown against the reference, the GPU's pixel against render's PNG.
 phong_add_test(cli_inspect_test SOURCES cli_inspect_test.cpp
-  LIBS phong_assets phong_test_process nlohmann_json::nlohmann_json LABELS cli)
+  LIBS phong_gltf phong_text phong_video phong_test_process nlohmann_json::nlohmann_json LABELS cli)
 target_compile_definitions(cli_inspect_test PRIVATE PHONG_DEMO_EXE="$<TARGET_FILE:phong-demo>"
                                                     PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(cli_inspect_test phong-demo)
@@ -188,7 +187,7 @@ target_compile_definitions(gpu_map_test PRIVATE PHONG_SOURCE_DIR="${CMAKE_SOURCE
 
 # lessons: one PNG per step, a step = its --set paths, a split = the two models' halves.
 phong_add_test(cli_lesson_test SOURCES cli_lesson_test.cpp
-  LIBS phong_assets phong_test_process LABELS cli)
+  LIBS phong_gltf phong_text phong_video phong_test_process LABELS cli)
 target_compile_definitions(cli_lesson_test PRIVATE PHONG_DEMO_EXE="$<TARGET_FILE:phong-demo>"
                                                    PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(cli_lesson_test phong-demo)

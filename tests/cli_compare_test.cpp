@@ -1,6 +1,6 @@
 // `phong-demo compare` as a user runs it: exit codes 0/1/2, tolerance and max-bad-percent, sizes
 // that differ, the --json fields, the --diff PNG, and errors that name the file. The test images
-// are written and read through assets/image.h (stb), the same code the program uses.
+// are written and read through image/image.h (stb), the same code the program uses.
 #include <stdlib.h>
 
 #include <algorithm>
@@ -15,7 +15,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "assets/image.h"
+#include "image/image.h"
 #include "support/run_process.h"
 
 namespace phong {

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "assets/image.h"
+#include "image/image.h"
 #include "support/run_process.h"
 #include "support/temp_path.h"
 

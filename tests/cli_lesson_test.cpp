@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "assets/image.h"
+#include "image/image.h"
 #include "support/run_process.h"
 #include "support/temp_path.h"
 

@@ -19,8 +19,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "assets/gltf_loader.h"
-#include "assets/gltf_prescan.h"
+#include "gltf/gltf_loader.h"
+#include "gltf/gltf_prescan.h"
 #include "support/gltf_builders.h"
 #include "util/error.h"
 

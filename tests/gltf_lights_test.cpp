@@ -1,14 +1,14 @@
 // KHR_lights_punctual and cameras from glTF files in the shape Blender's exporter writes them:
 // lights on nodes with rotations, a spot with inner = 0 and with inner = outer, a light of
 // intensity 0, extras; a light under a scaled and rotated parent; malformed extensions. Then the
-// mapping to Phong (input/model_lights.h) and the scenes that use it.
+// mapping to Phong (load/model_lights.h) and the scenes that use it.
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-#include "assets/gltf_loader.h"
-#include "input/load_input.h"
-#include "input/model_lights.h"
+#include "gltf/gltf_loader.h"
+#include "load/load_input.h"
+#include "load/model_lights.h"
 #include "scene/scene_json.h"
 #include "shading/phong_reference.h"
 #include "support/gltf_builders.h"
@@ -171,7 +171,7 @@ TEST(ModelLights, LightsPastTheLimitAreOneWarning) {
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_EQ(warnings[0],
             "100 point lights, at most 8 are drawn: P8 and the 91 after it are dropped");
-  // And warnings of one shape print as one line with a count (input/load_input.cpp).
+  // And warnings of one shape print as one line with a count (load/load_input.cpp).
   EXPECT_EQ(messageShape("lights[3] (Lamp): intensity 0"),
             messageShape("lights[12] (Sun.001): intensity 0"));
   EXPECT_NE(messageShape("lights[3] (Lamp): intensity 0"),

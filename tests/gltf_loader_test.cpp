@@ -11,8 +11,8 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <nlohmann/json.hpp>
 
-#include "assets/gltf_loader.h"
-#include "assets/image.h"
+#include "gltf/gltf_loader.h"
+#include "image/image.h"
 #include "support/gltf_builders.h"
 
 namespace phong::test {

@@ -12,7 +12,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "assets/gltf_loader.h"
+#include "gltf/gltf_loader.h"
 #include "support/gltf_builders.h"
 #include "util/error.h"
 

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "assets/gltf_loader.h"
+#include "gltf/gltf_loader.h"
 #include "support/gltf_builders.h"
 #include "util/error.h"
 

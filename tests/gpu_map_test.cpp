@@ -4,10 +4,10 @@
 // pixels. The two read the same equations from their two copies, the shader and shading/.
 #include <gtest/gtest.h>
 
-#include "assets/image_diff.h"
-#include "headless/false_colour.h"
+#include "headless/cpu_map.h"
 #include "headless/headless_renderer.h"
-#include "input/load_input.h"
+#include "image/image_diff.h"
+#include "load/load_input.h"
 
 namespace phong {
 namespace {

@@ -1,10 +1,11 @@
-// compareImages / diffHeatMap / formatDiff* without GL: the figures `phong-demo compare` prints.
+// compareImages / toleranceHeatMap / formatDiff* without GL: the figures `phong-demo compare`
+// prints.
 #include <cmath>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "assets/image_diff.h"
+#include "image/image_diff.h"
 
 namespace phong {
 namespace {
@@ -67,7 +68,7 @@ TEST(ImageDiff, HeatMapMarksOnlyPixelsOverTheTolerance) {
   actual.pixel(1, 1)[0] = 0;    // the largest difference: full scale, white
   actual.pixel(5, 6)[1] = 190;  // small, still visible: red-orange
   actual.pixel(3, 3)[2] = 198;  // within tolerance: not marked
-  const ImageRGBA8 heat = diffHeatMap(expected, actual, 3);
+  const ImageRGBA8 heat = toleranceHeatMap(expected, actual, 3);
   ASSERT_EQ(heat.width, 8);
   const std::uint8_t* cold = heat.pixel(0, 0);
   EXPECT_EQ(cold[0], cold[1]);

@@ -3,6 +3,7 @@
 
 Each folder of src/ is one layer and one build target, phong_<folder>. A file may include only its
 own folder and the layers below it; a target may link only the targets of the layers below it.
+The plain-data layers include no UI toolkit (ImGui), window system (GLFW, EGL) or GL.
 Both are read from the tree itself: every `#include "folder/..."` in src/, and every phong_*
 name on a target_link_libraries line of src/**/CMakeLists.txt.
 
@@ -20,22 +21,30 @@ import tempfile
 ALLOWED = {
     "util": set(),
     "scene": {"util"},
-    "assets": {"util"},
+    "image": {"util"},
+    "text": {"image", "util"},
+    "gltf": {"image", "util"},
+    "video": {"image", "util"},
     "shading": {"scene", "util"},
-    "input": {"scene", "assets", "shading", "util"},
-    "gl": {"assets", "util"},
-    "render": {"gl", "scene", "assets", "shading", "util"},
-    "platform": {"gl", "util"},
-    "headless": {"render", "platform", "input", "shading", "gl", "scene", "assets", "util"},
-    "viewer": {"render", "platform", "input", "shading", "gl", "scene", "assets", "util"},
-    "app": {"headless", "viewer", "render", "platform", "input", "shading", "gl", "scene",
-            "assets", "util"},
+    "load": {"scene", "gltf", "image", "shading", "util"},
+    "gl": {"image", "util"},
+    "render": {"gl", "scene", "gltf", "image", "shading", "util"},
+    "platform": {"gl", "image", "util"},
+    "headless": {"render", "platform", "load", "shading", "gl", "scene", "gltf", "image", "text",
+                 "video", "util"},
+    "viewer": {"render", "platform", "load", "shading", "gl", "scene", "gltf", "image", "text",
+               "util"},
+    "app": {"headless", "viewer", "render", "platform", "load", "shading", "gl", "scene", "gltf",
+            "image", "text", "video", "util"},
 }
 # Build targets that are not a folder's: the generated loader and the ImGui backends sit with gl
 # and viewer; phong_warnings is flags only.
 EXTRA_TARGETS = {"phong_glad": "gl", "phong_imgui_backends": "viewer", "phong_warnings": "util"}
 
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([a-z_]+)/[^"]+"', re.M)
+# The plain-data layers: no UI toolkit, no window system, no GL (nor the layers that bring them).
+PLAIN_DATA = {"util", "scene", "image", "text", "gltf", "video", "shading", "load"}
+TOOLKIT = re.compile(r'^\s*#\s*include\s*[<"]((?:imgui|GLFW/|glad/|EGL/|GL/)[^>"]*)[>"]', re.M)
 LINK = re.compile(r"target_link_libraries\(\s*(phong_\w+)([^)]*)\)", re.S)
 
 
@@ -57,7 +66,12 @@ def violations(src):
         layer = path.relative_to(src).parts[0]
         if layer not in ALLOWED:
             continue
-        for used in INCLUDE.findall(path.read_text(errors="replace")):
+        text = path.read_text(errors="replace")
+        if layer in PLAIN_DATA:
+            for header in TOOLKIT.findall(text):
+                found.append(f"{path.relative_to(src.parent)}: includes <{header}>, but {layer}/ "
+                             "is plain data (no UI toolkit, window system or GL)")
+        for used in INCLUDE.findall(text):
             if used in ALLOWED and used != layer and used not in ALLOWED[layer]:
                 found.append(f"{path.relative_to(src.parent)}: includes {used}/, "
                              f"a layer {layer}/ may not use")
@@ -79,15 +93,17 @@ def self_test(source):
         copy = pathlib.Path(tmp) / "src"
         shutil.copytree(source / "src", copy)
         (copy / "scene" / "upward.cpp").write_text('#include "render/renderer.h"\n')
+        (copy / "text" / "toolkit.cpp").write_text("#include <imgui.h>\n")
         cmake = copy / "CMakeLists.txt"
         cmake.write_text(cmake.read_text() + "\ntarget_link_libraries(phong_util PUBLIC phong_app)\n")
         found = violations(copy)
-    expected = ["scene/upward.cpp: includes render/", "phong_util links phong_app"]
+    expected = ["scene/upward.cpp: includes render/", "phong_util links phong_app",
+                "text/toolkit.cpp: includes <imgui.h>"]
     missing = [e for e in expected if not any(e in v for v in found)]
     if missing:
         print("layering_test: the check missed: " + "; ".join(missing))
         return 1
-    print(f"layering_test: the check caught both planted violations ({len(found)} found)")
+    print(f"layering_test: the check caught the planted violations ({len(found)} found)")
     return 0
 
 

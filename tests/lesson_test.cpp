@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "input/lesson_input.h"
+#include "load/lesson_input.h"
 #include "scene/lesson.h"
 #include "support/temp_path.h"
 #include "util/error.h"

@@ -9,9 +9,9 @@
 #include <imgui.h>
 #include <imgui_impl_opengl3.h>
 
-#include "assets/image_diff.h"
 #include "gl/gl.h"
 #include "gl/read_pixels.h"
+#include "image/image_diff.h"
 #include "support/headless_gl.h"
 #include "util/paths.h"
 #include "viewer/overlay_cache.h"

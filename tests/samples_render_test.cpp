@@ -6,9 +6,9 @@
 
 #include <gtest/gtest.h>
 
-#include "assets/gltf_loader.h"
 #include "gl/gl.h"
 #include "gl/read_pixels.h"
+#include "gltf/gltf_loader.h"
 #include "scene/default_view.h"
 #include "support/headless_gl.h"
 #include "util/error.h"

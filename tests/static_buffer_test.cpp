@@ -11,10 +11,10 @@
 
 #include <gtest/gtest.h>
 
-#include "assets/image_diff.h"
 #include "gl/gl.h"
 #include "gl/read_pixels.h"
 #include "gl/static_buffer.h"
+#include "image/image_diff.h"
 #include "render/gpu_model.h"
 #include "render/renderer.h"
 #include "scene/scene_json.h"

@@ -8,11 +8,11 @@
 
 #include <gtest/gtest.h>
 
-#include "assets/gltf_loader.h"
-#include "assets/image_diff.h"
 #include "gl/gl.h"
 #include "gl/read_pixels.h"
+#include "gltf/gltf_loader.h"
 #include "headless/headless_renderer.h"
+#include "image/image_diff.h"
 #include "render/gpu_model.h"
 #include "render/renderer.h"
 #include "scene/scene_json.h"
@@ -104,6 +104,7 @@ TEST(ViewerGl, OffscreenScreenshotEqualsTheHeadlessRender) {
   {
     // Gone, with its context, before the next context exists.
     HeadlessRenderer headless(scene.render.width, scene.render.height);
+    headless.adoptModel(scene.mesh_path, loadGltf(scene.mesh_path));
     expected = headless.render(scene);
   }
 

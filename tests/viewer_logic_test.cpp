@@ -12,7 +12,7 @@
 #include <imgui.h>
 #include <imgui_internal.h>  // ImTextCharFromUtf8
 
-#include "input/load_input.h"
+#include "load/load_input.h"
 #include "scene/scene_json.h"
 #include "shading/phong_reference.h"
 #include "support/temp_path.h"

@@ -3,8 +3,8 @@
 
 #include "app/command_line.h"
 #include "app/commands.h"
-#include "assets/image.h"
-#include "assets/image_diff.h"
+#include "image/image.h"
+#include "image/image_diff.h"
 #include "util/error.h"
 #include "util/files.h"
 
@@ -61,7 +61,7 @@ int runCompareCommand(const std::vector<std::string>& args) {
   const ImageDiff diff = compareImages(expected, actual, tolerance);
   if (!diff_path.empty()) {
     try {
-      writePngAtomic(diffHeatMap(expected, actual, tolerance), diff_path);
+      writePngAtomic(toleranceHeatMap(expected, actual, tolerance), diff_path);
     } catch (const Error& error) {
       return failUnread(error);
     }

@@ -2,7 +2,7 @@
 #pragma once
 
 #include "app/command_line.h"
-#include "input/load_input.h"
+#include "load/load_input.h"
 
 namespace phong {
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "app/command_line.h"
-#include "input/load_input.h"
+#include "load/load_input.h"
 #include "platform/headless_context.h"
 #include "scene/scene.h"
 #include "scene/scene_overrides.h"

@@ -4,7 +4,7 @@
 
 #include <array>
 
-#include "assets/image.h"
+#include "image/image.h"
 
 namespace phong {
 

@@ -9,8 +9,8 @@
 #include <map>
 #include <memory>
 
-#include "assets/image_diff.h"
 #include "headless/grade_cases.h"
+#include "image/image_diff.h"
 #include "render/renderer.h"
 #include "util/error.h"
 #include "util/files.h"

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "assets/image.h"
 #include "headless/grade_diagnosis.h"
 #include "headless/render_job.h"
+#include "image/image.h"
 #include "util/error.h"
 
 namespace phong {

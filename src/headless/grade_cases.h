@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "assets/image.h"
-#include "assets/model_data.h"
+#include "gltf/model_data.h"
 #include "headless/mistake_catalogue.h"
+#include "image/image.h"
 #include "render/renderer.h"
 #include "scene/scene.h"
 

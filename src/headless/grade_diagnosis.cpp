@@ -6,7 +6,7 @@
 
 #include <glm/glm.hpp>
 
-#include "assets/image_diff.h"
+#include "image/image_diff.h"
 #include "shading/phong_reference.h"
 
 namespace phong {
@@ -41,7 +41,7 @@ int whereInCone(CaseDrawer& reference, const Scene& scene, std::size_t light,
       if (channelDifference(expected, actual, x, y) <= tolerance) continue;
       const std::optional<SurfaceSample>& sample = samples[std::size_t(y * expected.width + x)];
       if (!sample) continue;  // the student drew over the background: no cone to speak of
-      const LightTerms& terms = explainShade(scene, view, *sample).lights[light];
+      const LightTerms terms = explainShade(scene, view, *sample).lights[light];  // a copy
       where |= terms.cos_theta && *terms.cos_theta >= cos_cutoff ? 1 : 2;
     }
   }

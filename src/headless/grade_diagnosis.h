@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "assets/image.h"
 #include "headless/grade_cases.h"
 #include "headless/inspect.h"
+#include "image/image.h"
 
 namespace phong {
 

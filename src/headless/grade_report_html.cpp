@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <utility>
 
-#include "assets/image_diff.h"
+#include "image/image_diff.h"
 #include "util/error.h"
 #include "util/files.h"
 #include "util/paths.h"
@@ -153,7 +153,7 @@ void writeGradeReport(const GradeReport& report, const GradeJob& job, const std:
       throw Error(dir, c.name + ": the grade kept no frames (GradeJob::keep_frames is off)");
     }
     folders.push_back(dir + "/" + c.name);
-    const ImageRGBA8 diff = diffHeatMap(c.expected, c.actual, job.tolerance);
+    const ImageRGBA8 diff = toleranceHeatMap(c.expected, c.actual, job.tolerance);
     const ImageRGBA8* images[] = {&c.expected, &c.actual, &diff};
     for (int i = 0; i < 3; ++i) {
       const std::string path = folders.back() + "/" + kRoles[i] + ".png";

@@ -4,7 +4,6 @@
 
 #include "gl/gl.h"
 #include "gl/read_pixels.h"
-#include "input/load_input.h"
 #include "render/renderer.h"
 #include "util/error.h"
 #include "util/paths.h"
@@ -63,14 +62,12 @@ void HeadlessRenderer::prepare(const Scene& scene) {
                                              std::to_string(context_->maxHeight()) + ")");
   }
   Stopwatch watch;
-  auto model = models_.find(scene.mesh_path);
+  // Every file is read before anything is drawn (render_job.cpp reads them all first): a model
+  // the session was not given is a caller's mistake, not a file to read in the middle of drawing.
+  const auto model = models_.find(scene.mesh_path);
   if (model == models_.end()) {
-    model =
-        models_
-            .emplace(scene.mesh_path, std::make_shared<const ModelData>(loadModel(scene.mesh_path)))
-            .first;
+    throw Error(scene.mesh_path, "was not loaded before drawing (HeadlessRenderer::adoptModel)");
   }
-  times_.mesh_load_ms = watch.lapMs();
   if (uploaded_mesh_ != scene.mesh_path) {
     renderer_->setModel(model->second);
     uploaded_mesh_ = scene.mesh_path;

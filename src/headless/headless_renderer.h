@@ -8,8 +8,8 @@
 #include <optional>
 #include <string>
 
-#include "assets/image.h"
-#include "assets/model_data.h"
+#include "gltf/model_data.h"
+#include "image/image.h"
 #include "platform/headless_context.h"
 #include "scene/scene.h"
 #include "shading/false_colour.h"
@@ -20,8 +20,7 @@ namespace phong {
 class Renderer;
 
 struct StageTimes {
-  double context_ms = 0, shader_compile_ms = 0, mesh_load_ms = 0, upload_ms = 0, draw_ms = 0,
-         readback_ms = 0;
+  double context_ms = 0, shader_compile_ms = 0, upload_ms = 0, draw_ms = 0, readback_ms = 0;
   double prewarm_ms = -1;  // prewarmBeforeModel's; -1: not done
 };
 
@@ -45,7 +44,7 @@ class HeadlessRenderer {
   ImageRGBA8 render(const Scene& scene);
 
   // The false-colour map drawn on the GPU (Renderer::drawMap), as the viewer shows it; the
-  // CPU's, which `render --show` writes, is renderMap (headless/false_colour.h).
+  // CPU's, which `render --show` writes, is renderMap (headless/cpu_map.h).
   ImageRGBA8 renderGpuMap(const Scene& scene, const MapSpec& spec);
 
   // What shade() is given at pixel (x, y) of the scene's frame (the inspector's probe).

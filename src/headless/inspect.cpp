@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "headless/headless_renderer.h"
-#include "input/load_input.h"
+#include "load/load_input.h"
 
 namespace phong {
 namespace {

@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-#include "headless/false_colour.h"
+#include "headless/cpu_map.h"
 #include "headless/render_job.h"
 #include "shading/phong_reference.h"
 #include "util/error.h"

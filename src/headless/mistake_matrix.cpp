@@ -5,8 +5,8 @@
 #include <map>
 #include <memory>
 
-#include "assets/image_diff.h"
 #include "headless/grade_cases.h"
+#include "image/image_diff.h"
 #include "render/renderer.h"
 #include "util/paths.h"
 

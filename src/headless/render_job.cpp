@@ -7,14 +7,14 @@
 #include <map>
 #include <memory>
 
-#include "assets/burned_text.h"
-#include "assets/image.h"
-#include "assets/split_view.h"
 #include "headless/headless_renderer.h"
 #include "headless/sequence.h"
-#include "input/lesson_input.h"
-#include "input/load_input.h"
+#include "image/image.h"
+#include "load/lesson_input.h"
+#include "load/load_input.h"
 #include "scene/lesson.h"
+#include "text/burned_text.h"
+#include "text/split_view.h"
 #include "util/error.h"
 #include "util/files.h"
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "headless/false_colour.h"
-#include "input/load_input.h"
+#include "headless/cpu_map.h"
+#include "load/load_input.h"
 #include "platform/headless_context.h"
 #include "scene/animation.h"
 #include "scene/scene.h"

@@ -15,10 +15,10 @@
 #include <thread>
 #include <tuple>
 
-#include "assets/video_encoder.h"
 #include "util/error.h"
 #include "util/files.h"
 #include "util/limits.h"
+#include "video/video_encoder.h"
 
 namespace phong {
 namespace {

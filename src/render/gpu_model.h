@@ -4,9 +4,9 @@
 #include <memory>
 #include <vector>
 
-#include "assets/model_data.h"
 #include "gl/gl_objects.h"
 #include "gl/static_buffer.h"
+#include "gltf/model_data.h"
 
 namespace phong {
 

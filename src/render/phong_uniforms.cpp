@@ -117,6 +117,9 @@ PhongUniforms PhongUniforms::lookUp(GLuint program, const std::string& fragment_
                                 at(light + "cosCutoff", GL_FLOAT),
                                 at(light + "exponent", GL_FLOAT)};
   }
+  u.map_light = at("mapLight", GL_INT);
+  u.map_range = at("mapRange", GL_FLOAT_VEC2);
+  u.map_colours = at("mapColours", GL_SAMPLER_2D);
   checkTypes(program, types, fragment_file);
   return u;
 }

@@ -29,6 +29,8 @@ struct PhongUniforms {
   GLint use_ambient = -1, use_diffuse = -1, use_specular = -1, use_emissive = -1;
   GLint light_count = -1;
   std::array<LightLocations, kMaxLights> lights{};
+  // The false-colour map's (SHOW_MAP programs only; -1 in the others).
+  GLint map_light = -1, map_range = -1, map_colours = -1;
 
   // Every name looked up, for the agreement test.
   std::vector<std::string> names;

@@ -208,7 +208,7 @@ constexpr int kMapColourEntries = 1024;  // linear between entries: within 1/255
 }  // namespace
 
 void Renderer::drawMap(const Scene& scene, int width, int height, const MapSpec& spec) {
-  checkMapSpec(spec, scene, "--show");
+  checkMapSpec(spec, scene, "drawing the map");
   const int code = showMapCode(spec.kind);
   if (code == 0) {
     draw(sceneForColourMap(scene, spec), width, height);
@@ -250,13 +250,13 @@ void Renderer::drawWith(Variant& v, const Scene& scene, int width, int height, f
   const glm::mat4 model_matrix = scene.transform.matrix();
   v.uniforms.setScene(scene, model_matrix, float(width) / float(height));
   if (map != nullptr) {
-    const GLuint program = v.program.get();
     const std::pair<float, float> range = mapRange(*map).value_or(std::make_pair(0.0f, 1.0f));
     const std::vector<int> order = shaderLightOrder(scene);
     const int light = map->light < int(order.size()) ? order[std::size_t(map->light)] : 0;
-    glUniform1i(glGetUniformLocation(program, "mapLight"), std::max(light, 0));
-    glUniform2f(glGetUniformLocation(program, "mapRange"), range.first, range.second);
-    glUniform1i(glGetUniformLocation(program, "mapColours"), 2);
+    // Looked up once, with the program (phong_uniforms.h), as every other uniform.
+    glUniform1i(v.uniforms.map_light, std::max(light, 0));
+    glUniform2f(v.uniforms.map_range, range.first, range.second);
+    glUniform1i(v.uniforms.map_colours, 2);
     glActiveTexture(GL_TEXTURE2);
     glBindTexture(GL_TEXTURE_2D, map_colours_.get());
   }

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "assets/model_data.h"
 #include "gl/static_buffer.h"
+#include "gltf/model_data.h"
 #include "render/phong_uniforms.h"
 #include "render/shader_program.h"
 #include "scene/scene.h"

@@ -182,7 +182,7 @@ void readScene(const SceneReader& r, const json& root, Scene& scene) {
   }
   if (const auto lights = root.find("lights"); lights != root.end()) {
     if (lights->is_string() && lights->get<std::string>() == kLightsFromModel) {
-      scene.lights_from_model = true;  // input/load_input.cpp fills them in
+      scene.lights_from_model = true;  // load/load_input.cpp fills them in
     } else if (!lights->is_array()) {
       r.fail("lights", std::string("must be an array, or \"") + kLightsFromModel + "\"");
     }

@@ -23,11 +23,12 @@ MapSpec parseMapSpec(const std::string& text) {
   const std::string argument = colon == std::string::npos ? "" : text.substr(colon + 1);
   const auto lightIndex = [&](bool required) {
     if (argument.empty()) {
-      if (required) throw Error("--show", printable(text) + ": needs a light, as " + name + ":K");
+      if (required)
+        throw Error("false-colour map " + printable(text), "needs a light, as " + name + ":K");
       return 0;
     }
     if (argument.size() > 3 || argument.find_first_not_of("0123456789") != std::string::npos) {
-      throw Error("--show", printable(text) + ": the light must be a number");
+      throw Error("false-colour map " + printable(text), "the light must be a number");
     }
     return std::stoi(argument);
   };
@@ -51,15 +52,15 @@ MapSpec parseMapSpec(const std::string& text) {
     spec.term = argument;
     if (argument != "ambient" && argument != "diffuse" && argument != "specular" &&
         argument != "emissive") {
-      throw Error("--show",
-                  printable(text) + ": the term is ambient, diffuse, specular or emissive");
+      throw Error("false-colour map " + printable(text),
+                  "the term is ambient, diffuse, specular or emissive");
     }
   } else if (name == "normals" && argument.empty()) {
     spec.kind = MapSpec::Kind::Normals;
   } else {
-    throw Error("--show", printable(text) +
-                              ": must be n_dot_l, attenuation, spot, r_dot_v "
-                              "(each [:K]), light:K, term:T or normals");
+    throw Error("false-colour map " + printable(text),
+                "must be n_dot_l, attenuation, spot, r_dot_v (each [:K]), light:K, term:T or "
+                "normals");
   }
   return spec;
 }
@@ -67,13 +68,13 @@ MapSpec parseMapSpec(const std::string& text) {
 void checkMapSpec(const MapSpec& spec, const Scene& scene, const std::string& file) {
   if (spec.kind == MapSpec::Kind::Normals || spec.kind == MapSpec::Kind::Term) return;
   if (spec.light >= int(scene.lights.size())) {
-    throw Error(file, "--show " + spec.text + ": the scene has " +
+    throw Error(file, "false-colour map " + spec.text + ": the scene has " +
                           std::to_string(scene.lights.size()) + " lights");
   }
   if (spec.kind == MapSpec::Kind::Spot &&
       scene.lights[std::size_t(spec.light)].type != LightType::Spot) {
-    throw Error(file, "--show " + spec.text + ": lights[" + std::to_string(spec.light) + "] is a " +
-                          toString(scene.lights[std::size_t(spec.light)].type) +
+    throw Error(file, "false-colour map " + spec.text + ": lights[" + std::to_string(spec.light) +
+                          "] is a " + toString(scene.lights[std::size_t(spec.light)].type) +
                           " light, which has no spot factor");
   }
 }

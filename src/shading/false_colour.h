@@ -10,7 +10,7 @@
 //   term:T         one term of the sum alone (ambient, diffuse, specular, emissive), as its colour
 //   normals        N in eye space as a colour, (N + 1) / 2
 // The background keeps the scene's background colour. Pure: the headless maps
-// (headless/false_colour.h) evaluate it per pixel, the GPU maps (render/) take their ranges and
+// (headless/cpu_map.h) evaluate it per pixel, the GPU maps (render/) take their ranges and
 // colour table from it.
 #pragma once
 
@@ -33,7 +33,8 @@ struct MapSpec {
   std::string text;  // as given
 };
 
-// Throws phong::Error("--show", ...) naming what is wrong.
+// Throws phong::Error("false-colour map X", ...) naming what is wrong; the command that took
+// the map says which option it came from.
 MapSpec parseMapSpec(const std::string& text);
 
 // Throws phong::Error(file, ...) when the map asks for a light the scene lacks, or a spot

@@ -15,7 +15,7 @@ constexpr int kMaxJsonDepth = 64;
 
 // Arrays of the project's own JSON (scenes, lessons, --set values, the catalogue) hold a few
 // lights, steps or mistakes; a longer one is refused as it is read (glTF's are bounded by their
-// own counts, src/assets/gltf_limits.h).
+// own counts, src/gltf/gltf_limits.h).
 constexpr int kMaxJsonArrayItems = 4096;
 
 // One texture of a model: 8192 × 8192 pixels (256 MiB as RGBA8, a third more with its mipmaps).

@@ -47,9 +47,10 @@ add_library(phong_viewer STATIC
   scene_history.cpp
   plot.cpp
   redraw_schedule.cpp
+  split_difference.cpp
   scene_view.cpp
   inspector_view.cpp
   document.cpp
   viewer_benchmark.cpp)
 target_link_libraries(phong_viewer
-  PUBLIC phong_render phong_platform phong_input phong_shading phong_imgui_backends)
+  PUBLIC phong_render phong_platform phong_load phong_text phong_shading phong_imgui_backends)

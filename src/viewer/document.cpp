@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "input/load_input.h"
+#include "load/load_input.h"
 #include "scene/lesson.h"
 #include "scene/scene_json.h"
 #include "util/error.h"

@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-#include "assets/model_data.h"
+#include "gltf/model_data.h"
 #include "viewer/viewer_options.h"
 
 namespace phong {

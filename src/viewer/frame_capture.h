@@ -4,7 +4,7 @@
 // reads the window's back buffer as shown, panel and gizmos included.
 #pragma once
 
-#include "assets/image.h"
+#include "image/image.h"
 #include "scene/scene.h"
 #include "shading/false_colour.h"
 

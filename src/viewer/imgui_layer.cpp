@@ -8,7 +8,7 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
-#include "assets/ui_font.h"
+#include "text/ui_font.h"
 #include "util/error.h"
 #include "util/files.h"
 #include "viewer/overlay_cache.h"
@@ -16,7 +16,7 @@
 namespace phong {
 namespace {
 
-// The panel writes the equations as the report does (· ² Σ α ε θ − →): assets/ui_font.h's
+// The panel writes the equations as the report does (· ² Σ α ε θ − →): text/ui_font.h's
 // monospaced face has them all, and keeps the light list's columns aligned.
 constexpr const char* kPanelFontPath = kUiMonoFontPath;
 constexpr float kPanelFontPixels = 14.0f;

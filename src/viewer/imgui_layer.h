@@ -18,7 +18,7 @@ namespace phong {
 // panel's equations. False (and ImGui's ASCII font, a warning on stderr) when it cannot be read.
 bool loadPanelFont(float pixels = 14.0f);
 
-// The lecture overlay's faces (assets/ui_font.h's DejaVu Sans), large enough to read from the back
+// The lecture overlay's faces (text/ui_font.h's DejaVu Sans), large enough to read from the back
 // of a room at 720p; the overlay scales them with the window. ImGui's default font when missing.
 struct LectureFonts {
   ImFont* title = nullptr;

@@ -157,7 +157,8 @@ bool Panel::drawSceneSection(ViewerState& state) {
   changed |= vec3Drag("translation", t.translation, 0.01f);
   changed |= vec3Drag("rotation deg", t.rotation_deg, 0.5f);
   if (t.uniform_scale) {
-    if (ImGui::DragFloat("scale", &t.scale.x, 0.01f, 1e-4f, 1e4f, "%.3f")) {
+    if (ImGui::DragFloat("scale", &t.scale.x, 0.01f, ranges::kScaleMagnitude.edit_min,
+                         ranges::kScaleMagnitude.edit_max, "%.3f")) {
       t.scale = glm::vec3(t.scale.x);
       changed = true;
     }
@@ -173,9 +174,12 @@ bool Panel::drawCameraSection(ViewerState& state) {
   bool changed = false;
   changed |= vec3Drag("position", camera.position, 0.02f);
   changed |= vec3Drag("target", camera.target, 0.02f);
-  changed |= ImGui::SliderFloat("fov y deg", &camera.fov_y_deg, 5.0f, 120.0f, "%.1f");
-  changed |= ImGui::DragFloat("near", &camera.near_plane, 0.001f, 1e-4f, 1e4f, "%.4f");
-  changed |= ImGui::DragFloat("far", &camera.far_plane, 0.5f, 1e-3f, 1e6f, "%.1f");
+  changed |= ImGui::SliderFloat("fov y deg", &camera.fov_y_deg, ranges::kFovYDeg.edit_min,
+                                ranges::kFovYDeg.edit_max, "%.1f");
+  changed |= ImGui::DragFloat("near", &camera.near_plane, 0.001f, ranges::kNearPlane.edit_min,
+                              ranges::kNearPlane.edit_max, "%.4f");
+  changed |= ImGui::DragFloat("far", &camera.far_plane, 0.5f, ranges::kFarPlane.edit_min,
+                              ranges::kFarPlane.edit_max, "%.1f");
   if (ImGui::Button("Reset camera (R)")) {
     camera = state.home_camera;
     changed = true;
@@ -250,10 +254,15 @@ bool Panel::drawLightEditor(ViewerState& state) {
   changed |= colour("diffuse Il", light->diffuse);
   changed |= colour("specular Is", light->specular);
   if (light->type != LightType::Directional) {
-    changed |= ImGui::DragFloat("c0 (U/J)", &light->attenuation.x, 0.01f,
-                                ranges::kAttenuationC0.edit_min, 100.0f, "%.3f");
-    changed |= ImGui::DragFloat("c1 (I/K)", &light->attenuation.y, 0.005f, 0.0f, 100.0f, "%.3f");
-    changed |= ImGui::DragFloat("c2 (O/L)", &light->attenuation.z, 0.001f, 0.0f, 100.0f, "%.4f");
+    changed |=
+        ImGui::DragFloat("c0 (U/J)", &light->attenuation.x, 0.01f, ranges::kAttenuationC0.edit_min,
+                         ranges::kAttenuationC0.edit_max, "%.3f");
+    changed |= ImGui::DragFloat("c1 (I/K)", &light->attenuation.y, 0.005f,
+                                ranges::kAttenuationC1C2.edit_min,
+                                ranges::kAttenuationC1C2.edit_max, "%.3f");
+    changed |= ImGui::DragFloat("c2 (O/L)", &light->attenuation.z, 0.001f,
+                                ranges::kAttenuationC1C2.edit_min,
+                                ranges::kAttenuationC1C2.edit_max, "%.4f");
   }
   if (light->type == LightType::Spot) {
     changed |= ImGui::SliderFloat("cut-off ε ([ ])", &light->cutoff_deg,

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "assets/split_view.h"
 #include "gl/gl.h"
 #include "render/shader_program.h"
 #include "scene/lesson.h"
+#include "text/split_view.h"
 #include "util/error.h"
 #include "util/paths.h"
 #include "viewer/frame_capture.h"
@@ -56,7 +56,7 @@ const ImageRGBA8& SceneView::splitDifference(const ViewerState& state, PixelSize
     useModelOf(right);
     const ImageRGBA8 b = captureSceneOffscreen(*renderer_, right, size.width, size.height);
     useModelOf(state.scene);
-    difference_ = Difference{state.scene, right, size.width, size.height, differenceMap(a, b)};
+    difference_ = Difference{state.scene, right, size.width, size.height, differenceBetween(a, b)};
     ++difference_version_;
   }
   return difference_->map.image;

@@ -11,12 +11,12 @@
 #include <set>
 #include <string>
 
-#include "assets/image.h"
-#include "assets/model_data.h"
 #include "gl/gl_objects.h"
+#include "gltf/model_data.h"
+#include "image/image.h"
 #include "platform/glfw_window.h"
-#include "render/difference_map.h"
 #include "render/renderer.h"
+#include "viewer/split_difference.h"
 
 namespace phong {
 
@@ -70,7 +70,7 @@ class SceneView {
   struct Difference {
     Scene left, right;
     int width = 0, height = 0;
-    DifferenceMap map;
+    SplitDifference map;
   };
   std::optional<Difference> difference_;
   long difference_version_ = 0;

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "assets/model_data.h"
+#include "gltf/model_data.h"
 #include "platform/glfw_window.h"
 #include "viewer/camera_control.h"
 #include "viewer/document.h"

@@ -2,7 +2,7 @@
 
 #include <memory>
 
-#include "input/load_input.h"
+#include "load/load_input.h"
 #include "platform/glfw_window.h"
 #include "scene/lesson.h"
 #include "util/paths.h"

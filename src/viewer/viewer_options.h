@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "input/load_input.h"
+#include "load/load_input.h"
 
 namespace phong {
 

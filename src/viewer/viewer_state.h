@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "input/lesson_input.h"
+#include "load/lesson_input.h"
 #include "scene/lesson.h"
 #include "scene/scene.h"
 #include "shading/false_colour.h"

@@ -13,8 +13,8 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
-#include "assets/image.h"
-#include "assets/model_data.h"
+#include "gltf/model_data.h"
+#include "image/image.h"
 
 namespace phong::test {
 

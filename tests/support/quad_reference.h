@@ -5,8 +5,8 @@
 
 #include <vector>
 
-#include "assets/image.h"
-#include "assets/model_data.h"
+#include "gltf/model_data.h"
+#include "image/image.h"
 #include "scene/scene.h"
 
 namespace phong::test {

@@ -1,0 +1,30 @@
+// A lesson's steps as scenes, ready to draw: each step's scene file loaded (its mesh once, shared),
+// or the previous step's scene as written, then the step's "set" applied. Steps with a comparison
+// carry the scene of the other side too.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gltf/model_data.h"
+#include "load/load_input.h"
+#include "scene/lesson.h"
+#include "scene/scene.h"
+
+namespace phong {
+
+struct LessonSlide {
+  Scene scene;                   // the step as written
+  std::optional<Scene> compare;  // the right-hand side of its split view, when it has one
+  std::string compare_label;     // what that side shows: "report-exact", "step 4: ..."
+  std::string label;             // what the left side shows, beside compare_label
+};
+
+// Throws phong::Error naming the lesson (and the step) or the scene file that is wrong.
+std::vector<LessonSlide> loadLessonSlides(const Lesson& lesson,
+                                          std::map<std::string, ModelData>& models,
+                                          const LoadOptions& options = {});
+
+}  // namespace phong

@@ -1,0 +1,216 @@
+#include "text/burned_text.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <utility>
+#include <vector>
+
+// Debian's libstb provides the rasteriser (PkgConfig::STB); no copy of it is compiled here.
+#include <stb_truetype.h>
+
+#include "text/ui_font.h"
+#include "util/error.h"
+#include "util/files.h"
+
+namespace phong {
+namespace {
+
+// One glyph as coverage, at one size: its box relative to the pen on the baseline.
+struct Glyph {
+  int x0 = 0, y0 = 0, width = 0, height = 0;
+  float advance = 0.0f;
+  std::vector<std::uint8_t> alpha;
+};
+
+// The UI font at one size, its glyphs rasterised on first use (stb_truetype, one texel per
+// image pixel: glyphs are copied, not resampled).
+class SizedFont {
+ public:
+  SizedFont(const stbtt_fontinfo& font, int size_px)
+      : font_(font), scale_(stbtt_ScaleForPixelHeight(&font, float(size_px))) {
+    int ascent = 0, descent = 0, gap = 0;
+    stbtt_GetFontVMetrics(&font, &ascent, &descent, &gap);
+    baseline_ = int(std::lround(float(ascent) * scale_));
+  }
+  int baseline() const { return baseline_; }
+  // Nothing for a codepoint the font lacks.
+  const Glyph* glyph(unsigned int codepoint) {
+    auto found = glyphs_.find(codepoint);
+    if (found != glyphs_.end()) return found->second ? &*found->second : nullptr;
+    std::optional<Glyph>& entry = glyphs_[codepoint];
+    const int index = stbtt_FindGlyphIndex(&font_, int(codepoint));
+    if (index == 0 && codepoint != ' ') return nullptr;
+    Glyph g;
+    int advance = 0, bearing = 0;
+    stbtt_GetGlyphHMetrics(&font_, index, &advance, &bearing);
+    g.advance = float(advance) * scale_;
+    int x1 = 0, y1 = 0;
+    stbtt_GetGlyphBitmapBox(&font_, index, scale_, scale_, &g.x0, &g.y0, &x1, &y1);
+    g.width = std::max(0, x1 - g.x0);
+    g.height = std::max(0, y1 - g.y0);
+    g.alpha.resize(std::size_t(g.width) * std::size_t(g.height));
+    if (!g.alpha.empty()) {
+      stbtt_MakeGlyphBitmap(&font_, g.alpha.data(), g.width, g.height, g.width, scale_, scale_,
+                            index);
+    }
+    entry = std::move(g);
+    return &*entry;
+  }
+
+ private:
+  const stbtt_fontinfo& font_;
+  float scale_;
+  int baseline_ = 0;
+  std::map<unsigned int, std::optional<Glyph>> glyphs_;
+};
+
+// The font file, read once through the one reader, and a SizedFont per size. Throws
+// phong::Error naming the font when it cannot be read (fonts-dejavu-core not installed).
+SizedFont& fontOfSize(int size_px) {
+  static std::mutex mutex;
+  static std::vector<std::uint8_t> ttf;
+  static stbtt_fontinfo font;
+  static std::map<int, std::unique_ptr<SizedFont>> sizes;
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (ttf.empty()) {
+    ttf = readFileBytes(kUiFontPath, 64 * kMiB, "fonts");  // stays put: the font points into it
+    if (stbtt_InitFont(&font, ttf.data(), stbtt_GetFontOffsetForIndex(ttf.data(), 0)) == 0) {
+      ttf.clear();
+      throw Error(kUiFontPath, "is not a TrueType font the captions can use");
+    }
+  }
+  std::unique_ptr<SizedFont>& entry = sizes[size_px];
+  if (!entry) entry = std::make_unique<SizedFont>(font, size_px);
+  return *entry;
+}
+
+std::vector<unsigned int> codepoints(const std::string& text) {
+  std::vector<unsigned int> out;
+  for (std::size_t at = 0; at < text.size();) {
+    const unsigned char lead = static_cast<unsigned char>(text[at]);
+    const int bytes = lead < 0x80 ? 1 : lead < 0xE0 ? 2 : lead < 0xF0 ? 3 : 4;
+    unsigned int c = bytes == 1 ? lead : lead & (0x3Fu >> (bytes - 1));
+    for (int k = 1; k < bytes && at + std::size_t(k) < text.size(); ++k) {
+      c = (c << 6) | (static_cast<unsigned char>(text[at + std::size_t(k)]) & 0x3Fu);
+    }
+    at += std::size_t(bytes);
+    out.push_back(c);
+  }
+  return out;
+}
+
+float advance(SizedFont& f, unsigned int c) {
+  const Glyph* glyph = f.glyph(c);
+  return glyph != nullptr ? glyph->advance : 0.0f;
+}
+
+void shadeBox(ImageRGBA8& image, int x0, int y0, int x1, int y1) {
+  x0 = std::max(x0, 0), y0 = std::max(y0, 0);
+  x1 = std::min(x1, image.width), y1 = std::min(y1, image.height);
+  for (int y = y0; y < y1; ++y) {
+    for (int x = x0; x < x1; ++x) {
+      std::uint8_t* p = image.pixel(x, y);
+      for (int k = 0; k < 3; ++k) p[k] = std::uint8_t(p[k] * 0.35f);  // 65 % black over it
+    }
+  }
+}
+
+void drawLine(ImageRGBA8& image, int x, int y, const std::string& text, const TextStyle& style) {
+  SizedFont& f = fontOfSize(style.size_px);
+  float pen = float(x);
+  const unsigned char ink[3] = {style.red, style.green, style.blue};
+  for (unsigned int c : codepoints(text)) {
+    const Glyph* glyph = f.glyph(c);
+    if (glyph == nullptr) continue;
+    const int gx0 = int(std::lround(pen)) + glyph->x0, gy0 = y + f.baseline() + glyph->y0;
+    for (int j = 0; j < glyph->height; ++j) {
+      const int py = gy0 + j;
+      if (py < 0 || py >= image.height) continue;
+      for (int i = 0; i < glyph->width; ++i) {
+        const int px = gx0 + i;
+        if (px < 0 || px >= image.width) continue;
+        const float a =
+            glyph->alpha[std::size_t(j) * std::size_t(glyph->width) + std::size_t(i)] / 255.0f;
+        std::uint8_t* p = image.pixel(px, py);
+        for (int k = 0; k < 3; ++k) p[k] = std::uint8_t(p[k] + (ink[k] - p[k]) * a + 0.5f);
+      }
+    }
+    pen += glyph->advance;
+  }
+}
+
+// Greedy word wrap: as many words per line as fit in max_width.
+std::vector<std::string> wrap(const std::string& text, int max_width, const TextStyle& style) {
+  std::vector<std::string> lines;
+  std::string line;
+  std::size_t at = 0;
+  while (at < text.size()) {
+    std::size_t end = text.find(' ', at);
+    if (end == std::string::npos) end = text.size();
+    const std::string word = text.substr(at, end - at);
+    const std::string longer = line.empty() ? word : line + " " + word;
+    if (!line.empty() && textWidth(longer, style) > max_width) {
+      lines.push_back(line);
+      line = word;
+    } else {
+      line = longer;
+    }
+    at = end + 1;
+  }
+  if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+
+}  // namespace
+
+int textWidth(const std::string& text, const TextStyle& style) {
+  SizedFont& f = fontOfSize(style.size_px);
+  float width = 0.0f;
+  for (unsigned int c : codepoints(text)) width += advance(f, c);
+  return int(width + 0.999f);
+}
+
+int textHeight(const TextStyle& style) { return style.size_px; }
+
+void burnText(ImageRGBA8& image, int x, int y, const std::string& text, const TextStyle& style) {
+  const int pad = style.size_px / 4;
+  if (style.backing) {
+    shadeBox(image, x - pad, y - pad / 2, x + textWidth(text, style) + pad,
+             y + textHeight(style) + pad / 2);
+  }
+  drawLine(image, x, y, text, style);
+}
+
+int burnWrapped(ImageRGBA8& image, int x, int y, int max_width, const std::string& text,
+                const TextStyle& style) {
+  const std::vector<std::string> lines = wrap(text, max_width, style);
+  const int line_height = textHeight(style);
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    burnText(image, x, y + int(i) * line_height, lines[i], style);
+  }
+  return int(lines.size()) * line_height;
+}
+
+void burnCaption(ImageRGBA8& image, const std::string& title, const std::string& caption) {
+  // Sized to the frame, as the viewer sizes its overlay: readable from the back of a room.
+  TextStyle body;
+  body.size_px = std::max(12, image.height / 30);
+  TextStyle heading = body;
+  heading.size_px = std::max(14, image.height / 22);
+  heading.red = 255, heading.green = 220, heading.blue = 120;
+  const int margin = body.size_px;
+  const int width = image.width - 2 * margin;
+  const int caption_lines = int(wrap(caption, width, body).size());
+  const int total = textHeight(heading) + caption_lines * textHeight(body) + margin / 2;
+  const int top = image.height - margin - total;
+  shadeBox(image, 0, top - margin / 2, image.width, image.height);
+  heading.backing = body.backing = false;
+  burnText(image, margin, top, title, heading);
+  burnWrapped(image, margin, top + textHeight(heading) + margin / 2, width, caption, body);
+}
+
+}  // namespace phong

@@ -1,0 +1,18 @@
+// The split view's difference mode: |left − right| per pixel, the largest channel difference
+// through viridis (shading/false_colour.h) over 0 .. the largest difference in the frame, so that
+// small differences show; and the scale, for the legend. CPU, from two frames of one size. (The
+// regression heat map of image/image_diff.h marks what is over a tolerance instead.)
+#pragma once
+
+#include "image/image.h"
+
+namespace phong {
+
+struct SplitDifference {
+  ImageRGBA8 image;
+  int largest = 0;  // out of 255: what the top of the colour scale stands for (at least 1)
+};
+
+SplitDifference differenceBetween(const ImageRGBA8& left, const ImageRGBA8& right);
+
+}  // namespace phong
