@@ -28,7 +28,8 @@ namespace {
 const std::string kSource = PHONG_SOURCE_TREE;
 const std::string kFolder = "/tmp/phong_grade_bench";
 
-// phong.frag with the catalogue's `name` applied, as tests/grade_test.py makes its students' files.
+// phong.frag with the catalogue's `name` applied, as tests/cli/grade_test.py makes its students'
+// files.
 std::string mistakenShader(const std::string& name) {
   std::string text = phong::readFileText(kSource + "/shaders/phong.frag", phong::kMiB, "shaders");
   const nlohmann::json catalogue = nlohmann::json::parse(

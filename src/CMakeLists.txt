@@ -1,4 +1,4 @@
-# One static library per folder; each links only the layers below it (tests/layering_test.py
+# One static library per folder; each links only the layers below it (tests/tree/layering_test.py
 # checks both the #includes and these link lines):
 #
 #   app        the command line: parses, dispatches

@@ -21,6 +21,8 @@ function(phong_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  # tests/ itself: "support/..." from a test in any of its folders.
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE PHONG_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
   set(properties ENVIRONMENT "${PHONG_TEST_ENVIRONMENT}"
       ENVIRONMENT_MODIFICATION "${PHONG_TEST_ENVIRONMENT_MODIFICATION}")
@@ -34,79 +36,79 @@ add_library(phong_test_support STATIC support/quad_reference.cpp)
 target_include_directories(phong_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phong_test_support PUBLIC phong_shading phong_gltf phong_text phong_video)
 
-phong_add_test(render_quad_test SOURCES render_quad_test.cpp
+phong_add_test(render_quad_test SOURCES render/render_quad_test.cpp
   LIBS phong_render phong_platform phong_test_support LABELS gl)
-phong_add_test(scene_test SOURCES scene_test.cpp LIBS phong_scene phong_load)
-phong_add_test(phong_reference_test SOURCES phong_reference_test.cpp LIBS phong_shading)
-phong_add_test(lesson_test SOURCES lesson_test.cpp LIBS phong_load)
+phong_add_test(scene_test SOURCES scene/scene_test.cpp LIBS phong_scene phong_load)
+phong_add_test(phong_reference_test SOURCES shading/phong_reference_test.cpp LIBS phong_shading)
+phong_add_test(lesson_test SOURCES scene/lesson_test.cpp LIBS phong_load)
 target_compile_definitions(lesson_test PRIVATE PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_library(phong_test_process STATIC support/run_process.cpp)
 target_include_directories(phong_test_process PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-phong_add_test(cli_render_test SOURCES cli_render_test.cpp
+phong_add_test(cli_render_test SOURCES cli/cli_render_test.cpp
   LIBS phong_gltf phong_text phong_video phong_test_process nlohmann_json::nlohmann_json LABELS cli)
 target_compile_definitions(cli_render_test PRIVATE PHONG_DEMO_EXE="$<TARGET_FILE:phong-demo>")
 add_dependencies(cli_render_test phong-demo)
-phong_add_test(shader_program_test SOURCES shader_program_test.cpp
+phong_add_test(shader_program_test SOURCES render/shader_program_test.cpp
   LIBS phong_render phong_platform LABELS gl)
-phong_add_test(static_buffer_test SOURCES static_buffer_test.cpp
+phong_add_test(static_buffer_test SOURCES render/static_buffer_test.cpp
   LIBS phong_render phong_platform LABELS gl)
-phong_add_test(memory_test SOURCES memory_test.cpp LIBS phong_util)
+phong_add_test(memory_test SOURCES util/memory_test.cpp LIBS phong_util)
 phong_add_test(gltf_loader_test
-  SOURCES gltf_loader_test.cpp gltf_malformed_test.cpp gltf_hostile_input_test.cpp
-    gltf_shared_samples_test.cpp support/gltf_builders.cpp
+  SOURCES gltf/gltf_loader_test.cpp gltf/gltf_malformed_test.cpp gltf/gltf_hostile_input_test.cpp
+    gltf/gltf_shared_samples_test.cpp support/gltf_builders.cpp
   LIBS phong_gltf phong_text phong_video TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
-phong_add_test(gltf_lights_test SOURCES gltf_lights_test.cpp support/gltf_builders.cpp
+phong_add_test(gltf_lights_test SOURCES gltf/gltf_lights_test.cpp support/gltf_builders.cpp
   LIBS phong_load TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
-phong_add_test(samples_render_test SOURCES samples_render_test.cpp
+phong_add_test(samples_render_test SOURCES render/samples_render_test.cpp
   LIBS phong_headless phong_test_support LABELS gl)
-phong_add_test(image_diff_test SOURCES image_diff_test.cpp
+phong_add_test(image_diff_test SOURCES image/image_diff_test.cpp
   LIBS phong_gltf phong_text phong_video nlohmann_json::nlohmann_json LABELS compare)
 add_subdirectory(frames)
 
 # --- viewer (issue 3) ------------------------------------------------------------------------
 if(PHONG_BUILD_VIEWER)
   # viewer-logic: the viewer's pure parts, no window and no GL; viewer-window: GL and windows.
-  phong_add_test(viewer_input_test SOURCES viewer_input_test.cpp LIBS phong_viewer
+  phong_add_test(viewer_input_test SOURCES viewer/viewer_input_test.cpp LIBS phong_viewer
     LABELS viewer-logic)
-  phong_add_test(pixel_inspector_test SOURCES pixel_inspector_test.cpp LIBS phong_viewer
+  phong_add_test(pixel_inspector_test SOURCES viewer/pixel_inspector_test.cpp LIBS phong_viewer
     LABELS viewer-logic)
-  phong_add_test(scene_history_test SOURCES scene_history_test.cpp LIBS phong_viewer
+  phong_add_test(scene_history_test SOURCES viewer/scene_history_test.cpp LIBS phong_viewer
     LABELS viewer-logic)
-  phong_add_test(redraw_schedule_test SOURCES redraw_schedule_test.cpp LIBS phong_viewer
+  phong_add_test(redraw_schedule_test SOURCES viewer/redraw_schedule_test.cpp LIBS phong_viewer
     LABELS viewer-logic)
-  phong_add_test(split_difference_test SOURCES split_difference_test.cpp LIBS phong_viewer
+  phong_add_test(split_difference_test SOURCES viewer/split_difference_test.cpp LIBS phong_viewer
     LABELS viewer-logic)
-  phong_add_test(viewer_logic_test SOURCES viewer_logic_test.cpp LIBS phong_viewer
+  phong_add_test(viewer_logic_test SOURCES viewer/viewer_logic_test.cpp LIBS phong_viewer
     LABELS viewer-logic)
-  phong_add_test(viewer_gl_test SOURCES viewer_gl_test.cpp LIBS phong_viewer phong_headless
+  phong_add_test(viewer_gl_test SOURCES viewer/viewer_gl_test.cpp LIBS phong_viewer phong_headless
     LABELS "viewer-window;gl")
-  phong_add_test(overlay_cache_test SOURCES overlay_cache_test.cpp LIBS phong_viewer
+  phong_add_test(overlay_cache_test SOURCES viewer/overlay_cache_test.cpp LIBS phong_viewer
     LABELS "viewer-window;gl")
   # Real windows under Xvfb, real X key events from xdotool: they fail (never skip) when either
   # is missing, since scripts/install-deps.sh installs both.
   add_test(NAME viewer_e2e_test
-    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer_e2e_test.py $<TARGET_FILE:phong-demo>)
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_e2e_test.py $<TARGET_FILE:phong-demo>)
   add_test(NAME viewer_hot_reload_test
-    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer_hot_reload_test.py
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_hot_reload_test.py
             $<TARGET_FILE:phong-demo> ${CMAKE_SOURCE_DIR})
   add_test(NAME viewer_lesson_test
-    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer_lesson_test.py
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_lesson_test.py
             $<TARGET_FILE:phong-demo>)
   add_test(NAME viewer_inspector_test
-    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer_inspector_test.py
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_inspector_test.py
             $<TARGET_FILE:phong-demo>)
   add_test(NAME viewer_files_test
-    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer_files_test.py
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_files_test.py
             $<TARGET_FILE:phong-demo>)
   # What the window shows on the screen (xwd reads it from the X server), where the viewer
   # presents only the part of a frame that changed.
   add_test(NAME viewer_screen_test
-    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer_screen_test.py
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_screen_test.py
             $<TARGET_FILE:phong-demo>)
   # The viewer at rest: next to no CPU with no input; a key and a saved shader still drawn.
   add_test(NAME viewer_rest_test
-    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer_rest_test.py
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_rest_test.py
             $<TARGET_FILE:phong-demo> ${CMAKE_SOURCE_DIR})
   set_tests_properties(viewer_e2e_test viewer_hot_reload_test viewer_lesson_test
                        viewer_inspector_test viewer_files_test viewer_screen_test viewer_rest_test
@@ -115,12 +117,12 @@ if(PHONG_BUILD_VIEWER)
                          viewer_inspector_test viewer_files_test viewer_screen_test
                          viewer_rest_test)
 endif()
-phong_add_test(cli_compare_test SOURCES cli_compare_test.cpp
+phong_add_test(cli_compare_test SOURCES cli/cli_compare_test.cpp
   LIBS phong_gltf phong_text phong_video phong_test_process nlohmann_json::nlohmann_json LABELS compare)
 target_compile_definitions(cli_compare_test PRIVATE PHONG_DEMO_EXE="$<TARGET_FILE:phong-demo>")
 add_dependencies(cli_compare_test phong-demo)
 
-phong_add_test(cli_options_test SOURCES cli_options_test.cpp LIBS phong_app LABELS cli)
+phong_add_test(cli_options_test SOURCES cli/cli_options_test.cpp LIBS phong_app LABELS cli)
 if(PHONG_BUILD_VIEWER)
   target_compile_definitions(cli_options_test PRIVATE PHONG_HAVE_VIEWER=1)
 else()
@@ -129,17 +131,17 @@ endif()
 
 # The shape of src/: includes and link lines point down the layers; --self-test plants one of
 # each the other way and must see both.
-add_test(NAME layering COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py
+add_test(NAME layering COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tree/layering_test.py
          ${CMAKE_SOURCE_DIR})
 add_test(NAME layering.self_test COMMAND /usr/bin/python3
-         ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py --self-test ${CMAKE_SOURCE_DIR})
+         ${CMAKE_CURRENT_SOURCE_DIR}/tree/layering_test.py --self-test ${CMAKE_SOURCE_DIR})
 set_tests_properties(layering layering.self_test PROPERTIES LABELS layering)
 phong_test_environment(layering layering.self_test)
 
 # Hostile files and paths through the real binary (FIFOs, device nodes made in a temporary
 # folder, symlink loops, inputs as outputs), each under a time limit so that a hang fails it.
 add_test(NAME hostile_files_test
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hostile_files_test.py
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_files_test.py
           $<TARGET_FILE:phong-demo> ${CMAKE_SOURCE_DIR})
 set_tests_properties(hostile_files_test PROPERTIES LABELS cli TIMEOUT 300)
 phong_test_environment(hostile_files_test)
@@ -156,37 +158,37 @@ if(CLANG_FORMAT)
 endif()
 
 # Every repository path a comment or a doc names exists in the repository.
-add_test(NAME doc_paths COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/doc_paths_test.py
+add_test(NAME doc_paths COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tree/doc_paths_test.py
          ${CMAKE_SOURCE_DIR})
 set_tests_properties(doc_paths PROPERTIES LABELS style)
 
 # EGL beside OSMesa: no OSMesa at load time, a machine without it, both backends agree.
 add_test(NAME headless_backends_test
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/headless_backends_test.py
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/headless_backends_test.py
           $<TARGET_FILE:phong-demo> ${CMAKE_SOURCE_DIR})
 set_tests_properties(headless_backends_test PROPERTIES LABELS "cli;osmesa" TIMEOUT 300)
 phong_test_environment(headless_backends_test)
 
 # render --animate: numbered PNGs, MP4 and GIF read back by ffprobe, Ctrl+C, nothing half-written.
 add_test(NAME sequence_test
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sequence_test.py
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/sequence_test.py
           $<TARGET_FILE:phong-demo> ${CMAKE_SOURCE_DIR})
 set_tests_properties(sequence_test PROPERTIES LABELS cli TIMEOUT 300)
 phong_test_environment(sequence_test)
 
 # inspect: the breakdown against the reference, the GPU's pixel against render's PNG.
-phong_add_test(cli_inspect_test SOURCES cli_inspect_test.cpp
+phong_add_test(cli_inspect_test SOURCES cli/cli_inspect_test.cpp
   LIBS phong_gltf phong_text phong_video phong_test_process nlohmann_json::nlohmann_json LABELS cli)
 target_compile_definitions(cli_inspect_test PRIVATE PHONG_DEMO_EXE="$<TARGET_FILE:phong-demo>"
                                                     PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(cli_inspect_test phong-demo)
 
 # The GPU's false-colour maps (the viewer's) against the CPU reference's (render --show).
-phong_add_test(gpu_map_test SOURCES gpu_map_test.cpp LIBS phong_headless LABELS gl)
+phong_add_test(gpu_map_test SOURCES render/gpu_map_test.cpp LIBS phong_headless LABELS gl)
 target_compile_definitions(gpu_map_test PRIVATE PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # lessons: one PNG per step, a step = its --set paths, a split = the two models' halves.
-phong_add_test(cli_lesson_test SOURCES cli_lesson_test.cpp
+phong_add_test(cli_lesson_test SOURCES cli/cli_lesson_test.cpp
   LIBS phong_gltf phong_text phong_video phong_test_process LABELS cli)
 target_compile_definitions(cli_lesson_test PRIVATE PHONG_DEMO_EXE="$<TARGET_FILE:phong-demo>"
                                                    PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -194,7 +196,7 @@ add_dependencies(cli_lesson_test phong-demo)
 
 # grade: full marks for the project's shader, every known mistake named first, exit 2 at the line.
 add_test(NAME grade_test
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/grade_test.py
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/grade_test.py
           $<TARGET_FILE:phong-demo> ${CMAKE_SOURCE_DIR})
 set_tests_properties(grade_test PROPERTIES LABELS cli TIMEOUT 600)
 phong_test_environment(grade_test)
@@ -202,7 +204,7 @@ phong_test_environment(grade_test)
 # The grade report and the frame suite's report in headless Chromium: the compare views' frames
 # the same size, keys, a mouse drag and flicker through the browser's own input events.
 add_test(NAME report_browser_test
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.py
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_browser_test.py
           $<TARGET_FILE:phong-demo> ${CMAKE_SOURCE_DIR})
 set_tests_properties(report_browser_test PROPERTIES LABELS cli TIMEOUT 300 SKIP_RETURN_CODE 77)
 phong_test_environment(report_browser_test)
@@ -210,7 +212,7 @@ phong_test_environment(report_browser_test)
 # Every output flag of every command, pointed at every kind of input it reads, is refused and
 # leaves the input as it was (in a copy of the data folder).
 add_test(NAME outputs_over_inputs_test
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/outputs_over_inputs_test.py
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/outputs_over_inputs_test.py
           $<TARGET_FILE:phong-demo> ${CMAKE_SOURCE_DIR})
 set_tests_properties(outputs_over_inputs_test PROPERTIES LABELS cli TIMEOUT 300)
 phong_test_environment(outputs_over_inputs_test)

@@ -1,6 +1,7 @@
 // The viewer's commands: what a key (or the close button) asks, applied to the ViewerState as pure
 // functions. Each command says in one table whether it edits the scene. The keys that trigger
-// them are viewer/key_bindings.h. No window, no GL: unit-tested in tests/viewer_input_test.cpp.
+// them are viewer/key_bindings.h. No window, no GL: unit-tested in
+// tests/viewer/viewer_input_test.cpp.
 #pragma once
 
 #include <string>

@@ -1,6 +1,6 @@
 // The viewer's keyboard: one table of bindings (the help overlay and docs/viewer.md list it, the
 // mapper matches against it), each a key to a command (viewer/commands.h). No window, no GL:
-// unit-tested in tests/viewer_input_test.cpp.
+// unit-tested in tests/viewer/viewer_input_test.cpp.
 #pragma once
 
 #include <optional>

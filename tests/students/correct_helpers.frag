@@ -1,6 +1,6 @@
 // A correct shade(), as a student might write it from the course's equations without the
 // project's code: its own helper per term, R = 2(N·L)N − L written out, f_att in Horner's form,
-// no REPORT_EXACT branch. `phong-demo grade` must give it full marks (tests/grade_test.py).
+// no REPORT_EXACT branch. `phong-demo grade` must give it full marks (tests/cli/grade_test.py).
 in vec3 vPositionEye;
 in vec3 vNormalEye;
 in vec2 vTexcoord;

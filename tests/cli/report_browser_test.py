@@ -22,8 +22,8 @@ import sys
 import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "support"))
-sys.path.insert(0, os.path.join(HERE, "frames"))
+sys.path.insert(0, os.path.join(HERE, "..", "support"))
+sys.path.insert(0, os.path.join(HERE, "..", "frames"))
 
 from chromium_page import ChromiumPage, find_chromium  # noqa: E402
 from script_checks import check, run_script  # noqa: E402

@@ -20,7 +20,7 @@ import sys
 import tempfile
 import time
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
 from viewer_test_support import (Viewer, Xvfb, check, require_tools, run_test,  # noqa: E402
                                  screen_png)
 

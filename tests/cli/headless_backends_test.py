@@ -16,11 +16,13 @@
 usage: headless_backends_test.py PHONG_DEMO_EXE SOURCE_DIR
 """
 import os
+import sys
 import shutil
 import subprocess
 import tempfile
 
-from script_checks import check, osmesa_built, run_script, skip
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from script_checks import check, osmesa_built, run_script, skip  # noqa: E402
 
 
 

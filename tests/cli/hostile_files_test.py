@@ -11,13 +11,15 @@ usage: hostile_files_test.py PHONG_DEMO_EXE SOURCE_DIR
 """
 import json
 import os
+import sys
 import pathlib
 import shutil
 import stat
 import subprocess
 import tempfile
 
-from script_checks import check, fail, run_script, skip
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from script_checks import check, fail, run_script, skip  # noqa: E402
 
 TIME_LIMIT_S = 20
 

@@ -15,11 +15,13 @@ usage: outputs_over_inputs_test.py PHONG_DEMO_EXE SOURCE_DIR
 """
 import hashlib
 import os
+import sys
 import shutil
 import subprocess
 import tempfile
 
-from script_checks import check, run_script
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from script_checks import check, run_script  # noqa: E402
 
 
 def digest(path):

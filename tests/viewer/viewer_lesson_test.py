@@ -27,11 +27,11 @@ import sys
 import tempfile
 import time
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
 from viewer_test_support import (Viewer, Xvfb, check, png_size, require_tools,  # noqa: E402
                                  run_test, take_file)
 
-SOURCE_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SOURCE_DIR = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 LESSON = os.path.join(SOURCE_DIR, "assets", "lessons", "report.json")
 
 

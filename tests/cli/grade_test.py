@@ -29,6 +29,7 @@ usage: grade_test.py PHONG_DEMO_EXE SOURCE_DIR
 """
 import json
 import os
+import sys
 import re
 import shutil
 import struct
@@ -36,7 +37,8 @@ import xml.etree.ElementTree as ElementTree
 import subprocess
 import tempfile
 
-from script_checks import check, run_script
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from script_checks import check, run_script  # noqa: E402
 
 
 

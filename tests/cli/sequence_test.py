@@ -15,13 +15,15 @@ usage: sequence_test.py PHONG_DEMO_EXE SOURCE_DIR
 """
 import json
 import os
+import sys
 import pty
 import select
 import signal
 import subprocess
 import tempfile
 
-from script_checks import check, run_script
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from script_checks import check, run_script  # noqa: E402
 import time
 
 

@@ -30,11 +30,11 @@ import shutil
 import sys
 import tempfile
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
 from viewer_test_support import (Viewer, Xvfb, check, load_json, png_size, render_and_compare,  # noqa: E402
                                  require_tools, run_test, take_file)
 
-SOURCE_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SOURCE_DIR = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 STEP, SHIFT_STEP = 0.25, 1.0
 
 

@@ -25,11 +25,11 @@ import sys
 import tempfile
 import time
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
 from viewer_test_support import (Viewer, Xvfb, check, require_tools, run_test,  # noqa: E402
                                  take_file)
 
-SOURCE_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SOURCE_DIR = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SCENE = os.path.join(SOURCE_DIR, "assets", "scenes", "report.json")
 WIDTH, HEIGHT = 640, 480
 X, Y = 300, 215  # on the sphere, left of its highlight

@@ -27,7 +27,7 @@ import sys
 import tempfile
 import time
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
 from viewer_test_support import (Viewer, Xvfb, check, require_tools, run_test,  # noqa: E402
                                  take_file)
 
@@ -144,15 +144,17 @@ def main():
         looping = good_source.replace(
             "vec3 shade(vec3 P, vec3 N, vec3 Kd, vec3 Ke) {",
             "vec3 shade(vec3 P, vec3 N, vec3 Kd, vec3 Ke) {\n" +
-            # Loops whose counters do not advance. llvmpipe ends any loop after 65 535 turns, so
-            # one takes seconds a frame at 320x240, not forever: sixteen in a row take minutes
-            # here and still far more than the trial's 8 s (PHONG_SHADER_TRIAL_SECONDS) on a
-            # machine many times as fast, while a good edit's trial (a process, a context, a
-            # compile) finishes well within it, even under the sanitizers.
-            "".join("  for (int j = 0; j < 1 + int(shininess);) {\n"
-                    "    Kd = fract(sin(Kd * 12.9898 + 78.233) * 43758.5453);\n"
-                    "    Kd = pow(Kd + 0.5, vec3(1.01));\n"
-                    "  }\n" for _ in range(16)), 1)
+            # A loop whose counter does not advance. llvmpipe stops a shader's loops after
+            # 65 535 turns in all (measured: one such loop and sixteen in a row both take 5.5 s
+            # at 320x240 on the project's 2-core VM), so the time is in the body: 128 copies of
+            # a hash step, over 40 s here with 32, minutes with 128, far past the trial's 8 s
+            # (PHONG_SHADER_TRIAL_SECONDS) on a machine many times as fast, while a good edit's
+            # trial (a process, a context, a compile) finishes well within it, even under the
+            # sanitizers.
+            "  for (int j = 0; j < 1 + int(shininess);) {\n" +
+            "".join("    Kd = fract(sin(Kd * 12.9898 + 78.233) * 43758.5453);\n"
+                    "    Kd = pow(Kd + 0.5, vec3(1.01));\n" for _ in range(128)) +
+            "  }\n", 1)
         check(looping != good_source, "phong.frag has no shade() to break")
         saved_at = save_like_an_editor(frag, looping)
         _, report = viewer.wait_for_line(
