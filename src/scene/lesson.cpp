@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "scene/json_reader.h"
 #include "scene/scene_json.h"
 #include "scene/scene_overrides.h"
 #include "scene/strict_json.h"
@@ -23,43 +24,8 @@ constexpr std::size_t kMaxTitleChars = 80;
 constexpr std::size_t kMaxCaptionChars = 400;
 constexpr int kMaxCaptionSentences = 3;
 
-class LessonReader {
- public:
-  explicit LessonReader(const std::string& file) : file_(file) {}
-
-  [[noreturn]] void fail(const std::string& path, const std::string& what) const {
-    throw Error(file_, path + ": " + what);
-  }
-
-  void expectKeys(const json& value, const std::string& path,
-                  std::initializer_list<const char*> allowed) const {
-    if (!value.is_object()) fail(path, "must be an object");
-    for (const auto& item : value.items()) {
-      bool known = false;
-      for (const char* key : allowed) known = known || item.key() == key;
-      if (!known) fail(path + "." + printable(item.key(), false), "unknown key");
-    }
-  }
-
-  // One line of readable text: no control characters, not empty, at most `limit` characters.
-  std::string text(const json& value, const std::string& path, std::size_t limit) const {
-    if (!value.is_string()) fail(path, "must be a string");
-    const std::string out = value.get<std::string>();
-    if (out.find_first_not_of(" \t") == std::string::npos) fail(path, "must not be empty");
-    for (unsigned char c : out) {
-      if (c < 0x20 || c == 0x7f) fail(path, "must be one line, without control characters");
-    }
-    if (out.size() > limit) {
-      fail(path, "is " + std::to_string(out.size()) + " bytes; at most " + std::to_string(limit));
-    }
-    return out;
-  }
-
-  std::string file() const { return file_; }
-
- private:
-  std::string file_;
-};
+// Lessons are read by the project's one strict JSON reader, as scene files are.
+using LessonReader = JsonReader;
 
 // Sentences end with '.', '!' or '?' before a space or the end: "(1, 0.3, 0)." is one.
 int countSentences(const std::string& text) {
@@ -100,7 +66,7 @@ Comparison readComparison(const LessonReader& r, const json& value, const std::s
 
 LessonStep readStep(const LessonReader& r, const json& value, const std::string& path,
                     const std::string& base_dir, int index, int step_count) {
-  r.expectKeys(value, path, {"title", "caption", "scene", "set", "compare"});
+  r.expectObject(value, path, {"title", "caption", "scene", "set", "compare"});
   LessonStep step;
   if (!value.contains("title")) r.fail(path, "needs a title");
   if (!value.contains("caption")) r.fail(path, "needs a caption");
@@ -150,7 +116,7 @@ bool isLessonFile(const std::string& path) {
 Lesson parseLesson(const std::string& text, const std::string& file) {
   const LessonReader r(file);
   const json doc = parseStrictJson(text, file);
-  r.expectKeys(doc, "top level", {"title", "steps"});
+  r.expectObject(doc, "top level", {"title", "steps"});
   Lesson lesson;
   lesson.path = file;
   if (!doc.contains("title")) r.fail("top level", "needs a title");

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "scene/json_reader.h"
 #include "scene/scene_json.h"
 #include "scene/strict_json.h"
 #include "util/error.h"
@@ -20,61 +21,8 @@ namespace {
 
 using nlohmann::json;
 
-class SceneReader {
- public:
-  explicit SceneReader(const std::string& file) : file_(file) {}
-
-  [[noreturn]] void fail(const std::string& path, const std::string& what) const {
-    throw Error(file_, path + ": " + what);
-  }
-
-  void expectObject(const json& value, const std::string& path,
-                    std::initializer_list<const char*> allowed) const {
-    if (!value.is_object()) fail(path.empty() ? "top level" : path, "must be an object");
-    for (const auto& item : value.items()) {
-      bool known = false;
-      for (const char* key : allowed) known = known || item.key() == key;
-      if (!known) fail(join(path, printable(item.key(), false)), "unknown key");
-    }
-  }
-
-  float number(const json& value, const std::string& path) const {
-    if (!value.is_number()) fail(path, "must be a number");
-    const double number = value.get<double>();
-    if (!std::isfinite(number) || std::fabs(number) > 3.0e38) fail(path, "must be finite");
-    return float(number);
-  }
-
-  int integer(const json& value, const std::string& path) const {
-    if (!value.is_number_integer()) fail(path, "must be an integer");
-    const auto number = value.get<long long>();
-    if (number < INT32_MIN || number > INT32_MAX) fail(path, "is out of range");
-    return int(number);
-  }
-
-  bool boolean(const json& value, const std::string& path) const {
-    if (!value.is_boolean()) fail(path, "must be true or false");
-    return value.get<bool>();
-  }
-
-  std::string string(const json& value, const std::string& path) const {
-    if (!value.is_string()) fail(path, "must be a string");
-    return value.get<std::string>();
-  }
-
-  glm::vec3 vec3(const json& value, const std::string& path) const {
-    if (!value.is_array() || value.size() != 3) fail(path, "must be an array of 3 numbers");
-    return {number(value[0], path + "[0]"), number(value[1], path + "[1]"),
-            number(value[2], path + "[2]")};
-  }
-
-  static std::string join(const std::string& path, const std::string& key) {
-    return path.empty() ? key : path + "." + key;
-  }
-
- private:
-  const std::string& file_;
-};
+// Scene files are read by the project's one strict JSON reader.
+using SceneReader = JsonReader;
 
 // Reads `object[key]` into `out` through `read` when the key is present; absent keys keep defaults.
 template <typename T, typename Read>
