@@ -123,7 +123,7 @@ add_library(phong_headless STATIC
   headless/inspect.cpp headless/cpu_map.cpp headless/grade.cpp
   headless/grade_cases.cpp headless/grade_diagnosis.cpp headless/grade_format.cpp
   headless/mistake_matrix.cpp
-  headless/grade_report_html.cpp headless/mistake_catalogue.cpp headless/sandbox.cpp)
+  headless/grade_report_html.cpp headless/mistake_catalogue.cpp headless/glsl_pattern.cpp headless/sandbox.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(phong_headless PUBLIC phong_render phong_platform phong_load phong_text phong_video Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json)

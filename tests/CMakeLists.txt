@@ -184,6 +184,9 @@ target_compile_definitions(cli_inspect_test PRIVATE PHONG_DEMO_EXE="$<TARGET_FIL
 add_dependencies(cli_inspect_test phong-demo)
 
 # The GPU's false-colour maps (the viewer's) against the CPU reference's (render --show).
+# The mistake catalogue after phong.frag's locals are renamed (no GL).
+phong_add_test(mistake_catalogue_test SOURCES headless/mistake_catalogue_test.cpp
+  LIBS phong_headless)
 phong_add_test(gpu_map_test SOURCES render/gpu_map_test.cpp LIBS phong_headless LABELS gl)
 target_compile_definitions(gpu_map_test PRIVATE PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "headless/glsl_pattern.h"
 #include "scene/strict_json.h"
 #include "util/error.h"
 #include "util/files.h"
@@ -90,11 +91,15 @@ std::vector<Mistake> readMistakeCatalogue(const std::string& path) {
 std::string applyMistake(const Mistake& mistake, std::string source, const std::string& catalogue,
                          const std::string& shader) {
   for (const auto& [from, to] : mistake.replace) {
+    // As written first; else as GLSL whose local names may have been renamed since.
     const std::size_t at = source.find(from);
-    if (at == std::string::npos) {
-      throw Error(catalogue, mistake.name + ": its text is no longer in " + shader);
+    if (at != std::string::npos) {
+      source.replace(at, from.size(), to);
+      continue;
     }
-    source.replace(at, from.size(), to);
+    const std::optional<GlslMatch> match = findGlslPattern(source, from, shader);
+    if (!match) throw Error(catalogue, mistake.name + ": its text is no longer in " + shader);
+    source.replace(match->begin, match->end - match->begin, renameGlslNames(to, match->names));
   }
   return source;
 }

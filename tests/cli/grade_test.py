@@ -220,6 +220,26 @@ def check_mistake_matrix(exe, source, tmp):
           done.returncode == 0 and all(name in rows for name in names) and
           "CANNOT TELL" not in done.stdout and "every mistake is told apart" in done.stdout,
           done.stdout + done.stderr)
+    # phong.frag with its local variables renamed (as a course might, to its own names): every
+    # mistake of the catalogue still applies, builds and is told apart.
+    renamed_data = os.path.join(tmp, "renamed_data")
+    for folder in ("shaders", "assets"):
+        shutil.copytree(os.path.join(source, folder), os.path.join(renamed_data, folder))
+    frag = os.path.join(renamed_data, "shaders", "phong.frag")
+    with open(frag, encoding="utf-8") as f:
+        shader = f.read()
+    for old_name, new_name in (("NdotL", "nDotL"), ("toLight", "towardsLight"),
+                               ("lightEye", "lightInEye"), ("color", "total"), ("d", "dist")):
+        shader = re.sub(r"(^|[^.\w])" + old_name + r"\b", r"\g<1>" + new_name, shader)
+    with open(frag, "w", encoding="utf-8") as f:
+        f.write(shader)
+    done = subprocess.run([exe, "grade", "--mistake-matrix",
+                           "--cases", os.path.join(source, "tests", "frames", "scenes")],
+                          capture_output=True, text=True, timeout=300,
+                          env=dict(os.environ, PHONG_DEMO_DATA_DIR=renamed_data))
+    check("... and on a phong.frag whose locals were renamed, every mistake still applies and is "
+          "told apart", done.returncode == 0 and "every mistake is told apart" in done.stdout,
+          done.stdout + done.stderr)
     # A catalogue with a mistake twice under two names: the matrix must say so, and fail.
     data = os.path.join(tmp, "matrix_data")
     for folder in ("shaders", "assets"):

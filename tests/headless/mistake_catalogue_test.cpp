@@ -1,0 +1,92 @@
+// The mistake catalogue against a phong.frag whose local variables were renamed since it was
+// written: each mistake still applies, and makes the same change it makes to the shader as it
+// is (docs/grading.md). The renaming here is the test's own (a regular expression), not the
+// matcher's.
+#include <regex>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "headless/glsl_pattern.h"
+#include "headless/mistake_catalogue.h"
+#include "util/error.h"
+#include "util/files.h"
+#include "util/paths.h"
+
+namespace phong {
+namespace {
+
+// Local variables and parameters of shaders/phong.frag, and new names for them.
+const std::vector<std::pair<std::string, std::string>> kRenames = {{"NdotL", "nDotL"},
+                                                                   {"toLight", "towardsLight"},
+                                                                   {"lightEye", "lightInEye"},
+                                                                   {"R", "reflected"},
+                                                                   {"color", "total"},
+                                                                   {"V", "toEye"},
+                                                                   {"N", "normal"},
+                                                                   {"d", "dist"},
+                                                                   {"C", "coefficients"},
+                                                                   {"cosTheta", "cosAt"},
+                                                                   {"cosCutoff", "cosEdge"},
+                                                                   {"n", "falloff"}};
+
+// Every whole word `from` not after a '.' (a field), as a careful editor's rename would.
+std::string renamed(std::string text) {
+  for (const auto& [from, to] : kRenames) {
+    text = std::regex_replace(text, std::regex("(^|[^.\\w])" + from + "\\b"), "$1" + to);
+  }
+  return text;
+}
+
+TEST(MistakeCatalogue, EachMistakeStillAppliesAfterLocalsAreRenamed) {
+  const std::string shader = shaderDirectory() + "/phong.frag";
+  const std::string catalogue = shaderDirectory() + "/mistakes.json";
+  const std::string source = readFileText(shader, kMiB, "shaders");
+  const std::string source_renamed = renamed(source);
+  ASSERT_NE(source_renamed, source);
+  for (const auto& [from, to] : kRenames) {
+    ASSERT_EQ(source_renamed.find(" " + from + " = "), std::string::npos) << from;
+  }
+  const std::vector<Mistake> mistakes = readMistakeCatalogue(catalogue);
+  ASSERT_FALSE(mistakes.empty());
+  for (const Mistake& mistake : mistakes) {
+    const std::string made = applyMistake(mistake, source, catalogue, shader);
+    std::string made_renamed;
+    ASSERT_NO_THROW(made_renamed = applyMistake(mistake, source_renamed, catalogue, shader))
+        << mistake.name;
+    EXPECT_EQ(made_renamed, renamed(made)) << mistake.name;
+  }
+}
+
+TEST(GlslPattern, NamesOutsideTheLocalsMustBeAsWritten) {
+  const std::string source = "in vec3 vNormal;\nvoid f() {\n  vec3 n = normalize(vNormal);\n}\n";
+  // vNormalEye is gone and was no local: it could stand for a local, and n is one, but
+  // vNormal is a global, so the pattern fits nowhere.
+  const auto match = findGlslPattern(source, "vec3 N = normalize(vNormalEye);", "s.frag");
+  EXPECT_FALSE(match.has_value());
+  // A name the shader uses as a global is matched as written.
+  const auto fitting = findGlslPattern(source, "vec3 N = normalize(vNormal);", "s.frag");
+  ASSERT_TRUE(fitting.has_value());
+  EXPECT_EQ(fitting->names.at("N"), "n");
+  EXPECT_EQ(source.substr(fitting->begin, fitting->end - fitting->begin),
+            "vec3 n = normalize(vNormal);");
+}
+
+TEST(GlslPattern, TwoPlacesThatFitAreSaid) {
+  const std::string source =
+      "void f(vec3 a, vec3 b) {\n  vec3 x = normalize(a);\n  vec3 y = normalize(b);\n}\n";
+  EXPECT_THROW(findGlslPattern(source, "vec3 L = normalize(toLight);", "s.frag"), Error);
+}
+
+TEST(GlslPattern, OneNameStandsForOneLocalThroughout) {
+  const std::string source = "void f(float a, float b) {\n  float c = a * b;\n}\n";
+  // "d * d" needs the same local twice: a * b is not it.
+  EXPECT_FALSE(findGlslPattern(source, "float e = d * d;", "s.frag").has_value());
+  const std::map<std::string, std::string> names = {{"d", "a"}, {"L", "dir"}};
+  EXPECT_EQ(renameGlslNames("return d + light.L + L;", names), "return a + light.L + dir;");
+}
+
+}  // namespace
+}  // namespace phong
