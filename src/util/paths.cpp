@@ -50,7 +50,13 @@ std::string dataDirectory() {
   const fs::path exe_dir = fs::read_symlink("/proc/self/exe", ec).parent_path();
   if (!ec) {
     for (const fs::path& candidate : {exe_dir / "..", exe_dir / ".." / "share" / "phong-demo"}) {
-      if (holdsData(candidate)) return candidate.lexically_normal().string();
+      if (holdsData(candidate)) {
+        // "/a/build/.." is "/a/" once normal: no trailing '/', so that paths joined to it read
+        // as one ("/a/assets/...", not "/a//assets/...").
+        std::string folder = candidate.lexically_normal().string();
+        if (folder.size() > 1 && folder.back() == '/') folder.pop_back();
+        return folder;
+      }
     }
   }
   if (holdsData(PHONG_SOURCE_DIR)) return PHONG_SOURCE_DIR;

@@ -226,11 +226,11 @@ CommandResult dispatch(const ViewerCommand& c, ViewerState& state) {
       return {Effect::ClearPick, "inspector off"};
     case Command::Undo:
       if (!state.history.undo(state.scene)) return {Effect::None, "nothing to undo"};
-      state.unsaved_changes = true;
+      recheckUnsaved(state);  // back at the file's scene: nothing unsaved
       return {Effect::None, "undone (" + std::to_string(state.history.undoSteps()) + " more)"};
     case Command::Redo:
       if (!state.history.redo(state.scene)) return {Effect::None, "nothing to redo"};
-      state.unsaved_changes = true;
+      recheckUnsaved(state);
       return {Effect::None, "redone (" + std::to_string(state.history.redoSteps()) + " more)"};
     case Command::ReloadFromDisk:
       return {Effect::ReloadFromDisk, ""};

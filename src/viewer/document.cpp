@@ -39,7 +39,7 @@ std::optional<LoadedModels> Document::reload(ViewerState& state, std::string* me
       state.home_camera = state.scene.camera;
       selectLightInView(state, 16.0f / 9.0f);
       state.history.reset(state.scene);
-      state.unsaved_changes = false;
+      markSaved(state);
     }
     title_path_ = opened_path_;
     *message = "read " + opened_path_ + " from disk";
@@ -83,7 +83,7 @@ std::string Document::save(ViewerState& state) {
       allowReplacingInput(save_path_);
     }
     saveScene(saved, save_path_);
-    state.unsaved_changes = false;
+    markSaved(state);
     // The window now shows the file that holds the scene as it is: the one just written.
     title_path_ = save_path_;
     return "scene saved to " + save_path_;

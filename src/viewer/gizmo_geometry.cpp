@@ -134,13 +134,25 @@ void buildGizmoLines(const Scene& scene, int selected_light, std::vector<GizmoVe
   const float view_distance = std::max(glm::length(camera.position - camera.target), 1e-3f);
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
     const Light& light = scene.lights[i];
+    // A light that is off adds nothing to the frame, and draws nothing over it (the HUD and the
+    // panel still name it).
+    if (!light.enabled) continue;
     const bool selected = int(i) == selected_light;
     LineSink sink(lines, gizmoColour(light, selected));
     if (light.type == LightType::Directional) {
-      // From upstream of the target, travelling towards it.
+      // Travelling towards the target from the side the light comes from on screen, its head
+      // 0.6 of the view's half height off the middle: it never covers the model's centre.
       const glm::vec3 d = glm::normalize(light.direction);
-      const float length = 0.35f * view_distance;
-      const glm::vec3 head = camera.target - d * (0.25f * view_distance);
+      const float length = 0.3f * view_distance;
+      const glm::vec3 forward = (camera.target - camera.position) / view_distance;
+      glm::vec3 right = glm::cross(forward, camera.up);
+      right = glm::length(right) > 1e-6f ? glm::normalize(right)
+                                         : glm::normalize(glm::cross(forward, glm::vec3(1, 0, 0)));
+      const glm::vec3 up = glm::cross(right, forward);
+      glm::vec2 from(glm::dot(-d, right), glm::dot(-d, up));  // where the light comes from
+      from = glm::length(from) > 1e-3f ? glm::normalize(from) : glm::vec2(-0.7071f, 0.7071f);
+      const float half_height = view_distance * std::tan(glm::radians(camera.fov_y_deg) * 0.5f);
+      const glm::vec3 head = camera.target + (right * from.x + up * from.y) * (0.6f * half_height);
       arrow(sink, head - d * length, head, length * (selected ? 0.3f : 0.2f));
       if (selected) star(sink, head - d * length, kScreenSize * view_distance);
       continue;

@@ -27,6 +27,7 @@ std::optional<std::string> InspectorView::pick(SceneView& view, const ViewerStat
              " shows the background: nothing to inspect";
     }
     picked_ = pickedPoint(*sample, probed.camera.view());
+    right_side_ = right;
     announce_ = true;  // said with the GPU's pixel, after the next frame
     return std::nullopt;
   } catch (const Error& error) {
@@ -39,10 +40,18 @@ void InspectorView::clear() {
   read_back_.reset();
 }
 
+const Scene& InspectorView::shownScene(const ViewerState& state, Scene& right) const {
+  if (!right_side_ || !state.split) return state.scene;
+  right = splitRightScene(state);
+  return right;
+}
+
 std::optional<std::string> InspectorView::update(const ViewerState& state, PixelSize size,
                                                  float arrow_length, int highlighted) {
   if (!picked_) return std::nullopt;
-  inspection_ = inspectPoint(*picked_, state.scene, size.width, size.height);
+  Scene right;
+  const Scene& shown = shownScene(state, right);  // the variant that was clicked
+  inspection_ = inspectPoint(*picked_, shown, size.width, size.height);
   if (state.map) {
     // On a map the inspector explains the value shown, and the pixel is the map's colour.
     inspection_.map = *state.map;
@@ -50,25 +59,31 @@ std::optional<std::string> InspectorView::update(const ViewerState& state, Pixel
     inspection_.reference_8bit = eightBitColour(mapColour(*state.map, inspection_.terms));
   }
   // The GPU's pixel at the point, from the frame just drawn (before gizmos and panel): one
-  // pixel, so the readback costs a sync and a few bytes. In the split view the right half may
-  // show another scene: not read. A readback waits for the frame to finish, which on llvmpipe
-  // costs more than the rest of the inspector together (bench/inspector_frames.sh): read again
-  // only when what was drawn there may have changed.
-  if (inspection_.pixel && !state.split) {
+  // pixel, so the readback costs a sync and a few bytes. In the split view, read where the point
+  // lies on the side it was picked on (the other side draws another scene there), not over the
+  // difference image. A readback waits for the frame to finish, which on llvmpipe costs more
+  // than the rest of the inspector together (bench/inspector_frames.sh): read again only when
+  // what was drawn there may have changed.
+  const bool on_its_side =
+      !state.split ||
+      (!state.split_difference && inspection_.pixel &&
+       (float(inspection_.pixel->x) >= state.split_divider * float(size.width)) == right_side_);
+  if (inspection_.pixel && on_its_side) {
     const std::string map = state.map ? state.map->text : "";
-    const bool same = read_back_ && read_back_->scene == state.scene && read_back_->map == map &&
+    const bool same = read_back_ && read_back_->scene == shown && read_back_->map == map &&
                       read_back_->pixel == *inspection_.pixel && read_back_->width == size.width &&
                       read_back_->height == size.height;
     if (!same) {
-      read_back_ = ReadBack{
-          state.scene,        map,
-          *inspection_.pixel, size.width,
-          size.height,        readPixel(inspection_.pixel->x, inspection_.pixel->y, size.height)};
+      read_back_ = ReadBack{shown,
+                            map,
+                            *inspection_.pixel,
+                            size.width,
+                            size.height,
+                            readPixel(inspection_.pixel->x, inspection_.pixel->y, size.height)};
     }
     inspection_.gpu_8bit = read_back_->rgb;
   }
-  buildInspectorArrows(inspection_, state.scene, arrow_length, highlighted, arrow_lines_,
-                       arrow_labels_);
+  buildInspectorArrows(inspection_, shown, arrow_length, highlighted, arrow_lines_, arrow_labels_);
   if (!announce_ || !inspection_.pixel) return std::nullopt;
   announce_ = false;
   const auto text = [](const std::array<int, 3>& c) {
@@ -83,6 +98,8 @@ std::optional<std::string> InspectorView::update(const ViewerState& state, Pixel
 void InspectorView::drawLabels(const ViewerState& state, PixelSize framebuffer, PixelSize window,
                                PixelSize size) const {
   if (!picked_ || framebuffer.empty() || window.empty()) return;
+  Scene right;
+  const Scene& shown = shownScene(state, right);
   ImDrawList* draw = ImGui::GetForegroundDrawList();
   // Framebuffer pixels → ImGui's window coordinates.
   const float sx = float(window.width) / float(framebuffer.width);
@@ -93,7 +110,7 @@ void InspectorView::drawLabels(const ViewerState& state, PixelSize framebuffer, 
   }
   for (const ArrowLabel& label : arrow_labels_) {
     const std::optional<glm::ivec2> tip =
-        projectToPixel(label.tip_world, state.scene.camera, size.width, size.height);
+        projectToPixel(label.tip_world, shown.camera, size.width, size.height);
     if (!tip) continue;
     const ImU32 colour = IM_COL32(int(label.colour.r * 255), int(label.colour.g * 255),
                                   int(label.colour.b * 255), 255);

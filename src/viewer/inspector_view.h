@@ -43,7 +43,11 @@ class InspectorView {
   const std::vector<GizmoVertex>* arrows() const { return picked_ ? &arrow_lines_ : nullptr; }
 
  private:
+  // The scene the point was picked on: the split view's right side explains the right scene.
+  const Scene& shownScene(const ViewerState& state, Scene& right) const;
+
   std::optional<PickedPoint> picked_;
+  bool right_side_ = false;  // picked right of the split's divider
   PixelInspection inspection_;
   std::vector<GizmoVertex> arrow_lines_;
   std::vector<ArrowLabel> arrow_labels_;

@@ -79,6 +79,7 @@ void drawOffscreenLights(const ViewerState& state, float view_width, float view_
   if (!state.show_gizmos || view_width <= 0.0f || view_height <= 0.0f) return;
   const Scene& scene = state.scene;
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+    if (!scene.lights[i].enabled) continue;  // a light that is off draws no gizmo
     const std::optional<EdgeMarker> marker =
         offscreenMarker(scene.lights[i], scene.camera, view_width / view_height);
     if (!marker) continue;
@@ -99,6 +100,20 @@ void drawOffscreenLights(const ViewerState& state, float view_width, float view_
     draw->AddText(ImVec2(back.x - d.x * size * 0.6f - 4.0f, back.y - d.y * size * 0.6f - 7.0f),
                   colour, number.c_str());
   }
+}
+
+void drawQuitQuestion(const ViewerState& state, const LectureFonts& fonts, float view_width,
+                      float view_height) {
+  if (!state.quit_asked) return;
+  const char* text = "Unsaved changes: Esc again quits without saving, Ctrl+S saves them";
+  const OverlayList draw("##quit-question");
+  const float size = fonts.caption->FontSize * overlayScale() * 0.8f;
+  const ImVec2 extent = fonts.caption->CalcTextSizeA(size, 1e9f, 0.0f, text);
+  const ImVec2 at(std::max(8.0f, (view_width - extent.x) * 0.5f), view_height * 0.45f);
+  draw->AddRectFilled(ImVec2(at.x - 12.0f, at.y - 8.0f),
+                      ImVec2(at.x + extent.x + 12.0f, at.y + extent.y + 8.0f),
+                      IM_COL32(120, 60, 0, 230));
+  draw->AddText(fonts.caption, size, at, IM_COL32(255, 255, 255, 255), text);
 }
 
 void drawShaderBanner(const std::string& log, const LectureFonts& fonts, float view_width) {

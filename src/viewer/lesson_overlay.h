@@ -21,6 +21,10 @@ void drawHud(const ViewerState& state, const LectureFonts& fonts, float view_wid
 void drawOffscreenLights(const ViewerState& state, float view_width, float view_height);
 // A shader that does not build: its log (file:line and message) as a red banner across the top
 // of the 3-D view, until a reload builds; the picture under it is the last good program's.
+// Esc over unsaved changes: the question, across the middle of the 3-D view, where the user looks
+// when the window does not close (the panel's status line may be hidden).
+void drawQuitQuestion(const ViewerState& state, const LectureFonts& fonts, float view_width,
+                      float view_height);
 void drawShaderBanner(const std::string& log, const LectureFonts& fonts, float view_width);
 
 }  // namespace phong

@@ -72,6 +72,7 @@ ViewerApp::ViewerApp(const ViewOptions& options, const std::string& opened_path,
   clampSelection(state_);
   state_.history.reset(state_.scene);
   selectLightInView(state_, float(options.width) / float(std::max(options.height, 1)));
+  markSaved(state_);
   state_.ui_scale = options.ui_scale > 0.0f ? options.ui_scale : window_.contentScale();
   if (options_.benchmark_frames > 0) {
     state_.show_panel = true;
@@ -248,7 +249,12 @@ void ViewerApp::processEvents() {
     } else if (const auto* drop = std::get_if<DropEvent>(&event)) {
       if (!drop->paths.empty()) state_.open_request = drop->paths.front();
     } else if (const auto* scroll = std::get_if<ScrollEvent>(&event)) {
-      if (mouse_.onScroll(*scroll, state_.scene.camera, ui_mouse)) state_.unsaved_changes = true;
+      // Over the docked panel the wheel is the panel's, even before ImGui has seen the cursor
+      // arrive there (its wantsMouse is the last frame's).
+      const bool over_panel = state_.show_panel && cursor_x_ >= double(view_window_width_);
+      if (mouse_.onScroll(*scroll, state_.scene.camera, ui_mouse || over_panel)) {
+        state_.unsaved_changes = true;
+      }
     }
     if (quit_) return;
   }
@@ -407,6 +413,8 @@ void ViewerApp::drawFrame(const PixelSize& framebuffer) {
   if (state_.show_panel) panel_effect = panel_.draw(state_, panel_info_);
   drawLessonCaption(state_, imgui_->lectureFonts(), view_window_width_);
   drawShaderBanner(panel_info_.shader_log, imgui_->lectureFonts(), view_window_width_);
+  drawQuitQuestion(state_, imgui_->lectureFonts(), view_window_width_,
+                   float(window_.windowSize().height));
   if (state_.show_help) panel_.drawHelp(state_);
   // The folders are read once when the list opens, not every frame it is shown.
   if (state_.show_open && !open_candidates_read_) {

@@ -124,11 +124,22 @@ std::string goToStep(ViewerState& state, int step) {
   state.home_camera = slide.scene.camera;
   state.split = slide.compare.has_value();
   state.split_divider = 0.5f;
-  state.unsaved_changes = false;
+  markSaved(state);
   state.history.reset(slide.scene);
   selectLightInView(state, 16.0f / 9.0f);  // the first light the step shows, in view if one is
   return "step " + std::to_string(step + 1) + " / " + std::to_string(count) + ": " +
          state.lesson->lesson.steps[std::size_t(step)].title;
+}
+
+void markSaved(ViewerState& state) {
+  state.saved_scene = state.scene;
+  state.unsaved_changes = false;
+  state.quit_asked = false;
+}
+
+void recheckUnsaved(ViewerState& state) {
+  state.unsaved_changes = state.scene != state.saved_scene;
+  if (!state.unsaved_changes) state.quit_asked = false;
 }
 
 }  // namespace phong

@@ -31,6 +31,9 @@ struct ViewerState {
   bool show_help = false;
   bool show_gizmos = true;
   bool unsaved_changes = false;
+  // The scene as its file holds it (opened, saved, or the lesson's step as written): undoing
+  // back to it leaves nothing unsaved.
+  Scene saved_scene;
 
   std::shared_ptr<const ViewerLesson> lesson;  // null: a scene or model, not a lesson
   int step = 0;                                // the lesson's step shown, 0-based
@@ -50,6 +53,11 @@ struct ViewerState {
   bool show_open = false;    // Ctrl+O: the list of files to open
   std::string open_request;  // a file to open (the list, or one dropped on the window)
 };
+
+// The scene shown is now what its file holds (just opened, saved or stepped to): nothing unsaved.
+void markSaved(ViewerState& state);
+// After an undo or redo: unsaved only where the scene differs from the file's.
+void recheckUnsaved(ViewerState& state);
 
 // The maps F steps through for the selected light, in order: N·L, f_att, s (a spot only), R·V,
 // the light's contribution, the diffuse and specular terms, the normals.

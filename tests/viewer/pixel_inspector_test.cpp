@@ -103,6 +103,35 @@ TEST(PixelInspector, ArrowsAreNVAndEachLitLightsLAndR) {
 namespace phong {
 namespace {
 
+// A light that is off draws no gizmo; a directional light's arrow keeps off the middle of the
+// view, where the model is, whichever way it points.
+TEST(Gizmos, OffLightsDrawNothingAndArrowsKeepOffTheMiddle) {
+  Scene scene;
+  scene.camera.position = {0, 0, 6};
+  scene.camera.target = {0, 0, 0};
+  Light off;
+  off.enabled = false;
+  scene.lights = {off};
+  std::vector<GizmoVertex> lines;
+  buildGizmoLines(scene, 0, lines);
+  EXPECT_TRUE(lines.empty());
+  Light directional;
+  directional.type = LightType::Directional;
+  const float half_height = 6.0f * std::tan(glm::radians(scene.camera.fov_y_deg) * 0.5f);
+  for (const glm::vec3 d : {glm::vec3(0, -1, 0), glm::vec3(1, 1, 0), glm::vec3(-1, 0.2f, -1),
+                            glm::vec3(0, 0, -1), glm::vec3(0.3f, -0.5f, 1)}) {
+    directional.direction = d;
+    scene.lights = {directional};
+    buildGizmoLines(scene, 0, lines);
+    ASSERT_FALSE(lines.empty());
+    for (const GizmoVertex& v : lines) {
+      // Off the line of sight through the target, in the view's plane (x, y here).
+      EXPECT_GT(glm::length(glm::vec2(v.position.x, v.position.y)), 0.4f * half_height)
+          << d.x << " " << d.y << " " << d.z;
+    }
+  }
+}
+
 // The spot's cone gizmo is drawn along the axis the shading uses: the scene's direction in the
 // corrected model, the eye → light line in report-exact (docs/lighting.md, item 4).
 TEST(Gizmos, TheSpotConeFollowsTheAxisTheModelUses) {

@@ -18,6 +18,7 @@ ViewerState twoLightState() {
   b.position = {-1, 0, 2};
   state.scene.lights = {a, b};
   state.history.reset(state.scene);
+  markSaved(state);
   return state;
 }
 
@@ -75,6 +76,25 @@ TEST(SceneHistory, EscWithUnsavedChangesAsksFirst) {
   EXPECT_EQ(first.effect, Effect::None);
   EXPECT_NE(first.message.find("Esc again quits without saving"), std::string::npos);
   EXPECT_EQ(handleKey(press(Key::Escape), state).effect, Effect::Quit);
+}
+
+// Undoing every edit is the scene as its file holds it: the title's * goes, Esc quits at once.
+TEST(SceneHistory, UndoingBackToTheSavedSceneLeavesNothingUnsaved) {
+  ViewerState state = twoLightState();
+  keyThenFrame(state, Key::D);
+  keyThenFrame(state, Key::D);
+  EXPECT_TRUE(state.unsaved_changes);
+  EXPECT_EQ(handleKey(press(Key::Escape), state).effect, Effect::None);  // it asks
+  keyThenFrame(state, Key::Z, kModCtrl);
+  EXPECT_TRUE(state.unsaved_changes);  // one edit is left
+  keyThenFrame(state, Key::Z, kModCtrl);
+  EXPECT_FALSE(state.unsaved_changes);
+  EXPECT_EQ(handleKey(press(Key::Escape), state).effect, Effect::Quit);
+  ViewerState again = twoLightState();
+  keyThenFrame(again, Key::D);
+  keyThenFrame(again, Key::Z, kModCtrl);
+  keyThenFrame(again, Key::Y, kModCtrl);  // redone: the edit is back, and unsaved
+  EXPECT_TRUE(again.unsaved_changes);
 }
 
 }  // namespace
