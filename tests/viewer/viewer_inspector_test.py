@@ -9,6 +9,8 @@ Opens the report's scene and asserts:
   pixel and size (within 1/255: the same CPU reference, probed by two processes);
 - after D moves light 1 by four steps, T over the same point gives the colour `inspect` gives
   with that light moved by --set: the breakdown follows the scene as it is now;
+- in the split view (B), Ctrl + click on the right half explains the report's code there, as
+  `inspect --lighting-model report-exact` does, with that half's GPU pixel;
 - F shows the false-colour map N·L of the selected light on the GPU, and F12 writes it: the map
   `render --show n_dot_l:0` writes from the CPU reference, within 3/255 on 99.5 % of pixels;
 - a click on the background says there is nothing to inspect; Esc exits 0, no GL error.
@@ -39,6 +41,14 @@ LINE = re.compile(r"inspecting pixel (\d+) (\d+): the equations give (\d+),(\d+)
 
 def headless_reference(exe, *extra):
     done = subprocess.run([exe, "inspect", SCENE, "--pixel", str(X), str(Y), "--width",
+                           str(WIDTH), "--height", str(HEIGHT), "--json", *extra],
+                          capture_output=True, text=True, timeout=120)
+    check(done.returncode == 0, f"inspect failed: {done.stderr}")
+    return json.loads(done.stdout)["reference_8bit"]
+
+
+def reference_at(exe, x, y, *extra):
+    done = subprocess.run([exe, "inspect", SCENE, "--pixel", str(x), str(y), "--width",
                            str(WIDTH), "--height", str(HEIGHT), "--json", *extra],
                           capture_output=True, text=True, timeout=120)
     check(done.returncode == 0, f"inspect failed: {done.stderr}")
@@ -85,6 +95,21 @@ def main():
         check(moved != equations, f"moving the light changed nothing: {line}")
         check(close(moved, expected, 1) and close(moved, moved_gpu, 3),
               f"after D ×4 the breakdown {moved} is not inspect's {expected}: {line}")
+
+        # The split view (B): the right half draws the report's code. Ctrl + click there
+        # explains that side, as inspect explains it in report-exact, with its GPU pixel.
+        viewer.keys("b")
+        time.sleep(0.5)
+        right_x = WIDTH * 3 // 4 - 40
+        since = time.monotonic()
+        viewer.click(right_x, Y, "ctrl")
+        pixel, exact, exact_gpu, line = next_pick(viewer, since)
+        expected = reference_at(exe, right_x, Y, "--set", "lights[0].position=[1,4,6]",
+                                "--lighting-model", "report-exact")
+        check(pixel == [right_x, Y] and close(exact, expected, 1) and close(exact, exact_gpu, 3),
+              f"in the split, the right side's breakdown {exact} is not report-exact's "
+              f"{expected}: {line}")
+        viewer.keys("b")
 
         viewer.keys("f", "F12")
         shown = take_file(shot, 30, viewer)

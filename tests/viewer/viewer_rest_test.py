@@ -9,13 +9,16 @@ whole core or more:
   start-up frames and the lesson's prewarm): it sleeps in the window system's wait;
 - a key press (D: light 1 moves) is still drawn at once: the window as the X server shows it
   (xwd) changes within the settle time, and the viewer rests again after it;
-- a shader saved on disk while it rests is reloaded and drawn (the status line says so).
+- a shader saved on disk while it rests is reloaded and drawn (the status line says so);
+- with the panel hidden, an edit puts * in the title and undoing it takes it away; Esc over
+  unsaved changes shows its question on the screen, and once nothing is unsaved quits at once.
 
 usage: viewer_rest_test.py PHONG_DEMO_EXE SOURCE_DIR
 """
 
 import os
 import shutil
+import subprocess
 import sys
 import tempfile
 import time
@@ -56,6 +59,11 @@ def changes_on_screen(viewer, before, workdir, timeout=3.0):
     return None
 
 
+def title(viewer, xvfb):
+    return subprocess.run(["xdotool", "getwindowname", viewer.window], env=xvfb.env(),
+                          capture_output=True, text=True, timeout=20).stdout.strip()
+
+
 def main():
     require_tools()
     check(shutil.which("xwd") is not None, "xwd is not installed (scripts/install-deps.sh)")
@@ -87,6 +95,33 @@ def main():
                 print(f"ok  {label}: at rest again after it, {idle:.1%} of one core")
             finally:
                 viewer.kill()
+
+        # Unsaved changes with the panel hidden: the title's * comes and goes with them (undoing
+        # back to the opened scene clears it), and Esc's question shows on the screen.
+        viewer = Viewer(exe, ["--width", "960", "--height", "600"], xvfb, cwd=workdir)
+        try:
+            viewer.wait_for_window()
+            viewer.keys("p")
+            time.sleep(1.0)
+            check(not title(viewer, xvfb).endswith("*"), f"opened: {title(viewer, xvfb)}")
+            viewer.keys("d")
+            time.sleep(0.5)
+            check(title(viewer, xvfb).endswith(" *"), f"after D: {title(viewer, xvfb)}")
+            before = screen_png(viewer, os.path.join(workdir, "before.png"))
+            since = time.monotonic()
+            viewer.keys("Escape")
+            viewer.wait_for_line(lambda l: "Esc again quits without saving" in l, 10, since)
+            check(changes_on_screen(viewer, before, workdir) is not None,
+                  "Esc over unsaved changes, panel hidden: nothing changed on the screen")
+            viewer.keys("ctrl+z")
+            time.sleep(0.5)
+            check(not title(viewer, xvfb).endswith("*"),
+                  f"undone back to the opened scene, the title still says *: {title(viewer, xvfb)}")
+            viewer.keys("Escape")  # nothing unsaved: it quits at once
+            check(viewer.wait_exit() == 0, "Esc did not quit once the edit was undone")
+            print("ok  unsaved changes: the title's * comes and goes, Esc's question is on screen")
+        finally:
+            viewer.kill()
 
         # A shader saved while the viewer rests: reloaded and drawn, though nothing else moves.
         shaders = os.path.join(workdir, "data", "shaders")
