@@ -30,6 +30,7 @@ std::optional<InspectJob> parseInspectCommand(const std::vector<std::string>& ar
   app.add_option("input", inputs, "a scene file or a model")->type_name("INPUT");
   app.add_option("--pixel", pixel, "the pixel, from the image's top-left corner")
       ->expected(2)
+      ->allow_extra_args(false)  // "--pick 100 100 scene.json": the scene is not a third value
       ->check(integerIn(0, kMaxRenderEdge))
       ->type_name("X Y");
   app.add_flag("--json", *json, "print one JSON object (docs/inspector.md lists its fields)");

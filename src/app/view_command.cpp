@@ -60,7 +60,8 @@ std::optional<ViewOptions> parseViewCommand(const std::vector<std::string>& args
                  "open with the inspector on the surface point at pixel X Y of the 3-D view "
                  "(from its top-left corner), as Ctrl + click there")
       ->expected(2)
-      ->check(CLI::NonNegativeNumber)
+      ->allow_extra_args(false)  // "--pick 100 100 scene.json": the scene is not a third value
+      ->check(integerIn(0, kMaxRenderEdge))
       ->type_name("X Y");
   app.add_option("--shader", options.shader,
                  "draw with this fragment shader in place of the data folder's "
@@ -79,6 +80,7 @@ std::optional<ViewOptions> parseViewCommand(const std::vector<std::string>& args
   if (!inputs.empty()) options.input = inputs.front();
   if (!options.shader.empty()) checkReadable(options.shader, kMiB, "shader files");
   options.vsync = !no_vsync;
+  // Checked against the 3-D view when the window has opened (viewer_app.cpp): exit 2 outside it.
   if (pick.size() == 2) options.pick = std::array<int, 2>{pick[0], pick[1]};
   options.panel_cache = !no_panel_cache;
   return options;

@@ -60,8 +60,16 @@ void addSplit(Frame& frame, LightingModel right) {
 
 // A lesson: one frame per step, DIR/01-<title>.png ...; its comparisons split the frame.
 void addLessonFrames(const RenderJob& job, const std::string& input, PreparedInputs& prepared) {
+  if (job.sequence) {
+    // What was given is a sequence (--animate): a lesson's steps are its own slides.
+    throw Error(input,
+                "a lesson is a series of slides, not one scene to animate: render its steps "
+                "with --out-dir DIR, or animate one step's scene file");
+  }
   if (job.out_dir.empty()) {
-    throw Error(input, "a lesson makes one PNG per step: give --out-dir DIR, not -o");
+    throw Error(input, job.outputs.empty() || job.outputs.front().empty()
+                           ? "a lesson makes one PNG per step: give --out-dir DIR"
+                           : "a lesson makes one PNG per step: give --out-dir DIR, not -o");
   }
   const Lesson lesson = loadLesson(input);
   std::vector<LessonSlide> slides = loadLessonSlides(lesson, prepared.models, job.load);

@@ -13,7 +13,11 @@ namespace phong {
 
 std::optional<std::string> InspectorView::pick(SceneView& view, const ViewerState& state,
                                                PixelSize size, int x, int y) {
-  if (x < 0 || y < 0 || x >= size.width || y >= size.height) return std::nullopt;
+  if (x < 0 || y < 0 || x >= size.width || y >= size.height) {
+    return "pixel " + std::to_string(x) + " " + std::to_string(y) + " is outside the " +
+           std::to_string(size.width) + "x" + std::to_string(size.height) +
+           " 3-D view (the panel is right of it): nothing to inspect";
+  }
   try {
     // In the split view, the side under the cursor is the scene probed.
     const bool right = state.split && float(x) >= state.split_divider * float(size.width);

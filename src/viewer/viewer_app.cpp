@@ -161,7 +161,7 @@ int ViewerApp::run() {
     }
     if (benchmark_) previous = Clock::now();  // the bare frame is not the viewer's
   }
-  return kExitOk;
+  return exit_code_;
 }
 
 bool ViewerApp::takeChanges() {
@@ -365,7 +365,19 @@ void ViewerApp::pickUnderCursor() {
 }
 
 void ViewerApp::drawFrame(const PixelSize& framebuffer) {
-  if (options_.pick && first_frame_) pickAt((*options_.pick)[0], (*options_.pick)[1]);
+  if (options_.pick && first_frame_) {
+    const PixelSize view = viewSize(framebuffer);
+    const int x = (*options_.pick)[0], y = (*options_.pick)[1];
+    if (x >= view.width || y >= view.height) {
+      // As `inspect --pixel` outside the image: bad usage, exit 2, said in one line.
+      std::fprintf(stderr, "phong-demo: error: --pick: %d %d is outside the %dx%d 3-D view\n", x, y,
+                   view.width, view.height);
+      exit_code_ = kExitUsage;
+      quit_ = true;
+      return;
+    }
+    pickAt(x, y);
+  }
   first_frame_ = false;
   // The 3-D view is the window left of the docked panel: nothing is drawn under the panel.
   const PixelSize view = viewSize(framebuffer);

@@ -97,6 +97,7 @@ class ViewerApp {
   std::array<float, RollingFrameTimes::kCapacity> panel_frame_history_{};
   Clock::time_point panel_stats_time_{};
   bool quit_ = false;
+  int exit_code_ = 0;  // what run() returns: 0, or 2 for bad usage found once the window is open
   bool window_screenshot_pending_ = false;
   bool strip_on_screen_ = false;  // the window shows the panel's strip as last drawn
   PixelSize last_framebuffer_;    // the last non-empty size: F12 while minimised still works

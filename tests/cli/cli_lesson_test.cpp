@@ -120,6 +120,13 @@ TEST_F(LessonCli, ABadLessonWritesNothing) {
   EXPECT_EQ(to_one.exit_code, 1);
   EXPECT_NE(to_one.err.find("give --out-dir DIR"), std::string::npos) << to_one.err;
   EXPECT_FALSE(fs::exists(path("one.png")));
+  // The message names what was given: an animation asked of a lesson, no -o.
+  const auto animated = runProcess(sized({kExe, "render", kLesson, "--animate", "orbit:camera",
+                                          "--frames", "2", "--gif", path("x.gif")}));
+  EXPECT_EQ(animated.exit_code, 1);
+  EXPECT_NE(animated.err.find("not one scene to animate"), std::string::npos) << animated.err;
+  EXPECT_EQ(animated.err.find("not -o"), std::string::npos) << animated.err;
+  EXPECT_FALSE(fs::exists(path("x.gif")));
 }
 
 }  // namespace

@@ -50,6 +50,21 @@ TEST(ViewOptions, ParsesEveryOption) {
   EXPECT_THROW(parseView({"--width", "0"}), UsageError);
   EXPECT_THROW(parseView({"--benchmark-frames"}), UsageError);
 }
+
+// --pick takes two numbers wherever it stands: the scene after it is not a third.
+TEST(ViewOptions, PickTakesTwoNumbersInAnyOrder) {
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"--pick", "100", "90", "scene.json"},
+        std::vector<std::string>{"scene.json", "--pick", "100", "90"}}) {
+    const ViewOptions o = parseView(args);
+    EXPECT_EQ(o.input, "scene.json");
+    ASSERT_TRUE(o.pick);
+    EXPECT_EQ((*o.pick)[0], 100);
+    EXPECT_EQ((*o.pick)[1], 90);
+  }
+  EXPECT_THROW(parseView({"--pick", "100"}), UsageError);
+  EXPECT_THROW(parseView({"--pick", "100", "1e400"}), UsageError);
+}
 #endif
 
 TEST(RenderOptions, ParsesEveryOption) {

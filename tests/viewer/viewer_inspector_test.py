@@ -13,7 +13,8 @@ Opens the report's scene and asserts:
   `inspect --lighting-model report-exact` does, with that half's GPU pixel;
 - F shows the false-colour map N·L of the selected light on the GPU, and F12 writes it: the map
   `render --show n_dot_l:0` writes from the CPU reference, within 3/255 on 99.5 % of pixels;
-- a click on the background says there is nothing to inspect; Esc exits 0, no GL error.
+- a click on the background says there is nothing to inspect; Esc exits 0, no GL error;
+- `--pick` outside the 3-D view is exit 2, said in one line.
 
 usage: viewer_inspector_test.py PHONG_DEMO_EXE
 """
@@ -73,6 +74,12 @@ def main():
     work = None
     try:
         work = tempfile.mkdtemp(prefix="phong_viewer_inspector_")
+        # A pick outside the 3-D view is bad usage, as inspect's --pixel outside the image.
+        outside = Viewer(exe, [SCENE, "--width", str(WIDTH), "--height", str(HEIGHT), "--pick",
+                               "5000", "5000"], xvfb)
+        code = outside.wait_exit()
+        check(code == 2 and "--pick: 5000 5000 is outside the" in outside.stderr_text(),
+              f"--pick outside the view: exit {code}, {outside.stderr_text()}")
         shot = os.path.join(work, "shot.png")
         viewer = Viewer(exe, [SCENE, "--width", str(WIDTH), "--height", str(HEIGHT),
                               "--screenshot-to", shot], xvfb)
