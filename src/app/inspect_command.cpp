@@ -11,13 +11,14 @@
 namespace phong {
 namespace {
 
-const char kUsage[] = "usage: phong-demo inspect INPUT --pixel X Y [options]";
+const char kUsage[] = "usage: phong-demo inspect INPUT --pixel X Y [--step N] [options]";
 const char kDescription[] =
-    "Explains one pixel: renders INPUT (a scene file or a model) as 'render' does, finds the\n"
-    "surface point under pixel (X, Y), counted from the image's top-left corner as image viewers\n"
-    "count, and prints P, N, V, each light's L, d, f_att, s, N·L, R, R·V and terms, the sum, the\n"
-    "8-bit value the CPU reference gives and the GPU's pixel (docs/inspector.md). A pixel on the\n"
-    "background prints that it is; a pixel outside the image is bad usage.";
+    "Explains one pixel: renders INPUT (a scene file, a model, or a lesson's step N) as 'render'\n"
+    "does, finds the surface point under pixel (X, Y), counted from the image's top-left corner\n"
+    "as image viewers count, and prints P, N, V, each light's L, d, f_att, s, N·L, R, R·V and\n"
+    "terms, the sum, the 8-bit value the CPU reference gives and the GPU's pixel\n"
+    "(docs/inspector.md). A pixel on the background prints that it is; a pixel outside the image,\n"
+    "or a lesson without --step, is bad usage.";
 
 }  // namespace
 
@@ -34,6 +35,9 @@ std::optional<InspectJob> parseInspectCommand(const std::vector<std::string>& ar
       ->check(integerIn(0, kMaxRenderEdge))
       ->type_name("X Y");
   app.add_flag("--json", *json, "print one JSON object (docs/inspector.md lists its fields)");
+  app.add_option("--step", job.step, "INPUT is a lesson: inspect its step N (from 1) as its slide")
+      ->check(integerIn(1, 1000))
+      ->type_name("N");
   std::string show;
   app.add_option("--show", show, "also the value and colour of this false-colour map there")
       ->type_name("MAP");
@@ -64,7 +68,7 @@ int runInspectCommand(const std::vector<std::string>& args) {
   PixelReport report;
   try {
     report = inspectPixel(*job);
-  } catch (const PixelOutsideImage& error) {
+  } catch (const InspectBadUsage& error) {
     throw UsageError("inspect", error.what());
   }
   std::cout << (json ? formatPixelReportJson(report) : formatPixelReport(report));

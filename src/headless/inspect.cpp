@@ -2,11 +2,14 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 #include <nlohmann/json.hpp>
 
 #include "headless/headless_renderer.h"
+#include "load/lesson_input.h"
 #include "load/load_input.h"
+#include "scene/lesson.h"
 
 namespace phong {
 namespace {
@@ -27,14 +30,36 @@ std::string number(float value) {
   return buffer;
 }
 
+// The scene inspected: a scene file or model as `render` reads it, or a lesson's step N as its
+// slide shows it (docs/lessons.md).
+LoadedInput loadInspected(const InspectJob& job) {
+  if (!isLessonFile(job.input)) {
+    if (job.step > 0)
+      throw InspectBadUsage("--step", "is for a lesson; " + job.input + " is not one");
+    return loadInput(job.input, job.load);
+  }
+  const Lesson lesson = loadLesson(job.input);
+  const int steps = int(lesson.steps.size());
+  if (job.step < 1 || job.step > steps) {
+    throw InspectBadUsage("--step",
+                          job.input + " is a lesson: give --step N, 1 to " + std::to_string(steps) +
+                              (job.step == 0 ? "" : " (not " + std::to_string(job.step) + ")"));
+  }
+  std::map<std::string, ModelData> models;
+  std::vector<LessonSlide> slides = loadLessonSlides(lesson, models, job.load);
+  LoadedInput out;
+  out.scene = std::move(slides[std::size_t(job.step - 1)].scene);
+  out.model = std::move(models.at(out.scene.mesh_path));
+  return out;
+}
+
 }  // namespace
 
 PixelReport inspectPixel(const InspectJob& job) {
   PixelReport report;
   report.x = job.x;
   report.y = job.y;
-  LoadOptions load = job.load;
-  LoadedInput input = loadInput(job.input, load);
+  LoadedInput input = loadInspected(job);
   Scene& scene = input.scene;
   applySceneOverrides(scene, job.overrides, job.input);
   if (job.width > 0) scene.render.width = job.width;
@@ -42,9 +67,9 @@ PixelReport inspectPixel(const InspectJob& job) {
   if (job.lighting_model) scene.lighting_model = *job.lighting_model;
   if (job.map) checkMapSpec(*job.map, scene, job.input);
   if (job.x < 0 || job.y < 0 || job.x >= scene.render.width || job.y >= scene.render.height) {
-    throw PixelOutsideImage("--pixel", std::to_string(job.x) + " " + std::to_string(job.y) +
-                                           " is outside the " + std::to_string(scene.render.width) +
-                                           "x" + std::to_string(scene.render.height) + " image");
+    throw InspectBadUsage("--pixel", std::to_string(job.x) + " " + std::to_string(job.y) +
+                                         " is outside the " + std::to_string(scene.render.width) +
+                                         "x" + std::to_string(scene.render.height) + " image");
   }
   HeadlessRenderer renderer(scene.render.width, scene.render.height, job.headless);
   renderer.adoptModel(scene.mesh_path, std::move(input.model));

@@ -16,8 +16,9 @@
 namespace phong {
 
 struct InspectJob {
-  std::string input;
-  int x = 0, y = 0;  // pixels from the image's top-left corner, as image viewers count them
+  std::string input;  // a scene file, a model, or a lesson (with `step`)
+  int step = 0;       // a lesson's step, from 1 (--step); 0: not given
+  int x = 0, y = 0;   // pixels from the image's top-left corner, as image viewers count them
   int width = 0, height = 0;  // 0: the scene's own size
   std::optional<LightingModel> lighting_model;
   LoadOptions load;
@@ -39,8 +40,8 @@ struct PixelReport {
   std::array<int, 3> map_8bit{};   // the pixel `render --show` writes there
 };
 
-// A pixel outside the image: bad usage (exit 2), not bad input.
-class PixelOutsideImage : public Error {
+// A pixel outside the image, a lesson without --step: bad usage (exit 2), not bad input.
+class InspectBadUsage : public Error {
  public:
   using Error::Error;
 };

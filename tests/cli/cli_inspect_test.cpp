@@ -168,5 +168,36 @@ TEST(InspectCliErrors, BackgroundOutsideAndTheTable) {
   EXPECT_EQ(runProcess({kExe, "inspect", scene}).exit_code, 2);
 }
 
+// A lesson's step N, as its slide shows it: without --step the lesson is bad usage, saying how
+// many steps it has; with it, the pixel inspect draws is the slide's pixel (render --out-dir).
+TEST(InspectCliLessons, AStepIsInspectedAsItsSlide) {
+  const std::string lesson = kSource + "/assets/lessons/report.json";
+  const fs::path dir = test::uniqueTempPath("phong_inspect_lesson");
+  const auto no_step = runProcess(sized({kExe, "inspect", lesson, "--pixel", "80", "60"}, {}));
+  EXPECT_EQ(no_step.exit_code, 2);
+  EXPECT_EQ(test::lines(no_step.err).size(), 1u) << no_step.err;
+  EXPECT_NE(no_step.err.find("is a lesson: give --step N, 1 to 15"), std::string::npos)
+      << no_step.err;
+  const auto rendered = runProcess(sized({kExe, "render", lesson, "--out-dir", dir.string()}, {}));
+  ASSERT_EQ(rendered.exit_code, 0) << rendered.err;
+  const ImageRGBA8 slide = readPng((dir / "02-the-red-second-light-il2-at-pl2-8-0-0.png").string());
+  for (const auto& [x, y] : {std::pair{80, 60}, std::pair{95, 50}}) {
+    const auto r = runProcess(sized({kExe, "inspect", lesson, "--step", "2", "--pixel",
+                                     std::to_string(x), std::to_string(y), "--json"},
+                                    {}));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const json report = json::parse(r.out);
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_EQ(report["rendered_8bit"][std::size_t(c)].get<int>(), slide.pixel(x, y)[c])
+          << x << "," << y;
+    }
+  }
+  const auto past =
+      runProcess(sized({kExe, "inspect", lesson, "--step", "16", "--pixel", "80", "60"}, {}));
+  EXPECT_EQ(past.exit_code, 2);
+  EXPECT_NE(past.err.find("(not 16)"), std::string::npos) << past.err;
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace phong
