@@ -43,8 +43,9 @@ target_link_libraries(phong_image
   PRIVATE PkgConfig::STB ZLIB::ZLIB PkgConfig::SPNG PkgConfig::TURBOJPEG)
 
 # Text drawn into images (captions, labels, the split view's halves), with stb_truetype.
-add_library(phong_text STATIC text/ui_font.cpp text/burned_text.cpp text/split_view.cpp)
-target_link_libraries(phong_text PUBLIC phong_image PRIVATE PkgConfig::STB)
+add_library(phong_text STATIC
+  text/ui_font.cpp text/burned_text.cpp text/split_view.cpp text/colour_scale.cpp)
+target_link_libraries(phong_text PUBLIC phong_image glm::glm PRIVATE PkgConfig::STB)
 
 add_library(phong_gltf STATIC
   gltf/gltf_loader.cpp

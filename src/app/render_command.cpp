@@ -53,6 +53,9 @@ std::optional<RenderJob> parseRenderCommand(const std::vector<std::string>& args
                  "write a false-colour map instead of the frame: n_dot_l, attenuation, spot, "
                  "r_dot_v (each [:K], light K), light:K, term:T or normals (docs/inspector.md)")
       ->type_name("MAP");
+  bool no_legend = false;
+  app.add_flag("--no-legend", no_legend,
+               "with --show: leave out the map's title and colour bar (the map's pixels alone)");
   std::vector<std::string> animate;
   app.add_option("--animate", animate,
                  "render a sequence of one input: PATH=A:B sweeps a field from A to B, "
@@ -96,6 +99,7 @@ std::optional<RenderJob> parseRenderCommand(const std::vector<std::string>& args
       throw UsageError("render", error.what());
     }
   }
+  job.map_legend = !no_legend;
   if (!split.empty()) {
     job.split = lightingModelFromName(split);
     if (!job.split) {

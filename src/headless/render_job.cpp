@@ -13,7 +13,9 @@
 #include "load/lesson_input.h"
 #include "load/load_input.h"
 #include "scene/lesson.h"
+#include "shading/false_colour.h"
 #include "text/burned_text.h"
+#include "text/colour_scale.h"
 #include "text/split_view.h"
 #include "util/error.h"
 #include "util/files.h"
@@ -212,6 +214,11 @@ void runRenderJob(const RenderJob& job) {
     if (frame.compare) {
       image = composeSplit(image, headless->render(*frame.compare), frame.left_label,
                            frame.right_label);
+    }
+    if (job.map && job.map_legend) {
+      // What the map shows and its range, as the viewer's F shows them (one description).
+      const MapLegend legend = mapLegend(*job.map);
+      burnColourScale(image, legend.title, legend.bar, legend.low, legend.high);
     }
     if (!frame.caption.empty()) burnCaption(image, frame.title, frame.caption);
     const auto start = std::chrono::steady_clock::now();

@@ -37,6 +37,7 @@ struct RenderJob {
   HeadlessOptions headless;     // which backend, which EGL device
   std::string fragment_shader;  // --shader: in place of the data folder's phong.frag
   std::optional<MapSpec> map;   // set: the false-colour map instead of the shaded frame
+  bool map_legend = true;       // the map's title and colour bar burnt in (--no-legend: not)
   std::optional<SequenceOutputs> sequence;  // set: inputs[0] as a sequence, outputs unused
   std::optional<LightingModel> split;       // set: each frame split, this model on the right half
   bool captions = false;                    // a lesson's step title and caption burnt into its PNG

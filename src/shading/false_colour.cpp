@@ -1,5 +1,7 @@
 #include "shading/false_colour.h"
 
+#include <cstdio>
+
 #include <algorithm>
 #include <cmath>
 
@@ -144,6 +146,52 @@ glm::vec3 mapColour(const MapSpec& spec, const ShadeTerms& terms) {
     default:  // normals
       return 0.5f * (terms.n_eye + glm::vec3(1.0f));
   }
+}
+
+std::string mapTitle(const MapSpec& spec) {
+  const std::string light = "light " + std::to_string(spec.light + 1);
+  std::string range;
+  if (const auto r = mapRange(spec)) {
+    char text[48];
+    std::snprintf(text, sizeof text, ", %g .. %g", double(r->first), double(r->second));
+    range = text;
+  }
+  switch (spec.kind) {
+    case MapSpec::Kind::NdotL:
+      return "N·L of " + light + range;
+    case MapSpec::Kind::Attenuation:
+      return "f_att of " + light + range;
+    case MapSpec::Kind::Spot:
+      return "s of " + light + range;
+    case MapSpec::Kind::RdotV:
+      return "max(R·V, 0) of " + light + range;
+    case MapSpec::Kind::Light:
+      return "the contribution of " + light;
+    case MapSpec::Kind::Term:
+      return "the " + spec.term + " term alone";
+    default:
+      return "the normals, (N + 1) / 2";
+  }
+}
+
+std::vector<glm::vec3> viridisSteps(int steps) {
+  std::vector<glm::vec3> out;
+  for (int i = 0; i < steps; ++i) out.push_back(viridis(float(i) / float(std::max(steps - 1, 1))));
+  return out;
+}
+
+MapLegend mapLegend(const MapSpec& spec) {
+  MapLegend legend;
+  legend.title = mapTitle(spec);
+  const std::optional<std::pair<float, float>> range = mapRange(spec);
+  if (!range) return legend;
+  legend.bar = viridisSteps(64);
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", double(range->first));
+  legend.low = text;
+  std::snprintf(text, sizeof text, "%g", double(range->second));
+  legend.high = text;
+  return legend;
 }
 
 }  // namespace phong

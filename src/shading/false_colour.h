@@ -17,6 +17,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -51,5 +52,21 @@ glm::vec3 mapColour(const MapSpec& spec, const ShadeTerms& terms);
 
 // Viridis (matplotlib's perceptual map, as a polynomial fit), t in [0, 1].
 glm::vec3 viridis(float t);
+
+// Viridis in `steps` equal steps from 0 to 1: a colour bar.
+std::vector<glm::vec3> viridisSteps(int steps);
+
+// "N·L of light 2, -1 .. 1": what the map shows, for its legend and the status line.
+std::string mapTitle(const MapSpec& spec);
+
+// What a map's legend says, the one description the viewer's (ImGui) and the headless one
+// (render --show, burnt into the PNG) both draw: the title, and for the maps with a range the
+// colour bar from its low end to its high end with the two values.
+struct MapLegend {
+  std::string title;
+  std::vector<glm::vec3> bar;  // empty: a map shown as colours, no bar
+  std::string low, high;
+};
+MapLegend mapLegend(const MapSpec& spec);
 
 }  // namespace phong

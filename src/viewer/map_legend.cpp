@@ -10,8 +10,9 @@
 
 namespace phong {
 
-void drawColourScale(const std::string& title, bool bar, const std::string& lo,
-                     const std::string& hi, const LectureFonts& fonts) {
+void drawColourScale(const std::string& title, const std::vector<glm::vec3>& bar_colours,
+                     const std::string& lo, const std::string& hi, const LectureFonts& fonts) {
+  const bool bar = !bar_colours.empty();
   const ImGuiIO& io = ImGui::GetIO();
   const OverlayList draw("##colour-scale");
   const float size = fonts.caption->FontSize * std::max(1.0f, io.DisplaySize.y / 720.0f) * 0.75f;
@@ -25,13 +26,12 @@ void drawColourScale(const std::string& title, bool bar, const std::string& lo,
                       IM_COL32(0, 0, 0, 170));
   draw->AddText(fonts.caption, size, origin, IM_COL32_WHITE, title.c_str());
   if (!bar) return;
-  // The bar: the colour table in 64 steps, each as viridis gives it at its left edge.
   const float top = origin.y + extent.y + margin * 0.5f;
-  constexpr int kSteps = 64;
-  for (int i = 0; i < kSteps; ++i) {
-    const glm::vec3 c = viridis(float(i) / float(kSteps - 1));
-    const float x0 = origin.x + bar_width * float(i) / float(kSteps);
-    const float x1 = origin.x + bar_width * float(i + 1) / float(kSteps);
+  const int steps = int(bar_colours.size());
+  for (int i = 0; i < steps; ++i) {
+    const glm::vec3& c = bar_colours[std::size_t(i)];
+    const float x0 = origin.x + bar_width * float(i) / float(steps);
+    const float x1 = origin.x + bar_width * float(i + 1) / float(steps);
     draw->AddRectFilled(ImVec2(x0, top), ImVec2(x1, top + bar_height),
                         IM_COL32(int(c.r * 255), int(c.g * 255), int(c.b * 255), 255));
   }
@@ -44,13 +44,8 @@ void drawColourScale(const std::string& title, bool bar, const std::string& lo,
 
 void drawMapLegend(const ViewerState& state, const LectureFonts& fonts) {
   if (!state.map) return;
-  const std::optional<std::pair<float, float>> range = mapRange(*state.map);
-  char lo[16] = "", hi[16] = "";
-  if (range) {
-    std::snprintf(lo, sizeof lo, "%g", double(range->first));
-    std::snprintf(hi, sizeof hi, "%g", double(range->second));
-  }
-  drawColourScale(mapTitle(*state.map), range.has_value(), lo, hi, fonts);
+  const MapLegend legend = mapLegend(*state.map);  // what render --show burns in too
+  drawColourScale(legend.title, legend.bar, legend.low, legend.high, fonts);
 }
 
 }  // namespace phong

@@ -3,6 +3,9 @@
 #pragma once
 
 #include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
 
 #include "viewer/imgui_layer.h"
 #include "viewer/viewer_state.h"
@@ -10,8 +13,9 @@
 namespace phong {
 
 void drawMapLegend(const ViewerState& state, const LectureFonts& fonts);
-// The same box for any viridis scale: a title, and the bar from `lo` to `hi` when `bar`.
-void drawColourScale(const std::string& title, bool bar, const std::string& lo,
-                     const std::string& hi, const LectureFonts& fonts);
+// The same box for any scale: a title, and the bar of `bar_colours` from `lo` to `hi` (none
+// when empty). text/colour_scale.h burns the same box into a PNG.
+void drawColourScale(const std::string& title, const std::vector<glm::vec3>& bar_colours,
+                     const std::string& lo, const std::string& hi, const LectureFonts& fonts);
 
 }  // namespace phong

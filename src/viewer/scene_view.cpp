@@ -6,6 +6,8 @@
 #include "gl/gl.h"
 #include "render/shader_program.h"
 #include "scene/lesson.h"
+#include "shading/false_colour.h"
+#include "text/colour_scale.h"
 #include "text/split_view.h"
 #include "util/error.h"
 #include "util/paths.h"
@@ -146,6 +148,11 @@ ImageRGBA8 SceneView::capture(const ViewerState& state, PixelSize size) {
   // What is shown: in the split view both halves, labelled as `render --split` labels them.
   const MapSpec* map = state.map ? &*state.map : nullptr;
   ImageRGBA8 image = captureSceneOffscreen(*renderer_, state.scene, size.width, size.height, map);
+  if (map != nullptr) {
+    // As `render --show` writes it: the map with its title and colour bar.
+    const MapLegend legend = mapLegend(*map);
+    burnColourScale(image, legend.title, legend.bar, legend.low, legend.high);
+  }
   if (state.split && state.split_difference && map == nullptr) {
     image = splitDifference(state, size);
   } else if (state.split && map == nullptr) {

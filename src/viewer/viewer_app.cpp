@@ -10,6 +10,7 @@
 #include "gl/gl.h"
 #include "render/renderer.h"
 #include "render/shader_program.h"
+#include "shading/false_colour.h"
 #include "util/error.h"
 #include "util/files.h"
 #include "util/paths.h"
@@ -415,9 +416,9 @@ void ViewerApp::drawFrame(const PixelSize& framebuffer) {
   }
   drawMapLegend(state_, imgui_->lectureFonts());
   if (state_.split && state_.split_difference && scene_view_->hasDifference()) {
-    drawColourScale("|" + splitLeftLabel(state_) + " − " + splitRightLabel(state_) + "|", true, "0",
-                    std::to_string(scene_view_->differenceLargest()) + "/255",
-                    imgui_->lectureFonts());
+    drawColourScale(
+        "|" + splitLeftLabel(state_) + " − " + splitRightLabel(state_) + "|", viridisSteps(64), "0",
+        std::to_string(scene_view_->differenceLargest()) + "/255", imgui_->lectureFonts());
   }
   inspector_.drawLabels(state_, framebuffer, window_.windowSize(), view);
   drawOffscreenLights(state_, view_window_width_, float(window_.windowSize().height));

@@ -69,32 +69,6 @@ std::vector<MapSpec> viewerMaps(const ViewerState& state) {
   return maps;
 }
 
-std::string mapTitle(const MapSpec& spec) {
-  const std::string light = "light " + std::to_string(spec.light + 1);
-  std::string range;
-  if (const auto r = mapRange(spec)) {
-    char text[48];
-    std::snprintf(text, sizeof text, ", %g .. %g", double(r->first), double(r->second));
-    range = text;
-  }
-  switch (spec.kind) {
-    case MapSpec::Kind::NdotL:
-      return "N·L of " + light + range;
-    case MapSpec::Kind::Attenuation:
-      return "f_att of " + light + range;
-    case MapSpec::Kind::Spot:
-      return "s of " + light + range;
-    case MapSpec::Kind::RdotV:
-      return "max(R·V, 0) of " + light + range;
-    case MapSpec::Kind::Light:
-      return "the contribution of " + light;
-    case MapSpec::Kind::Term:
-      return "the " + spec.term + " term alone";
-    default:
-      return "the normals, (N + 1) / 2";
-  }
-}
-
 std::string cycleMap(ViewerState& state) {
   const std::vector<MapSpec> maps = viewerMaps(state);
   std::size_t next = 0;

@@ -64,8 +64,6 @@ void recheckUnsaved(ViewerState& state);
 std::vector<MapSpec> viewerMaps(const ViewerState& state);
 // The next map after the one shown (or the first), none after the last. Returns the status line.
 std::string cycleMap(ViewerState& state);
-// "N·L of light 2, -1 .. 1": what the map shows, for the colour bar and the status line.
-std::string mapTitle(const MapSpec& spec);
 
 // Reads a lesson and every step's scene (each mesh loaded once, into `models`): what the viewer
 // opens, and Ctrl+R reads again. Throws phong::Error naming the file and the field.

@@ -4,6 +4,8 @@
 // attenuation·spot·(diffuse + specular); a background pixel has no terms; outside is bad usage.
 #include <filesystem>
 
+#include <cstring>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -105,7 +107,8 @@ TEST(InspectCliMaps, TheMapShowsTheInspectorsValues) {
   const std::string scene = kSource + "/assets/scenes/floor.json";
   for (const char* map : {"n_dot_l:0", "spot:1", "normals", "attenuation:0", "term:diffuse"}) {
     const std::string png = (dir / "map.png").string();
-    const auto rendered = runProcess(sized({kExe, "render", scene, "-o", png, "--show", map}, {}));
+    const auto rendered =
+        runProcess(sized({kExe, "render", scene, "-o", png, "--show", map, "--no-legend"}, {}));
     ASSERT_EQ(rendered.exit_code, 0) << rendered.err;
     const ImageRGBA8 image = readPng(png);
     for (const auto& [x, y] : std::vector<std::pair<int, int>>{{50, 75}, {80, 60}, {110, 40}}) {
@@ -144,6 +147,35 @@ TEST(InspectCliMaps, TheMapShowsTheInspectorsValues) {
           sized({kExe, "render", scene, "-o", (dir / "x.png").string(), "--show", "glow"}, {}))
           .exit_code,
       2);
+  fs::remove_all(dir);
+}
+
+// The legend (title, colour bar, range) is burnt into the top of the frame only: the rest of the
+// frame is the map's pixels, exactly.
+TEST(InspectCliMaps, TheLegendTakesOnlyItsCorner) {
+  const fs::path dir = test::uniqueTempPath("phong_legend");
+  fs::create_directories(dir);
+  const std::string scene = kSource + "/assets/scenes/floor.json";
+  const std::string with = (dir / "with.png").string(), without = (dir / "without.png").string();
+  ASSERT_EQ(
+      runProcess(sized({kExe, "render", scene, "-o", with, "--show", "n_dot_l:0"}, {})).exit_code,
+      0);
+  ASSERT_EQ(
+      runProcess(
+          sized({kExe, "render", scene, "-o", without, "--show", "n_dot_l:0", "--no-legend"}, {}))
+          .exit_code,
+      0);
+  const ImageRGBA8 a = readPng(with), b = readPng(without);
+  int changed_in_corner = 0, changed_elsewhere = 0;
+  for (int y = 0; y < kHeight; ++y) {
+    for (int x = 0; x < kWidth; ++x) {
+      const bool differs = std::memcmp(a.pixel(x, y), b.pixel(x, y), 3) != 0;
+      const bool corner = y < kHeight / 2;  // the box, the width of a 160-pixel frame
+      (corner ? changed_in_corner : changed_elsewhere) += differs;
+    }
+  }
+  EXPECT_GT(changed_in_corner, 200);
+  EXPECT_EQ(changed_elsewhere, 0);
   fs::remove_all(dir);
 }
 

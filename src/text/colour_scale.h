@@ -1,0 +1,20 @@
+// A colour scale burnt into a frame, for headless PNGs (`render --show`, the viewer's F12 of a
+// map): the same box as the viewer's legend over its 3-D view (viewer/map_legend.h), at the
+// top-left corner, sized to the frame: a title, and a bar from its low value to its high one.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "image/image.h"
+
+namespace phong {
+
+// `bar`: its colours left to right, 0..1 (empty: the title alone), from `low` to `high`. A
+// map's are shading/false_colour.h's mapLegend().
+void burnColourScale(ImageRGBA8& image, const std::string& title, const std::vector<glm::vec3>& bar,
+                     const std::string& low, const std::string& high);
+
+}  // namespace phong
