@@ -41,6 +41,9 @@ bool vec3Drag(const char* label, glm::vec3& v, float speed) {
   return ImGui::DragFloat3(label, &v.x, speed, 0.0f, 0.0f, "%.3f");
 }
 
+constexpr float kPanelWidth = 390.0f;    // at the 14-px font (UI scale 1)
+constexpr float kMaxPanelShare = 0.30f;  // of the window's width, at larger scales
+
 }  // namespace
 
 Effect Panel::draw(ViewerState& state, const PanelInfo& info) {
@@ -48,14 +51,19 @@ Effect Panel::draw(ViewerState& state, const PanelInfo& info) {
   // Docked to the right edge, and never taller or wider than the window: it follows resizes.
   ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 10.0f, 10.0f), ImGuiCond_Always,
                           ImVec2(1.0f, 0.0f));
-  // 390 px at the 14-px font; a new UI scale sets the width again (the user's resize stands
+  // kPanelWidth at the 14-px font; a new UI scale sets the width again (the user's resize stands
   // otherwise).
   const float scale = ImGui::GetFontSize() / 14.0f;
   if (collapsed_) {
     // Collapsed (its title bar's arrow): a narrow strip at the edge, the 3-D view beside it.
     ImGui::SetNextWindowSize(ImVec2(kStripWidth * scale, 0.0f), ImGuiCond_Always);
   } else {
-    ImGui::SetNextWindowSize(ImVec2(390.0f * scale, io.DisplaySize.y - 20.0f),
+    // On a projector (--ui-scale 2 at 1920×1080) the panel takes at most 30 % of the width, so
+    // that the 3-D view keeps the room: its text wraps instead. At scale 1 it stays 390 px.
+    // (its 10-px margins on both sides counted in the share)
+    const float width = std::min(kPanelWidth * scale,
+                                 std::max(kPanelWidth, kMaxPanelShare * io.DisplaySize.x - 20.0f));
+    ImGui::SetNextWindowSize(ImVec2(width, io.DisplaySize.y - 20.0f),
                              scale != sized_for_scale_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver);
     sized_for_scale_ = scale;
     ImGui::SetNextWindowSizeConstraints(

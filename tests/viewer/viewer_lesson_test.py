@@ -11,8 +11,8 @@ the lesson (one PNG per step, at the screenshot's size, 3/255 on 99.9 % of pixel
 - Ctrl+Right steps forward like Page Down; a step with a comparison opens in the split view, and
   F12 writes what is shown: the split frame `render` writes for that step;
 - Shift+B shows the split's difference instead of its halves; B turns the split view off; Esc quits with exit code 0;
-- `--ui-scale 2` rasterises the panel's font at 28 px (twice 14) and doubles the panel's width:
-  the docked panel then takes twice the strip it took at scale 1 (F12, the 3-D view left of it,
+- `--ui-scale 2` rasterises the panel's font at 28 px (twice 14); the docked panel then takes no
+  more than 30 % of the window, or the strip it took at scale 1 (F12, the 3-D view left of it,
   says how much); Ctrl+= scales by a quarter more;
 - the panel's collapse arrow makes it a narrow strip, and the 3-D view grows to nearly the whole
   window; the arrow again gives back the panel and the view as they were.
@@ -127,8 +127,10 @@ def main():
                                      since)
             viewer.keys("Escape")
             check(viewer.wait_exit() == 0, f"exit code {viewer.process.returncode}")
-        # The strip is the panel and its 10-px margins: 390 + 20 at scale 1, 780 + 20 at 2.
-        check(abs((panel["2"] - 20) - 2 * (panel["1"] - 20)) <= 4,
+        # The strip is the panel and its 10-px margins: 390 + 20 at scale 1; at 2 the font
+        # doubles but the panel takes no more than 30 % of the window (or its scale-1 width).
+        check(panel["1"] in range(405, 416) and
+              panel["2"] <= max(panel["1"], int(0.30 * 1280)) + 1,
               f"the docked panel takes {panel['1']} px at scale 1 and {panel['2']} at 2")
     finally:
         if viewer is not None:

@@ -1,0 +1,62 @@
+#!/usr/bin/python3
+"""The viewer on a projector: 1920×1080 at --ui-scale 2 (issue 24).
+
+- the docked panel takes at most 30 % of the window's width: F12's message names the 3-D view's
+  size, which is the window left of the panel;
+- at UI scale 1 on the same window the panel keeps its 390 px.
+
+usage: viewer_projector_test.py PHONG_DEMO_EXE
+"""
+
+import os
+import re
+import shutil
+import sys
+import tempfile
+import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from viewer_test_support import (Viewer, Xvfb, check, require_tools, run_test,  # noqa: E402
+                                 take_file)
+
+WIDTH, HEIGHT = 1920, 1080
+VIEW = re.compile(r"3-D view (\d+)x(\d+) written to")
+
+
+def view_width(exe, xvfb, work, scale):
+    shot = os.path.join(work, f"shot-{scale}.png")
+    viewer = Viewer(exe, ["--width", str(WIDTH), "--height", str(HEIGHT), "--ui-scale", scale,
+                          "--screenshot-to", shot], xvfb, cwd=work)
+    try:
+        viewer.wait_for_window()
+        time.sleep(1.0)
+        since = time.monotonic()
+        viewer.keys("F12")
+        take_file(shot, 60, viewer)
+        _, line = viewer.wait_for_line(lambda l: VIEW.search(l) is not None, 30, since)
+        return int(VIEW.search(line).group(1))
+    finally:
+        viewer.kill()
+
+
+def main():
+    require_tools()
+    exe = os.path.abspath(sys.argv[1])
+    xvfb = Xvfb(2000, 1200)
+    work = tempfile.mkdtemp(prefix="phong_projector_")
+    try:
+        projector = view_width(exe, xvfb, work, "2")
+        check(projector >= WIDTH * 0.70 - 1,
+              f"at --ui-scale 2 the panel takes {100 - 100 * projector / WIDTH:.0f} % of the width")
+        print(f"ok  --ui-scale 2 at 1920x1080: the panel takes {100 - 100 * projector / WIDTH:.0f} %")
+        desk = view_width(exe, xvfb, work, "1")
+        check(WIDTH - desk in range(395, 415),
+              f"at --ui-scale 1 the panel is {WIDTH - desk} px wide, not its 390 (+ margins)")
+        print(f"ok  --ui-scale 1: the panel keeps its width ({WIDTH - desk} px with its margins)")
+    finally:
+        xvfb.stop()
+        shutil.rmtree(work, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    run_test(main)
