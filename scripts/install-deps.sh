@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs every Debian package that building, testing and running phong-demo need: the same
-# names on Debian 12 (bookworm) and Debian 13 (trixie), and on Ubuntu 22.04 and 24.04.
+# names on Debian 12 (bookworm) and Debian 13 (trixie), and on Ubuntu 24.04 (22.04 lacks
+# libspng-dev and glad 2).
 # Idempotent: does nothing when all are present. Runs apt-get as root, or through sudo.
 set -euo pipefail
 
