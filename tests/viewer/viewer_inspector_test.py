@@ -41,11 +41,7 @@ LINE = re.compile(r"inspecting pixel (\d+) (\d+): the equations give (\d+),(\d+)
 
 
 def headless_reference(exe, *extra):
-    done = subprocess.run([exe, "inspect", SCENE, "--pixel", str(X), str(Y), "--width",
-                           str(WIDTH), "--height", str(HEIGHT), "--json", *extra],
-                          capture_output=True, text=True, timeout=120)
-    check(done.returncode == 0, f"inspect failed: {done.stderr}")
-    return json.loads(done.stdout)["reference_8bit"]
+    return reference_at(exe, X, Y, *extra)
 
 
 def reference_at(exe, x, y, *extra):
