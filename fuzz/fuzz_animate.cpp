@@ -28,9 +28,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (std::string line; std::getline(lines, line) && specs.size() < 8;) {
       specs.push_back(phong::parseAnimationSpec(line));
     }
-    for (int frame : {0, 3, 6}) {
-      (void)phong::sceneToJson(phong::sceneAtFrame(base, specs, frame, 7, "scene.json"));
-    }
+    const phong::SceneSequence sequence(base, specs, "scene.json");
+    for (int frame : {0, 3, 6}) (void)phong::sceneToJson(sequence.at(frame, 7));
   } catch (const phong::Error&) {
   }
   return 0;

@@ -165,6 +165,8 @@ std::string sequenceFrameName(int index, int frames) {
 void renderSequence(HeadlessRenderer& renderer, const Scene& scene, const RenderJob& job) {
   const SequenceOutputs& sequence = *job.sequence;
   const int width = scene.render.width, height = scene.render.height;
+  // The sweeps' ends read once, before anything is made: a bad end is said now.
+  const SceneSequence scenes(scene, sequence.specs, job.inputs.front());
   // Before the first frame: a video too large to be made in memory is refused now, not after
   // hours of rendering.
   const std::uint64_t pixels =
@@ -225,8 +227,7 @@ void renderSequence(HeadlessRenderer& renderer, const Scene& scene, const Render
     for (int i = 0; i < sequence.frames; ++i) {
       if (interrupted != 0) throw Error("", interruptedMessage());
       if (encode_failed) break;  // the encoder stopped (a failed write, no room): say why
-      const Scene frame_scene =
-          sceneAtFrame(scene, sequence.specs, i, sequence.frames, job.inputs.front());
+      const Scene frame_scene = scenes.at(i, sequence.frames);
       queue.push(renderer.render(frame_scene));
       progress.frameDone(i + 1);
     }

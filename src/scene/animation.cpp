@@ -133,21 +133,30 @@ AnimationSpec parseAnimationSpec(const std::string& text) {
   return spec;
 }
 
-Scene sceneAtFrame(const Scene& base, const std::vector<AnimationSpec>& specs, int frame,
-                   int frames, const std::string& file) {
-  Scene scene = base;
-  SceneOverrides sweeps;
+SceneSequence::SceneSequence(const Scene& base, std::vector<AnimationSpec> specs, std::string file)
+    : specs_(std::move(specs)), file_(std::move(file)), from_(base), to_(base) {
+  SceneOverrides from, to;
+  for (const AnimationSpec& spec : specs_) {
+    if (spec.kind != AnimationSpec::Kind::Sweep) continue;
+    from.sets.emplace_back(spec.path, sweepEnd(spec.from, spec.text).dump());
+    to.sets.emplace_back(spec.path, sweepEnd(spec.to, spec.text).dump());
+  }
+  applySceneOverrides(from_, from, file_);
+  applySceneOverrides(to_, to, file_);
+  // A sweep changes numbers only; one whose ends differ in a whole number cannot be mixed.
+  if (from_.render.width != to_.render.width || from_.render.height != to_.render.height) {
+    throw Error(file_,
+                "--animate: render.width and render.height are whole numbers: they cannot "
+                "be swept (give each size its own render)");
+  }
+}
+
+Scene SceneSequence::at(int frame, int frames) const {
   // Sweeps end on their last value; orbits stop one step short of a whole turn.
   const float sweep_t = frames > 1 ? float(frame) / float(frames - 1) : 0.0f;
   const float orbit_t = frames > 0 ? float(frame) / float(frames) : 0.0f;
-  for (const AnimationSpec& spec : specs) {
-    if (spec.kind != AnimationSpec::Kind::Sweep) continue;
-    const json value =
-        lerp(sweepEnd(spec.from, spec.text), sweepEnd(spec.to, spec.text), sweep_t, spec.text);
-    sweeps.sets.emplace_back(spec.path, value.dump());
-  }
-  applySceneOverrides(scene, sweeps, file);
-  for (const AnimationSpec& spec : specs) {
+  Scene scene = mixScenes(from_, to_, sweep_t);
+  for (const AnimationSpec& spec : specs_) {
     if (spec.kind != AnimationSpec::Kind::Orbit) continue;
     const float angle = 2.0f * 3.14159265358979f * spec.turns * orbit_t;
     const glm::vec3 center = spec.center.value_or(scene.camera.target);
@@ -156,19 +165,19 @@ Scene sceneAtFrame(const Scene& base, const std::vector<AnimationSpec>& specs, i
       continue;
     }
     if (spec.light >= int(scene.lights.size())) {
-      throw Error(file, spec.text + ": the scene has " + std::to_string(scene.lights.size()) +
-                            " lights (lights[0] to lights[" +
-                            std::to_string(int(scene.lights.size()) - 1) + "])");
+      throw Error(file_, spec.text + ": the scene has " + std::to_string(scene.lights.size()) +
+                             " lights (lights[0] to lights[" +
+                             std::to_string(int(scene.lights.size()) - 1) + "])");
     }
     Light& light = scene.lights[std::size_t(spec.light)];
     light.position = center + turned(light.position - center, angle, spec.axis);
     light.direction = turned(light.direction, angle, spec.axis);
   }
   try {
-    validateScene(scene, file);
+    validateScene(scene, file_);
   } catch (const Error& error) {
-    throw Error(file, error.message() + " (frame " + std::to_string(frame + 1) + " of " +
-                          std::to_string(frames) + ")");
+    throw Error(file_, error.message() + " (frame " + std::to_string(frame + 1) + " of " +
+                           std::to_string(frames) + ")");
   }
   return scene;
 }

@@ -40,9 +40,22 @@ struct AnimationSpec {
 // Throws phong::Error("--animate", ...) saying what is wrong with the spec.
 AnimationSpec parseAnimationSpec(const std::string& text);
 
-// The scene of frame `frame` (0-based) of `frames`. Throws phong::Error(file, ...) when a spec
-// names a field or light the scene lacks, or a frame's scene fails the scene file's checks.
-Scene sceneAtFrame(const Scene& base, const std::vector<AnimationSpec>& specs, int frame,
-                   int frames, const std::string& file);
+// A sequence's scenes, frame by frame. The sweeps' two ends are read once, through the scene
+// file's own reader and checks (every sweep at its FROM, then at its TO); each frame is then the
+// Scene mixed between them (mixScenes) and the orbits turned, directly: no JSON per frame.
+class SceneSequence {
+ public:
+  // Throws phong::Error(file, ...) when a spec names a field or light the scene lacks, or a
+  // sweep's end fails the scene file's checks.
+  SceneSequence(const Scene& base, std::vector<AnimationSpec> specs, std::string file);
+  // The scene of frame `frame` (0-based) of `frames`; throws phong::Error(file, ...) when it
+  // fails the scene file's checks.
+  Scene at(int frame, int frames) const;
+
+ private:
+  std::vector<AnimationSpec> specs_;
+  std::string file_;
+  Scene from_, to_;  // every sweep at its first value, and at its last
+};
 
 }  // namespace phong

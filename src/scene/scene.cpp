@@ -69,6 +69,45 @@ bool operator==(const Scene& a, const Scene& b) {
          a.terms.specular == b.terms.specular && a.terms.emissive == b.terms.emissive;
 }
 
+namespace {
+
+template <typename T>
+T mixed(const T& a, const T& b, float t) {
+  return a * (1.0f - t) + b * t;  // a at t = 0 and b at t = 1, exactly
+}
+
+}  // namespace
+
+Scene mixScenes(const Scene& a, const Scene& b, float t) {
+  Scene out = a;
+  out.transform.translation = mixed(a.transform.translation, b.transform.translation, t);
+  out.transform.rotation_deg = mixed(a.transform.rotation_deg, b.transform.rotation_deg, t);
+  out.transform.scale = mixed(a.transform.scale, b.transform.scale, t);
+  Camera& c = out.camera;
+  c.position = mixed(a.camera.position, b.camera.position, t);
+  c.target = mixed(a.camera.target, b.camera.target, t);
+  c.up = mixed(a.camera.up, b.camera.up, t);
+  c.fov_y_deg = mixed(a.camera.fov_y_deg, b.camera.fov_y_deg, t);
+  c.near_plane = mixed(a.camera.near_plane, b.camera.near_plane, t);
+  c.far_plane = mixed(a.camera.far_plane, b.camera.far_plane, t);
+  out.ambient = mixed(a.ambient, b.ambient, t);
+  out.material.specular = mixed(a.material.specular, b.material.specular, t);
+  out.material.shininess = mixed(a.material.shininess, b.material.shininess, t);
+  out.render.background = mixed(a.render.background, b.render.background, t);
+  for (std::size_t i = 0; i < out.lights.size() && i < b.lights.size(); ++i) {
+    Light& l = out.lights[i];
+    const Light &la = a.lights[i], &lb = b.lights[i];
+    l.position = mixed(la.position, lb.position, t);
+    l.direction = mixed(la.direction, lb.direction, t);
+    l.diffuse = mixed(la.diffuse, lb.diffuse, t);
+    l.specular = mixed(la.specular, lb.specular, t);
+    l.attenuation = mixed(la.attenuation, lb.attenuation, t);
+    l.cutoff_deg = mixed(la.cutoff_deg, lb.cutoff_deg, t);
+    l.exponent = mixed(la.exponent, lb.exponent, t);
+  }
+  return out;
+}
+
 int countLights(const Scene& scene, LightType type) {
   int count = 0;
   for (const Light& light : scene.lights) count += light.type == type ? 1 : 0;

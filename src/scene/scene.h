@@ -96,6 +96,11 @@ bool operator==(const Light& a, const Light& b);
 bool operator==(const Scene& a, const Scene& b);
 inline bool operator!=(const Scene& a, const Scene& b) { return !(a == b); }
 
+// The scene between `a` (t = 0) and `b` (t = 1), each number and vector field mixed as
+// (1 − t)·a + t·b (exactly a and b at the ends); every other field is a's. Both must have the
+// same lights; a sequence's sweeps (scene/animation.h) change only numbers.
+Scene mixScenes(const Scene& a, const Scene& b, float t);
+
 int countLights(const Scene& scene, LightType type);
 
 const char* toString(LightType type);

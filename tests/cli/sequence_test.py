@@ -2,7 +2,8 @@
 """`render --animate`: sequences to numbered PNGs, an MP4 and a GIF, through the real binary.
 
 - The frames are what single renders of the scene at each step give: a sweep's first and last
-  frames equal `--set` renders of its two ends (exactly: same process path, same GL), an orbit's
+  frames equal `--set` renders of its two ends (exactly: same process path, same GL), a frame
+  between them the `--set` render of the values between (two sweeps at once), an orbit's
   first frame equals the scene unmoved.
 - ffprobe reads the frame count, size and codec back from the MP4 (H.264, yuv420p) and the GIF.
 - Away from a terminal, the progress is one summary line on stderr; on a terminal (a pty here),
@@ -102,6 +103,17 @@ def main(exe, source):
                    os.path.join(tmp, "only0"), "--only-light", "0")
         check("the last frame is the sweep's last value",
               done.returncode == 0 and same(exe, last, os.path.join(tmp, "only0", "0005.png")),
+              done.stderr)
+        # A frame between: the Scene mixed between the two ends (no JSON per frame) is the
+        # scene with the value between them, set (frame 3 of 5: a quarter of c1 = 0 .. 2).
+        middle = os.path.join(tmp, "middle.png")
+        run(exe, "render", scene, *size, "-o", middle, "--set", "lights[0].attenuation[1]=1",
+            "--set", "lights[0].diffuse=[0.5,0.5,0.5]", "--only-light", "0")
+        done = run(exe, "render", scene, *size, "--animate", "lights[0].attenuation[1]=0:2",
+                   "--animate", "lights[0].diffuse=[0,0,0]:[1,1,1]", "--frames", "5",
+                   "--out-dir", os.path.join(tmp, "mixed"), "--only-light", "0")
+        check("a frame between the ends is the scene with the values between them, set",
+              done.returncode == 0 and same(exe, middle, os.path.join(tmp, "mixed", "0003.png")),
               done.stderr)
 
         for args, why in ((["--animate", "lights[0].attenuation[1]=0"], "a sweep without :TO"),
