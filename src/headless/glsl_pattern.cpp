@@ -141,6 +141,14 @@ std::optional<GlslMatch> findGlslPattern(const std::string& source, const std::s
   return found;
 }
 
+std::set<std::string> glslNames(const std::string& text) {
+  std::set<std::string> out;
+  for (const Token& t : tokenize(text)) {
+    if (t.name && !t.after_dot) out.insert(t.text);
+  }
+  return out;
+}
+
 std::string renameGlslNames(const std::string& text,
                             const std::map<std::string, std::string>& names) {
   std::string out;

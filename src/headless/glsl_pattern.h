@@ -8,6 +8,7 @@
 
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 
 namespace phong {
@@ -21,6 +22,9 @@ struct GlslMatch {
 // phong::Error(shader, ...) when it matches in more than one place.
 std::optional<GlslMatch> findGlslPattern(const std::string& source, const std::string& pattern,
                                          const std::string& shader);
+
+// The names `text` uses, fields (after a '.') apart.
+std::set<std::string> glslNames(const std::string& text);
 
 // `text` with each name of `names` (not after a '.') replaced by what it stands for.
 std::string renameGlslNames(const std::string& text,

@@ -213,11 +213,13 @@ GradeReport gradeShader(const GradeJob& job) {
   if (report.matches.empty() || report.matches.front().matched < report.failing) {
     const std::size_t partial = std::min<std::size_t>(6, report.matches.size());
     std::vector<MistakeMatch> pairs;
+    const std::size_t pair_count = partial * (partial - 1) / 2;
+    std::size_t tried = 0;
     for (std::size_t a = 0; a < partial; ++a) {
       for (std::size_t b = a + 1; b < partial; ++b) {
         const Candidate& first = candidates[a];
         const Candidate& second = candidates[b];
-        progress.show("pair", pairs.size(), 1, says(first).first + "+" + says(second).first);
+        progress.show("pair", tried++, pair_count, says(first).first + "+" + says(second).first);
         std::vector<const Mistake*> made;
         for (const Candidate* c : {&first, &second}) {
           if (c->mistake) made.push_back(c->mistake);

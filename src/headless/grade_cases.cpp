@@ -116,19 +116,21 @@ MistakeShaders::~MistakeShaders() {
 }
 
 std::unique_ptr<Renderer> MistakeShaders::build(const std::vector<const Mistake*>& made) {
-  std::string text = source_;
+  // Every mistake placed in the project's shader as it is (an error there is the catalogue's);
+  // two that replace the same text, or overlapping texts, cannot be made together.
+  std::vector<MistakeEdit> edits;
   std::string name;
   for (const Mistake* mistake : made) {
-    // Each alone must apply (a catalogue that no longer fits phong.frag is an error)...
-    applyMistake(*mistake, source_, catalogue_path_, project_.fragment_path);
-    // ... but two that replace the same text cannot be made together.
-    try {
-      text = applyMistake(*mistake, text, catalogue_path_, project_.fragment_path);
-    } catch (const Error&) {
-      return nullptr;
+    for (MistakeEdit& edit :
+         locateMistake(*mistake, source_, catalogue_path_, project_.fragment_path)) {
+      for (const MistakeEdit& other : edits) {
+        if (edit.begin < other.end && other.begin < edit.end) return nullptr;
+      }
+      edits.push_back(std::move(edit));
     }
     name += (name.empty() ? "" : "+") + mistake->name;
   }
+  const std::string text = applyEdits(std::move(edits), source_, project_.fragment_path);
   fs::create_directories(folder_);
   const std::string path = (folder_ / (std::to_string(built_++) + "-" + name + ".frag")).string();
   writeFileAtomic(path, std::vector<std::uint8_t>(text.begin(), text.end()));

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
@@ -88,20 +89,52 @@ std::vector<Mistake> readMistakeCatalogue(const std::string& path) {
   return parseMistakeCatalogue(readFileText(path, kMiB, "mistake catalogues"), path);
 }
 
-std::string applyMistake(const Mistake& mistake, std::string source, const std::string& catalogue,
-                         const std::string& shader) {
+std::vector<MistakeEdit> locateMistake(const Mistake& mistake, const std::string& source,
+                                       const std::string& catalogue, const std::string& shader) {
+  std::vector<MistakeEdit> edits;
   for (const auto& [from, to] : mistake.replace) {
     // As written first; else as GLSL whose local names may have been renamed since.
     const std::size_t at = source.find(from);
     if (at != std::string::npos) {
-      source.replace(at, from.size(), to);
+      edits.push_back({at, at + from.size(), to});
       continue;
     }
     const std::optional<GlslMatch> match = findGlslPattern(source, from, shader);
     if (!match) throw Error(catalogue, mistake.name + ": its text is no longer in " + shader);
-    source.replace(match->begin, match->end - match->begin, renameGlslNames(to, match->names));
+    // A name the replacement keeps as written must not be one the shader now gives a local of
+    // its own ("V" renamed "H", and Blinn-Phong's replacement declaring an H of its own).
+    std::set<std::string> taken;
+    for (const auto& [name, local] : match->names) taken.insert(local);
+    for (const std::string& name : glslNames(to)) {
+      if (!match->names.count(name) && taken.count(name)) {
+        throw Error(catalogue, mistake.name + ": its replacement uses the name " + name +
+                                   ", which " + shader + " now gives one of its own locals");
+      }
+    }
+    edits.push_back({match->begin, match->end, renameGlslNames(to, match->names)});
+  }
+  return edits;
+}
+
+std::string applyEdits(std::vector<MistakeEdit> edits, std::string source,
+                       const std::string& shader) {
+  // From the last place to the first: each replacement leaves the places before it where they
+  // were found.
+  std::sort(edits.begin(), edits.end(),
+            [](const MistakeEdit& a, const MistakeEdit& b) { return a.begin > b.begin; });
+  for (std::size_t i = 0; i < edits.size(); ++i) {
+    if (i > 0 && edits[i].end > edits[i - 1].begin) {
+      throw Error(shader, "two replacements of the mistake catalogue overlap");
+    }
+    source.replace(edits[i].begin, edits[i].end - edits[i].begin, edits[i].text);
   }
   return source;
+}
+
+std::string applyMistake(const Mistake& mistake, std::string source, const std::string& catalogue,
+                         const std::string& shader) {
+  std::vector<MistakeEdit> edits = locateMistake(mistake, source, catalogue, shader);
+  return applyEdits(std::move(edits), std::move(source), shader);
 }
 
 }  // namespace phong

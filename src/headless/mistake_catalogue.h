@@ -19,8 +19,25 @@ struct Mistake {
 std::vector<Mistake> parseMistakeCatalogue(const std::string& text, const std::string& file);
 std::vector<Mistake> readMistakeCatalogue(const std::string& path);
 
-// `source` with the mistake's replacements made; throws phong::Error(catalogue, "<name>: its
-// text is no longer in <shader>") when a FROM text is not there.
+// One replacement placed in a source: [begin, end) becomes `text`.
+struct MistakeEdit {
+  std::size_t begin = 0, end = 0;
+  std::string text;
+};
+
+// Where each of the mistake's replacements goes in `source` (as written, else as GLSL whose
+// local names were renamed: headless/glsl_pattern.h). Throws phong::Error(catalogue, "<name>:
+// its text is no longer in <shader>") when a FROM text is not there, and when a replacement would
+// use a name the shader now gives one of its own locals.
+std::vector<MistakeEdit> locateMistake(const Mistake& mistake, const std::string& source,
+                                       const std::string& catalogue, const std::string& shader);
+
+// `source` with the edits made (they must not overlap; throws phong::Error(shader, ...) if they
+// do): one mistake's, or two mistakes' at once.
+std::string applyEdits(std::vector<MistakeEdit> edits, std::string source,
+                       const std::string& shader);
+
+// `source` with the mistake's replacements made (locateMistake, then applyEdits).
 std::string applyMistake(const Mistake& mistake, std::string source, const std::string& catalogue,
                          const std::string& shader);
 

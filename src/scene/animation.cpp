@@ -143,6 +143,13 @@ SceneSequence::SceneSequence(const Scene& base, std::vector<AnimationSpec> specs
   }
   applySceneOverrides(from_, from, file_);
   applySceneOverrides(to_, to, file_);
+  for (const AnimationSpec& spec : specs_) {
+    if (spec.kind == AnimationSpec::Kind::Orbit && spec.light >= int(base.lights.size())) {
+      throw Error(file_, spec.text + ": the scene has " + std::to_string(base.lights.size()) +
+                             " lights (lights[0] to lights[" +
+                             std::to_string(int(base.lights.size()) - 1) + "])");
+    }
+  }
   // A sweep changes numbers only; one whose ends differ in a whole number cannot be mixed.
   if (from_.render.width != to_.render.width || from_.render.height != to_.render.height) {
     throw Error(file_,

@@ -48,6 +48,10 @@ class JsonReader {
 
   int integer(const json& value, const std::string& path) const {
     if (!value.is_number_integer()) fail(path, "must be an integer");
+    // Above INT64_MAX an unsigned value would wrap as long long.
+    if (value.is_number_unsigned() && value.get<unsigned long long>() > INT32_MAX) {
+      fail(path, "is out of range");
+    }
     const auto number = value.get<long long>();
     if (number < INT32_MIN || number > INT32_MAX) fail(path, "is out of range");
     return int(number);

@@ -19,6 +19,9 @@
 namespace phong {
 namespace {
 
+// The font and its glyph caches are built on first use, from any thread that draws text.
+std::mutex font_mutex;
+
 // One glyph as coverage, at one size: its box relative to the pen on the baseline.
 struct Glyph {
   int x0 = 0, y0 = 0, width = 0, height = 0;
@@ -39,6 +42,7 @@ class SizedFont {
   int baseline() const { return baseline_; }
   // Nothing for a codepoint the font lacks.
   const Glyph* glyph(unsigned int codepoint) {
+    const std::lock_guard<std::mutex> lock(font_mutex);
     auto found = glyphs_.find(codepoint);
     if (found != glyphs_.end()) return found->second ? &*found->second : nullptr;
     std::optional<Glyph>& entry = glyphs_[codepoint];
@@ -71,14 +75,16 @@ class SizedFont {
 // The font file, read once through the one reader, and a SizedFont per size. Throws
 // phong::Error naming the font when it cannot be read (fonts-dejavu-core not installed).
 SizedFont& fontOfSize(int size_px) {
-  static std::mutex mutex;
   static std::vector<std::uint8_t> ttf;
   static stbtt_fontinfo font;
   static std::map<int, std::unique_ptr<SizedFont>> sizes;
-  const std::lock_guard<std::mutex> lock(mutex);
+  const std::lock_guard<std::mutex> lock(font_mutex);
   if (ttf.empty()) {
     ttf = readFileBytes(kUiFontPath, 64 * kMiB, "fonts");  // stays put: the font points into it
-    if (stbtt_InitFont(&font, ttf.data(), stbtt_GetFontOffsetForIndex(ttf.data(), 0)) == 0) {
+    // stb_truetype reads the tables where the file says they are, unchecked: a file too short
+    // for a header is refused before it looks.
+    if (ttf.size() < 12 ||
+        stbtt_InitFont(&font, ttf.data(), stbtt_GetFontOffsetForIndex(ttf.data(), 0)) == 0) {
       ttf.clear();
       throw Error(kUiFontPath, "is not a TrueType font the captions can use");
     }

@@ -61,10 +61,13 @@ std::optional<LoadedModels> Document::open(const std::string& path, ViewerState&
   }
   open_asked_.clear();
   const std::string previous = opened_path_;
+  const int previous_step = state.step;
   opened_path_ = path;
+  state.step = 0;  // another lesson opens on its first step (a reload keeps the step)
   std::optional<LoadedModels> loaded = reload(state, message);
   if (!loaded) {
     opened_path_ = previous;  // the file does not open: the one shown stays the opened one
+    state.step = previous_step;
     return std::nullopt;
   }
   save_path_ = options_.save_to.empty() ? defaultSavePath(path) : options_.save_to;

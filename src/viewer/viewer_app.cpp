@@ -119,11 +119,19 @@ int ViewerApp::run() {
     if (imgui_->wantsTextInput()) schedule_.requestAt(now + kCaretBlink);
 
     const PixelSize framebuffer = window_.framebufferSize();
-    if (framebuffer.empty() || !schedule_.shouldDraw(now)) {
-      // Minimised (nothing to draw into, and an aspect of w/0), or nothing changed: at rest,
-      // the lesson's neighbour steps are built ahead, one a pass, then the loop sleeps.
+    if (framebuffer.empty()) {
+      // Minimised: nothing to draw into, and an aspect of w/0. The change that minimised it
+      // counts as settled, and the loop sleeps until something happens.
+      schedule_.drawn(now);
+      window_.waitEvents(0.1);
+      previous = Clock::now();
+      continue;
+    }
+    if (!schedule_.shouldDraw(now)) {
+      // Nothing changed: at rest, the lesson's neighbour steps are built ahead, one a pass,
+      // then the loop sleeps.
       const std::optional<Clock::time_point> resting = schedule_.restingSince(now);
-      if (!framebuffer.empty() && resting && now - *resting >= kQuietBeforePrewarm) {
+      if (resting && now - *resting >= kQuietBeforePrewarm) {
         scene_view_->prewarmNeighbourStep(state_, viewSize(framebuffer));
       }
       previous = Clock::now();
@@ -366,7 +374,9 @@ void ViewerApp::pickUnderCursor() {
 }
 
 void ViewerApp::drawFrame(const PixelSize& framebuffer) {
-  if (options_.pick && first_frame_) {
+  // --pick once the panel has been laid out (the first frame places it): the 3-D view's size,
+  // and the point the frame shows there, are then the ones the user sees.
+  if (options_.pick && frames_drawn_ == 1) {
     const PixelSize view = viewSize(framebuffer);
     const int x = (*options_.pick)[0], y = (*options_.pick)[1];
     if (x >= view.width || y >= view.height) {
@@ -379,7 +389,7 @@ void ViewerApp::drawFrame(const PixelSize& framebuffer) {
     }
     pickAt(x, y);
   }
-  first_frame_ = false;
+  ++frames_drawn_;
   // The 3-D view is the window left of the docked panel: nothing is drawn under the panel.
   const PixelSize view = viewSize(framebuffer);
   view_window_width_ =

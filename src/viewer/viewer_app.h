@@ -88,7 +88,7 @@ class ViewerApp {
   bool dragging_divider_ = false;
   double cursor_x_ = 0.0, cursor_y_ = 0.0;  // window pixels
   float view_window_width_ = 1.0f;          // the 3-D view's width in window coordinates
-  bool first_frame_ = true;
+  long frames_drawn_ = 0;
   std::vector<std::string> open_candidates_;  // Ctrl+O's list, read when it opens
   bool open_candidates_read_ = false;
   RollingFrameTimes frame_times_;

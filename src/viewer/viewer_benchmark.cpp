@@ -63,6 +63,7 @@ void ViewerBenchmark::printStepChanges(int steps, const std::function<void(int)>
   // Between two steps, as while a lecturer speaks, the viewer rests: the neighbours' programs
   // are built then, outside the time measured.
   using Clock = std::chrono::steady_clock;
+  if (steps <= 0) return;
   for (const char* pass : {"first visit", "again"}) {
     std::vector<double> step_ms;
     for (int step = 0; step < steps; ++step) {

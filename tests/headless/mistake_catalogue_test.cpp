@@ -60,6 +60,48 @@ TEST(MistakeCatalogue, EachMistakeStillAppliesAfterLocalsAreRenamed) {
   }
 }
 
+// Two mistakes can be made at once only where their texts do not overlap in the shader as it
+// is: the grader's pairs (headless/grade_cases.h) are built from these places.
+TEST(MistakeCatalogue, PairsThatTouchTheSameTextOverlap) {
+  const std::string shader = shaderDirectory() + "/phong.frag";
+  const std::string catalogue = shaderDirectory() + "/mistakes.json";
+  const std::string source = readFileText(shader, kMiB, "shaders");
+  const std::vector<Mistake> mistakes = readMistakeCatalogue(catalogue);
+  const auto place = [&](const std::string& name) {
+    for (const Mistake& m : mistakes) {
+      if (m.name == name) return locateMistake(m, source, catalogue, shader).front();
+    }
+    throw std::logic_error("no mistake " + name);
+  };
+  const auto overlap = [&](const std::string& a, const std::string& b) {
+    const MistakeEdit x = place(a), y = place(b);
+    return x.begin < y.end && y.begin < x.end;
+  };
+  EXPECT_TRUE(overlap("blinn_phong", "specular_with_kd"));         // one line between them
+  EXPECT_TRUE(overlap("fixed_function_spot", "hard_edged_spot"));  // the same line
+  EXPECT_FALSE(overlap("blinn_phong", "hard_edged_spot"));
+  EXPECT_FALSE(overlap("ambient_without_kd", "attenuation_d_for_d_squared"));
+}
+
+// A shader that renamed a local to a name a replacement declares for itself: the mistake is
+// refused, not made with the two names captured into one.
+TEST(MistakeCatalogue, AReplacementDoesNotCaptureARenamedLocal) {
+  const std::string shader = shaderDirectory() + "/phong.frag";
+  const std::string catalogue = shaderDirectory() + "/mistakes.json";
+  const std::string source = std::regex_replace(readFileText(shader, kMiB, "shaders"),
+                                                std::regex("(^|[^.\\w])V\\b"), "$1H");
+  for (const Mistake& m : readMistakeCatalogue(catalogue)) {
+    if (m.name != "blinn_phong") continue;
+    try {
+      applyMistake(m, source, catalogue, shader);
+      ADD_FAILURE() << "blinn_phong was made on a shader whose V is called H";
+    } catch (const Error& error) {
+      EXPECT_NE(std::string(error.what()).find("uses the name H"), std::string::npos)
+          << error.what();
+    }
+  }
+}
+
 TEST(GlslPattern, NamesOutsideTheLocalsMustBeAsWritten) {
   const std::string source = "in vec3 vNormal;\nvoid f() {\n  vec3 n = normalize(vNormal);\n}\n";
   // vNormalEye is gone and was no local: it could stand for a local, and n is one, but
