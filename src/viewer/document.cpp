@@ -18,7 +18,8 @@ Document::Document(const ViewOptions& options, const std::string& opened_path)
       opened_path_(opened_path),
       save_path_(phong::savePath(options, opened_path)),
       title_path_(opened_path),
-      shown_title_(windowTitle(opened_path, false)) {}  // the title the window opens with
+      shown_title_(windowTitle(opened_path, false)),  // the title the window opens with
+      shown_path_(opened_path) {}
 
 std::optional<LoadedModels> Document::reload(ViewerState& state, std::string* message) {
   LoadedModels loaded;
@@ -96,6 +97,11 @@ std::string Document::save(ViewerState& state) {
 }
 
 std::optional<std::string> Document::newTitle(const ViewerState& state) {
+  // Asked every frame: the title is made again (a path made normal) only when what it names
+  // changed.
+  if (title_path_ == shown_path_ && state.unsaved_changes == shown_unsaved_) return std::nullopt;
+  shown_path_ = title_path_;
+  shown_unsaved_ = state.unsaved_changes;
   std::string title = windowTitle(title_path_, state.unsaved_changes);
   if (title == shown_title_) return std::nullopt;
   shown_title_ = title;

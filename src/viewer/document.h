@@ -49,6 +49,8 @@ class Document {
   std::string opened_path_, save_path_;
   std::string title_path_;  // the file the title names: the opened one, then the last saved
   std::string shown_title_;
+  std::string shown_path_;  // what shown_title_ was made from
+  bool shown_unsaved_ = false;
   std::string open_asked_;  // a file asked to open over unsaved changes
   int screenshot_number_ = 1, window_screenshot_number_ = 1;
 };
