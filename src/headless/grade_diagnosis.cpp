@@ -20,14 +20,6 @@ std::string listed(const std::vector<std::string>& words) {
   return out;
 }
 
-int channelDifference(const ImageRGBA8& a, const ImageRGBA8& b, int x, int y) {
-  const std::uint8_t* p = a.pixel(x, y);
-  const std::uint8_t* q = b.pixel(x, y);
-  int most = 0;
-  for (int c = 0; c < 4; ++c) most = std::max(most, std::abs(int(p[c]) - int(q[c])));
-  return most;
-}
-
 // Where a spot light's lone draw differs: inside its cone, outside it, or both (bit 1, bit 2),
 // as the CPU reference places each differing pixel's surface point.
 int whereInCone(CaseDrawer& reference, const Scene& scene, std::size_t light,
@@ -38,7 +30,7 @@ int whereInCone(CaseDrawer& reference, const Scene& scene, std::size_t light,
   int where = 0;
   for (int y = 0; y < expected.height; ++y) {
     for (int x = 0; x < expected.width; ++x) {
-      if (channelDifference(expected, actual, x, y) <= tolerance) continue;
+      if (maxChannelDifference(expected.pixel(x, y), actual.pixel(x, y)) <= tolerance) continue;
       const std::optional<SurfaceSample>& sample = samples[std::size_t(y * expected.width + x)];
       if (!sample) continue;  // the student drew over the background: no cone to speak of
       const LightTerms terms = explainShade(scene, view, *sample).lights[light];  // a copy
@@ -49,18 +41,6 @@ int whereInCone(CaseDrawer& reference, const Scene& scene, std::size_t light,
 }
 
 }  // namespace
-
-PixelDifference largestDifference(const ImageRGBA8& expected, const ImageRGBA8& actual) {
-  PixelDifference out;
-  if (expected.width != actual.width || expected.height != actual.height) return out;
-  for (int y = 0; y < expected.height; ++y) {
-    for (int x = 0; x < expected.width; ++x) {
-      const int d = channelDifference(expected, actual, x, y);
-      if (d > out.difference) out = {x, y, d};
-    }
-  }
-  return out;
-}
 
 void explainWorstPixel(CaseDrawer& reference, const Scene& scene, WorstPixel& worst) {
   PixelReport& r = worst.breakdown;

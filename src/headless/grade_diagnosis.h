@@ -10,6 +10,7 @@
 #include "headless/grade_cases.h"
 #include "headless/inspect.h"
 #include "image/image.h"
+#include "image/image_diff.h"
 
 namespace phong {
 
@@ -22,13 +23,6 @@ struct WorstPixel {
   std::array<int, 3> expected{}, actual{};  // the project's pixel and the student's
   PixelReport breakdown;  // the expected colour explained (surface false: the background)
 };
-
-// The pixel of `actual` furthest from `expected` (first in reading order among equals), and by
-// how much; difference 0 where the two are the same.
-struct PixelDifference {
-  int x = 0, y = 0, difference = 0;
-};
-PixelDifference largestDifference(const ImageRGBA8& expected, const ImageRGBA8& actual);
 
 // Fills `worst.breakdown` from the project's renderer (its model uploaded as `reference` does)
 // and the CPU reference at worst.x, worst.y of `scene`.

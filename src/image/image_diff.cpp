@@ -10,10 +10,22 @@
 
 namespace phong {
 
-static int pixelDiff(const std::uint8_t* a, const std::uint8_t* b) {
+int maxChannelDifference(const std::uint8_t* a, const std::uint8_t* b) {
   int worst = 0;
   for (int c = 0; c < 4; ++c) worst = std::max(worst, std::abs(int(a[c]) - int(b[c])));
   return worst;
+}
+
+PixelDifference largestDifference(const ImageRGBA8& expected, const ImageRGBA8& actual) {
+  PixelDifference out;
+  if (expected.width != actual.width || expected.height != actual.height) return out;
+  for (int y = 0; y < expected.height; ++y) {
+    for (int x = 0; x < expected.width; ++x) {
+      const int d = maxChannelDifference(expected.pixel(x, y), actual.pixel(x, y));
+      if (d > out.difference) out = {x, y, d};
+    }
+  }
+  return out;
 }
 
 ImageDiff compareImages(const ImageRGBA8& expected, const ImageRGBA8& actual, int tolerance) {
@@ -43,7 +55,7 @@ ImageDiff compareImages(const ImageRGBA8& expected, const ImageRGBA8& actual, in
         const double d = double(e[c]) - double(a[c]);
         squared_sum += d * d;
       }
-      const int worst = pixelDiff(e, a);
+      const int worst = maxChannelDifference(e, a);
       diff.max_channel_diff = std::max(diff.max_channel_diff, worst);
       if (worst > tolerance) {
         ++diff.bad_pixels;
@@ -70,7 +82,8 @@ ImageRGBA8 toleranceHeatMap(const ImageRGBA8& expected, const ImageRGBA8& actual
   if (comparable) {
     for (int y = 0; y < expected.height; ++y) {
       for (int x = 0; x < expected.width; ++x) {
-        max_diff = std::max(max_diff, pixelDiff(expected.pixel(x, y), actual.pixel(x, y)));
+        max_diff =
+            std::max(max_diff, maxChannelDifference(expected.pixel(x, y), actual.pixel(x, y)));
       }
     }
   }
@@ -82,7 +95,7 @@ ImageRGBA8 toleranceHeatMap(const ImageRGBA8& expected, const ImageRGBA8& actual
       const int grey = (e[0] * 77 + e[1] * 150 + e[2] * 29) >> 10;
       o[0] = o[1] = o[2] = std::uint8_t(grey);
       o[3] = 255;
-      const int d = comparable ? pixelDiff(e, actual.pixel(x, y)) : 255;
+      const int d = comparable ? maxChannelDifference(e, actual.pixel(x, y)) : 255;
       if (d <= tolerance && comparable) continue;
       // sqrt scaling keeps small differences visible next to large ones; the ramp is red up to
       // t = 0.25, yellow at 0.75, white at the largest difference.

@@ -1,6 +1,7 @@
 // Comparing two frames: which pixels changed and by how much (no GL).
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "image/image.h"
@@ -26,6 +27,16 @@ struct ImageDiff {
 };
 
 ImageDiff compareImages(const ImageRGBA8& expected, const ImageRGBA8& actual, int tolerance);
+
+// The largest difference of two pixels over their RGBA channels, out of 255.
+int maxChannelDifference(const std::uint8_t* a, const std::uint8_t* b);
+
+// The pixel of `actual` furthest from `expected` (first in reading order among equals), and by
+// how much; difference 0 where the two are the same (or of different sizes).
+struct PixelDifference {
+  int x = 0, y = 0, difference = 0;
+};
+PixelDifference largestDifference(const ImageRGBA8& expected, const ImageRGBA8& actual);
 
 // The regression heat map (`compare --diff`, the grade and frame-suite reports): where a frame
 // is over the tolerance. The per-pixel difference (red → yellow → white, scaled so that the
