@@ -33,19 +33,16 @@ add_library(phong_scene STATIC
   scene/scene_overrides.cpp
   scene/animation.cpp
   scene/default_view.cpp
-  scene/lesson.cpp)
+  scene/lesson.cpp
+  scene/variants.cpp)
 target_link_libraries(phong_scene PUBLIC phong_util glm::glm nlohmann_json::nlohmann_json)
 
 add_library(phong_image STATIC
-  image/image.cpp image/image_decode.cpp image/image_diff.cpp)
+  image/image.cpp image/image_decode.cpp image/image_diff.cpp image/grid_layout.cpp)
 target_link_libraries(phong_image
   PUBLIC phong_util
   PRIVATE PkgConfig::STB ZLIB::ZLIB PkgConfig::SPNG PkgConfig::TURBOJPEG)
 
-# Text drawn into images (captions, labels, the split view's halves), with stb_truetype.
-add_library(phong_text STATIC
-  text/ui_font.cpp text/burned_text.cpp text/split_view.cpp text/colour_scale.cpp)
-target_link_libraries(phong_text PUBLIC phong_image glm::glm PRIVATE PkgConfig::STB)
 
 add_library(phong_gltf STATIC
   gltf/gltf_loader.cpp
@@ -74,8 +71,15 @@ set_target_properties(phong_encoders PROPERTIES OUTPUT_NAME phong-encoders PREFI
 target_include_directories(phong_encoders PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phong_encoders PRIVATE phong_warnings glm::glm PkgConfig::FFMPEG GIF::GIF)
 
-add_library(phong_shading STATIC shading/phong_reference.cpp shading/false_colour.cpp)
-target_link_libraries(phong_shading PUBLIC phong_scene)
+add_library(phong_shading STATIC shading/phong_reference.cpp shading/false_colour.cpp
+  shading/difference_map.cpp)
+target_link_libraries(phong_shading PUBLIC phong_scene phong_image)
+
+# Text drawn into images (captions, labels, the split view's halves), with stb_truetype.
+add_library(phong_text STATIC
+  text/ui_font.cpp text/burned_text.cpp text/split_view.cpp text/colour_scale.cpp
+  text/grid_view.cpp)
+target_link_libraries(phong_text PUBLIC phong_image phong_shading glm::glm PRIVATE PkgConfig::STB)
 
 add_library(phong_load STATIC load/load_input.cpp load/model_lights.cpp load/lesson_input.cpp)
 target_link_libraries(phong_load PUBLIC phong_scene phong_gltf phong_shading)
@@ -123,7 +127,7 @@ add_library(phong_headless STATIC
   headless/headless_renderer.cpp headless/render_job.cpp headless/sequence.cpp
   headless/inspect.cpp headless/cpu_map.cpp headless/grade.cpp
   headless/grade_cases.cpp headless/grade_diagnosis.cpp headless/grade_format.cpp
-  headless/mistake_matrix.cpp
+  headless/mistake_matrix.cpp headless/slide.cpp headless/lesson_claims.cpp
   headless/grade_report_html.cpp headless/mistake_catalogue.cpp headless/glsl_pattern.cpp headless/sandbox.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(phong_headless PUBLIC phong_render phong_platform phong_load phong_text phong_video Threads::Threads
@@ -140,6 +144,7 @@ add_library(phong_app STATIC
   app/scene_options.cpp
   app/inspect_command.cpp
   app/grade_command.cpp
+  app/check_command.cpp
   app/grade_class.cpp
   app/render_command.cpp
   app/compare_command.cpp

@@ -40,6 +40,7 @@ phong_add_test(render_quad_test SOURCES render/render_quad_test.cpp
   LIBS phong_render phong_platform phong_test_support LABELS gl)
 phong_add_test(scene_test SOURCES scene/scene_test.cpp LIBS phong_scene phong_load)
 phong_add_test(phong_reference_test SOURCES shading/phong_reference_test.cpp LIBS phong_shading)
+phong_add_test(difference_map_test SOURCES shading/difference_map_test.cpp LIBS phong_shading)
 phong_add_test(lesson_test SOURCES scene/lesson_test.cpp LIBS phong_load)
 target_compile_definitions(lesson_test PRIVATE PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
@@ -76,8 +77,6 @@ if(PHONG_BUILD_VIEWER)
   phong_add_test(scene_history_test SOURCES viewer/scene_history_test.cpp LIBS phong_viewer
     LABELS viewer-logic)
   phong_add_test(redraw_schedule_test SOURCES viewer/redraw_schedule_test.cpp LIBS phong_viewer
-    LABELS viewer-logic)
-  phong_add_test(split_difference_test SOURCES viewer/split_difference_test.cpp LIBS phong_viewer
     LABELS viewer-logic)
   phong_add_test(viewer_logic_test SOURCES viewer/viewer_logic_test.cpp LIBS phong_viewer
     LABELS viewer-logic)

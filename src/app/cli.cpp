@@ -27,6 +27,7 @@ const char kMainHelp[] =
     "  compare EXPECTED.png ACTUAL.png             tell which pixels changed and by how much\n"
     "  inspect INPUT --pixel X Y                   explain one pixel: every term of the sum\n"
     "  grade STUDENT.frag                          grade a student's shade(), name the mistake\n"
+    "  check LESSON.json                           measure what a lesson's captions claim\n"
     "\n"
     "  phong-demo COMMAND --help   options of one command\n"
     "  phong-demo --version        the version, and the libraries it was built against\n"
@@ -37,11 +38,9 @@ struct Command {
   const char* name;
   int (*run)(const std::vector<std::string>&);
 };
-const Command kCommands[] = {{"view", runViewCommand},
-                             {"render", runRenderCommand},
-                             {"compare", runCompareCommand},
-                             {"inspect", runInspectCommand},
-                             {"grade", runGradeCommand}};
+const Command kCommands[] = {{"view", runViewCommand},       {"render", runRenderCommand},
+                             {"compare", runCompareCommand}, {"inspect", runInspectCommand},
+                             {"grade", runGradeCommand},     {"check", runCheckCommand}};
 
 // Levenshtein distance, for "did you mean".
 std::size_t editDistance(const std::string& a, const std::string& b) {

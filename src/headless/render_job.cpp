@@ -9,6 +9,7 @@
 
 #include "headless/headless_renderer.h"
 #include "headless/sequence.h"
+#include "headless/slide.h"
 #include "image/image.h"
 #include "load/lesson_input.h"
 #include "load/load_input.h"
@@ -28,14 +29,11 @@ double msSince(std::chrono::steady_clock::time_point start) {
       .count();
 }
 
-// One PNG to make: a scene, or two side by side, and what is written over it.
+// One PNG to make: a slide, from a file.
 struct Frame {
   std::string input;  // the file it comes from, for messages
   std::string output;
-  Scene scene;
-  std::optional<Scene> compare;  // the right half of a split frame
-  std::string left_label, right_label;
-  std::string title, caption;  // burnt in when not empty
+  Slide slide;
 };
 
 // Everything the inputs need before GL: scenes, meshes, decoded textures and their mipmaps.
@@ -53,14 +51,60 @@ void adjust(Scene& scene, const RenderJob& job, const std::string& input) {
   if (job.lighting_model) scene.lighting_model = *job.lighting_model;
 }
 
-void addSplit(Frame& frame, LightingModel right) {
-  frame.compare = frame.scene;
-  frame.compare->lighting_model = right;
-  frame.left_label = toString(frame.scene.lighting_model);
-  frame.right_label = toString(right);
+}  // namespace
+
+void addGrid(Slide& slide, const VariantGrid& grid, const std::string& input) {
+  for (const SceneVariant& variant : grid.variants) {
+    Scene scene = variantScene(slide.scene, variant, input);
+    scene.render = slide.scene.render;  // tiles of one frame
+    slide.variants.push_back(std::move(scene));
+    slide.variant_labels.push_back(variant.label);
+  }
+  slide.difference = grid.difference;
 }
 
-// A lesson: one frame per step, DIR/01-<title>.png ...; its comparisons split the frame.
+void addSplit(Slide& slide, LightingModel right) {
+  slide.split_right = slide.scene;
+  slide.split_right->lighting_model = right;
+  slide.left_label = toString(slide.scene.lighting_model);
+  slide.right_label = toString(right);
+}
+
+Slide lessonSlide(const Lesson& lesson, int step, LessonSlide lesson_slide, const RenderJob& job) {
+  const LessonStep& written = lesson.steps[std::size_t(step)];
+  Slide slide;
+  slide.scene = std::move(lesson_slide.scene);
+  adjust(slide.scene, job, lesson.path);
+  if (!written.grid.empty()) {
+    // The variants' changes over the command line's: a variant says what its tile is about.
+    addGrid(slide, written.grid, lesson.path);
+  } else if (lesson_slide.compare) {
+    slide.split_right = std::move(lesson_slide.compare);
+    adjust(*slide.split_right, job, lesson.path);
+    // The other model is the comparison itself: --lighting-model sets the left side only.
+    // (A step against a step keeps each side's own model, or the command line's.)
+    if (written.compare->lighting_model) {
+      slide.split_right->lighting_model = *written.compare->lighting_model;
+    }
+    slide.split_right->render = slide.scene.render;  // the halves of one image: one size
+    slide.left_label = lesson_slide.label;
+    slide.right_label = lesson_slide.compare_label;
+  } else if (!job.grid.empty()) {
+    addGrid(slide, job.grid, lesson.path);
+  } else if (job.split) {
+    addSplit(slide, *job.split);
+  }
+  if (job.captions) {
+    slide.title = written.title;
+    slide.caption = written.caption;
+  }
+  return slide;
+}
+
+namespace {
+
+// A lesson: one frame per step, DIR/01-<title>.png ...; its comparisons split the frame, its
+// variants make a grid.
 void addLessonFrames(const RenderJob& job, const std::string& input, PreparedInputs& prepared) {
   if (job.sequence) {
     // What was given is a sequence (--animate): a lesson's steps are its own slides.
@@ -79,26 +123,7 @@ void addLessonFrames(const RenderJob& job, const std::string& input, PreparedInp
     Frame frame;
     frame.input = input;
     frame.output = job.out_dir + "/" + stepFileStem(lesson, int(i)) + ".png";
-    frame.scene = std::move(slides[i].scene);
-    adjust(frame.scene, job, input);
-    if (slides[i].compare && !job.map) {
-      frame.compare = std::move(slides[i].compare);
-      adjust(*frame.compare, job, input);
-      // The other model is the comparison itself: --lighting-model sets the left side only.
-      // (A step against a step keeps each side's own model, or the command line's.)
-      if (lesson.steps[i].compare->lighting_model) {
-        frame.compare->lighting_model = *lesson.steps[i].compare->lighting_model;
-      }
-      frame.compare->render = frame.scene.render;  // the halves of one image: one size
-      frame.left_label = slides[i].label;
-      frame.right_label = slides[i].compare_label;
-    } else if (job.split && !job.map) {
-      addSplit(frame, *job.split);
-    }
-    if (job.captions) {
-      frame.title = lesson.steps[i].title;
-      frame.caption = lesson.steps[i].caption;
-    }
+    frame.slide = lessonSlide(lesson, int(i), slides[i], job);
     prepared.frames.push_back(std::move(frame));
   }
 }
@@ -114,9 +139,13 @@ PreparedInputs prepareInputs(const RenderJob& job) {
       Frame frame;
       frame.input = input;
       frame.output = i < job.outputs.size() ? job.outputs[i] : "";  // a sequence has none
-      frame.scene = loadInputShared(input, prepared.models, job.load);
-      adjust(frame.scene, job, input);
-      if (job.split && !job.map) addSplit(frame, *job.split);
+      frame.slide.scene = loadInputShared(input, prepared.models, job.load);
+      adjust(frame.slide.scene, job, input);
+      if (!job.grid.empty()) {
+        addGrid(frame.slide, job.grid, input);
+      } else if (job.split) {
+        addSplit(frame.slide, *job.split);
+      }
       prepared.frames.push_back(std::move(frame));
     }
     if (job.verbose) {
@@ -140,7 +169,7 @@ PreparedInputs prepareInputs(const RenderJob& job) {
 // Every file an output must not overwrite: the inputs and the models they name.
 void refuseOutputsOverInputs(const RenderJob& job, const PreparedInputs& prepared) {
   std::vector<std::string> read = job.inputs;
-  for (const Frame& frame : prepared.frames) read.push_back(frame.scene.mesh_path);
+  for (const Frame& frame : prepared.frames) read.push_back(frame.slide.scene.mesh_path);
   for (const Frame& frame : prepared.frames) refuseOverwritingInputs(frame.output, read);
   if (job.sequence) {
     for (const std::string& output : {job.sequence->video, job.sequence->gif}) {
@@ -202,25 +231,15 @@ void runRenderJob(const RenderJob& job) {
     if (prepared.frames.size() != 1) {
       throw Error(job.inputs.front(), "a lesson has several steps: it cannot be a sequence");
     }
-    renderSequence(*headless, prepared.frames.front().scene, job);
+    renderSequence(*headless, prepared.frames.front().slide, job);
     made_out_dir.keep();
     return;
   }
   // All or nothing: a failure at the last input leaves no PNG of the first ones either.
   StagedFiles pngs;
   for (const Frame& frame : prepared.frames) {
-    ImageRGBA8 image =
-        job.map ? renderMap(*headless, frame.scene, *job.map) : headless->render(frame.scene);
-    if (frame.compare) {
-      image = composeSplit(image, headless->render(*frame.compare), frame.left_label,
-                           frame.right_label);
-    }
-    if (job.map && job.map_legend) {
-      // What the map shows and its range, as the viewer's F shows them (one description).
-      const MapLegend legend = mapLegend(*job.map);
-      burnColourScale(image, legend.title, legend.bar, legend.low, legend.high);
-    }
-    if (!frame.caption.empty()) burnCaption(image, frame.title, frame.caption);
+    const ImageRGBA8 image =
+        renderSlide(*headless, frame.slide, job.map ? &*job.map : nullptr, job.map_legend);
     const auto start = std::chrono::steady_clock::now();
     pngs.add(frame.output, encodePngChecked(image, frame.output));
     if (job.verbose) {

@@ -6,11 +6,15 @@
 #include <vector>
 
 #include "headless/cpu_map.h"
+#include "headless/slide.h"
+#include "load/lesson_input.h"
 #include "load/load_input.h"
 #include "platform/headless_context.h"
 #include "scene/animation.h"
+#include "scene/lesson.h"
 #include "scene/scene.h"
 #include "scene/scene_overrides.h"
+#include "scene/variants.h"
 
 namespace phong {
 
@@ -40,7 +44,10 @@ struct RenderJob {
   bool map_legend = true;       // the map's title and colour bar burnt in (--no-legend: not)
   std::optional<SequenceOutputs> sequence;  // set: inputs[0] as a sequence, outputs unused
   std::optional<LightingModel> split;       // set: each frame split, this model on the right half
-  bool captions = false;                    // a lesson's step title and caption burnt into its PNG
+  VariantGrid grid;  // --variant (and --difference): each frame a grid of these variants
+  // A lesson's step title and caption burnt into its PNG; a sequence's what it changes and the
+  // frame's values.
+  bool captions = false;
   bool verbose = false;  // backend, GL_RENDERER, GL_VERSION and each stage's time on stderr
 };
 
@@ -49,5 +56,13 @@ struct RenderJob {
 // everything succeeded, and no output may be one of the inputs or their models. Throws
 // phong::Error naming the file.
 void runRenderJob(const RenderJob& job);
+
+// A scene (already overridden and sized) as a grid of `grid`'s variants, or split with `right`.
+void addGrid(Slide& slide, const VariantGrid& grid, const std::string& input);
+void addSplit(Slide& slide, LightingModel right);
+
+// Step `step` of a lesson as `render` draws it under `job`'s options (its overrides, size,
+// --split, --captions): what `render --out-dir` writes and `check` measures.
+Slide lessonSlide(const Lesson& lesson, int step, LessonSlide lesson_slide, const RenderJob& job);
 
 }  // namespace phong

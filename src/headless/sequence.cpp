@@ -162,11 +162,33 @@ std::string sequenceFrameName(int index, int frames) {
   return std::string(std::size_t(digits) - number.size(), '0') + number + ".png";
 }
 
-void renderSequence(HeadlessRenderer& renderer, const Scene& scene, const RenderJob& job) {
+void renderSequence(HeadlessRenderer& renderer, const Slide& slide, const RenderJob& job) {
   const SequenceOutputs& sequence = *job.sequence;
+  const Scene& scene = slide.scene;
   const int width = scene.render.width, height = scene.render.height;
-  // The sweeps' ends read once, before anything is made: a bad end is said now.
+  // The sweeps' ends read once, before anything is made: a bad end is said now. Each side of a
+  // split and each variant of a grid has its own (a variant may change what a sweep sweeps).
   const SceneSequence scenes(scene, sequence.specs, job.inputs.front());
+  std::optional<SceneSequence> right_scenes;
+  if (slide.split_right)
+    right_scenes.emplace(*slide.split_right, sequence.specs, job.inputs.front());
+  std::vector<SceneSequence> variant_scenes;
+  for (const Scene& variant : slide.variants) {
+    variant_scenes.emplace_back(variant, sequence.specs, job.inputs.front());
+  }
+  const auto frameSlide = [&](int i) {
+    Slide frame = slide;
+    frame.scene = scenes.at(i, sequence.frames);
+    if (right_scenes) frame.split_right = right_scenes->at(i, sequence.frames);
+    for (std::size_t v = 0; v < variant_scenes.size(); ++v) {
+      frame.variants[v] = variant_scenes[v].at(i, sequence.frames);
+    }
+    if (job.captions) {
+      frame.title = scenes.title();
+      frame.caption = scenes.describe(i, sequence.frames);
+    }
+    return frame;
+  };
   // Before the first frame: a video too large to be made in memory is refused now, not after
   // hours of rendering.
   const std::uint64_t pixels =
@@ -227,8 +249,8 @@ void renderSequence(HeadlessRenderer& renderer, const Scene& scene, const Render
     for (int i = 0; i < sequence.frames; ++i) {
       if (interrupted != 0) throw Error("", interruptedMessage());
       if (encode_failed) break;  // the encoder stopped (a failed write, no room): say why
-      const Scene frame_scene = scenes.at(i, sequence.frames);
-      queue.push(renderer.render(frame_scene));
+      queue.push(
+          renderSlide(renderer, frameSlide(i), job.map ? &*job.map : nullptr, job.map_legend));
       progress.frameDone(i + 1);
     }
   } catch (...) {

@@ -5,12 +5,15 @@
 
 #include "headless/headless_renderer.h"
 #include "headless/render_job.h"
+#include "headless/slide.h"
 
 namespace phong {
 
-// Renders `job.sequence` of `scene` (already loaded, overridden and sized). Throws
+// Renders `job.sequence` of `slide` (its scene already loaded, overridden and sized): each frame
+// is the slide with the sequence's changes made to its scene, to each side of a split and to
+// each variant of a grid; with --captions, what changes and the frame's values under it. Throws
 // phong::Error; on Ctrl+C, Error("", "interrupted ...") with nothing written.
-void renderSequence(HeadlessRenderer& renderer, const Scene& scene, const RenderJob& job);
+void renderSequence(HeadlessRenderer& renderer, const Slide& slide, const RenderJob& job);
 
 // The name of frame `index` (0-based) of `frames`: "0001.png", wider when there are more.
 std::string sequenceFrameName(int index, int frames);

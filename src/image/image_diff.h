@@ -41,7 +41,7 @@ PixelDifference largestDifference(const ImageRGBA8& expected, const ImageRGBA8& 
 // The regression heat map (`compare --diff`, the grade and frame-suite reports): where a frame
 // is over the tolerance. The per-pixel difference (red → yellow → white, scaled so that the
 // largest difference is full scale and small ones stay visible), over a dimmed grey copy of
-// `expected`, so that the place shows. (The split view's difference, viewer/split_difference.h,
+// `expected`, so that the place shows. (The split view's difference, shading/difference_map.h,
 // is for teaching: how much two models differ, on viridis with a scale.)
 // Pixels within the tolerance show only the dimmed copy. Frames of different sizes: every pixel
 // of `expected` is marked.

@@ -5,6 +5,16 @@
 
 namespace phong {
 
+std::vector<const Scene*> slideTiles(const LessonSlide& slide) {
+  if (!slide.variants.empty()) {
+    std::vector<const Scene*> tiles;
+    for (const Scene& scene : slide.variants) tiles.push_back(&scene);
+    return tiles;
+  }
+  if (slide.compare) return {&slide.scene, &*slide.compare};
+  return {&slide.scene};
+}
+
 std::vector<LessonSlide> loadLessonSlides(const Lesson& lesson,
                                           std::map<std::string, ModelData>& models,
                                           const LoadOptions& options) {
@@ -20,6 +30,13 @@ std::vector<LessonSlide> loadLessonSlides(const Lesson& lesson,
       applySceneOverrides(slide.scene, overrides, lesson.path);
     } catch (const Error& error) {
       throw Error(lesson.path, "steps[" + std::to_string(i) + "].set: " + error.message());
+    }
+    for (const SceneVariant& variant : step.grid.variants) {
+      try {
+        slide.variants.push_back(variantScene(slide.scene, variant, lesson.path));
+      } catch (const Error& error) {
+        throw Error(lesson.path, "steps[" + std::to_string(i) + "].variants: " + error.message());
+      }
     }
     slides.push_back(std::move(slide));
   }

@@ -20,7 +20,13 @@ struct LessonSlide {
   std::optional<Scene> compare;  // the right-hand side of its split view, when it has one
   std::string compare_label;     // what that side shows: "report-exact", "step 4: ..."
   std::string label;             // what the left side shows, beside compare_label
+  // A step with "variants": each variant's scene (the step's scene with the variant's changes),
+  // in order; the step's grid says their labels and difference.
+  std::vector<Scene> variants;
 };
+
+// The scenes a step's claims number as tiles: its variants, or its two sides, or its scene.
+std::vector<const Scene*> slideTiles(const LessonSlide& slide);
 
 // Throws phong::Error naming the lesson (and the step) or the scene file that is wrong.
 std::vector<LessonSlide> loadLessonSlides(const Lesson& lesson,

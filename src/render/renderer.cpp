@@ -237,7 +237,7 @@ void Renderer::drawMap(const Scene& scene, int width, int height, const MapSpec&
 
 void Renderer::drawWith(Variant& v, const Scene& scene, int width, int height, float clear_alpha,
                         const MapSpec* map) {
-  glViewport(0, 0, width, height);
+  glViewport(viewport_origin_.x, viewport_origin_.y, width, height);
   const glm::vec3& background = scene.render.background;
   glClearColor(background.r, background.g, background.b, clear_alpha);
   glEnable(GL_DEPTH_TEST);
@@ -323,7 +323,10 @@ std::vector<std::optional<SurfaceSample>> Renderer::probeRegion(const Scene& sce
     glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));
     throw Error("GL", "the inspector's float framebuffer is incomplete");
   }
+  const glm::ivec2 origin = viewport_origin_;
+  viewport_origin_ = glm::ivec2(0);  // the probe's own framebuffer is the frame alone
   drawWith(*probe_, scene, width, height, 0.0f);
+  viewport_origin_ = origin;
   // Only the region is read back: one pixel for the inspector, the whole frame for a map.
   const std::size_t pixels = std::size_t(region_width) * std::size_t(region_height);
   std::vector<float> values[4];

@@ -44,7 +44,12 @@ class Renderer {
   // Shared: where the driver can read the model's own vectors, it does (render/gpu_model.h).
   void setModel(std::shared_ptr<const ModelData> model);
 
-  // Viewport (0, 0, width, height), clear to the background, draw the model lit by the scene.
+  // Where the frames drawn from now on start in the bound framebuffer (bottom-left, GL's pixels;
+  // default 0, 0): the viewer's grid draws each tile at its place. The caller's scissor keeps the
+  // clear inside the tile.
+  void setViewportOrigin(int x, int y) { viewport_origin_ = glm::ivec2(x, y); }
+
+  // Viewport (origin, width, height), clear to the background, draw the model lit by the scene.
   // Throws phong::Error when the scene's program does not build.
   void draw(const Scene& scene, int width, int height);
 
@@ -123,6 +128,7 @@ class Renderer {
   std::map<ShaderVariant, std::string> failed_;  // since the last reload, with their errors
   std::optional<ShaderVariant> current_;         // the variant last built or used
   std::unique_ptr<GpuModel> model_;
+  glm::ivec2 viewport_origin_{0};
   std::unique_ptr<Variant> probe_;  // shaders/surface.frag, built on first use
   GlTexture map_colours_;           // viridis from shading/false_colour.h, made on first use
 };

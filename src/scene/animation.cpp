@@ -1,6 +1,7 @@
 #include "scene/animation.h"
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -187,6 +188,63 @@ Scene SceneSequence::at(int frame, int frames) const {
                            std::to_string(frames) + ")");
   }
   return scene;
+}
+
+namespace {
+
+std::string shortNumber(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", std::fabs(value) < 5e-4 ? 0.0 : value);
+  return text;
+}
+
+// A sweep's value at t: a number, or "(a, b, c)".
+std::string sweepValue(const AnimationSpec& spec, float t) {
+  const json from = sweepEnd(spec.from, spec.text), to = sweepEnd(spec.to, spec.text);
+  const auto mix = [t](const json& a, const json& b) {
+    return (1.0 - double(t)) * a.get<double>() + double(t) * b.get<double>();
+  };
+  if (from.is_number()) return shortNumber(mix(from, to));
+  std::string out = "(";
+  for (std::size_t i = 0; i < from.size() && i < to.size(); ++i) {
+    out += (i ? ", " : "") + shortNumber(mix(from[i], to[i]));
+  }
+  return out + ")";
+}
+
+std::string orbitTarget(const AnimationSpec& spec) {
+  return spec.light < 0 ? "the camera" : "lights[" + std::to_string(spec.light) + "]";
+}
+
+}  // namespace
+
+std::string SceneSequence::title() const {
+  std::string out;
+  for (const AnimationSpec& spec : specs_) {
+    if (!out.empty()) out += "; ";
+    if (spec.kind == AnimationSpec::Kind::Sweep) {
+      out += spec.path + " from " + sweepValue(spec, 0.0f) + " to " + sweepValue(spec, 1.0f);
+    } else {
+      out += orbitTarget(spec) + " orbits " + shortNumber(spec.turns) +
+             (std::fabs(spec.turns) == 1.0f ? " turn" : " turns");
+    }
+  }
+  return out;
+}
+
+std::string SceneSequence::describe(int frame, int frames) const {
+  const float sweep_t = frames > 1 ? float(frame) / float(frames - 1) : 0.0f;
+  const float orbit_t = frames > 0 ? float(frame) / float(frames) : 0.0f;
+  std::string out;
+  for (const AnimationSpec& spec : specs_) {
+    if (!out.empty()) out += "; ";
+    if (spec.kind == AnimationSpec::Kind::Sweep) {
+      out += spec.path + " = " + sweepValue(spec, sweep_t);
+    } else {
+      out += orbitTarget(spec) + " turned " + shortNumber(360.0 * spec.turns * orbit_t) + "°";
+    }
+  }
+  return out + " (frame " + std::to_string(frame + 1) + " of " + std::to_string(frames) + ")";
 }
 
 }  // namespace phong

@@ -51,6 +51,10 @@ class SceneSequence {
   // The scene of frame `frame` (0-based) of `frames`; throws phong::Error(file, ...) when it
   // fails the scene file's checks.
   Scene at(int frame, int frames) const;
+  // What the sequence changes, for a caption's title ("lights[1].attenuation[2] from 0 to 1"),
+  // and the values of frame `frame` ("lights[1].attenuation[2] = 0.42; camera turned 90°").
+  std::string title() const;
+  std::string describe(int frame, int frames) const;
 
  private:
   std::vector<AnimationSpec> specs_;

@@ -4,6 +4,7 @@
 
 #include <cctype>
 #include <filesystem>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
@@ -64,9 +65,142 @@ Comparison readComparison(const LessonReader& r, const json& value, const std::s
   return out;
 }
 
+std::vector<std::pair<std::string, std::string>> readSets(const LessonReader& r, const json& sets,
+                                                          const std::string& path) {
+  if (!sets.is_object()) r.fail(path, "must be an object of PATH: VALUE");
+  SceneOverrides overrides;
+  for (const auto& item : sets.items()) {
+    overrides.sets.emplace_back(item.key(), item.value().dump());
+  }
+  try {
+    checkSceneOverrides(overrides);  // a malformed path is said now, before any scene is read
+  } catch (const Error& error) {
+    r.fail(path, error.message());
+  }
+  return std::move(overrides.sets);
+}
+
+// "variants": [{"label": ..., "set": {...}}, ...], "difference": [A, B] (1-based).
+VariantGrid readGrid(const LessonReader& r, const json& step, const std::string& path) {
+  VariantGrid grid;
+  const json& variants = step["variants"];
+  if (!variants.is_array()) r.fail(path + ".variants", "must be an array of {label, set}");
+  for (std::size_t i = 0; i < variants.size(); ++i) {
+    const std::string where = path + ".variants[" + std::to_string(i) + "]";
+    r.expectObject(variants[i], where, {"label", "set"});
+    if (!variants[i].contains("label")) r.fail(where, "needs a label");
+    SceneVariant variant;
+    variant.label = r.text(variants[i]["label"], where + ".label", kMaxVariantLabelBytes);
+    if (variants[i].contains("set")) variant.sets = readSets(r, variants[i]["set"], where + ".set");
+    grid.variants.push_back(std::move(variant));
+  }
+  if (step.contains("difference")) {
+    const json& pair = step["difference"];
+    if (!pair.is_array() || pair.size() != 2) {
+      r.fail(path + ".difference", "must be two variant numbers [A, B], 1-based");
+    }
+    grid.difference = std::array<int, 2>{r.integer(pair[0], path + ".difference[0]") - 1,
+                                         r.integer(pair[1], path + ".difference[1]") - 1};
+  }
+  try {
+    checkVariantGrid(grid, path + ".variants");
+  } catch (const Error& error) {
+    r.fail(path + ".variants", error.message());
+  }
+  return grid;
+}
+
+// A tile number (1-based) of a step with `tiles` tiles, as 0-based.
+int readTile(const LessonReader& r, const json& value, const std::string& path, int tiles) {
+  const int tile = r.integer(value, path);
+  if (tile < 1 || tile > tiles) {
+    r.fail(path, "tile " + std::to_string(tile) + " does not exist (this step shows " +
+                     std::to_string(tiles) + (tiles == 1 ? " tile)" : " tiles)"));
+  }
+  return tile - 1;
+}
+
+std::pair<int, int> readTilePair(const LessonReader& r, const json& value, const std::string& path,
+                                 int tiles) {
+  if (!value.is_array() || value.size() != 2) r.fail(path, "must be two tile numbers [A, B]");
+  const int a = readTile(r, value[0], path + "[0]", tiles);
+  const int b = readTile(r, value[1], path + "[1]", tiles);
+  if (a == b) r.fail(path, "compares a tile with itself");
+  return {a, b};
+}
+
+std::string readRegion(const LessonReader& r, const json& value, const std::string& path,
+                       bool lit_allowed) {
+  const std::string region = r.string(value, path);
+  const bool cone = region.rfind("inside_cone:", 0) == 0 || region.rfind("outside_cone:", 0) == 0;
+  if (region == "model" || (lit_allowed && region == "lit")) return region;
+  if (cone) {
+    const std::string index = region.substr(region.find(':') + 1);
+    if (!index.empty() && index.size() <= 2 &&
+        index.find_first_not_of("0123456789") == std::string::npos) {
+      return region;
+    }
+  }
+  r.fail(path, std::string("must be \"model\"") + (lit_allowed ? ", \"lit\"" : "") +
+                   ", \"inside_cone:K\" or \"outside_cone:K\" (K: a spot light), not " +
+                   printable(region));
+}
+
+// One of "claims": {"brightest": N}, {"brighter": [A, B]}, {"map": M, "tile": A, "over": R,
+// "range": [LOW, HIGH]}, {"differ": [A, B], "where": R, "at_least": N},
+// {"same": [A, B], "where": R, "at_most": N}.
+StepClaim readClaim(const LessonReader& r, const json& value, const std::string& path, int tiles) {
+  if (!value.is_object()) r.fail(path, "must be an object");
+  StepClaim claim;
+  claim.text = value.dump();
+  const auto level = [&](const std::string& key) {
+    const int n = r.integer(value[key], path + "." + key);
+    if (n < 0 || n > 255) r.fail(path + "." + key, "must be 0 to 255 (8-bit levels)");
+    return n;
+  };
+  if (value.contains("brightest")) {
+    r.expectObject(value, path, {"brightest", "tile"});
+    claim.kind = StepClaim::Kind::Brightest;
+    claim.threshold = level("brightest");
+    claim.a = value.contains("tile") ? readTile(r, value["tile"], path + ".tile", tiles) : -1;
+  } else if (value.contains("brighter")) {
+    r.expectObject(value, path, {"brighter"});
+    claim.kind = StepClaim::Kind::Brighter;
+    std::tie(claim.a, claim.b) = readTilePair(r, value["brighter"], path + ".brighter", tiles);
+  } else if (value.contains("map")) {
+    r.expectObject(value, path, {"map", "tile", "over", "range"});
+    claim.kind = StepClaim::Kind::MapRange;
+    claim.map = r.text(value["map"], path + ".map", 40);
+    claim.a = value.contains("tile") ? readTile(r, value["tile"], path + ".tile", tiles) : 0;
+    claim.region = value.contains("over") ? readRegion(r, value["over"], path + ".over", true)
+                                          : std::string("model");
+    const json& range = value.contains("range") ? value["range"] : json();
+    if (!range.is_array() || range.size() != 2) r.fail(path + ".range", "must be [LOW, HIGH]");
+    claim.low = r.number(range[0], path + ".range[0]");
+    claim.high = r.number(range[1], path + ".range[1]");
+    if (claim.low > claim.high) r.fail(path + ".range", "LOW is above HIGH");
+  } else if (value.contains("differ") || value.contains("same")) {
+    const bool differ = value.contains("differ");
+    const char* key = differ ? "differ" : "same";
+    const char* bound = differ ? "at_least" : "at_most";
+    r.expectObject(value, path, {key, "where", bound});
+    claim.kind = differ ? StepClaim::Kind::Differs : StepClaim::Kind::Same;
+    std::tie(claim.a, claim.b) = readTilePair(r, value[key], path + "." + key, tiles);
+    claim.region = value.contains("where") ? readRegion(r, value["where"], path + ".where", false)
+                                           : std::string("model");
+    if (!value.contains(bound)) r.fail(path, std::string("needs ") + bound + " (out of 255)");
+    claim.threshold = level(bound);
+  } else {
+    r.fail(path, "must be one of brightest, brighter, map, differ, same (docs/lessons.md)");
+  }
+  return claim;
+}
+
 LessonStep readStep(const LessonReader& r, const json& value, const std::string& path,
                     const std::string& base_dir, int index, int step_count) {
-  r.expectObject(value, path, {"title", "caption", "scene", "set", "compare"});
+  r.expectObject(
+      value, path,
+      {"title", "caption", "scene", "set", "compare", "variants", "difference", "claims"});
   LessonStep step;
   if (!value.contains("title")) r.fail(path, "needs a title");
   if (!value.contains("caption")) r.fail(path, "needs a caption");
@@ -82,22 +216,24 @@ LessonStep readStep(const LessonReader& r, const json& value, const std::string&
   } else if (index == 0) {
     r.fail(path, "the first step needs a scene (\"scene\": \"FILE.json\")");
   }
-  if (value.contains("set")) {
-    const json& sets = value["set"];
-    if (!sets.is_object()) r.fail(path + ".set", "must be an object of PATH: VALUE");
-    SceneOverrides overrides;
-    for (const auto& item : sets.items()) {
-      overrides.sets.emplace_back(item.key(), item.value().dump());
-    }
-    try {
-      checkSceneOverrides(overrides);  // a malformed path is said now, before any scene is read
-    } catch (const Error& error) {
-      r.fail(path + ".set", error.message());
-    }
-    step.sets = std::move(overrides.sets);
-  }
+  if (value.contains("set")) step.sets = readSets(r, value["set"], path + ".set");
   if (value.contains("compare")) {
     step.compare = readComparison(r, value["compare"], path + ".compare", step_count, index);
+  }
+  if (value.contains("variants")) {
+    if (step.compare) r.fail(path, "has both compare and variants: a step shows one or the other");
+    step.grid = readGrid(r, value, path);
+  } else if (value.contains("difference")) {
+    r.fail(path + ".difference", "is the difference of two variants: give \"variants\" too");
+  }
+  if (value.contains("claims")) {
+    const json& claims = value["claims"];
+    if (!claims.is_array()) r.fail(path + ".claims", "must be an array of claims");
+    const int tiles = !step.grid.empty() ? int(step.grid.variants.size()) : step.compare ? 2 : 1;
+    for (std::size_t i = 0; i < claims.size(); ++i) {
+      step.claims.push_back(
+          readClaim(r, claims[i], path + ".claims[" + std::to_string(i) + "]", tiles));
+    }
   }
   return step;
 }

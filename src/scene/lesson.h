@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "scene/scene.h"
+#include "scene/variants.h"
 
 namespace phong {
 
@@ -21,12 +22,36 @@ struct Comparison {
   int step = -1;  // 0-based; -1 when lighting_model is set
 };
 
+// A claim a step makes about its own frames, that `phong-demo check` measures (docs/lessons.md):
+// on the GPU frames of its tiles and on the CPU reference at their pixels. Tiles are numbered
+// from 1 as on screen: a plain step has tile 1, a comparison 1 (left) and 2 (right), a grid its
+// variants in order.
+struct StepClaim {
+  enum class Kind {
+    Brightest,  // the brightest channel on the model, in `tiles` (all: 0), is >= at_least /255
+    Brighter,   // tile a's model is brighter on average than tile b's
+    MapRange,   // the map's values over `region` of tile a lie in [low, high]
+    Differs,    // tiles a and b differ somewhere in `region` by >= at_least /255
+    Same,       // tiles a and b differ nowhere in `region` by more than at_most /255
+  };
+  Kind kind = Kind::Brightest;
+  int a = 0, b = 0;    // 0-based tiles; Brightest: a = -1 for every tile
+  std::string map;     // MapRange: a map of `render --show` (attenuation:1, n_dot_l:0, spot:3)
+  std::string region;  // "model", "lit" (MapRange: lit by the map's light), "inside_cone:K",
+                       // "outside_cone:K" (K: a spot light's index)
+  float low = 0.0f, high = 0.0f;  // MapRange
+  int threshold = 0;              // Brightest, Differs: at_least; Same: at_most (out of 255)
+  std::string text;               // the claim as written, for messages
+};
+
 struct LessonStep {
   std::string title;
   std::string caption;
   std::string scene_path;  // resolved against the lesson's folder; "" : the previous step's scene
   std::vector<std::pair<std::string, std::string>> sets;  // (PATH, VALUE as JSON), in file order
   std::optional<Comparison> compare;
+  VariantGrid grid;               // "variants" (and "difference"): small multiples; else empty
+  std::vector<StepClaim> claims;  // "claims": what the caption says, as checks
 };
 
 struct Lesson {

@@ -7,10 +7,10 @@
 namespace phong {
 
 void burnColourScale(ImageRGBA8& image, const std::string& title, const std::vector<glm::vec3>& bar,
-                     const std::string& low, const std::string& high) {
+                     const std::string& low, const std::string& high, int size_px) {
   // Sized as the captions are: readable on a slide, from 12 px on a small frame.
   TextStyle text;
-  text.size_px = std::max(12, image.height / 28);
+  text.size_px = size_px > 0 ? size_px : std::max(12, image.height / 28);
   text.backing = false;
   const int margin = text.size_px * 3 / 5;
   const int bar_width =

@@ -40,6 +40,7 @@ add_library(phong_viewer STATIC
   viewer_main.cpp
   viewer_options.cpp
   viewer_state.cpp
+  view_regions.cpp
   lesson_overlay.cpp
   pixel_inspector.cpp
   pixel_panel.cpp
@@ -47,7 +48,6 @@ add_library(phong_viewer STATIC
   scene_history.cpp
   plot.cpp
   redraw_schedule.cpp
-  split_difference.cpp
   scene_view.cpp
   inspector_view.cpp
   document.cpp

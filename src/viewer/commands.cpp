@@ -46,6 +46,7 @@ constexpr CommandInfo kCommands[] = {
     {Command::CycleMap, "cycle map", false},
     {Command::MapOff, "map off", false},
     {Command::ToggleSplitDifference, "toggle split difference", false},
+    {Command::ToggleGrid, "toggle grid", false},
     {Command::Undo, "undo", false},
     {Command::Redo, "redo", false},
     {Command::ScaleUi, "scale UI", false},
@@ -198,6 +199,7 @@ CommandResult dispatch(const ViewerCommand& c, ViewerState& state) {
     case Command::PreviousStep:
       return {Effect::None, goToStep(state, state.step - 1)};
     case Command::ToggleSplitDifference:
+      state.show_grid = false;
       if (!state.split) {
         state.split = true;
         state.split_difference = true;
@@ -208,7 +210,21 @@ CommandResult dispatch(const ViewerCommand& c, ViewerState& state) {
               state.split_difference
                   ? "difference: |" + splitLeftLabel(state) + " - " + splitRightLabel(state) + "|"
                   : "split view: " + splitLeftLabel(state) + " | " + splitRightLabel(state)};
+    case Command::ToggleGrid: {
+      if (state.grid.empty()) {
+        return {Effect::None,
+                "no grid here: a lesson step with variants, or view --variant, has one"};
+      }
+      state.show_grid = !state.show_grid;
+      if (state.show_grid) state.split = false;
+      std::string labels;
+      for (const SceneVariant& variant : state.grid.variants) {
+        labels += (labels.empty() ? "" : " | ") + variant.label;
+      }
+      return {Effect::None, state.show_grid ? "grid: " + labels : "grid off"};
+    }
     case Command::ToggleSplit:
+      state.show_grid = false;  // one comparison at a time
       state.split_difference = false;
       state.split = !state.split;
       state.split_divider = 0.5f;

@@ -52,6 +52,7 @@ enum class Command {
   CycleMap,
   MapOff,
   ToggleSplitDifference,
+  ToggleGrid,
   Undo,
   Redo,
   ScaleUi,

@@ -36,6 +36,8 @@ std::optional<LoadedModels> Document::reload(ViewerState& state, std::string* me
       loaded.mesh_path = input.scene.mesh_path;
       state.lesson.reset();
       state.split = false;
+      state.grid = state.command_line_grid;
+      state.show_grid = !state.grid.empty();
       state.scene = std::move(input.scene);
       state.home_camera = state.scene.camera;
       selectLightInView(state, 16.0f / 9.0f);

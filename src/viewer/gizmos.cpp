@@ -26,7 +26,7 @@ GizmoRenderer::GizmoRenderer(const std::string& shader_dir)
 std::string GizmoRenderer::reload() { return program_.reload(); }
 
 void GizmoRenderer::draw(const Scene& scene, int selected_light, int width, int height, bool lights,
-                         const std::vector<GizmoVertex>* extra) {
+                         const std::vector<GizmoVertex>* extra, glm::ivec2 origin) {
   if (width <= 0 || height <= 0) return;
   lines_.clear();
   if (lights) buildGizmoLines(scene, selected_light, lines_);
@@ -45,7 +45,7 @@ void GizmoRenderer::draw(const Scene& scene, int selected_light, int width, int 
   glBufferSubData(GL_ARRAY_BUFFER, 0, bytes, lines_.data());
   glBindBuffer(GL_ARRAY_BUFFER, 0);
 
-  glViewport(0, 0, width, height);
+  glViewport(origin.x, origin.y, width, height);
   glDisable(GL_DEPTH_TEST);
   glUseProgram(program_.get());
   glUniformMatrix4fv(program_.uniform(), 1, GL_FALSE, glm::value_ptr(view_projection));

@@ -21,9 +21,10 @@ class GizmoRenderer {
   std::string reload();
 
   // Lines over whatever is in the bound framebuffer (no depth test: always visible): the light
-  // gizmos when `lights` is true, then `extra` (the inspector's arrows), in one draw.
+  // gizmos when `lights` is true, then `extra` (the inspector's arrows), in one draw. `origin`:
+  // where the frame starts in the framebuffer (GL's bottom-left pixels; a grid's tile).
   void draw(const Scene& scene, int selected_light, int width, int height, bool lights = true,
-            const std::vector<GizmoVertex>* extra = nullptr);
+            const std::vector<GizmoVertex>* extra = nullptr, glm::ivec2 origin = glm::ivec2(0));
 
  private:
   ReloadableProgram program_;  // uniform: viewProjection

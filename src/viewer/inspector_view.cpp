@@ -7,6 +7,7 @@
 #include "gl/read_pixels.h"
 #include "util/error.h"
 #include "viewer/scene_view.h"
+#include "viewer/view_regions.h"
 #include "viewer/viewer_state.h"
 
 namespace phong {
@@ -19,19 +20,26 @@ std::optional<std::string> InspectorView::pick(SceneView& view, const ViewerStat
            " 3-D view (the panel is right of it): nothing to inspect";
   }
   try {
-    // In the split view, the side under the cursor is the scene probed.
-    const bool right = state.split && float(x) >= state.split_divider * float(size.width);
-    const Scene probed = right ? splitRightScene(state) : state.scene;
+    // In the split view the side under the cursor is the scene probed, in a grid the tile.
+    const std::vector<ViewRegion> regions = viewRegions(state, size);
+    const int region = regionAt(regions, x, y);
+    if (region < 0 || regions[std::size_t(region)].difference) {
+      return "pixel " + std::to_string(x) + " " + std::to_string(y) +
+             (region < 0 ? " is between the grid's tiles" : " is on the difference map") +
+             ": nothing to inspect (Ctrl+click a variant)";
+    }
+    const ViewRegion& picked = regions[std::size_t(region)];
+    const Scene& probed = picked.scene;
     view.useModelOf(probed);
-    const std::optional<SurfaceSample> sample =
-        view.renderer().probeSurface(probed, size.width, size.height, x, y);
+    const std::optional<SurfaceSample> sample = view.renderer().probeSurface(
+        probed, picked.frame.width, picked.frame.height, x - picked.frame.x, y - picked.frame.y);
     view.useModelOf(state.scene);
     if (!sample) {
       return "pixel " + std::to_string(x) + " " + std::to_string(y) +
              " shows the background: nothing to inspect";
     }
     picked_ = pickedPoint(*sample, probed.camera.view());
-    right_side_ = right;
+    region_ = region;
     announce_ = true;  // said with the GPU's pixel, after the next frame
     return std::nullopt;
   } catch (const Error& error) {
@@ -44,18 +52,24 @@ void InspectorView::clear() {
   read_back_.reset();
 }
 
-const Scene& InspectorView::shownScene(const ViewerState& state, Scene& right) const {
-  if (!right_side_ || !state.split) return state.scene;
-  right = splitRightScene(state);
-  return right;
+std::optional<ViewRegion> InspectorView::shownRegion(const ViewerState& state,
+                                                     PixelSize size) const {
+  std::vector<ViewRegion> regions = viewRegions(state, size);
+  if (region_ < 0 || region_ >= int(regions.size())) return std::nullopt;  // the view changed
+  return std::move(regions[std::size_t(region_)]);
 }
 
 std::optional<std::string> InspectorView::update(const ViewerState& state, PixelSize size,
                                                  float arrow_length, int highlighted) {
   if (!picked_) return std::nullopt;
-  Scene right;
-  const Scene& shown = shownScene(state, right);  // the variant that was clicked
-  inspection_ = inspectPoint(*picked_, shown, size.width, size.height);
+  const std::optional<ViewRegion> region = shownRegion(state, size);  // the variant clicked
+  if (!region) {
+    clear();
+    return "the inspected point's tile is gone: Ctrl+click again";
+  }
+  const Scene& shown = region->scene;
+  const TileRect& frame = region->frame;
+  inspection_ = inspectPoint(*picked_, shown, frame.width, frame.height);
   if (state.map) {
     // On a map the inspector explains the value shown, and the pixel is the map's colour.
     inspection_.map = *state.map;
@@ -69,21 +83,17 @@ std::optional<std::string> InspectorView::update(const ViewerState& state, Pixel
   // than the rest of the inspector together (bench/inspector_frames.sh): read again only when
   // what was drawn there may have changed.
   const bool on_its_side =
-      !state.split ||
-      (!state.split_difference && inspection_.pixel &&
-       (float(inspection_.pixel->x) >= state.split_divider * float(size.width)) == right_side_);
+      !(state.split && state.split_difference) && inspection_.pixel &&
+      region->shown.contains(frame.x + inspection_.pixel->x, frame.y + inspection_.pixel->y);
   if (inspection_.pixel && on_its_side) {
     const std::string map = state.map ? state.map->text : "";
+    const glm::ivec2 at = glm::ivec2(frame.x, frame.y) + *inspection_.pixel;  // in the view
     const bool same = read_back_ && read_back_->scene == shown && read_back_->map == map &&
-                      read_back_->pixel == *inspection_.pixel && read_back_->width == size.width &&
+                      read_back_->pixel == at && read_back_->width == size.width &&
                       read_back_->height == size.height;
     if (!same) {
-      read_back_ = ReadBack{shown,
-                            map,
-                            *inspection_.pixel,
-                            size.width,
-                            size.height,
-                            readPixel(inspection_.pixel->x, inspection_.pixel->y, size.height)};
+      read_back_ =
+          ReadBack{shown, map, at, size.width, size.height, readPixel(at.x, at.y, size.height)};
     }
     inspection_.gpu_8bit = read_back_->rgb;
   }
@@ -93,8 +103,10 @@ std::optional<std::string> InspectorView::update(const ViewerState& state, Pixel
   const auto text = [](const std::array<int, 3>& c) {
     return std::to_string(c[0]) + "," + std::to_string(c[1]) + "," + std::to_string(c[2]);
   };
-  return "inspecting pixel " + std::to_string(inspection_.pixel->x) + " " +
-         std::to_string(inspection_.pixel->y) + ": the equations give " +
+  // Said in the view's pixels, where it was clicked; in a grid, with the tile's label.
+  return "inspecting pixel " + std::to_string(frame.x + inspection_.pixel->x) + " " +
+         std::to_string(frame.y + inspection_.pixel->y) +
+         (gridShown(state) ? " (" + region->label + ")" : std::string()) + ": the equations give " +
          text(inspection_.reference_8bit) + ", the GPU drew " +
          (inspection_.gpu_8bit ? text(*inspection_.gpu_8bit) : std::string("(not read)"));
 }
@@ -102,23 +114,27 @@ std::optional<std::string> InspectorView::update(const ViewerState& state, Pixel
 void InspectorView::drawLabels(const ViewerState& state, PixelSize framebuffer, PixelSize window,
                                PixelSize size) const {
   if (!picked_ || framebuffer.empty() || window.empty()) return;
-  Scene right;
-  const Scene& shown = shownScene(state, right);
+  const std::optional<ViewRegion> region = shownRegion(state, size);
+  if (!region) return;
+  const Scene& shown = region->scene;
+  const TileRect& frame = region->frame;
   ImDrawList* draw = ImGui::GetForegroundDrawList();
   // Framebuffer pixels → ImGui's window coordinates.
   const float sx = float(window.width) / float(framebuffer.width);
   const float sy = float(window.height) / float(framebuffer.height);
   if (inspection_.pixel) {
-    const ImVec2 at(float(inspection_.pixel->x) * sx, float(inspection_.pixel->y) * sy);
+    const ImVec2 at(float(frame.x + inspection_.pixel->x) * sx,
+                    float(frame.y + inspection_.pixel->y) * sy);
     draw->AddCircle(at, 7.0f, IM_COL32(255, 255, 0, 255), 16, 2.0f);  // the marker
   }
   for (const ArrowLabel& label : arrow_labels_) {
     const std::optional<glm::ivec2> tip =
-        projectToPixel(label.tip_world, shown.camera, size.width, size.height);
+        projectToPixel(label.tip_world, shown.camera, frame.width, frame.height);
     if (!tip) continue;
+    const glm::ivec2 in_view = *tip + glm::ivec2(frame.x, frame.y);
     const ImU32 colour = IM_COL32(int(label.colour.r * 255), int(label.colour.g * 255),
                                   int(label.colour.b * 255), 255);
-    const ImVec2 at(float(tip->x) * sx + 3.0f, float(tip->y) * sy - 8.0f);
+    const ImVec2 at(float(in_view.x) * sx + 3.0f, float(in_view.y) * sy - 8.0f);
     draw->AddText(ImVec2(at.x + 1, at.y + 1), IM_COL32(0, 0, 0, 255), label.text.c_str());
     draw->AddText(at, colour, label.text.c_str());
   }

@@ -12,6 +12,7 @@
 #include "platform/glfw_window.h"
 #include "scene/scene.h"
 #include "viewer/pixel_inspector.h"
+#include "viewer/view_regions.h"
 
 namespace phong {
 
@@ -21,8 +22,8 @@ struct ViewerState;
 class InspectorView {
  public:
   // Probes the frame at pixel (x, y) of the 3-D view (top-left origin; in the split view, the
-  // side under it) and keeps the surface point there. A message when there is nothing to
-  // inspect or the probe fails; the pick itself is said after the next frame (update()).
+  // side under it, in a grid the tile) and keeps the surface point there. A message when there is
+  // nothing to inspect or the probe fails; the pick itself is said after the next frame (update()).
   std::optional<std::string> pick(SceneView& view, const ViewerState& state, PixelSize size, int x,
                                   int y);
   void clear();
@@ -41,13 +42,19 @@ class InspectorView {
 
   const PixelInspection* inspection() const { return picked_ ? &inspection_ : nullptr; }
   const std::vector<GizmoVertex>* arrows() const { return picked_ ? &arrow_lines_ : nullptr; }
+  // The region of `regions` the point was picked on, or nullptr when none is inspected.
+  const ViewRegion* activeRegion(const std::vector<ViewRegion>& regions) const {
+    return picked_ && region_ >= 0 && region_ < int(regions.size()) ? &regions[std::size_t(region_)]
+                                                                    : nullptr;
+  }
 
  private:
-  // The scene the point was picked on: the split view's right side explains the right scene.
-  const Scene& shownScene(const ViewerState& state, Scene& right) const;
+  // The region the point was picked on, as the view is now: the split's side or the grid's tile
+  // clicked explains its own scene. nullopt when the layout no longer has it.
+  std::optional<ViewRegion> shownRegion(const ViewerState& state, PixelSize size) const;
 
   std::optional<PickedPoint> picked_;
-  bool right_side_ = false;  // picked right of the split's divider
+  int region_ = 0;  // the region of viewRegions() picked on
   PixelInspection inspection_;
   std::vector<GizmoVertex> arrow_lines_;
   std::vector<ArrowLabel> arrow_labels_;

@@ -141,6 +141,9 @@ std::vector<KeyBinding> buildBindings() {
   t.push_back(bind(Key::F1, Command::ToggleHelp, "H / F1", "show / hide this help"));
   t.push_back(bind(Key::P, Command::TogglePanel, "P", "show / hide the panel"));
   t.push_back(bind(Key::G, Command::ToggleGizmos, "G", "show / hide the light gizmos"));
+  t.push_back(withMods(bind(Key::G, Command::ToggleGrid, "Shift+G",
+                            "the grid of variants (a lesson step's, or view --variant) off / on"),
+                       kModShift));
   t.push_back(
       withMods(bind(Key::S, Command::SaveScene, "Ctrl+S",
                     "save the scene (to --save-to, default NAME.saved.json beside the opened file; "

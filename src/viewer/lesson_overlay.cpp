@@ -6,7 +6,9 @@
 
 #include <imgui.h>
 
+#include "shading/false_colour.h"
 #include "viewer/gizmo_geometry.h"
+#include "viewer/map_legend.h"
 #include "viewer/overlay_list.h"
 
 namespace phong {
@@ -162,6 +164,29 @@ void drawSplitOverlay(const ViewerState& state, const LectureFonts& fonts, float
   label(splitLeftLabel(state), margin);
   label(splitRightLabel(state),
         x + margin);  // beside the divider: the panel may cover the right edge
+}
+
+void drawGridOverlay(const std::vector<ViewRegion>& regions, const LectureFonts& fonts,
+                     float to_window, int difference_largest) {
+  // The labels as the split's: the caption font, sized to the window as the captions are.
+  const float size = fonts.caption->FontSize * overlayScale();
+  const float margin = size * 0.5f;
+  for (std::size_t i = 0; i < regions.size(); ++i) {
+    const ViewRegion& region = regions[i];
+    const glm::vec2 corner(float(region.frame.x) * to_window, float(region.frame.y) * to_window);
+    if (region.difference) {
+      drawColourScale(region.label, viridisSteps(64), "0",
+                      std::to_string(difference_largest) + "/255", fonts, corner);
+      continue;
+    }
+    const OverlayList draw(("##grid-label-" + std::to_string(i)).c_str());
+    const ImVec2 at(corner.x + margin, corner.y + margin);
+    const ImVec2 extent = fonts.caption->CalcTextSizeA(size, 1e9f, 0.0f, region.label.c_str());
+    draw->AddRectFilled(ImVec2(at.x - 6.0f, at.y - 3.0f),
+                        ImVec2(at.x + extent.x + 6.0f, at.y + extent.y + 3.0f),
+                        IM_COL32(0, 0, 0, 160));
+    draw->AddText(fonts.caption, size, at, IM_COL32(255, 255, 255, 255), region.label.c_str());
+  }
 }
 
 }  // namespace phong

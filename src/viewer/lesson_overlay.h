@@ -3,6 +3,10 @@
 // frame's one ImGui pass.
 #pragma once
 
+#include <vector>
+
+#include "viewer/view_regions.h"
+
 #include <string>
 
 #include "viewer/imgui_layer.h"
@@ -13,6 +17,11 @@ namespace phong {
 // `view_width`: the 3-D view's width in window pixels (the part the panel does not cover).
 void drawLessonCaption(const ViewerState& state, const LectureFonts& fonts, float view_width);
 void drawSplitOverlay(const ViewerState& state, const LectureFonts& fonts, float view_width);
+// The grid's labels, each in its tile's top-left corner, and the difference tile's scale, 0 to
+// `difference_largest`/255. `regions` in framebuffer pixels, `to_window` their scale to the
+// window's.
+void drawGridOverlay(const std::vector<ViewRegion>& regions, const LectureFonts& fonts,
+                     float to_window, int difference_largest);
 // With the panel hidden: a small line at the top right naming the selected light, the model
 // and, in a lesson, the step.
 void drawHud(const ViewerState& state, const LectureFonts& fonts, float view_width);

@@ -11,13 +11,17 @@
 namespace phong {
 
 void drawColourScale(const std::string& title, const std::vector<glm::vec3>& bar_colours,
-                     const std::string& lo, const std::string& hi, const LectureFonts& fonts) {
+                     const std::string& lo, const std::string& hi, const LectureFonts& fonts,
+                     glm::vec2 corner) {
   const bool bar = !bar_colours.empty();
   const ImGuiIO& io = ImGui::GetIO();
-  const OverlayList draw("##colour-scale");
+  // One region per corner: two scales (a grid's) are two regions of the overlay cache.
+  const OverlayList draw(
+      ("##colour-scale-" + std::to_string(int(corner.x)) + "-" + std::to_string(int(corner.y)))
+          .c_str());
   const float size = fonts.caption->FontSize * std::max(1.0f, io.DisplaySize.y / 720.0f) * 0.75f;
   const float margin = size * 0.6f;
-  const ImVec2 origin(margin, margin);
+  const ImVec2 origin(corner.x + margin, corner.y + margin);
   const ImVec2 extent = fonts.caption->CalcTextSizeA(size, 1e9f, 0.0f, title.c_str());
   const float bar_width = std::max(extent.x, 16.0f * size), bar_height = size * 0.8f;
   const float box_height = extent.y + (bar ? bar_height + extent.y + margin : 0.0f);

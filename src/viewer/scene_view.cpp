@@ -4,14 +4,17 @@
 #include <cstdio>
 
 #include "gl/gl.h"
+#include "image/grid_layout.h"
 #include "render/shader_program.h"
 #include "scene/lesson.h"
 #include "shading/false_colour.h"
 #include "text/colour_scale.h"
+#include "text/grid_view.h"
 #include "text/split_view.h"
 #include "util/error.h"
 #include "util/paths.h"
 #include "viewer/frame_capture.h"
+#include "viewer/view_regions.h"
 #include "viewer/viewer_state.h"
 
 namespace phong {
@@ -49,22 +52,27 @@ void SceneView::useModelOf(const Scene& scene) {
   uploaded_mesh_ = scene.mesh_path;
 }
 
-const ImageRGBA8& SceneView::splitDifference(const ViewerState& state, PixelSize size) {
-  const Scene right = splitRightScene(state);
-  if (!difference_ || difference_->left != state.scene || difference_->right != right ||
-      difference_->width != size.width || difference_->height != size.height) {
-    useModelOf(state.scene);
-    const ImageRGBA8 a = captureSceneOffscreen(*renderer_, state.scene, size.width, size.height);
-    useModelOf(right);
-    const ImageRGBA8 b = captureSceneOffscreen(*renderer_, right, size.width, size.height);
-    useModelOf(state.scene);
-    difference_ = Difference{state.scene, right, size.width, size.height, differenceBetween(a, b)};
+const ImageRGBA8& SceneView::differenceOf(const Scene& a, const Scene& b, int width, int height) {
+  if (!difference_ || difference_->left != a || difference_->right != b ||
+      difference_->width != width || difference_->height != height) {
+    useModelOf(a);
+    const ImageRGBA8 left = captureSceneOffscreen(*renderer_, a, width, height);
+    useModelOf(b);
+    const ImageRGBA8 right = captureSceneOffscreen(*renderer_, b, width, height);
+    difference_ = Difference{a, b, width, height, differenceBetween(left, right)};
     ++difference_version_;
   }
   return difference_->map.image;
 }
 
-void SceneView::drawImage(const ImageRGBA8& image) {
+const ImageRGBA8& SceneView::splitDifference(const ViewerState& state, PixelSize size) {
+  const ImageRGBA8& image =
+      differenceOf(state.scene, splitRightScene(state), size.width, size.height);
+  useModelOf(state.scene);
+  return image;
+}
+
+void SceneView::drawImage(const ImageRGBA8& image, int x, int y, int view_height) {
   // Uploaded once per new image into a texture-backed framebuffer, then blitted flipped (the
   // image's top row first) into the default framebuffer each frame.
   if (&image != image_shown_ || image_version_ != difference_version_) {
@@ -86,8 +94,10 @@ void SceneView::drawImage(const ImageRGBA8& image) {
   }
   glBindFramebuffer(GL_READ_FRAMEBUFFER, image_framebuffer_.get());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-  glBlitFramebuffer(0, 0, image.width, image.height, 0, image.height, image.width, 0,
-                    GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  // (x, y) is the image's top-left corner from the view's top-left; GL counts from the bottom.
+  const int bottom = view_height - y - image.height;
+  glBlitFramebuffer(0, 0, image.width, image.height, x, bottom + image.height, x + image.width,
+                    bottom, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
@@ -97,7 +107,7 @@ DrawReport SceneView::draw(ViewerState& state, PixelSize size) {
   useModelOf(state.scene);
   std::string shader_error;
   bool drawn = true;
-  if (state.map) {
+  if (state.map && !gridShown(state)) {
     // The map of the scene as it is, on the GPU; a program that does not build (a student's
     // phong.frag without showMap) turns the map off, said once.
     try {
@@ -109,10 +119,12 @@ DrawReport SceneView::draw(ViewerState& state, PixelSize size) {
     }
   }
   if (state.split && state.split_difference) {
-    drawImage(splitDifference(state, size));
+    drawImage(splitDifference(state, size), 0, 0, size.height);
     return report;
   }
-  if (state.split) {
+  if (gridShown(state)) {
+    drawn = drawGrid(state, size, &shader_error);
+  } else if (state.split) {
     // Each half through the scissor: the renderer's clear and draw stay inside it.
     const int split = int(state.split_divider * float(size.width) + 0.5f);
     glEnable(GL_SCISSOR_TEST);
@@ -144,7 +156,76 @@ DrawReport SceneView::draw(ViewerState& state, PixelSize size) {
   return report;
 }
 
+bool SceneView::drawGrid(const ViewerState& state, PixelSize size, std::string* shader_error) {
+  // The gutters white; then each tile through the scissor at its place, the renderer's clear
+  // and draw inside it. The difference tile is an image: its two variants drawn offscreen at the
+  // tile's size, |a − b| on the CPU, made again only when one of them changed.
+  const std::vector<ViewRegion> regions = viewRegions(state, size);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(0, 0, size.width, size.height);
+  glClearColor(1.0f, 1.0f, 1.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  // A cell no tile fills is black, as in the PNG (text/grid_view.h).
+  const std::vector<TileRect> cells =
+      gridTiles(gridCells(int(regions.size())), size.width, size.height);
+  glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+  for (std::size_t i = regions.size(); i < cells.size(); ++i) {
+    glScissor(cells[i].x, size.height - cells[i].y - cells[i].height, cells[i].width,
+              cells[i].height);
+    glClear(GL_COLOR_BUFFER_BIT);
+  }
+  bool drawn = true;
+  for (const ViewRegion& region : regions) {
+    const TileRect& tile = region.frame;
+    const int bottom = size.height - tile.y - tile.height;
+    if (region.difference) {
+      renderer_->setViewportOrigin(0, 0);  // its two frames are drawn offscreen, whole
+      glDisable(GL_SCISSOR_TEST);
+      const ViewRegion& a = regions[std::size_t(region.difference_of[0])];
+      const ViewRegion& b = regions[std::size_t(region.difference_of[1])];
+      drawImage(differenceOf(a.scene, b.scene, tile.width, tile.height), tile.x, tile.y,
+                size.height);
+      glEnable(GL_SCISSOR_TEST);
+      continue;
+    }
+    glScissor(tile.x, bottom, tile.width, tile.height);
+    renderer_->setViewportOrigin(tile.x, bottom);
+    useModelOf(region.scene);
+    std::string error;
+    if (state.map) {
+      try {
+        renderer_->drawMap(region.scene, tile.width, tile.height, *state.map);
+        continue;
+      } catch (const Error& map_error) {
+        error = std::string("no false-colour map: ") + map_error.what();
+      }
+    }
+    drawn = renderer_->drawOrFallBack(region.scene, tile.width, tile.height, &error) && drawn;
+    if (shader_error->empty()) *shader_error = error;
+  }
+  renderer_->setViewportOrigin(0, 0);
+  glDisable(GL_SCISSOR_TEST);
+  useModelOf(state.scene);
+  return drawn;
+}
+
 ImageRGBA8 SceneView::capture(const ViewerState& state, PixelSize size) {
+  if (gridShown(state)) {
+    // As `render --variant` writes it (text/grid_view.h): the tiles, labels and difference.
+    GridImages grid;
+    const MapSpec* map = state.map ? &*state.map : nullptr;
+    for (const ViewRegion& region : viewRegions(state, size)) {
+      if (region.difference) continue;
+      useModelOf(region.scene);
+      grid.tiles.push_back(captureSceneOffscreen(*renderer_, region.scene, region.frame.width,
+                                                 region.frame.height, map));
+    }
+    useModelOf(state.scene);
+    for (const SceneVariant& variant : state.grid.variants) grid.labels.push_back(variant.label);
+    grid.difference = state.grid.difference;
+    if (map != nullptr) grid.map_legend = mapLegend(*map);
+    return composeGrid(grid, size.width, size.height);
+  }
   // What is shown: in the split view both halves, labelled as `render --split` labels them.
   const MapSpec* map = state.map ? &*state.map : nullptr;
   ImageRGBA8 image = captureSceneOffscreen(*renderer_, state.scene, size.width, size.height, map);

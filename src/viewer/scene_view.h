@@ -16,7 +16,7 @@
 #include "image/image.h"
 #include "platform/glfw_window.h"
 #include "render/renderer.h"
-#include "viewer/split_difference.h"
+#include "shading/difference_map.h"
 
 namespace phong {
 
@@ -60,7 +60,12 @@ class SceneView {
   void forgetPrewarm() { warm_steps_.clear(); }
 
  private:
-  void drawImage(const ImageRGBA8& image);  // into the default framebuffer, top-left
+  // Into the default framebuffer, its top-left corner at (x, y) of a view `view_height` high.
+  void drawImage(const ImageRGBA8& image, int x, int y, int view_height);
+  // The grid of variants, each tile at its place; false when a tile's program did not build.
+  bool drawGrid(const ViewerState& state, PixelSize size, std::string* shader_error);
+  // |a − b| of two scenes' frames at width × height, made again only when one changed.
+  const ImageRGBA8& differenceOf(const Scene& a, const Scene& b, int width, int height);
 
   std::unique_ptr<Renderer> renderer_;
   std::map<std::string, ModelData> models_;  // a lesson's meshes, by path ("" otherwise)
@@ -70,7 +75,7 @@ class SceneView {
   struct Difference {
     Scene left, right;
     int width = 0, height = 0;
-    SplitDifference map;
+    DifferenceMap map;
   };
   std::optional<Difference> difference_;
   long difference_version_ = 0;

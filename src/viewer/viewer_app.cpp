@@ -22,6 +22,7 @@
 #include "viewer/scene_edit.h"
 #include "viewer/scene_view.h"
 #include "viewer/shader_trial.h"
+#include "viewer/view_regions.h"
 #include "viewer/viewer_benchmark.h"
 
 namespace phong {
@@ -75,6 +76,13 @@ ViewerApp::ViewerApp(const ViewOptions& options, const std::string& opened_path,
   selectLightInView(state_, float(options.width) / float(std::max(options.height, 1)));
   markSaved(state_);
   state_.ui_scale = options.ui_scale > 0.0f ? options.ui_scale : window_.contentScale();
+  // --variant: a variant whose changes the scene has no field for is said now, as render says it.
+  for (const SceneVariant& variant : options.grid.variants) {
+    variantScene(state_.scene, variant, opened_path);
+  }
+  state_.command_line_grid = options.grid;
+  state_.grid = options.grid;
+  state_.show_grid = !state_.grid.empty();
   if (options_.benchmark_frames > 0) {
     state_.show_panel = true;
     benchmark_ = std::make_unique<ViewerBenchmark>(options_.benchmark_frames);
@@ -408,7 +416,16 @@ void ViewerApp::drawFrame(const PixelSize& framebuffer) {
     report(*said);
   }
   panel_info_.inspection = inspector_.inspection();
-  if (state_.show_gizmos || inspector_.active()) {
+  const std::vector<ViewRegion> regions = viewRegions(state_, view);
+  if (gridShown(state_)) {
+    // In a grid the lights' gizmos would stand over every tile: only the inspector's arrows, in
+    // the tile they explain.
+    if (const ViewRegion* tile = inspector_.activeRegion(regions)) {
+      gizmos_->draw(tile->scene, -1, tile->frame.width, tile->frame.height, false,
+                    inspector_.arrows(),
+                    glm::ivec2(tile->frame.x, view.height - tile->frame.y - tile->frame.height));
+    }
+  } else if (state_.show_gizmos || inspector_.active()) {
     gizmos_->draw(state_.scene, state_.selected_light, view.width, view.height, state_.show_gizmos,
                   inspector_.arrows());
   }
@@ -421,17 +438,25 @@ void ViewerApp::drawFrame(const PixelSize& framebuffer) {
   }
   imgui_->beginFrame();
   Effect panel_effect = Effect::None;
-  if (!state_.map && !state_.split_difference) {
-    drawSplitOverlay(state_, imgui_->lectureFonts(), view_window_width_);
+  if (gridShown(state_)) {
+    drawGridOverlay(regions, imgui_->lectureFonts(),
+                    view_window_width_ / float(std::max(view.width, 1)),
+                    scene_view_->differenceLargest());
+  } else {
+    if (!state_.map && !state_.split_difference) {
+      drawSplitOverlay(state_, imgui_->lectureFonts(), view_window_width_);
+    }
+    drawMapLegend(state_, imgui_->lectureFonts());
   }
-  drawMapLegend(state_, imgui_->lectureFonts());
   if (state_.split && state_.split_difference && scene_view_->hasDifference()) {
     drawColourScale(
         "|" + splitLeftLabel(state_) + " − " + splitRightLabel(state_) + "|", viridisSteps(64), "0",
         std::to_string(scene_view_->differenceLargest()) + "/255", imgui_->lectureFonts());
   }
   inspector_.drawLabels(state_, framebuffer, window_.windowSize(), view);
-  drawOffscreenLights(state_, view_window_width_, float(window_.windowSize().height));
+  if (!gridShown(state_)) {
+    drawOffscreenLights(state_, view_window_width_, float(window_.windowSize().height));
+  }
   drawHud(state_, imgui_->lectureFonts(), view_window_width_);
   if (state_.show_panel) panel_effect = panel_.draw(state_, panel_info_);
   drawLessonCaption(state_, imgui_->lectureFonts(), view_window_width_);

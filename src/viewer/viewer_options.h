@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "load/load_input.h"
+#include "scene/variants.h"
 
 namespace phong {
 
@@ -25,6 +26,7 @@ struct ViewOptions {
   // frame, as a Ctrl + click there would (tests and the benchmark); none: nothing picked.
   std::optional<std::array<int, 2>> pick;
   bool panel_cache = true;
+  VariantGrid grid;  // --variant, --difference: the view a grid of variants
   LoadOptions load;  // a model's own lights and camera (--default-lights, --default-camera,
                      // --camera)  // false: ImGui draws the panel every frame (--no-panel-cache)
 };

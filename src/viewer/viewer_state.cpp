@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "util/error.h"
 #include "viewer/scene_edit.h"
 
 namespace phong {
@@ -96,7 +97,10 @@ std::string goToStep(ViewerState& state, int step) {
   const LessonSlide& slide = state.lesson->slides[std::size_t(step)];
   state.scene = slide.scene;
   state.home_camera = slide.scene.camera;
-  state.split = slide.compare.has_value();
+  const VariantGrid& grid = state.lesson->lesson.steps[std::size_t(step)].grid;
+  state.grid = grid.empty() ? state.command_line_grid : grid;
+  state.show_grid = !state.grid.empty();
+  state.split = slide.compare.has_value() && !state.show_grid;
   state.split_divider = 0.5f;
   markSaved(state);
   state.history.reset(slide.scene);
@@ -114,6 +118,23 @@ void markSaved(ViewerState& state) {
 void recheckUnsaved(ViewerState& state) {
   state.unsaved_changes = state.scene != state.saved_scene;
   if (!state.unsaved_changes) state.quit_asked = false;
+}
+
+const std::vector<Scene>& variantScenesOf(const ViewerState& state) {
+  auto& cache = state.variant_cache;
+  if (cache.variants != state.grid.variants || cache.base != state.scene) {
+    cache.variants = state.grid.variants;
+    cache.base = state.scene;
+    cache.scenes.clear();
+    for (const SceneVariant& variant : state.grid.variants) {
+      try {
+        cache.scenes.push_back(variantScene(state.scene, variant, "the grid"));
+      } catch (const Error&) {
+        cache.scenes.push_back(state.scene);
+      }
+    }
+  }
+  return cache.scenes;
 }
 
 }  // namespace phong

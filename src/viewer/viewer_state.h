@@ -12,6 +12,7 @@
 #include "load/lesson_input.h"
 #include "scene/lesson.h"
 #include "scene/scene.h"
+#include "scene/variants.h"
 #include "shading/false_colour.h"
 #include "viewer/scene_history.h"
 
@@ -43,6 +44,18 @@ struct ViewerState {
   bool split = false;
   float split_divider = 0.5f;     // where the right side starts, as a fraction of the width
   bool split_difference = false;  // Shift+B: |left − right| as a heat map instead of the halves
+
+  // Small multiples (scene/variants.h): the step's variants, or `view --variant`'s; shown as a
+  // grid while show_grid (Shift+G turns it off and on again).
+  VariantGrid grid;
+  bool show_grid = false;
+  VariantGrid command_line_grid;  // --variant: the grid of every scene or step without its own
+  // The variants' scenes for the scene as it is, made again when it changed.
+  mutable struct {
+    Scene base;
+    std::vector<SceneVariant> variants;
+    std::vector<Scene> scenes;
+  } variant_cache;
 
   // A false-colour map shown instead of the shaded frame (F cycles them; the panel's Maps).
   std::optional<MapSpec> map;
@@ -76,6 +89,10 @@ Scene splitRightScene(const ViewerState& state);
 // The labels of the two sides: "corrected" / "report-exact", or "step 3" / "step 4: <title>".
 std::string splitLeftLabel(const ViewerState& state);
 std::string splitRightLabel(const ViewerState& state);
+
+// The grid's variants of the scene as it is now (cached; a variant whose changes no longer fit
+// the edited scene shows the scene as it is).
+const std::vector<Scene>& variantScenesOf(const ViewerState& state);
 
 // Shows step `step` of the lesson as written (edits made during the step before are dropped) and
 // turns the split view on when the step has a comparison. Returns the status line.

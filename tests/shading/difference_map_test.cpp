@@ -2,9 +2,9 @@
 // difference, which the legend states; equal frames are all the scale's bottom colour.
 #include <gtest/gtest.h>
 
+#include "shading/difference_map.h"
 #include "shading/false_colour.h"
 #include "shading/phong_reference.h"
-#include "viewer/split_difference.h"
 
 namespace phong {
 namespace {
@@ -17,9 +17,9 @@ ImageRGBA8 grey(int width, int height, std::uint8_t level) {
   return image;
 }
 
-TEST(SplitDifference, ScalesToTheLargestDifference) {
+TEST(DifferenceMap, ScalesToTheLargestDifference) {
   const ImageRGBA8 left = grey(4, 3, 100);
-  SplitDifference same = differenceBetween(left, left);
+  DifferenceMap same = differenceBetween(left, left);
   EXPECT_EQ(same.largest, 1);
   const std::array<int, 3> bottom = eightBitColour(viridis(0.0f));
   for (int y = 0; y < 3; ++y) {
@@ -31,7 +31,7 @@ TEST(SplitDifference, ScalesToTheLargestDifference) {
   ImageRGBA8 right = left;
   right.pixel(2, 1)[1] = 140;  // 40 in green
   right.pixel(0, 0)[2] = 80;   // 20 in blue: half the scale
-  const SplitDifference diff = differenceBetween(left, right);
+  const DifferenceMap diff = differenceBetween(left, right);
   EXPECT_EQ(diff.largest, 40);
   const std::array<int, 3> top = eightBitColour(viridis(1.0f));
   const std::array<int, 3> half = eightBitColour(viridis(0.5f));

@@ -1,4 +1,4 @@
-#include "viewer/split_difference.h"
+#include "shading/difference_map.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -8,8 +8,8 @@
 
 namespace phong {
 
-SplitDifference differenceBetween(const ImageRGBA8& left, const ImageRGBA8& right) {
-  SplitDifference out;
+DifferenceMap differenceBetween(const ImageRGBA8& left, const ImageRGBA8& right) {
+  DifferenceMap out;
   out.image = left;
   const std::size_t pixels = std::size_t(left.width) * std::size_t(left.height);
   std::vector<int> largest_of(pixels, 0);
@@ -28,6 +28,10 @@ SplitDifference differenceBetween(const ImageRGBA8& left, const ImageRGBA8& righ
     out.image.pixels[i * 4 + 3] = 255;
   }
   return out;
+}
+
+std::string differenceLabel(const std::string& a, const std::string& b) {
+  return "|" + a + " − " + b + "|";
 }
 
 }  // namespace phong

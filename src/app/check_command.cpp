@@ -1,0 +1,74 @@
+// `phong-demo check LESSON.json`: measures every claim of a lesson's steps on the frames render
+// would write (headless/lesson_claims.h) and says, claim by claim, what was measured.
+#include <cstdio>
+#include <map>
+#include <memory>
+
+#include "app/command_line.h"
+#include "app/commands.h"
+#include "app/scene_options.h"
+#include "headless/headless_renderer.h"
+#include "headless/lesson_claims.h"
+#include "load/lesson_input.h"
+#include "scene/lesson.h"
+#include "scene/scene_json.h"
+#include "util/error.h"
+#include "util/files.h"
+
+namespace phong {
+namespace {
+
+const char kUsage[] = "usage: phong-demo check LESSON.json [options]";
+const char kDescription[] =
+    "Checks what a lesson's captions claim (each step's \"claims\", docs/lessons.md) on the\n"
+    "frames 'render' would write: the model's brightest channel, which tile is brighter, a\n"
+    "map's range over a region (the CPU reference at every pixel), where two tiles differ.\n"
+    "Prints one line per claim with what was measured; exit 1 when any does not hold.";
+
+}  // namespace
+
+int runCheckCommand(const std::vector<std::string>& args) {
+  std::vector<std::string> inputs;
+  CLI::App app;
+  setUpCommand(app, kUsage, kDescription);
+  app.add_option("input", inputs, "a lesson file")->type_name("LESSON.json");
+  SceneOptions scene;
+  addSceneOptions(app, scene);
+  if (!parseCommandLine(app, "check", args)) return kExitOk;
+  finishSceneOptions(scene, "check");
+  if (inputs.size() != 1) throw UsageError("check", "needs one lesson file");
+  const std::string& input = inputs.front();
+  if (!isLessonFile(input)) {
+    checkReadable(input, kMaxSceneFileBytes, "lesson files");
+    throw Error(input, "is not a lesson (its top level has no \"steps\"): check takes a lesson");
+  }
+  RenderJob job;
+  scene.copyInto(job);
+  job.inputs = {input};
+  const Lesson lesson = loadLesson(input);
+  std::map<std::string, ModelData> models;
+  std::vector<LessonSlide> slides = loadLessonSlides(lesson, models, job.load);
+  HeadlessRenderer renderer(1, 1, job.headless);
+  for (auto& [path, model] : models) renderer.adoptModel(path, std::move(model));
+  const std::vector<ClaimResult> results =
+      checkLessonClaims(renderer, lesson, std::move(slides), job);
+  int failed = 0, steps = 0, last_step = -1;
+  for (const ClaimResult& result : results) {
+    if (result.step != last_step) {
+      std::printf("step %d: %s\n", result.step + 1,
+                  lesson.steps[std::size_t(result.step)].title.c_str());
+      last_step = result.step;
+      ++steps;
+    }
+    std::printf("  %s  %s\n", result.holds ? "holds" : "FAILS", result.sentence.c_str());
+    if (!result.holds) ++failed;
+  }
+  const int without = int(lesson.steps.size()) - steps;
+  std::printf(
+      "%s: %d of %zu claims hold, on %d steps%s\n", input.c_str(), int(results.size()) - failed,
+      results.size(), steps,
+      without > 0 ? (" (" + std::to_string(without) + " steps claim nothing)").c_str() : "");
+  return failed == 0 ? kExitOk : kExitFailure;
+}
+
+}  // namespace phong

@@ -1,0 +1,228 @@
+#include "headless/lesson_claims.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <optional>
+
+#include "headless/headless_renderer.h"
+#include "shading/false_colour.h"
+#include "shading/phong_reference.h"
+#include "util/error.h"
+
+namespace phong {
+namespace {
+
+// One tile as rendered and probed: the GPU's frame, and the CPU reference's terms at every
+// pixel of the model (nullopt: the background, or outside the part of a split that shows).
+struct MeasuredTile {
+  std::string label;
+  Scene scene;
+  ImageRGBA8 frame;
+  std::vector<std::optional<ShadeTerms>> terms;
+};
+
+int brightness(const ImageRGBA8& image, std::size_t pixel) {
+  const std::uint8_t* p = &image.pixels[pixel * 4];
+  return std::max({int(p[0]), int(p[1]), int(p[2])});
+}
+
+// Tiles as the claims number them, each measured over the part of the slide it shows.
+std::vector<MeasuredTile> measureTiles(HeadlessRenderer& renderer, const Slide& slide) {
+  std::vector<std::pair<Scene, std::string>> scenes;
+  if (!slide.variants.empty()) {
+    const std::vector<Scene> tiles = tileScenes(slide);
+    for (std::size_t i = 0; i < tiles.size(); ++i) {
+      scenes.emplace_back(tiles[i], slide.variant_labels[i]);
+    }
+  } else if (slide.split_right) {
+    scenes.emplace_back(slide.scene, slide.left_label);
+    scenes.emplace_back(*slide.split_right, slide.right_label);
+  } else {
+    scenes.emplace_back(slide.scene, "the frame");
+  }
+  std::vector<MeasuredTile> out;
+  for (std::size_t t = 0; t < scenes.size(); ++t) {
+    MeasuredTile tile{scenes[t].second, scenes[t].first, renderer.render(scenes[t].first), {}};
+    const std::vector<std::optional<SurfaceSample>> samples = renderer.probeSurfaces(tile.scene);
+    const glm::mat4 view = tile.scene.camera.view();
+    const int width = tile.scene.render.width;
+    const int split = width / 2;  // composeSplit's divider at 0.5
+    tile.terms.resize(samples.size());
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      const int x = int(i % std::size_t(width));
+      // A split's sides show only their half: a claim about a side is about what shows of it.
+      const bool shows = !slide.split_right || (t == 0 ? x < split : x >= split);
+      if (samples[i] && shows) tile.terms[i] = explainShade(tile.scene, view, *samples[i]);
+    }
+    out.push_back(std::move(tile));
+  }
+  return out;
+}
+
+// A map's value at a point: the maps of `render --show`, and distance:K (d of light K).
+std::optional<float> claimValue(const std::string& map, const ShadeTerms& terms, const Scene& scene,
+                                const std::string& file) {
+  if (map.rfind("distance:", 0) == 0) {
+    const int k = std::atoi(map.c_str() + 9);
+    if (k < 0 || k >= int(terms.lights.size())) {
+      throw Error(file,
+                  "claim map " + map + ": the scene has no lights[" + std::to_string(k) + "]");
+    }
+    return terms.lights[std::size_t(k)].distance;
+  }
+  const MapSpec spec = parseMapSpec(map);
+  checkMapSpec(spec, scene, file);
+  return mapValue(spec, terms);
+}
+
+int mapLight(const std::string& map) {
+  const std::size_t colon = map.find(':');
+  return colon == std::string::npos ? 0 : std::atoi(map.c_str() + colon + 1);
+}
+
+// Whether the pixel with these terms is in the claim's region.
+bool inRegion(const std::string& region, const ShadeTerms& terms, int lit_light) {
+  if (region == "model") return true;
+  if (region == "lit") {
+    if (lit_light < 0 || lit_light >= int(terms.lights.size())) return false;
+    const glm::vec3& c = terms.lights[std::size_t(lit_light)].contribution;
+    return std::max({c.r, c.g, c.b}) >= 0.5f / 255.0f;  // adds half an 8-bit level or more
+  }
+  const bool inside = region.rfind("inside_cone:", 0) == 0;
+  const int k = std::atoi(region.c_str() + region.find(':') + 1);
+  if (k < 0 || k >= int(terms.lights.size())) return false;
+  const std::optional<float>& s = terms.lights[std::size_t(k)].spot;
+  const bool in_cone = s && *s > 0.0f;
+  return inside == in_cone;
+}
+
+std::string regionWords(const std::string& region, const std::string& map) {
+  if (region == "model") return "the model";
+  if (region == "lit") return "the part lit by lights[" + std::to_string(mapLight(map)) + "]";
+  const std::string k = region.substr(region.find(':') + 1);
+  return (region.rfind("inside", 0) == 0 ? "inside" : "outside") +
+         std::string(" the cone of lights[") + k + "]";
+}
+
+std::string quoted(const MeasuredTile& tile) { return "\"" + tile.label + "\""; }
+
+std::string format(const char* pattern, double a, double b = 0, double c = 0, double d = 0) {
+  char text[160];
+  std::snprintf(text, sizeof text, pattern, a, b, c, d);
+  return text;
+}
+
+ClaimResult check(const StepClaim& claim, const std::vector<MeasuredTile>& tiles,
+                  const std::string& file) {
+  ClaimResult result;
+  switch (claim.kind) {
+    case StepClaim::Kind::Brightest: {
+      int brightest = 0;
+      for (std::size_t t = 0; t < tiles.size(); ++t) {
+        if (claim.a >= 0 && int(t) != claim.a) continue;
+        for (std::size_t i = 0; i < tiles[t].terms.size(); ++i) {
+          if (tiles[t].terms[i]) brightest = std::max(brightest, brightness(tiles[t].frame, i));
+        }
+      }
+      result.holds = brightest >= claim.threshold;
+      result.sentence =
+          (claim.a >= 0 ? quoted(tiles[std::size_t(claim.a)]) : std::string("the slide")) +
+          format(": the model's brightest channel is %.0f/255, claimed at least %.0f", brightest,
+                 claim.threshold);
+      return result;
+    }
+    case StepClaim::Kind::Brighter: {
+      double mean[2] = {0, 0};
+      for (int side = 0; side < 2; ++side) {
+        const MeasuredTile& tile = tiles[std::size_t(side == 0 ? claim.a : claim.b)];
+        long sum = 0, count = 0;
+        for (std::size_t i = 0; i < tile.terms.size(); ++i) {
+          if (!tile.terms[i]) continue;
+          sum += brightness(tile.frame, i);
+          ++count;
+        }
+        mean[side] = count > 0 ? double(sum) / double(count) : 0.0;
+      }
+      result.holds = mean[0] > mean[1];
+      result.sentence =
+          quoted(tiles[std::size_t(claim.a)]) + " is brighter than " +
+          quoted(tiles[std::size_t(claim.b)]) +
+          format(": %.1f/255 against %.1f/255 on average over the model", mean[0], mean[1]);
+      return result;
+    }
+    case StepClaim::Kind::MapRange: {
+      const MeasuredTile& tile = tiles[std::size_t(claim.a)];
+      float low = 0, high = 0;
+      long count = 0;
+      const int light = mapLight(claim.map);
+      for (const std::optional<ShadeTerms>& terms : tile.terms) {
+        if (!terms || !inRegion(claim.region, *terms, light)) continue;
+        const std::optional<float> value = claimValue(claim.map, *terms, tile.scene, file);
+        if (!value) continue;
+        low = count == 0 ? *value : std::min(low, *value);
+        high = count == 0 ? *value : std::max(high, *value);
+        ++count;
+      }
+      const std::string where =
+          claim.map + " over " + regionWords(claim.region, claim.map) + " of " + quoted(tile);
+      if (count == 0) {
+        result.sentence =
+            where + ": no pixel is there, claimed " + format("%.3g to %.3g", claim.low, claim.high);
+        return result;
+      }
+      result.holds = low >= claim.low && high <= claim.high;
+      result.sentence = where + format(": %.3g to %.3g, claimed within %.3g to %.3g", low, high,
+                                       claim.low, claim.high);
+      return result;
+    }
+    case StepClaim::Kind::Differs:
+    case StepClaim::Kind::Same: {
+      const MeasuredTile& a = tiles[std::size_t(claim.a)];
+      const MeasuredTile& b = tiles[std::size_t(claim.b)];
+      int largest = 0;
+      long count = 0;
+      const std::size_t pixels = std::min(a.terms.size(), b.terms.size());
+      for (std::size_t i = 0; i < pixels; ++i) {
+        // The region as either frame's terms place it (the same surface in both, mostly).
+        const std::optional<ShadeTerms>& terms = a.terms[i] ? a.terms[i] : b.terms[i];
+        if (!terms || !inRegion(claim.region, *terms, -1)) continue;
+        ++count;
+        for (int c = 0; c < 3; ++c) {
+          largest = std::max(largest, std::abs(int(a.frame.pixels[i * 4 + std::size_t(c)]) -
+                                               int(b.frame.pixels[i * 4 + std::size_t(c)])));
+        }
+      }
+      const bool differs = claim.kind == StepClaim::Kind::Differs;
+      result.holds =
+          count > 0 && (differs ? largest >= claim.threshold : largest <= claim.threshold);
+      result.sentence =
+          quoted(a) + " and " + quoted(b) + " differ " + regionWords(claim.region, "") +
+          (count == 0 ? std::string(": no pixel is there")
+                      : format(" by up to %.0f/255, claimed ", largest) +
+                            (differs ? "at least " : "at most ") + std::to_string(claim.threshold));
+      return result;
+    }
+  }
+  return result;
+}
+
+}  // namespace
+
+std::vector<ClaimResult> checkLessonClaims(HeadlessRenderer& renderer, const Lesson& lesson,
+                                           std::vector<LessonSlide> slides, const RenderJob& job) {
+  std::vector<ClaimResult> results;
+  for (std::size_t i = 0; i < slides.size(); ++i) {
+    const LessonStep& step = lesson.steps[i];
+    if (step.claims.empty()) continue;
+    const Slide slide = lessonSlide(lesson, int(i), std::move(slides[i]), job);
+    const std::vector<MeasuredTile> tiles = measureTiles(renderer, slide);
+    for (const StepClaim& claim : step.claims) {
+      ClaimResult result = check(claim, tiles, lesson.path);
+      result.step = int(i);
+      results.push_back(std::move(result));
+    }
+  }
+  return results;
+}
+
+}  // namespace phong

@@ -1,0 +1,65 @@
+#include "headless/slide.h"
+
+#include "headless/cpu_map.h"
+#include "headless/headless_renderer.h"
+#include "image/grid_layout.h"
+#include "scene/variants.h"
+#include "text/burned_text.h"
+#include "text/colour_scale.h"
+#include "text/grid_view.h"
+#include "text/split_view.h"
+
+namespace phong {
+
+std::vector<Scene> tileScenes(const Slide& slide) {
+  const int tiles = int(slide.variants.size()) + (slide.difference ? 1 : 0);
+  const std::vector<TileRect> rects =
+      gridTiles(tiles, slide.scene.render.width, slide.scene.render.height);
+  std::vector<Scene> out;
+  for (std::size_t i = 0; i < slide.variants.size(); ++i) {
+    out.push_back(tileScene(slide.variants[i], rects[i].width, rects[i].height));
+  }
+  return out;
+}
+
+namespace {
+
+ImageRGBA8 renderOne(HeadlessRenderer& renderer, const Scene& scene, const MapSpec* map) {
+  return map != nullptr ? renderMap(renderer, scene, *map) : renderer.render(scene);
+}
+
+ImageRGBA8 renderGrid(HeadlessRenderer& renderer, const Slide& slide, const MapSpec* map,
+                      bool legend) {
+  GridImages grid;
+  for (const Scene& scene : tileScenes(slide))
+    grid.tiles.push_back(renderOne(renderer, scene, map));
+  grid.labels = slide.variant_labels;
+  grid.difference = slide.difference;
+  if (map != nullptr && legend) grid.map_legend = mapLegend(*map);
+  return composeGrid(grid, slide.scene.render.width, slide.scene.render.height);
+}
+
+}  // namespace
+
+ImageRGBA8 renderSlide(HeadlessRenderer& renderer, const Slide& slide, const MapSpec* map,
+                       bool legend) {
+  ImageRGBA8 image;
+  if (!slide.variants.empty()) {
+    image = renderGrid(renderer, slide, map, legend);
+  } else {
+    image = renderOne(renderer, slide.scene, map);
+    if (slide.split_right) {
+      image = composeSplit(image, renderOne(renderer, *slide.split_right, map), slide.left_label,
+                           slide.right_label);
+    }
+  }
+  if (map != nullptr && legend && slide.variants.empty()) {
+    // What the map shows and its range, as the viewer's F shows them (one description).
+    const MapLegend description = mapLegend(*map);
+    burnColourScale(image, description.title, description.bar, description.low, description.high);
+  }
+  if (!slide.caption.empty()) burnCaption(image, slide.title, slide.caption);
+  return image;
+}
+
+}  // namespace phong

@@ -1,0 +1,26 @@
+// Where the tiles of a grid of small multiples (scene/variants.h) lie in a frame: one layout for
+// the headless slides (text/grid_view.h), the viewer's 3-D view, its F12 and its inspector.
+#pragma once
+
+#include <vector>
+
+namespace phong {
+
+// One tile of a frame, in pixels from the frame's top-left corner.
+struct TileRect {
+  int x = 0, y = 0, width = 0, height = 0;
+  bool contains(int px, int py) const {
+    return px >= x && py >= y && px < x + width && py < y + height;
+  }
+};
+constexpr int kTileGutter = 2;  // px of white between tiles
+
+// Where `count` tiles (1 .. kMaxVariants + 1) lie in a width × height frame: 2 side by side,
+// 3 or 4 in two rows of two, 5 in two rows of three; tiles of one size, a white gutter between.
+std::vector<TileRect> gridTiles(int count, int width, int height);
+// The cells of that layout, tiles and empty ones: 1, 2, 4, 4 or 6.
+int gridCells(int count);
+// The index of the tile holding pixel (x, y), or -1 (a gutter, an empty cell, outside).
+int tileAt(const std::vector<TileRect>& tiles, int x, int y);
+
+}  // namespace phong

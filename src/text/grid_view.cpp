@@ -1,0 +1,67 @@
+#include "text/grid_view.h"
+
+#include <algorithm>
+
+#include "image/grid_layout.h"
+#include "shading/difference_map.h"
+#include "text/burned_text.h"
+#include "text/colour_scale.h"
+
+namespace phong {
+namespace {
+
+void fill(ImageRGBA8& image, const TileRect& rect, std::uint8_t value) {
+  for (int y = rect.y; y < rect.y + rect.height; ++y) {
+    for (int x = rect.x; x < rect.x + rect.width; ++x) {
+      std::uint8_t* p = image.pixel(x, y);
+      p[0] = p[1] = p[2] = value;
+    }
+  }
+}
+
+void place(ImageRGBA8& out, const ImageRGBA8& tile, const TileRect& rect) {
+  for (int y = 0; y < std::min(rect.height, tile.height); ++y) {
+    std::copy_n(tile.pixel(0, y), std::size_t(std::min(rect.width, tile.width)) * 4,
+                out.pixel(rect.x, rect.y + y));
+  }
+}
+
+}  // namespace
+
+int gridLabelSize(int height) { return std::max(12, height / 28); }
+
+ImageRGBA8 composeGrid(const GridImages& grid, int width, int height) {
+  ImageRGBA8 out;
+  out.width = width;
+  out.height = height;
+  out.pixels.assign(std::size_t(width) * std::size_t(height) * 4, 255);  // the gutters: white
+  const int count = int(grid.tiles.size()) + (grid.difference ? 1 : 0);
+  const std::vector<TileRect> cells = gridTiles(gridCells(count), width, height);
+  for (std::size_t i = std::size_t(count); i < cells.size(); ++i) fill(out, cells[i], 0);
+  TextStyle style;
+  style.size_px = gridLabelSize(height);
+  const int margin = style.size_px / 2;
+  for (std::size_t i = 0; i < grid.tiles.size(); ++i) {
+    ImageRGBA8 tile = grid.tiles[i];
+    if (grid.map_legend) {
+      const MapLegend& legend = *grid.map_legend;
+      burnColourScale(tile, grid.labels[i] + " · " + legend.title, legend.bar, legend.low,
+                      legend.high, style.size_px);
+    } else {
+      burnText(tile, margin, margin, grid.labels[i], style);
+    }
+    place(out, tile, cells[i]);
+  }
+  if (grid.difference) {
+    const auto [a, b] = *grid.difference;
+    DifferenceMap difference =
+        differenceBetween(grid.tiles[std::size_t(a)], grid.tiles[std::size_t(b)]);
+    burnColourScale(
+        difference.image, differenceLabel(grid.labels[std::size_t(a)], grid.labels[std::size_t(b)]),
+        viridisSteps(64), "0", std::to_string(difference.largest) + "/255", style.size_px);
+    place(out, difference.image, cells[grid.tiles.size()]);
+  }
+  return out;
+}
+
+}  // namespace phong
