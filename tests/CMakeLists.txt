@@ -200,6 +200,13 @@ target_compile_definitions(cli_lesson_test PRIVATE PHONG_DEMO_EXE="$<TARGET_FILE
                                                    PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(cli_lesson_test phong-demo)
 
+# small multiples and lesson claims: each tile its variant's frame, check holds the report's claims.
+phong_add_test(cli_grid_test SOURCES cli/cli_grid_test.cpp
+  LIBS phong_gltf phong_text phong_video phong_test_process LABELS cli)
+target_compile_definitions(cli_grid_test PRIVATE PHONG_DEMO_EXE="$<TARGET_FILE:phong-demo>"
+                                                 PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(cli_grid_test phong-demo)
+
 # grade: full marks for the project's shader, every known mistake named first, exit 2 at the line.
 add_test(NAME grade_test
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/grade_test.py

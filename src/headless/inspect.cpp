@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "headless/headless_renderer.h"
+#include "image/grid_layout.h"
 #include "load/lesson_input.h"
 #include "load/load_input.h"
 #include "scene/lesson.h"
@@ -30,14 +31,47 @@ std::string number(float value) {
   return buffer;
 }
 
-// The scene inspected: a scene file or model as `render` reads it, or a lesson's step N as its
-// slide shows it (docs/lessons.md).
-LoadedInput loadInspected(const InspectJob& job) {
-  if (!isLessonFile(job.input)) {
-    if (job.step > 0)
-      throw InspectBadUsage("--step", "is for a lesson; " + job.input + " is not one");
-    return loadInput(job.input, job.load);
+// What is inspected: the scene drawn at the pixel, and where the pixel lies in that scene's
+// frame (a lesson's grid tile or split side: its own frame).
+struct Inspected {
+  Scene scene;
+  int x = 0, y = 0;  // in the scene's frame
+  int slide_width = 0, slide_height = 0;
+  std::string tile;  // the tile's label ("" a whole frame)
+  std::map<std::string, ModelData> models;
+};
+
+void checkInside(const InspectJob& job, int width, int height) {
+  if (job.x < 0 || job.y < 0 || job.x >= width || job.y >= height) {
+    throw InspectBadUsage("--pixel", std::to_string(job.x) + " " + std::to_string(job.y) +
+                                         " is outside the " + std::to_string(width) + "x" +
+                                         std::to_string(height) + " image");
   }
+}
+
+// A scene file or model as `render` reads it (with the job's overrides).
+Inspected inspectedScene(const InspectJob& job) {
+  if (job.step > 0)
+    throw InspectBadUsage("--step", "is for a lesson; " + job.input + " is not one");
+  LoadedInput input = loadInput(job.input, job.load);
+  Inspected out;
+  out.scene = std::move(input.scene);
+  applySceneOverrides(out.scene, job.overrides, job.input);
+  if (job.width > 0) out.scene.render.width = job.width;
+  if (job.height > 0) out.scene.render.height = job.height;
+  if (job.lighting_model) out.scene.lighting_model = *job.lighting_model;
+  out.slide_width = out.scene.render.width;
+  out.slide_height = out.scene.render.height;
+  checkInside(job, out.slide_width, out.slide_height);
+  out.x = job.x;
+  out.y = job.y;
+  out.models.emplace(out.scene.mesh_path, std::move(input.model));
+  return out;
+}
+
+// A lesson's step N as its slide shows it (docs/lessons.md): the tile of a grid or the side of
+// a split under the pixel, at its own pixel.
+Inspected inspectedStep(const InspectJob& job) {
   const Lesson lesson = loadLesson(job.input);
   const int steps = int(lesson.steps.size());
   if (job.step < 1 || job.step > steps) {
@@ -45,11 +79,42 @@ LoadedInput loadInspected(const InspectJob& job) {
                           job.input + " is a lesson: give --step N, 1 to " + std::to_string(steps) +
                               (job.step == 0 ? "" : " (not " + std::to_string(job.step) + ")"));
   }
-  std::map<std::string, ModelData> models;
-  std::vector<LessonSlide> slides = loadLessonSlides(lesson, models, job.load);
-  LoadedInput out;
-  out.scene = std::move(slides[std::size_t(job.step - 1)].scene);
-  out.model = std::move(models.at(out.scene.mesh_path));
+  Inspected out;
+  std::vector<LessonSlide> slides = loadLessonSlides(lesson, out.models, job.load);
+  RenderJob as_rendered;  // the slide as `render` draws it under the same options
+  as_rendered.width = job.width;
+  as_rendered.height = job.height;
+  as_rendered.lighting_model = job.lighting_model;
+  as_rendered.overrides = job.overrides;
+  const Slide slide =
+      lessonSlide(lesson, job.step - 1, std::move(slides[std::size_t(job.step - 1)]), as_rendered);
+  out.slide_width = slide.scene.render.width;
+  out.slide_height = slide.scene.render.height;
+  checkInside(job, out.slide_width, out.slide_height);
+  out.x = job.x;
+  out.y = job.y;
+  if (!slide.variants.empty()) {
+    const std::vector<TileRect> tiles =
+        gridTiles(int(slide.variants.size()) + (slide.difference ? 1 : 0), out.slide_width,
+                  gridHeight(slide));
+    const int tile = tileAt(tiles, job.x, job.y);
+    if (tile < 0 || tile >= int(slide.variants.size())) {
+      throw InspectBadUsage(
+          "--pixel", std::to_string(job.x) + " " + std::to_string(job.y) +
+                         (tile < 0 ? " lies between the tiles" : " lies on the difference map") +
+                         " of step " + std::to_string(job.step) + ": nothing to inspect there");
+    }
+    out.scene = tileScenes(slide)[std::size_t(tile)];
+    out.tile = slide.variant_labels[std::size_t(tile)];
+    out.x = job.x - tiles[std::size_t(tile)].x;
+    out.y = job.y - tiles[std::size_t(tile)].y;
+  } else if (slide.split_right && job.x >= out.slide_width / 2) {
+    out.scene = *slide.split_right;  // right of composeSplit's divider, at 0.5
+    out.tile = slide.right_label;
+  } else {
+    out.scene = slide.scene;
+    if (slide.split_right) out.tile = slide.left_label;
+  }
   return out;
 }
 
@@ -59,24 +124,21 @@ PixelReport inspectPixel(const InspectJob& job) {
   PixelReport report;
   report.x = job.x;
   report.y = job.y;
-  LoadedInput input = loadInspected(job);
-  Scene& scene = input.scene;
-  applySceneOverrides(scene, job.overrides, job.input);
-  if (job.width > 0) scene.render.width = job.width;
-  if (job.height > 0) scene.render.height = job.height;
-  if (job.lighting_model) scene.lighting_model = *job.lighting_model;
+  Inspected inspected = isLessonFile(job.input) ? inspectedStep(job) : inspectedScene(job);
+  Scene& scene = inspected.scene;
   if (job.map) checkMapSpec(*job.map, scene, job.input);
-  if (job.x < 0 || job.y < 0 || job.x >= scene.render.width || job.y >= scene.render.height) {
-    throw InspectBadUsage("--pixel", std::to_string(job.x) + " " + std::to_string(job.y) +
-                                         " is outside the " + std::to_string(scene.render.width) +
-                                         "x" + std::to_string(scene.render.height) + " image");
-  }
+  report.slide_width = inspected.slide_width;
+  report.slide_height = inspected.slide_height;
+  report.tile = inspected.tile;
+  report.tile_x = inspected.x;
+  report.tile_y = inspected.y;
   HeadlessRenderer renderer(scene.render.width, scene.render.height, job.headless);
-  renderer.adoptModel(scene.mesh_path, std::move(input.model));
+  for (auto& [path, model] : inspected.models) renderer.adoptModel(path, std::move(model));
   const ImageRGBA8 frame = renderer.render(scene);
-  const std::uint8_t* pixel = frame.pixel(job.x, job.y);
+  const std::uint8_t* pixel = frame.pixel(inspected.x, inspected.y);
   report.rendered_8bit = {pixel[0], pixel[1], pixel[2]};
-  const std::optional<SurfaceSample> sample = renderer.probeSurface(scene, job.x, job.y);
+  const std::optional<SurfaceSample> sample =
+      renderer.probeSurface(scene, inspected.x, inspected.y);
   report.scene = scene;
   if (!sample) return report;
   report.surface = true;
@@ -94,9 +156,14 @@ PixelReport inspectPixel(const InspectJob& job) {
 
 std::string formatPixelReport(const PixelReport& r) {
   std::string out = "pixel (" + std::to_string(r.x) + ", " + std::to_string(r.y) + ") of " +
-                    std::to_string(r.scene.render.width) + "x" +
-                    std::to_string(r.scene.render.height) + ", " +
-                    toString(r.scene.lighting_model) + " model\n";
+                    std::to_string(r.slide_width) + "x" + std::to_string(r.slide_height) + ", ";
+  if (!r.tile.empty()) {
+    // A tile or a split's side: which one, and the pixel in its own frame.
+    out += "tile \"" + r.tile + "\" (its pixel (" + std::to_string(r.tile_x) + ", " +
+           std::to_string(r.tile_y) + ") of " + std::to_string(r.scene.render.width) + "x" +
+           std::to_string(r.scene.render.height) + "), ";
+  }
+  out += std::string(toString(r.scene.lighting_model)) + " model\n";
   const auto rgb8 = [](const std::array<int, 3>& c) {
     return "(" + std::to_string(c[0]) + ", " + std::to_string(c[1]) + ", " + std::to_string(c[2]) +
            ")";
@@ -164,6 +231,11 @@ std::string formatPixelReportJson(const PixelReport& r) {
   json out = {{"pixel", {r.x, r.y}},
               {"surface", r.surface},
               {"lighting_model", toString(r.scene.lighting_model)}};
+  if (!r.tile.empty()) {
+    out["tile"] = {{"label", r.tile},
+                   {"pixel", {r.tile_x, r.tile_y}},
+                   {"size", {r.scene.render.width, r.scene.render.height}}};
+  }
   if (r.surface) {
     const ShadeTerms& t = r.terms;
     out["position_world"] = vec(r.position_world);

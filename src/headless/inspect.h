@@ -28,9 +28,12 @@ struct InspectJob {
 };
 
 struct PixelReport {
-  int x = 0, y = 0;
-  bool surface = false;  // false: the pixel shows the background; no terms
-  Scene scene;           // as rendered (overrides applied)
+  int x = 0, y = 0;  // in the image (a lesson's slide)
+  int slide_width = 0, slide_height = 0;
+  std::string tile;            // a lesson grid's tile or split's side under the pixel; "" none
+  int tile_x = 0, tile_y = 0;  // the pixel in that tile's frame (scene.render's size)
+  bool surface = false;        // false: the pixel shows the background; no terms
+  Scene scene;                 // as rendered (overrides applied)
   glm::vec3 position_world{0.0f};
   ShadeTerms terms;
   std::array<int, 3> reference_8bit{};  // the reference's clamped colour, rounded to 8 bits

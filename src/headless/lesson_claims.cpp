@@ -83,23 +83,26 @@ int mapLight(const std::string& map) {
 // Whether the pixel with these terms is in the claim's region.
 bool inRegion(const std::string& region, const ShadeTerms& terms, int lit_light) {
   if (region == "model") return true;
-  if (region == "lit") {
-    if (lit_light < 0 || lit_light >= int(terms.lights.size())) return false;
-    const glm::vec3& c = terms.lights[std::size_t(lit_light)].contribution;
+  const int k = region == "lit" ? lit_light : std::atoi(region.c_str() + region.find(':') + 1);
+  if (k < 0 || k >= int(terms.lights.size())) return false;
+  const LightTerms& light = terms.lights[std::size_t(k)];
+  if (region == "lit" || region.rfind("lit:", 0) == 0) {
+    const glm::vec3& c = light.contribution;
     return std::max({c.r, c.g, c.b}) >= 0.5f / 255.0f;  // adds half an 8-bit level or more
   }
+  if (region.rfind("unlit:", 0) == 0) return light.n_dot_l <= 0.0f;
   const bool inside = region.rfind("inside_cone:", 0) == 0;
-  const int k = std::atoi(region.c_str() + region.find(':') + 1);
-  if (k < 0 || k >= int(terms.lights.size())) return false;
   const std::optional<float>& s = terms.lights[std::size_t(k)].spot;
   const bool in_cone = s && *s > 0.0f;
   return inside == in_cone;
 }
 
 std::string regionWords(const std::string& region, const std::string& map) {
-  if (region == "model") return "the model";
-  if (region == "lit") return "the part lit by lights[" + std::to_string(mapLight(map)) + "]";
+  if (region == "model") return "on the model";
+  if (region == "lit") return "on the part lit by lights[" + std::to_string(mapLight(map)) + "]";
   const std::string k = region.substr(region.find(':') + 1);
+  if (region.rfind("lit:", 0) == 0) return "on the part lit by lights[" + k + "]";
+  if (region.rfind("unlit:", 0) == 0) return "where N·L <= 0 for lights[" + k + "]";
   return (region.rfind("inside", 0) == 0 ? "inside" : "outside") +
          std::string(" the cone of lights[") + k + "]";
 }
@@ -164,7 +167,7 @@ ClaimResult check(const StepClaim& claim, const std::vector<MeasuredTile>& tiles
         ++count;
       }
       const std::string where =
-          claim.map + " over " + regionWords(claim.region, claim.map) + " of " + quoted(tile);
+          claim.map + " " + regionWords(claim.region, claim.map) + " of " + quoted(tile);
       if (count == 0) {
         result.sentence =
             where + ": no pixel is there, claimed " + format("%.3g to %.3g", claim.low, claim.high);
@@ -183,9 +186,11 @@ ClaimResult check(const StepClaim& claim, const std::vector<MeasuredTile>& tiles
       long count = 0;
       const std::size_t pixels = std::min(a.terms.size(), b.terms.size());
       for (std::size_t i = 0; i < pixels; ++i) {
-        // The region as either frame's terms place it (the same surface in both, mostly).
-        const std::optional<ShadeTerms>& terms = a.terms[i] ? a.terms[i] : b.terms[i];
-        if (!terms || !inRegion(claim.region, *terms, -1)) continue;
+        // In the region as either frame's terms place it (a cone that moved, a light that
+        // differs between the two).
+        const bool in_a = a.terms[i] && inRegion(claim.region, *a.terms[i], -1);
+        const bool in_b = b.terms[i] && inRegion(claim.region, *b.terms[i], -1);
+        if (!in_a && !in_b) continue;
         ++count;
         for (int c = 0; c < 3; ++c) {
           largest = std::max(largest, std::abs(int(a.frame.pixels[i * 4 + std::size_t(c)]) -

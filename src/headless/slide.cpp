@@ -1,5 +1,7 @@
 #include "headless/slide.h"
 
+#include <algorithm>
+
 #include "headless/cpu_map.h"
 #include "headless/headless_renderer.h"
 #include "image/grid_layout.h"
@@ -11,10 +13,16 @@
 
 namespace phong {
 
+int gridHeight(const Slide& slide) {
+  const int width = slide.scene.render.width, height = slide.scene.render.height;
+  return slide.caption.empty()
+             ? height
+             : std::max(1, height - captionBandHeight(width, height, slide.caption));
+}
+
 std::vector<Scene> tileScenes(const Slide& slide) {
   const int tiles = int(slide.variants.size()) + (slide.difference ? 1 : 0);
-  const std::vector<TileRect> rects =
-      gridTiles(tiles, slide.scene.render.width, slide.scene.render.height);
+  const std::vector<TileRect> rects = gridTiles(tiles, slide.scene.render.width, gridHeight(slide));
   std::vector<Scene> out;
   for (std::size_t i = 0; i < slide.variants.size(); ++i) {
     out.push_back(tileScene(slide.variants[i], rects[i].width, rects[i].height));
@@ -36,7 +44,17 @@ ImageRGBA8 renderGrid(HeadlessRenderer& renderer, const Slide& slide, const MapS
   grid.labels = slide.variant_labels;
   grid.difference = slide.difference;
   if (map != nullptr && legend) grid.map_legend = mapLegend(*map);
-  return composeGrid(grid, slide.scene.render.width, slide.scene.render.height);
+  const int width = slide.scene.render.width, height = slide.scene.render.height;
+  const ImageRGBA8 tiles = composeGrid(grid, width, gridHeight(slide));
+  if (tiles.height == height) return tiles;
+  // The grid above, the caption's band below it black.
+  ImageRGBA8 out;
+  out.width = width;
+  out.height = height;
+  out.pixels.assign(std::size_t(width) * std::size_t(height) * 4, 0);
+  std::copy(tiles.pixels.begin(), tiles.pixels.end(), out.pixels.begin());
+  for (std::size_t i = 3; i < out.pixels.size(); i += 4) out.pixels[i] = 255;
+  return out;
 }
 
 }  // namespace

@@ -27,6 +27,10 @@ struct Slide {
   std::string title, caption;                    // burnt in when the caption is not empty
 };
 
+// The height of a grid's tiles together: the slide's, less the caption's band when it has one
+// (the caption covers no tile).
+int gridHeight(const Slide& slide);
+
 // The scenes of a grid's tiles, each at its tile's size and framing (scene/variants.h's
 // tileScene), in order: the variants only, not the difference tile.
 std::vector<Scene> tileScenes(const Slide& slide);

@@ -4,21 +4,58 @@
 
 namespace phong {
 
-int gridCells(int count) { return count <= 2 ? std::max(count, 1) : count <= 4 ? 4 : 6; }
+namespace {
+
+struct GridShape {
+  int rows = 1, columns = 1;
+};
+
+TileRect cell(const GridShape& shape, int index, int width, int height) {
+  const int tile_width = std::max(1, (width - (shape.columns - 1) * kTileGutter) / shape.columns);
+  const int tile_height = std::max(1, (height - (shape.rows - 1) * kTileGutter) / shape.rows);
+  const int column = index % shape.columns, row = index / shape.columns;
+  return {column * (tile_width + kTileGutter), row * (tile_height + kTileGutter), tile_width,
+          tile_height};
+}
+
+// Of the shapes with room for `count` tiles, one to three rows, the one whose tiles are largest
+// in their smaller side (each tile shows the whole framing in it: tileScene); fewer empty cells
+// first on a tie.
+GridShape shapeFor(int count, int width, int height) {
+  GridShape best;
+  int best_side = -1, best_empty = 0;
+  for (int rows = 1; rows <= std::min(3, count); ++rows) {
+    const GridShape shape{rows, (count + rows - 1) / rows};
+    const TileRect tile = cell(shape, 0, width, height);
+    const int side = std::min(tile.width, tile.height);
+    const int empty = rows * shape.columns - count;
+    if (side > best_side || (side == best_side && empty < best_empty)) {
+      best = shape;
+      best_side = side;
+      best_empty = empty;
+    }
+  }
+  return best;
+}
+
+}  // namespace
 
 std::vector<TileRect> gridTiles(int count, int width, int height) {
   if (count <= 1) return {TileRect{0, 0, width, height}};
-  const int columns = count == 2 ? 2 : count <= 4 ? 2 : 3;
-  const int rows = count == 2 ? 1 : 2;
-  const int tile_width = std::max(1, (width - (columns - 1) * kTileGutter) / columns);
-  const int tile_height = std::max(1, (height - (rows - 1) * kTileGutter) / rows);
+  const GridShape shape = shapeFor(count, width, height);
   std::vector<TileRect> tiles;
-  for (int i = 0; i < count; ++i) {
-    const int column = i % columns, row = i / columns;
-    tiles.push_back({column * (tile_width + kTileGutter), row * (tile_height + kTileGutter),
-                     tile_width, tile_height});
-  }
+  for (int i = 0; i < count; ++i) tiles.push_back(cell(shape, i, width, height));
   return tiles;
+}
+
+std::vector<TileRect> gridEmptyCells(int count, int width, int height) {
+  if (count <= 1) return {};
+  const GridShape shape = shapeFor(count, width, height);
+  std::vector<TileRect> cells;
+  for (int i = count; i < shape.rows * shape.columns; ++i) {
+    cells.push_back(cell(shape, i, width, height));
+  }
+  return cells;
 }
 
 int tileAt(const std::vector<TileRect>& tiles, int x, int y) {

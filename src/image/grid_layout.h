@@ -15,11 +15,13 @@ struct TileRect {
 };
 constexpr int kTileGutter = 2;  // px of white between tiles
 
-// Where `count` tiles (1 .. kMaxVariants + 1) lie in a width × height frame: 2 side by side,
-// 3 or 4 in two rows of two, 5 in two rows of three; tiles of one size, a white gutter between.
+// Where `count` tiles (1 .. kMaxVariants + 1) lie in a width × height frame, row by row: in one,
+// two or three rows, whichever makes the tiles largest in their smaller side (on a 16:9 slide 3
+// or 4 in a row, in the viewer's narrower view two rows of two); tiles of one size, a white
+// gutter between.
 std::vector<TileRect> gridTiles(int count, int width, int height);
-// The cells of that layout, tiles and empty ones: 1, 2, 4, 4 or 6.
-int gridCells(int count);
+// The cells of that layout no tile fills (3 tiles in two rows of two: one).
+std::vector<TileRect> gridEmptyCells(int count, int width, int height);
 // The index of the tile holding pixel (x, y), or -1 (a gutter, an empty cell, outside).
 int tileAt(const std::vector<TileRect>& tiles, int x, int y);
 

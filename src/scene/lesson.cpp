@@ -132,9 +132,11 @@ std::pair<int, int> readTilePair(const LessonReader& r, const json& value, const
 std::string readRegion(const LessonReader& r, const json& value, const std::string& path,
                        bool lit_allowed) {
   const std::string region = r.string(value, path);
-  const bool cone = region.rfind("inside_cone:", 0) == 0 || region.rfind("outside_cone:", 0) == 0;
+  const bool indexed = region.rfind("inside_cone:", 0) == 0 ||
+                       region.rfind("outside_cone:", 0) == 0 || region.rfind("lit:", 0) == 0 ||
+                       region.rfind("unlit:", 0) == 0;
   if (region == "model" || (lit_allowed && region == "lit")) return region;
-  if (cone) {
+  if (indexed) {
     const std::string index = region.substr(region.find(':') + 1);
     if (!index.empty() && index.size() <= 2 &&
         index.find_first_not_of("0123456789") == std::string::npos) {
@@ -142,7 +144,8 @@ std::string readRegion(const LessonReader& r, const json& value, const std::stri
     }
   }
   r.fail(path, std::string("must be \"model\"") + (lit_allowed ? ", \"lit\"" : "") +
-                   ", \"inside_cone:K\" or \"outside_cone:K\" (K: a spot light), not " +
+                   ", \"lit:K\", \"unlit:K\" (K: a light), \"inside_cone:K\" or "
+                   "\"outside_cone:K\" (K: a spot light), not " +
                    printable(region));
 }
 

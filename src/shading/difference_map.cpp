@@ -31,7 +31,10 @@ DifferenceMap differenceBetween(const ImageRGBA8& left, const ImageRGBA8& right)
 }
 
 std::string differenceLabel(const std::string& a, const std::string& b) {
-  return "|" + a + " − " + b + "|";
+  // A label's name is what stands before its colon ("corrected: d from each point"): the whole
+  // label twice would not fit the tile.
+  const auto name = [](const std::string& label) { return label.substr(0, label.find(':')); };
+  return "|" + name(a) + " − " + name(b) + "|";
 }
 
 }  // namespace phong

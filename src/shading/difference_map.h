@@ -18,7 +18,8 @@ struct DifferenceMap {
 
 DifferenceMap differenceBetween(const ImageRGBA8& left, const ImageRGBA8& right);
 
-// "|near − far|": what a difference of the frames labelled `a` and `b` is titled, on every slide.
+// "|near − far|": what a difference of the frames labelled `a` and `b` is titled, on every slide;
+// of a label with a colon, the part before it ("corrected: d from each point": "corrected").
 std::string differenceLabel(const std::string& a, const std::string& b);
 
 }  // namespace phong

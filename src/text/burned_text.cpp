@@ -201,18 +201,42 @@ int burnWrapped(ImageRGBA8& image, int x, int y, int max_width, const std::strin
   return int(lines.size()) * line_height;
 }
 
+namespace {
+
+// The caption's layout in a width × height frame: sized to the frame, as the viewer sizes its
+// overlay, readable from the back of a room.
+struct CaptionLayout {
+  TextStyle body, heading;
+  int margin = 0, width = 0, top = 0;
+};
+
+CaptionLayout captionLayout(int image_width, int image_height, const std::string& caption) {
+  CaptionLayout layout;
+  layout.body.size_px = std::max(12, image_height / 30);
+  layout.heading = layout.body;
+  layout.heading.size_px = std::max(14, image_height / 22);
+  layout.heading.red = 255, layout.heading.green = 220, layout.heading.blue = 120;
+  layout.margin = layout.body.size_px;
+  layout.width = image_width - 2 * layout.margin;
+  const int caption_lines = int(wrap(caption, layout.width, layout.body).size());
+  const int total =
+      textHeight(layout.heading) + caption_lines * textHeight(layout.body) + layout.margin / 2;
+  layout.top = image_height - layout.margin - total;
+  return layout;
+}
+
+}  // namespace
+
+int captionBandHeight(int width, int height, const std::string& caption) {
+  const CaptionLayout layout = captionLayout(width, height, caption);
+  return std::clamp(height - (layout.top - layout.margin / 2), 0, height);
+}
+
 void burnCaption(ImageRGBA8& image, const std::string& title, const std::string& caption) {
-  // Sized to the frame, as the viewer sizes its overlay: readable from the back of a room.
-  TextStyle body;
-  body.size_px = std::max(12, image.height / 30);
-  TextStyle heading = body;
-  heading.size_px = std::max(14, image.height / 22);
-  heading.red = 255, heading.green = 220, heading.blue = 120;
-  const int margin = body.size_px;
-  const int width = image.width - 2 * margin;
-  const int caption_lines = int(wrap(caption, width, body).size());
-  const int total = textHeight(heading) + caption_lines * textHeight(body) + margin / 2;
-  const int top = image.height - margin - total;
+  CaptionLayout layout = captionLayout(image.width, image.height, caption);
+  TextStyle& body = layout.body;
+  TextStyle& heading = layout.heading;
+  const int margin = layout.margin, width = layout.width, top = layout.top;
   shadeBox(image, 0, top - margin / 2, image.width, image.height);
   heading.backing = body.backing = false;
   burnText(image, margin, top, title, heading);

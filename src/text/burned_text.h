@@ -28,5 +28,8 @@ void burnText(ImageRGBA8& image, int x, int y, const std::string& text, const Te
 int burnWrapped(ImageRGBA8& image, int x, int y, int max_width, const std::string& text,
                 const TextStyle& style);
 void burnCaption(ImageRGBA8& image, const std::string& title, const std::string& caption);
+// The height of the band burnCaption shades at the bottom of a width × height frame: a grid
+// leaves it free, so that the caption covers none of its tiles.
+int captionBandHeight(int width, int height, const std::string& caption);
 
 }  // namespace phong

@@ -36,8 +36,8 @@ ImageRGBA8 composeGrid(const GridImages& grid, int width, int height) {
   out.height = height;
   out.pixels.assign(std::size_t(width) * std::size_t(height) * 4, 255);  // the gutters: white
   const int count = int(grid.tiles.size()) + (grid.difference ? 1 : 0);
-  const std::vector<TileRect> cells = gridTiles(gridCells(count), width, height);
-  for (std::size_t i = std::size_t(count); i < cells.size(); ++i) fill(out, cells[i], 0);
+  for (const TileRect& empty : gridEmptyCells(count, width, height)) fill(out, empty, 0);
+  const std::vector<TileRect> cells = gridTiles(count, width, height);
   TextStyle style;
   style.size_px = gridLabelSize(height);
   const int margin = style.size_px / 2;

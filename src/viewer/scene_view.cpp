@@ -166,12 +166,9 @@ bool SceneView::drawGrid(const ViewerState& state, PixelSize size, std::string* 
   glClearColor(1.0f, 1.0f, 1.0f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
   // A cell no tile fills is black, as in the PNG (text/grid_view.h).
-  const std::vector<TileRect> cells =
-      gridTiles(gridCells(int(regions.size())), size.width, size.height);
   glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
-  for (std::size_t i = regions.size(); i < cells.size(); ++i) {
-    glScissor(cells[i].x, size.height - cells[i].y - cells[i].height, cells[i].width,
-              cells[i].height);
+  for (const TileRect& cell : gridEmptyCells(int(regions.size()), size.width, size.height)) {
+    glScissor(cell.x, size.height - cell.y - cell.height, cell.width, cell.height);
     glClear(GL_COLOR_BUFFER_BIT);
   }
   bool drawn = true;

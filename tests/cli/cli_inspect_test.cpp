@@ -208,26 +208,34 @@ TEST(InspectCliLessons, AStepIsInspectedAsItsSlide) {
   const auto no_step = runProcess(sized({kExe, "inspect", lesson, "--pixel", "80", "60"}, {}));
   EXPECT_EQ(no_step.exit_code, 2);
   EXPECT_EQ(test::lines(no_step.err).size(), 1u) << no_step.err;
-  EXPECT_NE(no_step.err.find("is a lesson: give --step N, 1 to 15"), std::string::npos)
+  EXPECT_NE(no_step.err.find("is a lesson: give --step N, 1 to 10"), std::string::npos)
       << no_step.err;
   const auto rendered = runProcess(sized({kExe, "render", lesson, "--out-dir", dir.string()}, {}));
   ASSERT_EQ(rendered.exit_code, 0) << rendered.err;
   const ImageRGBA8 slide = readPng((dir / "02-the-red-second-light-il2-at-pl2-8-0-0.png").string());
-  for (const auto& [x, y] : {std::pair{80, 60}, std::pair{95, 50}}) {
-    const auto r = runProcess(sized({kExe, "inspect", lesson, "--step", "2", "--pixel",
-                                     std::to_string(x), std::to_string(y), "--json"},
-                                    {}));
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    const json report = json::parse(r.out);
-    for (int c = 0; c < 3; ++c) {
-      EXPECT_EQ(report["rendered_8bit"][std::size_t(c)].get<int>(), slide.pixel(x, y)[c])
-          << x << "," << y;
+  // Step 2 is a grid of two tiles: a pixel of each is explained in its own tile, with that
+  // tile's colour, which is the slide's there.
+  const std::pair<int, int> points[] = {{30, 60}, {40, 40}, {50, 75}};
+  const char* tiles[] = {"C = (1, 0.3, 0): f_att ≈ 0.32", "C = (1, 0, 0): f_att = 1"};
+  for (const auto& [x, y] : points) {
+    for (int tile = 0; tile < 2; ++tile) {
+      const int at_x = x + tile * 81;  // 160 wide: tiles of 79, a gutter of 2
+      const auto r = runProcess(sized({kExe, "inspect", lesson, "--step", "2", "--pixel",
+                                       std::to_string(at_x), std::to_string(y), "--json"},
+                                      {}));
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+      const json report = json::parse(r.out);
+      EXPECT_EQ(report["tile"]["label"], tiles[tile]) << r.out;
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_EQ(report["rendered_8bit"][std::size_t(c)].get<int>(), slide.pixel(at_x, y)[c])
+            << at_x << "," << y;
+      }
     }
   }
   const auto past =
-      runProcess(sized({kExe, "inspect", lesson, "--step", "16", "--pixel", "80", "60"}, {}));
+      runProcess(sized({kExe, "inspect", lesson, "--step", "11", "--pixel", "80", "60"}, {}));
   EXPECT_EQ(past.exit_code, 2);
-  EXPECT_NE(past.err.find("(not 16)"), std::string::npos) << past.err;
+  EXPECT_NE(past.err.find("(not 11)"), std::string::npos) << past.err;
   fs::remove_all(dir);
 }
 

@@ -60,7 +60,7 @@ TEST_F(LessonCli, OnePngPerStepEachTheSceneItsSetPathsMake) {
   const auto r = runProcess(sized({kExe, "render", kLesson, "--out-dir", path("slides")}));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::vector<std::string> names = filesIn(dir_ / "slides");
-  ASSERT_EQ(names.size(), 15u);
+  ASSERT_EQ(names.size(), 10u);
   EXPECT_EQ(names.front(), "01-the-guided-light-alone.png");
   EXPECT_EQ(names[9].substr(0, 3), "10-");
   // Step 1 is the report's scene with the lesson's three "set" paths, given to --set instead.

@@ -33,7 +33,7 @@ TEST(Lesson, TheReportLessonResolvesStepByStep) {
   ASSERT_TRUE(isLessonFile(path));
   EXPECT_FALSE(isLessonFile(kSource + "/assets/scenes/report.json"));
   const Lesson lesson = loadLesson(path);
-  ASSERT_GE(lesson.steps.size(), 11u);
+  ASSERT_GE(lesson.steps.size(), 10u);
   std::map<std::string, ModelData> models;
   const std::vector<LessonSlide> slides = loadLessonSlides(lesson, models);
   ASSERT_EQ(slides.size(), lesson.steps.size());
@@ -44,21 +44,34 @@ TEST(Lesson, TheReportLessonResolvesStepByStep) {
   EXPECT_FALSE(slides[1].scene.lights[0].enabled);
   EXPECT_TRUE(slides[1].scene.lights[1].enabled);
   EXPECT_FALSE(slides[1].scene.lights[2].enabled);
-  // The attenuation steps: the report's (0, 0, -6) then (0, 0, -12), C = (1, 0.3, 0).
-  EXPECT_EQ(slides[2].scene.lights[1].position, glm::vec3(0, 0, -6));
-  EXPECT_EQ(slides[3].scene.lights[1].position, glm::vec3(0, 0, -12));
-  EXPECT_EQ(slides[3].scene.lights[1].attenuation, glm::vec3(1, 0.3f, 0));
+  // The attenuation step: the report's (0, 0, -6) and (0, 0, -12), C = (1, 0.3, 0), side by
+  // side; the variants' changes stay in their tiles (the next step starts from the step's own).
+  ASSERT_EQ(slides[2].variants.size(), 3u);
+  EXPECT_EQ(slides[2].variants[0].lights[1].position, glm::vec3(0, 0, -6));
+  EXPECT_EQ(slides[2].variants[1].lights[1].position, glm::vec3(0, 0, -12));
+  EXPECT_EQ(slides[2].variants[1].lights[1].attenuation, glm::vec3(1, 0.3f, 0));
+  EXPECT_EQ(slides[3].scene.lights[1].position, glm::vec3(0, 0, -6));
+  ASSERT_TRUE(lesson.steps[2].grid.difference.has_value());
+  EXPECT_EQ(*lesson.steps[2].grid.difference, (std::array<int, 2>{0, 1}));
+  // The four curves in one step.
+  ASSERT_EQ(slides[3].variants.size(), 4u);
+  EXPECT_EQ(slides[3].variants[2].lights[1].attenuation, glm::vec3(1, 0, 1));
   // The report's directional light as written: from (0, 0, 6), w = 0.
   EXPECT_EQ(slides[0].scene.lights[2].direction, glm::vec3(0, 0, -6));
+  // Each place where the report's code departs from its equations: the corrected model beside
+  // the report's code, with claims the tests check (cli_lesson_test).
   int compared = 0;
-  for (const LessonSlide& slide : slides) {
-    if (!slide.compare) continue;
+  for (std::size_t i = 0; i < slides.size(); ++i) {
+    const LessonSlide& slide = slides[i];
+    if (slide.variants.size() < 2) continue;
+    if (slide.variants[0].lighting_model != LightingModel::Corrected ||
+        slide.variants[1].lighting_model != LightingModel::ReportExact) {
+      continue;
+    }
     ++compared;
-    EXPECT_EQ(slide.scene.lighting_model, LightingModel::Corrected);
-    EXPECT_EQ(slide.compare->lighting_model, LightingModel::ReportExact);
-    EXPECT_EQ(slide.compare_label, "report-exact");
+    EXPECT_GE(lesson.steps[i].claims.size(), 3u) << lesson.steps[i].title;
   }
-  EXPECT_EQ(compared, 4);  // each place where the report's code departs from its equations
+  EXPECT_EQ(compared, 4);
   EXPECT_EQ(stepFileStem(lesson, 0), "01-the-guided-light-alone");
 }
 
@@ -106,6 +119,42 @@ TEST(Lesson, EveryMalformedFileIsOneErrorNamingTheField) {
            scene + "}]}",
        "lesson.json: steps[0].set: "},
       {R"({"title": "t", "title": "u", "steps": []})", "lesson.json: "},
+      {R"({"title": "t", "steps": [{"title": "a", "caption": "b.", "variants": [{"label": "x"}], )" +
+           scene + "}]}",
+       "lesson.json: steps[0].variants: a grid shows 2 to 4 variants, not 1"},
+      {R"({"title": "t", "steps": [{"title": "a", "caption": "b.", "variants": [{"label": "x"},
+           {"label": "x"}], )" +
+           scene + "}]}",
+       "lesson.json: steps[0].variants: two variants are labelled 'x'"},
+      {R"({"title": "t", "steps": [{"title": "a", "caption": "b.", "variants": [{"label": "x"},
+           {"label": "y"}], "difference": [1, 3], )" +
+           scene + "}]}",
+       "lesson.json: steps[0].variants: difference: variant 3 does not exist (there are 2)"},
+      {R"({"title": "t", "steps": [{"title": "a", "caption": "b.", "compare": "report-exact",
+           "variants": [{"label": "x"}, {"label": "y"}], )" +
+           scene + "}]}",
+       "lesson.json: steps[0]: has both compare and variants"},
+      {R"({"title": "t", "steps": [{"title": "a", "caption": "b.", "difference": [1, 2], )" +
+           scene + "}]}",
+       "lesson.json: steps[0].difference: is the difference of two variants"},
+      {R"({"title": "t", "steps": [{"title": "a", "caption": "b.", "claims": [{"brighter": [1, 2]}], )" +
+           scene + "}]}",
+       "lesson.json: steps[0].claims[0].brighter[1]: tile 2 does not exist (this step shows 1 "
+       "tile)"},
+      {R"({"title": "t", "steps": [{"title": "a", "caption": "b.", "claims": [{"brightest": 300}], )" +
+           scene + "}]}",
+       "lesson.json: steps[0].claims[0].brightest: must be 0 to 255"},
+      {R"({"title": "t", "steps": [{"title": "a", "caption": "b.", "claims": [{"map": "n_dot_l:0",
+           "over": "rim", "range": [0, 1]}], )" +
+           scene + "}]}",
+       "lesson.json: steps[0].claims[0].over: must be \"model\""},
+      {R"({"title": "t", "steps": [{"title": "a", "caption": "b.", "claims": [{"glows": 1}], )" +
+           scene + "}]}",
+       "lesson.json: steps[0].claims[0]: must be one of brightest, brighter, map, differ, same"},
+      {R"({"title": "t", "steps": [{"title": "a", "caption": "b.", "claims": [{"map": "n_dot_l:0",
+           "range": [1, 0]}], )" +
+           scene + "}]}",
+       "lesson.json: steps[0].claims[0].range: LOW is above HIGH"},
   };
   for (const auto& [text, expected] : cases) {
     const std::string error = errorOf(text);

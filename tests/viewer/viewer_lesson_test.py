@@ -10,7 +10,11 @@ the lesson (one PNG per step, at the screenshot's size, 3/255 on 99.9 % of pixel
   left: Page Up then Page Down shows step 2 as written;
 - Ctrl+Right steps forward like Page Down; a step with a comparison opens in the split view, and
   F12 writes what is shown: the split frame `render` writes for that step;
-- Shift+B shows the split's difference instead of its halves; B turns the split view off; Esc quits with exit code 0;
+- Shift+B shows the split's difference instead of its halves; B turns the split view off;
+- a grid step (small multiples) is its grid as `render` draws it; Shift+G turns the grid off and
+  on; Ctrl + click on its second tile names that tile and explains it, as `inspect --step`
+  explains the slide's pixel there, within 1/255, with the GPU's pixel within 3/255;
+- Esc quits with exit code 0;
 - `--ui-scale 2` rasterises the panel's font at 28 px (twice 14); the docked panel then takes no
   more than 30 % of the window, or the strip it took at scale 1 (F12, the 3-D view left of it,
   says how much); Ctrl+= scales by a quarter more;
@@ -20,7 +24,9 @@ the lesson (one PNG per step, at the screenshot's size, 3/255 on 99.9 % of pixel
 usage: viewer_lesson_test.py PHONG_DEMO_EXE
 """
 
+import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -33,6 +39,25 @@ from viewer_test_support import (Viewer, Xvfb, check, png_size, require_tools,  
 
 SOURCE_DIR = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 LESSON = os.path.join(SOURCE_DIR, "assets", "lessons", "report.json")
+
+
+GRID_LINE = re.compile(r"inspecting pixel (\d+) (\d+) \((.*)\): the equations give "
+                       r"(\d+),(\d+),(\d+), the GPU drew (\d+),(\d+),(\d+)")
+
+
+def grid_point(exe, width, height, step):
+    """A pixel on the sphere of the step's second tile: its centre, found with inspect."""
+    for x in range(width // 2, width):
+        done = subprocess.run([exe, "inspect", LESSON, "--step", str(step), "--pixel", str(x),
+                               str(height // 4), "--width", str(width), "--height", str(height),
+                               "--json"], capture_output=True, text=True, timeout=120)
+        if done.returncode != 0:
+            continue
+        report = json.loads(done.stdout)
+        tile = report.get("tile")
+        if tile and report["surface"] and tile["pixel"][0] >= tile["size"][0] // 2:
+            return x, height // 4
+    raise AssertionError("no pixel of the second tile on the sphere")
 
 
 def compare(exe, expected, actual, label, same=True):
@@ -87,8 +112,37 @@ def main():
         viewer.keys("b", "F12")
         compare(exe, step(split_step), take_file(shot_path, 30, viewer), "B ends the split view",
                 same=False)
+        # A grid step: Shift+G turns the grid off and on again; Ctrl + click on its second tile
+        # explains that tile, as `inspect --step` explains the slide's pixel there, and the
+        # GPU's pixel there agrees.
+        grid_step = 3
+        viewer.keys(*["Prior"] * (split_step - grid_step), "F12")
+        compare(exe, step(grid_step), take_file(shot_path, 30, viewer),
+                f"step {grid_step} is its grid, as render draws it")
+        viewer.keys("shift+g", "F12")
+        compare(exe, step(grid_step), take_file(shot_path, 30, viewer), "Shift+G ends the grid",
+                same=False)
+        viewer.keys("shift+g", "F12")
+        compare(exe, step(grid_step), take_file(shot_path, 30, viewer), "Shift+G shows it again")
+        tile_x, tile_y = grid_point(exe, width, height, grid_step)
+        expected = json.loads(subprocess.run(
+            [exe, "inspect", LESSON, "--step", str(grid_step), "--pixel", str(tile_x),
+             str(tile_y), "--width", str(width), "--height", str(height), "--json"],
+            capture_output=True, text=True, timeout=120, check=True).stdout)
+        since = time.monotonic()
+        viewer.click(tile_x, tile_y, "ctrl")
+        _, line = viewer.wait_for_line(lambda text: "inspecting pixel" in text, 30, since)
+        found = GRID_LINE.search(line)
+        check(found is not None and found.group(3) == expected["tile"]["label"],
+              f"the pick names tile {expected['tile']['label']!r}: {line}")
+        values = [int(v) for v in found.groups()[3:]]
+        check(all(abs(a - b) <= 1 for a, b in zip(values[0:3], expected["reference_8bit"])) and
+              all(abs(a - b) <= 3 for a, b in zip(values[0:3], values[3:6])),
+              f"the tile's breakdown is not inspect's {expected['reference_8bit']}: {line}")
+        viewer.keys("shift+t")
+
         # Every step, from the first: F12 is the PNG `render LESSON --out-dir` wrote for it.
-        viewer.keys(*["Prior"] * (split_step - 1))
+        viewer.keys(*["Prior"] * (grid_step - 1))
         for n in range(1, len(steps) + 1):
             viewer.keys("F12")
             compare(exe, step(n), take_file(shot_path, 30, viewer), f"step {n} as written")

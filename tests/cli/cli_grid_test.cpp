@@ -1,0 +1,189 @@
+// Small multiples and lesson claims through the real binary: `render --variant` puts each
+// variant's own frame in its tile, exactly; the difference tile is zero where the variants agree
+// and not where they differ; a bad variant is one line and nothing written; a sequence takes the
+// grid and its captions; `check` holds every claim of the report lesson and fails a false one.
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "image/image.h"
+#include "support/run_process.h"
+#include "support/temp_path.h"
+
+namespace phong {
+namespace {
+
+namespace fs = std::filesystem;
+using test::runProcess;
+
+const std::string kExe = PHONG_DEMO_EXE;
+const std::string kSource = PHONG_SOURCE_DIR;
+const std::string kLesson = kSource + "/assets/lessons/report.json";
+const std::string kReport = kSource + "/assets/scenes/report.json";
+// Two tiles of 159 x 120 (a 2-px gutter): wider than tall, so each is its variant's own frame.
+constexpr int kWidth = 320, kHeight = 120, kTile = 159;
+
+class GridCli : public ::testing::Test {
+ protected:
+  void SetUp() override { fs::create_directories(dir_); }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  fs::path dir_ = test::uniqueTempPath("phong_grid_cli");
+};
+
+// The largest channel difference between `a` at (ax + x, y) and `b` at (x, y), over a w × h box
+// of `b` starting at (0, y0).
+int maxDifference(const ImageRGBA8& a, int ax, const ImageRGBA8& b, int y0, int w, int h) {
+  int worst = 0;
+  for (int y = y0; y < y0 + h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      for (int k = 0; k < 3; ++k)
+        worst = std::max(worst, std::abs(a.pixel(ax + x, y)[k] - b.pixel(x, y)[k]));
+    }
+  }
+  return worst;
+}
+
+const char kNear[] = "near: lights[1].position=[-6,0,0]";
+const char kFar[] = "far: lights[1].position=[-12,0,0]; lights[1].attenuation=[1,0.3,0]";
+
+TEST_F(GridCli, EachTileIsItsVariantsOwnFrame) {
+  const std::vector<std::string> base = {"--only-light", "1", "--set",
+                                         "camera.position=[-4,0,0.5]"};
+  std::vector<std::string> grid = {kExe,      "render",    kReport,    "-o",  path("grid.png"),
+                                   "--width", "320",       "--height", "120", "--variant",
+                                   kNear,     "--variant", kFar};
+  grid.insert(grid.end(), base.begin(), base.end());
+  const auto r = runProcess(grid);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const ImageRGBA8 image = readPng(path("grid.png"));
+  ASSERT_EQ(image.width, kWidth);
+  int tile = 0;
+  for (const std::string& sets :
+       {std::string("lights[1].position=[-6,0,0]"), std::string("lights[1].position=[-12,0,0]")}) {
+    std::vector<std::string> one = {
+        kExe,       "render", kReport, "-o", path("one.png"), "--width", std::to_string(kTile),
+        "--height", "120",    "--set", sets};
+    one.insert(one.end(), base.begin(), base.end());
+    ASSERT_EQ(runProcess(one).exit_code, 0);
+    const ImageRGBA8 alone = readPng(path("one.png"));
+    // Below the labels (the top fifth): the tile is the variant's frame, exactly.
+    EXPECT_EQ(maxDifference(image, tile * (kTile + 2), alone, kHeight / 5, kTile, kHeight * 4 / 5),
+              0)
+        << "tile " << tile;
+    ++tile;
+  }
+  EXPECT_EQ(image.pixel(kTile, kHeight / 2)[0], 255);  // the gutter
+  EXPECT_EQ(image.pixel(kTile + 1, kHeight / 2)[1], 255);
+}
+
+TEST_F(GridCli, TheDifferenceTileIsZeroWhereTheVariantsAgree) {
+  const auto r = runProcess({kExe, "render", kReport, "-o", path("d.png"), "--width", "480",
+                             "--height", "120", "--variant", "corrected", "--variant",
+                             "exact: lighting_model=report-exact", "--difference", "1,2"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const ImageRGBA8 image = readPng(path("d.png"));
+  // Three tiles in a row of 158; the difference's background (equal: 0) is viridis(0), its
+  // sphere (the two models differ there) is not.
+  const int x0 = 2 * (158 + 2);
+  const std::uint8_t* background = image.pixel(x0 + 150, kHeight - 5);
+  const std::uint8_t* sphere = image.pixel(x0 + 79, kHeight / 2 + 20);
+  EXPECT_LT(std::abs(int(background[0]) - 68), 4);  // viridis(0) = (68, 1, 84)
+  EXPECT_LT(std::abs(int(background[2]) - 84), 4);
+  EXPECT_GT(std::abs(int(sphere[1]) - int(background[1])), 30) << "the models differ there";
+}
+
+TEST_F(GridCli, ABadVariantIsOneLineAndNothingWritten) {
+  struct Case {
+    std::vector<std::string> args;
+    int exit_code;
+    std::string says;
+  };
+  const std::vector<Case> cases = {
+      {{"--variant", "one"}, 2, "a grid shows 2 to 4 variants, not 1"},
+      {{"--variant", ": lights[1].enabled=false", "--variant", "b"}, 2, "must be LABEL"},
+      {{"--variant", "a", "--variant", "a"}, 2, "two variants are labelled 'a'"},
+      {{"--variant", "a", "--variant", "b", "--difference", "1,5"},
+       2,
+       "difference: variant 5 does not exist"},
+      {{"--variant", "a", "--variant", "b", "--split", "report-exact"}, 2, "not both"},
+      {{"--variant", "a", "--variant", "b: lights[9].enabled=false"}, 1, "variant 'b': "},
+  };
+  for (const Case& c : cases) {
+    std::vector<std::string> args = {kExe, "render", kReport, "-o", path("x.png")};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    const auto r = runProcess(args);
+    EXPECT_EQ(r.exit_code, c.exit_code) << r.err;
+    EXPECT_EQ(test::lines(r.err).size(), 1u) << r.err;
+    EXPECT_NE(r.err.find(c.says), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(path("x.png")));
+  }
+}
+
+TEST_F(GridCli, ASequenceTakesTheGridAndItsCaptions) {
+  const auto r = runProcess({kExe, "render", kReport, "--out-dir", path("frames"), "--width", "320",
+                             "--height", "180", "--animate", "lights[1].attenuation[1]=0:1",
+                             "--frames", "3", "--variant", "corrected", "--variant",
+                             "exact: lighting_model=report-exact", "--captions"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const ImageRGBA8 first = readPng(path("frames/0001.png"));
+  const ImageRGBA8 last = readPng(path("frames/0003.png"));
+  // The caption band (its values) differs between the frames; the gutter stands in each.
+  int band = 0;
+  for (int y = 150; y < 180; ++y) {
+    for (int x = 0; x < 320; ++x)
+      band = std::max(band, std::abs(first.pixel(x, y)[0] - last.pixel(x, y)[0]));
+  }
+  EXPECT_GT(band, 100) << "the caption names each frame's value";
+  EXPECT_EQ(first.pixel(159, 20)[0], 255);
+  // A split sequence too.
+  const auto split =
+      runProcess({kExe, "render", kReport, "--out-dir", path("split"), "--width", "160", "--height",
+                  "90", "--animate", "orbit:camera", "--frames", "2", "--split", "report-exact"});
+  EXPECT_EQ(split.exit_code, 0) << split.err;
+  EXPECT_TRUE(fs::exists(path("split/0002.png")));
+}
+
+TEST_F(GridCli, EveryClaimOfTheReportLessonHolds) {
+  const auto r = runProcess({kExe, "check", kLesson});
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_EQ(r.out.find("FAILS"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("claims hold, on 10 steps"), std::string::npos) << r.out;
+  // On a projector's 1920 x 1080 too: the claims are about the picture, not its size.
+  const auto big = runProcess({kExe, "check", kLesson, "--width", "1920", "--height", "1080"});
+  EXPECT_EQ(big.exit_code, 0) << big.out << big.err;
+}
+
+TEST_F(GridCli, AFalseClaimFailsAndSaysWhatWasMeasured) {
+  const std::string lesson = path("false.json");
+  std::ofstream(lesson) << R"({"title": "t", "steps": [{
+    "title": "far", "caption": "The red light far away.", "scene": ")"
+                        << kReport << R"(",
+    "set": {"lights[0].enabled": false, "lights[2].enabled": false, "lights[3].enabled": false,
+            "camera.position": [-4, 0, 0.5]},
+    "variants": [{"label": "near", "set": {"lights[1].position": [-3, 0, 0]}},
+                 {"label": "far", "set": {"lights[1].position": [-12, 0, 0]}}],
+    "claims": [{"brighter": [2, 1]}, {"map": "attenuation:1", "tile": 1, "over": "lit",
+                "range": [0.9, 1]}, {"brightest": 250}, {"differ": [1, 2], "where": "model",
+                "at_least": 5}]}]})";
+  const auto r = runProcess({kExe, "check", lesson});
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  const std::vector<std::string> out = test::lines(r.out);
+  ASSERT_EQ(out.size(), 6u) << r.out;
+  EXPECT_EQ(out[1].rfind("  FAILS  \"far\" is brighter than \"near\"", 0), 0u) << out[1];
+  EXPECT_EQ(out[2].rfind("  FAILS  attenuation:1 on the part lit by lights[1] of \"near\"", 0), 0u)
+      << out[2];
+  EXPECT_EQ(out[3].rfind("  FAILS  the slide: the model's brightest channel is ", 0), 0u) << out[3];
+  EXPECT_EQ(out[4].rfind("  holds  \"near\" and \"far\" differ on the model by up to ", 0), 0u)
+      << out[4];
+  EXPECT_NE(out[5].find("1 of 4 claims hold"), std::string::npos) << out[5];
+  // A scene is not a lesson.
+  const auto scene = runProcess({kExe, "check", kReport});
+  EXPECT_EQ(scene.exit_code, 1);
+  EXPECT_NE(scene.err.find("is not a lesson"), std::string::npos) << scene.err;
+}
+
+}  // namespace
+}  // namespace phong
