@@ -53,7 +53,18 @@ std::vector<GradeCase> loadGradeCases(const GradeJob& job, std::map<std::string,
     const Lesson lesson = loadLesson(cases);
     std::vector<LessonSlide> slides = loadLessonSlides(lesson, models, quiet);
     for (std::size_t i = 0; i < slides.size(); ++i) {
-      out.push_back({stepFileStem(lesson, int(i)), cases, std::move(slides[i].scene), true});
+      const std::string stem = stepFileStem(lesson, int(i));
+      if (slides[i].variants.empty()) {
+        out.push_back({stem, cases, std::move(slides[i].scene), true});
+        continue;
+      }
+      // A grid step: each variant in the step's own model is a case ("03-...-2"); a variant in
+      // the report's code shows what the exercise asks the student not to write.
+      for (std::size_t v = 0; v < slides[i].variants.size(); ++v) {
+        Scene& variant = slides[i].variants[v];
+        if (variant.lighting_model != slides[i].scene.lighting_model) continue;
+        out.push_back({stem + "-" + std::to_string(v + 1), cases, std::move(variant), true});
+      }
     }
   } else {
     if (!fs::is_directory(cases, ec)) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 
 #include <imgui.h>
 
@@ -46,6 +47,25 @@ constexpr float kMaxPanelShare = 0.30f;  // of the window's width, at larger sca
 
 }  // namespace
 
+Panel::Panel() : log_layout_(std::getenv("PHONG_VIEWER_LAYOUT_LOG") != nullptr) {}
+
+void Panel::logLayout(float top, float bottom) {
+  if (!log_layout_) return;
+  // The panel's visible part: from its top to its bottom edge, scrolled by ScrollY.
+  const float window_top = ImGui::GetWindowPos().y,
+              window_bottom = window_top + ImGui::GetWindowHeight();
+  char line[160];
+  std::snprintf(line, sizeof line,
+                "layout: the Pixel section from y %.0f to %.0f, the panel from %.0f to %.0f, "
+                "scrolled %.0f",
+                double(top), double(bottom), double(window_top), double(window_bottom),
+                double(ImGui::GetScrollY()));
+  if (line != layout_said_) {
+    layout_said_ = line;
+    std::fprintf(stderr, "phong-demo: %s\n", line);
+  }
+}
+
 Effect Panel::draw(ViewerState& state, const PanelInfo& info) {
   const ImGuiIO& io = ImGui::GetIO();
   // Docked to the right edge, and never taller or wider than the window: it follows resizes.
@@ -84,6 +104,21 @@ Effect Panel::draw(ViewerState& state, const PanelInfo& info) {
   // Tab is the viewer's (next light): ImGui must not take it to step into the text fields, which
   // would then swallow every key that follows.
   ImGui::PushAllowKeyboardFocus(false);
+  // While a point is inspected its breakdown comes first, scrolled to on each new pick, and
+  // the long sections below fold once: on a projector's scale it is then on screen whole.
+  const bool new_pick = info.inspection != nullptr && !was_inspecting_;
+  was_inspecting_ = info.inspection != nullptr;
+  hovered_light_ = -1;
+  if (new_pick) {
+    ImGui::SetScrollY(0.0f);
+    ImGui::SetNextItemOpen(true);
+  }
+  if (info.inspection != nullptr &&
+      ImGui::CollapsingHeader("Pixel", ImGuiTreeNodeFlags_DefaultOpen)) {
+    const float top = ImGui::GetCursorScreenPos().y;
+    hovered_light_ = drawPixelSection(*info.inspection, state);
+    logLayout(top, ImGui::GetCursorScreenPos().y);
+  }
   const double fps = info.frame_ms > 0.0 ? 1000.0 / info.frame_ms : 0.0;
   ImGui::Text("%.0f FPS   %.2f ms per frame (median)", fps, info.frame_ms);
   if (info.frame_history != nullptr) {
@@ -96,6 +131,7 @@ Effect Panel::draw(ViewerState& state, const PanelInfo& info) {
     ImGui::TextColored(ImVec4(0.6f, 0.9f, 1.0f, 1.0f), "%s", info.status.c_str());
 
   bool changed = false;
+  if (new_pick) ImGui::SetNextItemOpen(false);
   if (ImGui::CollapsingHeader("Lighting model", ImGuiTreeNodeFlags_DefaultOpen)) {
     int model = state.scene.lighting_model == LightingModel::Corrected ? 0 : 1;
     changed |= ImGui::RadioButton("corrected", &model, 0);
@@ -112,12 +148,8 @@ Effect Panel::draw(ViewerState& state, const PanelInfo& info) {
     ImGui::SameLine();
     changed |= ImGui::Checkbox("emissive (V)", &terms.emissive);
   }
-  hovered_light_ = -1;
-  if (info.inspection != nullptr &&
-      ImGui::CollapsingHeader("Pixel", ImGuiTreeNodeFlags_DefaultOpen)) {
-    hovered_light_ = drawPixelSection(*info.inspection, state.scene);
-  }
   if (ImGui::CollapsingHeader("False-colour map (F)")) drawMapSelector(state);
+  if (new_pick) ImGui::SetNextItemOpen(false);
   if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) {
     changed |= drawLightList(state);
     changed |= drawLightEditor(state);

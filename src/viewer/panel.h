@@ -35,6 +35,7 @@ const char* lightingFormulaText(LightingModel model);
 
 class Panel {
  public:
+  Panel();
   // Draws the panel window; returns what a button asked for (save, screenshot, reload).
   Effect draw(ViewerState& state, const PanelInfo& info);
   // The help overlay: keys and mouse, centred on the window.
@@ -55,6 +56,7 @@ class Panel {
   bool drawLightEditor(ViewerState& state);
   void drawPlots(const ViewerState& state, const PanelInfo& info);
   void drawMapSelector(ViewerState& state);
+  void logLayout(float top, float bottom);
 
   float left_ = 0.0f;
   float sized_for_scale_ = 1.0f;
@@ -67,6 +69,13 @@ class Panel {
   std::array<CurveSamples, 4> report_samples_{};
   bool show_report_curves_ = false;
   std::string type_refusal_;
+  // A point inspected since the last frame: the long sections fold once (the user may open them
+  // again), so that the breakdown is on screen without scrolling, on a projector too.
+  bool was_inspecting_ = false;
+  // PHONG_VIEWER_LAYOUT_LOG: where the Pixel section lies in the panel, said when it changes
+  // (the window tests read it; nothing else does).
+  bool log_layout_ = false;
+  std::string layout_said_;
 };
 
 }  // namespace phong

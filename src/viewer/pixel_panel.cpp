@@ -12,9 +12,15 @@
 namespace phong {
 namespace {
 
+// Three decimals at the panel's own size; two where a projector's scale leaves the column
+// narrow (the panel takes at most 30 % of the window), so that a vector fits its row.
 std::string vec(const glm::vec3& v) {
   char text[96];
-  std::snprintf(text, sizeof text, "(%.3f, %.3f, %.3f)", double(v.x), double(v.y), double(v.z));
+  if (ImGui::GetFontSize() > 20.0f) {
+    std::snprintf(text, sizeof text, "(%.2f, %.2f, %.2f)", double(v.x), double(v.y), double(v.z));
+  } else {
+    std::snprintf(text, sizeof text, "(%.3f, %.3f, %.3f)", double(v.x), double(v.y), double(v.z));
+  }
   return text;
 }
 
@@ -36,16 +42,19 @@ std::string eightBit(const std::array<int, 3>& c) {
   return std::to_string(c[0]) + ", " + std::to_string(c[1]) + ", " + std::to_string(c[2]);
 }
 
-// One light's rows; true when the mouse is over them.
-bool lightRows(const LightTerms& l, const Light& light, const Scene& scene) {
+// One light's rows: its header with its share, and when `open` every factor; true when the mouse
+// is over them. `*clicked` is set when its header is clicked.
+bool lightRows(const LightTerms& l, const Light& light, const Scene& scene, bool open,
+               bool* clicked) {
   const bool report = scene.lighting_model == LightingModel::ReportExact;
   ImGui::TableNextRow();
   ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, ImGui::GetColorU32(ImGuiCol_Header));
   ImGui::TableNextColumn();
-  const std::string title = "light " + std::to_string(l.index + 1);
-  ImGui::TextUnformatted(title.c_str());
+  const std::string title =
+      std::string(open ? "v " : "> ") + "light " + std::to_string(l.index + 1);
+  *clicked = ImGui::Selectable(title.c_str(), false, ImGuiSelectableFlags_SpanAllColumns);
   ImGui::TableNextColumn();
-  ImGui::Text("%s%s", toString(l.type), l.enabled ? "" : " (off)");
+  ImGui::Text("%s %s", toString(l.type), open ? "" : vec(l.contribution).c_str());
   const float top = ImGui::GetItemRectMin().y;
   const auto hovered = [&] {
     const float left = ImGui::GetWindowPos().x;
@@ -53,18 +62,17 @@ bool lightRows(const LightTerms& l, const Light& light, const Scene& scene) {
            ImGui::IsMouseHoveringRect(ImVec2(left, top), ImVec2(left + ImGui::GetWindowWidth(),
                                                                 ImGui::GetItemRectMax().y));
   };
-  if (!l.enabled) return hovered();
+  if (!l.enabled || !open) return hovered();
   row("L", vec(l.l_eye));
+  const glm::vec3& c = l.attenuation_c;
   if (l.distance) {
     // The report's code measures d from the eye, and a directional light's as |Pl3|.
     const char* how = !report                            ? ""
-                      : l.type == LightType::Directional ? "  |Pl|, at infinity"
-                                                         : "  from the eye";
+                      : l.type == LightType::Directional ? ", |Pl|: at infinity"
+                                                         : ", from the eye";
     row(report ? "d (report)" : "d", num(*l.distance) + how);
   }
-  const glm::vec3& c = l.attenuation_c;
-  row("C", "(" + num(c.x) + ", " + num(c.y) + ", " + num(c.z) + ")");
-  row("f_att", num(l.attenuation) + "  = 1/(c0 + c1·d + c2·d²)");
+  row("f_att", num(l.attenuation) + ", C = (" + num(c.x) + ", " + num(c.y) + ", " + num(c.z) + ")");
   if (l.spot) {
     if (l.cos_theta) {
       const float theta = glm::degrees(std::acos(std::clamp(*l.cos_theta, -1.0f, 1.0f)));
@@ -81,18 +89,38 @@ bool lightRows(const LightTerms& l, const Light& light, const Scene& scene) {
   } else {
     row("N·L (report)", num(l.n_dot_l) + "  unclamped");
   }
-  row("R=reflect(−L,N)", vec(l.r_eye));
-  row("R·V | (R·V)^α", num(l.r_dot_v) + " | " + num(l.specular_power));
+  row("R", vec(l.r_eye) + "  reflect(−L, N)");
+  row("R·V | ^α", num(l.r_dot_v) + " | " + num(l.specular_power));
   row("Il·Kd·N·L", vec(l.diffuse));
   row("Is·Ks·(R·V)^α", vec(l.specular));
-  row("weight f_att·s", num(l.attenuation * l.spot.value_or(1.0f)));
-  row("contribution", vec(l.contribution));
+  row("× f_att·s", vec(l.contribution) + "  its share");
   return hovered();
+}
+
+void eightBitRows(const PixelInspection& inspection) {
+  if (inspection.map) {
+    row("map", mapTitle(*inspection.map));
+    if (inspection.map_value) row("map value", num(*inspection.map_value));
+    row("map colour", eightBit(inspection.reference_8bit));
+  } else {
+    row("equations", eightBit(inspection.reference_8bit));  // the 8-bit colour they give
+  }
+  if (inspection.gpu_8bit) {
+    const std::array<int, 3>& g = *inspection.gpu_8bit;
+    const std::array<int, 3>& r = inspection.reference_8bit;
+    int worst = 0;
+    for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(g[k] - r[k]));
+    row("GPU pixel",
+        eightBit(g) + " (" + std::to_string(worst) + "/255" + (worst <= 3 ? ")" : ", differ)"));
+  } else {
+    row("GPU pixel", inspection.pixel ? "(split view: not read)" : "(off screen)");
+  }
 }
 
 }  // namespace
 
-int drawPixelSection(const PixelInspection& inspection, const Scene& scene) {
+int drawPixelSection(const PixelInspection& inspection, ViewerState& state) {
+  const Scene& scene = state.scene;
   int hovered = -1;
   const ShadeTerms& t = inspection.terms;
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
@@ -104,43 +132,41 @@ int drawPixelSection(const PixelInspection& inspection, const Scene& scene) {
   ImGui::TableSetupColumn("what", ImGuiTableColumnFlags_WidthFixed,
                           ImGui::CalcTextSize("Is·Ks·(R·V)^α ").x);
   ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch);
-  const glm::vec3 p_world = inspection.point.position_world;
-  row("P world", vec(p_world));
-  row("P eye", vec(t.p_eye));
+  // What was asked first (the colour, and whether the GPU agrees), then why.
+  eightBitRows(inspection);
+  row("P", vec(t.p_eye));
   row("N", vec(t.n_eye));
   row("V", vec(t.v_eye));
   row("Kd", vec(inspection.point.kd));
-  row("Ke", vec(inspection.point.ke));
+  if (inspection.point.ke != glm::vec3(0.0f)) row("Ke", vec(inspection.point.ke));
+  std::string off;  // lights that add nothing, in one row: their terms are all zero
+  int on = 0;
+  for (const LightTerms& l : t.lights) on += l.enabled ? 1 : 0;
+  int select = -1;
   for (const LightTerms& l : t.lights) {
+    if (!l.enabled) {
+      off += (off.empty() ? "" : ", ") + std::to_string(l.index + 1);
+      continue;
+    }
     ImGui::PushID(l.index);
-    if (lightRows(l, scene.lights[std::size_t(l.index)], scene)) hovered = l.index;
+    bool clicked = false;
+    const bool open = on == 1 || l.index == state.selected_light;
+    if (lightRows(l, scene.lights[std::size_t(l.index)], scene, open, &clicked)) {
+      hovered = l.index;
+    }
+    if (clicked) select = l.index;
     ImGui::PopID();
   }
+  if (select >= 0) state.selected_light = select;
+  if (!off.empty()) row("lights off", off);
   ImGui::TableNextRow();
   ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, ImGui::GetColorU32(ImGuiCol_Header));
   ImGui::TableNextColumn();
   ImGui::TextUnformatted("the sum");
   row("Ia·Ka", vec(t.ambient));
-  row("Ke", vec(t.emissive));
-  row("sum", vec(t.sum) + "  before the clamp");
+  if (t.emissive != glm::vec3(0.0f)) row("Ke", vec(t.emissive));
+  if (t.sum != t.clamped) row("sum", vec(t.sum) + "  before the clamp");
   row("clamped", vec(t.clamped));
-  if (inspection.map) {
-    row("map", mapTitle(*inspection.map));
-    if (inspection.map_value) row("map value", num(*inspection.map_value));
-    row("8-bit", eightBit(inspection.reference_8bit) + "  the map's colour");
-  } else {
-    row("8-bit", eightBit(inspection.reference_8bit) + "  the equations'");
-  }
-  if (inspection.gpu_8bit) {
-    const std::array<int, 3>& g = *inspection.gpu_8bit;
-    const std::array<int, 3>& r = inspection.reference_8bit;
-    row("GPU pixel", eightBit(g) + "  read back");
-    int worst = 0;
-    for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(g[k] - r[k]));
-    row("difference", std::to_string(worst) + "/255" + (worst <= 3 ? " (agree)" : " (differ)"));
-  } else {
-    row("GPU pixel", inspection.pixel ? "(split view: not read)" : "(off screen)");
-  }
   ImGui::EndTable();
   return hovered;
 }

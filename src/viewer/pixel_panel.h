@@ -5,11 +5,14 @@
 
 #include "scene/scene.h"
 #include "viewer/pixel_inspector.h"
+#include "viewer/viewer_state.h"
 
 namespace phong {
 
 // Draws the section inside the panel window; returns the light whose row the mouse is over
-// (its index in scene.lights), or -1.
-int drawPixelSection(const PixelInspection& inspection, const Scene& scene);
+// (its index in scene.lights), or -1. Each light on is one row with its share of the sum; the
+// selected light's (or the only one's) opens to every factor, so that the breakdown fits the
+// panel on a projector; a click on another light's row selects it.
+int drawPixelSection(const PixelInspection& inspection, ViewerState& state);
 
 }  // namespace phong

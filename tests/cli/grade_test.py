@@ -425,15 +425,23 @@ def main(exe, source):
         check_report(exe, source, tmp, os.path.join(tmp, "blinn_phong.frag"))
         check_class(exe, source, tmp, text, catalogue[0])
 
-        # A lesson as the cases: one case per step, named by its number and title.
+        # A lesson as the cases: one case per step, named by its number and title; a grid step
+        # one per variant in its own lighting model (not the report-exact ones).
         lesson = os.path.join(source, "assets", "lessons", "report.json")
         with open(lesson, encoding="utf-8") as f:
-            step_count = len(json.load(f)["steps"])
+            steps = json.load(f)["steps"]
+        case_count = sum(
+            1 if "variants" not in step else
+            sum(1 for v in step["variants"] if "lighting_model" not in v.get("set", {}))
+            for step in steps)
         done = run(exe, shader, "--cases", lesson, "--json")
         graded = json.loads(done.stdout) if done.returncode == 0 else {}
-        check("--cases LESSON.json: one case per step, full marks for the project's shader",
-              graded.get("score") == [step_count, step_count] and
-              graded["cases"][0]["name"] == "01-the-guided-light-alone",
+        check("--cases LESSON.json: one case per step or variant, full marks for the project's "
+              "shader",
+              graded.get("score") == [case_count, case_count] and case_count > len(steps) and
+              graded["cases"][0]["name"] == "01-the-guided-light-alone" and
+              graded["cases"][1]["name"].startswith("02-the-red-second-light") and
+              graded["cases"][1]["name"].endswith("-1"),
               done.stdout[:300] + done.stderr)
         done = run(exe, os.path.join(tmp, "distance_from_eye.frag"), "--cases", lesson)
         check("--cases LESSON.json: a mistake is still named",

@@ -3,7 +3,10 @@
 
 - the docked panel takes at most 30 % of the window's width: F12's message names the 3-D view's
   size, which is the window left of the panel;
-- at UI scale 1 on the same window the panel keeps its 390 px.
+- at UI scale 1 on the same window the panel keeps its 390 px;
+- inspecting a point at --ui-scale 2 (on the report lesson's first step, and on the default
+  scene's four lights), the Pixel breakdown lies whole inside the panel, unscrolled: the panel
+  says where it laid the section out (PHONG_VIEWER_LAYOUT_LOG).
 
 usage: viewer_projector_test.py PHONG_DEMO_EXE
 """
@@ -21,6 +24,28 @@ from viewer_test_support import (Viewer, Xvfb, check, require_tools, run_test,  
 
 WIDTH, HEIGHT = 1920, 1080
 VIEW = re.compile(r"3-D view (\d+)x(\d+) written to")
+LAYOUT = re.compile(r"layout: the Pixel section from y (-?\d+) to (-?\d+), the panel from "
+                    r"(-?\d+) to (-?\d+), scrolled (-?\d+)")
+SOURCE_DIR = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def breakdown_fits(exe, xvfb, work, inputs):
+    viewer = Viewer(exe, [*inputs, "--width", str(WIDTH), "--height", str(HEIGHT), "--ui-scale",
+                          "2", "--pick", "560", "420"], xvfb, cwd=work,
+                    extra_env={"PHONG_VIEWER_LAYOUT_LOG": "1"})
+    try:
+        viewer.wait_for_window()
+        viewer.wait_for_line(lambda l: "inspecting pixel 560 420" in l, 60)
+        time.sleep(1.0)  # the panel's frames after the pick: the last layout stands
+        found = [LAYOUT.search(l) for _, l in viewer.lines if LAYOUT.search(l)]
+        check(found, f"no layout line:\n{viewer.stderr_text()}")
+        top, bottom, panel_top, panel_bottom, scrolled = (int(v) for v in found[-1].groups())
+        check(panel_top <= top and bottom <= panel_bottom and scrolled == 0,
+              f"{inputs}: the breakdown spans {top}..{bottom}, the panel {panel_top}.."
+              f"{panel_bottom} (scrolled {scrolled}): not all of it is on screen")
+        return bottom - top, panel_bottom - panel_top
+    finally:
+        viewer.kill()
 
 
 def view_width(exe, xvfb, work, scale):
@@ -53,6 +78,11 @@ def main():
         check(WIDTH - desk in range(395, 415),
               f"at --ui-scale 1 the panel is {WIDTH - desk} px wide, not its 390 (+ margins)")
         print(f"ok  --ui-scale 1: the panel keeps its width ({WIDTH - desk} px with its margins)")
+        lesson = os.path.join(SOURCE_DIR, "assets", "lessons", "report.json")
+        for inputs in ([lesson], []):
+            tall, panel = breakdown_fits(exe, xvfb, work, inputs)
+            print(f"ok  {inputs or 'the default scene'}: the {tall}-px breakdown is whole in the "
+                  f"{panel}-px panel at --ui-scale 2")
     finally:
         xvfb.stop()
         shutil.rmtree(work, ignore_errors=True)
