@@ -20,3 +20,15 @@ echo "make-docs-images: wrote docs/images/floor-corrected.png and floor-report-e
   --width 320 --height 240
 "$exe" render assets/scenes/floor.json -o docs/images/map-spot.png --show spot:1 --width 320 \
   --height 240
+# Three slides of the report lesson (render LESSON --out-dir --captions): a grid with its
+# difference map, the four attenuation curves, and the report's spot beside the corrected one.
+slides=$(mktemp -d)
+"$exe" render assets/lessons/report.json --out-dir "$slides" --captions --width 960 --height 540
+rm -f docs/images/lessons/[0-9]*.png
+for step in 03-attenuation-the-light-at-0-0-6-then-twice-as-far \
+            04-four-attenuation-curves-c-c0-c1-c2 \
+            10-the-report-s-code-the-spot-without-n-l-or-attenuation; do
+  cp "$slides/$step.png" docs/images/lessons/
+done
+rm -rf "$slides"
+echo "make-docs-images: wrote three slides of the report lesson to docs/images/lessons/"

@@ -38,6 +38,9 @@ std::optional<InspectJob> parseInspectCommand(const std::vector<std::string>& ar
   app.add_option("--step", job.step, "INPUT is a lesson: inspect its step N (from 1) as its slide")
       ->check(integerIn(1, 1000))
       ->type_name("N");
+  app.add_flag("--captions", job.captions,
+               "with --step: the step laid out as its captioned slide (render --captions, and "
+               "the viewer, leave the caption's band under a grid)");
   std::string show;
   app.add_option("--show", show, "also the value and colour of this false-colour map there")
       ->type_name("MAP");

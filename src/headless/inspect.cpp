@@ -86,6 +86,7 @@ Inspected inspectedStep(const InspectJob& job) {
   as_rendered.height = job.height;
   as_rendered.lighting_model = job.lighting_model;
   as_rendered.overrides = job.overrides;
+  as_rendered.captions = job.captions;  // a grid then lies above the caption's band
   const Slide slide =
       lessonSlide(lesson, job.step - 1, std::move(slides[std::size_t(job.step - 1)]), as_rendered);
   out.slide_width = slide.scene.render.width;

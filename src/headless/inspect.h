@@ -25,6 +25,7 @@ struct InspectJob {
   SceneOverrides overrides;
   HeadlessOptions headless;
   std::optional<MapSpec> map;  // --show: also the map's value and colour at the pixel
+  bool captions = false;       // --captions: a lesson's step laid out as its captioned slide
 };
 
 struct PixelReport {

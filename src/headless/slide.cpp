@@ -45,16 +45,7 @@ ImageRGBA8 renderGrid(HeadlessRenderer& renderer, const Slide& slide, const MapS
   grid.difference = slide.difference;
   if (map != nullptr && legend) grid.map_legend = mapLegend(*map);
   const int width = slide.scene.render.width, height = slide.scene.render.height;
-  const ImageRGBA8 tiles = composeGrid(grid, width, gridHeight(slide));
-  if (tiles.height == height) return tiles;
-  // The grid above, the caption's band below it black.
-  ImageRGBA8 out;
-  out.width = width;
-  out.height = height;
-  out.pixels.assign(std::size_t(width) * std::size_t(height) * 4, 0);
-  std::copy(tiles.pixels.begin(), tiles.pixels.end(), out.pixels.begin());
-  for (std::size_t i = 3; i < out.pixels.size(); i += 4) out.pixels[i] = 255;
-  return out;
+  return composeGrid(grid, width, height, height - gridHeight(slide));
 }
 
 }  // namespace

@@ -30,11 +30,13 @@ void place(ImageRGBA8& out, const ImageRGBA8& tile, const TileRect& rect) {
 
 int gridLabelSize(int height) { return std::max(12, height / 28); }
 
-ImageRGBA8 composeGrid(const GridImages& grid, int width, int height) {
+ImageRGBA8 composeGrid(const GridImages& grid, int width, int full_height, int caption_band) {
   ImageRGBA8 out;
   out.width = width;
-  out.height = height;
-  out.pixels.assign(std::size_t(width) * std::size_t(height) * 4, 255);  // the gutters: white
+  out.height = full_height;
+  out.pixels.assign(std::size_t(width) * std::size_t(full_height) * 4, 255);  // gutters: white
+  const int height = std::max(1, full_height - caption_band);
+  fill(out, TileRect{0, height, width, full_height - height}, 0);
   const int count = int(grid.tiles.size()) + (grid.difference ? 1 : 0);
   for (const TileRect& empty : gridEmptyCells(count, width, height)) fill(out, empty, 0);
   const std::vector<TileRect> cells = gridTiles(count, width, height);

@@ -27,7 +27,9 @@ struct GridImages {
 // The text size of a grid's labels in a frame `height` px high (as the split view's labels).
 int gridLabelSize(int height);
 
-// The frame, width × height; cells no tile fills are black.
-ImageRGBA8 composeGrid(const GridImages& grid, int width, int height);
+// The frame, width × height; cells no tile fills are black. `caption_band`: rows at the bottom
+// left black for a caption (captionBandHeight()); the tiles lie in the height above them, as
+// gridTiles(count, width, height − caption_band) places them.
+ImageRGBA8 composeGrid(const GridImages& grid, int width, int height, int caption_band = 0);
 
 }  // namespace phong

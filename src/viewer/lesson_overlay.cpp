@@ -34,12 +34,20 @@ void drawLessonCaption(const ViewerState& state, const LectureFonts& fonts, floa
   ImGui::Begin("##lesson", nullptr, kOverlayFlags | ImGuiWindowFlags_AlwaysAutoResize);
   ImGui::PushFont(fonts.title);
   ImGui::SetWindowFontScale(scale);
-  ImGui::TextColored(ImVec4(1.0f, 0.86f, 0.47f, 1.0f), "%s", step.title.c_str());
+  // The counter at the right; the title wraps before it, so that a long title never runs
+  // under it.
   const std::string counter = "step " + std::to_string(state.step + 1) + " / " +
                               std::to_string(state.lesson->slides.size());
-  ImGui::SameLine(std::max(ImGui::GetCursorPosX() + 20.0f,
-                           view_width - ImGui::CalcTextSize(counter.c_str()).x - 20.0f));
-  ImGui::TextDisabled("%s", counter.c_str());
+  const float counter_width = ImGui::CalcTextSize(counter.c_str()).x;
+  const ImVec2 counter_at(ImGui::GetWindowPos().x + view_width - counter_width - 20.0f,
+                          ImGui::GetCursorScreenPos().y);
+  ImGui::GetWindowDrawList()->AddText(counter_at, ImGui::GetColorU32(ImGuiCol_TextDisabled),
+                                      counter.c_str());
+  ImGui::PushTextWrapPos(view_width - counter_width - 40.0f);
+  ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.86f, 0.47f, 1.0f));
+  ImGui::TextUnformatted(step.title.c_str());
+  ImGui::PopStyleColor();
+  ImGui::PopTextWrapPos();
   ImGui::PopFont();
   ImGui::PushFont(fonts.caption);
   ImGui::SetWindowFontScale(scale);

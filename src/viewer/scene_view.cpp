@@ -8,6 +8,7 @@
 #include "render/shader_program.h"
 #include "scene/lesson.h"
 #include "shading/false_colour.h"
+#include "text/burned_text.h"
 #include "text/colour_scale.h"
 #include "text/grid_view.h"
 #include "text/split_view.h"
@@ -156,6 +157,18 @@ DrawReport SceneView::draw(ViewerState& state, PixelSize size) {
   return report;
 }
 
+namespace {
+
+// In a lesson, F12 writes the step's slide as `render --captions` does: the caption burnt in.
+ImageRGBA8 withCaption(const ViewerState& state, ImageRGBA8 image) {
+  if (!state.lesson) return image;
+  const LessonStep& step = state.lesson->lesson.steps.at(std::size_t(state.step));
+  burnCaption(image, step.title, step.caption);
+  return image;
+}
+
+}  // namespace
+
 bool SceneView::drawGrid(const ViewerState& state, PixelSize size, std::string* shader_error) {
   // The gutters white; then each tile through the scissor at its place, the renderer's clear
   // and draw inside it. The difference tile is an image: its two variants drawn offscreen at the
@@ -165,9 +178,14 @@ bool SceneView::drawGrid(const ViewerState& state, PixelSize size, std::string* 
   glScissor(0, 0, size.width, size.height);
   glClearColor(1.0f, 1.0f, 1.0f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
-  // A cell no tile fills is black, as in the PNG (text/grid_view.h).
+  // A cell no tile fills is black, as in the PNG (text/grid_view.h), and so is the caption's
+  // band under the grid.
+  const int band = captionBand(state, size);
   glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
-  for (const TileRect& cell : gridEmptyCells(int(regions.size()), size.width, size.height)) {
+  glScissor(0, 0, size.width, band);
+  glClear(GL_COLOR_BUFFER_BIT);
+  for (const TileRect& cell :
+       gridEmptyCells(int(regions.size()), size.width, std::max(1, size.height - band))) {
     glScissor(cell.x, size.height - cell.y - cell.height, cell.width, cell.height);
     glClear(GL_COLOR_BUFFER_BIT);
   }
@@ -221,7 +239,7 @@ ImageRGBA8 SceneView::capture(const ViewerState& state, PixelSize size) {
     for (const SceneVariant& variant : state.grid.variants) grid.labels.push_back(variant.label);
     grid.difference = state.grid.difference;
     if (map != nullptr) grid.map_legend = mapLegend(*map);
-    return composeGrid(grid, size.width, size.height);
+    return withCaption(state, composeGrid(grid, size.width, size.height, captionBand(state, size)));
   }
   // What is shown: in the split view both halves, labelled as `render --split` labels them.
   const MapSpec* map = state.map ? &*state.map : nullptr;
@@ -240,7 +258,7 @@ ImageRGBA8 SceneView::capture(const ViewerState& state, PixelSize size) {
                          splitLeftLabel(state), splitRightLabel(state), state.split_divider);
     useModelOf(state.scene);
   }
-  return image;
+  return withCaption(state, std::move(image));
 }
 
 void SceneView::prewarmNeighbourStep(const ViewerState& state, PixelSize size) {

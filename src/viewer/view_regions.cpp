@@ -4,18 +4,27 @@
 
 #include "scene/variants.h"
 #include "shading/difference_map.h"
+#include "text/burned_text.h"
 #include "viewer/viewer_state.h"
 
 namespace phong {
 
 bool gridShown(const ViewerState& state) { return state.show_grid && !state.grid.empty(); }
 
+int captionBand(const ViewerState& state, PixelSize size) {
+  if (!state.lesson || size.empty()) return 0;
+  const std::string& caption = state.lesson->lesson.steps.at(std::size_t(state.step)).caption;
+  return captionBandHeight(size.width, size.height, caption);
+}
+
 std::vector<ViewRegion> viewRegions(const ViewerState& state, PixelSize size) {
   const TileRect whole{0, 0, size.width, size.height};
   if (gridShown(state)) {
     // The variants follow the scene as it is edited: each is the scene with its changes.
     const std::vector<Scene>& variants = variantScenesOf(state);
-    const std::vector<TileRect> tiles = gridTiles(state.grid.tileCount(), size.width, size.height);
+    // The caption's band left free, as on the captioned slide: the caption covers no tile.
+    const int height = std::max(1, size.height - captionBand(state, size));
+    const std::vector<TileRect> tiles = gridTiles(state.grid.tileCount(), size.width, height);
     std::vector<ViewRegion> regions;
     for (std::size_t i = 0; i < variants.size(); ++i) {
       regions.push_back({tileScene(variants[i], tiles[i].width, tiles[i].height),

@@ -28,6 +28,10 @@ struct ViewRegion {
 // The grid of variants is on screen (a step's own, or the command line's, and not turned off).
 bool gridShown(const ViewerState& state);
 
+// In a lesson, the rows at the bottom of the view its caption stands over (text/burned_text.h's
+// captionBandHeight, as a captioned slide leaves them); 0 otherwise. A grid lies above them.
+int captionBand(const ViewerState& state, PixelSize size);
+
 // The regions of the view, in order: one; left then right; or the grid's tiles.
 std::vector<ViewRegion> viewRegions(const ViewerState& state, PixelSize size);
 

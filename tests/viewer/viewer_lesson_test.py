@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """A lesson in the viewer, in a real window under Xvfb, stepped with real X key events.
 
-Opens assets/lessons/report.json and asserts, each F12 screenshot against `phong-demo render` of
-the lesson (one PNG per step, at the screenshot's size, 3/255 on 99.9 % of pixels):
+Opens assets/lessons/report.json and asserts, each F12 screenshot against `phong-demo render
+--captions` of the lesson (one PNG per step, at the screenshot's size, 3/255 on 99.9 % of pixels:
+F12 in a lesson writes the step's slide, its caption burnt in):
 
 - the lesson opens on step 1, and Page Down shows step 2; then every step, Page Down after Page
   Down, is its PNG of `render LESSON --out-dir`;
@@ -50,7 +51,8 @@ def grid_point(exe, width, height, step):
     for x in range(width // 2, width):
         done = subprocess.run([exe, "inspect", LESSON, "--step", str(step), "--pixel", str(x),
                                str(height // 4), "--width", str(width), "--height", str(height),
-                               "--json"], capture_output=True, text=True, timeout=120)
+                               "--captions", "--json"], capture_output=True, text=True,
+                              timeout=120)
         if done.returncode != 0:
             continue
         report = json.loads(done.stdout)
@@ -84,9 +86,10 @@ def main():
         first = take_file(shot_path, 60, viewer)
         width, height = png_size(first)
         slides = os.path.join(work, "slides")
+        # F12 in a lesson writes the step's slide, caption burnt in, as `render --captions`.
         done = subprocess.run([exe, "render", LESSON, "--out-dir", slides, "--width", str(width),
-                               "--height", str(height)], capture_output=True, text=True,
-                              timeout=300)
+                               "--height", str(height), "--captions"], capture_output=True,
+                              text=True, timeout=300)
         check(done.returncode == 0, f"render of the lesson failed: {done.stderr}")
         steps = sorted(os.listdir(slides))
         step = lambda n: os.path.join(slides, steps[n - 1])  # noqa: E731
@@ -127,7 +130,7 @@ def main():
         tile_x, tile_y = grid_point(exe, width, height, grid_step)
         expected = json.loads(subprocess.run(
             [exe, "inspect", LESSON, "--step", str(grid_step), "--pixel", str(tile_x),
-             str(tile_y), "--width", str(width), "--height", str(height), "--json"],
+             str(tile_y), "--width", str(width), "--height", str(height), "--captions", "--json"],
             capture_output=True, text=True, timeout=120, check=True).stdout)
         since = time.monotonic()
         viewer.click(tile_x, tile_y, "ctrl")
