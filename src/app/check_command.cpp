@@ -34,6 +34,10 @@ int runCheckCommand(const std::vector<std::string>& args) {
   app.add_option("input", inputs, "a lesson file")->type_name("LESSON.json");
   SceneOptions scene;
   addSceneOptions(app, scene);
+  bool captions = false;
+  app.add_flag("--captions", captions,
+               "measure the slides as render --captions lays them out (a grid above the "
+               "caption's band), as the viewer shows them");
   if (!parseCommandLine(app, "check", args)) return kExitOk;
   finishSceneOptions(scene, "check");
   if (inputs.size() != 1) throw UsageError("check", "needs one lesson file");
@@ -45,6 +49,7 @@ int runCheckCommand(const std::vector<std::string>& args) {
   RenderJob job;
   scene.copyInto(job);
   job.inputs = {input};
+  job.captions = captions;
   const Lesson lesson = loadLesson(input);
   std::map<std::string, ModelData> models;
   std::vector<LessonSlide> slides = loadLessonSlides(lesson, models, job.load);

@@ -100,10 +100,12 @@ Inspected inspectedStep(const InspectJob& job) {
                   gridHeight(slide));
     const int tile = tileAt(tiles, job.x, job.y);
     if (tile < 0 || tile >= int(slide.variants.size())) {
-      throw InspectBadUsage(
-          "--pixel", std::to_string(job.x) + " " + std::to_string(job.y) +
-                         (tile < 0 ? " lies between the tiles" : " lies on the difference map") +
-                         " of step " + std::to_string(job.step) + ": nothing to inspect there");
+      const char* where = job.y >= gridHeight(slide) ? " lies in the caption's band"
+                          : tile < 0                 ? " lies between the tiles"
+                                                     : " lies on the difference map";
+      throw InspectBadUsage("--pixel", std::to_string(job.x) + " " + std::to_string(job.y) + where +
+                                           " of step " + std::to_string(job.step) +
+                                           ": nothing to inspect there");
     }
     out.scene = tileScenes(slide)[std::size_t(tile)];
     out.tile = slide.variant_labels[std::size_t(tile)];

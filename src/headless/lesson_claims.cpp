@@ -121,13 +121,16 @@ ClaimResult check(const StepClaim& claim, const std::vector<MeasuredTile>& tiles
   switch (claim.kind) {
     case StepClaim::Kind::Brightest: {
       int brightest = 0;
+      long pixels = 0;
       for (std::size_t t = 0; t < tiles.size(); ++t) {
         if (claim.a >= 0 && int(t) != claim.a) continue;
         for (std::size_t i = 0; i < tiles[t].terms.size(); ++i) {
-          if (tiles[t].terms[i]) brightest = std::max(brightest, brightness(tiles[t].frame, i));
+          if (!tiles[t].terms[i]) continue;
+          brightest = std::max(brightest, brightness(tiles[t].frame, i));
+          ++pixels;
         }
       }
-      result.holds = brightest >= claim.threshold;
+      result.holds = pixels > 0 && brightest >= claim.threshold;  // no model: nothing shown
       result.sentence =
           (claim.a >= 0 ? quoted(tiles[std::size_t(claim.a)]) : std::string("the slide")) +
           format(": the model's brightest channel is %.0f/255, claimed at least %.0f", brightest,
@@ -136,6 +139,7 @@ ClaimResult check(const StepClaim& claim, const std::vector<MeasuredTile>& tiles
     }
     case StepClaim::Kind::Brighter: {
       double mean[2] = {0, 0};
+      bool shown[2] = {false, false};
       for (int side = 0; side < 2; ++side) {
         const MeasuredTile& tile = tiles[std::size_t(side == 0 ? claim.a : claim.b)];
         long sum = 0, count = 0;
@@ -145,8 +149,10 @@ ClaimResult check(const StepClaim& claim, const std::vector<MeasuredTile>& tiles
           ++count;
         }
         mean[side] = count > 0 ? double(sum) / double(count) : 0.0;
+        shown[side] = count > 0;
       }
-      result.holds = mean[0] > mean[1];
+      // A tile without the model in it is brighter or darker than nothing: the claim fails.
+      result.holds = shown[0] && shown[1] && mean[0] > mean[1];
       result.sentence =
           quoted(tiles[std::size_t(claim.a)]) + " is brighter than " +
           quoted(tiles[std::size_t(claim.b)]) +

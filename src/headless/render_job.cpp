@@ -10,6 +10,7 @@
 #include "headless/headless_renderer.h"
 #include "headless/sequence.h"
 #include "headless/slide.h"
+#include "image/grid_layout.h"
 #include "image/image.h"
 #include "load/lesson_input.h"
 #include "load/load_input.h"
@@ -54,9 +55,17 @@ void adjust(Scene& scene, const RenderJob& job, const std::string& input) {
 }  // namespace
 
 void addGrid(Slide& slide, const VariantGrid& grid, const std::string& input) {
+  const int width = slide.scene.render.width, height = slide.scene.render.height;
+  if (!gridFits(grid.tileCount(), width, height)) {
+    throw Error(input, std::to_string(width) + "x" + std::to_string(height) + " is too small for " +
+                           std::to_string(grid.tileCount()) + " tiles of at least " +
+                           std::to_string(kMinTileSide) + " px: give a larger --width/--height");
+  }
   for (const SceneVariant& variant : grid.variants) {
     Scene scene = variantScene(slide.scene, variant, input);
-    scene.render = slide.scene.render;  // tiles of one frame
+    // Tiles of one frame; a variant keeps its own background.
+    scene.render.width = width;
+    scene.render.height = height;
     slide.variants.push_back(std::move(scene));
     slide.variant_labels.push_back(variant.label);
   }

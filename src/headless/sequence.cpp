@@ -3,11 +3,13 @@
 #include <sys/statvfs.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
 #include <deque>
 #include <mutex>
@@ -15,6 +17,7 @@
 #include <thread>
 #include <tuple>
 
+#include "text/burned_text.h"
 #include "util/error.h"
 #include "util/files.h"
 #include "util/limits.h"
@@ -176,8 +179,21 @@ void renderSequence(HeadlessRenderer& renderer, const Slide& slide, const Render
   for (const Scene& variant : slide.variants) {
     variant_scenes.emplace_back(variant, sequence.specs, job.inputs.front());
   }
+  // Captioned, a grid keeps one size: its band is the tallest any frame's caption needs.
+  int caption_band = -1;
+  if (job.captions && !slide.variants.empty()) {
+    // Up to 256 frames evenly apart, the first and the last among them: the captions differ
+    // only in their numbers.
+    const int samples = std::min(sequence.frames, 256);
+    for (int k = 0; k < samples; ++k) {
+      const int i = samples > 1 ? int(std::int64_t(k) * (sequence.frames - 1) / (samples - 1)) : 0;
+      caption_band = std::max(
+          caption_band, captionBandHeight(width, height, scenes.describe(i, sequence.frames)));
+    }
+  }
   const auto frameSlide = [&](int i) {
     Slide frame = slide;
+    frame.caption_band = caption_band;
     frame.scene = scenes.at(i, sequence.frames);
     if (right_scenes) frame.split_right = right_scenes->at(i, sequence.frames);
     for (std::size_t v = 0; v < variant_scenes.size(); ++v) {

@@ -15,9 +15,10 @@ namespace phong {
 
 int gridHeight(const Slide& slide) {
   const int width = slide.scene.render.width, height = slide.scene.render.height;
-  return slide.caption.empty()
-             ? height
-             : std::max(1, height - captionBandHeight(width, height, slide.caption));
+  if (slide.caption.empty()) return height;
+  const int band = slide.caption_band >= 0 ? slide.caption_band
+                                           : captionBandHeight(width, height, slide.caption);
+  return std::max(1, height - band);
 }
 
 std::vector<Scene> tileScenes(const Slide& slide) {

@@ -1,7 +1,8 @@
 // One slide as a headless PNG (or one frame of a sequence) shows it: a frame, a frame split
 // between two scenes, or a grid of 2 to 4 variants with optionally their difference, and the
 // caption burnt under it. `render`, `render --animate` and `check` draw slides through this, so
-// that the tiles a claim measures are the tiles the PNG shows.
+// that the tiles a claim measures are the tiles the PNG shows (`check --captions`: the
+// captioned PNG's, whose grid lies above the caption's band).
 #pragma once
 
 #include <array>
@@ -25,6 +26,9 @@ struct Slide {
   std::vector<std::string> variant_labels;
   std::optional<std::array<int, 2>> difference;  // a grid's difference tile, 0-based variants
   std::string title, caption;                    // burnt in when the caption is not empty
+  // The caption's band under a grid, when fixed by the caller (a sequence: the tallest of its
+  // frames' captions, so that the tiles keep one size); -1: the band this caption needs.
+  int caption_band = -1;
 };
 
 // The height of a grid's tiles together: the slide's, less the caption's band when it has one

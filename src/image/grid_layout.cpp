@@ -48,6 +48,13 @@ std::vector<TileRect> gridTiles(int count, int width, int height) {
   return tiles;
 }
 
+bool gridFits(int count, int width, int height) {
+  if (count <= 1) return width >= 1 && height >= 1;
+  const TileRect tile = gridTiles(count, width, height).back();
+  return tile.width >= kMinTileSide && tile.height >= kMinTileSide &&
+         tile.x + tile.width <= width && tile.y + tile.height <= height;
+}
+
 std::vector<TileRect> gridEmptyCells(int count, int width, int height) {
   if (count <= 1) return {};
   const GridShape shape = shapeFor(count, width, height);

@@ -1,19 +1,60 @@
 #include "load/lesson_input.h"
 
 #include "scene/scene_overrides.h"
+#include "shading/false_colour.h"
 #include "util/error.h"
 
 namespace phong {
+namespace {
 
-std::vector<const Scene*> slideTiles(const LessonSlide& slide) {
-  if (!slide.variants.empty()) {
-    std::vector<const Scene*> tiles;
-    for (const Scene& scene : slide.variants) tiles.push_back(&scene);
-    return tiles;
+// A claim's map and region must name what its tile's scene has: said when the lesson is read,
+// naming the claim, not when `check` first measures it.
+void checkClaim(const StepClaim& claim, const Scene& scene, const std::string& where,
+                const std::string& file) {
+  const int lights = int(scene.lights.size());
+  const auto lightIndex = [&](const std::string& text, const std::string& what) {
+    const bool digits = !text.empty() && text.size() <= 2 &&
+                        text.find_first_not_of("0123456789") == std::string::npos;
+    const int k = digits ? std::stoi(text) : -1;
+    if (k < 0 || k >= lights) {
+      throw Error(file, where + what + ": the step's scene has no lights[" + text + "] (" +
+                            std::to_string(lights) + " lights)");
+    }
+    return k;
+  };
+  if (claim.kind == StepClaim::Kind::MapRange) {
+    if (claim.map.rfind("distance:", 0) == 0) {
+      const int k = lightIndex(claim.map.substr(9), ".map");
+      if (scene.lights[std::size_t(k)].type == LightType::Directional) {
+        throw Error(file, where + ".map: lights[" + std::to_string(k) +
+                              "] is directional: it has no distance");
+      }
+    } else {
+      MapSpec spec;
+      try {
+        spec = parseMapSpec(claim.map);
+        checkMapSpec(spec, scene, file);
+      } catch (const Error& error) {
+        throw Error(file, where + ".map: " + error.message());
+      }
+      if (!mapRange(spec)) {
+        throw Error(file, where + ".map: " + claim.map +
+                              " is shown as colours: it has no values to claim a range of");
+      }
+    }
   }
-  if (slide.compare) return {&slide.scene, &*slide.compare};
-  return {&slide.scene};
+  const std::size_t colon = claim.region.find(':');
+  if (colon == std::string::npos) return;
+  const int k = lightIndex(claim.region.substr(colon + 1),
+                           claim.kind == StepClaim::Kind::MapRange ? ".over" : ".where");
+  if (claim.region.find("cone") != std::string::npos &&
+      scene.lights[std::size_t(k)].type != LightType::Spot) {
+    throw Error(file, where + ": " + claim.region + ": lights[" + std::to_string(k) +
+                          "] is not a spot: it has no cone");
+  }
 }
+
+}  // namespace
 
 std::vector<LessonSlide> loadLessonSlides(const Lesson& lesson,
                                           std::map<std::string, ModelData>& models,
@@ -55,6 +96,26 @@ std::vector<LessonSlide> loadLessonSlides(const Lesson& lesson,
       slide.label = "step " + std::to_string(i + 1);
       slide.compare_label = "step " + std::to_string(compare->step + 1) + ": " +
                             lesson.steps[std::size_t(compare->step)].title;
+    }
+  }
+  for (std::size_t i = 0; i < lesson.steps.size(); ++i) {
+    const LessonSlide& slide = slides[i];
+    for (std::size_t j = 0; j < lesson.steps[i].claims.size(); ++j) {
+      const StepClaim& claim = lesson.steps[i].claims[j];
+      // The tiles as the claims number them: the variants, the two sides, or the scene.
+      std::vector<const Scene*> tiles;
+      for (const Scene& variant : slide.variants) tiles.push_back(&variant);
+      if (tiles.empty()) tiles.push_back(&slide.scene);
+      if (slide.variants.empty() && slide.compare) tiles.push_back(&*slide.compare);
+      const std::string where =
+          "steps[" + std::to_string(i) + "].claims[" + std::to_string(j) + "]";
+      for (int t : {claim.a, claim.b}) {
+        if (t >= 0 && t < int(tiles.size()))
+          checkClaim(claim, *tiles[std::size_t(t)], where, lesson.path);
+      }
+      if (claim.a < 0) {
+        for (const Scene* tile : tiles) checkClaim(claim, *tile, where, lesson.path);
+      }
     }
   }
   return slides;

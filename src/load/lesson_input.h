@@ -25,9 +25,6 @@ struct LessonSlide {
   std::vector<Scene> variants;
 };
 
-// The scenes a step's claims number as tiles: its variants, or its two sides, or its scene.
-std::vector<const Scene*> slideTiles(const LessonSlide& slide);
-
 // Throws phong::Error naming the lesson (and the step) or the scene file that is wrong.
 std::vector<LessonSlide> loadLessonSlides(const Lesson& lesson,
                                           std::map<std::string, ModelData>& models,

@@ -99,8 +99,16 @@ VariantGrid readGrid(const LessonReader& r, const json& step, const std::string&
     if (!pair.is_array() || pair.size() != 2) {
       r.fail(path + ".difference", "must be two variant numbers [A, B], 1-based");
     }
-    grid.difference = std::array<int, 2>{r.integer(pair[0], path + ".difference[0]") - 1,
-                                         r.integer(pair[1], path + ".difference[1]") - 1};
+    std::array<int, 2> difference{};
+    for (std::size_t k = 0; k < 2; ++k) {
+      const std::string where = path + ".difference[" + std::to_string(k) + "]";
+      const int number = r.integer(pair[k], where);
+      if (number < 1 || number > kMaxVariants) {
+        r.fail(where, "must be a variant's number, 1 to " + std::to_string(kMaxVariants));
+      }
+      difference[k] = number - 1;
+    }
+    grid.difference = difference;
   }
   try {
     checkVariantGrid(grid, path + ".variants");
@@ -156,9 +164,12 @@ StepClaim readClaim(const LessonReader& r, const json& value, const std::string&
   if (!value.is_object()) r.fail(path, "must be an object");
   StepClaim claim;
   claim.text = value.dump();
+  // A bound every frame meets claims nothing: at least 1, at most 254.
   const auto level = [&](const std::string& key) {
     const int n = r.integer(value[key], path + "." + key);
-    if (n < 0 || n > 255) r.fail(path + "." + key, "must be 0 to 255 (8-bit levels)");
+    if (n < 1 || n > 254) {
+      r.fail(path + "." + key, "must be 1 to 254 (8-bit levels; 0 and 255 hold for any frame)");
+    }
     return n;
   };
   if (value.contains("brightest")) {

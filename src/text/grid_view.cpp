@@ -10,9 +10,10 @@
 namespace phong {
 namespace {
 
+// Both clip to the image: a rectangle past its edge writes nothing there.
 void fill(ImageRGBA8& image, const TileRect& rect, std::uint8_t value) {
-  for (int y = rect.y; y < rect.y + rect.height; ++y) {
-    for (int x = rect.x; x < rect.x + rect.width; ++x) {
+  for (int y = std::max(rect.y, 0); y < std::min(rect.y + rect.height, image.height); ++y) {
+    for (int x = std::max(rect.x, 0); x < std::min(rect.x + rect.width, image.width); ++x) {
       std::uint8_t* p = image.pixel(x, y);
       p[0] = p[1] = p[2] = value;
     }
@@ -20,9 +21,10 @@ void fill(ImageRGBA8& image, const TileRect& rect, std::uint8_t value) {
 }
 
 void place(ImageRGBA8& out, const ImageRGBA8& tile, const TileRect& rect) {
-  for (int y = 0; y < std::min(rect.height, tile.height); ++y) {
-    std::copy_n(tile.pixel(0, y), std::size_t(std::min(rect.width, tile.width)) * 4,
-                out.pixel(rect.x, rect.y + y));
+  if (rect.x < 0 || rect.y < 0 || rect.x >= out.width) return;
+  const int width = std::min({rect.width, tile.width, out.width - rect.x});
+  for (int y = 0; y < std::min({rect.height, tile.height, out.height - rect.y}); ++y) {
+    std::copy_n(tile.pixel(0, y), std::size_t(width) * 4, out.pixel(rect.x, rect.y + y));
   }
 }
 

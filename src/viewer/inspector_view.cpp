@@ -40,6 +40,9 @@ std::optional<std::string> InspectorView::pick(SceneView& view, const ViewerStat
     }
     picked_ = pickedPoint(*sample, probed.camera.view());
     region_ = region;
+    region_label_ = picked.label;
+    region_count_ = int(regions.size());
+    ++picks_;
     announce_ = true;  // said with the GPU's pixel, after the next frame
     return std::nullopt;
   } catch (const Error& error) {
@@ -55,7 +58,13 @@ void InspectorView::clear() {
 std::optional<ViewRegion> InspectorView::shownRegion(const ViewerState& state,
                                                      PixelSize size) const {
   std::vector<ViewRegion> regions = viewRegions(state, size);
-  if (region_ < 0 || region_ >= int(regions.size())) return std::nullopt;  // the view changed
+  // The view changed (another step, the grid or the split turned on or off): not the region
+  // that was clicked.
+  if (region_ < 0 || region_ >= int(regions.size()) || int(regions.size()) != region_count_ ||
+      regions[std::size_t(region_)].label != region_label_ ||
+      regions[std::size_t(region_)].difference) {
+    return std::nullopt;
+  }
   return std::move(regions[std::size_t(region_)]);
 }
 
@@ -65,7 +74,7 @@ std::optional<std::string> InspectorView::update(const ViewerState& state, Pixel
   const std::optional<ViewRegion> region = shownRegion(state, size);  // the variant clicked
   if (!region) {
     clear();
-    return "the inspected point's tile is gone: Ctrl+click again";
+    return std::string("the view changed: the inspected tile or side is gone (Ctrl+click again)");
   }
   const Scene& shown = region->scene;
   const TileRect& frame = region->frame;

@@ -43,6 +43,7 @@ class InspectorView {
   const PixelInspection* inspection() const { return picked_ ? &inspection_ : nullptr; }
   const std::vector<GizmoVertex>* arrows() const { return picked_ ? &arrow_lines_ : nullptr; }
   // The region of `regions` the point was picked on, or nullptr when none is inspected.
+  long picks() const { return picks_; }
   const ViewRegion* activeRegion(const std::vector<ViewRegion>& regions) const {
     return picked_ && region_ >= 0 && region_ < int(regions.size()) ? &regions[std::size_t(region_)]
                                                                     : nullptr;
@@ -55,6 +56,11 @@ class InspectorView {
 
   std::optional<PickedPoint> picked_;
   int region_ = 0;  // the region of viewRegions() picked on
+  // What that region was: a layout where it is another (another step's grid, the split turned
+  // on) ends the inspection rather than explain what was not clicked.
+  std::string region_label_;
+  int region_count_ = 0;
+  long picks_ = 0;  // successful picks so far (the panel scrolls to each new one)
   PixelInspection inspection_;
   std::vector<GizmoVertex> arrow_lines_;
   std::vector<ArrowLabel> arrow_labels_;

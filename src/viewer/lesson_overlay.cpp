@@ -175,7 +175,7 @@ void drawSplitOverlay(const ViewerState& state, const LectureFonts& fonts, float
 }
 
 void drawGridOverlay(const std::vector<ViewRegion>& regions, const LectureFonts& fonts,
-                     float to_window, int difference_largest) {
+                     float to_window, int difference_largest, const MapSpec* map) {
   // The labels as the split's: the caption font, sized to the window as the captions are.
   const float size = fonts.caption->FontSize * overlayScale();
   const float margin = size * 0.5f;
@@ -185,6 +185,12 @@ void drawGridOverlay(const std::vector<ViewRegion>& regions, const LectureFonts&
     if (region.difference) {
       drawColourScale(region.label, viridisSteps(64), "0",
                       std::to_string(difference_largest) + "/255", fonts, corner);
+      continue;
+    }
+    if (map != nullptr) {
+      const MapLegend legend = mapLegend(*map);
+      drawColourScale(region.label + " · " + legend.title, legend.bar, legend.low, legend.high,
+                      fonts, corner);
       continue;
     }
     const OverlayList draw(("##grid-label-" + std::to_string(i)).c_str());

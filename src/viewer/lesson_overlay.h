@@ -20,8 +20,9 @@ void drawSplitOverlay(const ViewerState& state, const LectureFonts& fonts, float
 // The grid's labels, each in its tile's top-left corner, and the difference tile's scale, 0 to
 // `difference_largest`/255. `regions` in framebuffer pixels, `to_window` their scale to the
 // window's.
+// With a map shown, each tile carries the map's legend under its label, as F12's grid does.
 void drawGridOverlay(const std::vector<ViewRegion>& regions, const LectureFonts& fonts,
-                     float to_window, int difference_largest);
+                     float to_window, int difference_largest, const MapSpec* map);
 // With the panel hidden: a small line at the top right naming the selected light, the model
 // and, in a lesson, the step.
 void drawHud(const ViewerState& state, const LectureFonts& fonts, float view_width);

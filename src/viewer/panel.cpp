@@ -106,8 +106,8 @@ Effect Panel::draw(ViewerState& state, const PanelInfo& info) {
   ImGui::PushAllowKeyboardFocus(false);
   // While a point is inspected its breakdown comes first, scrolled to on each new pick, and
   // the long sections below fold once: on a projector's scale it is then on screen whole.
-  const bool new_pick = info.inspection != nullptr && !was_inspecting_;
-  was_inspecting_ = info.inspection != nullptr;
+  const bool new_pick = info.inspection != nullptr && info.picks != picks_seen_;
+  if (info.inspection != nullptr) picks_seen_ = info.picks;
   hovered_light_ = -1;
   if (new_pick) {
     ImGui::SetScrollY(0.0f);

@@ -27,6 +27,7 @@ struct PanelInfo {
   std::string shader_status;
   std::string status;                           // the last message of a key or action
   const PixelInspection* inspection = nullptr;  // the picked point's breakdown; null: none
+  long picks = 0;                               // how many points were picked so far
   const std::vector<std::string>* open_candidates = nullptr;  // Ctrl+O's list
 };
 
@@ -71,7 +72,7 @@ class Panel {
   std::string type_refusal_;
   // A point inspected since the last frame: the long sections fold once (the user may open them
   // again), so that the breakdown is on screen without scrolling, on a projector too.
-  bool was_inspecting_ = false;
+  long picks_seen_ = 0;
   // PHONG_VIEWER_LAYOUT_LOG: where the Pixel section lies in the panel, said when it changes
   // (the window tests read it; nothing else does).
   bool log_layout_ = false;

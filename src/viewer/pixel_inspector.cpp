@@ -58,6 +58,7 @@ PixelInspection inspectPoint(const PickedPoint& point, const Scene& scene, int w
   out.terms = explainShade(scene, view, sample);
   out.reference_8bit = eightBitColour(out.terms.clamped);
   out.pixel = projectToPixel(point.position_world, scene.camera, width, height);
+  out.scene = scene;
   return out;
 }
 

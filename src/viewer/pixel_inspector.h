@@ -37,6 +37,7 @@ struct PixelInspection {
   // map's colour); none for the maps shown as colours.
   std::optional<MapSpec> map;
   std::optional<float> map_value;
+  Scene scene;  // the scene explained: the tile's or side's clicked (its lights, its model)
 };
 
 // The probe's eye-space sample, brought into world space with the view it was taken with.

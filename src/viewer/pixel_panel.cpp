@@ -120,7 +120,7 @@ void eightBitRows(const PixelInspection& inspection) {
 }  // namespace
 
 int drawPixelSection(const PixelInspection& inspection, ViewerState& state) {
-  const Scene& scene = state.scene;
+  const Scene& scene = inspection.scene;  // a grid's tile or a split's side: its own scene
   int hovered = -1;
   const ShadeTerms& t = inspection.terms;
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
@@ -157,7 +157,7 @@ int drawPixelSection(const PixelInspection& inspection, ViewerState& state) {
     if (clicked) select = l.index;
     ImGui::PopID();
   }
-  if (select >= 0) state.selected_light = select;
+  if (select >= 0 && select < int(state.scene.lights.size())) state.selected_light = select;
   if (!off.empty()) row("lights off", off);
   ImGui::TableNextRow();
   ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, ImGui::GetColorU32(ImGuiCol_Header));

@@ -146,7 +146,8 @@ DrawReport SceneView::draw(ViewerState& state, PixelSize size) {
     // not build from the phong.frag on disk: the last good program drew this frame. The error
     // is said once per variant; it is not compiled again before the next reload.
     report.shader_log = shader_error;
-    if (state.scene.lighting_model != renderer_->currentLightingModel()) {
+    // (In a grid the program last used is a tile's: the scene's own model is not in question.)
+    if (!gridShown(state) && state.scene.lighting_model != renderer_->currentLightingModel()) {
       // M: the switch is refused, so that the panel shows the model that is drawn.
       state.scene.lighting_model = renderer_->currentLightingModel();
       report.status = "this lighting model's program does not build: see Shaders";
@@ -198,8 +199,18 @@ bool SceneView::drawGrid(const ViewerState& state, PixelSize size, std::string* 
       glDisable(GL_SCISSOR_TEST);
       const ViewRegion& a = regions[std::size_t(region.difference_of[0])];
       const ViewRegion& b = regions[std::size_t(region.difference_of[1])];
-      drawImage(differenceOf(a.scene, b.scene, tile.width, tile.height), tile.x, tile.y,
-                size.height);
+      try {
+        drawImage(differenceOf(a.scene, b.scene, tile.width, tile.height), tile.x, tile.y,
+                  size.height);
+      } catch (const Error& error) {
+        // One of the two programs does not build: the tile stays black, the error is said.
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(tile.x, bottom, tile.width, tile.height);
+        glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        if (shader_error->empty()) *shader_error = error.what();
+        drawn = false;
+      }
       glEnable(GL_SCISSOR_TEST);
       continue;
     }

@@ -416,6 +416,7 @@ void ViewerApp::drawFrame(const PixelSize& framebuffer) {
     report(*said);
   }
   panel_info_.inspection = inspector_.inspection();
+  panel_info_.picks = inspector_.picks();
   const std::vector<ViewRegion> regions = viewRegions(state_, view);
   if (gridShown(state_)) {
     // In a grid the lights' gizmos would stand over every tile: only the inspector's arrows, in
@@ -441,7 +442,7 @@ void ViewerApp::drawFrame(const PixelSize& framebuffer) {
   if (gridShown(state_)) {
     drawGridOverlay(regions, imgui_->lectureFonts(),
                     view_window_width_ / float(std::max(view.width, 1)),
-                    scene_view_->differenceLargest());
+                    scene_view_->differenceLargest(), state_.map ? &*state_.map : nullptr);
   } else {
     if (!state_.map && !state_.split_difference) {
       drawSplitOverlay(state_, imgui_->lectureFonts(), view_window_width_);

@@ -110,6 +110,10 @@ TEST_F(GridCli, ABadVariantIsOneLineAndNothingWritten) {
        "difference: variant 5 does not exist"},
       {{"--variant", "a", "--variant", "b", "--split", "report-exact"}, 2, "not both"},
       {{"--variant", "a", "--variant", "b: lights[9].enabled=false"}, 1, "variant 'b': "},
+      {{"--variant", "a", "--variant", "b", "--variant", "c", "--variant", "d", "--width", "30",
+        "--height", "20"},
+       1,
+       "30x20 is too small for 4 tiles"},
   };
   for (const Case& c : cases) {
     std::vector<std::string> args = {kExe, "render", kReport, "-o", path("x.png")};
@@ -151,8 +155,10 @@ TEST_F(GridCli, EveryClaimOfTheReportLessonHolds) {
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_EQ(r.out.find("FAILS"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("claims hold, on 10 steps"), std::string::npos) << r.out;
-  // On a projector's 1920 x 1080 too: the claims are about the picture, not its size.
-  const auto big = runProcess({kExe, "check", kLesson, "--width", "1920", "--height", "1080"});
+  // On a projector's 1920 x 1080 too, and laid out as the captioned slides (the grid above the
+  // caption's band): the claims are about the picture, not its size.
+  const auto big =
+      runProcess({kExe, "check", kLesson, "--width", "1920", "--height", "1080", "--captions"});
   EXPECT_EQ(big.exit_code, 0) << big.out << big.err;
 }
 
@@ -179,6 +185,25 @@ TEST_F(GridCli, AFalseClaimFailsAndSaysWhatWasMeasured) {
   EXPECT_EQ(out[4].rfind("  holds  \"near\" and \"far\" differ on the model by up to ", 0), 0u)
       << out[4];
   EXPECT_NE(out[5].find("1 of 4 claims hold"), std::string::npos) << out[5];
+  // A claim that names what its tile's scene lacks is said when the lesson is read, naming it.
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {R"({"map": "distance:x", "over": "lit", "range": [0, 1]})",
+       "steps[0].claims[0].map: the step's scene has no lights[x]"},
+      {R"({"map": "term:diffuse", "range": [0, 1]})", "is shown as colours"},
+      {R"({"differ": [1, 2], "where": "inside_cone:1", "at_least": 5})", "lights[1] is not a spot"},
+      {R"({"map": "attenuation:7", "range": [0, 1]})", "steps[0].claims[0].map: "},
+  };
+  for (const auto& [claim, says] : bad) {
+    const std::string file = path("bad.json");
+    std::ofstream(file) << R"({"title": "t", "steps": [{"title": "a", "caption": "b.", "scene": ")"
+                        << kReport << R"(", "variants": [{"label": "x"}, {"label": "y"}],
+      "claims": [)" << claim
+                        << "]}]}";
+    const auto refused = runProcess({kExe, "check", file});
+    EXPECT_EQ(refused.exit_code, 1) << claim;
+    EXPECT_EQ(test::lines(refused.err).size(), 1u) << refused.err;
+    EXPECT_NE(refused.err.find(says), std::string::npos) << claim << "\n" << refused.err;
+  }
   // A scene is not a lesson.
   const auto scene = runProcess({kExe, "check", kReport});
   EXPECT_EQ(scene.exit_code, 1);

@@ -143,7 +143,7 @@ TEST(Lesson, EveryMalformedFileIsOneErrorNamingTheField) {
        "tile)"},
       {R"({"title": "t", "steps": [{"title": "a", "caption": "b.", "claims": [{"brightest": 300}], )" +
            scene + "}]}",
-       "lesson.json: steps[0].claims[0].brightest: must be 0 to 255"},
+       "lesson.json: steps[0].claims[0].brightest: must be 1 to 254"},
       {R"({"title": "t", "steps": [{"title": "a", "caption": "b.", "claims": [{"map": "n_dot_l:0",
            "over": "rim", "range": [0, 1]}], )" +
            scene + "}]}",
