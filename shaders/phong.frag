@@ -77,6 +77,13 @@ uniform bool useEmissive;
 // "The report's code as written"). REPORT_EXACT is prepended as 0 or 1; being a
 // constant, the branch not taken is compiled out.
 const bool CORRECTED = (REPORT_EXACT == 0);
+// The other models of the ladder (docs/lighting.md), LIGHTING_MODEL prepended as 0 corrected,
+// 1 report-exact, 2 Blinn-Phong, 3 flat. A shader without these lines draws them as corrected.
+#ifndef LIGHTING_MODEL
+#define LIGHTING_MODEL 0
+#endif
+const bool BLINN_PHONG = (LIGHTING_MODEL == 2);  // the lobe max(N·H, 0)^α, H = normalize(L + V)
+const bool FLAT = (LIGHTING_MODEL == 3);         // one normal per face
 
 // f_att = 1 / (c0 + c1·d + c2·d²)
 float attenuation(vec3 C, float d) {
@@ -153,6 +160,12 @@ vec3 phongTerm(Incidence light, vec3 N, vec3 V, vec3 Kd, bool specular) {
   float NdotL = dot(N, light.L);
   float diffuseCos = !light.lambert ? 1.0 : (CORRECTED ? max(NdotL, 0.0) : NdotL);
   vec3 color = useDiffuse ? light.Il * Kd * diffuseCos : vec3(0.0);
+  if (BLINN_PHONG) {
+    // Blinn-Phong's lobe, around N: max(N·H, 0)^α with H = normalize(L + V), where N·L > 0.
+    if (specular && useSpecular && NdotL > 0.0)
+      color += light.Is * Ks * pow(max(dot(N, normalize(light.L + V)), 0.0), shininess);
+    return color;
+  }
   if (specular && useSpecular && NdotL > 0.0) {
     vec3 R = reflect(-light.L, N);
     color += light.Is * Ks * pow(max(dot(R, V), 0.0), shininess);
@@ -175,6 +188,11 @@ vec3 shade(vec3 P, vec3 N, vec3 Kd, vec3 Ke) {
     if (mayBeOn(i)) color += contribution(incidence(i, P), N, V, Kd, hasSpecular(i));
   }
   return clamp(color, 0.0, 1.0);
+}
+
+// The sRGB transfer function (IEC 61966-2-1), for SRGB_OUTPUT: linear results encoded.
+vec3 srgbEncode(vec3 c) {
+  return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
 }
 
 #ifdef SHOW_MAP
@@ -218,9 +236,15 @@ void main() {
 #endif
   vec3 N = normalize(vNormalEye);
   if (doubleSided && !gl_FrontFacing) N = -N;
+  // Flat: the face's own normal, from how P changes across the pixel (it faces the eye).
+  if (FLAT) N = normalize(cross(dFdx(vPositionEye), dFdy(vPositionEye)));
 #ifdef SHOW_MAP
   fragColor = vec4(showMap(vPositionEye, N), 1.0);
 #else
-  fragColor = vec4(shade(vPositionEye, N, Kd, Ke), 1.0);
+  vec3 color = shade(vPositionEye, N, Kd, Ke);
+#ifdef SRGB_OUTPUT
+  color = srgbEncode(color);
+#endif
+  fragColor = vec4(color, 1.0);
 #endif
 }

@@ -24,6 +24,9 @@ void main() {
   vec3 Ke = texture(emissiveTex, vTexcoord).rgb * emissiveFactor;
   vec3 N = normalize(vNormalEye);
   if (doubleSided && !gl_FrontFacing) N = -N;
+#if LIGHTING_MODEL == 3
+  N = normalize(cross(dFdx(vPositionEye), dFdy(vPositionEye)));  // flat: as phong.frag's
+#endif
   positionOut = vec4(vPositionEye, 1.0);
   normalOut = vec4(N, 1.0);
   kdOut = vec4(Kd, 1.0);

@@ -192,6 +192,9 @@ phong_add_test(mistake_catalogue_test SOURCES headless/mistake_catalogue_test.cp
   LIBS phong_headless)
 phong_add_test(gpu_map_test SOURCES render/gpu_map_test.cpp LIBS phong_headless LABELS gl)
 target_compile_definitions(gpu_map_test PRIVATE PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+phong_add_test(lighting_models_test SOURCES render/lighting_models_test.cpp LIBS phong_headless
+  LABELS gl)
+target_compile_definitions(lighting_models_test PRIVATE PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # lessons: one PNG per step, a step = its --set paths, a split = the two models' halves.
 phong_add_test(cli_lesson_test SOURCES cli/cli_lesson_test.cpp

@@ -15,8 +15,13 @@ void addSceneOptions(CLI::App& app, SceneOptions& o) {
       ->check(integerIn(1, kMaxRenderEdge))
       ->type_name("H");
   app.add_option("--lighting-model", o.lighting_model_name,
-                 "corrected (default) or report-exact (the report's code as written)")
+                 "phong (also: corrected; the default), blinn-phong, flat, or report-exact (the "
+                 "report's code as written): docs/lighting.md")
       ->type_name("M");
+  app.add_option("--encoding", o.encoding_name,
+                 "how the linear result is written: linear (the course's way, the default) or "
+                 "srgb (encoded with the sRGB transfer function)")
+      ->type_name("ENC");
   app.add_option("--set", o.sets,
                  "change one field of the scene, by its path in the scene file: "
                  "'lights[1].position=[0,0,-12]', ambient=[0.1,0.1,0.1], "
@@ -62,7 +67,14 @@ void finishSceneOptions(SceneOptions& o, const std::string& command) {
                                     ", not '" + o.lighting_model_name + "'");
     }
   }
+  if (!o.encoding_name.empty() && !outputEncodingFromName(o.encoding_name)) {
+    throw UsageError(command, "--encoding must be linear or srgb, not '" + o.encoding_name + "'");
+  }
   try {
+    // --encoding is the scene's render.encoding, set on every input as --set sets it.
+    if (!o.encoding_name.empty()) {
+      o.overrides.sets.emplace_back("render.encoding", "\"" + o.encoding_name + "\"");
+    }
     for (const std::string& set : o.sets) o.overrides.sets.push_back(splitSetArgument(set));
     if (o.only_light >= 0) o.overrides.only_light = o.only_light;
     if (!o.terms.empty()) o.overrides.terms = o.terms;

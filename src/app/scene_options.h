@@ -22,7 +22,7 @@ struct SceneOptions {
   HeadlessOptions headless;
 
   // What CLI11 fills; finish() turns it into the fields above.
-  std::string lighting_model_name, backend_name = "auto";
+  std::string lighting_model_name, backend_name = "auto", encoding_name;
   std::vector<std::string> sets;
   int only_light = -1;
   std::string terms, camera_position, camera_target;

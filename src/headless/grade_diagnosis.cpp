@@ -55,7 +55,7 @@ void explainWorstPixel(CaseDrawer& reference, const Scene& scene, WorstPixel& wo
   const glm::mat4 view = scene.camera.view();
   r.terms = explainShade(scene, view, *sample);
   r.position_world = glm::vec3(glm::inverse(view) * glm::vec4(sample->position_eye, 1.0f));
-  r.reference_8bit = eightBitColour(r.terms.clamped);
+  r.reference_8bit = eightBitColour(r.terms.encoded);
 }
 
 std::string isolateDifference(CaseDrawer& reference, CaseDrawer& student,

@@ -148,7 +148,7 @@ PixelReport inspectPixel(const InspectJob& job) {
   const glm::mat4 view = scene.camera.view();
   report.terms = explainShade(scene, view, *sample);
   report.position_world = glm::vec3(glm::inverse(view) * glm::vec4(sample->position_eye, 1.0f));
-  report.reference_8bit = eightBitColour(report.terms.clamped);
+  report.reference_8bit = eightBitColour(report.terms.encoded);
   if (job.map) {
     report.map = job.map;
     report.map_value = mapValue(*job.map, report.terms);
@@ -199,8 +199,15 @@ std::string formatPixelReport(const PixelReport& r) {
                                : l.n_dot_l < 0     ? " (clamped to 0)"
                                                    : "";
     out += "  N·L          " + number(l.n_dot_l) + n_dot_l_note + "\n";
-    out += "  R eye        " + text(l.r_eye) + "\n";
-    out += "  R·V          " + number(l.r_dot_v) + ", (R·V)^α = " + number(l.specular_power) + "\n";
+    if (l.blinn) {
+      out += "  H eye        " + text(l.h_eye) + "  normalize(L + V)\n";
+      out += "  N·H          " + number(l.n_dot_h) + ", (N·H)^α = " + number(l.specular_power) +
+             " (Blinn-Phong)\n";
+    } else {
+      out += "  R eye        " + text(l.r_eye) + "\n";
+      out +=
+          "  R·V          " + number(l.r_dot_v) + ", (R·V)^α = " + number(l.specular_power) + "\n";
+    }
     out += "  diffuse      " + text(l.diffuse) +
            (!l.lambert         ? "  Il·Kd\n"
             : l.clamps_n_dot_l ? "  Il·Kd·max(N·L, 0)\n"
@@ -261,6 +268,9 @@ std::string formatPixelReportJson(const PixelReport& r) {
                         {"lambert", l.lambert},
                         {"R_eye", vec(l.r_eye)},
                         {"r_dot_v", l.r_dot_v},
+                        {"H_eye", vec(l.h_eye)},
+                        {"n_dot_h", l.n_dot_h},
+                        {"blinn", l.blinn},
                         {"specular_power", l.specular_power},
                         {"diffuse", vec(l.diffuse)},
                         {"specular", vec(l.specular)},

@@ -33,6 +33,7 @@ void Renderer::setModel(std::shared_ptr<const ModelData> model) {
 
 ShaderVariant Renderer::variantFor(const Scene& scene) const {
   ShaderVariant key(scene.lighting_model);
+  key.encoding = scene.render.encoding;
   if (counts_ == LightCounts::CompiledIn) {
     static_assert(kMaxLights <= 31, "a light's bit must fit the masks");
     const std::vector<int> order = shaderLightOrder(scene);
@@ -288,15 +289,19 @@ std::vector<std::optional<SurfaceSample>> Renderer::probeRegion(const Scene& sce
                                                                 int height, int x0, int y0,
                                                                 int region_width,
                                                                 int region_height) {
-  if (!probe_) {
-    probe_ = std::make_unique<Variant>();
+  // The flat model's probe finds N as its phong.frag does, one normal per face.
+  std::unique_ptr<Variant>& probe = probes_[scene.lighting_model == LightingModel::Flat ? 1 : 0];
+  if (!probe) {
+    probe = std::make_unique<Variant>();
     // The data folder's surface.frag, beside phong.vert: the Phong fragment shader may be a
     // student's file anywhere (view --shader).
     const ShaderFiles files{files_.vertex_path,
                             parentDirectory(files_.vertex_path) + "/surface.frag"};
-    probe_->program = buildProgram(files, ShaderVariant(scene.lighting_model));
-    probe_->uniforms =
-        PhongUniforms::lookUp(probe_->program.get(), shaderDisplayName(files.fragment_path));
+    probe->program = buildProgram(files, ShaderVariant(scene.lighting_model == LightingModel::Flat
+                                                           ? LightingModel::Flat
+                                                           : LightingModel::Corrected));
+    probe->uniforms =
+        PhongUniforms::lookUp(probe->program.get(), shaderDisplayName(files.fragment_path));
   }
   GLint previous = 0;
   glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
@@ -325,7 +330,7 @@ std::vector<std::optional<SurfaceSample>> Renderer::probeRegion(const Scene& sce
   }
   const glm::ivec2 origin = viewport_origin_;
   viewport_origin_ = glm::ivec2(0);  // the probe's own framebuffer is the frame alone
-  drawWith(*probe_, scene, width, height, 0.0f);
+  drawWith(*probe, scene, width, height, 0.0f);
   viewport_origin_ = origin;
   // Only the region is read back: one pixel for the inspector, the whole frame for a map.
   const std::size_t pixels = std::size_t(region_width) * std::size_t(region_height);

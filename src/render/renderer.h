@@ -129,8 +129,9 @@ class Renderer {
   std::optional<ShaderVariant> current_;         // the variant last built or used
   std::unique_ptr<GpuModel> model_;
   glm::ivec2 viewport_origin_{0};
-  std::unique_ptr<Variant> probe_;  // shaders/surface.frag, built on first use
-  GlTexture map_colours_;           // viridis from shading/false_colour.h, made on first use
+  // shaders/surface.frag, built on first use: [0] every model's, [1] the flat model's.
+  std::unique_ptr<Variant> probes_[2];
+  GlTexture map_colours_;  // viridis from shading/false_colour.h, made on first use
 };
 
 }  // namespace phong

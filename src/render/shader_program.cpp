@@ -167,9 +167,9 @@ ShaderFiles phongShaderFiles(const std::string& shader_dir) {
 }
 
 bool ShaderVariant::operator<(const ShaderVariant& other) const {
-  return std::tie(lighting_model, light_count, spot_lights, directional_lights, specular_lights,
-                  enabled_lights, color_texture, emissive_texture, map) <
-         std::tie(other.lighting_model, other.light_count, other.spot_lights,
+  return std::tie(lighting_model, encoding, light_count, spot_lights, directional_lights,
+                  specular_lights, enabled_lights, color_texture, emissive_texture, map) <
+         std::tie(other.lighting_model, other.encoding, other.light_count, other.spot_lights,
                   other.directional_lights, other.specular_lights, other.enabled_lights,
                   other.color_texture, other.emissive_texture, other.map);
 }
@@ -179,6 +179,8 @@ std::string shaderPreamble(const ShaderVariant& variant) {
   text += "#define MAX_LIGHTS " + std::to_string(kMaxLights) + "\n";
   text += std::string("#define REPORT_EXACT ") +
           (variant.lighting_model == LightingModel::ReportExact ? "1" : "0") + "\n";
+  text += "#define LIGHTING_MODEL " + std::to_string(int(variant.lighting_model)) + "\n";
+  if (variant.encoding == OutputEncoding::Srgb) text += "#define SRGB_OUTPUT 1\n";
   if (variant.fixedCounts()) {
     text += "#define LIGHT_COUNT " + std::to_string(variant.light_count) + "\n";
     text += "#define SPOT_LIGHTS " + std::to_string(variant.spot_lights) + "\n";

@@ -29,7 +29,10 @@ constexpr int kMaxLights = 3 * kMaxLightsPerType;
 
 // What the C++ side compiles into a program through #defines.
 struct ShaderVariant {
-  LightingModel lighting_model = LightingModel::Corrected;  // REPORT_EXACT 0 or 1
+  // REPORT_EXACT 0 or 1, and LIGHTING_MODEL: 0 corrected, 1 report-exact, 2 Blinn-Phong, 3 flat
+  // (a student's file may know REPORT_EXACT alone: the others are then drawn as corrected).
+  LightingModel lighting_model = LightingModel::Corrected;
+  OutputEncoding encoding = OutputEncoding::Linear;  // SRGB_OUTPUT 1 for sRGB
   // -1: the lights are uniforms only (one program for any scene, the shortest compile).
   // Otherwise the scene's light count (LIGHT_COUNT), compiled in with the two masks below:
   // faster per pixel, one program per scene shape.
@@ -52,7 +55,8 @@ struct ShaderVariant {
   bool operator<(const ShaderVariant& other) const;
 };
 
-// The text prepended to every stage: version, MAX_LIGHTS, REPORT_EXACT, and with the lights
+// The text prepended to every stage: version, MAX_LIGHTS, REPORT_EXACT, LIGHTING_MODEL,
+// SRGB_OUTPUT, and with the lights
 // compiled in, LIGHT_COUNT, SPOT_LIGHTS, DIRECTIONAL_LIGHTS, SPECULAR_LIGHTS, ENABLED_LIGHTS and
 // NO_COLOR_TEXTURE / NO_EMISSIVE_TEXTURE where they apply; SHOW_MAP for a map.
 std::string shaderPreamble(const ShaderVariant& variant);

@@ -32,13 +32,35 @@ const char* toString(LightType type) {
 }
 
 const char* toString(LightingModel model) {
-  return model == LightingModel::ReportExact ? "report-exact" : "corrected";
+  switch (model) {
+    case LightingModel::ReportExact:
+      return "report-exact";
+    case LightingModel::BlinnPhong:
+      return "blinn-phong";
+    case LightingModel::Flat:
+      return "flat";
+    case LightingModel::Corrected:
+      break;
+  }
+  return "corrected";
 }
 
 std::optional<LightingModel> lightingModelFromName(std::string_view name) {
-  for (LightingModel model : {LightingModel::Corrected, LightingModel::ReportExact}) {
+  if (name == "phong") return LightingModel::Corrected;
+  for (LightingModel model : {LightingModel::Corrected, LightingModel::ReportExact,
+                              LightingModel::BlinnPhong, LightingModel::Flat}) {
     if (name == toString(model)) return model;
   }
+  return std::nullopt;
+}
+
+const char* toString(OutputEncoding encoding) {
+  return encoding == OutputEncoding::Srgb ? "srgb" : "linear";
+}
+
+std::optional<OutputEncoding> outputEncodingFromName(std::string_view name) {
+  if (name == "linear") return OutputEncoding::Linear;
+  if (name == "srgb") return OutputEncoding::Srgb;
   return std::nullopt;
 }
 
@@ -64,9 +86,10 @@ bool operator==(const Scene& a, const Scene& b) {
          a.material.specular == b.material.specular &&
          a.material.shininess == b.material.shininess && a.lights == b.lights &&
          a.render.width == b.render.width && a.render.height == b.render.height &&
-         a.render.background == b.render.background && a.lighting_model == b.lighting_model &&
-         a.terms.ambient == b.terms.ambient && a.terms.diffuse == b.terms.diffuse &&
-         a.terms.specular == b.terms.specular && a.terms.emissive == b.terms.emissive;
+         a.render.background == b.render.background && a.render.encoding == b.render.encoding &&
+         a.lighting_model == b.lighting_model && a.terms.ambient == b.terms.ambient &&
+         a.terms.diffuse == b.terms.diffuse && a.terms.specular == b.terms.specular &&
+         a.terms.emissive == b.terms.emissive;
 }
 
 namespace {

@@ -54,9 +54,16 @@ struct Material {
   float shininess = 32.0f;   // α
 };
 
-// Which equations shade() uses: the corrected model, or the report's code as written (teaching
-// aid).
-enum class LightingModel { Corrected, ReportExact };
+// Which equations shade() uses (docs/lighting.md): the corrected Phong model (the default, also
+// named "phong"), the report's code as written (a teaching aid), Blinn-Phong (max(N·H, 0)^α with
+// H = normalize(L + V) for the specular lobe), or flat shading (the Phong sum with one normal per
+// face).
+// The numbers are the shader's LIGHTING_MODEL.
+enum class LightingModel { Corrected = 0, ReportExact = 1, BlinnPhong = 2, Flat = 3 };
+
+// How the linear result is written to 8 bits: as it is (the course's way), or encoded to sRGB
+// (the transfer function of IEC 61966-2-1), as a physically minded course would.
+enum class OutputEncoding { Linear, Srgb };
 
 // Which terms are summed; the viewer toggles them, a scene may too.
 struct Terms {
@@ -70,6 +77,7 @@ struct RenderSettings {
   int width = 800;
   int height = 600;
   glm::vec3 background{0.0f};
+  OutputEncoding encoding = OutputEncoding::Linear;
 };
 
 // `"lights": "from_model"`: the scene's lights are its model's (KHR_lights_punctual).
@@ -104,9 +112,12 @@ Scene mixScenes(const Scene& a, const Scene& b, float t);
 int countLights(const Scene& scene, LightType type);
 
 const char* toString(LightType type);
-const char* toString(LightingModel model);  // "corrected", "report-exact": the files' names
-// The model of that name, or nullopt.
+// "corrected", "report-exact", "blinn-phong", "flat": the files' names.
+const char* toString(LightingModel model);
+// The model of that name ("phong" is "corrected"), or nullopt.
 std::optional<LightingModel> lightingModelFromName(std::string_view name);
-constexpr char kLightingModelNames[] = "corrected or report-exact";
+constexpr char kLightingModelNames[] = "phong (also: corrected), blinn-phong, flat or report-exact";
+const char* toString(OutputEncoding encoding);  // "linear", "srgb"
+std::optional<OutputEncoding> outputEncodingFromName(std::string_view name);
 
 }  // namespace phong

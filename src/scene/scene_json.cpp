@@ -141,16 +141,21 @@ void readScene(const SceneReader& r, const json& root, Scene& scene) {
     }
   }
   if (const auto render = root.find("render"); render != root.end()) {
-    r.expectObject(*render, "render", {"width", "height", "background"});
+    r.expectObject(*render, "render", {"width", "height", "background", "encoding"});
     auto integer = [&](const json& v, const std::string& p) { return r.integer(v, p); };
     optional(*render, "width", "render", scene.render.width, integer);
     optional(*render, "height", "render", scene.render.height, integer);
     optional(*render, "background", "render", scene.render.background,
              [&](const json& v, const std::string& p) { return r.vec3(v, p); });
+    if (const auto encoding = render->find("encoding"); encoding != render->end()) {
+      const auto parsed = outputEncodingFromName(r.string(*encoding, "render.encoding"));
+      if (!parsed) r.fail("render.encoding", "must be \"linear\" or \"srgb\"");
+      scene.render.encoding = *parsed;
+    }
   }
   if (const auto model = root.find("lighting_model"); model != root.end()) {
     const auto parsed = lightingModelFromName(r.string(*model, "lighting_model"));
-    if (!parsed) r.fail("lighting_model", "must be \"corrected\" or \"report-exact\"");
+    if (!parsed) r.fail("lighting_model", std::string("must be ") + kLightingModelNames);
     scene.lighting_model = *parsed;
   }
   if (const auto terms = root.find("terms"); terms != root.end()) {

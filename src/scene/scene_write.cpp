@@ -62,6 +62,10 @@ std::string sceneToJson(const Scene& scene) {
   j["render"] = {{"width", scene.render.width},
                  {"height", scene.render.height},
                  {"background", vec3(scene.render.background)}};
+  // Written only when it is not the default: the scene files of the course stay as they were.
+  if (scene.render.encoding != OutputEncoding::Linear) {
+    j["render"]["encoding"] = toString(scene.render.encoding);
+  }
   j["lighting_model"] = toString(scene.lighting_model);
   j["terms"] = {{"ambient", scene.terms.ambient},
                 {"diffuse", scene.terms.diffuse},

@@ -21,10 +21,14 @@ void phongTerms(const Scene& scene, const Light& light, const glm::vec3& n, cons
   t.clamps_n_dot_l = clamp_n_dot_l;
   const float cosine = !t.lambert ? 1.0f : (clamp_n_dot_l ? std::max(t.n_dot_l, 0.0f) : t.n_dot_l);
   t.r_eye = glm::reflect(-t.l_eye, n);
+  t.blinn = scene.lighting_model == LightingModel::BlinnPhong;
+  t.h_eye = glm::normalize(t.l_eye + v);
   if (scene.terms.diffuse) t.diffuse = light.diffuse * kd * cosine;
   if (with_specular && t.n_dot_l > 0.0f) {
     t.r_dot_v = std::max(glm::dot(t.r_eye, v), 0.0f);
-    t.specular_power = std::pow(t.r_dot_v, scene.material.shininess);
+    t.n_dot_h = std::max(glm::dot(n, t.h_eye), 0.0f);
+    // Phong's lobe around R, or Blinn-Phong's: N·H, H = normalize(L + V) (docs/lighting.md).
+    t.specular_power = std::pow(t.blinn ? t.n_dot_h : t.r_dot_v, scene.material.shininess);
     if (scene.terms.specular)
       t.specular = light.specular * scene.material.specular * t.specular_power;
   }
@@ -121,11 +125,20 @@ ShadeTerms explainShade(const Scene& scene, const glm::mat4& view, const Surface
     out.lights.push_back(t);
   }
   out.clamped = glm::clamp(out.sum, 0.0f, 1.0f);
+  out.encoded = out.clamped;
+  if (scene.render.encoding == OutputEncoding::Srgb) {
+    for (int c = 0; c < 3; ++c) out.encoded[c] = srgbEncode(out.clamped[c]);
+  }
   return out;
 }
 
+float srgbEncode(float linear) {
+  const float c = std::clamp(linear, 0.0f, 1.0f);
+  return c < 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+}
+
 glm::vec3 shadeReference(const Scene& scene, const glm::mat4& view, const SurfaceSample& sample) {
-  return explainShade(scene, view, sample).clamped;
+  return explainShade(scene, view, sample).encoded;
 }
 
 std::array<int, 3> eightBitColour(const glm::vec3& colour) {

@@ -42,7 +42,10 @@ struct LightTerms {
   bool clamps_n_dot_l = true;      // false: the report's code, which uses N·L as it is
   glm::vec3 r_eye{0.0f};           // R = reflect(−L, N)
   float r_dot_v = 0.0f;            // max(R·V, 0); 0 where N·L <= 0 (no specular there)
-  float specular_power = 0.0f;     // max(R·V, 0)^α
+  bool blinn = false;              // Blinn-Phong: the lobe is max(N·H, 0)^α, not max(R·V, 0)^α
+  glm::vec3 h_eye{0.0f};           // H = normalize(L + V), the half vector
+  float n_dot_h = 0.0f;            // max(N·H, 0); 0 where N·L <= 0
+  float specular_power = 0.0f;     // max(R·V, 0)^α, or Blinn-Phong's max(N·H, 0)^α
   glm::vec3 diffuse{0.0f};         // Il·Kd·max(N·L, 0) (the report: N·L unclamped), if summed
   glm::vec3 specular{0.0f};        // Is·Ks·max(R·V, 0)^α, if summed
   glm::vec3 contribution{0.0f};    // f_att · s · (diffuse + specular); 0 when disabled
@@ -56,7 +59,12 @@ struct ShadeTerms {
   glm::vec3 emissive{0.0f};                         // Ke, if summed
   glm::vec3 sum{0.0f};                              // before the clamp
   glm::vec3 clamped{0.0f};                          // clamp(sum, 0, 1): the colour
+  glm::vec3 encoded{0.0f};  // what is written: `clamped`, or sRGB-encoded (render.encoding)
 };
+
+// The sRGB transfer function (IEC 61966-2-1) of a linear value in [0, 1]:
+// 12.92·c below 0.0031308, else 1.055·c^(1/2.4) − 0.055.
+float srgbEncode(float linear);
 
 // The equations of docs/lighting.md term by term, for scene.lighting_model: the corrected model,
 // or the report's code as written. The one CPU copy of them: shadeReference, the inspector and
@@ -64,7 +72,8 @@ struct ShadeTerms {
 ShadeTerms explainShade(const Scene& scene, const glm::mat4& view, const SurfaceSample& sample);
 
 // I = Ia·Ka + Ke + Σ f_att · s · (Il·Kd·max(N·L, 0) + Is·Ks·max(R·V, 0)^α), clamped to [0, 1];
-// or the report's code as written when scene.lighting_model is ReportExact.
+// or the report's code as written when scene.lighting_model is ReportExact, Blinn-Phong's lobe,
+// and encoded as render.encoding says: the colour written (ShadeTerms::encoded).
 glm::vec3 shadeReference(const Scene& scene, const glm::mat4& view, const SurfaceSample& sample);
 
 // A 0..1 colour as GL stores it in an 8-bit target: round(c · 255), c clamped to [0, 1]. The

@@ -47,6 +47,7 @@ constexpr CommandInfo kCommands[] = {
     {Command::MapOff, "map off", false},
     {Command::ToggleSplitDifference, "toggle split difference", false},
     {Command::ToggleGrid, "toggle grid", false},
+    {Command::CycleLightingModel, "cycle lighting model", true},
     {Command::Undo, "undo", false},
     {Command::Redo, "redo", false},
     {Command::ScaleUi, "scale UI", false},
@@ -168,6 +169,15 @@ CommandResult dispatch(const ViewerCommand& c, ViewerState& state) {
                                  ? LightingModel::ReportExact
                                  : LightingModel::Corrected;
       return {Effect::None, std::string("lighting model: ") + toString(scene.lighting_model)};
+    case Command::CycleLightingModel: {
+      // Up the ladder: flat, Phong, Blinn-Phong, then the report's code, then flat again.
+      const LightingModel ladder[] = {LightingModel::Flat, LightingModel::Corrected,
+                                      LightingModel::BlinnPhong, LightingModel::ReportExact};
+      std::size_t at = 0;
+      while (at < 4 && ladder[at] != scene.lighting_model) ++at;
+      scene.lighting_model = ladder[(at + 1) % 4];
+      return {Effect::None, std::string("lighting model: ") + toString(scene.lighting_model)};
+    }
     case Command::OrbitCamera:
       orbitCamera(scene.camera, c.axis.x * c.amount, c.axis.y * c.amount);
       return {};

@@ -53,6 +53,7 @@ enum class Command {
   MapOff,
   ToggleSplitDifference,
   ToggleGrid,
+  CycleLightingModel,
   Undo,
   Redo,
   ScaleUi,

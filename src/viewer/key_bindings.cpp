@@ -118,6 +118,10 @@ std::vector<KeyBinding> buildBindings() {
   t.push_back(bind(Key::X, Command::ToggleDiffuse, "X", "diffuse terms of all lights on / off"));
   t.push_back(bind(Key::C, Command::ToggleSpecular, "C", "specular terms of all lights on / off"));
   t.push_back(bind(Key::V, Command::ToggleEmissive, "V", "emissive term (Ke) on / off"));
+  t.push_back(withMods(bind(Key::M, Command::CycleLightingModel, "Shift+M",
+                            "up the ladder of lighting models: flat, phong, blinn-phong, "
+                            "report-exact"),
+                       kModShift));
   t.push_back(bind(Key::M, Command::ToggleLightingModel, "M",
                    "lighting model: corrected / report-exact (the report's code as written)"));
 

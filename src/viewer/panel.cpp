@@ -25,7 +25,24 @@ const char* lightingFormulaText(LightingModel model) {
       "N·L is not clamped: a light behind a face subtracts colour\n"
       "the directional light is attenuated too\n"
       "spot: s · Il · Kd, with neither N·L nor f_att; axis D = eye → light";
-  return model == LightingModel::Corrected ? kCorrectedFormula : kReportExactFormula;
+  static const char* const kBlinnPhongFormula =
+      "Blinn-Phong: the Phong sum with the lobe around N\n"
+      "spec = max(N·H, 0)^α, H = normalize(L + V), where N·L > 0\n"
+      "its highlight is wider at one α: about α·4 matches Phong's size";
+  static const char* const kFlatFormula =
+      "Flat: the Phong sum with one normal per face\n"
+      "N = normalize(dP/dx × dP/dy), the face's own, not the interpolated one";
+  switch (model) {
+    case LightingModel::ReportExact:
+      return kReportExactFormula;
+    case LightingModel::BlinnPhong:
+      return kBlinnPhongFormula;
+    case LightingModel::Flat:
+      return kFlatFormula;
+    case LightingModel::Corrected:
+      break;
+  }
+  return kCorrectedFormula;
 }
 
 namespace {
@@ -133,13 +150,16 @@ Effect Panel::draw(ViewerState& state, const PanelInfo& info) {
   bool changed = false;
   if (new_pick) ImGui::SetNextItemOpen(false);
   if (ImGui::CollapsingHeader("Lighting model", ImGuiTreeNodeFlags_DefaultOpen)) {
-    int model = state.scene.lighting_model == LightingModel::Corrected ? 0 : 1;
-    changed |= ImGui::RadioButton("corrected", &model, 0);
+    // The ladder, in the order a course climbs it (Shift+M), and the report's code (M).
+    int model = int(state.scene.lighting_model);
+    changed |= ImGui::RadioButton("flat", &model, int(LightingModel::Flat));
     ImGui::SameLine();
-    changed |= ImGui::RadioButton("report-exact (M)", &model, 1);
-    state.scene.lighting_model = model == 0 ? LightingModel::Corrected : LightingModel::ReportExact;
-    ImGui::TextWrapped("%s", lightingFormulaText(model == 0 ? LightingModel::Corrected
-                                                            : LightingModel::ReportExact));
+    changed |= ImGui::RadioButton("phong", &model, int(LightingModel::Corrected));
+    ImGui::SameLine();
+    changed |= ImGui::RadioButton("blinn-phong", &model, int(LightingModel::BlinnPhong));
+    changed |= ImGui::RadioButton("report-exact (M)", &model, int(LightingModel::ReportExact));
+    state.scene.lighting_model = LightingModel(model);
+    ImGui::TextWrapped("%s", lightingFormulaText(state.scene.lighting_model));
     Terms& terms = state.scene.terms;
     changed |= ImGui::Checkbox("ambient (Z)", &terms.ambient);
     ImGui::SameLine();

@@ -56,7 +56,7 @@ PixelInspection inspectPoint(const PickedPoint& point, const Scene& scene, int w
   PixelInspection out;
   out.point = point;
   out.terms = explainShade(scene, view, sample);
-  out.reference_8bit = eightBitColour(out.terms.clamped);
+  out.reference_8bit = eightBitColour(out.terms.encoded);
   out.pixel = projectToPixel(point.position_world, scene.camera, width, height);
   out.scene = scene;
   return out;

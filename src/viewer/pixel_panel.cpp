@@ -89,8 +89,13 @@ bool lightRows(const LightTerms& l, const Light& light, const Scene& scene, bool
   } else {
     row("N·L (report)", num(l.n_dot_l) + "  unclamped");
   }
-  row("R", vec(l.r_eye) + "  reflect(−L, N)");
-  row("R·V | ^α", num(l.r_dot_v) + " | " + num(l.specular_power));
+  if (l.blinn) {
+    row("H", vec(l.h_eye) + "  normalize(L + V)");
+    row("N·H | ^α", num(l.n_dot_h) + " | " + num(l.specular_power));
+  } else {
+    row("R", vec(l.r_eye) + "  reflect(−L, N)");
+    row("R·V | ^α", num(l.r_dot_v) + " | " + num(l.specular_power));
+  }
   row("Il·Kd·N·L", vec(l.diffuse));
   row("Is·Ks·(R·V)^α", vec(l.specular));
   row("× f_att·s", vec(l.contribution) + "  its share");

@@ -93,8 +93,11 @@ TEST(RenderOptions, BadUsageSaysWhichOptionAndWhy) {
   EXPECT_EQ(usageMessage({"a.json", "-o", "a.png", "--frobnicate"}),
             "unknown option '--frobnicate'");
   EXPECT_EQ(usageMessage({"a.json", "-o"}), "--output needs a value");
-  EXPECT_EQ(usageMessage({"a.json", "-o", "a.png", "--lighting-model", "phong"}),
-            "--lighting-model must be corrected or report-exact, not 'phong'");
+  EXPECT_EQ(usageMessage({"a.json", "-o", "a.png", "--lighting-model", "gouraud"}),
+            "--lighting-model must be phong (also: corrected), blinn-phong, flat or report-exact, "
+            "not 'gouraud'");
+  EXPECT_EQ(usageMessage({"a.json", "-o", "a.png", "--encoding", "gamma"}),
+            "--encoding must be linear or srgb, not 'gamma'");
   EXPECT_EQ(usageMessage({}), "no input scene or model");
   EXPECT_EQ(usageMessage({"a.json"}), "give either -o OUT.png (one input) or --out-dir DIR");
   EXPECT_EQ(usageMessage({"a.json", "b.json", "-o", "a.png"}),

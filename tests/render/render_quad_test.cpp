@@ -119,6 +119,37 @@ std::vector<QuadCase> quadCases() {
     c.scene.lights = {light};
     c.scene.material.shininess = 16;
   });
+  // The other models of the ladder (docs/lighting.md), each against its CPU reference.
+  add("BlinnPhongLobe", [](QuadCase& c) {
+    Light light = point({1, 1, 3}, {0.5f, 0.5f, 0.5f});
+    light.specular = {1, 1, 1};
+    c.scene.lights = {light};
+    c.scene.material.shininess = 16;
+    c.scene.lighting_model = LightingModel::BlinnPhong;
+  });
+  add("BlinnPhongSeveralLights", [](QuadCase& c) {
+    Light a = point({-1, 1, 2}, {0.3f, 0.2f, 0.1f}, {1, 0.2f, 0});
+    a.specular = {1, 0.8f, 0.6f};
+    Light b = spot({1, 0, 3}, {-0.2f, 0, -1}, 30, 1, {0.2f, 0.4f, 0.6f});
+    b.specular = {0.5f, 0.5f, 1};
+    c.scene.lights = {a, b};
+    c.scene.material.shininess = 64;
+    c.scene.lighting_model = LightingModel::BlinnPhong;
+  });
+  add("FlatFaceNormal", [](QuadCase& c) {
+    Light light = point({1, 1, 3}, {0.7f, 0.7f, 0.7f}, {1, 0.1f, 0});
+    light.specular = {1, 1, 1};
+    c.scene.lights = {light, directional({0.3f, -0.2f, -1}, {0, 0.3f, 0})};
+    c.scene.camera.position = {1.5f, 1, 5};
+    c.scene.lighting_model = LightingModel::Flat;
+  });
+  add("SrgbEncoded", [](QuadCase& c) {
+    Light light = point({1, 1, 3}, {0.5f, 0.2f, 0.05f}, {1, 0.3f, 0});
+    light.specular = {0.4f, 0.4f, 0.4f};
+    c.scene.lights = {light};
+    c.scene.ambient = glm::vec3(0.02f);
+    c.scene.render.encoding = OutputEncoding::Srgb;
+  });
   add("SpecularTermOff", [](QuadCase& c) {
     Light light = point({1, 1, 3}, {0.5f, 0.5f, 0.5f});
     light.specular = {1, 1, 1};
