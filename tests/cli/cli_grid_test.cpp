@@ -162,6 +162,22 @@ TEST_F(GridCli, EveryClaimOfTheReportLessonHolds) {
   EXPECT_EQ(big.exit_code, 0) << big.out << big.err;
 }
 
+TEST_F(GridCli, EveryClaimOfTheModelsLessonHolds) {
+  // The shading ladder: flat beside Phong, Blinn-Phong at one α and at the α that matches,
+  // the shininess, linear beside sRGB: each slide's claims on the GPU's frames.
+  const std::string models = kSource + "/assets/lessons/models.json";
+  for (const std::vector<std::string>& size :
+       {std::vector<std::string>{},
+        std::vector<std::string>{"--width", "1920", "--height", "1080", "--captions"}}) {
+    std::vector<std::string> args = {kExe, "check", models};
+    args.insert(args.end(), size.begin(), size.end());
+    const auto r = runProcess(args);
+    EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+    EXPECT_EQ(r.out.find("FAILS"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("claims hold, on 5 steps"), std::string::npos) << r.out;
+  }
+}
+
 TEST_F(GridCli, AFalseClaimFailsAndSaysWhatWasMeasured) {
   const std::string lesson = path("false.json");
   std::ofstream(lesson) << R"({"title": "t", "steps": [{
