@@ -24,7 +24,8 @@ echo "make-docs-images: wrote docs/images/floor-corrected.png and floor-report-e
 # difference map, the four attenuation curves, and the report's spot beside the corrected one.
 slides=$(mktemp -d)
 "$exe" render assets/lessons/report.json --out-dir "$slides" --captions --width 960 --height 540
-rm -f docs/images/lessons/[0-9]*.png docs/images/lessons/models-*.png
+lessons=docs/images/lessons
+rm -f "$lessons"/[0-9]*.png "$lessons"/models-*.png
 for step in 03-attenuation-the-light-at-0-0-6-then-twice-as-far \
             04-four-attenuation-curves-c-c0-c1-c2 \
             10-the-report-s-code-the-spot-without-n-l-or-attenuation; do
@@ -37,7 +38,7 @@ slides=$(mktemp -d)
 "$exe" render assets/lessons/models.json --out-dir "$slides" --captions --width 960 --height 540
 for step in 01-flat-shading-one-normal-per-face 03-blinn-phong-at-the-that-matches-the-highlight \
             05-linear-and-srgb-output-the-report-s-dark-reds; do
-  cp "$slides/$step.png" docs/images/lessons/models-$step.png
+  cp "$slides/$step.png" "$lessons/models-$step.png"
 done
 rm -rf "$slides"
 echo "make-docs-images: wrote three slides of the models lesson to docs/images/lessons/"

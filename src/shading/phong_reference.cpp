@@ -28,7 +28,7 @@ void phongTerms(const Scene& scene, const Light& light, const glm::vec3& n, cons
     t.r_dot_v = std::max(glm::dot(t.r_eye, v), 0.0f);
     t.n_dot_h = std::max(glm::dot(n, t.h_eye), 0.0f);
     // Phong's lobe around R, or Blinn-Phong's: N·H, H = normalize(L + V) (docs/lighting.md).
-    t.specular_power = std::pow(t.blinn ? t.n_dot_h : t.r_dot_v, scene.material.shininess);
+    t.specular_power = specularLobe(t.blinn, n, t.l_eye, v, scene.material.shininess);
     if (scene.terms.specular)
       t.specular = light.specular * scene.material.specular * t.specular_power;
   }
@@ -130,6 +130,13 @@ ShadeTerms explainShade(const Scene& scene, const glm::mat4& view, const Surface
     for (int c = 0; c < 3; ++c) out.encoded[c] = srgbEncode(out.clamped[c]);
   }
   return out;
+}
+
+float specularLobe(bool blinn, const glm::vec3& n, const glm::vec3& l, const glm::vec3& v,
+                   float alpha) {
+  const float cosine =
+      blinn ? glm::dot(n, glm::normalize(l + v)) : glm::dot(glm::reflect(-l, n), v);
+  return std::pow(std::max(cosine, 0.0f), alpha);
 }
 
 float srgbEncode(float linear) {

@@ -26,6 +26,12 @@ float attenuationFactor(const glm::vec3& c, float distance);
 // s = ((cosθ − cos ε) / (1 − cos ε))^n if cosθ > cos ε, else 0
 float spotFactor(float cos_theta, float cutoff_deg, float exponent);
 
+// The specular lobe at unit N, L, V (N·L > 0 assumed): Phong's max(R·V, 0)^α with
+// R = reflect(−L, N), or Blinn-Phong's max(N·H, 0)^α with H = normalize(L + V). The sum and the
+// panel's lobe plot both take it from here.
+float specularLobe(bool blinn, const glm::vec3& n, const glm::vec3& l, const glm::vec3& v,
+                   float alpha);
+
 // One light's share of the sum at a point, every vector and factor of the equations (eye space).
 struct LightTerms {
   int index = 0;  // in scene.lights

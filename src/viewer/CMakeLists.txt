@@ -40,6 +40,7 @@ add_library(phong_viewer STATIC
   viewer_main.cpp
   viewer_options.cpp
   viewer_state.cpp
+  lobe_plot.cpp
   view_regions.cpp
   lesson_overlay.cpp
   pixel_inspector.cpp

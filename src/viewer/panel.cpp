@@ -7,6 +7,7 @@
 #include <imgui.h>
 
 #include "shading/phong_reference.h"
+#include "viewer/lobe_plot.h"
 #include "viewer/pixel_panel.h"
 #include "viewer/plot.h"
 #include "viewer/scene_edit.h"
@@ -65,6 +66,41 @@ constexpr float kMaxPanelShare = 0.30f;  // of the window's width, at larger sca
 }  // namespace
 
 Panel::Panel() : log_layout_(std::getenv("PHONG_VIEWER_LAYOUT_LOG") != nullptr) {}
+
+void Panel::drawLobeSection(const PixelInspection& inspection, const ViewerState& state) {
+  if (!ImGui::CollapsingHeader("Lobe and vectors", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  // The light whose breakdown is open: the selected one, or the only one on.
+  const LightTerms* light = nullptr;
+  for (const LightTerms& l : inspection.terms.lights) {
+    if (!l.enabled) continue;
+    if (light == nullptr || l.index == state.selected_light) light = &l;
+  }
+  if (light == nullptr) {
+    ImGui::TextWrapped("no light is on");
+    return;
+  }
+  ImGui::Text("light %d", light->index + 1);
+  if (light->n_dot_l <= 0.0f) {
+    ImGui::TextWrapped("N·L <= 0: light %d does not reach this point, no lobe", light->index + 1);
+    return;
+  }
+  const float top = ImGui::GetCursorScreenPos().y;
+  const LobeView view =
+      drawLobeAndVectors(*light, inspection.terms, inspection.scene.material.shininess,
+                         inspection.scene.lighting_model == LightingModel::BlinnPhong);
+  if (log_layout_) {
+    char line[160];
+    std::snprintf(line, sizeof line,
+                  "layout: the Lobe section from y %.0f to %.0f, light %d, alpha %.0f, V at "
+                  "phi %.1f",
+                  double(top), double(ImGui::GetCursorScreenPos().y), light->index + 1,
+                  double(inspection.scene.material.shininess), double(view.phi_deg));
+    if (line != lobe_said_) {
+      lobe_said_ = line;
+      std::fprintf(stderr, "phong-demo: %s\n", line);
+    }
+  }
+}
 
 void Panel::logLayout(float top, float bottom) {
   if (!log_layout_) return;
@@ -136,6 +172,7 @@ Effect Panel::draw(ViewerState& state, const PanelInfo& info) {
     hovered_light_ = drawPixelSection(*info.inspection, state);
     logLayout(top, ImGui::GetCursorScreenPos().y);
   }
+  if (info.inspection != nullptr) drawLobeSection(*info.inspection, state);
   const double fps = info.frame_ms > 0.0 ? 1000.0 / info.frame_ms : 0.0;
   ImGui::Text("%.0f FPS   %.2f ms per frame (median)", fps, info.frame_ms);
   if (info.frame_history != nullptr) {

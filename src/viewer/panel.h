@@ -58,6 +58,7 @@ class Panel {
   void drawPlots(const ViewerState& state, const PanelInfo& info);
   void drawMapSelector(ViewerState& state);
   void logLayout(float top, float bottom);
+  void drawLobeSection(const PixelInspection& inspection, const ViewerState& state);
 
   float left_ = 0.0f;
   float sized_for_scale_ = 1.0f;
@@ -76,7 +77,7 @@ class Panel {
   // PHONG_VIEWER_LAYOUT_LOG: where the Pixel section lies in the panel, said when it changes
   // (the window tests read it; nothing else does).
   bool log_layout_ = false;
-  std::string layout_said_;
+  std::string layout_said_, lobe_said_;
 };
 
 }  // namespace phong

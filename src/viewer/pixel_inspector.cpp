@@ -78,19 +78,27 @@ void buildInspectorArrows(const PixelInspection& inspection, const Scene& scene,
     addArrow(lines, p, direction, length * scale, colour);
     labels.push_back({p + direction * (length * scale * 1.08f), text, colour});
   };
+  // One colour per kind of vector (the panel's diagram uses the same): N yellow, V cyan, L
+  // orange, R magenta, H green, never the light's own colour, which the surface under them
+  // may have; the label says which light.
+  const glm::vec3 kN(1.0f, 0.88f, 0.24f), kV(0.31f, 0.86f, 1.0f), kL(1.0f, 0.55f, 0.12f),
+      kR(1.0f, 0.31f, 0.86f), kH(0.35f, 1.0f, 0.43f);
   const ShadeTerms& t = inspection.terms;
-  arrow(t.n_eye, 1.0f, glm::vec3(1.0f), "N");
-  arrow(t.v_eye, 1.0f, glm::vec3(0.55f, 0.8f, 1.0f), "V");
+  arrow(t.n_eye, 1.0f, kN, "N");
+  arrow(t.v_eye, 1.0f, kV, "V");
   for (const LightTerms& light : t.lights) {
     if (!light.enabled) continue;
     const bool lit = highlighted < 0 || highlighted == light.index;
-    const glm::vec3 colour =
-        gizmoColour(scene.lights[std::size_t(light.index)], false) * (lit ? 1.0f : 0.4f);
+    const float dim = lit ? 1.0f : 0.45f;
     const float scale = highlighted == light.index ? 1.4f : 1.0f;
     const std::string number = std::to_string(light.index + 1);
-    arrow(light.l_eye, scale, colour, "L" + number);
+    arrow(light.l_eye, scale, kL * dim, "L" + number);
     if (light.n_dot_l > 0.0f && lit) {
-      arrow(light.r_eye, scale * 0.9f, colour * 0.75f + glm::vec3(0.25f), "R" + number);
+      if (light.blinn) {
+        arrow(light.h_eye, scale * 0.9f, kH, "H" + number);
+      } else {
+        arrow(light.r_eye, scale * 0.9f, kR, "R" + number);
+      }
     }
   }
 }

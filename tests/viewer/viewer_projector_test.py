@@ -6,7 +6,8 @@
 - at UI scale 1 on the same window the panel keeps its 390 px;
 - inspecting a point at --ui-scale 2 (on the report lesson's first step, and on the default
   scene's four lights), the Pixel breakdown lies whole inside the panel, unscrolled: the panel
-  says where it laid the section out (PHONG_VIEWER_LAYOUT_LOG).
+  says where it laid the section out (PHONG_VIEWER_LAYOUT_LOG); the Lobe and vectors section
+  follows it, for the point's α.
 
 usage: viewer_projector_test.py PHONG_DEMO_EXE
 """
@@ -26,6 +27,8 @@ WIDTH, HEIGHT = 1920, 1080
 VIEW = re.compile(r"3-D view (\d+)x(\d+) written to")
 LAYOUT = re.compile(r"layout: the Pixel section from y (-?\d+) to (-?\d+), the panel from "
                     r"(-?\d+) to (-?\d+), scrolled (-?\d+)")
+LOBE = re.compile(r"layout: the Lobe section from y -?\d+ to -?\d+, light (\d+), alpha "
+                  r"(\d+), V at phi (-?[\d.]+)")
 SOURCE_DIR = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
@@ -43,6 +46,15 @@ def breakdown_fits(exe, xvfb, work, inputs):
         check(panel_top <= top and bottom <= panel_bottom and scrolled == 0,
               f"{inputs}: the breakdown spans {top}..{bottom}, the panel {panel_top}.."
               f"{panel_bottom} (scrolled {scrolled}): not all of it is on screen")
+        # Below it, the lobe and the vectors of the light whose breakdown is open, for the
+        # point's own α, and V's angle from R no more than the whole angle between them.
+        # (On the lesson's step 1 the one light reaches the point.)
+        lobes = [LOBE.search(l) for _, l in viewer.lines if LOBE.search(l)]
+        check(lobes or not inputs, f"{inputs}: no lobe section:\n{viewer.stderr_text()}")
+        if lobes:
+            light, alpha, phi = lobes[-1].groups()
+            check(alpha == "32" and abs(float(phi)) <= 90,
+                  f"{inputs}: the lobe of light {light} at alpha {alpha}, V at {phi}")
         return bottom - top, panel_bottom - panel_top
     finally:
         viewer.kill()
