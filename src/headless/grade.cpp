@@ -112,8 +112,8 @@ GradeReport gradeShader(const GradeJob& job) {
   const ShaderFiles project = phongShaderFiles(shaderDirectory());
   // The cases, their meshes loaded once (each uploaded once per renderer when it changes).
   std::map<std::string, ModelData> models;
-  std::vector<std::string> not_graded;
-  const std::vector<GradeCase> cases = loadGradeCases(job, models, &not_graded);
+  std::vector<std::string> not_graded, other_models;
+  const std::vector<GradeCase> cases = loadGradeCases(job, models, &not_graded, &other_models);
   checkReadable(job.student, kMiB, "shader files");
 
   std::unique_ptr<HeadlessContext> context =
@@ -131,6 +131,7 @@ GradeReport gradeShader(const GradeJob& job) {
   for (const GradeCase& c : cases) scenes.push_back(c.scene);
   GradeReport report;
   report.not_graded = not_graded;
+  report.other_models = other_models;
   std::vector<std::size_t> failing;
   std::vector<ImageRGBA8> student_frames(scenes.size());
   GradeProgress progress(job.on_progress);

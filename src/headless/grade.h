@@ -56,7 +56,8 @@ struct MistakeMatch {
 struct GradeReport {
   std::vector<CaseGrade> cases;
   int passed = 0;
-  std::vector<std::string> not_graded;  // report-exact cases left out (GradeJob)
+  std::vector<std::string> not_graded;    // report-exact cases left out (GradeJob)
+  std::vector<std::string> other_models;  // "name: model": cases of another rung, left out
   // Where no known mistake explains every failing case: which light types and terms differ,
   // found by drawing the failing cases again one light and one term at a time ("" otherwise).
   std::string isolated;

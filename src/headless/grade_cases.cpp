@@ -44,7 +44,8 @@ std::string defaultGradeCases() {
 }
 
 std::vector<GradeCase> loadGradeCases(const GradeJob& job, std::map<std::string, ModelData>& models,
-                                      std::vector<std::string>* not_graded) {
+                                      std::vector<std::string>* not_graded,
+                                      std::vector<std::string>* other_models) {
   const std::string cases = job.cases_dir.empty() ? defaultGradeCases() : job.cases_dir;
   const LoadOptions quiet{true, true, -1, false};
   std::vector<GradeCase> out;
@@ -78,6 +79,21 @@ std::vector<GradeCase> loadGradeCases(const GradeJob& job, std::map<std::string,
     c.scene.render.width = job.width;
     c.scene.render.height = job.height;
   }
+  // The exercise is Phong's sum written linear: a case of another rung of the ladder (Blinn-
+  // Phong, flat, sRGB output) is the suite's, not the student's, and never graded.
+  const auto other_model = [](const GradeCase& c) {
+    return (c.scene.lighting_model != LightingModel::Corrected &&
+            c.scene.lighting_model != LightingModel::ReportExact) ||
+           c.scene.render.encoding != OutputEncoding::Linear;
+  };
+  for (const GradeCase& c : out) {
+    if (!other_model(c) || other_models == nullptr) continue;
+    other_models->push_back(c.name + ": " +
+                            (c.scene.render.encoding == OutputEncoding::Linear
+                                 ? std::string(toString(c.scene.lighting_model))
+                                 : std::string(toString(c.scene.lighting_model)) + ", srgb"));
+  }
+  out.erase(std::remove_if(out.begin(), out.end(), other_model), out.end());
   if (!job.report_exact_cases) {
     const auto report_exact = [](const GradeCase& c) {
       return c.scene.lighting_model == LightingModel::ReportExact;

@@ -30,9 +30,12 @@ std::string defaultGradeCases();
 
 // job.cases_dir (or the default) read: a folder of scene files, or a lesson whose every step is a
 // case, at the job's size; their models into `models`. Report-exact cases are left out, their
-// names in `not_graded`, unless the job asks for them. Throws phong::Error.
+// names in `not_graded`, unless the job asks for them. Cases of another rung of the ladder
+// (blinn-phong, flat, sRGB output) are always left out, "name: model" in `other_models`.
+// Throws phong::Error.
 std::vector<GradeCase> loadGradeCases(const GradeJob& job, std::map<std::string, ModelData>& models,
-                                      std::vector<std::string>* not_graded);
+                                      std::vector<std::string>* not_graded,
+                                      std::vector<std::string>* other_models = nullptr);
 
 // Draws scenes with one renderer, uploading a case's model only when it changes.
 class CaseDrawer {

@@ -51,6 +51,14 @@ std::string formatGradeReport(const GradeReport& r) {
     }
     out += "); --report-exact-cases grades them\n";
   }
+  if (!r.other_models.empty()) {
+    out += "not graded: " + std::to_string(r.other_models.size()) +
+           " case(s) of another lighting model or encoding (";
+    for (std::size_t i = 0; i < r.other_models.size(); ++i) {
+      out += (i > 0 ? ", " : "") + r.other_models[i];
+    }
+    out += "): the exercise is Phong's sum, written linear\n";
+  }
   const std::vector<std::string> sentences = diagnosisSentences(r);
   for (std::size_t i = 0; i < sentences.size(); ++i) {
     out += std::string(i == 0 ? "diagnosis: " : "     also: ") + sentences[i] + "\n";
@@ -150,9 +158,13 @@ std::string formatGradeReportJson(const GradeReport& r) {
     matches.push_back(
         {{"mistake", m.name()}, {"mistakes", m.names}, {"says", says}, {"matched", m.matched}});
   }
-  json out = {
-      {"score", {r.passed, r.cases.size()}}, {"failing", r.failing},   {"cases", cases},
-      {"not_graded", r.not_graded},          {"isolated", r.isolated}, {"diagnosis", matches}};
+  json out = {{"score", {r.passed, r.cases.size()}},
+              {"failing", r.failing},
+              {"cases", cases},
+              {"not_graded", r.not_graded},
+              {"other_models", r.other_models},
+              {"isolated", r.isolated},
+              {"diagnosis", matches}};
   if (r.worst) {
     const WorstPixel& w = *r.worst;
     out["worst_pixel"] = {{"case", w.case_name},
