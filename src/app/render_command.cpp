@@ -125,6 +125,9 @@ std::optional<RenderJob> parseRenderCommand(const std::vector<std::string>& args
   try {
     for (const std::string& text : variants)
       job.grid.variants.push_back(parseVariantArgument(text));
+    if (!difference.empty() && variants.empty()) {
+      throw Error("--difference", "is the difference of two variants: give --variant (2 to 4) too");
+    }
     if (!difference.empty()) job.grid.difference = parseDifferenceArgument(difference);
     if (!job.grid.empty() || job.grid.difference) checkVariantGrid(job.grid, "--variant");
   } catch (const Error& error) {

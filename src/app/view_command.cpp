@@ -100,6 +100,9 @@ std::optional<ViewOptions> parseViewCommand(const std::vector<std::string>& args
     for (const std::string& text : variants) {
       options.grid.variants.push_back(parseVariantArgument(text));
     }
+    if (!difference.empty() && variants.empty()) {
+      throw Error("--difference", "is the difference of two variants: give --variant (2 to 4) too");
+    }
     if (!difference.empty()) options.grid.difference = parseDifferenceArgument(difference);
     if (!options.grid.empty() || options.grid.difference) {
       checkVariantGrid(options.grid, "--variant");

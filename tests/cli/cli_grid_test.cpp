@@ -105,6 +105,7 @@ TEST_F(GridCli, ABadVariantIsOneLineAndNothingWritten) {
       {{"--variant", "one"}, 2, "a grid shows 2 to 4 variants, not 1"},
       {{"--variant", ": lights[1].enabled=false", "--variant", "b"}, 2, "must be LABEL"},
       {{"--variant", "a", "--variant", "a"}, 2, "two variants are labelled 'a'"},
+      {{"--difference", "1,2"}, 2, "--difference: is the difference of two variants"},
       {{"--variant", "a", "--variant", "b", "--difference", "1,5"},
        2,
        "difference: variant 5 does not exist"},
