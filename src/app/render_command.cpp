@@ -7,7 +7,6 @@
 #include "app/scene_options.h"
 #include "platform/egl_context.h"
 #include "scene/scene_json.h"
-#include "scene/variants.h"
 #include "util/error.h"
 
 namespace phong {
@@ -83,18 +82,8 @@ std::optional<RenderJob> parseRenderCommand(const std::vector<std::string>& args
                  "split each frame: the left half as the scene says, the right half in this "
                  "lighting model (corrected or report-exact), each side labelled")
       ->type_name("MODEL");
-  std::vector<std::string> variants;
-  app.add_option("--variant", variants,
-                 "small multiples: each frame a grid of 2 to 4 variants of the scene, each "
-                 "\"LABEL: PATH=VALUE; PATH=VALUE\" (the paths of --set) or \"LABEL\" for the "
-                 "scene as it is (repeatable; docs/lessons.md)")
-      ->type_name("SPEC")
-      ->allow_extra_args(false);
-  std::string difference;
-  app.add_option("--difference", difference,
-                 "with --variant: add the difference map of variants A and B (1-based) as a "
-                 "tile of its own")
-      ->type_name("A,B");
+  VariantOptions variants;
+  addVariantOptions(app, variants, "each frame", "docs/lessons.md");
   app.add_flag("--captions", job.captions,
                "burn each lesson step's title and caption into its PNG (docs/lessons.md); in a "
                "sequence, what it changes and each frame's values");
@@ -122,17 +111,7 @@ std::optional<RenderJob> parseRenderCommand(const std::vector<std::string>& args
   }
   if (job.inputs.empty()) throw UsageError("render", "no input scene or model");
   const bool sequence_wanted = !animate.empty() || frames > 0 || !video.empty() || !gif.empty();
-  try {
-    for (const std::string& text : variants)
-      job.grid.variants.push_back(parseVariantArgument(text));
-    if (!difference.empty() && variants.empty()) {
-      throw Error("--difference", "is the difference of two variants: give --variant (2 to 4) too");
-    }
-    if (!difference.empty()) job.grid.difference = parseDifferenceArgument(difference);
-    if (!job.grid.empty() || job.grid.difference) checkVariantGrid(job.grid, "--variant");
-  } catch (const Error& error) {
-    throw UsageError("render", error.what());
-  }
+  job.grid = finishVariantOptions(variants, "render");
   if (!job.grid.empty() && job.split) {
     throw UsageError("render", "--split and --variant: a frame is split or a grid, not both");
   }

@@ -86,4 +86,37 @@ void finishSceneOptions(SceneOptions& o, const std::string& command) {
   }
 }
 
+void addVariantOptions(CLI::App& app, VariantOptions& options, const std::string& grid_of,
+                       const std::string& note) {
+  app.add_option("--variant", options.variants,
+                 "small multiples: " + grid_of +
+                     " a grid of 2 to 4 variants of the scene, each \"LABEL: PATH=VALUE; "
+                     "PATH=VALUE\" (the paths of --set) or \"LABEL\" for the scene as it is "
+                     "(repeatable; " +
+                     note + ")")
+      ->type_name("SPEC")
+      ->allow_extra_args(false);
+  app.add_option("--difference", options.difference,
+                 "with --variant: the difference map of variants A and B (1-based) in a tile of "
+                 "its own")
+      ->type_name("A,B");
+}
+
+VariantGrid finishVariantOptions(const VariantOptions& options, const std::string& command) {
+  VariantGrid grid;
+  try {
+    for (const std::string& text : options.variants) {
+      grid.variants.push_back(parseVariantArgument(text));
+    }
+    if (!options.difference.empty() && options.variants.empty()) {
+      throw Error("--difference", "is the difference of two variants: give --variant (2 to 4) too");
+    }
+    if (!options.difference.empty()) grid.difference = parseDifferenceArgument(options.difference);
+    if (!grid.empty()) checkVariantGrid(grid, "--variant");
+  } catch (const Error& error) {
+    throw UsageError(command, error.what());
+  }
+  return grid;
+}
+
 }  // namespace phong

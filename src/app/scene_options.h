@@ -11,6 +11,7 @@
 #include "platform/headless_context.h"
 #include "scene/scene.h"
 #include "scene/scene_overrides.h"
+#include "scene/variants.h"
 
 namespace phong {
 
@@ -44,5 +45,17 @@ void addSceneOptions(CLI::App& app, SceneOptions& options);
 
 // After parsing: names checked, overrides built and checked. Throws UsageError naming `command`.
 void finishSceneOptions(SceneOptions& options, const std::string& command);
+
+// --variant SPEC (repeatable) and --difference A,B, the small multiples `render` and `view`
+// share (scene/variants.h). `grid_of` says what becomes the grid ("each frame", "the 3-D view");
+// `note` ends --variant's help.
+struct VariantOptions {
+  std::vector<std::string> variants;
+  std::string difference;
+};
+void addVariantOptions(CLI::App& app, VariantOptions& options, const std::string& grid_of,
+                       const std::string& note);
+// The grid they give (empty when neither is there); throws UsageError naming `command`.
+VariantGrid finishVariantOptions(const VariantOptions& options, const std::string& command);
 
 }  // namespace phong

@@ -2,8 +2,8 @@
 #include "app/command_line.h"
 #include "app/commands.h"
 #include "app/model_view_options.h"
+#include "app/scene_options.h"
 #include "scene/scene_json.h"
-#include "scene/variants.h"
 #include "util/error.h"
 #include "util/files.h"
 #include "viewer/viewer_main.h"
@@ -68,18 +68,8 @@ std::optional<ViewOptions> parseViewCommand(const std::vector<std::string>& args
                  "draw with this fragment shader in place of the data folder's "
                  "shaders/phong.frag, and reload it whenever it is saved (a student's own)")
       ->type_name("FILE.frag");
-  std::vector<std::string> variants;
-  app.add_option("--variant", variants,
-                 "small multiples: the 3-D view a grid of 2 to 4 variants of the scene, each "
-                 "\"LABEL: PATH=VALUE; PATH=VALUE\" (the paths of --set) or \"LABEL\" for the "
-                 "scene as it is (repeatable; Shift+G turns the grid off and on)")
-      ->type_name("SPEC")
-      ->allow_extra_args(false);
-  std::string difference;
-  app.add_option("--difference", difference,
-                 "with --variant: the difference map of variants A and B (1-based) in a tile of "
-                 "its own")
-      ->type_name("A,B");
+  VariantOptions variants;
+  addVariantOptions(app, variants, "the 3-D view", "Shift+G turns the grid off and on");
   app.add_flag("--no-vsync", no_vsync, "do not wait for the display's refresh");
   app.add_flag("--no-panel-cache", no_panel_cache,
                "draw the panel every frame, not only when it changes (the same pixels, slower: "
@@ -96,20 +86,7 @@ std::optional<ViewOptions> parseViewCommand(const std::vector<std::string>& args
   // Checked against the 3-D view when the window has opened (viewer_app.cpp): exit 2 outside it.
   if (pick.size() == 2) options.pick = std::array<int, 2>{pick[0], pick[1]};
   options.panel_cache = !no_panel_cache;
-  try {
-    for (const std::string& text : variants) {
-      options.grid.variants.push_back(parseVariantArgument(text));
-    }
-    if (!difference.empty() && variants.empty()) {
-      throw Error("--difference", "is the difference of two variants: give --variant (2 to 4) too");
-    }
-    if (!difference.empty()) options.grid.difference = parseDifferenceArgument(difference);
-    if (!options.grid.empty() || options.grid.difference) {
-      checkVariantGrid(options.grid, "--variant");
-    }
-  } catch (const Error& error) {
-    throw UsageError("view", error.what());
-  }
+  options.grid = finishVariantOptions(variants, "view");
   return options;
 }
 

@@ -14,6 +14,13 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
+// "a, b, c": the names of a not-graded line.
+std::string commaList(const std::vector<std::string>& items) {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i) out += (i > 0 ? ", " : "") + items[i];
+  return out;
+}
+
 std::string rgb(const std::array<int, 3>& c) {
   return "(" + std::to_string(c[0]) + ", " + std::to_string(c[1]) + ", " + std::to_string(c[2]) +
          ")";
@@ -45,19 +52,13 @@ std::string formatGradeReport(const GradeReport& r) {
   out += "score: " + std::to_string(r.passed) + "/" + std::to_string(r.cases.size()) + "\n";
   if (!r.not_graded.empty()) {
     out += "not graded: " + std::to_string(r.not_graded.size()) +
-           " case(s) drawn with the report's code as written (";
-    for (std::size_t i = 0; i < r.not_graded.size(); ++i) {
-      out += (i > 0 ? ", " : "") + r.not_graded[i];
-    }
-    out += "); --report-exact-cases grades them\n";
+           " case(s) drawn with the report's code as written (" + commaList(r.not_graded) +
+           "); --report-exact-cases grades them\n";
   }
   if (!r.other_models.empty()) {
     out += "not graded: " + std::to_string(r.other_models.size()) +
-           " case(s) of another lighting model or encoding (";
-    for (std::size_t i = 0; i < r.other_models.size(); ++i) {
-      out += (i > 0 ? ", " : "") + r.other_models[i];
-    }
-    out += "): the exercise is Phong's sum, written linear\n";
+           " case(s) of another lighting model or encoding (" + commaList(r.other_models) +
+           "): the exercise is Phong's sum, written linear\n";
   }
   const std::vector<std::string> sentences = diagnosisSentences(r);
   for (std::size_t i = 0; i < sentences.size(); ++i) {
@@ -215,10 +216,7 @@ std::string formatGradeReportGradescope(const GradeReport& r) {
   for (const std::string& sentence : diagnosisSentences(r)) output += "\n" + sentence;
   if (r.worst) output += "\n" + worstPixelSentence(r);
   if (!r.not_graded.empty()) {
-    output += "\nnot graded (the report's code as written): ";
-    for (std::size_t i = 0; i < r.not_graded.size(); ++i) {
-      output += (i > 0 ? ", " : "") + r.not_graded[i];
-    }
+    output += "\nnot graded (the report's code as written): " + commaList(r.not_graded);
   }
   const json out = {{"score", r.passed},       {"max_score", r.cases.size()},   {"output", output},
                     {"visibility", "visible"}, {"stdout_visibility", "hidden"}, {"tests", tests}};

@@ -59,20 +59,31 @@ std::vector<MeasuredTile> measureTiles(HeadlessRenderer& renderer, const Slide& 
   return out;
 }
 
-// A map's value at a point: the maps of `render --show`, and distance:K (d of light K).
-std::optional<float> claimValue(const std::string& map, const ShadeTerms& terms, const Scene& scene,
-                                const std::string& file) {
+// A claim's map, read once per claim (not per pixel): a map of `render --show`, or distance:K
+// (d of light K).
+struct ClaimMap {
+  int distance_of = -1;  // K of distance:K; -1: `spec`
+  MapSpec spec;
+};
+
+ClaimMap claimMap(const std::string& map, const Scene& scene, const std::string& file) {
+  ClaimMap out;
   if (map.rfind("distance:", 0) == 0) {
-    const int k = std::atoi(map.c_str() + 9);
-    if (k < 0 || k >= int(terms.lights.size())) {
-      throw Error(file,
-                  "claim map " + map + ": the scene has no lights[" + std::to_string(k) + "]");
+    out.distance_of = std::atoi(map.c_str() + 9);
+    if (out.distance_of < 0 || out.distance_of >= int(scene.lights.size())) {
+      throw Error(file, "claim map " + map + ": the scene has no lights[" +
+                            std::to_string(out.distance_of) + "]");
     }
-    return terms.lights[std::size_t(k)].distance;
+    return out;
   }
-  const MapSpec spec = parseMapSpec(map);
-  checkMapSpec(spec, scene, file);
-  return mapValue(spec, terms);
+  out.spec = parseMapSpec(map);
+  checkMapSpec(out.spec, scene, file);
+  return out;
+}
+
+std::optional<float> claimValue(const ClaimMap& map, const ShadeTerms& terms) {
+  if (map.distance_of >= 0) return terms.lights[std::size_t(map.distance_of)].distance;
+  return mapValue(map.spec, terms);
 }
 
 int mapLight(const std::string& map) {
@@ -80,21 +91,41 @@ int mapLight(const std::string& map) {
   return colon == std::string::npos ? 0 : std::atoi(map.c_str() + colon + 1);
 }
 
-// Whether the pixel with these terms is in the claim's region.
-bool inRegion(const std::string& region, const ShadeTerms& terms, int lit_light) {
-  if (region == "model") return true;
-  const int k = region == "lit" ? lit_light : std::atoi(region.c_str() + region.find(':') + 1);
-  if (k < 0 || k >= int(terms.lights.size())) return false;
-  const LightTerms& light = terms.lights[std::size_t(k)];
-  if (region == "lit" || region.rfind("lit:", 0) == 0) {
-    const glm::vec3& c = light.contribution;
-    return std::max({c.r, c.g, c.b}) >= 0.5f / 255.0f;  // adds half an 8-bit level or more
+// A claim's region, read once per claim (not per pixel).
+struct Region {
+  enum class Kind { Model, Lit, Unlit, InsideCone, OutsideCone };
+  Kind kind = Kind::Model;
+  int light = -1;
+};
+
+// `lit_light`: the light of "lit" (the claim's map's).
+Region parseRegion(const std::string& region, int lit_light) {
+  if (region == "model") return {};
+  if (region == "lit") return {Region::Kind::Lit, lit_light};
+  const int k = std::atoi(region.c_str() + region.find(':') + 1);
+  if (region.rfind("lit:", 0) == 0) return {Region::Kind::Lit, k};
+  if (region.rfind("unlit:", 0) == 0) return {Region::Kind::Unlit, k};
+  if (region.rfind("inside_cone:", 0) == 0) return {Region::Kind::InsideCone, k};
+  return {Region::Kind::OutsideCone, k};
+}
+
+// Whether the pixel with these terms is in the region.
+bool inRegion(const Region& region, const ShadeTerms& terms) {
+  if (region.kind == Region::Kind::Model) return true;
+  if (region.light < 0 || region.light >= int(terms.lights.size())) return false;
+  const LightTerms& light = terms.lights[std::size_t(region.light)];
+  switch (region.kind) {
+    case Region::Kind::Lit: {
+      const glm::vec3& c = light.contribution;
+      return std::max({c.r, c.g, c.b}) >= 0.5f / 255.0f;  // adds half an 8-bit level or more
+    }
+    case Region::Kind::Unlit:
+      return light.n_dot_l <= 0.0f;
+    default: {
+      const bool in_cone = light.spot && *light.spot > 0.0f;
+      return (region.kind == Region::Kind::InsideCone) == in_cone;
+    }
   }
-  if (region.rfind("unlit:", 0) == 0) return light.n_dot_l <= 0.0f;
-  const bool inside = region.rfind("inside_cone:", 0) == 0;
-  const std::optional<float>& s = terms.lights[std::size_t(k)].spot;
-  const bool in_cone = s && *s > 0.0f;
-  return inside == in_cone;
 }
 
 std::string regionWords(const std::string& region, const std::string& map) {
@@ -164,9 +195,11 @@ ClaimResult check(const StepClaim& claim, const std::vector<MeasuredTile>& tiles
       float low = 0, high = 0;
       long count = 0;
       const int light = mapLight(claim.map);
+      const ClaimMap map = claimMap(claim.map, tile.scene, file);
+      const Region region = parseRegion(claim.region, light);
       for (const std::optional<ShadeTerms>& terms : tile.terms) {
-        if (!terms || !inRegion(claim.region, *terms, light)) continue;
-        const std::optional<float> value = claimValue(claim.map, *terms, tile.scene, file);
+        if (!terms || !inRegion(region, *terms)) continue;
+        const std::optional<float> value = claimValue(map, *terms);
         if (!value) continue;
         low = count == 0 ? *value : std::min(low, *value);
         high = count == 0 ? *value : std::max(high, *value);
@@ -191,11 +224,12 @@ ClaimResult check(const StepClaim& claim, const std::vector<MeasuredTile>& tiles
       int largest = 0;
       long count = 0;
       const std::size_t pixels = std::min(a.terms.size(), b.terms.size());
+      const Region region = parseRegion(claim.region, -1);
       for (std::size_t i = 0; i < pixels; ++i) {
         // In the region as either frame's terms place it (a cone that moved, a light that
         // differs between the two).
-        const bool in_a = a.terms[i] && inRegion(claim.region, *a.terms[i], -1);
-        const bool in_b = b.terms[i] && inRegion(claim.region, *b.terms[i], -1);
+        const bool in_a = a.terms[i] && inRegion(region, *a.terms[i]);
+        const bool in_b = b.terms[i] && inRegion(region, *b.terms[i]);
         if (!in_a && !in_b) continue;
         ++count;
         for (int c = 0; c < 3; ++c) {
