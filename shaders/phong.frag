@@ -16,12 +16,21 @@
 // light is read at a constant index, and what is constant for a light (its type, a zero specular
 // term) is compiled out: about twice as fast per pixel on llvmpipe. Without them (one-frame
 // `render`) one program serves every scene.
+//
+// Gouraud (LIGHTING_MODEL 4) sums at the vertices: this file's functions are then compiled into
+// the vertex stage too, before phong.vert, with GOURAUD_VERTEX_STAGE defined (gouraudVertex).
 
+#ifndef GOURAUD_VERTEX_STAGE
 in vec3 vPositionEye;
 in vec3 vNormalEye;
 in vec2 vTexcoord;
+#if LIGHTING_MODEL == 4
+in vec3 vLitDiffuse;   // gouraudVertex's sums, interpolated across the triangle
+in vec3 vLitSpecular;
+#endif
 
 out vec4 fragColor;
+#endif
 
 struct Light {
   bool enabled;
@@ -78,7 +87,7 @@ uniform bool useEmissive;
 // constant, the branch not taken is compiled out.
 const bool CORRECTED = (REPORT_EXACT == 0);
 // The other models of the ladder (docs/lighting.md), LIGHTING_MODEL prepended as 0 corrected,
-// 1 report-exact, 2 Blinn-Phong, 3 flat. A shader without these lines draws them as corrected.
+// 1 report-exact, 2 Blinn-Phong, 3 flat, 4 Gouraud. A shader without these lines draws them as corrected.
 #ifndef LIGHTING_MODEL
 #define LIGHTING_MODEL 0
 #endif
@@ -190,11 +199,32 @@ vec3 shade(vec3 P, vec3 N, vec3 Kd, vec3 Ke) {
   return clamp(color, 0.0, 1.0);
 }
 
+// Gouraud: the sum at a vertex (P, N of the vertex, eye space), split where the pixel's Kd goes:
+// the light per unit Kd, Ia + Σ f_att·s·Il·max(N·L, 0), and the specular light,
+// Σ f_att·s·Is·Ks·max(R·V, 0)^α. main() makes I = Ke + Kd·(the first) + (the second), each
+// interpolated across the triangle, as fixed-function OpenGL lit a textured mesh (its separate
+// specular colour). The same functions as shade()'s: Kd = 1 leaves the diffuse term alone,
+// Kd = 0 and the specular flag the specular term alone.
+#ifdef GOURAUD_VERTEX_STAGE
+void gouraudVertex(vec3 P, vec3 N, out vec3 diffuseLight, out vec3 specularLight) {
+  vec3 V = normalize(-P);
+  diffuseLight = useAmbient ? ambient : vec3(0.0);  // Ia·Ka, Ka = Kd applied per pixel
+  specularLight = vec3(0.0);
+  for (int i = 0; i < LIGHT_COUNT; ++i) {
+    if (!mayBeOn(i)) continue;
+    Incidence light = incidence(i, P);
+    diffuseLight += contribution(light, N, V, vec3(1.0), false);
+    specularLight += contribution(light, N, V, vec3(0.0), hasSpecular(i));
+  }
+}
+#endif
+
 // The sRGB transfer function (IEC 61966-2-1), for SRGB_OUTPUT: linear results encoded.
 vec3 srgbEncode(vec3 c) {
   return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
 }
 
+#ifndef GOURAUD_VERTEX_STAGE  // the fragment stage's own: maps and main()
 #ifdef SHOW_MAP
 // False-colour maps (docs/inspector.md): one quantity of the sum instead of the colour, from the
 // functions above. SHOW_MAP is 1 N·L, 2 f_att, 3 s, 4 max(R·V, 0) (0 where N·L <= 0), each of
@@ -241,10 +271,16 @@ void main() {
 #ifdef SHOW_MAP
   fragColor = vec4(showMap(vPositionEye, N), 1.0);
 #else
+#if LIGHTING_MODEL == 4
+  // Gouraud: the vertices' light, interpolated, times this pixel's Kd (gouraudVertex).
+  vec3 color = clamp((useEmissive ? Ke : vec3(0.0)) + Kd * vLitDiffuse + vLitSpecular, 0.0, 1.0);
+#else
   vec3 color = shade(vPositionEye, N, Kd, Ke);
+#endif
 #ifdef SRGB_OUTPUT
   color = srgbEncode(color);
 #endif
   fragColor = vec4(color, 1.0);
 #endif
 }
+#endif  // GOURAUD_VERTEX_STAGE

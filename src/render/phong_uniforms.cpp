@@ -120,6 +120,7 @@ PhongUniforms PhongUniforms::lookUp(GLuint program, const std::string& fragment_
   u.map_light = at("mapLight", GL_INT);
   u.map_range = at("mapRange", GL_FLOAT_VEC2);
   u.map_colours = at("mapColours", GL_SAMPLER_2D);
+  u.draw_index = at("drawIndex", GL_INT);
   checkTypes(program, types, fragment_file);
   return u;
 }

@@ -31,6 +31,8 @@ struct PhongUniforms {
   std::array<LightLocations, kMaxLights> lights{};
   // The false-colour map's (SHOW_MAP programs only; -1 in the others).
   GLint map_light = -1, map_range = -1, map_colours = -1;
+  // The probe's (surface.frag): which primitive of the model is drawn, for Gouraud's reference.
+  GLint draw_index = -1;
 
   // Every name looked up, for the agreement test.
   std::vector<std::string> names;

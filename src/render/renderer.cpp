@@ -21,14 +21,21 @@ Renderer::~Renderer() = default;
 
 void Renderer::setModel(const ModelData& model, BufferUpload upload) {
   model_.reset();  // the old model's memory goes before the new one's is taken
+  geometry_.reset();
   model_ = std::make_unique<GpuModel>(model, upload);
   checkGlError("uploading the model");
+  // Gouraud's reference reads the triangles' vertices; textures and the rest are not kept.
+  auto geometry = std::make_shared<ModelData>();
+  geometry->primitives = model.primitives;
+  geometry_ = std::move(geometry);
 }
 
 void Renderer::setModel(std::shared_ptr<const ModelData> model) {
   model_.reset();
-  model_ = std::make_unique<GpuModel>(std::move(model));
+  geometry_.reset();
+  model_ = std::make_unique<GpuModel>(model);
   checkGlError("uploading the model");
+  geometry_ = std::move(model);
 }
 
 ShaderVariant Renderer::variantFor(const Scene& scene) const {
@@ -158,6 +165,7 @@ void Renderer::prewarmBeforeModel(LightingModel lighting_model, int width, int h
   setModel(placeholder, BufferUpload::Copy);
   prewarm(scene, width, height);
   model_.reset();
+  geometry_.reset();
 }
 
 ShaderVariant Renderer::currentVariant() const {
@@ -264,7 +272,9 @@ void Renderer::drawWith(Variant& v, const Scene& scene, int width, int height, f
   // A mirroring model transform (negative scale) turns counter-clockwise faces clockwise.
   glFrontFace(glm::determinant(glm::mat3(model_matrix)) < 0.0f ? GL_CW : GL_CCW);
   glCullFace(GL_BACK);
+  int draw_index = 0;
   for (const GpuPrimitive& primitive : model_->primitives()) {
+    if (v.uniforms.draw_index >= 0) glUniform1i(v.uniforms.draw_index, draw_index++);
     if (primitive.material.double_sided) {
       glDisable(GL_CULL_FACE);
     } else {
@@ -362,9 +372,38 @@ std::vector<std::optional<SurfaceSample>> Renderer::probeRegion(const Scene& sce
       sample.normal_eye = at(1);
       sample.kd = at(2);
       sample.ke = at(3);
+      if (scene.lighting_model == LightingModel::Gouraud) {
+        sample.triangle = triangleAt(scene, int(values[2][gl + 3]), int(values[1][gl + 3]));
+      }
     }
   }
   return samples;
+}
+
+std::array<SurfaceVertex, 3> Renderer::triangleAt(const Scene& scene, int primitive,
+                                                  int triangle) const {
+  if (!geometry_ || primitive < 0 || std::size_t(primitive) >= geometry_->primitives.size()) {
+    throw Error("GL", "the probe names primitive " + std::to_string(primitive) +
+                          ", which the model does not have");
+  }
+  const PrimitiveData& data = geometry_->primitives[std::size_t(primitive)];
+  const std::size_t first = std::size_t(triangle) * 3;
+  const std::size_t corners = data.indices.empty() ? data.vertices.size() : data.indices.size();
+  if (triangle < 0 || first + 3 > corners) {
+    throw Error("GL", "the probe names triangle " + std::to_string(triangle) + " of primitive " +
+                          std::to_string(primitive) + ", which has " + std::to_string(corners / 3));
+  }
+  // As phong.vert places them: P = view · model · position, N = normalMatrix · normal.
+  const glm::mat4 model_view = scene.camera.view() * scene.transform.matrix();
+  const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(model_view)));
+  std::array<SurfaceVertex, 3> out;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const Vertex& vertex =
+        data.vertices[data.indices.empty() ? first + k : std::size_t(data.indices[first + k])];
+    out[k].position_eye = glm::vec3(model_view * glm::vec4(vertex.position, 1.0f));
+    out[k].normal_eye = normal_matrix * vertex.normal;
+  }
+  return out;
 }
 
 std::optional<SurfaceSample> Renderer::probeSurface(const Scene& scene, int width, int height,

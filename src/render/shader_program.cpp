@@ -81,8 +81,10 @@ std::pair<int, std::string> aboutLine(int line, const std::string& message,
 }
 
 // The first error of the driver's log, not its first line: warnings may come before it.
+// `line_offset`: the lines of the source before the file's line 1 (those errors are not the
+// file's).
 [[noreturn]] void throwCompileError(const std::string& path, const std::string& log,
-                                    const std::string& source) {
+                                    const std::string& source, int line_offset = 0) {
   std::istringstream lines(log);
   std::string line_text;
   int first_line = 0;
@@ -90,7 +92,8 @@ std::pair<int, std::string> aboutLine(int line, const std::string& message,
   while (std::getline(lines, line_text)) {
     int line = 0;
     std::string message;
-    if (!parseShaderLogLine(line_text, &line, &message)) continue;
+    if (!parseShaderLogLine(line_text, &line, &message) || line <= line_offset) continue;
+    line -= line_offset;
     if (!isWarning(message)) {
       const auto [about, said] = aboutLine(line, message, source);
       throw Error(shaderDisplayName(path) + ":" + std::to_string(about), said);
@@ -137,17 +140,62 @@ std::string withoutOwnVersion(std::string text, const std::string& path) {
   return text;
 }
 
-GlShader compileStage(GLenum stage, const std::string& path, const ShaderVariant& variant) {
-  const std::string own = withoutOwnVersion(readText(path), path);
-  const std::string source = shaderPreamble(variant) + own;
+GlShader compileSource(GLenum stage, const std::string& source) {
   GlShader shader(glCreateShader(stage));
   const char* text = source.c_str();
   glShaderSource(shader.get(), 1, &text, nullptr);
   glCompileShader(shader.get());
+  return shader;
+}
+
+bool compiled(const GlShader& shader) {
   GLint ok = GL_FALSE;
   glGetShaderiv(shader.get(), GL_COMPILE_STATUS, &ok);
-  if (ok != GL_TRUE) throwCompileError(path, infoLog(shader.get(), false), own);
+  return ok == GL_TRUE;
+}
+
+GlShader compileStage(GLenum stage, const std::string& path, const ShaderVariant& variant) {
+  const std::string own = withoutOwnVersion(readText(path), path);
+  GlShader shader = compileSource(stage, shaderPreamble(variant) + own);
+  if (!compiled(shader)) throwCompileError(path, infoLog(shader.get(), false), own);
   return shader;
+}
+
+// Gouraud's vertex stage: the fragment file's functions (GOURAUD_VERTEX_STAGE defined) and then
+// the vertex file, numbered on from the fragment file's last line (Mesa does not report the
+// source number of `#line L S`): an error names the file and line it is in.
+GlShader compileGouraudVertexStage(const ShaderFiles& files, const ShaderVariant& variant) {
+  const std::string vertex = withoutOwnVersion(readText(files.vertex_path), files.vertex_path);
+  const std::string fragment =
+      withoutOwnVersion(readText(files.fragment_path), files.fragment_path) + "\n";
+  const int fragment_lines = int(std::count(fragment.begin(), fragment.end(), '\n'));
+  std::string source = shaderPreamble(variant);
+  source.insert(source.rfind("#line 1\n"), "#define GOURAUD_VERTEX_STAGE 1\n");
+  GlShader shader = compileSource(GL_VERTEX_SHADER, source + fragment + vertex);
+  if (compiled(shader)) return shader;
+  const std::string log = infoLog(shader.get(), false);
+  bool in_vertex_file = false;  // where the first error is
+  std::istringstream lines(log);
+  for (std::string text; std::getline(lines, text);) {
+    int line = 0;
+    std::string message;
+    if (parseShaderLogLine(text, &line, &message) && !isWarning(message)) {
+      in_vertex_file = line > fragment_lines;
+      break;
+    }
+  }
+  try {
+    if (in_vertex_file) throwCompileError(files.vertex_path, log, vertex, fragment_lines);
+    throwCompileError(files.fragment_path, log, fragment);
+  } catch (const Error& error) {
+    // A phong.frag of its own (a student's) may not know that Gouraud compiles it twice.
+    throw Error(
+        error.file(),
+        error.message() +
+            (in_vertex_file ? " (the Gouraud model's vertex stage)"
+                            : " (the Gouraud model compiles this file into the vertex stage too, "
+                              "with GOURAUD_VERTEX_STAGE defined: docs/lighting.md, \"Gouraud\")"));
+  }
 }
 
 }  // namespace
@@ -195,8 +243,11 @@ std::string shaderPreamble(const ShaderVariant& variant) {
 }
 
 GlProgram buildProgram(const ShaderFiles& files, const ShaderVariant& variant) {
-  const GlShader vertex = compileStage(GL_VERTEX_SHADER, files.vertex_path, variant);
+  // The fragment stage first: an error in phong.frag is its own, also under Gouraud.
   const GlShader fragment = compileStage(GL_FRAGMENT_SHADER, files.fragment_path, variant);
+  const GlShader vertex = variant.lighting_model == LightingModel::Gouraud
+                              ? compileGouraudVertexStage(files, variant)
+                              : compileStage(GL_VERTEX_SHADER, files.vertex_path, variant);
   GlProgram program(glCreateProgram());
   glAttachShader(program.get(), vertex.get());
   glAttachShader(program.get(), fragment.get());

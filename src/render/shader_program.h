@@ -29,8 +29,10 @@ constexpr int kMaxLights = 3 * kMaxLightsPerType;
 
 // What the C++ side compiles into a program through #defines.
 struct ShaderVariant {
-  // REPORT_EXACT 0 or 1, and LIGHTING_MODEL: 0 corrected, 1 report-exact, 2 Blinn-Phong, 3 flat
-  // (a student's file may know REPORT_EXACT alone: the others are then drawn as corrected).
+  // REPORT_EXACT 0 or 1, and LIGHTING_MODEL: 0 corrected, 1 report-exact, 2 Blinn-Phong, 3 flat,
+  // 4 Gouraud, for which phong.frag's functions are compiled into the vertex stage too. A
+  // student's file may know REPORT_EXACT alone: 2 and 3 are then drawn as corrected, and 4 does
+  // not build.
   LightingModel lighting_model = LightingModel::Corrected;
   OutputEncoding encoding = OutputEncoding::Linear;  // SRGB_OUTPUT 1 for sRGB
   // -1: the lights are uniforms only (one program for any scene, the shortest compile).

@@ -39,6 +39,8 @@ const char* toString(LightingModel model) {
       return "blinn-phong";
     case LightingModel::Flat:
       return "flat";
+    case LightingModel::Gouraud:
+      return "gouraud";
     case LightingModel::Corrected:
       break;
   }
@@ -47,8 +49,9 @@ const char* toString(LightingModel model) {
 
 std::optional<LightingModel> lightingModelFromName(std::string_view name) {
   if (name == "phong") return LightingModel::Corrected;
-  for (LightingModel model : {LightingModel::Corrected, LightingModel::ReportExact,
-                              LightingModel::BlinnPhong, LightingModel::Flat}) {
+  for (LightingModel model :
+       {LightingModel::Corrected, LightingModel::ReportExact, LightingModel::BlinnPhong,
+        LightingModel::Flat, LightingModel::Gouraud}) {
     if (name == toString(model)) return model;
   }
   return std::nullopt;

@@ -56,10 +56,10 @@ struct Material {
 
 // Which equations shade() uses (docs/lighting.md): the corrected Phong model (the default, also
 // named "phong"), the report's code as written (a teaching aid), Blinn-Phong (max(N·H, 0)^α with
-// H = normalize(L + V) for the specular lobe), or flat shading (the Phong sum with one normal per
-// face).
+// H = normalize(L + V) for the specular lobe), flat shading (the Phong sum with one normal per
+// face) or Gouraud (the sum at the vertices, interpolated across each triangle).
 // The numbers are the shader's LIGHTING_MODEL.
-enum class LightingModel { Corrected = 0, ReportExact = 1, BlinnPhong = 2, Flat = 3 };
+enum class LightingModel { Corrected = 0, ReportExact = 1, BlinnPhong = 2, Flat = 3, Gouraud = 4 };
 
 // How the linear result is written to 8 bits: as it is (the course's way), or encoded to sRGB
 // (the transfer function of IEC 61966-2-1), as a physically minded course would.
@@ -116,7 +116,8 @@ const char* toString(LightType type);
 const char* toString(LightingModel model);
 // The model of that name ("phong" is "corrected"), or nullopt.
 std::optional<LightingModel> lightingModelFromName(std::string_view name);
-constexpr char kLightingModelNames[] = "phong (also: corrected), blinn-phong, flat or report-exact";
+constexpr char kLightingModelNames[] =
+    "phong (also: corrected), blinn-phong, gouraud, flat or report-exact";
 const char* toString(OutputEncoding encoding);  // "linear", "srgb"
 std::optional<OutputEncoding> outputEncodingFromName(std::string_view name);
 

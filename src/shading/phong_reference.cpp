@@ -99,6 +99,54 @@ float spotFactor(float cos_theta, float cutoff_deg, float exponent) {
   return std::pow((cos_theta - cos_cutoff) / (1.0f - cos_cutoff), exponent);
 }
 
+namespace {
+
+// Gouraud: the corrected sum at each vertex of the point's triangle, with Kd = 1 and Ke = 0 (the
+// pixel's Kd multiplies it afterwards), split into its diffuse and specular light.
+GouraudTerms gouraudTerms(const Scene& scene, const glm::mat4& view, const SurfaceSample& sample) {
+  Scene at_vertex = scene;
+  at_vertex.lighting_model = LightingModel::Corrected;
+  GouraudTerms out;
+  const std::array<SurfaceVertex, 3> own = {SurfaceVertex{sample.position_eye, sample.normal_eye},
+                                            SurfaceVertex{sample.position_eye, sample.normal_eye},
+                                            SurfaceVertex{sample.position_eye, sample.normal_eye}};
+  const std::array<SurfaceVertex, 3>& triangle = sample.triangle ? *sample.triangle : own;
+  out.barycentric = barycentricWeights(sample.position_eye, triangle[0].position_eye,
+                                       triangle[1].position_eye, triangle[2].position_eye);
+  for (int k = 0; k < 3; ++k) {
+    GouraudVertex& vertex = out.vertices[std::size_t(k)];
+    vertex.vertex = triangle[std::size_t(k)];
+    SurfaceSample white;
+    white.position_eye = vertex.vertex.position_eye;
+    white.normal_eye = vertex.vertex.normal_eye;
+    const ShadeTerms terms = explainShade(at_vertex, view, white);
+    vertex.diffuse_light = terms.ambient;  // Ia·Ka with Ka = 1
+    for (const LightTerms& light : terms.lights) {
+      if (!light.enabled) continue;
+      const float weight = light.attenuation * light.spot.value_or(1.0f);  // f_att · s
+      vertex.diffuse_light += weight * light.diffuse;
+      vertex.specular_light += weight * light.specular;
+    }
+    out.diffuse_light += out.barycentric[k] * vertex.diffuse_light;
+    out.specular_light += out.barycentric[k] * vertex.specular_light;
+  }
+  return out;
+}
+
+}  // namespace
+
+glm::vec3 barycentricWeights(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b,
+                             const glm::vec3& c) {
+  const glm::vec3 ab = b - a, ac = c - a, ap = p - a;
+  const float d00 = glm::dot(ab, ab), d01 = glm::dot(ab, ac), d11 = glm::dot(ac, ac);
+  const float d20 = glm::dot(ap, ab), d21 = glm::dot(ap, ac);
+  const float denominator = d00 * d11 - d01 * d01;
+  if (!(std::abs(denominator) > 0.0f)) return glm::vec3(1.0f, 0.0f, 0.0f);
+  const float v = (d11 * d20 - d01 * d21) / denominator;
+  const float w = (d00 * d21 - d01 * d20) / denominator;
+  return glm::vec3(1.0f - v - w, v, w);
+}
+
 ShadeTerms explainShade(const Scene& scene, const glm::mat4& view, const SurfaceSample& sample) {
   ShadeTerms out;
   out.p_eye = sample.position_eye;
@@ -123,6 +171,11 @@ ShadeTerms explainShade(const Scene& scene, const glm::mat4& view, const Surface
       t.contribution = t.attenuation * t.spot.value_or(1.0f) * (t.diffuse + t.specular);
     out.sum += t.contribution;
     out.lights.push_back(t);
+  }
+  if (scene.lighting_model == LightingModel::Gouraud) {
+    // I = Ke + Kd·(interpolated diffuse light) + (interpolated specular light)
+    out.gouraud = gouraudTerms(scene, view, sample);
+    out.sum = out.emissive + sample.kd * out.gouraud->diffuse_light + out.gouraud->specular_light;
   }
   out.clamped = glm::clamp(out.sum, 0.0f, 1.0f);
   out.encoded = out.clamped;

@@ -12,12 +12,21 @@
 
 namespace phong {
 
+// A vertex as the vertex stage has it, in eye space.
+struct SurfaceVertex {
+  glm::vec3 position_eye{0.0f};
+  glm::vec3 normal_eye{0.0f, 0.0f, 1.0f};  // need not be unit: it is normalised here
+};
+
 // What shade() knows about one fragment.
 struct SurfaceSample {
   glm::vec3 position_eye{0.0f};            // P
   glm::vec3 normal_eye{0.0f, 0.0f, 1.0f};  // N (need not be unit: it is normalised here)
   glm::vec3 kd{1.0f};                      // K_d = base-colour texture × factor (also K_a)
   glm::vec3 ke{0.0f};                      // K_e = emissive texture × factor
+  // The vertices of the triangle P lies in (the probe's), where Gouraud sums the light; without
+  // them P is its own vertex, where Gouraud's sum is Phong's.
+  std::optional<std::array<SurfaceVertex, 3>> triangle;
 };
 
 // f_att = 1 / (c0 + c1·d + c2·d²)
@@ -57,6 +66,26 @@ struct LightTerms {
   glm::vec3 contribution{0.0f};    // f_att · s · (diffuse + specular); 0 when disabled
 };
 
+// Gouraud's sum at one vertex, split where the pixel's Kd goes (docs/lighting.md, "Gouraud").
+struct GouraudVertex {
+  SurfaceVertex vertex;
+  glm::vec3 diffuse_light{0.0f};   // Ia + Σ f_att·s·Il·max(N·L, 0): the light per unit Kd
+  glm::vec3 specular_light{0.0f};  // Σ f_att·s·Is·Ks·max(R·V, 0)^α
+};
+
+// Gouraud at a point: its triangle's vertex sums, and their interpolation at P.
+struct GouraudTerms {
+  std::array<GouraudVertex, 3> vertices;
+  glm::vec3 barycentric{1.0f, 0.0f, 0.0f};  // P's weights, from eye space (perspective-correct)
+  glm::vec3 diffuse_light{0.0f};            // Σ weight · vertex diffuse_light
+  glm::vec3 specular_light{0.0f};           // Σ weight · vertex specular_light
+};
+
+// The weights b of P = b0·A + b1·B + b2·C, P in the plane of the triangle ABC (its nearest point
+// in that plane otherwise). (1, 0, 0) for a degenerate triangle, which covers no pixel.
+glm::vec3 barycentricWeights(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b,
+                             const glm::vec3& c);
+
 // The whole sum at one point: I = Ia·Ka + Ke + Σ contributions, then clamped.
 struct ShadeTerms {
   glm::vec3 p_eye{0.0f}, n_eye{0.0f}, v_eye{0.0f};  // P, N (unit), V (unit)
@@ -66,6 +95,9 @@ struct ShadeTerms {
   glm::vec3 sum{0.0f};                              // before the clamp
   glm::vec3 clamped{0.0f};                          // clamp(sum, 0, 1): the colour
   glm::vec3 encoded{0.0f};  // what is written: `clamped`, or sRGB-encoded (render.encoding)
+  // Gouraud: the sum made at the vertices; `lights` are then Phong's terms at P, for the
+  // vectors, and `sum` is Ke + Kd·diffuse_light + specular_light (ambient included in the first).
+  std::optional<GouraudTerms> gouraud;
 };
 
 // The sRGB transfer function (IEC 61966-2-1) of a linear value in [0, 1]:

@@ -170,12 +170,14 @@ CommandResult dispatch(const ViewerCommand& c, ViewerState& state) {
                                  : LightingModel::Corrected;
       return {Effect::None, std::string("lighting model: ") + toString(scene.lighting_model)};
     case Command::CycleLightingModel: {
-      // Up the ladder: flat, Phong, Blinn-Phong, then the report's code, then flat again.
-      const LightingModel ladder[] = {LightingModel::Flat, LightingModel::Corrected,
-                                      LightingModel::BlinnPhong, LightingModel::ReportExact};
+      // Up the ladder: flat, Gouraud, Phong, Blinn-Phong, then the report's code, then flat.
+      const LightingModel ladder[] = {LightingModel::Flat, LightingModel::Gouraud,
+                                      LightingModel::Corrected, LightingModel::BlinnPhong,
+                                      LightingModel::ReportExact};
+      constexpr std::size_t kRungs = std::size(ladder);
       std::size_t at = 0;
-      while (at < 4 && ladder[at] != scene.lighting_model) ++at;
-      scene.lighting_model = ladder[(at + 1) % 4];
+      while (at < kRungs && ladder[at] != scene.lighting_model) ++at;
+      scene.lighting_model = ladder[(at + 1) % kRungs];
       return {Effect::None, std::string("lighting model: ") + toString(scene.lighting_model)};
     }
     case Command::OrbitCamera:

@@ -119,7 +119,7 @@ std::vector<KeyBinding> buildBindings() {
   t.push_back(bind(Key::C, Command::ToggleSpecular, "C", "specular terms of all lights on / off"));
   t.push_back(bind(Key::V, Command::ToggleEmissive, "V", "emissive term (Ke) on / off"));
   t.push_back(withMods(bind(Key::M, Command::CycleLightingModel, "Shift+M",
-                            "up the ladder of lighting models: flat, phong, blinn-phong, "
+                            "up the ladder of lighting models: flat, gouraud, phong, blinn-phong, "
                             "report-exact"),
                        kModShift));
   t.push_back(bind(Key::M, Command::ToggleLightingModel, "M",

@@ -33,7 +33,13 @@ const char* lightingFormulaText(LightingModel model) {
   static const char* const kFlatFormula =
       "Flat: the Phong sum with one normal per face\n"
       "N = normalize(dP/dx × dP/dy), the face's own, not the interpolated one";
+  static const char* const kGouraudFormula =
+      "Gouraud: the Phong sum at the vertices, interpolated\n"
+      "I = Ke + Kd·lerp(Ia + Σ f_att·s·Il·max(N·L, 0)) + lerp(Σ f_att·s·Is·Ks·max(R·V, 0)^α)\n"
+      "a highlight between vertices is lost or smeared along the triangle";
   switch (model) {
+    case LightingModel::Gouraud:
+      return kGouraudFormula;
     case LightingModel::ReportExact:
       return kReportExactFormula;
     case LightingModel::BlinnPhong:
@@ -190,6 +196,8 @@ Effect Panel::draw(ViewerState& state, const PanelInfo& info) {
     // The ladder, in the order a course climbs it (Shift+M), and the report's code (M).
     int model = int(state.scene.lighting_model);
     changed |= ImGui::RadioButton("flat", &model, int(LightingModel::Flat));
+    ImGui::SameLine();
+    changed |= ImGui::RadioButton("gouraud", &model, int(LightingModel::Gouraud));
     ImGui::SameLine();
     changed |= ImGui::RadioButton("phong", &model, int(LightingModel::Corrected));
     ImGui::SameLine();

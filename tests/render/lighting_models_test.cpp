@@ -1,8 +1,8 @@
 // Each lighting model of the ladder (docs/lighting.md) on the GPU against its CPU reference, over
-// every case of the frame suite (tests/frames/scenes): Blinn-Phong, flat and the sRGB encoding,
-// each frame within 3/255 on all but 0.5 % of pixels of the frame the CPU reference makes at
-// the probe's pixels (shading/phong_reference.h, explainShade(...).encoded). The CPU's frame is
-// the suite's tolerance away from the GPU's, and each model changes some case's frame.
+// every case of the frame suite (tests/frames/scenes): Blinn-Phong, flat, Gouraud and the sRGB
+// encoding, each frame within 3/255 on all but 0.5 % of pixels of the frame the CPU reference
+// makes at the probe's pixels (shading/phong_reference.h, explainShade(...).encoded). The CPU's
+// frame is the suite's tolerance away from the GPU's, and each model changes some case's frame.
 #include <algorithm>
 #include <filesystem>
 
@@ -78,6 +78,7 @@ TEST_P(LightingModels, TheGpuIsTheCpuReferenceOnEveryCaseOfTheSuite) {
 const ModelCase kModels[] = {
     {"blinn_phong", LightingModel::BlinnPhong, OutputEncoding::Linear},
     {"flat", LightingModel::Flat, OutputEncoding::Linear},
+    {"gouraud", LightingModel::Gouraud, OutputEncoding::Linear},
     {"srgb", LightingModel::Corrected, OutputEncoding::Srgb},
     {"blinn_phong_srgb", LightingModel::BlinnPhong, OutputEncoding::Srgb},
 };

@@ -143,6 +143,24 @@ std::vector<QuadCase> quadCases() {
     c.scene.camera.position = {1.5f, 1, 5};
     c.scene.lighting_model = LightingModel::Flat;
   });
+  // Gouraud: the sum at the quad's four corners, interpolated across its two triangles. The
+  // highlight in the middle of the quad is not at a corner: the reference has none either.
+  add("GouraudInterpolatesTheCorners", [](QuadCase& c) {
+    Light light = point({0.5f, 0.3f, 2}, {0.8f, 0.8f, 0.8f}, {1, 0.1f, 0});
+    light.specular = {1, 1, 1};
+    c.scene.lights = {light};
+    c.scene.ambient = glm::vec3(0.05f);
+    c.scene.material.shininess = 8;
+    c.scene.camera.position = {1, 0.5f, 6};
+    c.scene.lighting_model = LightingModel::Gouraud;
+  });
+  add("GouraudSeveralLights", [](QuadCase& c) {
+    c.emissive_factor = {0.1f, 0.0f, 0.05f};
+    c.scene.lights = {point({-2, 1, 3}, {0.5f, 0.3f, 0.2f}, {1, 0.2f, 0}),
+                      directional({0.3f, -0.2f, -1}, {0, 0.3f, 0}),
+                      spot({0, 0, 4}, {0, 0, -1}, 40, 1, {0.2f, 0.2f, 0.6f})};
+    c.scene.lighting_model = LightingModel::Gouraud;
+  });
   add("SrgbEncoded", [](QuadCase& c) {
     Light light = point({1, 1, 3}, {0.5f, 0.2f, 0.05f}, {1, 0.3f, 0});
     light.specular = {0.4f, 0.4f, 0.4f};
@@ -295,6 +313,31 @@ TEST_F(QuadRenderTest, SingleSidedFaceIsCulledFromBehind) {
     }
   }
   EXPECT_EQ(differing, 0);
+}
+
+// Gouraud is not Phong drawn again: a highlight between the corners, which Phong shows, is lost
+// (the case above checks how Gouraud's frame is made; this, that it is another frame).
+TEST_F(QuadRenderTest, GouraudLosesAHighlightBetweenTheCorners) {
+  const auto cases = quadCases();
+  const auto found = std::find_if(cases.begin(), cases.end(), [](const QuadCase& c) {
+    return c.name == "GouraudInterpolatesTheCorners";
+  });
+  ASSERT_NE(found, cases.end());
+  Scene scene = found->scene;
+  renderer().setModel(test::makeQuadModel());
+  const auto brightest = [&](LightingModel model) {
+    scene.lighting_model = model;
+    renderer().draw(scene, scene.render.width, scene.render.height);
+    const ImageRGBA8 frame = readPixels(scene.render.width, scene.render.height);
+    int out = 0;
+    for (std::size_t i = 0; i < frame.pixels.size(); i += 4)
+      out = std::max(out, int(frame.pixels[i]) + frame.pixels[i + 1] + frame.pixels[i + 2]);
+    return out;
+  };
+  const int phong = brightest(LightingModel::Corrected);
+  const int gouraud = brightest(LightingModel::Gouraud);
+  EXPECT_GE(phong, 3 * 250) << "Phong's highlight is white";
+  EXPECT_LT(gouraud, phong - 150) << "Gouraud's brightest pixel, summed over R, G and B";
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, QuadRenderTest, ::testing::ValuesIn(quadCases()),

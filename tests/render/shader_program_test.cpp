@@ -86,7 +86,8 @@ TEST_F(ShaderTest, EveryProgramInShadersBuildsForBothLightingModels) {
 }
 
 TEST_F(ShaderTest, EveryActiveUniformOfPhongIsOneTheCppSideSets) {
-  for (LightingModel model : {LightingModel::Corrected, LightingModel::ReportExact}) {
+  for (LightingModel model :
+       {LightingModel::Corrected, LightingModel::ReportExact, LightingModel::Gouraud}) {
     const GlProgram program = buildProgram(phongShaderFiles(shaderDirectory()), model);
     const PhongUniforms uniforms = PhongUniforms::lookUp(program.get(), "phong.frag");
     const std::set<std::string> known(uniforms.names.begin(), uniforms.names.end());
@@ -118,6 +119,42 @@ TEST_F(ShaderTest, CompileErrorNamesFileAndLine) {
         << what;
     EXPECT_NE(what.find('Q'), std::string::npos) << what;
   }
+  fs::remove_all(dir);
+}
+
+// Gouraud compiles phong.frag's functions into the vertex stage, before phong.vert: it builds
+// with the lights uniform or compiled in, and an error there names the file and line it is in.
+TEST_F(ShaderTest, GouraudsVertexStageBuildsAndNamesTheFileOfAnError) {
+  ShaderVariant compiled_in(LightingModel::Gouraud);
+  compiled_in.light_count = kMaxLights;
+  compiled_in.spot_lights = 0x00ff0000u;
+  compiled_in.specular_lights = 0x00f0f0f0u;
+  for (const ShaderVariant& variant : {ShaderVariant(LightingModel::Gouraud), compiled_in}) {
+    EXPECT_NO_THROW(buildProgram(phongShaderFiles(shaderDirectory()), variant));
+  }
+  const fs::path dir = copyShaders("phong_shader_gouraud");
+  const auto expectError = [&](const std::string& file, int line, const std::string& says) {
+    try {
+      buildProgram(phongShaderFiles(dir.string()), LightingModel::Gouraud);
+      FAIL() << "a broken shader built";
+    } catch (const Error& error) {
+      const std::string what = error.what();
+      EXPECT_EQ(what.rfind((dir / file).string() + ":" + std::to_string(line) + ": ", 0), 0u)
+          << what;
+      EXPECT_NE(what.find(says), std::string::npos) << what;
+    }
+  };
+  const int vertex_line = lineOf(dir / "phong.vert", "vTexcoord = aTexcoord;");
+  ASSERT_GT(vertex_line, 0);
+  replaceLine(dir / "phong.vert", vertex_line, "  vTexcoord = aTexcoordQ;");
+  expectError("phong.vert", vertex_line, "aTexcoordQ");
+  fs::copy_file(shaderDirectory() + "/phong.vert", dir / "phong.vert",
+                fs::copy_options::overwrite_existing);
+  // A student's phong.frag of before the ladder: main() and gl_FrontFacing in the vertex stage.
+  for (int guard; (guard = lineOf(dir / "phong.frag", "#ifndef GOURAUD_VERTEX_STAGE")) > 0;)
+    replaceLine(dir / "phong.frag", guard, "#if 1");
+  expectError("phong.frag", lineOf(dir / "phong.frag", "gl_FrontFacing"),
+              "GOURAUD_VERTEX_STAGE defined");
   fs::remove_all(dir);
 }
 

@@ -1,6 +1,7 @@
 #include "support/quad_reference.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 
@@ -77,12 +78,14 @@ struct QuadHit {
   bool hit = false;
   glm::vec3 position_eye{0.0f};
   glm::vec2 uv{0.0f};
+  glm::vec2 local{0.0f};  // in the quad's plane, model space
 };
 
 class QuadInEyeSpace {
  public:
   QuadInEyeSpace(const Scene& scene) {
     const glm::mat4 model_view = scene.camera.view() * scene.transform.matrix();
+    model_view_ = model_view;
     to_local_ = glm::inverse(model_view);
     origin_ = glm::vec3(model_view * glm::vec4(0, 0, 0, 1));
     normal_ =
@@ -111,13 +114,31 @@ class QuadInEyeSpace {
     out.hit = true;
     out.position_eye = p;
     out.uv = {(local.x + h) / (2 * h), (h - local.y) / (2 * h)};
+    out.local = glm::vec2(local);
+    return out;
+  }
+
+  // The eye-space corners of the triangle of makeQuadModel's (indices 0 1 2, 0 2 3) the hit is
+  // in: the diagonal from (-h, h) to (h, -h) parts them, x + y < 0 the first.
+  std::array<SurfaceVertex, 3> triangle(const QuadHit& hit) const {
+    const float h = kQuadHalfSize;
+    const glm::vec2 corners[4] = {{-h, h}, {-h, -h}, {h, -h}, {h, h}};
+    const int first[3] = {0, 1, 2}, second[3] = {0, 2, 3};
+    const int* indices = hit.local.x + hit.local.y < 0.0f ? first : second;
+    std::array<SurfaceVertex, 3> out;
+    for (int k = 0; k < 3; ++k) {
+      const glm::vec2 corner = corners[indices[k]];
+      out[std::size_t(k)].position_eye =
+          glm::vec3(model_view_ * glm::vec4(corner.x, corner.y, 0.0f, 1.0f));
+      out[std::size_t(k)].normal_eye = normal_;  // the vertex normal, as the vertex stage turns it
+    }
     return out;
   }
 
   glm::vec3 normal() const { return normal_; }
 
  private:
-  glm::mat4 to_local_;
+  glm::mat4 model_view_, to_local_;
   glm::vec3 origin_, normal_;
   float tan_half_fov_, aspect_, near_, far_;
   int width_, height_;
@@ -150,6 +171,7 @@ ReferenceFrame renderReference(const Scene& scene, const ModelData& quad) {
         sample.kd = texel * glm::vec3(material.base_color_factor);
         sample.ke = material.emissive_texture >= 0 ? texel * material.emissive_factor
                                                    : material.emissive_factor;
+        if (scene.lighting_model == LightingModel::Gouraud) sample.triangle = plane.triangle(hit);
         color = shadeReference(scene, view, sample);
         bool interior = true;
         for (int dy = -1; dy <= 1 && interior; ++dy) {
