@@ -33,12 +33,15 @@ for step in 03-attenuation-the-light-at-0-0-6-then-twice-as-far \
 done
 rm -rf "$slides"
 echo "make-docs-images: wrote three slides of the report lesson to docs/images/lessons/"
-# The shading ladder (assets/lessons/models.json): flat beside Phong, and Blinn-Phong's α.
+# The shading ladder (assets/lessons/models.json): flat beside Phong, Gouraud on the coarse
+# sphere, Blinn-Phong's α, linear and sRGB.
 slides=$(mktemp -d)
 "$exe" render assets/lessons/models.json --out-dir "$slides" --captions --width 960 --height 540
-for step in 01-flat-shading-one-normal-per-face 03-blinn-phong-at-the-that-matches-the-highlight \
-            05-linear-and-srgb-output-the-report-s-dark-reds; do
+for step in 01-flat-shading-one-normal-per-face \
+            02-gouraud-the-sum-at-the-vertices-on-a-coarse-sphere \
+            04-blinn-phong-at-the-that-matches-the-highlight \
+            06-linear-and-srgb-output-the-report-s-dark-reds; do
   cp "$slides/$step.png" "$lessons/models-$step.png"
 done
 rm -rf "$slides"
-echo "make-docs-images: wrote three slides of the models lesson to docs/images/lessons/"
+echo "make-docs-images: wrote four slides of the models lesson to docs/images/lessons/"

@@ -62,7 +62,8 @@ struct View {
   double fov_y_deg;
 };
 
-Json scene(const char* mesh, Json rotation_deg, const View& view, Json lights, Json background) {
+Json scene(const std::string& mesh, Json rotation_deg, const View& view, Json lights,
+           Json background) {
   return {{"mesh", mesh},
           {"transform",
            {{"translation", vec({0, 0, 0})}, {"rotation_deg", rotation_deg}, {"scale", 1.0}}},
@@ -100,21 +101,22 @@ std::string defaultSceneJson() {
                           {vec({0, 1.5, 6}), vec({0, 0, 0}), 45}, lights, vec({0.02, 0.02, 0.04})));
 }
 
-std::string reportSceneJson() {
+std::string reportSceneJson(const std::string& mesh) {
   // docs/lighting.md, "The report's scene"; light names cite the report's variables.
   const Json lights = {
       pointLight("white: the guided part's light (not in the report), point at (0, 4, 6)",
                  vec({0, 4, 6}), vec({0.6, 0.6, 0.6}), vec({1, 1, 1}), vec({1, 0, 0})),
       pointLight("red: second light Il2 at Pl2", vec({-8, 0, 0}), vec({1, 0, 0}), kNoSpecular,
                  vec({1, 0.3, 0})),
-      directionalLight("green: directional Il3, from Pl3 = (0, 0, 6)", vec({0, 0, -1}),
+      // At the length the report wrote it: report-exact attenuates it by that length.
+      directionalLight("green: directional Il3, from Pl3 = (0, 0, 6)", vec({0, 0, -6}),
                        vec({0, 1, 0})),
       spotLight("spot: Il4 at Pl4, beta = pi/10, no = 0.5", vec({0, 0, 5}), vec({0, 0, -1}),
                 vec({0.3, 0.5, 0}), 18, 0.5, vec({1, 0, 0})),
   };
   // The sphere shows each light's direction as a gradient; seen from the front, its seam behind it.
-  return formatJson(scene("../models/sphere.gltf", vec({0, 0, 0}),
-                          {vec({0, 0, 4}), vec({0, 0, 0}), 45}, lights, vec({0, 0, 0})));
+  return formatJson(
+      scene(mesh, vec({0, 0, 0}), {vec({0, 0, 4}), vec({0, 0, 0}), 45}, lights, vec({0, 0, 0})));
 }
 
 std::string floorSceneJson() {

@@ -25,12 +25,16 @@ void generate(const fs::path& assets_dir) {
   writeModel(models, {"cube", makeCube(), makeCubeColorTexture(), makeCubeEmissiveTexture()});
   // 64 × 32 keeps the silhouette round at 800 × 600 and the vertex count within u16 indices.
   writeModel(models, {"sphere", makeSphere(64, 32), makeSphereColorTexture(), {}});
+  // Gouraud's sphere (the models lesson): 16 × 8, coarse enough that the sum at its vertices
+  // breaks the highlight up into the triangles' shapes, with the same texture.
+  writeModel(models, {"sphere_coarse", makeSphere(16, 8), makeSphereColorTexture(), {}});
   // 20 × 20 units in 0.5-unit quads, so even per-vertex lighting would follow the falloff; one
   // texture repeat covers 4 units, a tile 1 unit.
   writeModel(models, {"floor", makeFloor(20.0f, 40, 5.0f), makeFloorColorTexture(), {}});
 
   writeFile(scenes / "default.json", defaultSceneJson());
   writeFile(scenes / "report.json", reportSceneJson());
+  writeFile(scenes / "report_coarse.json", reportSceneJson("../models/sphere_coarse.gltf"));
   writeFile(scenes / "floor.json", floorSceneJson());
 }
 
@@ -40,8 +44,8 @@ int main(int argc, char** argv) {
   if (argc != 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
     std::fprintf(stderr,
                  "usage: %s OUTPUT_ASSETS_DIR\n"
-                 "Writes models/{cube,sphere,floor}.gltf (+ .bin, PNG textures) and\n"
-                 "scenes/{default,report,floor}.json under OUTPUT_ASSETS_DIR.\n",
+                 "Writes models/{cube,sphere,sphere_coarse,floor}.gltf (+ .bin, PNG textures)\n"
+                 "and scenes/{default,report,report_coarse,floor}.json under OUTPUT_ASSETS_DIR.\n",
                  argc > 0 ? argv[0] : "phong-make-assets");
     return argc == 2 ? 0 : 2;
   }

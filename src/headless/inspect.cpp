@@ -217,7 +217,24 @@ std::string formatPixelReport(const PixelReport& r) {
   }
   out += "ambient        " + text(t.ambient) + "  Ia·Ka\n";
   out += "emissive       " + text(t.emissive) + "  Ke\n";
-  out += "sum            " + text(t.sum) + "\n";
+  if (t.gouraud) {
+    // The lights above are Phong's at P; Gouraud's sum is made at the triangle's corners.
+    out +=
+        "gouraud: the sum at the triangle's vertices, weighted by P's place in it (the\n"
+        "  lines above are Phong's at P, for comparison)\n";
+    for (std::size_t k = 0; k < 3; ++k) {
+      const GouraudVertex& v = t.gouraud->vertices[k];
+      out += "  vertex " + std::to_string(k) + "     P eye " + text(v.vertex.position_eye) +
+             ", weight " + number(t.gouraud->barycentric[int(k)]) + "\n";
+      out += "    light      " + text(v.diffuse_light) + "  Ia + Σ f_att·s·Il·max(N·L, 0)\n";
+      out += "    specular   " + text(v.specular_light) + "  Σ f_att·s·Is·Ks·(R·V)^α\n";
+    }
+    out += "  light at P   " + text(t.gouraud->diffuse_light) + "  Σ weight · light\n";
+    out += "  specular at P " + text(t.gouraud->specular_light) + "\n";
+    out += "sum            " + text(t.sum) + "  Ke + Kd·(light at P) + (specular at P)\n";
+  } else {
+    out += "sum            " + text(t.sum) + "\n";
+  }
   out += "clamped        " + text(t.clamped) + "\n";
   out += "reference 8-bit " + rgb8(r.reference_8bit) + "\n";
   out += "rendered 8-bit  " + rgb8(r.rendered_8bit) + " (the GPU's pixel)\n";
@@ -279,6 +296,20 @@ std::string formatPixelReportJson(const PixelReport& r) {
     out["lights"] = lights;
     out["ambient"] = vec(t.ambient);
     out["emissive"] = vec(t.emissive);
+    if (t.gouraud) {
+      json vertices = json::array();
+      for (std::size_t k = 0; k < 3; ++k) {
+        const GouraudVertex& v = t.gouraud->vertices[k];
+        vertices.push_back({{"position_eye", vec(v.vertex.position_eye)},
+                            {"normal_eye", vec(v.vertex.normal_eye)},
+                            {"weight", t.gouraud->barycentric[int(k)]},
+                            {"diffuse_light", vec(v.diffuse_light)},
+                            {"specular_light", vec(v.specular_light)}});
+      }
+      out["gouraud"] = {{"vertices", vertices},
+                        {"diffuse_light", vec(t.gouraud->diffuse_light)},
+                        {"specular_light", vec(t.gouraud->specular_light)}};
+    }
     out["sum"] = vec(t.sum);
     out["clamped"] = vec(t.clamped);
     out["reference_8bit"] = r.reference_8bit;

@@ -170,6 +170,13 @@ int drawPixelSection(const PixelInspection& inspection, ViewerState& state) {
   ImGui::TextUnformatted("the sum");
   row("Ia·Ka", vec(t.ambient));
   if (t.emissive != glm::vec3(0.0f)) row("Ke", vec(t.emissive));
+  if (t.gouraud) {
+    // The lights' rows are Phong's at P; Gouraud's sum is its triangle's corners', interpolated.
+    const glm::vec3& w = t.gouraud->barycentric;
+    row("Gouraud", "from the 3 vertices, weights " + vec(w));
+    row("light at P", vec(t.gouraud->diffuse_light) + "  ×Kd");
+    row("spec. at P", vec(t.gouraud->specular_light));
+  }
   if (t.sum != t.clamped) row("sum", vec(t.sum) + "  before the clamp");
   row("clamped", vec(t.clamped));
   ImGui::EndTable();

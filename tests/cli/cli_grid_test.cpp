@@ -164,8 +164,9 @@ TEST_F(GridCli, EveryClaimOfTheReportLessonHolds) {
 }
 
 TEST_F(GridCli, EveryClaimOfTheModelsLessonHolds) {
-  // The shading ladder: flat beside Phong, Blinn-Phong at one α and at the α that matches,
-  // the shininess, linear beside sRGB: each slide's claims on the GPU's frames.
+  // The shading ladder: flat beside Phong, Gouraud on the coarse sphere, Blinn-Phong at one α
+  // and at the α that matches, the shininess, linear beside sRGB: each slide's claims on the
+  // GPU's frames.
   const std::string models = kSource + "/assets/lessons/models.json";
   for (const std::vector<std::string>& size :
        {std::vector<std::string>{},
@@ -175,7 +176,7 @@ TEST_F(GridCli, EveryClaimOfTheModelsLessonHolds) {
     const auto r = runProcess(args);
     EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
     EXPECT_EQ(r.out.find("FAILS"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("claims hold, on 5 steps"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("18 of 18 claims hold, on 6 steps"), std::string::npos) << r.out;
   }
 }
 
