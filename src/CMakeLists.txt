@@ -34,7 +34,8 @@ add_library(phong_scene STATIC
   scene/animation.cpp
   scene/default_view.cpp
   scene/lesson.cpp
-  scene/variants.cpp)
+  scene/variants.cpp
+  scene/code_excerpt.cpp)
 target_link_libraries(phong_scene PUBLIC phong_util glm::glm nlohmann_json::nlohmann_json)
 
 add_library(phong_image STATIC
@@ -78,7 +79,7 @@ target_link_libraries(phong_shading PUBLIC phong_scene phong_image)
 # Text drawn into images (captions, labels, the split view's halves), with stb_truetype.
 add_library(phong_text STATIC
   text/ui_font.cpp text/burned_text.cpp text/split_view.cpp text/colour_scale.cpp
-  text/grid_view.cpp)
+  text/grid_view.cpp text/code_view.cpp)
 target_link_libraries(phong_text PUBLIC phong_image phong_shading glm::glm PRIVATE PkgConfig::STB)
 
 add_library(phong_load STATIC load/load_input.cpp load/model_lights.cpp load/lesson_input.cpp)

@@ -38,6 +38,10 @@ int runCheckCommand(const std::vector<std::string>& args) {
   app.add_flag("--captions", captions,
                "measure the slides as render --captions lays them out (a grid above the "
                "caption's band), as the viewer shows them");
+  bool code = false;
+  app.add_flag("--code", code,
+               "measure the slides as render --code lays them out (the frame "
+               "beside the step's code)");
   if (!parseCommandLine(app, "check", args)) return kExitOk;
   finishSceneOptions(scene, "check");
   if (inputs.size() != 1) throw UsageError("check", "needs one lesson file");
@@ -50,6 +54,7 @@ int runCheckCommand(const std::vector<std::string>& args) {
   scene.copyInto(job);
   job.inputs = {input};
   job.captions = captions;
+  job.code = code;
   const Lesson lesson = loadLesson(input);
   std::map<std::string, ModelData> models;
   std::vector<LessonSlide> slides = loadLessonSlides(lesson, models, job.load);

@@ -87,6 +87,9 @@ std::optional<RenderJob> parseRenderCommand(const std::vector<std::string>& args
   app.add_flag("--captions", job.captions,
                "burn each lesson step's title and caption into its PNG (docs/lessons.md); in a "
                "sequence, what it changes and each frame's values");
+  app.add_flag("--code", job.code,
+               "a lesson step's code (its \"code\": the shader's lines it is about, "
+               "highlighted) in a column beside its frame (docs/lessons.md)");
   app.add_flag("--list-devices", *list_devices,
                "list the EGL devices (index, kind, GL_RENDERER) and exit");
   app.add_flag("--verbose", job.verbose,

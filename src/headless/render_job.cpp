@@ -17,6 +17,7 @@
 #include "scene/lesson.h"
 #include "shading/false_colour.h"
 #include "text/burned_text.h"
+#include "text/code_view.h"
 #include "text/colour_scale.h"
 #include "text/split_view.h"
 #include "util/error.h"
@@ -84,6 +85,12 @@ Slide lessonSlide(const Lesson& lesson, int step, LessonSlide lesson_slide, cons
   Slide slide;
   slide.scene = std::move(lesson_slide.scene);
   adjust(slide.scene, job, lesson.path);
+  if (job.code && !lesson_slide.code.empty()) {
+    // The code takes a column at the right; the frame, or the grid, the rest.
+    slide.code = std::move(lesson_slide.code);
+    slide.code_width = codeColumnWidth(slide.scene.render.width);
+    slide.scene.render.width -= slide.code_width;
+  }
   if (!written.grid.empty()) {
     // The variants' changes over the command line's: a variant says what its tile is about.
     addGrid(slide, written.grid, lesson.path);
@@ -145,6 +152,11 @@ PreparedInputs prepareInputs(const RenderJob& job) {
     if (isLessonFile(input)) {
       addLessonFrames(job, input, prepared);
     } else {
+      if (job.code) {
+        throw Error(input,
+                    "--code shows a lesson step's \"code\": this is not a lesson "
+                    "(docs/lessons.md)");
+      }
       Frame frame;
       frame.input = input;
       frame.output = i < job.outputs.size() ? job.outputs[i] : "";  // a sequence has none

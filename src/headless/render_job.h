@@ -48,6 +48,7 @@ struct RenderJob {
   // A lesson's step title and caption burnt into its PNG; a sequence's what it changes and the
   // frame's values.
   bool captions = false;
+  bool code = false;     // a lesson step's "code" in a column beside its frame (text/code_view.h)
   bool verbose = false;  // backend, GL_RENDERER, GL_VERSION and each stage's time on stderr
 };
 

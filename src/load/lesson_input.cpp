@@ -3,9 +3,12 @@
 #include "scene/scene_overrides.h"
 #include "shading/false_colour.h"
 #include "util/error.h"
+#include "util/files.h"
 
 namespace phong {
 namespace {
+
+constexpr std::uint64_t kMaxCodeFileBytes = kMiB;  // a shader, as shader files are read
 
 // A claim's map and region must name what its tile's scene has: said when the lesson is read,
 // naming the claim, not when `check` first measures it.
@@ -77,6 +80,16 @@ std::vector<LessonSlide> loadLessonSlides(const Lesson& lesson,
         slide.variants.push_back(variantScene(slide.scene, variant, lesson.path));
       } catch (const Error& error) {
         throw Error(lesson.path, "steps[" + std::to_string(i) + "].variants: " + error.message());
+      }
+    }
+    for (std::size_t k = 0; k < step.code.size(); ++k) {
+      const StepCode& code = step.code[k];
+      try {
+        slide.code.push_back(
+            cutCodeExcerpt(readFileText(code.file, kMaxCodeFileBytes, "code files"), code));
+      } catch (const Error& error) {
+        throw Error(lesson.path, "steps[" + std::to_string(i) + "].code[" + std::to_string(k) +
+                                     "]: " + error.what());
       }
     }
     slides.push_back(std::move(slide));

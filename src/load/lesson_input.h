@@ -23,6 +23,9 @@ struct LessonSlide {
   // A step with "variants": each variant's scene (the step's scene with the variant's changes),
   // in order; the step's grid says their labels and difference.
   std::vector<Scene> variants;
+  // The step's "code", cut from its files (scene/code_excerpt.h): `render --code` and the
+  // viewer show it beside the caption.
+  std::vector<CodeExcerpt> code;
 };
 
 // Throws phong::Error naming the lesson (and the step) or the scene file that is wrong.

@@ -4,6 +4,7 @@
 
 #include <cctype>
 #include <filesystem>
+#include <regex>
 #include <tuple>
 
 #include <nlohmann/json.hpp>
@@ -24,6 +25,7 @@ using nlohmann::json;
 constexpr std::size_t kMaxTitleChars = 80;
 constexpr std::size_t kMaxCaptionChars = 400;
 constexpr int kMaxCaptionSentences = 3;
+constexpr std::size_t kMaxCodeExcerpts = 2;  // the corrected code beside the report's
 
 // Lessons are read by the project's one strict JSON reader, as scene files are.
 using LessonReader = JsonReader;
@@ -210,11 +212,46 @@ StepClaim readClaim(const LessonReader& r, const json& value, const std::string&
   return claim;
 }
 
+// "code": [{"file": F, "part": NAME, "highlight": [TEXT, ...], "label": L}, ...], one or two.
+std::vector<StepCode> readCode(const LessonReader& r, const json& value, const std::string& path,
+                               const std::string& base_dir) {
+  if (!value.is_array() || value.empty() || value.size() > kMaxCodeExcerpts) {
+    r.fail(path, "must be an array of one or two {file, part, highlight}");
+  }
+  std::vector<StepCode> out;
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    const std::string where = path + "[" + std::to_string(i) + "]";
+    const json& entry = value[i];
+    r.expectObject(entry, where, {"file", "part", "highlight", "label"});
+    if (!entry.contains("file") || !entry.contains("part"))
+      r.fail(where, "needs a file and a part");
+    StepCode code;
+    code.written = r.text(entry["file"], where + ".file", 4096);
+    code.file = (std::filesystem::path(base_dir) / code.written).lexically_normal().string();
+    code.part = r.text(entry["part"], where + ".part", kMaxTitleChars);
+    static const std::regex name("[A-Za-z_][A-Za-z_0-9]*");
+    if (!std::regex_match(code.part, name)) {
+      r.fail(where + ".part", "must be a function's or a part's name (letters, digits, _)");
+    }
+    if (entry.contains("label")) code.label = r.text(entry["label"], where + ".label", 60);
+    if (entry.contains("highlight")) {
+      const json& marks = entry["highlight"];
+      if (!marks.is_array()) r.fail(where + ".highlight", "must be an array of text");
+      for (std::size_t k = 0; k < marks.size(); ++k) {
+        code.highlight.push_back(
+            r.text(marks[k], where + ".highlight[" + std::to_string(k) + "]", kMaxCaptionChars));
+      }
+    }
+    out.push_back(std::move(code));
+  }
+  return out;
+}
+
 LessonStep readStep(const LessonReader& r, const json& value, const std::string& path,
                     const std::string& base_dir, int index, int step_count) {
   r.expectObject(
       value, path,
-      {"title", "caption", "scene", "set", "compare", "variants", "difference", "claims"});
+      {"title", "caption", "scene", "set", "compare", "variants", "difference", "claims", "code"});
   LessonStep step;
   if (!value.contains("title")) r.fail(path, "needs a title");
   if (!value.contains("caption")) r.fail(path, "needs a caption");
@@ -249,6 +286,7 @@ LessonStep readStep(const LessonReader& r, const json& value, const std::string&
           readClaim(r, claims[i], path + ".claims[" + std::to_string(i) + "]", tiles));
     }
   }
+  if (value.contains("code")) step.code = readCode(r, value["code"], path + ".code", base_dir);
   return step;
 }
 

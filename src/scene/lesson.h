@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "scene/code_excerpt.h"
 #include "scene/scene.h"
 #include "scene/variants.h"
 
@@ -52,6 +53,9 @@ struct LessonStep {
   std::optional<Comparison> compare;
   VariantGrid grid;               // "variants" (and "difference"): small multiples; else empty
   std::vector<StepClaim> claims;  // "claims": what the caption says, as checks
+  // "code": the shader's lines the step is about, one or two excerpts (the corrected code beside
+  // the report's), cut from their files when the lesson's slides are loaded.
+  std::vector<StepCode> code;
 };
 
 struct Lesson {

@@ -72,25 +72,32 @@ class SizedFont {
   std::map<unsigned int, std::optional<Glyph>> glyphs_;
 };
 
-// The font file, read once through the one reader, and a SizedFont per size. Throws
+// A font file, read once through the one reader, and a SizedFont per size. Throws
 // phong::Error naming the font when it cannot be read (fonts-dejavu-core not installed).
-SizedFont& fontOfSize(int size_px) {
-  static std::vector<std::uint8_t> ttf;
-  static stbtt_fontinfo font;
-  static std::map<int, std::unique_ptr<SizedFont>> sizes;
+struct LoadedFont {
+  std::vector<std::uint8_t> ttf;  // stays put: the font points into it
+  stbtt_fontinfo font{};
+  std::map<int, std::unique_ptr<SizedFont>> sizes;
+};
+
+SizedFont& fontOfSize(int size_px, bool mono) {
+  static LoadedFont fonts[2];  // DejaVu Sans, DejaVu Sans Mono
   const std::lock_guard<std::mutex> lock(font_mutex);
-  if (ttf.empty()) {
-    ttf = readFileBytes(kUiFontPath, 64 * kMiB, "fonts");  // stays put: the font points into it
+  LoadedFont& loaded = fonts[mono ? 1 : 0];
+  const char* path = mono ? kUiMonoFontPath : kUiFontPath;
+  if (loaded.ttf.empty()) {
+    loaded.ttf = readFileBytes(path, 64 * kMiB, "fonts");
     // stb_truetype reads the tables where the file says they are, unchecked: a file too short
     // for a header is refused before it looks.
-    if (ttf.size() < 12 ||
-        stbtt_InitFont(&font, ttf.data(), stbtt_GetFontOffsetForIndex(ttf.data(), 0)) == 0) {
-      ttf.clear();
-      throw Error(kUiFontPath, "is not a TrueType font the captions can use");
+    if (loaded.ttf.size() < 12 ||
+        stbtt_InitFont(&loaded.font, loaded.ttf.data(),
+                       stbtt_GetFontOffsetForIndex(loaded.ttf.data(), 0)) == 0) {
+      loaded.ttf.clear();
+      throw Error(path, "is not a TrueType font the captions can use");
     }
   }
-  std::unique_ptr<SizedFont>& entry = sizes[size_px];
-  if (!entry) entry = std::make_unique<SizedFont>(font, size_px);
+  std::unique_ptr<SizedFont>& entry = loaded.sizes[size_px];
+  if (!entry) entry = std::make_unique<SizedFont>(loaded.font, size_px);
   return *entry;
 }
 
@@ -126,7 +133,7 @@ void shadeBox(ImageRGBA8& image, int x0, int y0, int x1, int y1) {
 }
 
 void drawLine(ImageRGBA8& image, int x, int y, const std::string& text, const TextStyle& style) {
-  SizedFont& f = fontOfSize(style.size_px);
+  SizedFont& f = fontOfSize(style.size_px, style.mono);
   float pen = float(x);
   const unsigned char ink[3] = {style.red, style.green, style.blue};
   for (unsigned int c : codepoints(text)) {
@@ -174,7 +181,7 @@ std::vector<std::string> wrap(const std::string& text, int max_width, const Text
 }  // namespace
 
 int textWidth(const std::string& text, const TextStyle& style) {
-  SizedFont& f = fontOfSize(style.size_px);
+  SizedFont& f = fontOfSize(style.size_px, style.mono);
   float width = 0.0f;
   for (unsigned int c : codepoints(text)) width += advance(f, c);
   return int(width + 0.999f);

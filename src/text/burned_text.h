@@ -1,6 +1,6 @@
 // Text drawn into a frame on the CPU, for what headless PNGs label: a slide's caption, the sides
-// of a split view. The glyphs are the project's one UI font (text/ui_font.h), rasterised by
-// stb_truetype (Debian's libstb): no GL, no UI toolkit, no system font lookup. Throws
+// of a split view, a step's code. The glyphs are the project's UI fonts (text/ui_font.h),
+// rasterised by stb_truetype (Debian's libstb): no GL, no UI toolkit, no system font lookup. Throws
 // phong::Error naming the font file when it cannot be read.
 #pragma once
 
@@ -14,6 +14,7 @@ struct TextStyle {
   int size_px = 24;  // the line height
   unsigned char red = 255, green = 255, blue = 255;
   bool backing = true;  // a dark translucent box behind the text, for any background
+  bool mono = false;    // DejaVu Sans Mono (code, whose columns line up), not DejaVu Sans
 };
 
 // The width and height in pixels `text` takes (one line).
