@@ -157,9 +157,9 @@ TEST_F(GridCli, EveryClaimOfTheReportLessonHolds) {
   EXPECT_EQ(r.out.find("FAILS"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("claims hold, on 10 steps"), std::string::npos) << r.out;
   // On a projector's 1920 x 1080 too, and laid out as the captioned slides (the grid above the
-  // caption's band): the claims are about the picture, not its size.
-  const auto big =
-      runProcess({kExe, "check", kLesson, "--width", "1920", "--height", "1080", "--captions"});
+  // caption's band, beside the code): the claims are about the picture, not its size.
+  const auto big = runProcess(
+      {kExe, "check", kLesson, "--width", "1920", "--height", "1080", "--captions", "--code"});
   EXPECT_EQ(big.exit_code, 0) << big.out << big.err;
 }
 
@@ -170,7 +170,7 @@ TEST_F(GridCli, EveryClaimOfTheModelsLessonHolds) {
   const std::string models = kSource + "/assets/lessons/models.json";
   for (const std::vector<std::string>& size :
        {std::vector<std::string>{},
-        std::vector<std::string>{"--width", "1920", "--height", "1080", "--captions"}}) {
+        std::vector<std::string>{"--width", "1920", "--height", "1080", "--captions", "--code"}}) {
     std::vector<std::string> args = {kExe, "check", models};
     args.insert(args.end(), size.begin(), size.end());
     const auto r = runProcess(args);

@@ -106,6 +106,60 @@ TEST_F(LessonCli, CaptionsChangeOnlyTheBottomBand) {
   EXPECT_GT(maxDifference(plain, captioned, 0, kWidth, kHeight * 3 / 4, kHeight), 100);
 }
 
+// --code: a step's code in a column at the right, the frame in the rest; the highlighted line
+// on its amber band; a step without code is the slide it was; a scene refuses --code.
+TEST_F(LessonCli, CodeTakesAColumnBesideTheFrameWithItsLineHighlighted) {
+  const std::string lesson = path("code.json");
+  std::ofstream(lesson) << R"js({"title": "t", "steps": [
+    {"title": "a", "caption": "b.", "scene": ")js"
+                        << kReport << R"js(", "code": [{"file": ")js" << kSource
+                        << R"js(/shaders/phong.frag", "part": "attenuation",
+      "highlight": ["C.z * d * d"]}]},
+    {"title": "c", "caption": "d."}]})js";
+  constexpr int kW = 960, kH = 540;
+  const auto size = {std::string("--width"), std::to_string(kW), std::string("--height"),
+                     std::to_string(kH)};
+  std::vector<std::string> plain_args = {kExe, "render", lesson, "--out-dir", path("plain")};
+  std::vector<std::string> code_args = {kExe,        "render",     lesson,
+                                        "--out-dir", path("code"), "--code"};
+  plain_args.insert(plain_args.end(), size.begin(), size.end());
+  code_args.insert(code_args.end(), size.begin(), size.end());
+  ASSERT_EQ(runProcess(plain_args).exit_code, 0);
+  const auto r = runProcess(code_args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const ImageRGBA8 plain = readPng(path("plain/01-a.png"));
+  const ImageRGBA8 code = readPng(path("code/01-a.png"));
+  ASSERT_EQ(code.width, kW);
+  ASSERT_EQ(code.height, kH);
+  const int column = kW - kW * 9 / 25;  // text/code_view.h: 36 % of the width
+  EXPECT_GT(maxDifference(plain, code, 0, column, 0, kH), 20) << "the frame is narrower";
+  int ground = 0, band_rows = 0, ink = 0;
+  for (int y = 0; y < kH; ++y) {
+    bool band = false;
+    for (int x = column; x < kW; ++x) {
+      const std::uint8_t* p = code.pixel(x, y);
+      ground += p[0] == 22 && p[1] == 22 && p[2] == 28;
+      band = band || (p[0] == 92 && p[1] == 70 && p[2] == 16);
+      ink += p[0] > 150 && p[1] > 150 && p[2] > 150;
+    }
+    band_rows += band;
+  }
+  const int area = (kW - column) * kH;
+  EXPECT_GT(ground, area / 2) << "the column's dark ground";
+  EXPECT_GT(ink, 200) << "the code's text";
+  // One highlighted line: its band a line high (about a 60th to a 30th of the height).
+  EXPECT_GE(band_rows, kH / 60);
+  EXPECT_LE(band_rows, kH / 15);
+  EXPECT_EQ(
+      maxDifference(readPng(path("plain/02-c.png")), readPng(path("code/02-c.png")), 0, kW, 0, kH),
+      0);
+  const auto scene = runProcess({kExe, "render", kReport, "--code", "-o", path("scene.png")});
+  EXPECT_EQ(scene.exit_code, 1);
+  EXPECT_NE(scene.err.find("--code shows a lesson step's \"code\""), std::string::npos)
+      << scene.err;
+  EXPECT_FALSE(fs::exists(path("scene.png")));
+}
+
 TEST_F(LessonCli, ABadLessonWritesNothing) {
   const std::string lesson = path("bad.json");
   std::ofstream(lesson) << R"({"title": "t", "steps": [{"title": "a", "caption": "b.", "scene": ")"

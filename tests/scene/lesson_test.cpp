@@ -1,6 +1,7 @@
 // Lesson files: the shipped report lesson reads and resolves to its steps' scenes; each step is
 // the previous one with its "set" applied; every malformed file is one error naming the file and
 // the field; a step file name is its number and its title.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -155,6 +156,15 @@ TEST(Lesson, EveryMalformedFileIsOneErrorNamingTheField) {
            "range": [1, 0]}], )" +
            scene + "}]}",
        "lesson.json: steps[0].claims[0].range: LOW is above HIGH"},
+      {R"({"title": "t", "steps": [{"title": "a", "caption": "b.", "code": [], )" + scene + "}]}",
+       "lesson.json: steps[0].code: must be an array of one or two {file, part, highlight}"},
+      {R"({"title": "t", "steps": [{"title": "a", "caption": "b.", "code": [{"file": "x.frag"}], )" +
+           scene + "}]}",
+       "lesson.json: steps[0].code[0]: needs a file and a part"},
+      {R"({"title": "t", "steps": [{"title": "a", "caption": "b.",
+           "code": [{"file": "x.frag", "part": "shade(); x"}], )" +
+           scene + "}]}",
+       "lesson.json: steps[0].code[0].part: must be a function's or a part's name"},
   };
   for (const auto& [text, expected] : cases) {
     const std::string error = errorOf(text);
@@ -176,6 +186,60 @@ TEST(Lesson, ASetOnAFieldTheSceneLacksNamesTheStep) {
     ADD_FAILURE() << "a light past the last one was accepted";
   } catch (const Error& error) {
     EXPECT_EQ(std::string(error.what()).rfind(path + ": steps[0].set: ", 0), 0u) << error.what();
+  }
+  fs::remove_all(dir);
+}
+
+// A step's code is cut from the file when the slides are loaded: the function with the comment
+// above it, a `// part:` section of the report's code, and the lines that hold each highlight;
+// a function or a highlight the file no longer has is refused, naming the step and the file.
+TEST(Lesson, AStepsCodeIsCutFromTheFileAndAnAbsentPartIsRefused) {
+  const fs::path dir = test::uniqueTempPath("phong_lesson_code");
+  fs::create_directories(dir);
+  const std::string frag = kSource + "/shaders/phong.frag";
+  const std::string report = kSource + "/assets/report/report_code.glsl";
+  const auto lesson = [&](const std::string& code) {
+    const std::string path = (dir / "code.json").string();
+    std::ofstream(path)
+        << R"js({"title": "t", "steps": [{"title": "a", "caption": "b.", "scene": ")js" << kSource
+        << R"js(/assets/scenes/report.json", "code": [)js" << code << "]}]}";
+    return path;
+  };
+  std::map<std::string, ModelData> models;
+  const std::string both = R"js({"file": ")js" + frag +
+                           R"js(", "part": "attenuation", "highlight": ["C.z * d * d"]},
+      {"file": ")js" + report +
+                           R"js(", "part": "attenuation", "highlight": ["length (PI)"],
+       "label": "the report's code as written"
+})js";
+  const std::vector<LessonSlide> slides = loadLessonSlides(loadLesson(lesson(both)), models);
+  ASSERT_EQ(slides.at(0).code.size(), 2u);
+  const CodeExcerpt& ours = slides[0].code[0];
+  EXPECT_EQ(ours.title, "phong.frag: attenuation()");
+  EXPECT_EQ(ours.lines.front(), "// f_att = 1 / (c0 + c1·d + c2·d²)");  // the comment above
+  EXPECT_EQ(ours.lines.back(), "}");
+  EXPECT_EQ(std::count(ours.highlighted.begin(), ours.highlighted.end(), true), 1);
+  const CodeExcerpt& theirs = slides[0].code[1];
+  EXPECT_EQ(theirs.title, "the report's code as written: attenuation");
+  EXPECT_EQ(theirs.lines.front().rfind("vec3 C = vec3 (1.0, 0.3, 0.0);", 0), 0u);
+  EXPECT_EQ(theirs.lines.back(), "color+= fatt*Il*Kd*dot(N,L);");  // up to the next part
+  EXPECT_TRUE(theirs.highlighted.at(2));                           // float d = length (PI);
+  for (const auto& [code, says] : std::vector<std::pair<std::string, std::string>>{
+           {R"js({"file": ")js" + frag + R"js(", "part": "shadeTwice"})js",
+            "has no function shadeTwice() and no `// part: shadeTwice` section"},
+           {R"js({"file": ")js" + frag +
+                R"js(", "part": "attenuation", "highlight": ["pow(d, 2)"]})js",
+            "no line of attenuation holds `pow(d, 2)` (highlight)"},
+           {R"js({"file": ")js" + frag + R"js(x", "part": "attenuation"})js", "x"}}) {
+    try {
+      loadLessonSlides(loadLesson(lesson(code)), models);
+      ADD_FAILURE() << code << " was taken";
+    } catch (const Error& error) {
+      const std::string what = error.what();
+      EXPECT_EQ(what.rfind((dir / "code.json").string() + ": steps[0].code[0]: ", 0), 0u) << what;
+      EXPECT_NE(what.find(says), std::string::npos) << what;
+      EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    }
   }
   fs::remove_all(dir);
 }
