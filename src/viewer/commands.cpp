@@ -47,6 +47,7 @@ constexpr CommandInfo kCommands[] = {
     {Command::MapOff, "map off", false},
     {Command::ToggleSplitDifference, "toggle split difference", false},
     {Command::ToggleGrid, "toggle grid", false},
+    {Command::ToggleCode, "toggle code", false},
     {Command::CycleLightingModel, "cycle lighting model", true},
     {Command::Undo, "undo", false},
     {Command::Redo, "redo", false},
@@ -234,6 +235,16 @@ CommandResult dispatch(const ViewerCommand& c, ViewerState& state) {
         labels += (labels.empty() ? "" : " | ") + variant.label;
       }
       return {Effect::None, state.show_grid ? "grid: " + labels : "grid off"};
+    }
+    case Command::ToggleCode: {
+      const bool has_code =
+          state.lesson && !state.lesson->slides.at(std::size_t(state.step)).code.empty();
+      if (!has_code) {
+        return {Effect::None,
+                "no code here: a lesson step with \"code\" names the lines it is about"};
+      }
+      state.show_code = !state.show_code;
+      return {Effect::None, state.show_code ? "the step's code shown" : "the step's code hidden"};
     }
     case Command::ToggleSplit:
       state.show_grid = false;  // one comparison at a time

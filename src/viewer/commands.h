@@ -53,6 +53,7 @@ enum class Command {
   MapOff,
   ToggleSplitDifference,
   ToggleGrid,
+  ToggleCode,  // a lesson step's code beside the caption (N)
   CycleLightingModel,
   Undo,
   Redo,

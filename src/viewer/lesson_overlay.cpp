@@ -1,6 +1,9 @@
 #include "viewer/lesson_overlay.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
@@ -23,8 +26,8 @@ float overlayScale() { return std::max(1.0f, ImGui::GetIO().DisplaySize.y / 720.
 
 }  // namespace
 
-void drawLessonCaption(const ViewerState& state, const LectureFonts& fonts, float view_width) {
-  if (!state.lesson) return;
+float drawLessonCaption(const ViewerState& state, const LectureFonts& fonts, float view_width) {
+  if (!state.lesson) return 0.0f;
   const LessonStep& step = state.lesson->lesson.steps.at(std::size_t(state.step));
   const ImGuiIO& io = ImGui::GetIO();
   const float scale = overlayScale();
@@ -55,6 +58,74 @@ void drawLessonCaption(const ViewerState& state, const LectureFonts& fonts, floa
   ImGui::TextUnformatted(step.caption.c_str());
   ImGui::PopTextWrapPos();
   ImGui::PopFont();
+  const float height = ImGui::GetWindowHeight();
+  ImGui::End();
+  return height;
+}
+
+void drawLessonCode(const ViewerState& state, float view_width, float column_width,
+                    float caption_height) {
+  if (!codeShown(state) || column_width < 40.0f) return;
+  const std::vector<CodeExcerpt>& code = state.lesson->slides.at(std::size_t(state.step)).code;
+  const ImGuiIO& io = ImGui::GetIO();
+  // The panel's font (DejaVu Sans Mono), sized as `render --code` sizes it, whatever the UI
+  // scale: a line a 40th of the window's height, less where that keeps every line in the
+  // column, never under a 60th (what the back of a room still reads).
+  int rows = 0;
+  for (const CodeExcerpt& excerpt : code) rows += int(excerpt.lines.size()) + 2;
+  const float line_pixels = std::clamp((io.DisplaySize.y - 16.0f) / (1.2f * float(rows)),
+                                       io.DisplaySize.y / 60.0f, io.DisplaySize.y / 40.0f);
+  ImGui::SetNextWindowPos(ImVec2(view_width, 0.0f), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(column_width, io.DisplaySize.y), ImGuiCond_Always);
+  ImGui::SetNextWindowBgAlpha(1.0f);
+  ImGui::PushStyleColor(ImGuiCol_WindowBg, IM_COL32(22, 22, 28, 255));  // the slides' ground
+  ImGui::Begin("##lesson_code", nullptr, kOverlayFlags);
+  ImGui::PopStyleColor();
+  ImGui::SetWindowFontScale(line_pixels / ImGui::GetFont()->FontSize);
+  int shown = 0, highlighted = 0;
+  for (const CodeExcerpt& excerpt : code) {
+    ImGui::TextColored(ImVec4(1.0f, 0.86f, 0.47f, 1.0f), "%s", excerpt.title.c_str());
+    const int digits = int(std::to_string(excerpt.first_line + int(excerpt.lines.size())).size());
+    for (std::size_t i = 0; i < excerpt.lines.size(); ++i) {
+      char number[16];
+      std::snprintf(number, sizeof number, "%*d  ", digits, excerpt.first_line + int(i));
+      const std::string line = number + excerpt.lines[i];
+      if (excerpt.highlighted[i]) {
+        // The line the step is about: on an amber band, wrapped whole.
+        const ImVec2 at = ImGui::GetCursorScreenPos();
+        const float wrap = ImGui::GetContentRegionAvail().x;
+        const ImVec2 size = ImGui::CalcTextSize(line.c_str(), nullptr, false, wrap);
+        ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(at.x - 4.0f, at.y),
+                                                  ImVec2(at.x + wrap + 4.0f, at.y + size.y),
+                                                  IM_COL32(92, 70, 16, 255));
+        ImGui::PushTextWrapPos(0.0f);
+        ImGui::TextUnformatted(line.c_str());
+        ImGui::PopTextWrapPos();
+        ++highlighted;
+      } else {
+        ImGui::TextColored(ImVec4(0.75f, 0.75f, 0.75f, 1.0f), "%s", line.c_str());
+      }
+      ++shown;
+    }
+    ImGui::Spacing();
+  }
+  if (std::getenv("PHONG_VIEWER_LAYOUT_LOG") != nullptr) {
+    // Said when it changes (one viewer per process: the last line said is kept here).
+    static std::string said;
+    char line[200];
+    std::snprintf(
+        line, sizeof line,
+        "layout: the code of step %d: %d excerpt(s), %d lines, %d highlighted, from x "
+        "%.0f to %.0f, y %.0f to %.0f, the caption from y %.0f, content to y %.0f",
+        state.step + 1, int(code.size()), shown, highlighted, double(ImGui::GetWindowPos().x),
+        double(ImGui::GetWindowPos().x + ImGui::GetWindowWidth()), double(ImGui::GetWindowPos().y),
+        double(ImGui::GetWindowPos().y + ImGui::GetWindowHeight()),
+        double(io.DisplaySize.y - caption_height), double(ImGui::GetCursorScreenPos().y));
+    if (line != said) {
+      said = line;
+      std::fprintf(stderr, "phong-demo: %s\n", line);
+    }
+  }
   ImGui::End();
 }
 

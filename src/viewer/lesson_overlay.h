@@ -15,7 +15,15 @@
 namespace phong {
 
 // `view_width`: the 3-D view's width in window pixels (the part the panel does not cover).
-void drawLessonCaption(const ViewerState& state, const LectureFonts& fonts, float view_width);
+// Returns the caption's height in window pixels (0 outside a lesson).
+float drawLessonCaption(const ViewerState& state, const LectureFonts& fonts, float view_width);
+// A lesson step's code (scene/code_excerpt.h) in the column `column_width` wide right of the
+// 3-D view (viewer_app's viewSize leaves it), the view's caption beside it: each excerpt under
+// its title, with line numbers, the lines the step is about on an amber band and wrapped, the
+// others cut at the edge. PHONG_VIEWER_LAYOUT_LOG=1 says where it lies ("layout: the code of
+// step N ...").
+void drawLessonCode(const ViewerState& state, float view_width, float column_width,
+                    float caption_height);
 void drawSplitOverlay(const ViewerState& state, const LectureFonts& fonts, float view_width);
 // The grid's labels, each in its tile's top-left corner, and the difference tile's scale, 0 to
 // `difference_largest`/255. `regions` in framebuffer pixels, `to_window` their scale to the

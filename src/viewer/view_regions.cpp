@@ -11,6 +11,11 @@ namespace phong {
 
 bool gridShown(const ViewerState& state) { return state.show_grid && !state.grid.empty(); }
 
+bool codeShown(const ViewerState& state) {
+  return state.show_code && state.lesson &&
+         !state.lesson->slides.at(std::size_t(state.step)).code.empty();
+}
+
 int captionBand(const ViewerState& state, PixelSize size) {
   if (!state.lesson || size.empty()) return 0;
   const std::string& caption = state.lesson->lesson.steps.at(std::size_t(state.step)).caption;

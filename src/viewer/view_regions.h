@@ -27,6 +27,8 @@ struct ViewRegion {
 
 // The grid of variants is on screen (a step's own, or the command line's, and not turned off).
 bool gridShown(const ViewerState& state);
+// A lesson step's code is beside the view (its "code", and not turned off with N).
+bool codeShown(const ViewerState& state);
 
 // In a lesson, the rows at the bottom of the view its caption stands over (text/burned_text.h's
 // captionBandHeight, as a captioned slide leaves them); 0 otherwise. A grid lies above them.

@@ -11,6 +11,7 @@
 #include "render/renderer.h"
 #include "render/shader_program.h"
 #include "shading/false_colour.h"
+#include "text/code_view.h"
 #include "util/error.h"
 #include "util/files.h"
 #include "util/paths.h"
@@ -358,12 +359,22 @@ void ViewerApp::reloadShaders(const char* why) {
 }
 
 PixelSize ViewerApp::viewSize(const PixelSize& framebuffer) const {
+  PixelSize view = viewBesidePanel(framebuffer);
+  // A lesson step's code takes a column at the view's right, as `render --code` lays it out.
+  if (codeShown(state_)) view.width -= codeColumnWidth(view.width);
+  return view;
+}
+
+PixelSize ViewerApp::viewBesidePanel(const PixelSize& framebuffer) const {
   const PixelSize window = window_.windowSize();
-  if (!state_.show_panel || window.empty() || panel_.left() <= 0.0f) return framebuffer;
-  // Left of the panel, in framebuffer pixels; never under a quarter of the window (a panel
-  // wider than that, on a narrow window, then lies over the view).
-  const int left = int(panel_.left() * float(framebuffer.width) / float(window.width));
-  return {std::clamp(left, framebuffer.width / 4, framebuffer.width), framebuffer.height};
+  PixelSize view = framebuffer;
+  if (state_.show_panel && !window.empty() && panel_.left() > 0.0f) {
+    // Left of the panel, in framebuffer pixels; never under a quarter of the window (a panel
+    // wider than that, on a narrow window, then lies over the view).
+    const int left = int(panel_.left() * float(framebuffer.width) / float(window.width));
+    view.width = std::clamp(left, framebuffer.width / 4, framebuffer.width);
+  }
+  return view;
 }
 
 void ViewerApp::pickAt(int x, int y) {
@@ -460,7 +471,13 @@ void ViewerApp::drawFrame(const PixelSize& framebuffer) {
   }
   drawHud(state_, imgui_->lectureFonts(), view_window_width_);
   if (state_.show_panel) panel_effect = panel_.draw(state_, panel_info_);
-  drawLessonCaption(state_, imgui_->lectureFonts(), view_window_width_);
+  const float caption_height =
+      drawLessonCaption(state_, imgui_->lectureFonts(), view_window_width_);
+  const float to_window =
+      float(window_.windowSize().width) / float(std::max(window_.framebufferSize().width, 1));
+  drawLessonCode(state_, view_window_width_,
+                 float(viewBesidePanel(window_.framebufferSize()).width - view.width) * to_window,
+                 caption_height);
   drawShaderBanner(panel_info_.shader_log, imgui_->lectureFonts(), view_window_width_);
   drawQuitQuestion(state_, imgui_->lectureFonts(), view_window_width_,
                    float(window_.windowSize().height));

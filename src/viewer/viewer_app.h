@@ -60,7 +60,9 @@ class ViewerApp {
   void adopt(std::optional<LoadedModels> loaded, const std::string& message);
   void drawFrame(const PixelSize& framebuffer);
   bool dragDivider(const InputEvent& event);  // true: the event moved the split's divider
-  PixelSize viewSize(const PixelSize& framebuffer) const;  // the 3-D view: left of the panel
+  // The 3-D view: left of the panel, and of a lesson step's code when it is shown.
+  PixelSize viewSize(const PixelSize& framebuffer) const;
+  PixelSize viewBesidePanel(const PixelSize& framebuffer) const;  // the view and the code
   void pickAt(int x, int y);  // framebuffer pixels of the 3-D view, top-left origin
   void pickUnderCursor();
   void saveScreenshot();

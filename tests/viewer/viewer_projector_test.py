@@ -7,7 +7,10 @@
 - inspecting a point at --ui-scale 2 (on the report lesson's first step, and on the default
   scene's four lights), the Pixel breakdown lies whole inside the panel, unscrolled: the panel
   says where it laid the section out (PHONG_VIEWER_LAYOUT_LOG); the Lobe and vectors section
-  follows it, for the point's α.
+  follows it, for the point's α;
+- a lesson step's code stands in a column right of the 3-D view, beside the caption, every line
+  of it on screen with the lines it is about highlighted (issue 25); N hides it, and the 3-D view
+  takes the column back.
 
 usage: viewer_projector_test.py PHONG_DEMO_EXE
 """
@@ -29,6 +32,9 @@ LAYOUT = re.compile(r"layout: the Pixel section from y (-?\d+) to (-?\d+), the p
                     r"(-?\d+) to (-?\d+), scrolled (-?\d+)")
 LOBE = re.compile(r"layout: the Lobe section from y -?\d+ to -?\d+, light (\d+), alpha "
                   r"(\d+), V at phi (-?[\d.]+)")
+CODE = re.compile(r"layout: the code of step (\d+): (\d+) excerpt\(s\), (\d+) lines, (\d+) "
+                  r"highlighted, from x (-?\d+) to (-?\d+), y (-?\d+) to (-?\d+), the caption from "
+                  r"y (-?\d+), content to y (-?\d+)")
 SOURCE_DIR = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
@@ -76,6 +82,43 @@ def view_width(exe, xvfb, work, scale):
         viewer.kill()
 
 
+def code_beside_caption(exe, xvfb, work, lesson):
+    """Step 7 of the report lesson: phong.frag's corrected() beside the report's attenuation."""
+    shot = os.path.join(work, "code.png")
+    viewer = Viewer(exe, [lesson, "--width", str(WIDTH), "--height", str(HEIGHT), "--ui-scale",
+                          "2", "--screenshot-to", shot], xvfb, cwd=work,
+                    extra_env={"PHONG_VIEWER_LAYOUT_LOG": "1"})
+    try:
+        viewer.wait_for_window()
+        viewer.keys(*["Next"] * 6)
+        viewer.wait_for_line(lambda l: "the code of step 7" in l, 60)
+        time.sleep(1.0)
+        found = [CODE.search(l) for _, l in viewer.lines if CODE.search(l)]
+        step, excerpts, lines, marked, x0, x1, y0, y1, caption, content = (
+            int(v) for v in found[-1].groups())
+        check(step == 7 and excerpts == 2 and marked == 2 and lines >= 10,
+              f"step {step}: {excerpts} excerpts, {lines} lines, {marked} highlighted")
+        check(y0 == 0 and y1 == HEIGHT and content <= y1,
+              f"the code runs to y {content}, its column from {y0} to {y1}: not all on screen")
+
+        def view_after(*keys):
+            since = time.monotonic()
+            viewer.keys(*keys, "F12")
+            take_file(shot, 60, viewer)
+            _, line = viewer.wait_for_line(lambda l: VIEW.search(l) is not None, 30, since)
+            return int(VIEW.search(line).group(1))
+
+        with_code = view_after()
+        check(abs(with_code - x0) <= 2,
+              f"the 3-D view is {with_code} px wide, the code starts at x {x0}")
+        without = view_after("n")
+        check(abs(without - x1) <= 2 and without > with_code * 1.4,
+              f"N: the view {without} px wide, was {with_code}; the code ended at x {x1}")
+        return with_code, x1 - x0, lines
+    finally:
+        viewer.kill()
+
+
 def main():
     require_tools()
     exe = os.path.abspath(sys.argv[1])
@@ -91,6 +134,9 @@ def main():
               f"at --ui-scale 1 the panel is {WIDTH - desk} px wide, not its 390 (+ margins)")
         print(f"ok  --ui-scale 1: the panel keeps its width ({WIDTH - desk} px with its margins)")
         lesson = os.path.join(SOURCE_DIR, "assets", "lessons", "report.json")
+        view, column, lines = code_beside_caption(exe, xvfb, work, lesson)
+        print(f"ok  step 7's code: {lines} lines in a {column}-px column beside the {view}-px view; "
+              f"N gives the view the column back")
         for inputs in ([lesson], []):
             tall, panel = breakdown_fits(exe, xvfb, work, inputs)
             print(f"ok  {inputs or 'the default scene'}: the {tall}-px breakdown is whole in the "
