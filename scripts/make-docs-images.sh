@@ -33,6 +33,16 @@ for step in 03-attenuation-the-light-at-0-0-6-then-twice-as-far \
 done
 rm -rf "$slides"
 echo "make-docs-images: wrote three slides of the report lesson to docs/images/lessons/"
+# A slide with its code beside it (render --code): step 7, phong.frag's corrected() over the
+# report's attenuation.
+slides=$(mktemp -d)
+"$exe" render assets/lessons/report.json --out-dir "$slides" --captions --code --width 960 \
+  --height 540
+rm -f "$lessons"/code-*.png
+cp "$slides/07-the-report-s-code-d-measured-from-the-eye.png" \
+  "$lessons/code-07-the-report-s-code-d-measured-from-the-eye.png"
+rm -rf "$slides"
+echo "make-docs-images: wrote a slide with its code to docs/images/lessons/"
 # The shading ladder (assets/lessons/models.json): flat beside Phong, Gouraud on the coarse
 # sphere, Blinn-Phong's α, linear and sRGB.
 slides=$(mktemp -d)

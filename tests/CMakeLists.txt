@@ -113,12 +113,17 @@ if(PHONG_BUILD_VIEWER)
   add_test(NAME viewer_projector_test
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_projector_test.py
             $<TARGET_FILE:phong-demo>)
+  # The inspector's N, V, L, R (and H) arrows, each kind in its colour, read from the screen.
+  add_test(NAME viewer_vectors_test
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_vectors_test.py
+            $<TARGET_FILE:phong-demo>)
   set_tests_properties(viewer_e2e_test viewer_hot_reload_test viewer_lesson_test
                        viewer_inspector_test viewer_files_test viewer_screen_test viewer_rest_test
-                       viewer_projector_test PROPERTIES LABELS viewer-window TIMEOUT 180)
+                       viewer_projector_test viewer_vectors_test
+                       PROPERTIES LABELS viewer-window TIMEOUT 180)
   phong_test_environment(viewer_e2e_test viewer_hot_reload_test viewer_lesson_test
                          viewer_inspector_test viewer_files_test viewer_screen_test
-                         viewer_rest_test viewer_projector_test)
+                         viewer_rest_test viewer_projector_test viewer_vectors_test)
 endif()
 phong_add_test(cli_compare_test SOURCES cli/cli_compare_test.cpp
   LIBS phong_gltf phong_text phong_video phong_test_process nlohmann_json::nlohmann_json LABELS compare)

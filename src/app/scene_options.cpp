@@ -14,9 +14,10 @@ void addSceneOptions(CLI::App& app, SceneOptions& o) {
   app.add_option("--height", o.height, "override the scene's render height " + edge)
       ->check(integerIn(1, kMaxRenderEdge))
       ->type_name("H");
-  app.add_option("--lighting-model", o.lighting_model_name,
-                 "phong (also: corrected; the default), blinn-phong, flat, or report-exact (the "
-                 "report's code as written): docs/lighting.md")
+  app.add_option(
+         "--lighting-model", o.lighting_model_name,
+         "phong (also: corrected; the default), blinn-phong, gouraud, flat, or report-exact (the "
+         "report's code as written): docs/lighting.md")
       ->type_name("M");
   app.add_option("--encoding", o.encoding_name,
                  "how the linear result is written: linear (the course's way, the default) or "

@@ -93,9 +93,9 @@ TEST(RenderOptions, BadUsageSaysWhichOptionAndWhy) {
   EXPECT_EQ(usageMessage({"a.json", "-o", "a.png", "--frobnicate"}),
             "unknown option '--frobnicate'");
   EXPECT_EQ(usageMessage({"a.json", "-o"}), "--output needs a value");
-  EXPECT_EQ(usageMessage({"a.json", "-o", "a.png", "--lighting-model", "gouraud"}),
-            "--lighting-model must be phong (also: corrected), blinn-phong, flat or report-exact, "
-            "not 'gouraud'");
+  EXPECT_EQ(usageMessage({"a.json", "-o", "a.png", "--lighting-model", "toon"}),
+            "--lighting-model must be phong (also: corrected), blinn-phong, gouraud, flat or "
+            "report-exact, not 'toon'");
   EXPECT_EQ(usageMessage({"a.json", "-o", "a.png", "--encoding", "gamma"}),
             "--encoding must be linear or srgb, not 'gamma'");
   EXPECT_EQ(usageMessage({}), "no input scene or model");

@@ -184,7 +184,7 @@ const ErrorCase kErrorCases[] = {
        {"type": "point"}, {"type": "point"}, {"type": "point"}]})",
      "lights: at most 8 point lights"},
     {"BadLightingModel", R"({"mesh": "m.gltf", "lighting_model": "blinn"})",
-     "lighting_model: must be phong (also: corrected), blinn-phong, flat or report-exact"},
+     "lighting_model: must be phong (also: corrected), blinn-phong, gouraud, flat or report-exact"},
     {"BadEncoding", R"({"mesh": "m.gltf", "render": {"encoding": "gamma2.2"}})",
      "render.encoding: must be \"linear\" or \"srgb\""},
     {"KeyWithNewlineStaysOneLine", R"({"mesh": "m.gltf", "amb\nient": 1})",

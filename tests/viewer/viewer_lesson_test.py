@@ -48,17 +48,24 @@ GRID_LINE = re.compile(r"inspecting pixel (\d+) (\d+) \((.*)\): the equations gi
 
 def grid_point(exe, width, height, step):
     """A pixel on the sphere of the step's second tile: its centre, found with inspect."""
-    for x in range(width // 2, width):
+    def inspect(x, y):
         done = subprocess.run([exe, "inspect", LESSON, "--step", str(step), "--pixel", str(x),
-                               str(height // 4), "--width", str(width), "--height", str(height),
+                               str(y), "--width", str(width), "--height", str(height),
                                "--captions", "--json"], capture_output=True, text=True,
                               timeout=120)
-        if done.returncode != 0:
+        return json.loads(done.stdout) if done.returncode == 0 else {}
+
+    # A pixel right of the middle, a quarter down, names the tile it is in and its place there:
+    # the tile's centre follows, wherever the layout put the tile.
+    for x in range(width // 2 + 4, width, max(1, width // 16)):
+        tile = inspect(x, height // 4).get("tile")
+        if not tile or tile["pixel"][0] < 0:
             continue
-        report = json.loads(done.stdout)
-        tile = report.get("tile")
-        if tile and report["surface"] and tile["pixel"][0] >= tile["size"][0] // 2:
-            return x, height // 4
+        centre = (x - tile["pixel"][0] + tile["size"][0] // 2,
+                  height // 4 - tile["pixel"][1] + tile["size"][1] // 2)
+        report = inspect(*centre)
+        if report.get("surface") and report.get("tile", {}).get("label") == tile["label"]:
+            return centre
     raise AssertionError("no pixel of the second tile on the sphere")
 
 
@@ -82,7 +89,9 @@ def main():
         viewer = Viewer(exe, [LESSON, "--screenshot-to", shot_path, "--width", "640",
                               "--height", "360"], xvfb)
         viewer.wait_for_window()
-        viewer.keys("F12")
+        # The steps' code off (N): in this small window the 3-D view keeps its width, and each
+        # step's F12 is the slide at one size (viewer_projector_test reads the code column).
+        viewer.keys("n", "F12")
         first = take_file(shot_path, 60, viewer)
         width, height = png_size(first)
         slides = os.path.join(work, "slides")
@@ -159,7 +168,7 @@ def main():
                                   "--height", "720", "--ui-scale", scale], xvfb)
             viewer.wait_for_window()
             time.sleep(0.5)
-            viewer.keys("F12")
+            viewer.keys("n", "F12")  # the step's code off: the view is all the panel leaves
             width, _ = png_size(take_file(shot_path, 30, viewer))
             panel[scale] = 1280 - width
             if scale == "1":
