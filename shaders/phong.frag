@@ -199,13 +199,13 @@ vec3 shade(vec3 P, vec3 N, vec3 Kd, vec3 Ke) {
   return clamp(color, 0.0, 1.0);
 }
 
+#ifdef GOURAUD_VERTEX_STAGE
 // Gouraud: the sum at a vertex (P, N of the vertex, eye space), split where the pixel's Kd goes:
 // the light per unit Kd, Ia + Σ f_att·s·Il·max(N·L, 0), and the specular light,
 // Σ f_att·s·Is·Ks·max(R·V, 0)^α. main() makes I = Ke + Kd·(the first) + (the second), each
-// interpolated across the triangle, as fixed-function OpenGL lit a textured mesh (its separate
-// specular colour). The same functions as shade()'s: Kd = 1 leaves the diffuse term alone,
-// Kd = 0 and the specular flag the specular term alone.
-#ifdef GOURAUD_VERTEX_STAGE
+// interpolated across the triangle, and clamps the pixel's sum (fixed-function OpenGL's separate
+// specular colour, without its clamp at each vertex). The same functions as shade()'s: Kd = 1
+// leaves the diffuse term alone, Kd = 0 and the specular flag the specular term alone.
 void gouraudVertex(vec3 P, vec3 N, out vec3 diffuseLight, out vec3 specularLight) {
   vec3 V = normalize(-P);
   diffuseLight = useAmbient ? ambient : vec3(0.0);  // Ia·Ka, Ka = Kd applied per pixel

@@ -52,7 +52,8 @@ std::vector<GradeCase> loadGradeCases(const GradeJob& job, std::map<std::string,
   std::error_code ec;
   if (!fs::is_directory(cases, ec) && isLessonFile(cases)) {
     const Lesson lesson = loadLesson(cases);
-    std::vector<LessonSlide> slides = loadLessonSlides(lesson, models, quiet);
+    std::vector<LessonSlide> slides =
+        loadLessonSlides(lesson, models, quiet, StepCodeNeed::Optional);
     for (std::size_t i = 0; i < slides.size(); ++i) {
       const std::string stem = stepFileStem(lesson, int(i));
       if (slides[i].variants.empty()) {

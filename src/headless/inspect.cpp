@@ -80,7 +80,8 @@ Inspected inspectedStep(const InspectJob& job) {
                               (job.step == 0 ? "" : " (not " + std::to_string(job.step) + ")"));
   }
   Inspected out;
-  std::vector<LessonSlide> slides = loadLessonSlides(lesson, out.models, job.load);
+  std::vector<LessonSlide> slides =
+      loadLessonSlides(lesson, out.models, job.load, StepCodeNeed::Optional);
   RenderJob as_rendered;  // the slide as `render` draws it under the same options
   as_rendered.width = job.width;
   as_rendered.height = job.height;
@@ -219,9 +220,10 @@ std::string formatPixelReport(const PixelReport& r) {
   out += "emissive       " + text(t.emissive) + "  Ke\n";
   if (t.gouraud) {
     // The lights above are Phong's at P; Gouraud's sum is made at the triangle's corners.
-    out +=
-        "gouraud: the sum at the triangle's vertices, weighted by P's place in it (the\n"
-        "  lines above are Phong's at P, for comparison)\n";
+    out += t.gouraud->from_triangle
+               ? "gouraud: the sum at the triangle's vertices, weighted by P's place in it (the\n"
+                 "  lines above are Phong's at P, for comparison)\n"
+               : "gouraud: no triangle known here: P stands for its three vertices\n";
     for (std::size_t k = 0; k < 3; ++k) {
       const GouraudVertex& v = t.gouraud->vertices[k];
       out += "  vertex " + std::to_string(k) + "     P eye " + text(v.vertex.position_eye) +

@@ -134,7 +134,9 @@ void addLessonFrames(const RenderJob& job, const std::string& input, PreparedInp
                            : "a lesson makes one PNG per step: give --out-dir DIR, not -o");
   }
   const Lesson lesson = loadLesson(input);
-  std::vector<LessonSlide> slides = loadLessonSlides(lesson, prepared.models, job.load);
+  std::vector<LessonSlide> slides =
+      loadLessonSlides(lesson, prepared.models, job.load,
+                       job.code ? StepCodeNeed::Required : StepCodeNeed::Optional);
   for (std::size_t i = 0; i < slides.size(); ++i) {
     Frame frame;
     frame.input = input;

@@ -1,5 +1,7 @@
 #include "load/lesson_input.h"
 
+#include <cstdio>
+
 #include "scene/scene_overrides.h"
 #include "shading/false_colour.h"
 #include "util/error.h"
@@ -61,7 +63,7 @@ void checkClaim(const StepClaim& claim, const Scene& scene, const std::string& w
 
 std::vector<LessonSlide> loadLessonSlides(const Lesson& lesson,
                                           std::map<std::string, ModelData>& models,
-                                          const LoadOptions& options) {
+                                          const LoadOptions& options, StepCodeNeed need) {
   std::vector<LessonSlide> slides;
   for (std::size_t i = 0; i < lesson.steps.size(); ++i) {
     const LessonStep& step = lesson.steps[i];
@@ -88,8 +90,10 @@ std::vector<LessonSlide> loadLessonSlides(const Lesson& lesson,
         slide.code.push_back(
             cutCodeExcerpt(readFileText(code.file, kMaxCodeFileBytes, "code files"), code));
       } catch (const Error& error) {
-        throw Error(lesson.path, "steps[" + std::to_string(i) + "].code[" + std::to_string(k) +
-                                     "]: " + error.what());
+        const Error said(lesson.path, "steps[" + std::to_string(i) + "].code[" + std::to_string(k) +
+                                          "]: " + error.what());
+        if (need == StepCodeNeed::Required) throw said;
+        std::fprintf(stderr, "phong-demo: warning: %s (the step shows the rest)\n", said.what());
       }
     }
     slides.push_back(std::move(slide));

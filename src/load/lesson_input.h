@@ -28,9 +28,15 @@ struct LessonSlide {
   std::vector<CodeExcerpt> code;
 };
 
+// Whether a step's "code" that cannot be cut (its function renamed, a highlighted line changed)
+// fails the lesson, or is said on stderr and left out: the lessons stay open while phong.frag
+// is being edited, and `check` and `render --code` say what no longer holds.
+enum class StepCodeNeed { Required, Optional };
+
 // Throws phong::Error naming the lesson (and the step) or the scene file that is wrong.
 std::vector<LessonSlide> loadLessonSlides(const Lesson& lesson,
                                           std::map<std::string, ModelData>& models,
-                                          const LoadOptions& options = {});
+                                          const LoadOptions& options = {},
+                                          StepCodeNeed code = StepCodeNeed::Required);
 
 }  // namespace phong

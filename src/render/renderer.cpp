@@ -1,6 +1,11 @@
 #include "render/renderer.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <utility>
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -21,21 +26,14 @@ Renderer::~Renderer() = default;
 
 void Renderer::setModel(const ModelData& model, BufferUpload upload) {
   model_.reset();  // the old model's memory goes before the new one's is taken
-  geometry_.reset();
   model_ = std::make_unique<GpuModel>(model, upload);
   checkGlError("uploading the model");
-  // Gouraud's reference reads the triangles' vertices; textures and the rest are not kept.
-  auto geometry = std::make_shared<ModelData>();
-  geometry->primitives = model.primitives;
-  geometry_ = std::move(geometry);
 }
 
 void Renderer::setModel(std::shared_ptr<const ModelData> model) {
   model_.reset();
-  geometry_.reset();
-  model_ = std::make_unique<GpuModel>(model);
+  model_ = std::make_unique<GpuModel>(std::move(model));
   checkGlError("uploading the model");
-  geometry_ = std::move(model);
 }
 
 ShaderVariant Renderer::variantFor(const Scene& scene) const {
@@ -165,7 +163,6 @@ void Renderer::prewarmBeforeModel(LightingModel lighting_model, int width, int h
   setModel(placeholder, BufferUpload::Copy);
   prewarm(scene, width, height);
   model_.reset();
-  geometry_.reset();
 }
 
 ShaderVariant Renderer::currentVariant() const {
@@ -295,6 +292,60 @@ void Renderer::drawWith(Variant& v, const Scene& scene, int width, int height, f
   glDisable(GL_CULL_FACE);  // leave no state behind for the viewer's gizmos and panel
 }
 
+namespace {
+
+// The triangles the probe names (gl_PrimitiveID in a primitive, drawIndex), read from the
+// model's own GPU buffers: the indices and vertices as the vertex stage fetched them, each
+// triangle once per probe however many pixels it covers. No CPU copy of the model is kept.
+class TriangleReader {
+ public:
+  explicit TriangleReader(const GpuModel* model) : model_(model) {}
+
+  // In eye space, as phong.vert places them: P = view · model · position, N = normalMatrix · N.
+  const std::array<SurfaceVertex, 3>& at(const Scene& scene, int primitive, int triangle) {
+    const auto key = std::make_pair(primitive, triangle);
+    const auto found = read_.find(key);
+    if (found != read_.end()) return found->second;
+    static const std::vector<GpuPrimitive> kNone;
+    const std::vector<GpuPrimitive>& primitives = model_ != nullptr ? model_->primitives() : kNone;
+    if (primitive < 0 || std::size_t(primitive) >= primitives.size()) {
+      throw Error("GL", "the probe names primitive " + std::to_string(primitive) +
+                            ", which the model does not have");
+    }
+    const GpuPrimitive& gpu = primitives[std::size_t(primitive)];
+    if (triangle < 0 || (std::size_t(triangle) + 1) * 3 > std::size_t(gpu.index_count)) {
+      throw Error("GL", "the probe names triangle " + std::to_string(triangle) + " of primitive " +
+                            std::to_string(primitive) + ", which has " +
+                            std::to_string(gpu.index_count / 3));
+    }
+    std::uint32_t corners[3] = {std::uint32_t(triangle) * 3, std::uint32_t(triangle) * 3 + 1,
+                                std::uint32_t(triangle) * 3 + 2};
+    if (gpu.indexed) {
+      glBindBuffer(GL_COPY_READ_BUFFER, gpu.index_buffer.get());
+      glGetBufferSubData(GL_COPY_READ_BUFFER, GLintptr(corners[0]) * 4, sizeof corners, corners);
+    }
+    const glm::mat4 model_view = scene.camera.view() * scene.transform.matrix();
+    const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(model_view)));
+    std::array<SurfaceVertex, 3>& out = read_[key];
+    glBindBuffer(GL_COPY_READ_BUFFER, gpu.vertex_buffer.get());
+    for (std::size_t k = 0; k < 3; ++k) {
+      Vertex vertex;
+      glGetBufferSubData(GL_COPY_READ_BUFFER, GLintptr(corners[k]) * GLintptr(sizeof(Vertex)),
+                         sizeof(Vertex), &vertex);
+      out[k].position_eye = glm::vec3(model_view * glm::vec4(vertex.position, 1.0f));
+      out[k].normal_eye = normal_matrix * vertex.normal;
+    }
+    glBindBuffer(GL_COPY_READ_BUFFER, 0);
+    return out;
+  }
+
+ private:
+  const GpuModel* model_;
+  std::map<std::pair<int, int>, std::array<SurfaceVertex, 3>> read_;
+};
+
+}  // namespace
+
 std::vector<std::optional<SurfaceSample>> Renderer::probeRegion(const Scene& scene, int width,
                                                                 int height, int x0, int y0,
                                                                 int region_width,
@@ -357,6 +408,7 @@ std::vector<std::optional<SurfaceSample>> Renderer::probeRegion(const Scene& sce
   glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));
   checkGlError("probing the surface");
   std::vector<std::optional<SurfaceSample>> samples(pixels);
+  TriangleReader triangles(model_.get());
   for (int y = 0; y < region_height; ++y) {
     for (int x = 0; x < region_width; ++x) {
       // GL counts rows up from the bottom; images, and these samples, from the top.
@@ -372,38 +424,15 @@ std::vector<std::optional<SurfaceSample>> Renderer::probeRegion(const Scene& sce
       sample.normal_eye = at(1);
       sample.kd = at(2);
       sample.ke = at(3);
-      if (scene.lighting_model == LightingModel::Gouraud) {
-        sample.triangle = triangleAt(scene, int(values[2][gl + 3]), int(values[1][gl + 3]));
+      // Gouraud's reference needs the point's triangle. The inspector's one pixel always
+      // carries it (a later switch to Gouraud explains the same pick); a region, under Gouraud.
+      if (scene.lighting_model == LightingModel::Gouraud || pixels == 1) {
+        sample.triangle = triangles.at(scene, int(std::lround(values[2][gl + 3])),
+                                       int(std::lround(values[1][gl + 3])));
       }
     }
   }
   return samples;
-}
-
-std::array<SurfaceVertex, 3> Renderer::triangleAt(const Scene& scene, int primitive,
-                                                  int triangle) const {
-  if (!geometry_ || primitive < 0 || std::size_t(primitive) >= geometry_->primitives.size()) {
-    throw Error("GL", "the probe names primitive " + std::to_string(primitive) +
-                          ", which the model does not have");
-  }
-  const PrimitiveData& data = geometry_->primitives[std::size_t(primitive)];
-  const std::size_t first = std::size_t(triangle) * 3;
-  const std::size_t corners = data.indices.empty() ? data.vertices.size() : data.indices.size();
-  if (triangle < 0 || first + 3 > corners) {
-    throw Error("GL", "the probe names triangle " + std::to_string(triangle) + " of primitive " +
-                          std::to_string(primitive) + ", which has " + std::to_string(corners / 3));
-  }
-  // As phong.vert places them: P = view · model · position, N = normalMatrix · normal.
-  const glm::mat4 model_view = scene.camera.view() * scene.transform.matrix();
-  const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(model_view)));
-  std::array<SurfaceVertex, 3> out;
-  for (std::size_t k = 0; k < 3; ++k) {
-    const Vertex& vertex =
-        data.vertices[data.indices.empty() ? first + k : std::size_t(data.indices[first + k])];
-    out[k].position_eye = glm::vec3(model_view * glm::vec4(vertex.position, 1.0f));
-    out[k].normal_eye = normal_matrix * vertex.normal;
-  }
-  return out;
 }
 
 std::optional<SurfaceSample> Renderer::probeSurface(const Scene& scene, int width, int height,

@@ -3,7 +3,6 @@
 // the viewer both drive this class.
 #pragma once
 
-#include <array>
 #include <map>
 #include <memory>
 #include <optional>
@@ -120,9 +119,6 @@ class Renderer {
   std::vector<std::optional<SurfaceSample>> probeRegion(const Scene& scene, int width, int height,
                                                         int x0, int y0, int region_width,
                                                         int region_height);
-  // The eye-space vertices of triangle `triangle` of the model's primitive `primitive`, as the
-  // probe names them (Gouraud's reference). Throws phong::Error for one the model lacks.
-  std::array<SurfaceVertex, 3> triangleAt(const Scene& scene, int primitive, int triangle) const;
   // current_, or before anything was built the default scene's variant.
   ShaderVariant currentVariant() const;
 
@@ -132,7 +128,6 @@ class Renderer {
   std::map<ShaderVariant, std::string> failed_;  // since the last reload, with their errors
   std::optional<ShaderVariant> current_;         // the variant last built or used
   std::unique_ptr<GpuModel> model_;
-  std::shared_ptr<const ModelData> geometry_;  // the model's vertices, for triangleAt
   glm::ivec2 viewport_origin_{0};
   // shaders/surface.frag, built on first use: [0] every model's, [1] the flat model's.
   std::unique_ptr<Variant> probes_[2];

@@ -169,6 +169,14 @@ GlShader compileGouraudVertexStage(const ShaderFiles& files, const ShaderVariant
   const std::string fragment =
       withoutOwnVersion(readText(files.fragment_path), files.fragment_path) + "\n";
   const int fragment_lines = int(std::count(fragment.begin(), fragment.end(), '\n'));
+  // phong.vert calls it: without it the driver's error would name phong.vert, a file the
+  // student did not touch.
+  static const std::regex defines_it(R"(\bvoid\s+gouraudVertex\s*\()");
+  if (!std::regex_search(fragment, defines_it)) {
+    throw Error(shaderDisplayName(files.fragment_path),
+                "has no gouraudVertex(): the Gouraud model sums the light at the vertices with "
+                "it, this file compiled into the vertex stage (docs/lighting.md, \"Gouraud\")");
+  }
   std::string source = shaderPreamble(variant);
   source.insert(source.rfind("#line 1\n"), "#define GOURAUD_VERTEX_STAGE 1\n");
   GlShader shader = compileSource(GL_VERTEX_SHADER, source + fragment + vertex);

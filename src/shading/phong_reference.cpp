@@ -111,6 +111,7 @@ GouraudTerms gouraudTerms(const Scene& scene, const glm::mat4& view, const Surfa
                                             SurfaceVertex{sample.position_eye, sample.normal_eye},
                                             SurfaceVertex{sample.position_eye, sample.normal_eye}};
   const std::array<SurfaceVertex, 3>& triangle = sample.triangle ? *sample.triangle : own;
+  out.from_triangle = sample.triangle.has_value();
   out.barycentric = barycentricWeights(sample.position_eye, triangle[0].position_eye,
                                        triangle[1].position_eye, triangle[2].position_eye);
   for (int k = 0; k < 3; ++k) {

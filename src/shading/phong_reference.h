@@ -77,8 +77,9 @@ struct GouraudVertex {
 struct GouraudTerms {
   std::array<GouraudVertex, 3> vertices;
   glm::vec3 barycentric{1.0f, 0.0f, 0.0f};  // P's weights, from eye space (perspective-correct)
-  glm::vec3 diffuse_light{0.0f};            // Σ weight · vertex diffuse_light
-  glm::vec3 specular_light{0.0f};           // Σ weight · vertex specular_light
+  bool from_triangle = false;      // false: no triangle was given, P stood for its vertices
+  glm::vec3 diffuse_light{0.0f};   // Σ weight · vertex diffuse_light
+  glm::vec3 specular_light{0.0f};  // Σ weight · vertex specular_light
 };
 
 // The weights b of P = b0·A + b1·B + b2·C, P in the plane of the triangle ABC (its nearest point

@@ -1,7 +1,6 @@
 #include "text/code_view.h"
 
 #include <algorithm>
-#include <string>
 
 #include "text/burned_text.h"
 
@@ -25,40 +24,13 @@ std::string untabbed(const std::string& line) {
   return out;
 }
 
-// The lines shown of an excerpt, at most `rows`: all, or a window around the highlighted ones
-// (-1 marks an elided run, drawn "…").
-std::vector<int> shownLines(const CodeExcerpt& excerpt, int rows) {
-  const int count = int(excerpt.lines.size());
-  std::vector<int> out;
-  if (count <= rows) {
-    for (int i = 0; i < count; ++i) out.push_back(i);
-    return out;
-  }
-  int first = 0, last = count - 1;  // the highlighted span, or the start
-  const auto marked = std::find(excerpt.highlighted.begin(), excerpt.highlighted.end(), true);
-  if (marked != excerpt.highlighted.end()) {
-    first = int(marked - excerpt.highlighted.begin());
-    last = count - 1 -
-           int(std::find(excerpt.highlighted.rbegin(), excerpt.highlighted.rend(), true) -
-               excerpt.highlighted.rbegin());
-  } else {
-    last = 0;
-  }
-  const int room = std::max(1, rows - 2);  // an elision mark above and below at most
-  int begin = std::max(0, std::min(first - (room - (last - first + 1)) / 2, count - room));
-  const int end = std::min(count, begin + room);
-  if (begin > 0) out.push_back(-1);
-  for (int i = begin; i < end; ++i) out.push_back(i);
-  if (end < count) out.push_back(-1);
-  return out;
-}
-
 std::size_t codepointCount(const std::string& text) {
   std::size_t count = 0;
   for (unsigned char c : text) count += (c & 0xC0) != 0x80 ? 1 : 0;
   return count;
 }
 
+// The first `count` characters of `text` (UTF-8), and what follows them.
 std::string firstCodepoints(const std::string& text, std::size_t count) {
   std::size_t at = 0, seen = 0;
   while (at < text.size()) {
@@ -72,85 +44,172 @@ std::string dropCodepoints(const std::string& text, std::size_t count) {
   return text.substr(firstCodepoints(text, count).size());
 }
 
+int numberWidth(const CodeExcerpt& excerpt) {
+  const int last = excerpt.first_line + std::max(int(excerpt.lines.size()) - 1, 0);
+  return int(std::to_string(last).size());
+}
+
+std::string numbered(const CodeExcerpt& excerpt, int line) {
+  std::string number = std::to_string(excerpt.first_line + line);
+  number.insert(0, std::size_t(std::max(0, numberWidth(excerpt) - int(number.size()))), ' ');
+  return number + "  " + untabbed(excerpt.lines[std::size_t(line)]);
+}
+
+int rowCount(const CodeExcerpt& excerpt, int line, std::size_t columns) {
+  return int(codeRows(excerpt, line, columns).size());
+}
+
+// The lines of an excerpt shown in at most `rows` rows: all, or a window around the highlighted
+// ones, an elision mark (-1) for each run left out.
+std::vector<int> shownLines(const CodeExcerpt& excerpt, int rows, std::size_t columns) {
+  const int count = int(excerpt.lines.size());
+  int total = 0;
+  for (int i = 0; i < count; ++i) total += rowCount(excerpt, i, columns);
+  std::vector<int> out;
+  if (total <= rows) {
+    for (int i = 0; i < count; ++i) out.push_back(i);
+    return out;
+  }
+  // The window: from the first highlighted line to the last where that fits, else from the
+  // first; then a line below, a line above, while it fits with a mark for each side left out.
+  const auto first = std::find(excerpt.highlighted.begin(), excerpt.highlighted.end(), true);
+  const int centre =
+      first == excerpt.highlighted.end() ? 0 : int(first - excerpt.highlighted.begin());
+  int last = centre;
+  for (int i = centre; i < count; ++i) last = excerpt.highlighted[std::size_t(i)] ? i : last;
+  int begin = centre, end = centre + 1, used = rowCount(excerpt, centre, columns);
+  int span = 0;
+  for (int i = centre; i <= last; ++i) span += rowCount(excerpt, i, columns);
+  if (span + 2 <= rows) {
+    end = last + 1;
+    used = span;
+  }
+  for (bool below = true;; below = !below) {
+    const int next = below ? end : begin - 1;
+    if (next < 0 || next >= count) {
+      if ((below ? begin - 1 : end) < 0 || (below ? begin - 1 : end) >= count) break;
+      continue;
+    }
+    const int marks = (std::min(begin, next) > 0 ? 1 : 0) + (std::max(end, next + 1) < count);
+    const int more = rowCount(excerpt, next, columns);
+    if (used + more + marks > rows) break;
+    used += more;
+    if (below) {
+      ++end;
+    } else {
+      --begin;
+    }
+  }
+  if (begin > 0) out.push_back(-1);
+  for (int i = begin; i < end; ++i) out.push_back(i);
+  if (end < count) out.push_back(-1);
+  return out;
+}
+
 }  // namespace
 
 int codeColumnWidth(int slide_width) { return slide_width * 9 / 25; }  // 36 %
+
+std::vector<std::string> codeRows(const CodeExcerpt& excerpt, int line, std::size_t columns) {
+  if (line < 0) return {"  …"};
+  const std::string text = numbered(excerpt, line);
+  columns = std::max<std::size_t>(columns, 12);
+  if (codepointCount(text) <= columns) return {text};
+  if (!excerpt.highlighted[std::size_t(line)]) return {firstCodepoints(text, columns - 1) + "…"};
+  // A line the step is about is wrapped, whole, its rows indented past the number.
+  std::vector<std::string> rows = {firstCodepoints(text, columns)};
+  const std::string indent(std::size_t(numberWidth(excerpt)) + 4, ' ');
+  const std::size_t step = columns - indent.size();
+  for (std::size_t at = columns; at < codepointCount(text); at += step) {
+    rows.push_back(indent + firstCodepoints(dropCodepoints(text, at), step));
+  }
+  return rows;
+}
+
+CodeLayout layOutCode(const std::vector<CodeExcerpt>& excerpts, int width, int height, int smallest,
+                      int largest) {
+  // DejaVu Sans Mono's advance, as a share of its pixel height, measured from the font.
+  TextStyle probe;
+  probe.mono = true;
+  probe.size_px = 100;
+  const float advance = float(textWidth(std::string(20, 'M'), probe)) / (20.0f * 100.0f);
+  std::size_t longest = 1;
+  for (const CodeExcerpt& excerpt : excerpts) {
+    for (int i = 0; i < int(excerpt.lines.size()); ++i) {
+      longest = std::max(longest, codepointCount(numbered(excerpt, i)));
+    }
+  }
+  CodeLayout layout;
+  const auto setSize = [&](int px) {
+    layout.line_px = std::max(1, px);
+    layout.line_height = layout.line_px + std::max(1, layout.line_px / 6);
+    layout.columns = std::size_t(float(width) / (advance * float(layout.line_px)));
+  };
+  const auto rowsNeeded = [&] {
+    int rows = 0;
+    for (const CodeExcerpt& excerpt : excerpts) {
+      rows += 2;  // the title, and a gap
+      for (int i = 0; i < int(excerpt.lines.size()); ++i) {
+        rows += rowCount(excerpt, i, layout.columns);
+      }
+    }
+    return rows;
+  };
+  // The longest line in a row, within the bounds; then smaller while the rows overflow.
+  smallest = std::max(smallest, 1);
+  largest = std::max(largest, smallest);
+  setSize(std::clamp(int(float(width) / (advance * float(longest))), smallest, largest));
+  while (layout.line_px > smallest && rowsNeeded() * layout.line_height > height) {
+    setSize(layout.line_px - 1);
+  }
+  const int room = height / std::max(layout.line_height, 1);
+  const bool fits = rowsNeeded() <= room;
+  // Where they do not fit, the rows are shared out evenly, less each title and gap.
+  const int share = std::max(3, room / std::max(int(excerpts.size()), 1) - 2);
+  for (const CodeExcerpt& excerpt : excerpts) {
+    layout.shown.push_back(shownLines(excerpt, fits ? 1 << 30 : share, layout.columns));
+  }
+  return layout;
+}
 
 void burnCode(ImageRGBA8& image, int x, int y, int width, int height,
               const std::vector<CodeExcerpt>& excerpts) {
   const unsigned char ground[3] = {22, 22, 28}, band[3] = {92, 70, 16};
   fill(image, x, y, x + width, y + height, ground);
   if (excerpts.empty() || width < 40 || height < 40) return;
-  // The size: a line at most a 30th of the slide's height (the caption's), the longest line
-  // within the column where that leaves it readable, never under a 60th (18 px at 1080p, what
-  // the back of a room still reads): longer lines are then cut at the column's edge with "…".
-  std::size_t longest = 0;
-  int rows = 0;
-  for (const CodeExcerpt& excerpt : excerpts) {
-    rows += 2 + int(excerpt.lines.size());  // title, lines, a gap
-    for (std::size_t i = 0; i < excerpt.lines.size(); ++i) {
-      const std::string numbered =
-          std::to_string(excerpt.first_line + int(i)) + "  " + untabbed(excerpt.lines[i]);
-      longest = std::max(longest, numbered.size());
-    }
-  }
   const int margin = std::max(4, width / 40);
+  const CodeLayout layout =
+      layOutCode(excerpts, width - 2 * margin, height - 2 * margin, std::max(10, image.height / 60),
+                 std::max(10, image.height / 30));
   TextStyle code;
   code.mono = true;
   code.backing = false;
-  const int largest = std::max(10, image.height / 30), smallest = std::max(10, image.height / 60);
-  // DejaVu Sans Mono advances 0.6 em.
-  const int fit =
-      int(float(width - 2 * margin) / (0.602f * float(std::max<std::size_t>(longest, 1))));
-  code.size_px = std::clamp(fit, smallest, largest);
-  const std::size_t columns =
-      std::size_t(float(width - 2 * margin) / (0.602f * float(code.size_px)));
+  code.size_px = layout.line_px;
   TextStyle title = code;
   title.mono = false;
   title.red = 255, title.green = 220, title.blue = 120;
-  const int line_height = code.size_px + code.size_px / 6;
-  const int room_rows = (height - 2 * margin) / line_height;
-  // Rows each excerpt may take when all do not fit: the room shared out evenly.
-  const int share = std::max(3, room_rows / int(excerpts.size()) - 2);
+  const int bottom = y + height - margin;  // no row past it
   int pen = y + margin;
-  for (const CodeExcerpt& excerpt : excerpts) {
-    if (pen + line_height > y + height) break;
+  for (std::size_t e = 0; e < excerpts.size(); ++e) {
+    const CodeExcerpt& excerpt = excerpts[e];
+    if (pen + 2 * layout.line_height > bottom) break;  // a title with no line under it: none
     burnText(image, x + margin, pen, excerpt.title, title);
-    pen += line_height + code.size_px / 3;
-    const int number_width =
-        int(std::to_string(excerpt.first_line + int(excerpt.lines.size())).size());
-    for (int i : shownLines(excerpt, rows <= room_rows ? int(excerpt.lines.size()) : share)) {
-      if (pen + line_height > y + height - margin / 2) break;
-      TextStyle style = code;
-      std::vector<std::string> rows_of_line = {"  …"};
+    pen += layout.line_height;
+    for (int i : layout.shown[e]) {
       const bool marked = i >= 0 && excerpt.highlighted[std::size_t(i)];
-      if (i >= 0) {
-        std::string number = std::to_string(excerpt.first_line + i);
-        number.insert(0, std::size_t(std::max(0, number_width - int(number.size()))), ' ');
-        rows_of_line = {number + "  " + untabbed(excerpt.lines[std::size_t(i)])};
-        if (!marked) style.red = style.green = style.blue = 190;
-        if (codepointCount(rows_of_line[0]) > columns) {
-          // A line the step is about is wrapped, whole; any other is cut at the edge.
-          const std::string whole = rows_of_line[0];
-          rows_of_line = {firstCodepoints(whole, columns - 1) + (marked ? "" : "…")};
-          const std::string indent(std::size_t(number_width) + 4, ' ');
-          const std::size_t step = columns > indent.size() + 8 ? columns - indent.size() : 8;
-          for (std::size_t at = columns - 1; marked && at < codepointCount(whole); at += step) {
-            rows_of_line.push_back(indent + firstCodepoints(dropCodepoints(whole, at), step));
-          }
-        }
-      }
-      for (const std::string& text : rows_of_line) {
-        if (pen + line_height > y + height - margin / 2) break;
+      TextStyle style = code;
+      if (!marked) style.red = style.green = style.blue = 190;
+      for (const std::string& row : codeRows(excerpt, i, layout.columns)) {
+        if (pen + layout.line_height > bottom) break;
         if (marked) {
-          fill(image, x + margin / 2, pen - code.size_px / 12, x + width - margin / 2,
-               pen + line_height - code.size_px / 12, band);
+          fill(image, x + margin / 2, pen - layout.line_px / 12, x + width - margin / 2,
+               pen + layout.line_height - layout.line_px / 12, band);
         }
-        burnText(image, x + margin, pen, text, style);
-        pen += line_height;
+        burnText(image, x + margin, pen, row, style);
+        pen += layout.line_height;
       }
     }
-    pen += line_height / 2;
+    pen += layout.line_height;
   }
 }
 

@@ -10,6 +10,7 @@
 #include <imgui.h>
 
 #include "shading/false_colour.h"
+#include "text/code_view.h"
 #include "viewer/gizmo_geometry.h"
 #include "viewer/map_legend.h"
 #include "viewer/overlay_list.h"
@@ -68,59 +69,63 @@ void drawLessonCode(const ViewerState& state, float view_width, float column_wid
   if (!codeShown(state) || column_width < 40.0f) return;
   const std::vector<CodeExcerpt>& code = state.lesson->slides.at(std::size_t(state.step)).code;
   const ImGuiIO& io = ImGui::GetIO();
-  // The panel's font (DejaVu Sans Mono), sized as `render --code` sizes it, whatever the UI
-  // scale: a line a 40th of the window's height, less where that keeps every line in the
-  // column, never under a 60th (what the back of a room still reads).
-  int rows = 0;
-  for (const CodeExcerpt& excerpt : code) rows += int(excerpt.lines.size()) + 2;
-  const float line_pixels = std::clamp((io.DisplaySize.y - 16.0f) / (1.2f * float(rows)),
-                                       io.DisplaySize.y / 60.0f, io.DisplaySize.y / 40.0f);
   ImGui::SetNextWindowPos(ImVec2(view_width, 0.0f), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(column_width, io.DisplaySize.y), ImGuiCond_Always);
   ImGui::SetNextWindowBgAlpha(1.0f);
   ImGui::PushStyleColor(ImGuiCol_WindowBg, IM_COL32(22, 22, 28, 255));  // the slides' ground
   ImGui::Begin("##lesson_code", nullptr, kOverlayFlags);
   ImGui::PopStyleColor();
-  ImGui::SetWindowFontScale(line_pixels / ImGui::GetFont()->FontSize);
+  // The layout `render --code` draws (text/code_view.h), in the panel's DejaVu Sans Mono,
+  // whatever the UI scale: a line a 40th of the window's height at most, a 60th at least.
+  const float margin = std::max(4.0f, std::round(column_width / 40.0f));
+  const float bottom = io.DisplaySize.y - margin;
+  const CodeLayout layout = layOutCode(
+      code, int(column_width - 2.0f * margin), int(bottom - margin),
+      std::max(10, int(io.DisplaySize.y / 60.0f)), std::max(10, int(io.DisplaySize.y / 40.0f)));
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  ImFont* font = ImGui::GetFont();
+  const float size = float(layout.line_px), row = float(layout.line_height);
+  const float left = view_width + margin;
+  float pen = margin;
   int shown = 0, highlighted = 0;
-  for (const CodeExcerpt& excerpt : code) {
-    ImGui::TextColored(ImVec4(1.0f, 0.86f, 0.47f, 1.0f), "%s", excerpt.title.c_str());
-    const int digits = int(std::to_string(excerpt.first_line + int(excerpt.lines.size())).size());
-    for (std::size_t i = 0; i < excerpt.lines.size(); ++i) {
-      char number[16];
-      std::snprintf(number, sizeof number, "%*d  ", digits, excerpt.first_line + int(i));
-      const std::string line = number + excerpt.lines[i];
-      if (excerpt.highlighted[i]) {
-        // The line the step is about: on an amber band, wrapped whole.
-        const ImVec2 at = ImGui::GetCursorScreenPos();
-        const float wrap = ImGui::GetContentRegionAvail().x;
-        const ImVec2 size = ImGui::CalcTextSize(line.c_str(), nullptr, false, wrap);
-        ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(at.x - 4.0f, at.y),
-                                                  ImVec2(at.x + wrap + 4.0f, at.y + size.y),
-                                                  IM_COL32(92, 70, 16, 255));
-        ImGui::PushTextWrapPos(0.0f);
-        ImGui::TextUnformatted(line.c_str());
-        ImGui::PopTextWrapPos();
-        ++highlighted;
-      } else {
-        ImGui::TextColored(ImVec4(0.75f, 0.75f, 0.75f, 1.0f), "%s", line.c_str());
+  for (std::size_t e = 0; e < code.size(); ++e) {
+    const CodeExcerpt& excerpt = code[e];
+    if (pen + 2.0f * row > bottom) break;  // a title with no line under it: none
+    draw->AddText(font, size, ImVec2(left, pen), IM_COL32(255, 220, 120, 255),
+                  excerpt.title.c_str());
+    pen += row;
+    for (int i : layout.shown[e]) {
+      const bool marked = i >= 0 && excerpt.highlighted[std::size_t(i)];
+      for (const std::string& text : codeRows(excerpt, i, layout.columns)) {
+        if (pen + row > bottom) break;
+        if (marked) {
+          draw->AddRectFilled(
+              ImVec2(view_width + margin / 2.0f, pen - size / 12.0f),
+              ImVec2(view_width + column_width - margin / 2.0f, pen + row - size / 12.0f),
+              IM_COL32(92, 70, 16, 255));
+        }
+        draw->AddText(font, size, ImVec2(left, pen),
+                      marked ? IM_COL32(255, 255, 255, 255) : IM_COL32(190, 190, 190, 255),
+                      text.c_str());
+        pen += row;
       }
-      ++shown;
+      shown += i >= 0 ? 1 : 0;
+      highlighted += marked ? 1 : 0;
     }
-    ImGui::Spacing();
+    pen += row;
   }
   if (std::getenv("PHONG_VIEWER_LAYOUT_LOG") != nullptr) {
     // Said when it changes (one viewer per process: the last line said is kept here).
     static std::string said;
-    char line[200];
+    char line[220];
     std::snprintf(
         line, sizeof line,
         "layout: the code of step %d: %d excerpt(s), %d lines, %d highlighted, from x "
-        "%.0f to %.0f, y %.0f to %.0f, the caption from y %.0f, content to y %.0f",
+        "%.0f to %.0f, y %.0f to %.0f, the caption from y %.0f, content to y %.0f, %d px",
         state.step + 1, int(code.size()), shown, highlighted, double(ImGui::GetWindowPos().x),
         double(ImGui::GetWindowPos().x + ImGui::GetWindowWidth()), double(ImGui::GetWindowPos().y),
         double(ImGui::GetWindowPos().y + ImGui::GetWindowHeight()),
-        double(io.DisplaySize.y - caption_height), double(ImGui::GetCursorScreenPos().y));
+        double(io.DisplaySize.y - caption_height), double(pen), layout.line_px);
     if (line != said) {
       said = line;
       std::fprintf(stderr, "phong-demo: %s\n", line);

@@ -30,6 +30,14 @@ PickedPoint pickedPoint(const SurfaceSample& sample, const glm::mat4& view) {
   point.normal_world = glm::normalize(glm::vec3(to_world * glm::vec4(sample.normal_eye, 0.0f)));
   point.kd = sample.kd;
   point.ke = sample.ke;
+  if (sample.triangle) {
+    point.triangle_world.emplace();
+    for (std::size_t k = 0; k < 3; ++k) {
+      const SurfaceVertex& eye = (*sample.triangle)[k];
+      (*point.triangle_world)[k] = {glm::vec3(to_world * glm::vec4(eye.position_eye, 1.0f)),
+                                    glm::vec3(to_world * glm::vec4(eye.normal_eye, 0.0f))};
+    }
+  }
   return point;
 }
 
@@ -53,6 +61,15 @@ PixelInspection inspectPoint(const PickedPoint& point, const Scene& scene, int w
   sample.normal_eye = glm::vec3(view * glm::vec4(point.normal_world, 0.0f));
   sample.kd = point.kd;
   sample.ke = point.ke;
+  if (point.triangle_world) {
+    // The view is a rigid motion: directions come back with their lengths.
+    sample.triangle.emplace();
+    for (std::size_t k = 0; k < 3; ++k) {
+      const SurfaceVertex& world = (*point.triangle_world)[k];
+      (*sample.triangle)[k] = {glm::vec3(view * glm::vec4(world.position_eye, 1.0f)),
+                               glm::vec3(view * glm::vec4(world.normal_eye, 0.0f))};
+    }
+  }
   PixelInspection out;
   out.point = point;
   out.terms = explainShade(scene, view, sample);

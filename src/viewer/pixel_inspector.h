@@ -23,6 +23,8 @@ struct PickedPoint {
   glm::vec3 position_world{0.0f};
   glm::vec3 normal_world{0.0f, 0.0f, 1.0f};
   glm::vec3 kd{1.0f}, ke{0.0f};
+  // The point's triangle, world space (the probe's), for Gouraud's sum at its vertices.
+  std::optional<std::array<SurfaceVertex, 3>> triangle_world;
 };
 
 // The breakdown at the picked point for the scene as it is this frame.

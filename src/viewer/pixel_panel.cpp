@@ -173,7 +173,8 @@ int drawPixelSection(const PixelInspection& inspection, ViewerState& state) {
   if (t.gouraud) {
     // The lights' rows are Phong's at P; Gouraud's sum is its triangle's corners', interpolated.
     const glm::vec3& w = t.gouraud->barycentric;
-    row("Gouraud", "from the 3 vertices, weights " + vec(w));
+    row("Gouraud", t.gouraud->from_triangle ? "from the 3 vertices, weights " + vec(w)
+                                            : std::string("no triangle: P as its vertices"));
     row("light at P", vec(t.gouraud->diffuse_light) + "  ×Kd");
     row("spec. at P", vec(t.gouraud->specular_light));
   }

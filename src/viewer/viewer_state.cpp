@@ -34,7 +34,7 @@ std::shared_ptr<const ViewerLesson> loadViewerLesson(const std::string& path,
                                                      std::map<std::string, ModelData>& models) {
   auto lesson = std::make_shared<ViewerLesson>();
   lesson->lesson = loadLesson(path);
-  lesson->slides = loadLessonSlides(lesson->lesson, models, options);
+  lesson->slides = loadLessonSlides(lesson->lesson, models, options, StepCodeNeed::Optional);
   return lesson;
 }
 

@@ -155,6 +155,20 @@ TEST_F(ShaderTest, GouraudsVertexStageBuildsAndNamesTheFileOfAnError) {
     replaceLine(dir / "phong.frag", guard, "#if 1");
   expectError("phong.frag", lineOf(dir / "phong.frag", "gl_FrontFacing"),
               "GOURAUD_VERTEX_STAGE defined");
+  // Without gouraudVertex() at all: said of phong.frag, not of the phong.vert that calls it.
+  const int definition = lineOf(dir / "phong.frag", "void gouraudVertex(");
+  ASSERT_GT(definition, 0);
+  replaceLine(dir / "phong.frag", definition,
+              "void sumAtVertex(vec3 P, vec3 N, out vec3 diffuseLight, out vec3 specularLight) {");
+  try {
+    buildProgram(phongShaderFiles(dir.string()), LightingModel::Gouraud);
+    FAIL() << "a phong.frag without gouraudVertex built for Gouraud";
+  } catch (const Error& error) {
+    EXPECT_EQ(std::string(error.what())
+                  .rfind((dir / "phong.frag").string() + ": has no gouraudVertex(): ", 0),
+              0u)
+        << error.what();
+  }
   fs::remove_all(dir);
 }
 

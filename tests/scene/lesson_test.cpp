@@ -241,6 +241,13 @@ TEST(Lesson, AStepsCodeIsCutFromTheFileAndAnAbsentPartIsRefused) {
       EXPECT_EQ(what.find('\n'), std::string::npos) << what;
     }
   }
+  // Where the code is optional (the viewer, inspect, render without --code), it is left out
+  // and the step stays.
+  const std::vector<LessonSlide> kept = loadLessonSlides(
+      loadLesson(lesson(R"js({"file": ")js" + frag + R"js(", "part": "shadeTwice"})js")), models,
+      {}, StepCodeNeed::Optional);
+  ASSERT_EQ(kept.size(), 1u);
+  EXPECT_TRUE(kept[0].code.empty());
   fs::remove_all(dir);
 }
 

@@ -75,6 +75,41 @@ TEST(PixelInspector, ItFollowsTheSceneAsItIsNow) {
   EXPECT_FALSE(inspectPoint(point, scene, 640, 480).pixel.has_value());
 }
 
+// Under Gouraud the breakdown is the sum at the point's triangle, which the pick keeps (world
+// space) and brings back into eye space as the camera moves: the headless reference's sum.
+TEST(PixelInspector, GouraudSumsAtThePickedTrianglesVertices) {
+  Scene scene = twoLights();
+  scene.lighting_model = LightingModel::Gouraud;
+  SurfaceSample sample = frontOfSphere(scene);
+  const glm::mat4 view = scene.camera.view();
+  const auto eye = [&](glm::vec3 p, glm::vec3 n) {
+    return SurfaceVertex{glm::vec3(view * glm::vec4(p, 1.0f)), glm::vec3(view * glm::vec4(n, 0))};
+  };
+  // A coarse triangle around the front point, its normals leaning out as a sphere's do.
+  sample.triangle = {{eye({-0.6f, -0.4f, 0.8f}, {-0.6f, -0.4f, 0.8f}),
+                      eye({0.7f, -0.3f, 0.75f}, {0.7f, -0.3f, 0.75f}),
+                      eye({-0.1f, 0.7f, 0.85f}, {-0.1f, 0.7f, 0.85f})}};
+  sample.position_eye = ((*sample.triangle)[0].position_eye + (*sample.triangle)[1].position_eye +
+                         (*sample.triangle)[2].position_eye) /
+                        3.0f;
+  const ShadeTerms expected = explainShade(scene, view, sample);
+  ASSERT_TRUE(expected.gouraud && expected.gouraud->from_triangle);
+  const PickedPoint point = pickedPoint(sample, view);
+  ASSERT_TRUE(point.triangle_world.has_value());
+  const PixelInspection picked = inspectPoint(point, scene, 640, 480);
+  ASSERT_TRUE(picked.terms.gouraud && picked.terms.gouraud->from_triangle);
+  EXPECT_NEAR(glm::length(picked.terms.sum - expected.sum), 0.0f, 1e-5f);
+  EXPECT_NEAR(glm::length(picked.terms.gouraud->barycentric - glm::vec3(1.0f / 3.0f)), 0.0f, 1e-4f);
+  // Not Phong's sum at P: the highlight of the point light is not at a vertex.
+  Scene phong = scene;
+  phong.lighting_model = LightingModel::Corrected;
+  EXPECT_GT(glm::length(explainShade(phong, view, sample).sum - expected.sum), 1e-3f);
+  // The camera turns: the same world triangle, the same weights.
+  scene.camera.position = {2, 1, 4};
+  const PixelInspection turned = inspectPoint(point, scene, 640, 480);
+  EXPECT_NEAR(glm::length(turned.terms.gouraud->barycentric - glm::vec3(1.0f / 3.0f)), 0.0f, 1e-4f);
+}
+
 TEST(PixelInspector, ArrowsAreNVAndEachLitLightsLAndR) {
   Scene scene = twoLights();
   const PixelInspection inspection =

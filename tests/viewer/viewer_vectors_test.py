@@ -5,13 +5,16 @@ With a point inspected (T over the sphere, under the report's white light alone)
 draws N, V, L and R as arrows from the point, each kind in its own colour (N yellow, V cyan, L
 orange, R magenta), never the light's: the test reads the window from the X server (xwd)
 before and after the pick, and finds each colour among the pixels that changed. Under
-Blinn-Phong (Shift+M from Phong) H is drawn in green in R's place.
+Blinn-Phong (Shift+M from Phong) H is drawn in green in R's place. On the 16 × 8 sphere under
+Gouraud, the breakdown at a pick is the sum at that pixel's triangle: the equations' colour is
+the GPU's pixel (within 3/255).
 
 usage: viewer_vectors_test.py PHONG_DEMO_EXE
 """
 
 import json
 import os
+import re
 import shutil
 import sys
 import tempfile
@@ -24,6 +27,7 @@ SOURCE_DIR = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__f
 # src/viewer/pixel_inspector.cpp's colours, 0..255.
 COLOURS = {"N": (255, 224, 61), "V": (79, 219, 255), "L": (255, 140, 31), "R": (255, 79, 219),
            "H": (89, 255, 110)}
+PICK = re.compile(r"the equations give (\d+),(\d+),(\d+), the GPU drew (\d+),(\d+),(\d+)")
 TOLERANCE = 24  # the arrows' shading at their edges, and the dark outline's blend
 
 
@@ -82,6 +86,22 @@ def main():
         check(counts["H"] >= 20 and counts["R"] < 5,
               f"Blinn-Phong: H on {counts['H']} pixels, R on {counts['R']} ({counts})")
         print(f"ok  Blinn-Phong: H in green, no R ({counts})")
+        viewer.kill()
+        report["mesh"] = os.path.join(SOURCE_DIR, "assets", "models", "sphere_coarse.gltf")
+        report["lighting_model"] = "gouraud"
+        with open(scene, "w") as f:
+            json.dump(report, f)
+        for x, y in ((320, 300), (260, 380)):  # the view is left of the panel
+            viewer = Viewer(exe, [scene, "--width", "1000", "--height", "700", "--pick", str(x),
+                                  str(y)], xvfb, cwd=work)
+            viewer.wait_for_window()
+            _, line = viewer.wait_for_line(lambda l: "inspecting pixel" in l, 60)
+            found = PICK.search(line)
+            check(found, line)
+            values = [int(v) for v in found.groups()]
+            check(max(abs(a - b) for a, b in zip(values[:3], values[3:])) <= 3, line)
+            print(f"ok  Gouraud at ({x}, {y}): {line.split(': ', 1)[1]}")
+            viewer.kill()
     finally:
         viewer.kill()
         xvfb.stop()
