@@ -21,6 +21,19 @@ void addArrow(std::vector<GizmoVertex>& lines, const glm::vec3& from, const glm:
   }
 }
 
+// A triangle's vertices through a rigid motion (the view or its inverse): positions moved,
+// normals turned, their lengths kept. SurfaceVertex names them eye space; a PickedPoint keeps
+// them in world space.
+std::array<SurfaceVertex, 3> moved(const std::array<SurfaceVertex, 3>& triangle,
+                                   const glm::mat4& motion) {
+  std::array<SurfaceVertex, 3> out;
+  for (std::size_t k = 0; k < 3; ++k) {
+    out[k] = {glm::vec3(motion * glm::vec4(triangle[k].position_eye, 1.0f)),
+              glm::vec3(motion * glm::vec4(triangle[k].normal_eye, 0.0f))};
+  }
+  return out;
+}
+
 }  // namespace
 
 PickedPoint pickedPoint(const SurfaceSample& sample, const glm::mat4& view) {
@@ -30,14 +43,7 @@ PickedPoint pickedPoint(const SurfaceSample& sample, const glm::mat4& view) {
   point.normal_world = glm::normalize(glm::vec3(to_world * glm::vec4(sample.normal_eye, 0.0f)));
   point.kd = sample.kd;
   point.ke = sample.ke;
-  if (sample.triangle) {
-    point.triangle_world.emplace();
-    for (std::size_t k = 0; k < 3; ++k) {
-      const SurfaceVertex& eye = (*sample.triangle)[k];
-      (*point.triangle_world)[k] = {glm::vec3(to_world * glm::vec4(eye.position_eye, 1.0f)),
-                                    glm::vec3(to_world * glm::vec4(eye.normal_eye, 0.0f))};
-    }
-  }
+  if (sample.triangle) point.triangle_world = moved(*sample.triangle, to_world);
   return point;
 }
 
@@ -61,15 +67,7 @@ PixelInspection inspectPoint(const PickedPoint& point, const Scene& scene, int w
   sample.normal_eye = glm::vec3(view * glm::vec4(point.normal_world, 0.0f));
   sample.kd = point.kd;
   sample.ke = point.ke;
-  if (point.triangle_world) {
-    // The view is a rigid motion: directions come back with their lengths.
-    sample.triangle.emplace();
-    for (std::size_t k = 0; k < 3; ++k) {
-      const SurfaceVertex& world = (*point.triangle_world)[k];
-      (*sample.triangle)[k] = {glm::vec3(view * glm::vec4(world.position_eye, 1.0f)),
-                               glm::vec3(view * glm::vec4(world.normal_eye, 0.0f))};
-    }
-  }
+  if (point.triangle_world) sample.triangle = moved(*point.triangle_world, view);
   PixelInspection out;
   out.point = point;
   out.terms = explainShade(scene, view, sample);
