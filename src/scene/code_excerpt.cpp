@@ -3,6 +3,8 @@
 #include <cctype>
 #include <regex>
 #include <sstream>
+#include <tuple>
+#include <utility>
 
 #include "util/error.h"
 

@@ -1,5 +1,6 @@
 // `phong-demo render` as a user runs it: exit codes, one-line errors, silence on success, the PNG
 // (8-bit RGBA, alpha 255, top row first), atomic output that a failure never leaves behind.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 

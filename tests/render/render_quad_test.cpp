@@ -1,5 +1,6 @@
 // shade() on llvmpipe against the CPU reference of the equations, at every interior pixel of a flat
 // textured quad: within 3/255 per channel on at least 99.9 % of them, for a table of scenes.
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
