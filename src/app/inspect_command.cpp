@@ -41,6 +41,8 @@ std::optional<InspectJob> parseInspectCommand(const std::vector<std::string>& ar
   app.add_flag("--captions", job.captions,
                "with --step: the step laid out as its captioned slide (render --captions, and "
                "the viewer, leave the caption's band under a grid)");
+  app.add_flag("--code", job.code,
+               "with --step: the step laid out beside its code, as render --code draws it");
   std::string show;
   app.add_option("--show", show, "also the value and colour of this false-colour map there")
       ->type_name("MAP");

@@ -80,24 +80,30 @@ Inspected inspectedStep(const InspectJob& job) {
                               (job.step == 0 ? "" : " (not " + std::to_string(job.step) + ")"));
   }
   Inspected out;
-  std::vector<LessonSlide> slides =
-      loadLessonSlides(lesson, out.models, job.load, StepCodeNeed::Optional);
+  std::vector<LessonSlide> slides = loadLessonSlides(
+      lesson, out.models, job.load, job.code ? StepCodeNeed::Required : StepCodeNeed::Optional);
   RenderJob as_rendered;  // the slide as `render` draws it under the same options
   as_rendered.width = job.width;
   as_rendered.height = job.height;
   as_rendered.lighting_model = job.lighting_model;
   as_rendered.overrides = job.overrides;
   as_rendered.captions = job.captions;  // a grid then lies above the caption's band
+  as_rendered.code = job.code;          // and the frame beside the step's code
   const Slide slide =
       lessonSlide(lesson, job.step - 1, std::move(slides[std::size_t(job.step - 1)]), as_rendered);
-  out.slide_width = slide.scene.render.width;
+  out.slide_width = slideWidth(slide);
   out.slide_height = slide.scene.render.height;
   checkInside(job, out.slide_width, out.slide_height);
+  if (job.x >= slide.scene.render.width) {
+    throw InspectBadUsage("--pixel", std::to_string(job.x) + " " + std::to_string(job.y) +
+                                         " lies in the code column of step " +
+                                         std::to_string(job.step) + ": nothing to inspect there");
+  }
   out.x = job.x;
   out.y = job.y;
   if (!slide.variants.empty()) {
     const std::vector<TileRect> tiles =
-        gridTiles(int(slide.variants.size()) + (slide.difference ? 1 : 0), out.slide_width,
+        gridTiles(int(slide.variants.size()) + (slide.difference ? 1 : 0), slide.scene.render.width,
                   gridHeight(slide));
     const int tile = tileAt(tiles, job.x, job.y);
     if (tile < 0 || tile >= int(slide.variants.size())) {
@@ -112,7 +118,7 @@ Inspected inspectedStep(const InspectJob& job) {
     out.tile = slide.variant_labels[std::size_t(tile)];
     out.x = job.x - tiles[std::size_t(tile)].x;
     out.y = job.y - tiles[std::size_t(tile)].y;
-  } else if (slide.split_right && job.x >= out.slide_width / 2) {
+  } else if (slide.split_right && job.x >= slide.scene.render.width / 2) {
     out.scene = *slide.split_right;  // right of composeSplit's divider, at 0.5
     out.tile = slide.right_label;
   } else {

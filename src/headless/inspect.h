@@ -26,6 +26,7 @@ struct InspectJob {
   HeadlessOptions headless;
   std::optional<MapSpec> map;  // --show: also the map's value and colour at the pixel
   bool captions = false;       // --captions: a lesson's step laid out as its captioned slide
+  bool code = false;           // --code: ... and beside its code, as render --code lays it out
 };
 
 struct PixelReport {

@@ -153,6 +153,20 @@ TEST_F(LessonCli, CodeTakesAColumnBesideTheFrameWithItsLineHighlighted) {
   EXPECT_EQ(
       maxDifference(readPng(path("plain/02-c.png")), readPng(path("code/02-c.png")), 0, kW, 0, kH),
       0);
+  // inspect --code reads the slide so laid out: the frame at the left, the column nothing.
+  const std::vector<std::string> inspect = {kExe,       "inspect", lesson,    "--step",
+                                            "1",        "--code",  "--width", "960",
+                                            "--height", "540",     "--pixel"};
+  std::vector<std::string> in_column = inspect, on_frame = inspect;
+  in_column.insert(in_column.end(), {std::to_string(column + 10), "270"});
+  on_frame.insert(on_frame.end(), {std::to_string(column / 2), "270"});
+  const auto column_pick = runProcess(in_column);
+  EXPECT_EQ(column_pick.exit_code, 2);
+  EXPECT_NE(column_pick.err.find("lies in the code column of step 1"), std::string::npos)
+      << column_pick.err;
+  const auto frame_pick = runProcess(on_frame);
+  EXPECT_EQ(frame_pick.exit_code, 0) << frame_pick.err;
+  EXPECT_NE(frame_pick.out.find("of 960x540"), std::string::npos) << frame_pick.out;
   const auto scene = runProcess({kExe, "render", kReport, "--code", "-o", path("scene.png")});
   EXPECT_EQ(scene.exit_code, 1);
   EXPECT_NE(scene.err.find("--code shows a lesson step's \"code\""), std::string::npos)
