@@ -134,7 +134,8 @@ void drawLessonCode(const ViewerState& state, float view_width, float column_wid
   ImGui::End();
 }
 
-void drawHud(const ViewerState& state, const LectureFonts& fonts, float view_width) {
+void drawHud(const ViewerState& state, const LectureFonts& fonts, float view_width,
+             float caption_height) {
   if (state.show_panel) return;
   std::string text;
   const int k = state.selected_light;
@@ -154,7 +155,10 @@ void drawHud(const ViewerState& state, const LectureFonts& fonts, float view_wid
   const OverlayList draw("##hud");
   const float size = fonts.caption->FontSize * overlayScale() * 0.7f;
   const ImVec2 extent = fonts.caption->CalcTextSizeA(size, 1e9f, 0.0f, text.c_str());
-  const ImVec2 at(view_width - extent.x - size * 0.6f, size * 0.4f);
+  const float top = gridShown(state)
+                        ? ImGui::GetIO().DisplaySize.y - caption_height - extent.y - size * 0.6f
+                        : size * 0.4f;
+  const ImVec2 at(view_width - extent.x - size * 0.6f, top);
   draw->AddRectFilled(ImVec2(at.x - 6.0f, at.y - 3.0f),
                       ImVec2(at.x + extent.x + 6.0f, at.y + extent.y + 3.0f),
                       IM_COL32(0, 0, 0, 150));

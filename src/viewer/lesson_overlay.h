@@ -33,7 +33,10 @@ void drawGridOverlay(const std::vector<ViewRegion>& regions, const LectureFonts&
                      float to_window, int difference_largest, const MapSpec* map);
 // With the panel hidden: a small line at the top right naming the selected light, the model
 // and, in a lesson, the step.
-void drawHud(const ViewerState& state, const LectureFonts& fonts, float view_width);
+// Over a grid it stands at the bottom right, above the caption (`caption_height` high): the
+// tiles' labels and the difference tile's scale are along their tops.
+void drawHud(const ViewerState& state, const LectureFonts& fonts, float view_width,
+             float caption_height);
 // An arrow at the 3-D view's edge for each light outside it, in its colour, with its number (the
 // selected one larger), pointing the way to it.
 void drawOffscreenLights(const ViewerState& state, float view_width, float view_height);

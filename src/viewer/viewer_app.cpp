@@ -469,10 +469,10 @@ void ViewerApp::drawFrame(const PixelSize& framebuffer) {
   if (!gridShown(state_)) {
     drawOffscreenLights(state_, view_window_width_, float(window_.windowSize().height));
   }
-  drawHud(state_, imgui_->lectureFonts(), view_window_width_);
   if (state_.show_panel) panel_effect = panel_.draw(state_, panel_info_);
   const float caption_height =
       drawLessonCaption(state_, imgui_->lectureFonts(), view_window_width_);
+  drawHud(state_, imgui_->lectureFonts(), view_window_width_, caption_height);
   const float to_window =
       float(window_.windowSize().width) / float(std::max(window_.framebufferSize().width, 1));
   drawLessonCode(state_, view_window_width_,
