@@ -27,7 +27,7 @@ add_dependencies(headless_bench phong-demo)
 # `grade` over the whole suite in one process: the project's shader, and a catalogue mistake with
 # its diagnosis (and with --report), Mesa's shader cache off.
 add_executable(grade_bench grade_bench.cpp)
-target_link_libraries(grade_bench PRIVATE benchmark::benchmark phong_headless phong_warnings
+target_link_libraries(grade_bench PRIVATE benchmark::benchmark phong_grade phong_warnings
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(grade_bench PRIVATE PHONG_SOURCE_TREE="${CMAKE_SOURCE_DIR}")
 

@@ -19,8 +19,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "headless/grade.h"
-#include "headless/grade_report_html.h"
+#include "grade/grade.h"
+#include "grade/report_html.h"
 #include "util/files.h"
 
 namespace {

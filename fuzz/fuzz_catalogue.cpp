@@ -1,10 +1,10 @@
-// libFuzzer target: the mistake catalogue (headless/mistake_catalogue.h), parsed and each mistake
+// libFuzzer target: the mistake catalogue (grade/mistake_catalogue.h), parsed and each mistake
 // applied to a small shader text. Anything may be refused with phong::Error; nothing else.
 #include <cstddef>
 #include <cstdint>
 #include <string>
 
-#include "headless/mistake_catalogue.h"
+#include "grade/mistake_catalogue.h"
 #include "util/error.h"
 
 namespace {

@@ -19,7 +19,8 @@ pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavut
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # Requires: stb, whose -lstb it adds
 find_package(GIF REQUIRED)
 
-add_library(phong_util STATIC util/files.cpp util/memory.cpp util/paths.cpp util/text.cpp)
+add_library(phong_util STATIC
+  util/files.cpp util/memory.cpp util/paths.cpp util/text.cpp util/interrupt.cpp)
 target_include_directories(phong_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phong_util PUBLIC phong_warnings)
 
@@ -126,12 +127,22 @@ endif()
 # --- the sessions over the renderer ---------------------------------------------------------------
 add_library(phong_headless STATIC
   headless/headless_renderer.cpp headless/render_job.cpp headless/sequence.cpp
-  headless/inspect.cpp headless/cpu_map.cpp headless/grade.cpp
-  headless/grade_cases.cpp headless/grade_diagnosis.cpp headless/grade_format.cpp
-  headless/mistake_matrix.cpp headless/slide.cpp headless/lesson_claims.cpp
-  headless/grade_report_html.cpp headless/mistake_catalogue.cpp headless/glsl_pattern.cpp headless/sandbox.cpp)
+  headless/inspect.cpp headless/cpu_map.cpp headless/slide.cpp headless/lesson_claims.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(phong_headless PUBLIC phong_render phong_platform phong_load phong_text phong_video Threads::Threads
+  PRIVATE nlohmann_json::nlohmann_json)
+
+# Child processes: the one runner (a time and memory limit, a group of its own, dies with its
+# parent), for the grader and the viewer's shader trial.
+add_library(phong_process STATIC process/child_process.cpp)
+target_link_libraries(phong_process PUBLIC phong_util)
+
+# Grading: a student's shade() against the project's, the diagnosis, the reports, a class.
+add_library(phong_grade STATIC
+  grade/grade.cpp grade/submission.cpp grade/cases.cpp grade/diagnosis.cpp grade/format.cpp grade/mistake_matrix.cpp
+  grade/report_html.cpp grade/mistake_catalogue.cpp grade/glsl_pattern.cpp grade/sandbox.cpp
+  grade/class_run.cpp)
+target_link_libraries(phong_grade PUBLIC phong_headless phong_process
   PRIVATE nlohmann_json::nlohmann_json)
 if(PHONG_BUILD_VIEWER)
   add_subdirectory(viewer)
@@ -146,11 +157,10 @@ add_library(phong_app STATIC
   app/inspect_command.cpp
   app/grade_command.cpp
   app/check_command.cpp
-  app/grade_class.cpp
   app/render_command.cpp
   app/compare_command.cpp
   app/version_text.cpp)
-target_link_libraries(phong_app PUBLIC phong_headless CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(phong_app PUBLIC phong_grade phong_headless CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
 # --version: the versions this build was compiled against, from the find_package and pkg-config
 # calls above (the one place they are known).
 if(PHONG_HAVE_OSMESA)

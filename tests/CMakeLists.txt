@@ -193,8 +193,8 @@ add_dependencies(cli_inspect_test phong-demo)
 
 # The GPU's false-colour maps (the viewer's) against the CPU reference's (render --show).
 # The mistake catalogue after phong.frag's locals are renamed (no GL).
-phong_add_test(mistake_catalogue_test SOURCES headless/mistake_catalogue_test.cpp
-  LIBS phong_headless)
+phong_add_test(mistake_catalogue_test SOURCES grade/mistake_catalogue_test.cpp
+  LIBS phong_grade)
 phong_add_test(gpu_map_test SOURCES render/gpu_map_test.cpp LIBS phong_headless LABELS gl)
 target_compile_definitions(gpu_map_test PRIVATE PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 phong_add_test(lighting_models_test SOURCES render/lighting_models_test.cpp LIBS phong_headless
@@ -237,3 +237,15 @@ add_test(NAME outputs_over_inputs_test
           $<TARGET_FILE:phong-demo> ${CMAKE_SOURCE_DIR})
 set_tests_properties(outputs_over_inputs_test PROPERTIES LABELS cli TIMEOUT 300)
 phong_test_environment(outputs_over_inputs_test)
+
+# The one child runner: outcomes, limits, and no child left after SIGINT, SIGTERM, SIGHUP or
+# kill -9 of its parent; `grade` and a class run interrupted leave nothing running.
+add_executable(child_probe process/child_probe.cpp)
+target_link_libraries(child_probe PRIVATE phong_process)
+add_test(NAME process_test
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/process/process_test.py
+          $<TARGET_FILE:phong-demo> ${CMAKE_SOURCE_DIR})
+set_tests_properties(process_test PROPERTIES LABELS cli TIMEOUT 300)
+phong_test_environment(process_test)
+set_property(TEST process_test APPEND PROPERTY ENVIRONMENT
+             "PHONG_CHILD_PROBE=$<TARGET_FILE:child_probe>")

@@ -1,26 +1,16 @@
 // `phong-demo grade STUDENT.frag`: the student's shade() against the project's, and the known
-// mistake its frames match (headless/grade.h).
+// mistake its frames match (grade/grade.h): its options, parsed here; grade/ does the rest.
 #include <filesystem>
 #include <iostream>
-#include <new>
-
-#include <nlohmann/json.hpp>
 
 #include "app/command_line.h"
 #include "app/commands.h"
-#include "app/grade_class.h"
-#include "headless/grade.h"
-#include "headless/grade_report_html.h"
-#include "headless/mistake_matrix.h"
-#include "headless/sandbox.h"
-#include "util/files.h"
+#include "grade/class_run.h"
+#include "grade/mistake_matrix.h"
+#include "grade/submission.h"
 
 namespace phong {
 namespace {
-
-void writeText(const std::string& path, const std::string& text) {
-  writeFileAtomic(path, std::vector<std::uint8_t>(text.begin(), text.end()));
-}
 
 const char kUsage[] =
     "usage: phong-demo grade STUDENT.frag [options]\n"
@@ -131,57 +121,7 @@ int runGradeCommand(const std::vector<std::string>& args) {
   }
   job.student = inputs.front();
   limits.memory_bytes = std::uint64_t(memory_mb) << 20;
-  job.keep_frames = !report_dir.empty();  // only the report shows frames
-  // Before any case is drawn: no output may replace an input (the writer checks again).
-  if (!junit.empty()) refuseOverwritingInputs(junit, gradeInputs(job));
-  if (!gradescope.empty()) refuseOverwritingInputs(gradescope, gradeInputs(job));
-  if (!report_dir.empty()) refuseOverwritingInputs(report_dir + "/index.html", gradeInputs(job));
-  // The whole grading of the submission runs in a child process of its own, bounded in time
-  // and memory: a shader that never ends, crashes the driver or exhausts memory ends the child,
-  // and says so (exit 3), never hangs or kills the grader.
-  const SandboxResult result = runSandboxed(
-      [&](const SandboxProgress& progress) {
-        job.on_progress = progress;
-        GradeReport report;
-        try {
-          report = gradeShader(job);
-        } catch (const StudentShaderError& error) {
-          // Exit 2, not 1: nothing was graded.
-          std::cerr << "phong-demo: error: " << error.what() << "\n";
-          if (!gradescope.empty()) {
-            writeText(gradescope,
-                      formatGradescopeNotGraded(std::string("does not build: ") + error.what()));
-          }
-          return int(kExitUsage);
-        } catch (const Error& error) {
-          // The driver's own word for memory it could not get: the sandbox's limit, said so.
-          if (std::string(error.what()).find("GL_OUT_OF_MEMORY") != std::string::npos) {
-            throw std::bad_alloc();
-          }
-          std::cerr << "phong-demo: error: " << error.what() << "\n";
-          return int(kExitFailure);
-        }
-        if (!junit.empty()) {
-          const std::string xml = formatGradeReportJunit(report);
-          writeFileAtomic(junit, std::vector<std::uint8_t>(xml.begin(), xml.end()));
-        }
-        if (!report_dir.empty()) writeGradeReport(report, job, report_dir);
-        if (!gradescope.empty()) writeText(gradescope, formatGradeReportGradescope(report));
-        std::cout << (json ? formatGradeReportJson(report) : formatGradeReport(report));
-        std::cout.flush();
-        return report.failing == 0 ? int(kExitOk) : int(kExitFailure);
-      },
-      limits);
-  if (result.outcome == SandboxResult::Outcome::Finished) return result.exit_code;
-  const std::string what = describeUnfinished(result, limits);
-  if (json) {
-    std::cout << nlohmann::json({{"student", job.student}, {"unfinished", what}}).dump() << "\n";
-  }
-  if (!gradescope.empty()) {
-    writeText(gradescope, formatGradescopeNotGraded("did not finish: " + what));
-  }
-  std::cerr << "phong-demo: error: " << job.student << ": " << what << "; nothing was graded\n";
-  return kExitUnfinished;
+  return gradeSubmission(job, {json, junit, gradescope, report_dir}, limits);
 }
 
 }  // namespace phong

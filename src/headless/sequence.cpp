@@ -4,11 +4,9 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <array>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
-#include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <deque>
@@ -20,51 +18,12 @@
 #include "text/burned_text.h"
 #include "util/error.h"
 #include "util/files.h"
+#include "util/interrupt.h"
 #include "util/limits.h"
 #include "video/video_encoder.h"
 
 namespace phong {
 namespace {
-
-// The signal that asked the loop to stop (SIGINT, SIGTERM or SIGHUP), 0 while none has.
-std::atomic<int> interrupted{0};
-extern "C" void onInterrupt(int signal) { interrupted = signal; }
-
-// Ctrl+C, `kill` and a closed terminal all ask the loop to stop, so that the frames' temporaries
-// are removed as the error unwinds; the handlers are the process's only while a sequence renders.
-class InterruptGuard {
- public:
-  InterruptGuard() {
-    interrupted = 0;
-    struct sigaction action = {};
-    action.sa_handler = onInterrupt;
-    sigemptyset(&action.sa_mask);
-    for (std::size_t i = 0; i < kSignals.size(); ++i) {
-      ::sigaction(kSignals[i], &action, &previous_[i]);
-    }
-  }
-  ~InterruptGuard() {
-    for (std::size_t i = 0; i < kSignals.size(); ++i) {
-      ::sigaction(kSignals[i], &previous_[i], nullptr);
-    }
-  }
-  InterruptGuard(const InterruptGuard&) = delete;
-  InterruptGuard& operator=(const InterruptGuard&) = delete;
-
-  static constexpr std::array<int, 3> kSignals = {SIGINT, SIGTERM, SIGHUP};
-
- private:
-  std::array<struct sigaction, 3> previous_{};
-};
-
-std::string interruptedMessage() {
-  const int signal = interrupted;
-  const char* name = signal == SIGINT    ? "Ctrl+C"
-                     : signal == SIGTERM ? "SIGTERM"
-                     : signal == SIGHUP  ? "SIGHUP"
-                                         : "a signal";
-  return std::string("interrupted (") + name + "): nothing was written";
-}
 
 // Every frame is held as a temporary until the last one is done (all or nothing), so the whole
 // sequence must fit at once: judged from the first frame's PNG, before the second is drawn.
@@ -259,11 +218,15 @@ void renderSequence(HeadlessRenderer& renderer, const Slide& slide, const Render
       }
     }
   });
-  const InterruptGuard guard;
+  // Ctrl+C, `kill` and a closed terminal stop the loop, so that the frames' temporaries are
+  // removed as the error unwinds.
+  const InterruptWatch watch;
   Progress progress(sequence.frames);
   try {
     for (int i = 0; i < sequence.frames; ++i) {
-      if (interrupted != 0) throw Error("", interruptedMessage());
+      if (InterruptWatch::signal() != 0) {
+        throw Interrupted(InterruptWatch::signal(), "nothing was written");
+      }
       if (encode_failed) break;  // the encoder stopped (a failed write, no room): say why
       queue.push(
           renderSlide(renderer, frameSlide(i), job.map ? &*job.map : nullptr, job.map_legend));
@@ -281,9 +244,9 @@ void renderSequence(HeadlessRenderer& renderer, const Slide& slide, const Render
     progress.abandon();
     throw Error("", encode_error);
   }
-  if (interrupted != 0) {
+  if (InterruptWatch::signal() != 0) {
     progress.abandon();
-    throw Error("", interruptedMessage());
+    throw Interrupted(InterruptWatch::signal(), "nothing was written");
   }
   files.commit();
   std::string written = sequence.pngs ? job.out_dir + "/" : "";

@@ -39,6 +39,12 @@ static bool holdsData(const fs::path& dir) {
   return fs::is_directory(dir / "shaders", ec) && fs::is_directory(dir / "assets", ec);
 }
 
+std::string executablePath() {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? "" : self.string();
+}
+
 std::string dataDirectory() {
   if (const char* env = std::getenv("PHONG_DEMO_DATA_DIR"); env != nullptr && *env != '\0') {
     if (!holdsData(env)) {
@@ -46,9 +52,9 @@ std::string dataDirectory() {
     }
     return env;
   }
-  std::error_code ec;
-  const fs::path exe_dir = fs::read_symlink("/proc/self/exe", ec).parent_path();
-  if (!ec) {
+  const std::string self = executablePath();
+  if (!self.empty()) {
+    const fs::path exe_dir = fs::path(self).parent_path();
     for (const fs::path& candidate : {exe_dir / "..", exe_dir / ".." / "share" / "phong-demo"}) {
       if (holdsData(candidate)) {
         // "/a/build/.." is "/a/" once normal: no trailing '/', so that paths joined to it read

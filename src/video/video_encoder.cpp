@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "util/error.h"
+#include "util/paths.h"
 #include "video/encoder_module.h"
 
 namespace phong {
@@ -17,8 +18,7 @@ MakeFrameEncoderFunction encoderFactory(const std::string& name) {
   static std::string tried;
   if (module == nullptr) {
     namespace fs = std::filesystem;
-    std::error_code ec;
-    const fs::path exe_dir = fs::read_symlink("/proc/self/exe", ec).parent_path();
+    const fs::path exe_dir = fs::path(executablePath()).parent_path();
     std::vector<fs::path> candidates;
     if (const char* path = std::getenv("PHONG_ENCODERS_MODULE"); path != nullptr && *path) {
       candidates.emplace_back(path);

@@ -1,25 +1,19 @@
 #include "viewer/shader_trial.h"
 
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <string>
-#include <thread>
 #include <vector>
 
+#include "process/child_process.h"
 #include "scene/scene_json.h"
 #include "util/error.h"
 #include "util/files.h"
-
-extern char** environ;
+#include "util/interrupt.h"
+#include "util/paths.h"
 
 namespace phong {
 namespace {
@@ -39,72 +33,56 @@ std::string writeTrialScene(const Scene& scene) {
   return path;
 }
 
+// The trial's scene file, removed however the trial ends.
+struct TrialScene {
+  std::string path;
+  TrialScene() = default;
+  TrialScene(const TrialScene&) = delete;
+  TrialScene& operator=(const TrialScene&) = delete;
+  ~TrialScene() {
+    std::error_code ec;
+    if (!path.empty()) fs::remove(path, ec);
+  }
+};
+
 }  // namespace
 
 std::string trialShader(const Scene& scene, const std::string& fragment_path, int width, int height,
                         double timeout_s) {
-  std::error_code ec;
-  const std::string self = fs::read_symlink("/proc/self/exe", ec).string();
-  if (ec) return "";  // nowhere to try it: the viewer builds it as before
-  std::string scene_path;
+  const std::string self = executablePath();
+  if (self.empty()) return "";  // nowhere to try it: the viewer builds it as before
+  TrialScene trial_scene;
   try {
-    scene_path = writeTrialScene(scene);
+    trial_scene.path = writeTrialScene(scene);
   } catch (const Error&) {
     return "";
   }
-  std::vector<std::string> args = {self,
-                                   "render",
-                                   scene_path,
-                                   "--shader",
-                                   fragment_path,
-                                   "-o",
-                                   "/dev/null",
-                                   "--width",
-                                   std::to_string(std::max(width, 1)),
-                                   "--height",
-                                   std::to_string(std::max(height, 1))};
-  std::vector<char*> argv;
-  for (std::string& arg : args) argv.push_back(arg.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
-  pid_t child = -1;
-  const int failed = posix_spawn(&child, self.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
+  const std::string& scene_path = trial_scene.path;
+  ChildSpec spec;
+  const std::string size[] = {std::to_string(std::max(width, 1)),
+                              std::to_string(std::max(height, 1))};
+  spec.argv = {self, "render", scene_path, "--shader", fragment_path, "-o", "/dev/null"};
+  spec.argv.insert(spec.argv.end(), {"--width", size[0], "--height", size[1]});
+  spec.output = ChildSpec::Output::Discard;
+  spec.timeout_s = timeout_s;
   std::string verdict;
-  if (failed == 0) {
-    const auto deadline =
-        std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-    int status = 0;
-    while (true) {
-      const pid_t done = ::waitpid(child, &status, WNOHANG);
-      if (done == child) {
-        if (WIFSIGNALED(status)) {
-          verdict = "crashed the driver (signal " + std::to_string(WTERMSIG(status)) +
-                    ") drawing one " + std::to_string(width) + "x" + std::to_string(height) +
-                    " frame in a trial process";
-        }
-        break;
-      }
-      if (done < 0 && errno != EINTR) break;
-      if (std::chrono::steady_clock::now() >= deadline) {
-        ::kill(child, SIGKILL);
-        while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
-        }
-        char text[160];
-        std::snprintf(text, sizeof text,
-                      "timed out after %g s drawing one %dx%d frame in a trial process (a loop "
-                      "that never ends?)",
-                      timeout_s, width, height);
-        verdict = text;
-        break;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  try {
+    const ChildOutcome trial = runChild(spec, "the edited shader was not taken");
+    char frame[80];
+    std::snprintf(frame, sizeof frame, "drawing one %dx%d frame in a trial process", width, height);
+    if (trial.kind == ChildOutcome::Kind::Signalled) {
+      verdict = "crashed the driver (" + signalName(trial.signal) + ") " + frame;
+    } else if (trial.kind == ChildOutcome::Kind::TimedOut) {
+      char limit[40];
+      std::snprintf(limit, sizeof limit, "%g s", timeout_s);
+      verdict =
+          std::string("timed out after ") + limit + " " + frame + " (a loop that never ends?)";
     }
+  } catch (const Interrupted&) {
+    throw;  // Ctrl+C while the trial ran: the viewer stops, the trial with it
+  } catch (const Error&) {
+    // No child could be made: the viewer builds the shader as before.
   }
-  fs::remove(scene_path, ec);
   return verdict;
 }
 

@@ -9,7 +9,7 @@ import os
 from frames_common import REPO, SuiteError, renderer_label, write_text_atomic
 
 # The one style and compare script of phong-demo's reports, shared with `phong-demo grade --report`
-# (src/headless/grade_report_html.cpp), inlined so that the report is one self-contained page.
+# (src/grade/report_html.cpp), inlined so that the report is one self-contained page.
 ASSETS = os.path.join(REPO, "assets", "report")
 
 

@@ -3,13 +3,15 @@
 
 Each folder of src/ is one layer and one build target, phong_<folder>. A file may include only its
 own folder and the layers below it; a target may link only the targets of the layers below it.
-The plain-data layers include no UI toolkit (ImGui), window system (GLFW, EGL) or GL.
+The plain-data layers include no UI toolkit (ImGui), window system (GLFW, EGL) or GL. Child
+processes are started in process/ only: no fork, exec, posix_spawn, system or popen elsewhere.
 Both are read from the tree itself: every `#include "folder/..."` in src/, and every phong_*
 name on a target_link_libraries line of src/**/CMakeLists.txt.
 
 usage: layering_test.py SOURCE_DIR            check the tree; exit 1 naming each violation
-       layering_test.py --self-test SOURCE_DIR  a copy of the tree with one upward include and
-                                               one upward link must fail, naming both
+       layering_test.py --self-test SOURCE_DIR  a copy of the tree with planted violations (an
+                                               upward include and link, a toolkit in plain data,
+                                               a fork outside process/) must fail, naming each
 """
 import pathlib
 import re
@@ -17,7 +19,10 @@ import shutil
 import sys
 import tempfile
 
-# What each layer may use, besides itself. The order of the list is the order of the layers.
+# What each layer may use, besides itself. The order of the list is the order of the layers:
+# grade above headless, headless above slide, slide above text and image; process (the one
+# child runner) is used by grade and viewer only.
+BELOW_RENDER = {"gl", "scene", "gltf", "image", "shading", "util"}
 ALLOWED = {
     "util": set(),
     "scene": {"util"},
@@ -28,15 +33,19 @@ ALLOWED = {
     "text": {"image", "shading", "scene", "util"},
     "load": {"scene", "gltf", "image", "shading", "util"},
     "gl": {"image", "util"},
-    "render": {"gl", "scene", "gltf", "image", "shading", "util"},
+    "render": BELOW_RENDER,
     "platform": {"gl", "image", "util"},
-    "headless": {"render", "platform", "load", "shading", "gl", "scene", "gltf", "image", "text",
-                 "video", "util"},
-    "viewer": {"render", "platform", "load", "shading", "gl", "scene", "gltf", "image", "text",
-               "util"},
-    "app": {"headless", "viewer", "render", "platform", "load", "shading", "gl", "scene", "gltf",
-            "image", "text", "video", "util"},
+    "process": {"util"},
+    "slide": {"render", "text"} | BELOW_RENDER,
+    "headless": {"slide", "render", "platform", "load", "text", "video"} | BELOW_RENDER,
+    "grade": {"headless", "process", "slide", "render", "platform", "load", "text", "video"}
+    | BELOW_RENDER,
+    "viewer": {"slide", "process", "render", "platform", "load", "text"} | BELOW_RENDER,
+    "app": {"grade", "headless", "viewer", "slide", "render", "platform", "load", "text",
+            "video"} | BELOW_RENDER,
 }
+# Child processes are started in process/ alone: fork, exec and posix_spawn appear nowhere else.
+CHILD_START = re.compile(r"\b(fork|vfork|posix_spawnp?|exec[lv]p?e?|execvpe|system|popen)\s*\(")
 # Build targets that are not a folder's: the generated loader and the ImGui backends sit with gl
 # and viewer; phong_warnings is flags only.
 EXTRA_TARGETS = {"phong_glad": "gl", "phong_imgui_backends": "viewer", "phong_warnings": "util"}
@@ -71,6 +80,11 @@ def violations(src):
             for header in TOOLKIT.findall(text):
                 found.append(f"{path.relative_to(src.parent)}: includes <{header}>, but {layer}/ "
                              "is plain data (no UI toolkit, window system or GL)")
+        if layer != "process":
+            code = re.sub(r"//[^\n]*|/\*.*?\*/|\"(?:\\.|[^\"\\])*\"", "", text, flags=re.S)
+            for call in CHILD_START.findall(code):
+                found.append(f"{path.relative_to(src.parent)}: calls {call}(), but child "
+                             "processes are started in process/ only")
         for used in INCLUDE.findall(text):
             if used in ALLOWED and used != layer and used not in ALLOWED[layer]:
                 found.append(f"{path.relative_to(src.parent)}: includes {used}/, "
@@ -94,11 +108,15 @@ def self_test(source):
         shutil.copytree(source / "src", copy)
         (copy / "scene" / "upward.cpp").write_text('#include "render/renderer.h"\n')
         (copy / "text" / "toolkit.cpp").write_text("#include <imgui.h>\n")
+        (copy / "slide" / "upward.cpp").write_text('#include "headless/render_job.h"\n')
+        (copy / "headless" / "runs.cpp").write_text('#include "process/child_process.h"\n')
+        (copy / "viewer" / "spawns.cpp").write_text("int f() { return ::fork(); }\n")
         cmake = copy / "CMakeLists.txt"
         cmake.write_text(cmake.read_text() + "\ntarget_link_libraries(phong_util PUBLIC phong_app)\n")
         found = violations(copy)
     expected = ["scene/upward.cpp: includes render/", "phong_util links phong_app",
-                "text/toolkit.cpp: includes <imgui.h>"]
+                "text/toolkit.cpp: includes <imgui.h>", "slide/upward.cpp: includes headless/",
+                "headless/runs.cpp: includes process/", "viewer/spawns.cpp: calls fork()"]
     missing = [e for e in expected if not any(e in v for v in found)]
     if missing:
         print("layering_test: the check missed: " + "; ".join(missing))

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "headless/grade_cases.h"
+#include "grade/cases.h"
 #include "headless/inspect.h"
 #include "image/image.h"
 #include "image/image_diff.h"

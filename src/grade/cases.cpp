@@ -1,4 +1,4 @@
-#include "headless/grade_cases.h"
+#include "grade/cases.h"
 
 #include <unistd.h>
 
@@ -6,7 +6,7 @@
 
 #include "gl/gl.h"
 #include "gl/read_pixels.h"
-#include "headless/grade.h"
+#include "grade/grade.h"
 #include "load/lesson_input.h"
 #include "load/load_input.h"
 #include "scene/lesson.h"

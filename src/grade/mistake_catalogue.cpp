@@ -1,4 +1,4 @@
-#include "headless/mistake_catalogue.h"
+#include "grade/mistake_catalogue.h"
 
 #include <algorithm>
 #include <cctype>
@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "headless/glsl_pattern.h"
+#include "grade/glsl_pattern.h"
 #include "scene/strict_json.h"
 #include "util/error.h"
 #include "util/files.h"

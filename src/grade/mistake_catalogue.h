@@ -26,7 +26,7 @@ struct MistakeEdit {
 };
 
 // Where each of the mistake's replacements goes in `source` (as written, else as GLSL whose
-// local names were renamed: headless/glsl_pattern.h). Throws phong::Error(catalogue, "<name>:
+// local names were renamed: grade/glsl_pattern.h). Throws phong::Error(catalogue, "<name>:
 // its text is no longer in <shader>") when a FROM text is not there, and when a replacement would
 // use a name the shader now gives one of its own locals.
 std::vector<MistakeEdit> locateMistake(const Mistake& mistake, const std::string& source,

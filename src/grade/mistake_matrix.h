@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "headless/grade.h"
+#include "grade/grade.h"
 
 namespace phong {
 

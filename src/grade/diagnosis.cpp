@@ -1,4 +1,4 @@
-#include "headless/grade_diagnosis.h"
+#include "grade/diagnosis.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,11 +1,11 @@
-#include "headless/mistake_matrix.h"
+#include "grade/mistake_matrix.h"
 
 #include <algorithm>
 #include <cstdio>
 #include <map>
 #include <memory>
 
-#include "headless/grade_cases.h"
+#include "grade/cases.h"
 #include "image/image_diff.h"
 #include "render/renderer.h"
 #include "util/paths.h"

@@ -1,4 +1,4 @@
-#include "headless/glsl_pattern.h"
+#include "grade/glsl_pattern.h"
 
 #include <cctype>
 #include <set>

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "headless/grade_diagnosis.h"
+#include "grade/diagnosis.h"
 #include "headless/render_job.h"
 #include "image/image.h"
 #include "util/error.h"
@@ -32,7 +32,7 @@ struct GradeJob {
   bool report_exact_cases = false;
   HeadlessOptions headless;
   // Told where grading is ("case spot_only", "mistake blinn_phong") before each draw: the
-  // sandbox's progress pipe (headless/sandbox.h), so a timeout can say where it happened.
+  // sandbox's progress pipe (grade/sandbox.h), so a timeout can say where it happened.
   std::function<void(const std::string&)> on_progress;
 };
 

@@ -1,4 +1,4 @@
-#include "headless/grade_report_html.h"
+#include "grade/report_html.h"
 
 #include <algorithm>
 #include <cctype>

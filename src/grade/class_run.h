@@ -1,6 +1,6 @@
 // `phong-demo grade DIR`: a class at once. Every submission of DIR (a .frag each, or a folder
 // each holding one) is graded by a `phong-demo grade FILE --json` of its own, up to --jobs at a
-// time, each bounded as a single grading is (headless/sandbox.h); then one line per student and
+// time, each bounded as a single grading is (grade/sandbox.h); then one line per student and
 // the class: the score distribution and the mistakes by how many students made them.
 #pragma once
 

@@ -1,12 +1,12 @@
 // The grade report's forms: the table a student reads, JSON, JUnit XML and Gradescope's
-// results.json (headless/grade.h).
+// results.json (grade/grade.h).
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
 
-#include "headless/grade.h"
+#include "grade/grade.h"
 #include "util/text.h"
 
 namespace phong {

@@ -8,7 +8,7 @@
 
 #include <string>
 
-#include "headless/grade.h"
+#include "grade/grade.h"
 
 namespace phong {
 

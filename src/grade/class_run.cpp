@@ -1,10 +1,4 @@
-#include "app/grade_class.h"
-
-#include <fcntl.h>
-#include <poll.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
+#include "grade/class_run.h"
 
 #include <algorithm>
 #include <cctype>
@@ -17,12 +11,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "headless/grade_report_html.h"
+#include "grade/report_html.h"
+#include "process/child_process.h"
 #include "util/error.h"
 #include "util/files.h"
+#include "util/paths.h"
 #include "util/text.h"
-
-extern char** environ;
 
 namespace phong {
 namespace {
@@ -37,68 +31,6 @@ struct StudentResult {
   std::string diagnosis;              // the best-matching mistake, or why it was not graded
   std::vector<std::string> mistakes;  // every mistake named first in the diagnosis (a pair: two)
 };
-
-// A child `phong-demo grade` of one submission, its output gathered as it comes.
-struct Running {
-  std::size_t index = 0;
-  pid_t pid = -1;
-  int out = -1, err = -1;
-  std::string out_text, err_text;
-};
-
-std::string selfExecutable() {
-  std::error_code ec;
-  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) throw Error("/proc/self/exe", "cannot find the program itself: " + ec.message());
-  return self.string();
-}
-
-Running start(const std::string& exe, const std::vector<std::string>& args, std::size_t index) {
-  int out[2], err[2];
-  if (::pipe2(out, O_CLOEXEC) != 0 || ::pipe2(err, O_CLOEXEC) != 0) {
-    throw Error("", std::string("cannot make a pipe: ") + std::strerror(errno));
-  }
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, out[1], STDOUT_FILENO);
-  posix_spawn_file_actions_adddup2(&actions, err[1], STDERR_FILENO);
-  std::vector<std::string> argv_text = {exe};
-  argv_text.insert(argv_text.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& arg : argv_text) argv.push_back(arg.data());
-  argv.push_back(nullptr);
-  Running running;
-  running.index = index;
-  const int failed =
-      posix_spawn(&running.pid, exe.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  ::close(out[1]);
-  ::close(err[1]);
-  if (failed != 0) {
-    ::close(out[0]);
-    ::close(err[0]);
-    throw Error(exe, std::string("cannot start: ") + std::strerror(failed));
-  }
-  running.out = out[0];
-  running.err = err[0];
-  return running;
-}
-
-// Reads what is there; false once both pipes are at their end.
-bool drain(Running& running, int fd_ready) {
-  char buffer[4096];
-  for (int* fd : {&running.out, &running.err}) {
-    if (*fd < 0 || *fd != fd_ready) continue;
-    const ssize_t n = ::read(*fd, buffer, sizeof buffer);
-    if (n > 0) {
-      (fd == &running.out ? running.out_text : running.err_text).append(buffer, std::size_t(n));
-    } else if (n == 0 || errno != EINTR) {
-      ::close(*fd);
-      *fd = -1;
-    }
-  }
-  return running.out >= 0 || running.err >= 0;
-}
 
 StudentResult interpret(int exit_code, const std::string& out, const std::string& err) {
   StudentResult result;
@@ -275,7 +207,8 @@ int gradeClass(const ClassOptions& options) {
       throw Error(options.report_dir, "is the submissions' folder: the report goes elsewhere");
     }
   }
-  const std::string exe = selfExecutable();
+  const std::string exe = executablePath();
+  if (exe.empty()) throw Error("/proc/self/exe", "cannot find the program itself");
   std::vector<StudentResult> results(submissions.size());
   MadeFolders made("the report");
   if (!options.report_dir.empty()) made.make(options.report_dir);
@@ -291,7 +224,10 @@ int gradeClass(const ClassOptions& options) {
     std::fflush(stdout);
   };
 
-  std::vector<Running> running;
+  // Each student's own `phong-demo grade FILE --json`, --jobs at a time: a child that dies with
+  // this run (Ctrl+C, SIGTERM, kill -9 of it), with its own sandbox under it.
+  ChildGroup children("the class was not graded");
+  std::map<int, std::size_t> student_of_child;
   std::size_t next = 0;
   const auto launch = [&](std::size_t i) {
     const Submission& s = submissions[i];
@@ -301,43 +237,25 @@ int gradeClass(const ClassOptions& options) {
       print(i);
       return;
     }
-    std::vector<std::string> args = {"grade", s.file, "--json"};
-    args.insert(args.end(), options.grade_args.begin(), options.grade_args.end());
+    ChildSpec spec;
+    spec.argv = {exe, "grade", s.file, "--json"};
+    spec.argv.insert(spec.argv.end(), options.grade_args.begin(), options.grade_args.end());
     if (!options.report_dir.empty()) {
-      args.push_back("--report");
-      args.push_back(options.report_dir + "/" + s.student);
+      spec.argv.push_back("--report");
+      spec.argv.push_back(options.report_dir + "/" + s.student);
     }
-    running.push_back(start(exe, args, i));
+    spec.output = ChildSpec::Output::Capture;
+    student_of_child[children.start(spec)] = i;
   };
-  while (next < submissions.size() || !running.empty()) {
-    while (next < submissions.size() && int(running.size()) < options.jobs) launch(next++);
-    if (running.empty()) continue;
-    std::vector<pollfd> fds;
-    for (const Running& r : running) {
-      if (r.out >= 0) fds.push_back({r.out, POLLIN, 0});
-      if (r.err >= 0) fds.push_back({r.err, POLLIN, 0});
-    }
-    if (::poll(fds.data(), nfds_t(fds.size()), 1000) < 0 && errno != EINTR) {
-      throw Error("",
-                  std::string("cannot wait for the students' gradings: ") + std::strerror(errno));
-    }
-    for (const pollfd& ready : fds) {
-      if (ready.revents == 0) continue;
-      for (Running& r : running) drain(r, ready.fd);
-    }
-    for (auto it = running.begin(); it != running.end();) {
-      if (it->out >= 0 || it->err >= 0) {
-        ++it;
-        continue;
-      }
-      int status = 0;
-      while (::waitpid(it->pid, &status, 0) < 0 && errno == EINTR) {
-      }
-      const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-      results[it->index] = interpret(code, it->out_text, it->err_text);
-      print(it->index);
-      it = running.erase(it);
-    }
+  while (next < submissions.size() || children.running() > 0) {
+    while (next < submissions.size() && int(children.running()) < options.jobs) launch(next++);
+    if (children.running() == 0) continue;
+    const auto [id, child] = children.waitAny();
+    const std::size_t i = student_of_child.at(id);
+    const int code =
+        child.kind == ChildOutcome::Kind::Exited ? child.exit_code : 128 + child.signal;
+    results[i] = interpret(code, child.out, child.err);
+    print(i);
   }
 
   const std::string summary = classSummary(submissions, results);

@@ -1,5 +1,5 @@
-// What grading draws, shared by `grade` (headless/grade.h) and the catalogue's confusion matrix
-// (headless/mistake_matrix.h): the cases, and the project's shader with known mistakes made in it.
+// What grading draws, shared by `grade` (grade/grade.h) and the catalogue's confusion matrix
+// (grade/mistake_matrix.h): the cases, and the project's shader with known mistakes made in it.
 #pragma once
 
 #include <filesystem>
@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "gltf/model_data.h"
-#include "headless/mistake_catalogue.h"
+#include "grade/mistake_catalogue.h"
 #include "image/image.h"
 #include "render/renderer.h"
 #include "scene/scene.h"

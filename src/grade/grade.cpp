@@ -1,4 +1,4 @@
-#include "headless/grade.h"
+#include "grade/grade.h"
 
 #include <unistd.h>
 
@@ -9,7 +9,7 @@
 #include <map>
 #include <memory>
 
-#include "headless/grade_cases.h"
+#include "grade/cases.h"
 #include "image/image_diff.h"
 #include "render/renderer.h"
 #include "util/error.h"

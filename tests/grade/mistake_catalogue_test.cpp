@@ -9,8 +9,8 @@
 
 #include <gtest/gtest.h>
 
-#include "headless/glsl_pattern.h"
-#include "headless/mistake_catalogue.h"
+#include "grade/glsl_pattern.h"
+#include "grade/mistake_catalogue.h"
 #include "util/error.h"
 #include "util/files.h"
 #include "util/paths.h"
@@ -61,7 +61,7 @@ TEST(MistakeCatalogue, EachMistakeStillAppliesAfterLocalsAreRenamed) {
 }
 
 // Two mistakes can be made at once only where their texts do not overlap in the shader as it
-// is: the grader's pairs (headless/grade_cases.h) are built from these places.
+// is: the grader's pairs (grade/cases.h) are built from these places.
 TEST(MistakeCatalogue, PairsThatTouchTheSameTextOverlap) {
   const std::string shader = shaderDirectory() + "/phong.frag";
   const std::string catalogue = shaderDirectory() + "/mistakes.json";
