@@ -2,7 +2,9 @@
 # checks both the #includes and these link lines):
 #
 #   app        the command line: parses, dispatches
+#   grade                      grading: cases, diagnosis, reports, a class
 #   headless   viewer          the two sessions, side by side
+#   slide      process         a slide's layout and composition; the one child runner
 #   render     platform        the renderer; where contexts come from
 #   gl                         the GL base: loader, error check, move-only owners, readback
 #   load                       a scene or model path → Scene + ModelData, the model's lights
@@ -83,7 +85,7 @@ add_library(phong_text STATIC
   text/grid_view.cpp text/code_view.cpp)
 target_link_libraries(phong_text PUBLIC phong_image phong_shading glm::glm PRIVATE PkgConfig::STB)
 
-add_library(phong_load STATIC load/load_input.cpp load/model_lights.cpp load/lesson_input.cpp)
+add_library(phong_load STATIC load/load_input.cpp load/model_lights.cpp)
 target_link_libraries(phong_load PUBLIC phong_scene phong_gltf phong_shading)
 
 # --- GL: the loader, generated at build time by glad 2 (loads through the current context) ----
@@ -124,12 +126,16 @@ if(PHONG_BUILD_VIEWER)
   target_compile_definitions(phong_platform PUBLIC GLFW_INCLUDE_NONE)
 endif()
 
+# --- the slide: one type, one layout and one composition for render, sequences and the window --
+add_library(phong_slide STATIC slide/slide.cpp slide/lesson_slides.cpp)
+target_link_libraries(phong_slide PUBLIC phong_text phong_load phong_scene phong_shading)
+
 # --- the sessions over the renderer ---------------------------------------------------------------
 add_library(phong_headless STATIC
   headless/headless_renderer.cpp headless/render_job.cpp headless/sequence.cpp
-  headless/inspect.cpp headless/cpu_map.cpp headless/slide.cpp headless/lesson_claims.cpp)
+  headless/inspect.cpp headless/cpu_map.cpp headless/slide_render.cpp headless/lesson_claims.cpp)
 find_package(Threads REQUIRED)
-target_link_libraries(phong_headless PUBLIC phong_render phong_platform phong_load phong_text phong_video Threads::Threads
+target_link_libraries(phong_headless PUBLIC phong_slide phong_render phong_platform phong_load phong_text phong_video Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json)
 
 # Child processes: the one runner (a time and memory limit, a group of its own, dies with its

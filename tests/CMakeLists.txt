@@ -41,7 +41,7 @@ phong_add_test(render_quad_test SOURCES render/render_quad_test.cpp
 phong_add_test(scene_test SOURCES scene/scene_test.cpp LIBS phong_scene phong_load)
 phong_add_test(phong_reference_test SOURCES shading/phong_reference_test.cpp LIBS phong_shading)
 phong_add_test(difference_map_test SOURCES shading/difference_map_test.cpp LIBS phong_shading)
-phong_add_test(lesson_test SOURCES scene/lesson_test.cpp LIBS phong_load)
+phong_add_test(lesson_test SOURCES scene/lesson_test.cpp LIBS phong_slide)
 target_compile_definitions(lesson_test PRIVATE PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_library(phong_test_process STATIC support/run_process.cpp)

@@ -9,9 +9,9 @@
 #include "app/scene_options.h"
 #include "headless/headless_renderer.h"
 #include "headless/lesson_claims.h"
-#include "load/lesson_input.h"
 #include "scene/lesson.h"
 #include "scene/scene_json.h"
+#include "slide/lesson_slides.h"
 #include "util/error.h"
 #include "util/files.h"
 
@@ -57,7 +57,7 @@ int runCheckCommand(const std::vector<std::string>& args) {
   job.code = code;
   const Lesson lesson = loadLesson(input);
   std::map<std::string, ModelData> models;
-  std::vector<LessonSlide> slides = loadLessonSlides(lesson, models, job.load);
+  std::vector<Slide> slides = loadLessonSlides(lesson, models, job.load);
   HeadlessRenderer renderer(1, 1, job.headless);
   for (auto& [path, model] : models) renderer.adoptModel(path, std::move(model));
   const std::vector<ClaimResult> results =

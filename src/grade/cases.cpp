@@ -7,9 +7,9 @@
 #include "gl/gl.h"
 #include "gl/read_pixels.h"
 #include "grade/grade.h"
-#include "load/lesson_input.h"
 #include "load/load_input.h"
 #include "scene/lesson.h"
+#include "slide/lesson_slides.h"
 #include "util/error.h"
 #include "util/files.h"
 #include "util/paths.h"
@@ -52,8 +52,7 @@ std::vector<GradeCase> loadGradeCases(const GradeJob& job, std::map<std::string,
   std::error_code ec;
   if (!fs::is_directory(cases, ec) && isLessonFile(cases)) {
     const Lesson lesson = loadLesson(cases);
-    std::vector<LessonSlide> slides =
-        loadLessonSlides(lesson, models, quiet, StepCodeNeed::Optional);
+    std::vector<Slide> slides = loadLessonSlides(lesson, models, quiet, StepCodeNeed::Optional);
     for (std::size_t i = 0; i < slides.size(); ++i) {
       const std::string stem = stepFileStem(lesson, int(i));
       if (slides[i].variants.empty()) {

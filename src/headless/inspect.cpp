@@ -8,9 +8,9 @@
 
 #include "headless/headless_renderer.h"
 #include "image/grid_layout.h"
-#include "load/lesson_input.h"
 #include "load/load_input.h"
 #include "scene/lesson.h"
+#include "slide/lesson_slides.h"
 
 namespace phong {
 namespace {
@@ -80,7 +80,7 @@ Inspected inspectedStep(const InspectJob& job) {
                               (job.step == 0 ? "" : " (not " + std::to_string(job.step) + ")"));
   }
   Inspected out;
-  std::vector<LessonSlide> slides = loadLessonSlides(
+  std::vector<Slide> slides = loadLessonSlides(
       lesson, out.models, job.load, job.code ? StepCodeNeed::Required : StepCodeNeed::Optional);
   RenderJob as_rendered;  // the slide as `render` draws it under the same options
   as_rendered.width = job.width;

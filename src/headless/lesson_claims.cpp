@@ -254,7 +254,7 @@ ClaimResult check(const StepClaim& claim, const std::vector<MeasuredTile>& tiles
 }  // namespace
 
 std::vector<ClaimResult> checkLessonClaims(HeadlessRenderer& renderer, const Lesson& lesson,
-                                           std::vector<LessonSlide> slides, const RenderJob& job) {
+                                           std::vector<Slide> slides, const RenderJob& job) {
   std::vector<ClaimResult> results;
   for (std::size_t i = 0; i < slides.size(); ++i) {
     const LessonStep& step = lesson.steps[i];

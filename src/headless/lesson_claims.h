@@ -24,6 +24,6 @@ struct ClaimResult {
 // Checks every claim of `lesson` under `job`'s options (its size, overrides), in step order.
 // Throws phong::Error when a claim cannot be measured at all (a map of a light the scene lacks).
 std::vector<ClaimResult> checkLessonClaims(HeadlessRenderer& renderer, const Lesson& lesson,
-                                           std::vector<LessonSlide> slides, const RenderJob& job);
+                                           std::vector<Slide> slides, const RenderJob& job);
 
 }  // namespace phong

@@ -9,13 +9,13 @@
 
 #include "headless/headless_renderer.h"
 #include "headless/sequence.h"
-#include "headless/slide.h"
+#include "headless/slide_render.h"
 #include "image/grid_layout.h"
 #include "image/image.h"
-#include "load/lesson_input.h"
 #include "load/load_input.h"
 #include "scene/lesson.h"
 #include "shading/false_colour.h"
+#include "slide/lesson_slides.h"
 #include "text/burned_text.h"
 #include "text/code_view.h"
 #include "text/colour_scale.h"
@@ -80,39 +80,39 @@ void addSplit(Slide& slide, LightingModel right) {
   slide.right_label = toString(right);
 }
 
-Slide lessonSlide(const Lesson& lesson, int step, LessonSlide lesson_slide, const RenderJob& job) {
-  const LessonStep& written = lesson.steps[std::size_t(step)];
+Slide lessonSlide(const Lesson& lesson, int step, Slide written, const RenderJob& job) {
+  const LessonStep& step_written = lesson.steps[std::size_t(step)];
   Slide slide;
-  slide.scene = std::move(lesson_slide.scene);
+  slide.scene = std::move(written.scene);
   adjust(slide.scene, job, lesson.path);
-  if (job.code && !lesson_slide.code.empty()) {
+  if (job.code && !written.code.empty()) {
     // The code takes a column at the right; the frame, or the grid, the rest.
-    slide.code = std::move(lesson_slide.code);
+    slide.code = std::move(written.code);
     slide.code_width = codeColumnWidth(slide.scene.render.width);
     slide.scene.render.width -= slide.code_width;
   }
-  if (!written.grid.empty()) {
+  if (!step_written.grid.empty()) {
     // The variants' changes over the command line's: a variant says what its tile is about.
-    addGrid(slide, written.grid, lesson.path);
-  } else if (lesson_slide.compare) {
-    slide.split_right = std::move(lesson_slide.compare);
+    addGrid(slide, step_written.grid, lesson.path);
+  } else if (written.split_right) {
+    slide.split_right = std::move(written.split_right);
     adjust(*slide.split_right, job, lesson.path);
     // The other model is the comparison itself: --lighting-model sets the left side only.
     // (A step against a step keeps each side's own model, or the command line's.)
-    if (written.compare->lighting_model) {
-      slide.split_right->lighting_model = *written.compare->lighting_model;
+    if (step_written.compare->lighting_model) {
+      slide.split_right->lighting_model = *step_written.compare->lighting_model;
     }
     slide.split_right->render = slide.scene.render;  // the halves of one image: one size
-    slide.left_label = lesson_slide.label;
-    slide.right_label = lesson_slide.compare_label;
+    slide.left_label = std::move(written.left_label);
+    slide.right_label = std::move(written.right_label);
   } else if (!job.grid.empty()) {
     addGrid(slide, job.grid, lesson.path);
   } else if (job.split) {
     addSplit(slide, *job.split);
   }
   if (job.captions) {
-    slide.title = written.title;
-    slide.caption = written.caption;
+    slide.title = std::move(written.title);
+    slide.caption = std::move(written.caption);
   }
   return slide;
 }
@@ -134,7 +134,7 @@ void addLessonFrames(const RenderJob& job, const std::string& input, PreparedInp
                            : "a lesson makes one PNG per step: give --out-dir DIR, not -o");
   }
   const Lesson lesson = loadLesson(input);
-  std::vector<LessonSlide> slides =
+  std::vector<Slide> slides =
       loadLessonSlides(lesson, prepared.models, job.load,
                        job.code ? StepCodeNeed::Required : StepCodeNeed::Optional);
   for (std::size_t i = 0; i < slides.size(); ++i) {

@@ -6,8 +6,6 @@
 #include <vector>
 
 #include "headless/cpu_map.h"
-#include "headless/slide.h"
-#include "load/lesson_input.h"
 #include "load/load_input.h"
 #include "platform/headless_context.h"
 #include "scene/animation.h"
@@ -15,6 +13,8 @@
 #include "scene/scene.h"
 #include "scene/scene_overrides.h"
 #include "scene/variants.h"
+#include "slide/lesson_slides.h"
+#include "slide/slide.h"
 
 namespace phong {
 
@@ -64,6 +64,6 @@ void addSplit(Slide& slide, LightingModel right);
 
 // Step `step` of a lesson as `render` draws it under `job`'s options (its overrides, size,
 // --split, --captions): what `render --out-dir` writes and `check` measures.
-Slide lessonSlide(const Lesson& lesson, int step, LessonSlide lesson_slide, const RenderJob& job);
+Slide lessonSlide(const Lesson& lesson, int step, Slide written, const RenderJob& job);
 
 }  // namespace phong

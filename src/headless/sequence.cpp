@@ -15,6 +15,7 @@
 #include <thread>
 #include <tuple>
 
+#include "headless/slide_render.h"
 #include "text/burned_text.h"
 #include "util/error.h"
 #include "util/files.h"

@@ -5,7 +5,7 @@
 
 #include "headless/headless_renderer.h"
 #include "headless/render_job.h"
-#include "headless/slide.h"
+#include "slide/slide.h"
 
 namespace phong {
 

@@ -2,7 +2,7 @@
 // scene file, or the previous step's scene with changes (`"set"`, the paths of `--set`), plus a
 // title, a caption and optionally a comparison shown side by side. Read strictly, like scene
 // files: every error is one line naming the file and the field (`lesson.json: steps[2].caption:
-// must be a string`). The scenes themselves are read by load/lesson_input.h.
+// must be a string`). The scenes themselves are read by slide/lesson_slides.h.
 #pragma once
 
 #include <optional>

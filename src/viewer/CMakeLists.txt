@@ -54,5 +54,5 @@ add_library(phong_viewer STATIC
   document.cpp
   viewer_benchmark.cpp)
 target_link_libraries(phong_viewer
-  PUBLIC phong_render phong_platform phong_load phong_text phong_shading phong_process
+  PUBLIC phong_slide phong_render phong_platform phong_load phong_text phong_shading phong_process
          phong_imgui_backends)

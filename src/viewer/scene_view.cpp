@@ -8,10 +8,6 @@
 #include "render/shader_program.h"
 #include "scene/lesson.h"
 #include "shading/false_colour.h"
-#include "text/burned_text.h"
-#include "text/colour_scale.h"
-#include "text/grid_view.h"
-#include "text/split_view.h"
 #include "util/error.h"
 #include "util/paths.h"
 #include "viewer/frame_capture.h"
@@ -158,30 +154,19 @@ DrawReport SceneView::draw(ViewerState& state, PixelSize size) {
   return report;
 }
 
-namespace {
-
-// In a lesson, F12 writes the step's slide as `render --captions` does: the caption burnt in.
-ImageRGBA8 withCaption(const ViewerState& state, ImageRGBA8 image) {
-  if (!state.lesson) return image;
-  const LessonStep& step = state.lesson->lesson.steps.at(std::size_t(state.step));
-  burnCaption(image, step.title, step.caption);
-  return image;
-}
-
-}  // namespace
-
 bool SceneView::drawGrid(const ViewerState& state, PixelSize size, std::string* shader_error) {
   // The gutters white; then each tile through the scissor at its place, the renderer's clear
   // and draw inside it. The difference tile is an image: its two variants drawn offscreen at the
   // tile's size, |a − b| on the CPU, made again only when one of them changed.
-  const std::vector<ViewRegion> regions = viewRegions(state, size);
+  const Slide slide = viewSlide(state, size);
+  const std::vector<ViewRegion> regions = slideTiles(slide);
   glEnable(GL_SCISSOR_TEST);
   glScissor(0, 0, size.width, size.height);
   glClearColor(1.0f, 1.0f, 1.0f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
   // A cell no tile fills is black, as in the PNG (text/grid_view.h), and so is the caption's
   // band under the grid.
-  const int band = captionBand(state, size);
+  const int band = slideCaptionBand(slide);
   glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
   glScissor(0, 0, size.width, band);
   glClear(GL_COLOR_BUFFER_BIT);
@@ -236,40 +221,26 @@ bool SceneView::drawGrid(const ViewerState& state, PixelSize size, std::string* 
 }
 
 ImageRGBA8 SceneView::capture(const ViewerState& state, PixelSize size) {
-  if (gridShown(state)) {
-    // As `render --variant` writes it (text/grid_view.h): the tiles, labels and difference.
-    GridImages grid;
-    const MapSpec* map = state.map ? &*state.map : nullptr;
-    for (const ViewRegion& region : viewRegions(state, size)) {
-      if (region.difference) continue;
-      useModelOf(region.scene);
-      grid.tiles.push_back(captureSceneOffscreen(*renderer_, region.scene, region.frame.width,
-                                                 region.frame.height, map));
-    }
-    useModelOf(state.scene);
-    for (const SceneVariant& variant : state.grid.variants) grid.labels.push_back(variant.label);
-    grid.difference = state.grid.difference;
-    if (map != nullptr) grid.map_legend = mapLegend(*map);
-    return withCaption(state, composeGrid(grid, size.width, size.height, captionBand(state, size)));
-  }
-  // What is shown: in the split view both halves, labelled as `render --split` labels them.
   const MapSpec* map = state.map ? &*state.map : nullptr;
-  ImageRGBA8 image = captureSceneOffscreen(*renderer_, state.scene, size.width, size.height, map);
-  if (map != nullptr) {
-    // As `render --show` writes it: the map with its title and colour bar.
-    const MapLegend legend = mapLegend(*map);
-    burnColourScale(image, legend.title, legend.bar, legend.low, legend.high);
+  if (state.split && state.split_difference && map == nullptr && !gridShown(state)) {
+    Slide slide = viewSlide(state, size);  // Shift+B: the difference where the halves were
+    slide.split_right.reset();
+    return composeSlide(
+        slide, [&](const Scene&) { return splitDifference(state, size); }, std::nullopt);
   }
-  if (state.split && state.split_difference && map == nullptr) {
-    image = splitDifference(state, size);
-  } else if (state.split && map == nullptr) {
-    const Scene right = splitRightScene(state);
-    useModelOf(right);
-    image = composeSplit(image, captureSceneOffscreen(*renderer_, right, size.width, size.height),
-                         splitLeftLabel(state), splitRightLabel(state), state.split_divider);
-    useModelOf(state.scene);
-  }
-  return withCaption(state, std::move(image));
+  // The slide the view shows, composed as `render` composes it (slide/slide.h): the tiles drawn
+  // offscreen, labelled, the map's legend, the caption.
+  const TileDrawer draw = [&](const Scene& scene) {
+    useModelOf(scene);
+    return captureSceneOffscreen(*renderer_, scene, scene.render.width, scene.render.height, map);
+  };
+  const std::optional<MapLegend> legend =
+      map != nullptr ? std::optional<MapLegend>(mapLegend(*map)) : std::nullopt;
+  Slide slide = viewSlide(state, size);
+  if (map != nullptr) slide.split_right.reset();  // a map shows the left side whole
+  ImageRGBA8 image = composeSlide(slide, draw, legend);
+  useModelOf(state.scene);
+  return image;
 }
 
 void SceneView::prewarmNeighbourStep(const ViewerState& state, PixelSize size) {
@@ -282,9 +253,9 @@ void SceneView::prewarmNeighbourStep(const ViewerState& state, PixelSize size) {
   const int count = int(state.lesson->slides.size());
   for (int step : {state.step + 1, state.step - 1}) {
     if (step < 0 || step >= count || !warm_steps_.insert(step).second) continue;
-    const LessonSlide& slide = state.lesson->slides[std::size_t(step)];
+    const Slide& slide = state.lesson->slides[std::size_t(step)];
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    for (const Scene* scene : {&slide.scene, slide.compare ? &*slide.compare : nullptr}) {
+    for (const Scene* scene : {&slide.scene, slide.split_right ? &*slide.split_right : nullptr}) {
       // Another model decides its own program (its textures): built when it is shown.
       if (scene != nullptr && scene->mesh_path == uploaded_mesh_) {
         renderer_->prewarm(*scene, size.width, size.height);

@@ -2,9 +2,6 @@
 
 #include <algorithm>
 
-#include "scene/variants.h"
-#include "shading/difference_map.h"
-#include "text/burned_text.h"
 #include "viewer/viewer_state.h"
 
 namespace phong {
@@ -16,55 +13,38 @@ bool codeShown(const ViewerState& state) {
          !state.lesson->slides.at(std::size_t(state.step)).code.empty();
 }
 
-int captionBand(const ViewerState& state, PixelSize size) {
-  if (!state.lesson || size.empty()) return 0;
-  const std::string& caption = state.lesson->lesson.steps.at(std::size_t(state.step)).caption;
-  return captionBandHeight(size.width, size.height, caption);
+Slide viewSlide(const ViewerState& state, PixelSize size) {
+  Slide slide;
+  slide.scene = state.scene;
+  slide.scene.render.width = std::max(size.width, 1);
+  slide.scene.render.height = std::max(size.height, 1);
+  if (gridShown(state)) {
+    // The variants follow the scene as it is edited: each is the scene with its changes.
+    for (const Scene& variant : variantScenesOf(state)) {
+      slide.variants.push_back(variant);
+      slide.variants.back().render = slide.scene.render;
+    }
+    for (const SceneVariant& variant : state.grid.variants) {
+      slide.variant_labels.push_back(variant.label);
+    }
+    slide.difference = state.grid.difference;
+  } else if (state.split) {
+    slide.split_right = splitRightScene(state);
+    slide.split_right->render = slide.scene.render;
+    slide.left_label = splitLeftLabel(state);
+    slide.right_label = splitRightLabel(state);
+    slide.split_divider = state.split_divider;
+  }
+  if (state.lesson) {
+    const LessonStep& step = state.lesson->lesson.steps.at(std::size_t(state.step));
+    slide.title = step.title;
+    slide.caption = step.caption;
+  }
+  return slide;
 }
 
 std::vector<ViewRegion> viewRegions(const ViewerState& state, PixelSize size) {
-  const TileRect whole{0, 0, size.width, size.height};
-  if (gridShown(state)) {
-    // The variants follow the scene as it is edited: each is the scene with its changes.
-    const std::vector<Scene>& variants = variantScenesOf(state);
-    // The caption's band left free, as on the captioned slide: the caption covers no tile.
-    const int height = std::max(1, size.height - captionBand(state, size));
-    const std::vector<TileRect> tiles = gridTiles(state.grid.tileCount(), size.width, height);
-    std::vector<ViewRegion> regions;
-    for (std::size_t i = 0; i < variants.size(); ++i) {
-      regions.push_back({tileScene(variants[i], tiles[i].width, tiles[i].height),
-                         tiles[i],
-                         tiles[i],
-                         state.grid.variants[i].label,
-                         false,
-                         {-1, -1}});
-    }
-    if (state.grid.difference) {
-      const auto [a, b] = *state.grid.difference;
-      ViewRegion difference{regions[std::size_t(a)].scene,
-                            tiles.back(),
-                            tiles.back(),
-                            differenceLabel(state.grid.variants[std::size_t(a)].label,
-                                            state.grid.variants[std::size_t(b)].label),
-                            true,
-                            {a, b}};
-      regions.push_back(std::move(difference));
-    }
-    return regions;
-  }
-  if (state.split) {
-    const int split =
-        std::clamp(int(state.split_divider * float(size.width) + 0.5f), 0, size.width);
-    return {
-        {state.scene, whole, {0, 0, split, size.height}, splitLeftLabel(state), false, {-1, -1}},
-        {splitRightScene(state),
-         whole,
-         {split, 0, size.width - split, size.height},
-         splitRightLabel(state),
-         false,
-         {-1, -1}}};
-  }
-  return {{state.scene, whole, whole, "", false, {-1, -1}}};
+  return slideTiles(viewSlide(state, size));
 }
 
 int regionAt(const std::vector<ViewRegion>& regions, int x, int y) {

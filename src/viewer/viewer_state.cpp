@@ -8,7 +8,7 @@
 namespace phong {
 namespace {
 
-const LessonSlide* currentSlide(const ViewerState& state) {
+const Slide* currentSlide(const ViewerState& state) {
   if (!state.lesson || state.step < 0 || state.step >= int(state.lesson->slides.size())) {
     return nullptr;
   }
@@ -17,8 +17,8 @@ const LessonSlide* currentSlide(const ViewerState& state) {
 
 // A step compared with another step (not with another lighting model of itself).
 bool comparesSteps(const ViewerState& state) {
-  const LessonSlide* slide = currentSlide(state);
-  if (slide == nullptr || !slide->compare) return false;
+  const Slide* slide = currentSlide(state);
+  if (slide == nullptr || !slide->split_right) return false;
   const auto& compare = state.lesson->lesson.steps[std::size_t(state.step)].compare;
   return compare && !compare->lighting_model;
 }
@@ -39,18 +39,19 @@ std::shared_ptr<const ViewerLesson> loadViewerLesson(const std::string& path,
 }
 
 Scene splitRightScene(const ViewerState& state) {
-  if (comparesSteps(state)) return *currentSlide(state)->compare;
+  if (comparesSteps(state)) return *currentSlide(state)->split_right;
   Scene right = state.scene;  // live: the edits of the left side show on both
   right.lighting_model = otherModel(state.scene.lighting_model);
   return right;
 }
 
 std::string splitLeftLabel(const ViewerState& state) {
-  return comparesSteps(state) ? currentSlide(state)->label : toString(state.scene.lighting_model);
+  return comparesSteps(state) ? currentSlide(state)->left_label
+                              : toString(state.scene.lighting_model);
 }
 
 std::string splitRightLabel(const ViewerState& state) {
-  return comparesSteps(state) ? currentSlide(state)->compare_label
+  return comparesSteps(state) ? currentSlide(state)->right_label
                               : toString(otherModel(state.scene.lighting_model));
 }
 
@@ -94,13 +95,13 @@ std::string goToStep(ViewerState& state, int step) {
     return step < 0 ? "the first step" : "the last step (" + std::to_string(count) + ")";
   }
   state.step = step;
-  const LessonSlide& slide = state.lesson->slides[std::size_t(step)];
+  const Slide& slide = state.lesson->slides[std::size_t(step)];
   state.scene = slide.scene;
   state.home_camera = slide.scene.camera;
   const VariantGrid& grid = state.lesson->lesson.steps[std::size_t(step)].grid;
   state.grid = grid.empty() ? state.command_line_grid : grid;
   state.show_grid = !state.grid.empty();
-  state.split = slide.compare.has_value() && !state.show_grid;
+  state.split = slide.split_right.has_value() && !state.show_grid;
   state.split_divider = 0.5f;
   markSaved(state);
   state.history.reset(slide.scene);

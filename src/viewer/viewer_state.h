@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "load/lesson_input.h"
 #include "scene/lesson.h"
 #include "scene/scene.h"
 #include "scene/variants.h"
 #include "shading/false_colour.h"
+#include "slide/lesson_slides.h"
 #include "viewer/scene_history.h"
 
 namespace phong {
@@ -21,7 +21,7 @@ namespace phong {
 // A lesson opened in the viewer: its steps as written (docs/lessons.md).
 struct ViewerLesson {
   Lesson lesson;
-  std::vector<LessonSlide> slides;
+  std::vector<Slide> slides;
 };
 
 struct ViewerState {

@@ -7,8 +7,8 @@
 
 #include <gtest/gtest.h>
 
-#include "load/lesson_input.h"
 #include "scene/lesson.h"
+#include "slide/lesson_slides.h"
 #include "support/temp_path.h"
 #include "util/error.h"
 
@@ -36,7 +36,7 @@ TEST(Lesson, TheReportLessonResolvesStepByStep) {
   const Lesson lesson = loadLesson(path);
   ASSERT_GE(lesson.steps.size(), 10u);
   std::map<std::string, ModelData> models;
-  const std::vector<LessonSlide> slides = loadLessonSlides(lesson, models);
+  const std::vector<Slide> slides = loadLessonSlides(lesson, models);
   ASSERT_EQ(slides.size(), lesson.steps.size());
   EXPECT_EQ(models.size(), 1u);  // one mesh, loaded once for every step
   // Step 1: the guided light alone; step 2 keeps step 1's changes and adds its own.
@@ -63,7 +63,7 @@ TEST(Lesson, TheReportLessonResolvesStepByStep) {
   // the report's code, with claims the tests check (cli_lesson_test).
   int compared = 0;
   for (std::size_t i = 0; i < slides.size(); ++i) {
-    const LessonSlide& slide = slides[i];
+    const Slide& slide = slides[i];
     if (slide.variants.size() < 2) continue;
     if (slide.variants[0].lighting_model != LightingModel::Corrected ||
         slide.variants[1].lighting_model != LightingModel::ReportExact) {
@@ -85,11 +85,11 @@ TEST(Lesson, AStepComparedWithAnotherCarriesThatStepsScene) {
                       << kSource << R"(/assets/scenes/report.json", "compare": 2},
     {"title": "far", "caption": "Far.", "set": {"lights[1].position": [0, 0, -12]}}]})";
   std::map<std::string, ModelData> models;
-  const std::vector<LessonSlide> slides = loadLessonSlides(loadLesson(path), models);
-  ASSERT_TRUE(slides[0].compare.has_value());
-  EXPECT_EQ(slides[0].compare->lights[1].position, glm::vec3(0, 0, -12));
-  EXPECT_EQ(slides[0].compare_label, "step 2: far");
-  EXPECT_EQ(slides[0].label, "step 1");
+  const std::vector<Slide> slides = loadLessonSlides(loadLesson(path), models);
+  ASSERT_TRUE(slides[0].split_right.has_value());
+  EXPECT_EQ(slides[0].split_right->lights[1].position, glm::vec3(0, 0, -12));
+  EXPECT_EQ(slides[0].right_label, "step 2: far");
+  EXPECT_EQ(slides[0].left_label, "step 1");
   fs::remove_all(dir);
 }
 
@@ -212,7 +212,7 @@ TEST(Lesson, AStepsCodeIsCutFromTheFileAndAnAbsentPartIsRefused) {
                            R"js(", "part": "attenuation", "highlight": ["length (PI)"],
        "label": "the report's code as written"
 })js";
-  const std::vector<LessonSlide> slides = loadLessonSlides(loadLesson(lesson(both)), models);
+  const std::vector<Slide> slides = loadLessonSlides(loadLesson(lesson(both)), models);
   ASSERT_EQ(slides.at(0).code.size(), 2u);
   const CodeExcerpt& ours = slides[0].code[0];
   EXPECT_EQ(ours.title, "phong.frag: attenuation()");
@@ -243,7 +243,7 @@ TEST(Lesson, AStepsCodeIsCutFromTheFileAndAnAbsentPartIsRefused) {
   }
   // Where the code is optional (the viewer, inspect, render without --code), it is left out
   // and the step stays.
-  const std::vector<LessonSlide> kept = loadLessonSlides(
+  const std::vector<Slide> kept = loadLessonSlides(
       loadLesson(lesson(R"js({"file": ")js" + frag + R"js(", "part": "shadeTwice"})js")), models,
       {}, StepCodeNeed::Optional);
   ASSERT_EQ(kept.size(), 1u);

@@ -36,7 +36,7 @@ ALLOWED = {
     "render": BELOW_RENDER,
     "platform": {"gl", "image", "util"},
     "process": {"util"},
-    "slide": {"render", "text"} | BELOW_RENDER,
+    "slide": {"text", "load"} | BELOW_RENDER - {"gl"},
     "headless": {"slide", "render", "platform", "load", "text", "video"} | BELOW_RENDER,
     "grade": {"headless", "process", "slide", "render", "platform", "load", "text", "video"}
     | BELOW_RENDER,
@@ -52,7 +52,7 @@ EXTRA_TARGETS = {"phong_glad": "gl", "phong_imgui_backends": "viewer", "phong_wa
 
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([a-z_]+)/[^"]+"', re.M)
 # The plain-data layers: no UI toolkit, no window system, no GL (nor the layers that bring them).
-PLAIN_DATA = {"util", "scene", "image", "text", "gltf", "video", "shading", "load"}
+PLAIN_DATA = {"util", "scene", "image", "text", "gltf", "video", "shading", "load", "slide"}
 TOOLKIT = re.compile(r'^\s*#\s*include\s*[<"]((?:imgui|GLFW/|glad/|EGL/|GL/)[^>"]*)[>"]', re.M)
 LINK = re.compile(r"target_link_libraries\(\s*(phong_\w+)([^)]*)\)", re.S)
 

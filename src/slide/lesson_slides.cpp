@@ -1,4 +1,4 @@
-#include "load/lesson_input.h"
+#include "slide/lesson_slides.h"
 
 #include <cstdio>
 
@@ -61,13 +61,14 @@ void checkClaim(const StepClaim& claim, const Scene& scene, const std::string& w
 
 }  // namespace
 
-std::vector<LessonSlide> loadLessonSlides(const Lesson& lesson,
-                                          std::map<std::string, ModelData>& models,
-                                          const LoadOptions& options, StepCodeNeed need) {
-  std::vector<LessonSlide> slides;
+std::vector<Slide> loadLessonSlides(const Lesson& lesson, std::map<std::string, ModelData>& models,
+                                    const LoadOptions& options, StepCodeNeed need) {
+  std::vector<Slide> slides;
   for (std::size_t i = 0; i < lesson.steps.size(); ++i) {
     const LessonStep& step = lesson.steps[i];
-    LessonSlide slide;
+    Slide slide;
+    slide.title = step.title;
+    slide.caption = step.caption;
     slide.scene = step.scene_path.empty() ? slides.back().scene
                                           : loadInputShared(step.scene_path, models, options);
     SceneOverrides overrides;
@@ -80,6 +81,7 @@ std::vector<LessonSlide> loadLessonSlides(const Lesson& lesson,
     for (const SceneVariant& variant : step.grid.variants) {
       try {
         slide.variants.push_back(variantScene(slide.scene, variant, lesson.path));
+        slide.variant_labels.push_back(variant.label);
       } catch (const Error& error) {
         throw Error(lesson.path, "steps[" + std::to_string(i) + "].variants: " + error.message());
       }
@@ -96,34 +98,35 @@ std::vector<LessonSlide> loadLessonSlides(const Lesson& lesson,
         std::fprintf(stderr, "phong-demo: warning: %s (the step shows the rest)\n", said.what());
       }
     }
+    slide.difference = step.grid.difference;
     slides.push_back(std::move(slide));
   }
   // Comparisons second: a step may be compared with a later one.
   for (std::size_t i = 0; i < lesson.steps.size(); ++i) {
     const std::optional<Comparison>& compare = lesson.steps[i].compare;
     if (!compare) continue;
-    LessonSlide& slide = slides[i];
-    slide.label = toString(slide.scene.lighting_model);
+    Slide& slide = slides[i];
+    slide.left_label = toString(slide.scene.lighting_model);
     if (compare->lighting_model) {
-      slide.compare = slide.scene;
-      slide.compare->lighting_model = *compare->lighting_model;
-      slide.compare_label = toString(*compare->lighting_model);
+      slide.split_right = slide.scene;
+      slide.split_right->lighting_model = *compare->lighting_model;
+      slide.right_label = toString(*compare->lighting_model);
     } else {
-      slide.compare = slides[std::size_t(compare->step)].scene;
-      slide.label = "step " + std::to_string(i + 1);
-      slide.compare_label = "step " + std::to_string(compare->step + 1) + ": " +
-                            lesson.steps[std::size_t(compare->step)].title;
+      slide.split_right = slides[std::size_t(compare->step)].scene;
+      slide.left_label = "step " + std::to_string(i + 1);
+      slide.right_label = "step " + std::to_string(compare->step + 1) + ": " +
+                          lesson.steps[std::size_t(compare->step)].title;
     }
   }
   for (std::size_t i = 0; i < lesson.steps.size(); ++i) {
-    const LessonSlide& slide = slides[i];
+    const Slide& slide = slides[i];
     for (std::size_t j = 0; j < lesson.steps[i].claims.size(); ++j) {
       const StepClaim& claim = lesson.steps[i].claims[j];
       // The tiles as the claims number them: the variants, the two sides, or the scene.
       std::vector<const Scene*> tiles;
       for (const Scene& variant : slide.variants) tiles.push_back(&variant);
       if (tiles.empty()) tiles.push_back(&slide.scene);
-      if (slide.variants.empty() && slide.compare) tiles.push_back(&*slide.compare);
+      if (slide.variants.empty() && slide.split_right) tiles.push_back(&*slide.split_right);
       const std::string where =
           "steps[" + std::to_string(i) + "].claims[" + std::to_string(j) + "]";
       for (int t : {claim.a, claim.b}) {
