@@ -117,6 +117,13 @@ if(PHONG_BUILD_VIEWER)
   add_test(NAME viewer_vectors_test
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_vectors_test.py
             $<TARGET_FILE:phong-demo>)
+  # The window is the slide: every step of both lessons on screen against render --captions
+  # --code, at 1920×1080 and at 1280×720 with --ui-scale 2.
+  add_test(NAME viewer_slide_test
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_slide_test.py
+            $<TARGET_FILE:phong-demo> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(viewer_slide_test PROPERTIES LABELS viewer-window TIMEOUT 600)
+  phong_test_environment(viewer_slide_test)
   set_tests_properties(viewer_e2e_test viewer_hot_reload_test viewer_lesson_test
                        viewer_inspector_test viewer_files_test viewer_screen_test viewer_rest_test
                        viewer_projector_test viewer_vectors_test
@@ -249,3 +256,7 @@ set_tests_properties(process_test PROPERTIES LABELS cli TIMEOUT 300)
 phong_test_environment(process_test)
 set_property(TEST process_test APPEND PROPERTY ENVIRONMENT
              "PHONG_CHILD_PROBE=$<TARGET_FILE:child_probe>")
+
+# The slide's one composition: the window's tiles with the chrome blended over them are the
+# PNG's slide, for a frame, a split, a grid with its difference, the code column (no GL).
+phong_add_test(slide_test SOURCES slide/slide_test.cpp LIBS phong_slide)

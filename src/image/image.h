@@ -19,6 +19,14 @@ struct ImageRGBA8 {
   std::uint8_t* pixel(int x, int y) { return &pixels[(std::size_t(y) * width + x) * 4]; }
 };
 
+// A pixel's alpha after a layer of coverage `a` (0 to 1) is drawn over it: premultiplied "over".
+// Text and shading burnt into a frame change its colour as before and leave an opaque frame
+// opaque; burnt into a transparent one (a slide's chrome, slide/slide.h) they leave exactly
+// what blending the chrome over the frame later gives.
+inline std::uint8_t coverOver(std::uint8_t below, float a) {
+  return std::uint8_t(a * 255.0f + float(below) * (1.0f - a) + 0.5f);
+}
+
 // Largest texture or frame edge the project accepts anywhere (files, scenes, CLI).
 constexpr int kMaxImageEdge = 16384;
 

@@ -82,8 +82,10 @@ std::vector<SlideTile> slideTiles(const Slide& slide) {
 namespace {
 
 ImageRGBA8 composeGridSlide(const Slide& slide, const TileDrawer& draw,
-                            const std::optional<MapLegend>& legend) {
+                            const std::optional<MapLegend>& legend,
+                            std::optional<int> difference_drawn_elsewhere) {
   GridImages grid;
+  grid.difference_drawn_elsewhere = difference_drawn_elsewhere;
   for (const Scene& scene : tileScenes(slide)) grid.tiles.push_back(draw(scene));
   grid.labels = slide.variant_labels;
   grid.difference = slide.difference;
@@ -107,13 +109,12 @@ ImageRGBA8 withCodeColumn(const Slide& slide, const ImageRGBA8& frame) {
   return whole;
 }
 
-}  // namespace
-
-ImageRGBA8 composeSlide(const Slide& slide, const TileDrawer& draw,
-                        const std::optional<MapLegend>& legend) {
+ImageRGBA8 compose(const Slide& slide, const TileDrawer& draw,
+                   const std::optional<MapLegend>& legend,
+                   std::optional<int> difference_drawn_elsewhere) {
   ImageRGBA8 image;
   if (!slide.variants.empty()) {
-    image = composeGridSlide(slide, draw, legend);
+    image = composeGridSlide(slide, draw, legend, difference_drawn_elsewhere);
   } else {
     image = draw(slide.scene);
     if (slide.split_right) {
@@ -128,6 +129,25 @@ ImageRGBA8 composeSlide(const Slide& slide, const TileDrawer& draw,
   if (slide.code_width > 0) image = withCodeColumn(slide, image);
   if (!slide.caption.empty()) burnCaption(image, slide.title, slide.caption);
   return image;
+}
+
+}  // namespace
+
+ImageRGBA8 composeSlide(const Slide& slide, const TileDrawer& draw,
+                        const std::optional<MapLegend>& legend) {
+  return compose(slide, draw, legend, std::nullopt);
+}
+
+ImageRGBA8 slideChrome(const Slide& slide, const std::optional<MapLegend>& legend,
+                       int difference_largest) {
+  const TileDrawer transparent = [](const Scene& scene) {
+    ImageRGBA8 none;
+    none.width = scene.render.width;
+    none.height = scene.render.height;
+    none.pixels.assign(std::size_t(none.width) * std::size_t(none.height) * 4, 0);
+    return none;
+  };
+  return compose(slide, transparent, legend, difference_largest);
 }
 
 }  // namespace phong

@@ -76,4 +76,12 @@ using TileDrawer = std::function<ImageRGBA8(const Scene&)>;
 ImageRGBA8 composeSlide(const Slide& slide, const TileDrawer& draw,
                         const std::optional<MapLegend>& legend);
 
+// The same slide with its tiles left transparent: gutters, labels, legends, the divider, the
+// caption and the code column, in premultiplied colour. A window that draws the tiles itself
+// blends this over them ("over": ONE, ONE_MINUS_SRC_ALPHA) and shows composeSlide's picture, up
+// to 8-bit rounding. A grid's difference tile is the window's too; its scale says
+// `difference_largest`.
+ImageRGBA8 slideChrome(const Slide& slide, const std::optional<MapLegend>& legend,
+                       int difference_largest);
+
 }  // namespace phong

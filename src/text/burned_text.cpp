@@ -128,6 +128,7 @@ void shadeBox(ImageRGBA8& image, int x0, int y0, int x1, int y1) {
     for (int x = x0; x < x1; ++x) {
       std::uint8_t* p = image.pixel(x, y);
       for (int k = 0; k < 3; ++k) p[k] = std::uint8_t(p[k] * 0.35f);  // 65 % black over it
+      p[3] = coverOver(p[3], 0.65f);
     }
   }
 }
@@ -150,6 +151,7 @@ void drawLine(ImageRGBA8& image, int x, int y, const std::string& text, const Te
             glyph->alpha[std::size_t(j) * std::size_t(glyph->width) + std::size_t(i)] / 255.0f;
         std::uint8_t* p = image.pixel(px, py);
         for (int k = 0; k < 3; ++k) p[k] = std::uint8_t(p[k] + (ink[k] - p[k]) * a + 0.5f);
+        p[3] = coverOver(p[3], a);
       }
     }
     pen += glyph->advance;

@@ -14,6 +14,7 @@ void fill(ImageRGBA8& image, int x0, int y0, int x1, int y1, const unsigned char
     for (int x = x0; x < x1; ++x) {
       std::uint8_t* p = image.pixel(x, y);
       for (int k = 0; k < 3; ++k) p[k] = rgb[k];
+      p[3] = 255;
     }
   }
 }

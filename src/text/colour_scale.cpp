@@ -26,6 +26,7 @@ void burnColourScale(ImageRGBA8& image, const std::string& title, const std::vec
     for (int x = x0; x < x1; ++x) {
       std::uint8_t* p = image.pixel(x, y);
       for (int k = 0; k < 3; ++k) p[k] = std::uint8_t(p[k] * 0.35f);
+      p[3] = coverOver(p[3], 0.65f);
     }
   }
   burnText(image, margin, margin, title, text);
@@ -37,6 +38,7 @@ void burnColourScale(ImageRGBA8& image, const std::string& title, const std::vec
       const glm::vec3& c = bar[std::size_t(std::min(steps - 1, (x - margin) * steps / bar_width))];
       std::uint8_t* p = image.pixel(x, y);
       for (int k = 0; k < 3; ++k) p[k] = std::uint8_t(std::clamp(c[k], 0.0f, 1.0f) * 255.0f + 0.5f);
+      p[3] = 255;
     }
   }
   const int labels = top + bar_height + 2;

@@ -16,6 +16,7 @@ void fill(ImageRGBA8& image, const TileRect& rect, std::uint8_t value) {
     for (int x = std::max(rect.x, 0); x < std::min(rect.x + rect.width, image.width); ++x) {
       std::uint8_t* p = image.pixel(x, y);
       p[0] = p[1] = p[2] = value;
+      p[3] = 255;
     }
   }
 }
@@ -58,8 +59,14 @@ ImageRGBA8 composeGrid(const GridImages& grid, int width, int full_height, int c
   }
   if (grid.difference) {
     const auto [a, b] = *grid.difference;
-    DifferenceMap difference =
-        differenceBetween(grid.tiles[std::size_t(a)], grid.tiles[std::size_t(b)]);
+    DifferenceMap difference;
+    if (grid.difference_drawn_elsewhere) {
+      difference.image = grid.tiles[std::size_t(a)];
+      std::fill(difference.image.pixels.begin(), difference.image.pixels.end(), 0);
+      difference.largest = *grid.difference_drawn_elsewhere;
+    } else {
+      difference = differenceBetween(grid.tiles[std::size_t(a)], grid.tiles[std::size_t(b)]);
+    }
     burnColourScale(
         difference.image, differenceLabel(grid.labels[std::size_t(a)], grid.labels[std::size_t(b)]),
         viridisSteps(64), "0", std::to_string(difference.largest) + "/255", style.size_px);

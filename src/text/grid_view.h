@@ -22,6 +22,9 @@ struct GridImages {
   // Tiles that are a false-colour map: each carries the map's legend under its label (one legend
   // in the frame's corner would cover the first tile's label).
   std::optional<MapLegend> map_legend;
+  // The difference tile drawn by the caller (the viewer's window, which draws it itself): left
+  // transparent here, its scale saying this largest channel difference.
+  std::optional<int> difference_drawn_elsewhere;
 };
 
 // The text size of a grid's labels in a frame `height` px high (as the split view's labels).

@@ -17,7 +17,7 @@ ImageRGBA8 composeSplit(const ImageRGBA8& left, const ImageRGBA8& right,
     }
     for (int x = std::max(split - 1, 0); x < std::min(split + 1, out.width); ++x) {
       std::uint8_t* p = out.pixel(x, y);
-      p[0] = p[1] = p[2] = 255;  // the divider: 2 px of white
+      p[0] = p[1] = p[2] = p[3] = 255;  // the divider: 2 px of white
     }
   }
   TextStyle style;

@@ -37,6 +37,9 @@ add_library(phong_viewer STATIC
   shader_watch.cpp
   shader_trial.cpp
   viewer_app.cpp
+  viewer_events.cpp
+  viewer_frame.cpp
+  slide_chrome.cpp
   viewer_main.cpp
   viewer_options.cpp
   viewer_state.cpp

@@ -13,7 +13,8 @@
 namespace phong {
 
 std::optional<std::string> InspectorView::pick(SceneView& view, const ViewerState& state,
-                                               PixelSize size, int x, int y) {
+                                               PixelSize area, int x, int y) {
+  const PixelSize size = frameSize(state, area);  // the 3-D view, left of a lesson's code
   if (x < 0 || y < 0 || x >= size.width || y >= size.height) {
     return "pixel " + std::to_string(x) + " " + std::to_string(y) + " is outside the " +
            std::to_string(size.width) + "x" + std::to_string(size.height) +
@@ -21,7 +22,7 @@ std::optional<std::string> InspectorView::pick(SceneView& view, const ViewerStat
   }
   try {
     // In the split view the side under the cursor is the scene probed, in a grid the tile.
-    const std::vector<ViewRegion> regions = viewRegions(state, size);
+    const std::vector<ViewRegion> regions = viewRegions(state, area);
     const int region = regionAt(regions, x, y);
     if (region < 0 || regions[std::size_t(region)].difference) {
       return "pixel " + std::to_string(x) + " " + std::to_string(y) +

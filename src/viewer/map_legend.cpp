@@ -46,10 +46,4 @@ void drawColourScale(const std::string& title, const std::vector<glm::vec3>& bar
                 IM_COL32_WHITE, hi.c_str());
 }
 
-void drawMapLegend(const ViewerState& state, const LectureFonts& fonts) {
-  if (!state.map) return;
-  const MapLegend legend = mapLegend(*state.map);  // what render --show burns in too
-  drawColourScale(legend.title, legend.bar, legend.low, legend.high, fonts);
-}
-
 }  // namespace phong

@@ -1,5 +1,6 @@
-// The false-colour map's legend over the 3-D view: what the map shows, and for a scalar map the
-// colour bar from shading/false_colour.h's table with its range at both ends.
+// A colour scale over the 3-D view that the slide does not have: the split view's difference
+// (Shift+B), a viewer-only view. The false-colour maps' legends are the slide's
+// (slide/slide.h), burnt by text/colour_scale.h.
 #pragma once
 
 #include <string>
@@ -12,8 +13,7 @@
 
 namespace phong {
 
-void drawMapLegend(const ViewerState& state, const LectureFonts& fonts);
-// The same box for any scale: a title, and the bar of `bar_colours` from `lo` to `hi` (none
+// A box for any scale: a title, and the bar of `bar_colours` from `lo` to `hi` (none
 // when empty). text/colour_scale.h burns the same box into a PNG. `corner`: the top-left corner
 // of the part of the window it labels, in window pixels (a grid's tile).
 void drawColourScale(const std::string& title, const std::vector<glm::vec3>& bar_colours,

@@ -98,8 +98,9 @@ void SceneView::drawImage(const ImageRGBA8& image, int x, int y, int view_height
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-DrawReport SceneView::draw(ViewerState& state, PixelSize size) {
+DrawReport SceneView::draw(ViewerState& state, PixelSize area) {
   DrawReport report;
+  const PixelSize size = frameSize(state, area);  // the 3-D view: the slide's frame
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   useModelOf(state.scene);
   std::string shader_error;
@@ -120,7 +121,7 @@ DrawReport SceneView::draw(ViewerState& state, PixelSize size) {
     return report;
   }
   if (gridShown(state)) {
-    drawn = drawGrid(state, size, &shader_error);
+    drawn = drawGrid(state, area, &shader_error);
   } else if (state.split) {
     // Each half through the scissor: the renderer's clear and draw stay inside it.
     const int split = int(state.split_divider * float(size.width) + 0.5f);
@@ -154,12 +155,13 @@ DrawReport SceneView::draw(ViewerState& state, PixelSize size) {
   return report;
 }
 
-bool SceneView::drawGrid(const ViewerState& state, PixelSize size, std::string* shader_error) {
+bool SceneView::drawGrid(const ViewerState& state, PixelSize area, std::string* shader_error) {
   // The gutters white; then each tile through the scissor at its place, the renderer's clear
   // and draw inside it. The difference tile is an image: its two variants drawn offscreen at the
   // tile's size, |a − b| on the CPU, made again only when one of them changed.
-  const Slide slide = viewSlide(state, size);
+  const Slide slide = viewSlide(state, area);
   const std::vector<ViewRegion> regions = slideTiles(slide);
+  const PixelSize size{slide.scene.render.width, slide.scene.render.height};
   glEnable(GL_SCISSOR_TEST);
   glScissor(0, 0, size.width, size.height);
   glClearColor(1.0f, 1.0f, 1.0f, 1.0f);
@@ -220,13 +222,14 @@ bool SceneView::drawGrid(const ViewerState& state, PixelSize size, std::string* 
   return drawn;
 }
 
-ImageRGBA8 SceneView::capture(const ViewerState& state, PixelSize size) {
+ImageRGBA8 SceneView::capture(const ViewerState& state, PixelSize area) {
   const MapSpec* map = state.map ? &*state.map : nullptr;
   if (state.split && state.split_difference && map == nullptr && !gridShown(state)) {
-    Slide slide = viewSlide(state, size);  // Shift+B: the difference where the halves were
+    Slide slide = viewSlide(state, area);  // Shift+B: the difference where the halves were
     slide.split_right.reset();
     return composeSlide(
-        slide, [&](const Scene&) { return splitDifference(state, size); }, std::nullopt);
+        slide, [&](const Scene&) { return splitDifference(state, frameSize(state, area)); },
+        std::nullopt);
   }
   // The slide the view shows, composed as `render` composes it (slide/slide.h): the tiles drawn
   // offscreen, labelled, the map's legend, the caption.
@@ -236,7 +239,7 @@ ImageRGBA8 SceneView::capture(const ViewerState& state, PixelSize size) {
   };
   const std::optional<MapLegend> legend =
       map != nullptr ? std::optional<MapLegend>(mapLegend(*map)) : std::nullopt;
-  Slide slide = viewSlide(state, size);
+  Slide slide = viewSlide(state, area);
   if (map != nullptr) slide.split_right.reset();  // a map shows the left side whole
   ImageRGBA8 image = composeSlide(slide, draw, legend);
   useModelOf(state.scene);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "text/code_view.h"
 #include "viewer/viewer_state.h"
 
 namespace phong {
@@ -13,11 +14,16 @@ bool codeShown(const ViewerState& state) {
          !state.lesson->slides.at(std::size_t(state.step)).code.empty();
 }
 
-Slide viewSlide(const ViewerState& state, PixelSize size) {
+Slide viewSlide(const ViewerState& state, PixelSize area) {
   Slide slide;
   slide.scene = state.scene;
-  slide.scene.render.width = std::max(size.width, 1);
-  slide.scene.render.height = std::max(size.height, 1);
+  slide.scene.render.width = std::max(area.width, 1);
+  slide.scene.render.height = std::max(area.height, 1);
+  if (codeShown(state)) {
+    slide.code = state.lesson->slides.at(std::size_t(state.step)).code;
+    slide.code_width = codeColumnWidth(slide.scene.render.width);
+    slide.scene.render.width = std::max(slide.scene.render.width - slide.code_width, 1);
+  }
   if (gridShown(state)) {
     // The variants follow the scene as it is edited: each is the scene with its changes.
     for (const Scene& variant : variantScenesOf(state)) {
@@ -43,8 +49,13 @@ Slide viewSlide(const ViewerState& state, PixelSize size) {
   return slide;
 }
 
-std::vector<ViewRegion> viewRegions(const ViewerState& state, PixelSize size) {
-  return slideTiles(viewSlide(state, size));
+PixelSize frameSize(const ViewerState& state, PixelSize area) {
+  if (area.empty() || !codeShown(state)) return area;
+  return {std::max(area.width - codeColumnWidth(area.width), 1), area.height};
+}
+
+std::vector<ViewRegion> viewRegions(const ViewerState& state, PixelSize area) {
+  return slideTiles(viewSlide(state, area));
 }
 
 int regionAt(const std::vector<ViewRegion>& regions, int x, int y) {

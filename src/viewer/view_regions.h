@@ -22,12 +22,16 @@ bool gridShown(const ViewerState& state);
 // A lesson step's code is beside the view (its "code", and not turned off with N).
 bool codeShown(const ViewerState& state);
 
-// The slide the view shows at `size`: the state's scene, its split or grid, and in a lesson
-// the step's title and caption (the code column lies beside the view, not in it).
-Slide viewSlide(const ViewerState& state, PixelSize size);
+// The slide the window shows in `area` (the window left of the docked panel): the state's scene,
+// its split or grid, and in a lesson the step's title, caption and code, the code in a column at
+// the right as `render --code` lays it out. The 3-D view is the slide's frame:
+// slide.scene.render's size, from the top left.
+Slide viewSlide(const ViewerState& state, PixelSize area);
+// The 3-D view's size in `area`: the slide's frame.
+PixelSize frameSize(const ViewerState& state, PixelSize area);
 
 // The regions of the view, in order: one; left then right; or the grid's tiles.
-std::vector<ViewRegion> viewRegions(const ViewerState& state, PixelSize size);
+std::vector<ViewRegion> viewRegions(const ViewerState& state, PixelSize area);
 
 // The region holding view pixel (x, y), or -1.
 int regionAt(const std::vector<ViewRegion>& regions, int x, int y);

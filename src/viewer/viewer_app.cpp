@@ -23,6 +23,7 @@
 #include "viewer/scene_edit.h"
 #include "viewer/scene_view.h"
 #include "viewer/shader_trial.h"
+#include "viewer/slide_chrome.h"
 #include "viewer/view_regions.h"
 #include "viewer/viewer_benchmark.h"
 
@@ -65,6 +66,7 @@ ViewerApp::ViewerApp(const ViewOptions& options, const std::string& opened_path,
                            options.vsync && options.benchmark_frames == 0}),
       scene_view_(std::make_unique<SceneView>(options.shader, std::move(model), scene.mesh_path)),
       gizmos_(std::make_unique<GizmoRenderer>(shaderDirectory())),
+      chrome_(std::make_unique<SlideChromeView>(shaderDirectory())),
       imgui_(
           std::make_unique<ImGuiLayer>(window_.handle(), shaderDirectory(), options.panel_cache)),
       // --shader: a student's own file in place of phong.frag, its folder watched for saves.
@@ -211,108 +213,6 @@ void ViewerApp::updatePanelStats(double frame_ms, Clock::time_point now) {
   panel_info_.frame_history = &panel_frame_history_;
 }
 
-bool ViewerApp::dragDivider(const InputEvent& event) {
-  if (!state_.split) return false;
-  const float width = view_window_width_;
-  if (const auto* button = std::get_if<MouseButtonEvent>(&event)) {
-    if (button->button != MouseButton::Left) return false;
-    if (!button->pressed) {
-      const bool was = dragging_divider_;
-      dragging_divider_ = false;
-      return was;
-    }
-    // A press within 8 px of the divider takes it; elsewhere the camera turns as usual.
-    dragging_divider_ = std::abs(cursor_x_ - double(state_.split_divider * width)) <= 8.0;
-    return dragging_divider_;
-  }
-  if (const auto* cursor = std::get_if<CursorEvent>(&event)) {
-    if (!dragging_divider_ || width <= 0.0f) return false;
-    state_.split_divider = std::clamp(float(cursor->x) / width, 0.05f, 0.95f);
-    return true;
-  }
-  return false;
-}
-
-void ViewerApp::processEvents() {
-  window_.takeEvents(events_);
-  const bool ui_keys = imgui_->wantsKeyboard();
-  const bool ui_mouse = imgui_->wantsMouse();
-  const float window_height = float(window_.windowSize().height);
-  for (const InputEvent& event : events_) {
-    if (const auto* cursor = std::get_if<CursorEvent>(&event)) {
-      cursor_x_ = cursor->x;
-      cursor_y_ = cursor->y;
-    }
-    if (!ui_mouse && dragDivider(event)) continue;
-    if (const auto* button = std::get_if<MouseButtonEvent>(&event);
-        button != nullptr && !ui_mouse && button->pressed && button->button == MouseButton::Left &&
-        (button->mods & kModCtrl) != 0) {
-      pickUnderCursor();  // Ctrl + click inspects; it does not start an orbit
-      continue;
-    }
-    if (const auto* key = std::get_if<KeyEvent>(&event)) {
-      if (ui_keys) continue;  // typing into a panel field
-      const bool asked = state_.quit_asked;
-      const CommandResult result = handleKey(*key, state_);
-      if (!result.message.empty()) panel_info_.status = result.message;
-      // Asking before quitting is said where the user looks when the window does not close.
-      if (state_.quit_asked && !asked) report(result.message);
-      perform(result.effect);
-    } else if (const auto* button = std::get_if<MouseButtonEvent>(&event)) {
-      mouse_.onButton(*button, ui_mouse);
-    } else if (const auto* cursor = std::get_if<CursorEvent>(&event)) {
-      if (mouse_.onCursor(*cursor, state_.scene.camera, window_height)) {
-        state_.unsaved_changes = true;
-      }
-    } else if (const auto* drop = std::get_if<DropEvent>(&event)) {
-      if (!drop->paths.empty()) state_.open_request = drop->paths.front();
-    } else if (const auto* scroll = std::get_if<ScrollEvent>(&event)) {
-      // Over the docked panel the wheel is the panel's, even before ImGui has seen the cursor
-      // arrive there (its wantsMouse is the last frame's).
-      const bool over_panel = state_.show_panel && cursor_x_ >= double(view_window_width_);
-      if (mouse_.onScroll(*scroll, state_.scene.camera, ui_mouse || over_panel)) {
-        state_.unsaved_changes = true;
-      }
-    }
-    if (quit_) return;
-  }
-}
-
-void ViewerApp::perform(Effect effect) {
-  switch (effect) {
-    case Effect::None:
-      break;
-    case Effect::SaveScene:
-      report(document_.save(state_));
-      break;
-    case Effect::Screenshot:
-      saveScreenshot();
-      break;
-    case Effect::WindowScreenshot:
-      window_screenshot_pending_ = true;
-      break;
-    case Effect::ReloadShaders:
-      reloadShaders("F5");
-      break;
-    case Effect::PickUnderCursor:
-      pickUnderCursor();
-      break;
-    case Effect::ReloadFromDisk: {
-      std::string message;
-      std::optional<LoadedModels> loaded = document_.reload(state_, &message);
-      adopt(std::move(loaded), message);
-      break;
-    }
-    case Effect::ClearPick:
-      inspector_.clear();
-      panel_info_.inspection = nullptr;
-      break;
-    case Effect::Quit:
-      quit_ = true;
-      break;
-  }
-}
-
 void ViewerApp::adopt(std::optional<LoadedModels> loaded, const std::string& message) {
   report(message);
   if (!loaded) return;  // the scene shown stays, and so do its edits
@@ -340,7 +240,7 @@ void ViewerApp::reloadShaders(const char* why) {
   std::string errors = trial.empty() ? scene_view_->renderer().reloadShaders()
                                      : shaderDisplayName(fragment) + ": " + trial;
   scene_view_->forgetPrewarm();  // the programs built ahead are gone with the old shaders
-  for (const std::string& error : {gizmos_->reload(), imgui_->reloadShaders()}) {
+  for (const std::string& error : {gizmos_->reload(), chrome_->reload(), imgui_->reloadShaders()}) {
     if (!error.empty()) errors += (errors.empty() ? "" : "\n") + error;
   }
   const double ms = msBetween(start, Clock::now());
@@ -358,229 +258,9 @@ void ViewerApp::reloadShaders(const char* why) {
   }
 }
 
-PixelSize ViewerApp::viewSize(const PixelSize& framebuffer) const {
-  PixelSize view = viewBesidePanel(framebuffer);
-  // A lesson step's code takes a column at the view's right, as `render --code` lays it out.
-  if (codeShown(state_)) view.width -= codeColumnWidth(view.width);
-  return view;
-}
-
-PixelSize ViewerApp::viewBesidePanel(const PixelSize& framebuffer) const {
-  const PixelSize window = window_.windowSize();
-  PixelSize view = framebuffer;
-  if (state_.show_panel && !window.empty() && panel_.left() > 0.0f) {
-    // Left of the panel, in framebuffer pixels; never under a quarter of the window (a panel
-    // wider than that, on a narrow window, then lies over the view).
-    const int left = int(panel_.left() * float(framebuffer.width) / float(window.width));
-    view.width = std::clamp(left, framebuffer.width / 4, framebuffer.width);
-  }
-  return view;
-}
-
-void ViewerApp::pickAt(int x, int y) {
-  const std::optional<std::string> said =
-      inspector_.pick(*scene_view_, state_, viewSize(window_.framebufferSize()), x, y);
-  if (said) report(*said);
-}
-
-void ViewerApp::pickUnderCursor() {
-  const PixelSize window = window_.windowSize();
-  const PixelSize framebuffer = window_.framebufferSize();
-  if (window.empty() || framebuffer.empty()) return;
-  // Cursor positions are screen coordinates; the probe reads framebuffer pixels (HiDPI: 2×).
-  pickAt(int(cursor_x_ * framebuffer.width / window.width),
-         int(cursor_y_ * framebuffer.height / window.height));
-}
-
-void ViewerApp::drawFrame(const PixelSize& framebuffer) {
-  // --pick once the panel has been laid out (the first frame places it): the 3-D view's size,
-  // and the point the frame shows there, are then the ones the user sees.
-  if (options_.pick && frames_drawn_ == 1) {
-    const PixelSize view = viewSize(framebuffer);
-    const int x = (*options_.pick)[0], y = (*options_.pick)[1];
-    if (x >= view.width || y >= view.height) {
-      // As `inspect --pixel` outside the image: bad usage, exit 2, said in one line.
-      std::fprintf(stderr, "phong-demo: error: --pick: %d %d is outside the %dx%d 3-D view\n", x, y,
-                   view.width, view.height);
-      exit_code_ = kExitUsage;
-      quit_ = true;
-      return;
-    }
-    pickAt(x, y);
-  }
-  ++frames_drawn_;
-  // The 3-D view is the window left of the docked panel: nothing is drawn under the panel.
-  const PixelSize view = viewSize(framebuffer);
-  view_window_width_ =
-      float(view.width) * float(window_.windowSize().width) / float(std::max(framebuffer.width, 1));
-  const DrawReport drawn = scene_view_->draw(state_, view);
-  if (!drawn.message.empty()) report(drawn.message);
-  if (!drawn.shader_log.empty()) {
-    std::fprintf(stderr, "%s\n", drawn.shader_log.c_str());
-    panel_info_.shader_log = drawn.shader_log;
-  }
-  if (!drawn.status.empty()) panel_info_.status = drawn.status;
-  const float arrow_length =
-      0.35f * scene_view_->modelRadius() * std::max(state_.scene.transform.scale.x, 1e-3f);
-  if (const std::optional<std::string> said =
-          inspector_.update(state_, view, arrow_length, panel_.hoveredLight())) {
-    report(*said);
-  }
-  panel_info_.inspection = inspector_.inspection();
-  panel_info_.picks = inspector_.picks();
-  const std::vector<ViewRegion> regions = viewRegions(state_, view);
-  if (gridShown(state_)) {
-    // In a grid the lights' gizmos would stand over every tile: only the inspector's arrows, in
-    // the tile they explain.
-    if (const ViewRegion* tile = inspector_.activeRegion(regions)) {
-      gizmos_->draw(tile->scene, -1, tile->frame.width, tile->frame.height, false,
-                    inspector_.arrows(),
-                    glm::ivec2(tile->frame.x, view.height - tile->frame.y - tile->frame.height));
-    }
-  } else if (state_.show_gizmos || inspector_.active()) {
-    gizmos_->draw(state_.scene, state_.selected_light, view.width, view.height, state_.show_gizmos,
-                  inspector_.arrows());
-  }
-  if (state_.ui_scale != imgui_->uiScale()) {
-    imgui_->setUiScale(state_.ui_scale);
-    char text[96];
-    std::snprintf(text, sizeof text, "UI scale %.2f: the panel's font %.0f px",
-                  double(state_.ui_scale), double(imgui_->panelFontPixels()));
-    report(text);
-  }
-  imgui_->beginFrame();
-  Effect panel_effect = Effect::None;
-  if (gridShown(state_)) {
-    drawGridOverlay(regions, imgui_->lectureFonts(),
-                    view_window_width_ / float(std::max(view.width, 1)),
-                    scene_view_->differenceLargest(), state_.map ? &*state_.map : nullptr);
-  } else {
-    if (!state_.map && !state_.split_difference) {
-      drawSplitOverlay(state_, imgui_->lectureFonts(), view_window_width_);
-    }
-    drawMapLegend(state_, imgui_->lectureFonts());
-  }
-  if (state_.split && state_.split_difference && scene_view_->hasDifference()) {
-    drawColourScale(
-        "|" + splitLeftLabel(state_) + " − " + splitRightLabel(state_) + "|", viridisSteps(64), "0",
-        std::to_string(scene_view_->differenceLargest()) + "/255", imgui_->lectureFonts());
-  }
-  inspector_.drawLabels(state_, framebuffer, window_.windowSize(), view);
-  if (!gridShown(state_)) {
-    drawOffscreenLights(state_, view_window_width_, float(window_.windowSize().height));
-  }
-  if (state_.show_panel) panel_effect = panel_.draw(state_, panel_info_);
-  const float caption_height =
-      drawLessonCaption(state_, imgui_->lectureFonts(), view_window_width_);
-  drawHud(state_, imgui_->lectureFonts(), view_window_width_, caption_height);
-  const float to_window =
-      float(window_.windowSize().width) / float(std::max(window_.framebufferSize().width, 1));
-  drawLessonCode(state_, view_window_width_,
-                 float(viewBesidePanel(window_.framebufferSize()).width - view.width) * to_window,
-                 caption_height);
-  drawShaderBanner(panel_info_.shader_log, imgui_->lectureFonts(), view_window_width_);
-  drawQuitQuestion(state_, imgui_->lectureFonts(), view_window_width_,
-                   float(window_.windowSize().height));
-  if (state_.show_help) panel_.drawHelp(state_);
-  // The folders are read once when the list opens, not every frame it is shown.
-  if (state_.show_open && !open_candidates_read_) {
-    open_candidates_ = openCandidates(document_.openedPath());
-    open_candidates_read_ = true;
-  }
-  if (!state_.show_open) open_candidates_read_ = false;
-  panel_info_.open_candidates = &open_candidates_;
-  panel_.drawOpenList(state_, panel_info_);
-  // The panel's strip, right of the 3-D view: the background with the panel over it.
-  Backdrop strip;
-  strip.rect = {view.width, 0, framebuffer.width, framebuffer.height};
-  const glm::vec3& background = state_.scene.render.background;
-  std::copy(&background.r, &background.r + 3, strip.colour);
-  // Where the window can present a part of the frame, the strip is drawn only when the panel
-  // changed, and otherwise only the 3-D view is presented: on llvmpipe the strip is a pass over
-  // ~300k pixels a frame (bench/viewer_frames.sh).
-  const bool refresh = window_.takeRefreshRequest();
-  const bool strip_kept =
-      window_.presentsRegions() && strip_on_screen_ && !refresh && !window_screenshot_pending_;
-  const bool strip_drawn =
-      imgui_->endFrame(framebuffer.width, framebuffer.height, strip, strip_kept);
-  keepValid(state_.scene, state_.home_camera);
-  clampSelection(state_);
-  if (!state_.open_request.empty()) {
-    const std::string path = std::move(state_.open_request);
-    state_.open_request.clear();
-    std::string message;
-    std::optional<LoadedModels> loaded = document_.open(path, state_, &message);
-    adopt(std::move(loaded), message);
-  }
-  // One undo step per settled edit: a drag (camera or widget) is one step, when it ends.
-  state_.history.settle(state_.scene, mouse_.dragging() || imgui_->editing());
-  if (window_screenshot_pending_) {
-    window_screenshot_pending_ = false;
-    saveWindowScreenshot(framebuffer);
-  }
-  if (strip_drawn || strip.rect.empty() || !window_.presentsRegions()) {
-    window_.swapBuffers();
-    strip_on_screen_ = !strip.rect.empty();
-  } else {
-    window_.presentRegion(0, 0, view.width, view.height);  // the panel shows as it was
-  }
-  if (const GLenum error = glGetError(); error != GL_NO_ERROR) {
-    char text[64];
-    std::snprintf(text, sizeof text, "GL error 0x%04x in a frame", error);
-    report(text);
-  }
-  perform(panel_effect);
-}
-
-void ViewerApp::saveScreenshot() {
-  // The size now, even when the resize has not been drawn yet; minimised: the last one drawn.
-  // The 3-D view as shown (left of the docked panel): what `render` makes at that size.
-  const PixelSize current = window_.framebufferSize();
-  const PixelSize size = viewSize(current.empty() ? last_framebuffer_ : current);
-  if (size.empty()) {
-    report("no screenshot: the window has no size yet");
-    return;
-  }
-  const std::string path = document_.nextScreenshotPath();
-  try {
-    writePngAtomic(scene_view_->capture(state_, size), path);
-    report("3-D view " + std::to_string(size.width) + "x" + std::to_string(size.height) +
-           " written to " + path);
-  } catch (const Error& error) {
-    report(std::string("no screenshot: ") + error.what());
-  }
-}
-
-void ViewerApp::saveWindowScreenshot(const PixelSize& framebuffer) {
-  const std::string path = document_.nextWindowScreenshotPath();
-  try {
-    writePngAtomic(captureWindow(framebuffer.width, framebuffer.height), path);
-    report("window written to " + path);
-  } catch (const Error& error) {
-    report(std::string("no window screenshot: ") + error.what());
-  }
-}
-
 void ViewerApp::report(const std::string& message) {
   panel_info_.status = message;
   std::fprintf(stderr, "phong-demo: %s\n", message.c_str());
-}
-
-double ViewerApp::drawBareFrame(const PixelSize& framebuffer) {
-  // The limit the viewer is measured against: the same mesh, the same compiled shade() variant,
-  // the same 3-D view in the same window, and nothing else: no panel, gizmos, overlays, strip
-  // clear or readback; only the draw (with its one clear) and the swap.
-  const Clock::time_point start = Clock::now();
-  const PixelSize view = viewSize(framebuffer);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  scene_view_->renderer().draw(state_.scene, view.width, view.height);
-  // Presented as the viewer presents the view; the strip beside it stays as it was shown.
-  if (window_.presentsRegions() && view.width < framebuffer.width) {
-    window_.presentRegion(0, 0, view.width, view.height);
-  } else {
-    window_.swapBuffers();
-  }
-  return msBetween(start, Clock::now());
 }
 
 }  // namespace phong

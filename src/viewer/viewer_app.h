@@ -34,6 +34,7 @@ namespace phong {
 class GizmoRenderer;
 class ImGuiLayer;
 class SceneView;
+class SlideChromeView;
 class ViewerBenchmark;
 
 class ViewerApp {
@@ -58,11 +59,18 @@ class ViewerApp {
   void perform(Effect effect);
   void reloadShaders(const char* why);
   void adopt(std::optional<LoadedModels> loaded, const std::string& message);
+  // One frame (viewer_frame.cpp): the --pick of the first frame, the scene and the slide's
+  // chrome, the UI, then presenting it.
   void drawFrame(const PixelSize& framebuffer);
+  bool pickFromCommandLine(const PixelSize& framebuffer);  // false: the pick was bad usage
+  void drawScene(const PixelSize& area);
+  Effect drawUi(const PixelSize& framebuffer, const PixelSize& area);
+  void afterFrame(const PixelSize& framebuffer, const PixelSize& area, bool whole);
   bool dragDivider(const InputEvent& event);  // true: the event moved the split's divider
   // The 3-D view: left of the panel, and of a lesson step's code when it is shown.
   PixelSize viewSize(const PixelSize& framebuffer) const;
-  PixelSize viewBesidePanel(const PixelSize& framebuffer) const;  // the view and the code
+  // The slide: the window left of the docked panel (the 3-D view and a step's code).
+  PixelSize slideArea(const PixelSize& framebuffer) const;
   void pickAt(int x, int y);  // framebuffer pixels of the 3-D view, top-left origin
   void pickUnderCursor();
   void saveScreenshot();
@@ -75,6 +83,7 @@ class ViewerApp {
   GlfwWindow window_;  // before every GL object: destroyed after them
   std::unique_ptr<SceneView> scene_view_;
   std::unique_ptr<GizmoRenderer> gizmos_;
+  std::unique_ptr<SlideChromeView> chrome_;
   std::unique_ptr<ImGuiLayer> imgui_;
   ShaderWatch shader_watch_;
   Document document_;
@@ -101,8 +110,9 @@ class ViewerApp {
   bool quit_ = false;
   int exit_code_ = 0;  // what run() returns: 0, or 2 for bad usage found once the window is open
   bool window_screenshot_pending_ = false;
-  bool strip_on_screen_ = false;  // the window shows the panel's strip as last drawn
-  PixelSize last_framebuffer_;    // the last non-empty size: F12 while minimised still works
+  bool strip_on_screen_ = false;    // the window shows the panel's strip as last drawn
+  PixelSize last_framebuffer_;      // the last non-empty size: F12 while minimised still works
+  std::string chrome_layout_said_;  // PHONG_VIEWER_LAYOUT_LOG: the code column's line, once
 };
 
 }  // namespace phong

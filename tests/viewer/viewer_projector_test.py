@@ -8,9 +8,9 @@
   scene's four lights), the Pixel breakdown lies whole inside the panel, unscrolled: the panel
   says where it laid the section out (PHONG_VIEWER_LAYOUT_LOG); the Lobe and vectors section
   follows it, for the point's α;
-- a lesson step's code stands in a column right of the 3-D view, beside the caption, every line
-  of it on screen with the lines it is about highlighted (issue 25); N hides it, and the 3-D view
-  takes the column back.
+- a lesson step's code stands in a column right of the 3-D view, above the caption, as
+  `render --code` lays the slide out (issue 31), the lines it is about highlighted; N hides it,
+  and the 3-D view takes the column back.
 
 usage: viewer_projector_test.py PHONG_DEMO_EXE
 """
@@ -27,14 +27,14 @@ from viewer_test_support import (Viewer, Xvfb, check, require_tools, run_test,  
                                  take_file)
 
 WIDTH, HEIGHT = 1920, 1080
-VIEW = re.compile(r"3-D view (\d+)x(\d+) written to")
+VIEW = re.compile(r"3-D view (\d+)x(\d+)(?:, with the step's code (\d+)x\d+,)? written to")
 LAYOUT = re.compile(r"layout: the Pixel section from y (-?\d+) to (-?\d+), the panel from "
                     r"(-?\d+) to (-?\d+), scrolled (-?\d+)")
 LOBE = re.compile(r"layout: the Lobe section from y -?\d+ to -?\d+, light (\d+), alpha "
                   r"(\d+), V at phi (-?[\d.]+)")
-CODE = re.compile(r"layout: the code of step (\d+): (\d+) excerpt\(s\), (\d+) lines, (\d+) "
-                  r"highlighted, from x (-?\d+) to (-?\d+), y (-?\d+) to (-?\d+), the caption from "
-                  r"y (-?\d+), content to y (-?\d+)")
+CODE = re.compile(r"layout: the code of (\d+) excerpt\(s\), (\d+) lines, (\d+) highlighted, "
+                  r"from x (-?\d+) to (-?\d+), y (-?\d+) to (-?\d+), the caption from y (-?\d+) "
+                  r"\(step (\d+)\)")
 SOURCE_DIR = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
@@ -91,15 +91,16 @@ def code_beside_caption(exe, xvfb, work, lesson):
     try:
         viewer.wait_for_window()
         viewer.keys(*["Next"] * 6)
-        viewer.wait_for_line(lambda l: "the code of step 7" in l, 60)
+        viewer.wait_for_line(lambda l: "layout: the code of" in l and "(step 7)" in l, 60)
         time.sleep(1.0)
         found = [CODE.search(l) for _, l in viewer.lines if CODE.search(l)]
-        step, excerpts, lines, marked, x0, x1, y0, y1, caption, content = (
+        excerpts, lines, marked, x0, x1, y0, y1, caption, step = (
             int(v) for v in found[-1].groups())
         check(step == 7 and excerpts == 2 and marked == 2 and lines >= 10,
               f"step {step}: {excerpts} excerpts, {lines} lines, {marked} highlighted")
-        check(y0 == 0 and y1 == HEIGHT and content <= y1,
-              f"the code runs to y {content}, its column from {y0} to {y1}: not all on screen")
+        # As `render --code` lays it out: the column right of the frame, above the caption.
+        check(y0 == 0 and y1 == caption and 0 < caption < HEIGHT and x0 < x1,
+              f"the code's column from y {y0} to {y1}, x {x0} to {x1}, the caption from {caption}")
 
         def view_after(*keys):
             since = time.monotonic()
