@@ -27,8 +27,10 @@ Slide viewSlide(const ViewerState& state, PixelSize area) {
   if (gridShown(state)) {
     // The variants follow the scene as it is edited: each is the scene with its changes.
     for (const Scene& variant : variantScenesOf(state)) {
+      // Tiles of one slide; a variant keeps its own background and encoding.
       slide.variants.push_back(variant);
-      slide.variants.back().render = slide.scene.render;
+      slide.variants.back().render.width = slide.scene.render.width;
+      slide.variants.back().render.height = slide.scene.render.height;
     }
     for (const SceneVariant& variant : state.grid.variants) {
       slide.variant_labels.push_back(variant.label);
@@ -36,7 +38,7 @@ Slide viewSlide(const ViewerState& state, PixelSize area) {
     slide.difference = state.grid.difference;
   } else if (state.split) {
     slide.split_right = splitRightScene(state);
-    slide.split_right->render = slide.scene.render;
+    slide.split_right->render = slide.scene.render;  // the halves of one image, as render's
     slide.left_label = splitLeftLabel(state);
     slide.right_label = splitRightLabel(state);
     slide.split_divider = state.split_divider;

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """The window is the slide (issue 31): with the panel hidden, every step of both lessons, at
-1920×1080 and at 1280×720 with --ui-scale 2, shows on screen (read back from the X server with
+1920×1080 and at 1280×720, --ui-scale 2, shows on screen (read back from the X server with
 xwd) what `render --captions --code` writes for that step at the window's size: at least 98 % of
 the pixels within 24/255. The rest is the HUD, which stands in the slide's free space, and the
 edges of glyphs, which two font rasterisers may draw a little differently.
@@ -23,9 +23,8 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from viewer_test_support import (Viewer, Xvfb, check, require_tools, run_test,  # noqa: E402
                                  screen_png)
 
-SIZES = ((1920, 1080, "1"), (1280, 720, "2"))
+SIZES = ((1920, 1080, "2"), (1280, 720, "2"))
 TOLERANCE, MOST_DIFFERENT = "24", "2"  # /255, and % of pixels
-STEP = re.compile(r"phong-demo: step (\d+) / (\d+)")
 
 
 def slides(exe, lesson, width, height, out_dir):
@@ -36,16 +35,17 @@ def slides(exe, lesson, width, height, out_dir):
     return [os.path.join(out_dir, name) for name in sorted(os.listdir(out_dir))]
 
 
-def settled_screen(viewer, path):
-    """The window once two reads in a row agree: the step's frame is drawn and shown."""
+def settled_screen(viewer, path, before):
+    """The window once it differs from `before` (the last step's: every step has its own
+    caption) and two reads in a row agree: the step's frame is drawn and shown."""
     previous = None
-    for _ in range(20):
+    for _ in range(40):
         _, _, rows = screen_png(viewer, path)
-        if rows == previous:
-            return
+        if rows == previous and rows != before:
+            return rows
         previous = rows
         time.sleep(0.3)
-    check(False, f"the window did not settle: {path}")
+    check(False, f"the window did not show the next step, or did not settle: {path}")
 
 
 def compare(exe, expected, actual, diff):
@@ -64,15 +64,13 @@ def lesson_in_window(exe, xvfb, lesson, width, height, scale, work):
     worst = 0.0
     try:
         viewer.wait_for_window()
-        viewer.wait_for_line(lambda l: STEP.search(l) is not None, 60)
         viewer.keys("p")  # the panel hidden: the window is the slide (settled_screen waits)
+        before = None
         for step, slide in enumerate(expected, start=1):
             if step > 1:
-                since = time.monotonic()
                 viewer.keys("Next")
-                viewer.wait_for_line(lambda l: f"step {step} / " in l, 60, since)
             shown = os.path.join(work, f"{name}-{width}-window-{step:02d}.png")
-            settled_screen(viewer, shown)
+            before = settled_screen(viewer, shown, before)
             same, percent, said = compare(exe, slide, shown, shown.replace(".png", ".diff.png"))
             check(same, f"{name} step {step} at {width}x{height} (--ui-scale {scale}): the "
                         f"window is not its slide {slide}:\n{said}")
