@@ -26,6 +26,7 @@ target_link_libraries(phong_util PUBLIC phong_warnings)
 
 add_library(phong_scene STATIC
   scene/scene.cpp
+  scene/lighting_model.cpp
   scene/scene_json.cpp
   scene/scene_validate.cpp
   scene/parameter_ranges.cpp

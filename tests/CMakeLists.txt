@@ -38,7 +38,8 @@ target_link_libraries(phong_test_support PUBLIC phong_shading phong_gltf phong_t
 
 phong_add_test(render_quad_test SOURCES render/render_quad_test.cpp
   LIBS phong_render phong_platform phong_test_support LABELS gl)
-phong_add_test(scene_test SOURCES scene/scene_test.cpp LIBS phong_scene phong_load)
+phong_add_test(scene_test SOURCES scene/scene_test.cpp scene/lighting_model_test.cpp
+  LIBS phong_scene phong_load)
 phong_add_test(phong_reference_test SOURCES shading/phong_reference_test.cpp LIBS phong_shading)
 phong_add_test(difference_map_test SOURCES shading/difference_map_test.cpp LIBS phong_shading)
 phong_add_test(lesson_test SOURCES scene/lesson_test.cpp LIBS phong_load)

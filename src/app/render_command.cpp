@@ -79,8 +79,9 @@ std::optional<RenderJob> parseRenderCommand(const std::vector<std::string>& args
       ->type_name("FILE.frag");
   std::string split;
   app.add_option("--split", split,
-                 "split each frame: the left half as the scene says, the right half in this "
-                 "lighting model (corrected or report-exact), each side labelled")
+                 "split each frame, each side labelled: the left half as the scene says, the "
+                 "right half in this lighting model: " +
+                     lightingModelNames())
       ->type_name("MODEL");
   VariantOptions variants;
   addVariantOptions(app, variants, "each frame", "docs/lessons.md");
@@ -109,7 +110,7 @@ std::optional<RenderJob> parseRenderCommand(const std::vector<std::string>& args
   if (!split.empty()) {
     job.split = lightingModelFromName(split);
     if (!job.split) {
-      throw UsageError("render", "--split: " + std::string(kLightingModelNames) + ", not " + split);
+      throw UsageError("render", "--split: " + lightingModelNames() + ", not " + split);
     }
   }
   if (job.inputs.empty()) throw UsageError("render", "no input scene or model");

@@ -14,10 +14,8 @@ void addSceneOptions(CLI::App& app, SceneOptions& o) {
   app.add_option("--height", o.height, "override the scene's render height " + edge)
       ->check(integerIn(1, kMaxRenderEdge))
       ->type_name("H");
-  app.add_option(
-         "--lighting-model", o.lighting_model_name,
-         "phong (also: corrected; the default), blinn-phong, gouraud, flat, or report-exact (the "
-         "report's code as written): docs/lighting.md")
+  app.add_option("--lighting-model", o.lighting_model_name,
+                 lightingModelHelp() + ": docs/lighting.md")
       ->type_name("M");
   app.add_option("--encoding", o.encoding_name,
                  "how the linear result is written: linear (the course's way, the default) or "
@@ -64,8 +62,8 @@ void finishSceneOptions(SceneOptions& o, const std::string& command) {
   if (!o.lighting_model_name.empty()) {
     o.lighting_model = lightingModelFromName(o.lighting_model_name);
     if (!o.lighting_model) {
-      throw UsageError(command, "--lighting-model must be " + std::string(kLightingModelNames) +
-                                    ", not '" + o.lighting_model_name + "'");
+      throw UsageError(command, "--lighting-model must be " + lightingModelNames() + ", not '" +
+                                    o.lighting_model_name + "'");
     }
   }
   if (!o.encoding_name.empty() && !outputEncodingFromName(o.encoding_name)) {

@@ -83,8 +83,7 @@ std::vector<GradeCase> loadGradeCases(const GradeJob& job, std::map<std::string,
   // The exercise is Phong's sum written linear: a case of another rung of the ladder (Blinn-
   // Phong, flat, sRGB output) is the suite's, not the student's, and never graded.
   const auto other_model = [](const GradeCase& c) {
-    return (c.scene.lighting_model != LightingModel::Corrected &&
-            c.scene.lighting_model != LightingModel::ReportExact) ||
+    return c.scene.lighting_model.rung != Rung::Phong ||
            c.scene.render.encoding != OutputEncoding::Linear;
   };
   for (const GradeCase& c : out) {
@@ -97,7 +96,7 @@ std::vector<GradeCase> loadGradeCases(const GradeJob& job, std::map<std::string,
   out.erase(std::remove_if(out.begin(), out.end(), other_model), out.end());
   if (!job.report_exact_cases) {
     const auto report_exact = [](const GradeCase& c) {
-      return c.scene.lighting_model == LightingModel::ReportExact;
+      return c.scene.lighting_model.code == Code::Report;
     };
     for (const GradeCase& c : out) {
       if (report_exact(c)) not_graded->push_back(c.name);

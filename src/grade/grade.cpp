@@ -64,7 +64,7 @@ class FailingCases {
     int matched = 0;
     for (std::size_t i : failing_) {
       Scene scene = scenes_[i];
-      if (report_exact) scene.lighting_model = LightingModel::ReportExact;
+      if (report_exact) scene.lighting_model.code = Code::Report;
       const ImageDiff diff = compareImages(drawer.draw(scene), frames_[i], job_.tolerance);
       matched += diff.passes(job_.max_bad_percent);
     }

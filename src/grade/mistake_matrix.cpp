@@ -48,7 +48,7 @@ MistakeMatrix buildMistakeMatrix(const GradeJob& job) {
     std::vector<ImageRGBA8> out;
     for (const GradeCase& c : cases) {
       Scene scene = c.scene;
-      if (report_exact) scene.lighting_model = LightingModel::ReportExact;
+      if (report_exact) scene.lighting_model.code = Code::Report;
       out.push_back(drawer.draw(scene));
     }
     frames.push_back(std::move(out));

@@ -76,8 +76,8 @@ void addGrid(Slide& slide, const VariantGrid& grid, const std::string& input) {
 void addSplit(Slide& slide, LightingModel right) {
   slide.split_right = slide.scene;
   slide.split_right->lighting_model = right;
-  slide.left_label = toString(slide.scene.lighting_model);
-  slide.right_label = toString(right);
+  slide.left_label = comparisonLabel(slide.scene.lighting_model, right);
+  slide.right_label = comparisonLabel(right, slide.scene.lighting_model);
 }
 
 Slide lessonSlide(const Lesson& lesson, int step, LessonSlide lesson_slide, const RenderJob& job) {
@@ -222,7 +222,7 @@ void runRenderJob(const RenderJob& job) {
   // Time this thread would spend waiting: the driver compiles what the first draw of a model
   // without textures needs (a big model is the one whose reading takes longest).
   if (preparing.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
-    headless->prewarmBeforeModel(job.lighting_model.value_or(LightingModel::Corrected));
+    headless->prewarmBeforeModel(job.lighting_model.value_or(LightingModel{}));
   }
   PreparedInputs prepared = preparing.get();
   refuseOutputsOverInputs(job, prepared);

@@ -103,11 +103,11 @@ std::vector<LessonSlide> loadLessonSlides(const Lesson& lesson,
     const std::optional<Comparison>& compare = lesson.steps[i].compare;
     if (!compare) continue;
     LessonSlide& slide = slides[i];
-    slide.label = toString(slide.scene.lighting_model);
     if (compare->lighting_model) {
       slide.compare = slide.scene;
       slide.compare->lighting_model = *compare->lighting_model;
-      slide.compare_label = toString(*compare->lighting_model);
+      slide.label = comparisonLabel(slide.scene.lighting_model, *compare->lighting_model);
+      slide.compare_label = comparisonLabel(*compare->lighting_model, slide.scene.lighting_model);
     } else {
       slide.compare = slides[std::size_t(compare->step)].scene;
       slide.label = "step " + std::to_string(i + 1);

@@ -351,16 +351,15 @@ std::vector<std::optional<SurfaceSample>> Renderer::probeRegion(const Scene& sce
                                                                 int region_width,
                                                                 int region_height) {
   // The flat model's probe finds N as its phong.frag does, one normal per face.
-  std::unique_ptr<Variant>& probe = probes_[scene.lighting_model == LightingModel::Flat ? 1 : 0];
+  const bool flat = scene.lighting_model.rung == Rung::Flat;
+  std::unique_ptr<Variant>& probe = probes_[flat ? 1 : 0];
   if (!probe) {
     probe = std::make_unique<Variant>();
     // The data folder's surface.frag, beside phong.vert: the Phong fragment shader may be a
     // student's file anywhere (view --shader).
     const ShaderFiles files{files_.vertex_path,
                             parentDirectory(files_.vertex_path) + "/surface.frag"};
-    probe->program = buildProgram(files, ShaderVariant(scene.lighting_model == LightingModel::Flat
-                                                           ? LightingModel::Flat
-                                                           : LightingModel::Corrected));
+    probe->program = buildProgram(files, ShaderVariant({flat ? Rung::Flat : Rung::Phong}));
     probe->uniforms =
         PhongUniforms::lookUp(probe->program.get(), shaderDisplayName(files.fragment_path));
   }
@@ -426,7 +425,7 @@ std::vector<std::optional<SurfaceSample>> Renderer::probeRegion(const Scene& sce
       sample.ke = at(3);
       // Gouraud's reference needs the point's triangle. The inspector's one pixel always
       // carries it (a later switch to Gouraud explains the same pick); a region, under Gouraud.
-      if (scene.lighting_model == LightingModel::Gouraud || pixels == 1) {
+      if (scene.lighting_model.rung == Rung::Gouraud || pixels == 1) {
         sample.triangle = triangles.at(scene, int(std::lround(values[2][gl + 3])),
                                        int(std::lround(values[1][gl + 3])));
       }

@@ -230,12 +230,33 @@ bool ShaderVariant::operator<(const ShaderVariant& other) const {
                   other.color_texture, other.emissive_texture, other.map);
 }
 
+namespace {
+
+// LIGHTING_MODEL: the shader's one number for both fields (the report's code is a Phong model).
+int shaderLightingModel(LightingModel model) {
+  if (!isDefined(model)) throw Error("lighting_model", lightingModelProblem(model));
+  switch (model.rung) {
+    case Rung::Flat:
+      return 3;
+    case Rung::Gouraud:
+      return 4;
+    case Rung::BlinnPhong:
+      return 2;
+    case Rung::Phong:
+      break;
+  }
+  return model.code == Code::Report ? 1 : 0;
+}
+
+}  // namespace
+
 std::string shaderPreamble(const ShaderVariant& variant) {
   std::string text = "#version 330 core\n";
   text += "#define MAX_LIGHTS " + std::to_string(kMaxLights) + "\n";
   text += std::string("#define REPORT_EXACT ") +
-          (variant.lighting_model == LightingModel::ReportExact ? "1" : "0") + "\n";
-  text += "#define LIGHTING_MODEL " + std::to_string(int(variant.lighting_model)) + "\n";
+          (variant.lighting_model.code == Code::Report ? "1" : "0") + "\n";
+  text += "#define LIGHTING_MODEL " + std::to_string(shaderLightingModel(variant.lighting_model)) +
+          "\n";
   if (variant.encoding == OutputEncoding::Srgb) text += "#define SRGB_OUTPUT 1\n";
   if (variant.fixedCounts()) {
     text += "#define LIGHT_COUNT " + std::to_string(variant.light_count) + "\n";
@@ -253,7 +274,7 @@ std::string shaderPreamble(const ShaderVariant& variant) {
 GlProgram buildProgram(const ShaderFiles& files, const ShaderVariant& variant) {
   // The fragment stage first: an error in phong.frag is its own, also under Gouraud.
   const GlShader fragment = compileStage(GL_FRAGMENT_SHADER, files.fragment_path, variant);
-  const GlShader vertex = variant.lighting_model == LightingModel::Gouraud
+  const GlShader vertex = variant.lighting_model.rung == Rung::Gouraud
                               ? compileGouraudVertexStage(files, variant)
                               : compileStage(GL_VERTEX_SHADER, files.vertex_path, variant);
   GlProgram program(glCreateProgram());
@@ -276,12 +297,12 @@ ReloadableProgram::ReloadableProgram(const std::string& shader_dir, const std::s
                                      std::string uniform_name)
     : files_{shader_dir + "/" + name + ".vert", shader_dir + "/" + name + ".frag"},
       uniform_name_(std::move(uniform_name)),
-      program_(buildProgram(files_, LightingModel::Corrected)),
+      program_(buildProgram(files_, ShaderVariant())),
       uniform_(glGetUniformLocation(program_.get(), uniform_name_.c_str())) {}
 
 std::string ReloadableProgram::reload() {
   try {
-    GlProgram rebuilt = buildProgram(files_, LightingModel::Corrected);
+    GlProgram rebuilt = buildProgram(files_, ShaderVariant());
     uniform_ = glGetUniformLocation(rebuilt.get(), uniform_name_.c_str());
     program_ = std::move(rebuilt);  // the old program is deleted here, exactly once
   } catch (const Error& error) {

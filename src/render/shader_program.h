@@ -29,11 +29,12 @@ constexpr int kMaxLights = 3 * kMaxLightsPerType;
 
 // What the C++ side compiles into a program through #defines.
 struct ShaderVariant {
-  // REPORT_EXACT 0 or 1, and LIGHTING_MODEL: 0 corrected, 1 report-exact, 2 Blinn-Phong, 3 flat,
-  // 4 Gouraud, for which phong.frag's functions are compiled into the vertex stage too. A
-  // student's file may know REPORT_EXACT alone: 2 and 3 are then drawn as corrected, and 4 does
-  // not build.
-  LightingModel lighting_model = LightingModel::Corrected;
+  // The model's two fields as the shader takes them (shaderPreamble, the one place that maps
+  // them): REPORT_EXACT 0 or 1, the code, and LIGHTING_MODEL: 0 corrected, 1 report-exact,
+  // 2 Blinn-Phong, 3 flat, 4 Gouraud, for which phong.frag's functions are compiled into the
+  // vertex stage too. A student's file may know REPORT_EXACT alone: 2 and 3 are then drawn as
+  // corrected, and 4 does not build.
+  LightingModel lighting_model;
   OutputEncoding encoding = OutputEncoding::Linear;  // SRGB_OUTPUT 1 for sRGB
   // -1: the lights are uniforms only (one program for any scene, the shortest compile).
   // Otherwise the scene's light count (LIGHT_COUNT), compiled in with the two masks below:
@@ -52,7 +53,7 @@ struct ShaderVariant {
   // 0: the shaded colour; else SHOW_MAP, a false-colour map (phong.frag's showMap).
   int map = 0;
 
-  ShaderVariant(LightingModel model = LightingModel::Corrected) : lighting_model(model) {}
+  ShaderVariant(LightingModel model = {}) : lighting_model(model) {}
   bool fixedCounts() const { return light_count >= 0; }
   bool operator<(const ShaderVariant& other) const;
 };

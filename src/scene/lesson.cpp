@@ -48,14 +48,13 @@ Comparison readComparison(const LessonReader& r, const json& value, const std::s
   if (value.is_string()) {
     out.lighting_model = lightingModelFromName(value.get<std::string>());
     if (!out.lighting_model) {
-      r.fail(path, std::string("must be a lighting model (") + kLightingModelNames +
+      r.fail(path, "must be a lighting model (" + lightingModelNames() +
                        ") or a step number, not " + printable(value.get<std::string>()));
     }
     return out;
   }
   if (!value.is_number_integer()) {
-    r.fail(path,
-           std::string("must be a lighting model (") + kLightingModelNames + ") or a step number");
+    r.fail(path, "must be a lighting model (" + lightingModelNames() + ") or a step number");
   }
   const long long number = value.get<long long>();
   if (number < 1 || number > step_count) {

@@ -31,32 +31,6 @@ const char* toString(LightType type) {
   return "?";
 }
 
-const char* toString(LightingModel model) {
-  switch (model) {
-    case LightingModel::ReportExact:
-      return "report-exact";
-    case LightingModel::BlinnPhong:
-      return "blinn-phong";
-    case LightingModel::Flat:
-      return "flat";
-    case LightingModel::Gouraud:
-      return "gouraud";
-    case LightingModel::Corrected:
-      break;
-  }
-  return "corrected";
-}
-
-std::optional<LightingModel> lightingModelFromName(std::string_view name) {
-  if (name == "phong") return LightingModel::Corrected;
-  for (LightingModel model :
-       {LightingModel::Corrected, LightingModel::ReportExact, LightingModel::BlinnPhong,
-        LightingModel::Flat, LightingModel::Gouraud}) {
-    if (name == toString(model)) return model;
-  }
-  return std::nullopt;
-}
-
 const char* toString(OutputEncoding encoding) {
   return encoding == OutputEncoding::Srgb ? "srgb" : "linear";
 }

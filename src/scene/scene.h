@@ -10,6 +10,8 @@
 
 #include <glm/glm.hpp>
 
+#include "scene/lighting_model.h"
+
 namespace phong {
 
 // Lights of each type the shader holds (its MAX_*_LIGHTS #defines are set from this).
@@ -54,13 +56,6 @@ struct Material {
   float shininess = 32.0f;   // α
 };
 
-// Which equations shade() uses (docs/lighting.md): the corrected Phong model (the default, also
-// named "phong"), the report's code as written (a teaching aid), Blinn-Phong (max(N·H, 0)^α with
-// H = normalize(L + V) for the specular lobe), flat shading (the Phong sum with one normal per
-// face) or Gouraud (the sum at the vertices, interpolated across each triangle).
-// The numbers are the shader's LIGHTING_MODEL.
-enum class LightingModel { Corrected = 0, ReportExact = 1, BlinnPhong = 2, Flat = 3, Gouraud = 4 };
-
 // How the linear result is written to 8 bits: as it is (the course's way), or encoded to sRGB
 // (the transfer function of IEC 61966-2-1), as a physically minded course would.
 enum class OutputEncoding { Linear, Srgb };
@@ -92,7 +87,7 @@ struct Scene {
   Material material;
   std::vector<Light> lights;
   RenderSettings render;
-  LightingModel lighting_model = LightingModel::Corrected;
+  LightingModel lighting_model;  // the phong rung, the corrected code
   Terms terms;
   // Set by the parser for "lights": "from_model", until loadInput puts the model's lights in
   // `lights` (then false: saved, they are ordinary scene lights). Not part of ==.
@@ -112,12 +107,6 @@ Scene mixScenes(const Scene& a, const Scene& b, float t);
 int countLights(const Scene& scene, LightType type);
 
 const char* toString(LightType type);
-// "corrected", "report-exact", "blinn-phong", "flat": the files' names.
-const char* toString(LightingModel model);
-// The model of that name ("phong" is "corrected"), or nullopt.
-std::optional<LightingModel> lightingModelFromName(std::string_view name);
-constexpr char kLightingModelNames[] =
-    "phong (also: corrected), blinn-phong, gouraud, flat or report-exact";
 const char* toString(OutputEncoding encoding);  // "linear", "srgb"
 std::optional<OutputEncoding> outputEncodingFromName(std::string_view name);
 

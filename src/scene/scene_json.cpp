@@ -155,7 +155,7 @@ void readScene(const SceneReader& r, const json& root, Scene& scene) {
   }
   if (const auto model = root.find("lighting_model"); model != root.end()) {
     const auto parsed = lightingModelFromName(r.string(*model, "lighting_model"));
-    if (!parsed) r.fail("lighting_model", std::string("must be ") + kLightingModelNames);
+    if (!parsed) r.fail("lighting_model", "must be " + lightingModelNames());
     scene.lighting_model = *parsed;
   }
   if (const auto terms = root.find("terms"); terms != root.end()) {

@@ -128,6 +128,8 @@ void validateScene(const Scene& scene, const std::string& file) {
   c.require(scene.render.height >= 1 && scene.render.height <= kMaxRenderEdge, "render.height",
             "must be in [1, " + max_edge + "]");
   c.colour(scene.render.background, "render.background");
+  c.require(isDefined(scene.lighting_model), "lighting_model",
+            lightingModelProblem(scene.lighting_model));
 }
 
 }  // namespace phong

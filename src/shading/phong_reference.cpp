@@ -21,7 +21,7 @@ void phongTerms(const Scene& scene, const Light& light, const glm::vec3& n, cons
   t.clamps_n_dot_l = clamp_n_dot_l;
   const float cosine = !t.lambert ? 1.0f : (clamp_n_dot_l ? std::max(t.n_dot_l, 0.0f) : t.n_dot_l);
   t.r_eye = glm::reflect(-t.l_eye, n);
-  t.blinn = scene.lighting_model == LightingModel::BlinnPhong;
+  t.blinn = scene.lighting_model.rung == Rung::BlinnPhong;
   t.h_eye = glm::normalize(t.l_eye + v);
   if (scene.terms.diffuse) t.diffuse = light.diffuse * kd * cosine;
   if (with_specular && t.n_dot_l > 0.0f) {
@@ -105,7 +105,7 @@ namespace {
 // pixel's Kd multiplies it afterwards), split into its diffuse and specular light.
 GouraudTerms gouraudTerms(const Scene& scene, const glm::mat4& view, const SurfaceSample& sample) {
   Scene at_vertex = scene;
-  at_vertex.lighting_model = LightingModel::Corrected;
+  at_vertex.lighting_model = {Rung::Phong, Code::Corrected};
   GouraudTerms out;
   const std::array<SurfaceVertex, 3> own = {SurfaceVertex{sample.position_eye, sample.normal_eye},
                                             SurfaceVertex{sample.position_eye, sample.normal_eye},
@@ -162,7 +162,7 @@ ShadeTerms explainShade(const Scene& scene, const glm::mat4& view, const Surface
     t.index = int(i);
     t.type = light.type;
     t.enabled = light.enabled;
-    if (scene.lighting_model == LightingModel::ReportExact) {
+    if (scene.lighting_model.code == Code::Report) {
       reportExactLight(scene, view, light, out.p_eye, out.n_eye, out.v_eye, sample.kd, t);
     } else {
       correctedLight(scene, view, light, out.p_eye, out.n_eye, out.v_eye, sample.kd, t);
@@ -173,7 +173,7 @@ ShadeTerms explainShade(const Scene& scene, const glm::mat4& view, const Surface
     out.sum += t.contribution;
     out.lights.push_back(t);
   }
-  if (scene.lighting_model == LightingModel::Gouraud) {
+  if (scene.lighting_model.rung == Rung::Gouraud) {
     // I = Ke + Kd·(interpolated diffuse light) + (interpolated specular light)
     out.gouraud = gouraudTerms(scene, view, sample);
     out.sum = out.emissive + sample.kd * out.gouraud->diffuse_light + out.gouraud->specular_light;

@@ -111,7 +111,7 @@ float srgbEncode(float linear);
 ShadeTerms explainShade(const Scene& scene, const glm::mat4& view, const SurfaceSample& sample);
 
 // I = Ia·Ka + Ke + Σ f_att · s · (Il·Kd·max(N·L, 0) + Is·Ks·max(R·V, 0)^α), clamped to [0, 1];
-// or the report's code as written when scene.lighting_model is ReportExact, Blinn-Phong's lobe,
+// or the report's code as written (scene.lighting_model.code), Blinn-Phong's lobe (its rung),
 // and encoded as render.encoding says: the colour written (ShadeTerms::encoded).
 glm::vec3 shadeReference(const Scene& scene, const glm::mat4& view, const SurfaceSample& sample);
 

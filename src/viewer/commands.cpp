@@ -166,19 +166,18 @@ CommandResult dispatch(const ViewerCommand& c, ViewerState& state) {
     case Command::ToggleEmissive:
       return toggleTerm(scene.terms.emissive, "emissive");
     case Command::ToggleLightingModel:
-      scene.lighting_model = scene.lighting_model == LightingModel::Corrected
-                                 ? LightingModel::ReportExact
-                                 : LightingModel::Corrected;
+      // The code axis: the corrected model and the report's code, a Phong model, so on the
+      // phong rung (from another rung, M goes to the report's code).
+      scene.lighting_model = {kCodeAxisRung, scene.lighting_model.code == Code::Report
+                                                 ? Code::Corrected
+                                                 : Code::Report};
       return {Effect::None, std::string("lighting model: ") + toString(scene.lighting_model)};
     case Command::CycleLightingModel: {
-      // Up the ladder: flat, Gouraud, Phong, Blinn-Phong, then the report's code, then flat.
-      const LightingModel ladder[] = {LightingModel::Flat, LightingModel::Gouraud,
-                                      LightingModel::Corrected, LightingModel::BlinnPhong,
-                                      LightingModel::ReportExact};
-      constexpr std::size_t kRungs = std::size(ladder);
+      // Up the ladder (scene/lighting_model.h), then back to its foot.
+      const std::vector<LightingModel>& ladder = lightingLadder();
       std::size_t at = 0;
-      while (at < kRungs && ladder[at] != scene.lighting_model) ++at;
-      scene.lighting_model = ladder[(at + 1) % kRungs];
+      while (at < ladder.size() && ladder[at] != scene.lighting_model) ++at;
+      scene.lighting_model = ladder[(at + 1) % ladder.size()];
       return {Effect::None, std::string("lighting model: ") + toString(scene.lighting_model)};
     }
     case Command::OrbitCamera:

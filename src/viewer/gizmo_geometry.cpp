@@ -164,7 +164,7 @@ void buildGizmoLines(const Scene& scene, int selected_light, std::vector<GizmoVe
     if (light.type == LightType::Spot) {
       // The axis the shading uses: in report-exact the report's D runs from the eye through the
       // light, whatever the scene's direction says (docs/lighting.md, item 4).
-      const glm::vec3 axis = scene.lighting_model == LightingModel::ReportExact
+      const glm::vec3 axis = scene.lighting_model.code == Code::Report
                                  ? light.position - camera.position
                                  : light.direction;
       cone(sink, light.position, axis, light.cutoff_deg, radius * 6.0f);

@@ -118,12 +118,20 @@ std::vector<KeyBinding> buildBindings() {
   t.push_back(bind(Key::X, Command::ToggleDiffuse, "X", "diffuse terms of all lights on / off"));
   t.push_back(bind(Key::C, Command::ToggleSpecular, "C", "specular terms of all lights on / off"));
   t.push_back(bind(Key::V, Command::ToggleEmissive, "V", "emissive term (Ke) on / off"));
-  t.push_back(withMods(bind(Key::M, Command::CycleLightingModel, "Shift+M",
-                            "up the ladder of lighting models: flat, gouraud, phong, blinn-phong, "
-                            "report-exact"),
-                       kModShift));
-  t.push_back(bind(Key::M, Command::ToggleLightingModel, "M",
-                   "lighting model: corrected / report-exact (the report's code as written)"));
+  static const std::string ladder =
+      std::string("up the ladder of lighting models: ") + lightingLadderText();
+  t.push_back(
+      withMods(bind(Key::M, Command::CycleLightingModel, "Shift+M", ladder.c_str()), kModShift));
+  // The code axis (scene/lighting_model.h), on the phong rung: "corrected / report-exact (...)".
+  static const std::string codes = [] {
+    std::string names, helps;
+    for (const LightingCode& code : kLightingCodes) {
+      names += (names.empty() ? "" : " / ") + std::string(code.name);
+      if (*code.help != 0) helps += (helps.empty() ? "" : "; ") + std::string(code.help);
+    }
+    return "lighting model: " + names + " (" + helps + ")";
+  }();
+  t.push_back(bind(Key::M, Command::ToggleLightingModel, "M", codes.c_str()));
 
   const char* orbit_what = "orbit the camera around its target, degrees";
   t.push_back(stepped(bind(Key::Left, Command::OrbitCamera, "arrow keys", orbit_what),

@@ -14,44 +14,6 @@
 
 namespace phong {
 
-const char* lightingFormulaText(LightingModel model) {
-  static const char* const kCorrectedFormula =
-      "I = Ia·Ka + Ke + Σ over lights of f_att · s · (Il·Kd·max(N·L, 0) + Is·Ks·max(R·V, 0)^α)\n"
-      "f_att = 1 / (c0 + c1·d + c2·d²), d = |Lpos − P|: light to fragment\n"
-      "directional: f_att = 1, s = 1\n"
-      "spot: s = ((cos θ − cos ε) / (1 − cos ε))^n inside the cone (θ: angle from the axis D)";
-  static const char* const kReportExactFormula =
-      "The report's code as written (a teaching aid):\n"
-      "d = |Lpos|: eye to light, so f_att is the same over the whole surface\n"
-      "N·L is not clamped: a light behind a face subtracts colour\n"
-      "the directional light is attenuated too\n"
-      "spot: s · Il · Kd, with neither N·L nor f_att; axis D = eye → light";
-  static const char* const kBlinnPhongFormula =
-      "Blinn-Phong: the Phong sum with the lobe around N\n"
-      "spec = max(N·H, 0)^α, H = normalize(L + V), where N·L > 0\n"
-      "its highlight is wider at one α: about α·4 matches Phong's size";
-  static const char* const kFlatFormula =
-      "Flat: the Phong sum with one normal per face\n"
-      "N = normalize(dP/dx × dP/dy), the face's own, not the interpolated one";
-  static const char* const kGouraudFormula =
-      "Gouraud: the Phong sum at the vertices, interpolated\n"
-      "I = Ke + Kd·lerp(Ia + Σ f_att·s·Il·max(N·L, 0)) + lerp(Σ f_att·s·Is·Ks·max(R·V, 0)^α)\n"
-      "a highlight between vertices is lost or smeared along the triangle";
-  switch (model) {
-    case LightingModel::Gouraud:
-      return kGouraudFormula;
-    case LightingModel::ReportExact:
-      return kReportExactFormula;
-    case LightingModel::BlinnPhong:
-      return kBlinnPhongFormula;
-    case LightingModel::Flat:
-      return kFlatFormula;
-    case LightingModel::Corrected:
-      break;
-  }
-  return kCorrectedFormula;
-}
-
 namespace {
 
 bool colour(const char* label, glm::vec3& c) { return ImGui::ColorEdit3(label, &c.x); }
@@ -93,7 +55,7 @@ void Panel::drawLobeSection(const PixelInspection& inspection, const ViewerState
   const float top = ImGui::GetCursorScreenPos().y;
   const LobeView view =
       drawLobeAndVectors(*light, inspection.terms, inspection.scene.material.shininess,
-                         inspection.scene.lighting_model == LightingModel::BlinnPhong);
+                         inspection.scene.lighting_model.rung == Rung::BlinnPhong);
   if (log_layout_) {
     char line[160];
     std::snprintf(line, sizeof line,
@@ -193,18 +155,18 @@ Effect Panel::draw(ViewerState& state, const PanelInfo& info) {
   bool changed = false;
   if (new_pick) ImGui::SetNextItemOpen(false);
   if (ImGui::CollapsingHeader("Lighting model", ImGuiTreeNodeFlags_DefaultOpen)) {
-    // The ladder, in the order a course climbs it (Shift+M), and the report's code (M).
-    int model = int(state.scene.lighting_model);
-    changed |= ImGui::RadioButton("flat", &model, int(LightingModel::Flat));
-    ImGui::SameLine();
-    changed |= ImGui::RadioButton("gouraud", &model, int(LightingModel::Gouraud));
-    ImGui::SameLine();
-    changed |= ImGui::RadioButton("phong", &model, int(LightingModel::Corrected));
-    ImGui::SameLine();
-    changed |= ImGui::RadioButton("blinn-phong", &model, int(LightingModel::BlinnPhong));
-    changed |= ImGui::RadioButton("report-exact (M)", &model, int(LightingModel::ReportExact));
-    state.scene.lighting_model = LightingModel(model);
-    ImGui::TextWrapped("%s", lightingFormulaText(state.scene.lighting_model));
+    // The ladder (scene/lighting_model.h), in the order a course climbs it (Shift+M): the
+    // rungs on one line, then the report's code (M).
+    for (const LightingModel& model : lightingLadder()) {
+      const bool code = model.code != Code::Corrected;
+      if (&model != &lightingLadder().front() && !code) ImGui::SameLine();
+      const std::string label = lightingModelTitle(model) + std::string(code ? " (M)" : "");
+      if (ImGui::RadioButton(label.c_str(), state.scene.lighting_model == model)) {
+        state.scene.lighting_model = model;
+        changed = true;
+      }
+    }
+    ImGui::TextWrapped("%s", lightingFormula(state.scene.lighting_model));
     Terms& terms = state.scene.terms;
     changed |= ImGui::Checkbox("ambient (Z)", &terms.ambient);
     ImGui::SameLine();
@@ -395,7 +357,7 @@ LightTerms lightTermsAtTarget(const Scene& scene, int index) {
 void Panel::drawPlots(const ViewerState& state, const PanelInfo& info) {
   const Light* light = selectedLight(state);
   if (light == nullptr) return;
-  const bool report = state.scene.lighting_model == LightingModel::ReportExact;
+  const bool report = state.scene.lighting_model.code == Code::Report;
   const LightTerms at_target = lightTermsAtTarget(state.scene, state.selected_light);
   if (light->type == LightType::Directional) {
     ImGui::Separator();

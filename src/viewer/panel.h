@@ -31,9 +31,6 @@ struct PanelInfo {
   const std::vector<std::string>* open_candidates = nullptr;  // Ctrl+O's list
 };
 
-// The equations the panel writes out for a lighting model (UTF-8: · ² Σ α ε θ).
-const char* lightingFormulaText(LightingModel model);
-
 class Panel {
  public:
   Panel();

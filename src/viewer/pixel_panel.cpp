@@ -46,7 +46,7 @@ std::string eightBit(const std::array<int, 3>& c) {
 // is over them. `*clicked` is set when its header is clicked.
 bool lightRows(const LightTerms& l, const Light& light, const Scene& scene, bool open,
                bool* clicked) {
-  const bool report = scene.lighting_model == LightingModel::ReportExact;
+  const bool report = scene.lighting_model.code == Code::Report;
   ImGui::TableNextRow();
   ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, ImGui::GetColorU32(ImGuiCol_Header));
   ImGui::TableNextColumn();

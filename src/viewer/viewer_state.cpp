@@ -23,8 +23,11 @@ bool comparesSteps(const ViewerState& state) {
   return compare && !compare->lighting_model;
 }
 
+// What the split sets beside the model: on the phong rung the other code (corrected |
+// report-exact); on another rung, which has the corrected code alone, the phong rung.
 LightingModel otherModel(LightingModel model) {
-  return model == LightingModel::Corrected ? LightingModel::ReportExact : LightingModel::Corrected;
+  if (model.rung != kCodeAxisRung) return {kCodeAxisRung, Code::Corrected};
+  return {kCodeAxisRung, model.code == Code::Report ? Code::Corrected : Code::Report};
 }
 
 }  // namespace
@@ -46,12 +49,15 @@ Scene splitRightScene(const ViewerState& state) {
 }
 
 std::string splitLeftLabel(const ViewerState& state) {
-  return comparesSteps(state) ? currentSlide(state)->label : toString(state.scene.lighting_model);
+  const LightingModel model = state.scene.lighting_model;
+  return comparesSteps(state) ? currentSlide(state)->label
+                              : comparisonLabel(model, otherModel(model));
 }
 
 std::string splitRightLabel(const ViewerState& state) {
+  const LightingModel model = state.scene.lighting_model;
   return comparesSteps(state) ? currentSlide(state)->compare_label
-                              : toString(otherModel(state.scene.lighting_model));
+                              : comparisonLabel(otherModel(model), model);
 }
 
 std::vector<MapSpec> viewerMaps(const ViewerState& state) {

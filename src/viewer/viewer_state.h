@@ -86,9 +86,11 @@ std::shared_ptr<const ViewerLesson> loadViewerLesson(const std::string& path,
                                                      const LoadOptions& options,
                                                      std::map<std::string, ModelData>& models);
 
-// The scene drawn right of the divider: the step's other step, else `scene` in the other model.
+// The scene drawn right of the divider: the step's other step, else `scene` in the other model:
+// on the phong rung the other code (corrected | report-exact), on another rung the phong rung.
 Scene splitRightScene(const ViewerState& state);
-// The labels of the two sides: "corrected" / "report-exact", or "step 3" / "step 4: <title>".
+// The labels of the two sides: "corrected" / "report-exact", "blinn-phong" / "phong", or
+// "step 3" / "step 4: <title>".
 std::string splitLeftLabel(const ViewerState& state);
 std::string splitRightLabel(const ViewerState& state);
 

@@ -76,7 +76,7 @@ TEST(RenderOptions, ParsesEveryOption) {
   EXPECT_EQ(job->outputs, std::vector<std::string>{"a.png"});
   EXPECT_EQ(job->width, 64);
   EXPECT_EQ(job->height, 48);
-  EXPECT_EQ(job->lighting_model, LightingModel::ReportExact);
+  EXPECT_EQ(job->lighting_model, (LightingModel{Rung::Phong, Code::Report}));
   EXPECT_TRUE(job->verbose);
   const std::optional<RenderJob> many =
       parseRenderCommand({"x/a.json", "b.gltf", "--out-dir", "d"});
@@ -94,7 +94,7 @@ TEST(RenderOptions, BadUsageSaysWhichOptionAndWhy) {
             "unknown option '--frobnicate'");
   EXPECT_EQ(usageMessage({"a.json", "-o"}), "--output needs a value");
   EXPECT_EQ(usageMessage({"a.json", "-o", "a.png", "--lighting-model", "toon"}),
-            "--lighting-model must be phong (also: corrected), blinn-phong, gouraud, flat or "
+            "--lighting-model must be flat, gouraud, phong (also: corrected), blinn-phong or "
             "report-exact, not 'toon'");
   EXPECT_EQ(usageMessage({"a.json", "-o", "a.png", "--encoding", "gamma"}),
             "--encoding must be linear or srgb, not 'gamma'");

@@ -12,6 +12,10 @@
 namespace phong {
 namespace {
 
+// The phong rung's two codes: the corrected model and the report's code as written.
+constexpr LightingModel kCorrected{Rung::Phong, Code::Corrected};
+constexpr LightingModel kReportExact{Rung::Phong, Code::Report};
+
 const std::string kSource = PHONG_SOURCE_DIR;
 
 struct MapCase {
@@ -47,20 +51,20 @@ TEST_P(GpuMap, IsTheCpuReferencesMap) {
 }
 
 const MapCase kCases[] = {
-    {"assets/scenes/report.json", "n_dot_l:0", LightingModel::Corrected},
-    {"assets/scenes/report.json", "attenuation:1", LightingModel::Corrected},
-    {"assets/scenes/report.json", "spot:3", LightingModel::Corrected},
-    {"assets/scenes/report.json", "r_dot_v:0", LightingModel::Corrected},
-    {"assets/scenes/report.json", "light:0", LightingModel::Corrected},
-    {"assets/scenes/report.json", "term:diffuse", LightingModel::Corrected},
-    {"assets/scenes/report.json", "term:specular", LightingModel::Corrected},
-    {"assets/scenes/report.json", "normals", LightingModel::Corrected},
-    {"assets/scenes/report.json", "attenuation:2", LightingModel::ReportExact},
-    {"assets/scenes/report.json", "spot:3", LightingModel::ReportExact},
-    {"assets/scenes/report.json", "n_dot_l:1", LightingModel::ReportExact},
-    {"assets/scenes/default.json", "n_dot_l:1", LightingModel::Corrected},
-    {"assets/scenes/default.json", "r_dot_v:2", LightingModel::Corrected},
-    {"assets/scenes/floor.json", "attenuation:0", LightingModel::Corrected},
+    {"assets/scenes/report.json", "n_dot_l:0", kCorrected},
+    {"assets/scenes/report.json", "attenuation:1", kCorrected},
+    {"assets/scenes/report.json", "spot:3", kCorrected},
+    {"assets/scenes/report.json", "r_dot_v:0", kCorrected},
+    {"assets/scenes/report.json", "light:0", kCorrected},
+    {"assets/scenes/report.json", "term:diffuse", kCorrected},
+    {"assets/scenes/report.json", "term:specular", kCorrected},
+    {"assets/scenes/report.json", "normals", kCorrected},
+    {"assets/scenes/report.json", "attenuation:2", kReportExact},
+    {"assets/scenes/report.json", "spot:3", kReportExact},
+    {"assets/scenes/report.json", "n_dot_l:1", kReportExact},
+    {"assets/scenes/default.json", "n_dot_l:1", kCorrected},
+    {"assets/scenes/default.json", "r_dot_v:2", kCorrected},
+    {"assets/scenes/floor.json", "attenuation:0", kCorrected},
 };
 
 INSTANTIATE_TEST_SUITE_P(Maps, GpuMap, ::testing::ValuesIn(kCases),

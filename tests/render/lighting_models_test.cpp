@@ -61,7 +61,7 @@ TEST_P(LightingModels, TheGpuIsTheCpuReferenceOnEveryCaseOfTheSuite) {
     Scene scene = input.scene;
     scene.render.width = 160;
     scene.render.height = 120;
-    if (scene.lighting_model == LightingModel::ReportExact) continue;  // the report's own model
+    if (scene.lighting_model.code == Code::Report) continue;  // the report's own model
     renderer.adoptModel(scene.mesh_path, std::move(input.model));
     const ImageRGBA8 before = renderer.render(scene);
     scene.lighting_model = GetParam().model;
@@ -76,11 +76,11 @@ TEST_P(LightingModels, TheGpuIsTheCpuReferenceOnEveryCaseOfTheSuite) {
 }
 
 const ModelCase kModels[] = {
-    {"blinn_phong", LightingModel::BlinnPhong, OutputEncoding::Linear},
-    {"flat", LightingModel::Flat, OutputEncoding::Linear},
-    {"gouraud", LightingModel::Gouraud, OutputEncoding::Linear},
-    {"srgb", LightingModel::Corrected, OutputEncoding::Srgb},
-    {"blinn_phong_srgb", LightingModel::BlinnPhong, OutputEncoding::Srgb},
+    {"blinn_phong", LightingModel{Rung::BlinnPhong}, OutputEncoding::Linear},
+    {"flat", LightingModel{Rung::Flat}, OutputEncoding::Linear},
+    {"gouraud", LightingModel{Rung::Gouraud}, OutputEncoding::Linear},
+    {"srgb", LightingModel{Rung::Phong, Code::Corrected}, OutputEncoding::Srgb},
+    {"blinn_phong_srgb", LightingModel{Rung::BlinnPhong}, OutputEncoding::Srgb},
 };
 INSTANTIATE_TEST_SUITE_P(Ladder, LightingModels, ::testing::ValuesIn(kModels),
                          [](const auto& info) { return std::string(info.param.name); });

@@ -126,7 +126,7 @@ std::vector<QuadCase> quadCases() {
     light.specular = {1, 1, 1};
     c.scene.lights = {light};
     c.scene.material.shininess = 16;
-    c.scene.lighting_model = LightingModel::BlinnPhong;
+    c.scene.lighting_model = LightingModel{Rung::BlinnPhong};
   });
   add("BlinnPhongSeveralLights", [](QuadCase& c) {
     Light a = point({-1, 1, 2}, {0.3f, 0.2f, 0.1f}, {1, 0.2f, 0});
@@ -135,14 +135,14 @@ std::vector<QuadCase> quadCases() {
     b.specular = {0.5f, 0.5f, 1};
     c.scene.lights = {a, b};
     c.scene.material.shininess = 64;
-    c.scene.lighting_model = LightingModel::BlinnPhong;
+    c.scene.lighting_model = LightingModel{Rung::BlinnPhong};
   });
   add("FlatFaceNormal", [](QuadCase& c) {
     Light light = point({1, 1, 3}, {0.7f, 0.7f, 0.7f}, {1, 0.1f, 0});
     light.specular = {1, 1, 1};
     c.scene.lights = {light, directional({0.3f, -0.2f, -1}, {0, 0.3f, 0})};
     c.scene.camera.position = {1.5f, 1, 5};
-    c.scene.lighting_model = LightingModel::Flat;
+    c.scene.lighting_model = LightingModel{Rung::Flat};
   });
   // Gouraud: the sum at the quad's four corners, interpolated across its two triangles. The
   // highlight in the middle of the quad is not at a corner: the reference has none either.
@@ -153,14 +153,14 @@ std::vector<QuadCase> quadCases() {
     c.scene.ambient = glm::vec3(0.05f);
     c.scene.material.shininess = 8;
     c.scene.camera.position = {1, 0.5f, 6};
-    c.scene.lighting_model = LightingModel::Gouraud;
+    c.scene.lighting_model = LightingModel{Rung::Gouraud};
   });
   add("GouraudSeveralLights", [](QuadCase& c) {
     c.emissive_factor = {0.1f, 0.0f, 0.05f};
     c.scene.lights = {point({-2, 1, 3}, {0.5f, 0.3f, 0.2f}, {1, 0.2f, 0}),
                       directional({0.3f, -0.2f, -1}, {0, 0.3f, 0}),
                       spot({0, 0, 4}, {0, 0, -1}, 40, 1, {0.2f, 0.2f, 0.6f})};
-    c.scene.lighting_model = LightingModel::Gouraud;
+    c.scene.lighting_model = LightingModel{Rung::Gouraud};
   });
   add("SrgbEncoded", [](QuadCase& c) {
     Light light = point({1, 1, 3}, {0.5f, 0.2f, 0.05f}, {1, 0.3f, 0});
@@ -255,7 +255,7 @@ std::vector<QuadCase> quadCases() {
   });
   add("ReportExactVariant", [](QuadCase& c) {
     c.scene.ambient = glm::vec3(0.1f);
-    c.scene.lighting_model = LightingModel::ReportExact;
+    c.scene.lighting_model = LightingModel{Rung::Phong, Code::Report};
     c.scene.camera.position = {1, 0.5f, 6};
     c.scene.lights = {point({-8, 0, 0}, {1, 0, 0}, {1, 0.3f, 0}),
                       directional({0, 0, -6}, {0, 1, 0}), spot({0, 0, 5}, {0, 0, -1}, 18, 0.5f),
@@ -335,8 +335,8 @@ TEST_F(QuadRenderTest, GouraudLosesAHighlightBetweenTheCorners) {
       out = std::max(out, int(frame.pixels[i]) + frame.pixels[i + 1] + frame.pixels[i + 2]);
     return out;
   };
-  const int phong = brightest(LightingModel::Corrected);
-  const int gouraud = brightest(LightingModel::Gouraud);
+  const int phong = brightest(LightingModel{Rung::Phong, Code::Corrected});
+  const int gouraud = brightest(LightingModel{Rung::Gouraud});
   EXPECT_GE(phong, 3 * 250) << "Phong's highlight is white";
   EXPECT_LT(gouraud, phong - 150) << "Gouraud's brightest pixel, summed over R, G and B";
 }

@@ -21,6 +21,10 @@
 namespace phong {
 namespace {
 
+// The phong rung's two codes: the corrected model and the report's code as written.
+constexpr LightingModel kCorrected{Rung::Phong, Code::Corrected};
+constexpr LightingModel kReportExact{Rung::Phong, Code::Report};
+
 namespace fs = std::filesystem;
 
 class ShaderTest : public ::testing::Test {
@@ -62,6 +66,26 @@ int lineOf(const fs::path& file, const std::string& needle) {
   return -1;
 }
 
+// The two fields as the shader takes them, mapped in one place: the numbers students' files and
+// phong.frag test (LIGHTING_MODEL == 4 for Gouraud), as they always were.
+TEST(ShaderPreamble, TheModelsTwoFieldsGiveTheShadersNumbers) {
+  const std::pair<const char*, const char*> expected[] = {
+      {"flat", "REPORT_EXACT 0\n#define LIGHTING_MODEL 3"},
+      {"gouraud", "REPORT_EXACT 0\n#define LIGHTING_MODEL 4"},
+      {"corrected", "REPORT_EXACT 0\n#define LIGHTING_MODEL 0"},
+      {"blinn-phong", "REPORT_EXACT 0\n#define LIGHTING_MODEL 2"},
+      {"report-exact", "REPORT_EXACT 1\n#define LIGHTING_MODEL 1"}};
+  ASSERT_EQ(lightingLadder().size(), std::size(expected));
+  for (std::size_t i = 0; i < std::size(expected); ++i) {
+    const LightingModel model = lightingLadder()[i];
+    EXPECT_STREQ(toString(model), expected[i].first);
+    EXPECT_NE(shaderPreamble(model).find(expected[i].second), std::string::npos)
+        << toString(model) << ":\n"
+        << shaderPreamble(model);
+  }
+  EXPECT_THROW(shaderPreamble(LightingModel{Rung::Gouraud, Code::Report}), Error);
+}
+
 TEST_F(ShaderTest, EveryProgramInShadersBuildsForBothLightingModels) {
   int programs = 0;
   for (const auto& entry : fs::directory_iterator(shaderDirectory())) {
@@ -69,7 +93,7 @@ TEST_F(ShaderTest, EveryProgramInShadersBuildsForBothLightingModels) {
     fs::path fragment = entry.path();
     fragment.replace_extension(".frag");
     ASSERT_TRUE(fs::exists(fragment)) << entry.path() << " has no .frag";
-    for (LightingModel model : {LightingModel::Corrected, LightingModel::ReportExact}) {
+    for (LightingModel model : {kCorrected, kReportExact}) {
       ShaderVariant compiled_in(model);
       compiled_in.light_count = kMaxLights;   // every slot, with and without each term
       compiled_in.spot_lights = 0x00ff0000u;  // the last eight are spots
@@ -86,8 +110,7 @@ TEST_F(ShaderTest, EveryProgramInShadersBuildsForBothLightingModels) {
 }
 
 TEST_F(ShaderTest, EveryActiveUniformOfPhongIsOneTheCppSideSets) {
-  for (LightingModel model :
-       {LightingModel::Corrected, LightingModel::ReportExact, LightingModel::Gouraud}) {
+  for (LightingModel model : {kCorrected, kReportExact, LightingModel{Rung::Gouraud}}) {
     const GlProgram program = buildProgram(phongShaderFiles(shaderDirectory()), model);
     const PhongUniforms uniforms = PhongUniforms::lookUp(program.get(), "phong.frag");
     const std::set<std::string> known(uniforms.names.begin(), uniforms.names.end());
@@ -110,7 +133,7 @@ TEST_F(ShaderTest, CompileErrorNamesFileAndLine) {
   ASSERT_GT(line, 0);
   replaceLine(dir / "phong.frag", line, "  vec3 V = normalize(-Q);");
   try {
-    buildProgram(phongShaderFiles(dir.string()), LightingModel::Corrected);
+    buildProgram(phongShaderFiles(dir.string()), kCorrected);
     FAIL() << "a broken shader built";
   } catch (const Error& error) {
     const std::string what = error.what();
@@ -125,17 +148,17 @@ TEST_F(ShaderTest, CompileErrorNamesFileAndLine) {
 // Gouraud compiles phong.frag's functions into the vertex stage, before phong.vert: it builds
 // with the lights uniform or compiled in, and an error there names the file and line it is in.
 TEST_F(ShaderTest, GouraudsVertexStageBuildsAndNamesTheFileOfAnError) {
-  ShaderVariant compiled_in(LightingModel::Gouraud);
+  ShaderVariant compiled_in(LightingModel{Rung::Gouraud});
   compiled_in.light_count = kMaxLights;
   compiled_in.spot_lights = 0x00ff0000u;
   compiled_in.specular_lights = 0x00f0f0f0u;
-  for (const ShaderVariant& variant : {ShaderVariant(LightingModel::Gouraud), compiled_in}) {
+  for (const ShaderVariant& variant : {ShaderVariant(LightingModel{Rung::Gouraud}), compiled_in}) {
     EXPECT_NO_THROW(buildProgram(phongShaderFiles(shaderDirectory()), variant));
   }
   const fs::path dir = copyShaders("phong_shader_gouraud");
   const auto expectError = [&](const std::string& file, int line, const std::string& says) {
     try {
-      buildProgram(phongShaderFiles(dir.string()), LightingModel::Gouraud);
+      buildProgram(phongShaderFiles(dir.string()), LightingModel{Rung::Gouraud});
       FAIL() << "a broken shader built";
     } catch (const Error& error) {
       const std::string what = error.what();
@@ -161,7 +184,7 @@ TEST_F(ShaderTest, GouraudsVertexStageBuildsAndNamesTheFileOfAnError) {
   replaceLine(dir / "phong.frag", definition,
               "void sumAtVertex(vec3 P, vec3 N, out vec3 diffuseLight, out vec3 specularLight) {");
   try {
-    buildProgram(phongShaderFiles(dir.string()), LightingModel::Gouraud);
+    buildProgram(phongShaderFiles(dir.string()), LightingModel{Rung::Gouraud});
     FAIL() << "a phong.frag without gouraudVertex built for Gouraud";
   } catch (const Error& error) {
     EXPECT_EQ(std::string(error.what())
@@ -180,7 +203,7 @@ TEST_F(ShaderTest, AMissingSemicolonIsNamedAtItsOwnLine) {
   ASSERT_GT(line, 0);
   replaceLine(dir / "phong.frag", line, "  vec3 V = normalize(-P)");
   try {
-    buildProgram(phongShaderFiles(dir.string()), LightingModel::Corrected);
+    buildProgram(phongShaderFiles(dir.string()), kCorrected);
     FAIL() << "a shader without its ; built";
   } catch (const Error& error) {
     const std::string what = error.what();
@@ -205,10 +228,10 @@ TEST_F(ShaderTest, AStudentsVersionLineIsTakenOrRefusedInWords) {
   }
   const auto write = [&](const std::string& text) { std::ofstream(frag) << text; };
   write("// a student's header comment\n#version 330 core\n" + source);
-  EXPECT_NO_THROW(buildProgram(phongShaderFiles(dir.string()), LightingModel::Corrected));
+  EXPECT_NO_THROW(buildProgram(phongShaderFiles(dir.string()), kCorrected));
   write("#version 450\n" + source);
   try {
-    buildProgram(phongShaderFiles(dir.string()), LightingModel::Corrected);
+    buildProgram(phongShaderFiles(dir.string()), kCorrected);
     FAIL() << "#version 450 built";
   } catch (const Error& error) {
     EXPECT_EQ(std::string(error.what()),
@@ -252,14 +275,14 @@ TEST_F(ShaderTest, APrewarmThatFailsLeavesTheErrorToTheDraw) {
               "const bool CORRECTED = (REPORT_EXACT == 0);");
   Renderer renderer(phongShaderFiles(dir.string()), LightCounts::CompiledIn);  // corrected: builds
   Scene scene;
-  scene.lighting_model = LightingModel::ReportExact;
+  scene.lighting_model = kReportExact;
   EXPECT_FALSE(renderer.prewarm(scene, 16, 16));
   std::string error;
   EXPECT_FALSE(renderer.drawOrFallBack(scene, 16, 16, &error));
   EXPECT_NE(error.find("phong.frag:"), std::string::npos) << error;
   EXPECT_FALSE(renderer.drawOrFallBack(scene, 16, 16, &error));
   EXPECT_EQ(error, "") << "said once per variant";
-  scene.lighting_model = LightingModel::Corrected;
+  scene.lighting_model = kCorrected;
   EXPECT_TRUE(renderer.prewarm(scene, 16, 16));
   EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
   fs::remove_all(dir);
@@ -275,7 +298,7 @@ TEST_F(ShaderTest, CompileErrorNamesTheErrorNotAnEarlierWarning) {
   const int error_line = lineOf(dir / "phong.frag", "vec3 V = normalize(-P);");
   replaceLine(dir / "phong.frag", error_line, "  vec3 V = normalize(-Q);");
   try {
-    buildProgram(phongShaderFiles(dir.string()), LightingModel::Corrected);
+    buildProgram(phongShaderFiles(dir.string()), kCorrected);
     FAIL() << "a broken shader built";
   } catch (const Error& error) {
     const std::string what = error.what();
@@ -288,17 +311,17 @@ TEST_F(ShaderTest, CompileErrorNamesTheErrorNotAnEarlierWarning) {
 TEST_F(ShaderTest, FailedReloadKeepsTheLastGoodProgram) {
   const fs::path dir = copyShaders("phong_shader_reload");
   Renderer renderer(dir.string());
-  const GLuint good = renderer.program(LightingModel::Corrected);
+  const GLuint good = renderer.program(kCorrected);
   const int line = lineOf(dir / "phong.frag", "vec3 V = normalize(-P);");
   replaceLine(dir / "phong.frag", line, "  vec3 V = normalize(-P) +;");
   const std::string error = renderer.reloadShaders();
   EXPECT_NE(error.find("phong.frag:" + std::to_string(line) + ":"), std::string::npos) << error;
-  EXPECT_EQ(renderer.program(LightingModel::Corrected), good);
+  EXPECT_EQ(renderer.program(kCorrected), good);
   EXPECT_TRUE(glIsProgram(good));
 
   replaceLine(dir / "phong.frag", line, "  vec3 V = normalize(-P);");
   EXPECT_EQ(renderer.reloadShaders(), "");
-  EXPECT_NE(renderer.program(LightingModel::Corrected), good);
+  EXPECT_NE(renderer.program(kCorrected), good);
   EXPECT_FALSE(glIsProgram(good)) << "the replaced program must be deleted";
   EXPECT_NO_THROW(checkGlError("reloading"));
   fs::remove_all(dir);
@@ -321,12 +344,12 @@ TEST_F(ShaderTest, AVariantThatDoesNotBuildFallsBackToTheLastGoodProgram) {
   replaceLine(dir / "phong.frag", line, "  vec3 V = normalize(-Q);");
   Scene two_lights = one_light;
   two_lights.lights.push_back(Light{});
-  two_lights.lighting_model = LightingModel::ReportExact;
+  two_lights.lighting_model = kReportExact;
   EXPECT_FALSE(renderer.drawOrFallBack(two_lights, 16, 16, &error));
   EXPECT_NE(error.find("phong.frag:" + std::to_string(line) + ":"), std::string::npos) << error;
   EXPECT_FALSE(renderer.drawOrFallBack(two_lights, 16, 16, &error));
   EXPECT_EQ(error, "") << "said again, or compiled again";
-  EXPECT_EQ(renderer.currentLightingModel(), LightingModel::Corrected);  // what drew
+  EXPECT_EQ(renderer.currentLightingModel(), kCorrected);  // what drew
   EXPECT_THROW(renderer.draw(two_lights, 16, 16), Error);
   EXPECT_NE(renderer.reloadShaders(), "");
   EXPECT_EQ(renderer.program(one_light), good);
@@ -335,31 +358,31 @@ TEST_F(ShaderTest, AVariantThatDoesNotBuildFallsBackToTheLastGoodProgram) {
   replaceLine(dir / "phong.frag", line, "  vec3 V = normalize(-P);");
   EXPECT_EQ(renderer.reloadShaders(), "");
   EXPECT_TRUE(renderer.drawOrFallBack(two_lights, 16, 16, &error));
-  EXPECT_EQ(renderer.currentLightingModel(), LightingModel::ReportExact);
+  EXPECT_EQ(renderer.currentLightingModel(), kReportExact);
   fs::remove_all(dir);
 }
 
 // A reload rebuilds the program in use; every old program is deleted, others built on demand.
 TEST_F(ShaderTest, ReloadDeletesEveryOldProgramAndBuildsOthersOnDemand) {
   Renderer renderer(shaderDirectory());
-  const GLuint report = renderer.program(LightingModel::ReportExact);
-  const GLuint corrected = renderer.program(LightingModel::Corrected);  // now in use
+  const GLuint report = renderer.program(kReportExact);
+  const GLuint corrected = renderer.program(kCorrected);  // now in use
   ASSERT_EQ(renderer.reloadShaders(), "");
-  EXPECT_FALSE(glIsProgram(report) && report != renderer.program(LightingModel::Corrected));
-  EXPECT_FALSE(glIsProgram(corrected) && corrected != renderer.program(LightingModel::Corrected));
-  EXPECT_EQ(renderer.currentLightingModel(), LightingModel::Corrected);
-  EXPECT_NE(renderer.program(LightingModel::ReportExact), 0u);  // built again on demand
+  EXPECT_FALSE(glIsProgram(report) && report != renderer.program(kCorrected));
+  EXPECT_FALSE(glIsProgram(corrected) && corrected != renderer.program(kCorrected));
+  EXPECT_EQ(renderer.currentLightingModel(), kCorrected);
+  EXPECT_NE(renderer.program(kReportExact), 0u);  // built again on demand
 }
 
 TEST_F(ShaderTest, RepeatedReloadsDeleteEveryReplacedProgram) {
   Renderer renderer(shaderDirectory());
   std::vector<GLuint> replaced;
   for (int i = 0; i < 50; ++i) {
-    replaced.push_back(renderer.program(LightingModel::Corrected));
+    replaced.push_back(renderer.program(kCorrected));
     ASSERT_EQ(renderer.reloadShaders(), "");
   }
   // Gone, or handed again to the program now in use: Mesa 25 reuses freed names, Mesa 22 not.
-  const GLuint current = renderer.program(LightingModel::Corrected);
+  const GLuint current = renderer.program(kCorrected);
   for (GLuint name : replaced) EXPECT_FALSE(glIsProgram(name) && name != current) << name;
 }
 

@@ -65,8 +65,8 @@ TEST(Lesson, TheReportLessonResolvesStepByStep) {
   for (std::size_t i = 0; i < slides.size(); ++i) {
     const LessonSlide& slide = slides[i];
     if (slide.variants.size() < 2) continue;
-    if (slide.variants[0].lighting_model != LightingModel::Corrected ||
-        slide.variants[1].lighting_model != LightingModel::ReportExact) {
+    if (slide.variants[0].lighting_model != LightingModel{Rung::Phong, Code::Corrected} ||
+        slide.variants[1].lighting_model != LightingModel{Rung::Phong, Code::Report}) {
       continue;
     }
     ++compared;

@@ -37,7 +37,7 @@ TEST(SceneParse, DefaultsForEveryFieldButMesh) {
   EXPECT_EQ(scene.render.width, 800);
   EXPECT_EQ(scene.render.height, 600);
   EXPECT_TRUE(scene.lights.empty());
-  EXPECT_EQ(scene.lighting_model, LightingModel::Corrected);
+  EXPECT_EQ(scene.lighting_model, (LightingModel{Rung::Phong, Code::Corrected}));
 }
 
 TEST(SceneParse, LightDefaultsPerType) {
@@ -184,7 +184,7 @@ const ErrorCase kErrorCases[] = {
        {"type": "point"}, {"type": "point"}, {"type": "point"}]})",
      "lights: at most 8 point lights"},
     {"BadLightingModel", R"({"mesh": "m.gltf", "lighting_model": "blinn"})",
-     "lighting_model: must be phong (also: corrected), blinn-phong, gouraud, flat or report-exact"},
+     "lighting_model: must be flat, gouraud, phong (also: corrected), blinn-phong or report-exact"},
     {"BadEncoding", R"({"mesh": "m.gltf", "render": {"encoding": "gamma2.2"}})",
      "render.encoding: must be \"linear\" or \"srgb\""},
     {"KeyWithNewlineStaysOneLine", R"({"mesh": "m.gltf", "amb\nient": 1})",
@@ -353,7 +353,7 @@ TEST(SceneOverrides, EachLandsOnItsFieldAndNothingElseMoves) {
   expected.ambient = glm::vec3(0.1f);
   expected.lights[3].cutoff_deg = 18.0f;
   expected.lights[0].attenuation.y = 0.5f;
-  expected.lighting_model = LightingModel::ReportExact;
+  expected.lighting_model = LightingModel{Rung::Phong, Code::Report};
   for (std::size_t i = 0; i < expected.lights.size(); ++i) expected.lights[i].enabled = i == 1;
   expected.terms = Terms{false, true, true, false};
   expected.camera.position = glm::vec3(0, 1, 9);

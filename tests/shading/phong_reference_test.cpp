@@ -158,7 +158,7 @@ TEST(ShadeReference, DisabledLightAndClamp) {
 TEST(ShadeReportExact, UnclampedNdotLSubtracts) {
   Scene scene = cameraAt6();
   scene.ambient = glm::vec3(0.5f);
-  scene.lighting_model = LightingModel::ReportExact;
+  scene.lighting_model = LightingModel{Rung::Phong, Code::Report};
   Light light;
   light.position = {0, 0, -3};  // behind the surface
   light.attenuation = {1, 0, 0};
@@ -170,19 +170,19 @@ TEST(ShadeReportExact, UnclampedNdotLSubtracts) {
 
 TEST(ShadeReportExact, DistanceIsFromTheEye) {
   Scene scene = cameraAt6();
-  scene.lighting_model = LightingModel::ReportExact;
+  scene.lighting_model = LightingModel{Rung::Phong, Code::Report};
   Light light;
   light.position = {0, 0, 2};  // eye space (0, 0, -4): 4 from the eye, 2 from the fragment
   light.attenuation = {1, 1, 0};
   scene.lights = {light};
   EXPECT_NEAR(shadeReference(scene, scene.camera.view(), originSample()).r, 1.0f / 5.0f, 1e-6);
-  scene.lighting_model = LightingModel::Corrected;
+  scene.lighting_model = LightingModel{Rung::Phong, Code::Corrected};
   EXPECT_NEAR(shadeReference(scene, scene.camera.view(), originSample()).r, 1.0f / 3.0f, 1e-6);
 }
 
 TEST(ShadeReportExact, DirectionalIsAttenuatedSpotHasNoNdotL) {
   Scene scene = cameraAt6();
-  scene.lighting_model = LightingModel::ReportExact;
+  scene.lighting_model = LightingModel{Rung::Phong, Code::Report};
   Light green;
   green.type = LightType::Directional;
   green.direction = {0, 0, -6};  // the report's Pl3 = (0, 0, 6), w = 0
@@ -203,7 +203,7 @@ TEST(ShadeReportExact, DirectionalIsAttenuatedSpotHasNoNdotL) {
   SurfaceSample facing_away = originSample();
   facing_away.normal_eye = {0, 0, -1};  // N·L = −1: ignored, the spot adds lp·Il·Kd = 1
   EXPECT_EQ(shadeReference(scene, scene.camera.view(), facing_away), glm::vec3(1));
-  scene.lighting_model = LightingModel::Corrected;
+  scene.lighting_model = LightingModel{Rung::Phong, Code::Corrected};
   EXPECT_EQ(shadeReference(scene, scene.camera.view(), facing_away), glm::vec3(0));
 }
 

@@ -171,7 +171,8 @@ ReferenceFrame renderReference(const Scene& scene, const ModelData& quad) {
         sample.kd = texel * glm::vec3(material.base_color_factor);
         sample.ke = material.emissive_texture >= 0 ? texel * material.emissive_factor
                                                    : material.emissive_factor;
-        if (scene.lighting_model == LightingModel::Gouraud) sample.triangle = plane.triangle(hit);
+        if (scene.lighting_model == LightingModel{Rung::Gouraud})
+          sample.triangle = plane.triangle(hit);
         color = shadeReference(scene, view, sample);
         bool interior = true;
         for (int dy = -1; dy <= 1 && interior; ++dy) {

@@ -79,7 +79,7 @@ TEST(PixelInspector, ItFollowsTheSceneAsItIsNow) {
 // space) and brings back into eye space as the camera moves: the headless reference's sum.
 TEST(PixelInspector, GouraudSumsAtThePickedTrianglesVertices) {
   Scene scene = twoLights();
-  scene.lighting_model = LightingModel::Gouraud;
+  scene.lighting_model = LightingModel{Rung::Gouraud};
   SurfaceSample sample = frontOfSphere(scene);
   const glm::mat4 view = scene.camera.view();
   const auto eye = [&](glm::vec3 p, glm::vec3 n) {
@@ -102,7 +102,7 @@ TEST(PixelInspector, GouraudSumsAtThePickedTrianglesVertices) {
   EXPECT_NEAR(glm::length(picked.terms.gouraud->barycentric - glm::vec3(1.0f / 3.0f)), 0.0f, 1e-4f);
   // Not Phong's sum at P: the highlight of the point light is not at a vertex.
   Scene phong = scene;
-  phong.lighting_model = LightingModel::Corrected;
+  phong.lighting_model = LightingModel{Rung::Phong, Code::Corrected};
   EXPECT_GT(glm::length(explainShade(phong, view, sample).sum - expected.sum), 1e-3f);
   // The camera turns: the same world triangle, the same weights.
   scene.camera.position = {2, 1, 4};
@@ -188,8 +188,8 @@ TEST(Gizmos, TheSpotConeFollowsTheAxisTheModelUses) {
     }
     return std::make_pair(lowest, highest);
   };
-  const auto corrected = farthestZ(LightingModel::Corrected);
-  const auto report = farthestZ(LightingModel::ReportExact);
+  const auto corrected = farthestZ(LightingModel{Rung::Phong, Code::Corrected});
+  const auto report = farthestZ(LightingModel{Rung::Phong, Code::Report});
   // The cone reaches past the star's size on one side only: -Z corrected, +Z report-exact.
   EXPECT_LT(corrected.first, report.first - 0.2f);
   EXPECT_GT(report.second, corrected.second + 0.2f);

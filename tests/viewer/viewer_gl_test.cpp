@@ -45,7 +45,8 @@ TEST(ViewerGl, AThousandReloadsLeakNothing) {
   Renderer renderer(shaderDirectory());
   GizmoRenderer gizmos(shaderDirectory());
   OverlayCache panel(shaderDirectory());
-  renderer.program(LightingModel::ReportExact);  // rebuilt on demand after each reload
+  renderer.program(
+      LightingModel{Rung::Phong, Code::Report});  // rebuilt on demand after each reload
   // The programs alive among every name handed out so far. A driver may give a freed name to
   // the next program (Mesa 25 does, Mesa 22 does not), so what must hold is that their number
   // does not grow: one owner each, deleted once.
@@ -61,8 +62,9 @@ TEST(ViewerGl, AThousandReloadsLeakNothing) {
     ASSERT_EQ(renderer.reloadShaders(), "") << "reload " << i;
     ASSERT_EQ(gizmos.reload(), "") << "reload " << i;
     ASSERT_EQ(panel.reload(), "") << "reload " << i;
-    highest_name = std::max({highest_name, renderer.program(LightingModel::Corrected),
-                             renderer.program(LightingModel::ReportExact)});
+    highest_name =
+        std::max({highest_name, renderer.program(LightingModel{Rung::Phong, Code::Corrected}),
+                  renderer.program(LightingModel{Rung::Phong, Code::Report})});
     ASSERT_EQ(glGetError(), GLenum(GL_NO_ERROR)) << "reload " << i;
     if (i == 99) {
       rss_after_warm_up = residentKb();
@@ -125,7 +127,7 @@ TEST(ViewerGl, APrewarmedSceneTouchesOnePixelAndDrawsAsWithoutIt) {
   const auto context = test::makeTestContext(width, height);
   const Scene shown = loadScene(defaultScenePath());
   Scene next = shown;
-  next.lighting_model = LightingModel::ReportExact;
+  next.lighting_model = LightingModel{Rung::Phong, Code::Report};
   next.lights[1].enabled = false;
   const ModelData model = loadGltf(shown.mesh_path);
   const auto drawn = [&](Renderer& renderer, const Scene& scene) {
@@ -146,7 +148,7 @@ TEST(ViewerGl, APrewarmedSceneTouchesOnePixelAndDrawsAsWithoutIt) {
   glFinish();
   const ImageRGBA8 after = readPixels(width, height);
   ASSERT_EQ(glGetError(), GLenum(GL_NO_ERROR));
-  EXPECT_EQ(renderer.currentLightingModel(), LightingModel::Corrected);
+  EXPECT_EQ(renderer.currentLightingModel(), (LightingModel{Rung::Phong, Code::Corrected}));
   GLboolean scissor = GL_TRUE;
   glGetBooleanv(GL_SCISSOR_TEST, &scissor);
   EXPECT_FALSE(scissor) << "the scissor test is left on";

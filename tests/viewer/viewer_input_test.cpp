@@ -10,6 +10,7 @@
 #include "scene/scene_json.h"
 #include "viewer/key_bindings.h"
 #include "viewer/scene_edit.h"
+#include "viewer/viewer_state.h"
 
 namespace phong {
 namespace {
@@ -177,9 +178,42 @@ TEST(ViewerKeys, TermAndModelToggles) {
   const Terms& terms = state.scene.terms;
   EXPECT_FALSE(terms.ambient || terms.diffuse || terms.specular || terms.emissive);
   handleKey(press(Key::M), state);
-  EXPECT_EQ(state.scene.lighting_model, LightingModel::ReportExact);
+  EXPECT_EQ(state.scene.lighting_model, (LightingModel{Rung::Phong, Code::Report}));
   handleKey(press(Key::M), state);
-  EXPECT_EQ(state.scene.lighting_model, LightingModel::Corrected);
+  EXPECT_EQ(state.scene.lighting_model, (LightingModel{Rung::Phong, Code::Corrected}));
+  // M is the code axis, which the phong rung alone has: from another rung, the report's code.
+  state.scene.lighting_model = {Rung::BlinnPhong};
+  handleKey(press(Key::M), state);
+  EXPECT_EQ(state.scene.lighting_model, (LightingModel{Rung::Phong, Code::Report}));
+}
+
+// Shift+M climbs the table's ladder, the rungs then the report's code, and starts again.
+TEST(ViewerKeys, ShiftMClimbsTheLadder) {
+  ViewerState state = testState();
+  state.scene.lighting_model = {Rung::Flat};
+  std::string seen = toString(state.scene.lighting_model);
+  for (int i = 0; i < 5; ++i) {
+    handleKey(press(Key::M, kModShift), state);
+    seen += std::string(" ") + toString(state.scene.lighting_model);
+    EXPECT_NO_THROW(validateScene(state.scene, "edited"));
+  }
+  EXPECT_EQ(seen, "flat gouraud corrected blinn-phong report-exact flat");
+}
+
+// The split sets the other code beside a phong-rung model, the phong rung beside another rung,
+// and labels each side by what differs.
+TEST(ViewerKeys, TheSplitFlipsTheCodeOnThePhongRungElseShowsPhong) {
+  ViewerState state = testState();
+  const auto split = [&](LightingModel model) {
+    state.scene.lighting_model = model;
+    const Scene right = splitRightScene(state);
+    return splitLeftLabel(state) + " | " + splitRightLabel(state) + " = " +
+           toString(right.lighting_model);
+  };
+  EXPECT_EQ(split({Rung::Phong, Code::Corrected}), "corrected | report-exact = report-exact");
+  EXPECT_EQ(split({Rung::Phong, Code::Report}), "report-exact | corrected = corrected");
+  EXPECT_EQ(split({Rung::BlinnPhong}), "blinn-phong | phong = corrected");
+  EXPECT_EQ(split({Rung::Gouraud}), "gouraud | phong = corrected");
 }
 
 TEST(ViewerKeys, AttenuationStepsAndStaysValid) {

@@ -394,8 +394,8 @@ TEST(PanelFont, HasEveryCharacterOfTheEquations) {
   ASSERT_TRUE(io.Fonts->Build());
   const ImFont* font = io.Fonts->Fonts[0];
   // The formulas, and the other non-ASCII characters of the panel's labels and plots.
-  const std::string texts[] = {lightingFormulaText(LightingModel::Corrected),
-                               lightingFormulaText(LightingModel::ReportExact), "°…"};
+  std::vector<std::string> texts = {"°…"};
+  for (const LightingModel& model : lightingLadder()) texts.push_back(lightingFormula(model));
   int non_ascii = 0;
   for (const std::string& text : texts) {
     for (const char* p = text.c_str(); *p != 0;) {
