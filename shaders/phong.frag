@@ -3,9 +3,10 @@
 //   I = Ia·Ka + Ke + Σ f_att · s · ( Il·Kd·max(N·L, 0) + Is·Ks·max(R·V, 0)^α ),  clamped to [0, 1]
 //
 // Lights arrive in world space, as the scene file writes them, in one array: point lights, then
-// directional, then spots. A light's position is homogeneous, as the course writes it: w = 1 for
-// a point or a spot, w = 0 for a directional light, whose xyz is then the way towards the light;
-// the view matrix brings both into eye space with one product.
+// directional, then spots. Each says its type once, in `type`, which this file reads. Its
+// position is also homogeneous, as the course writes it: w = 1 for a point or a spot, w = 0 for a
+// directional light, whose xyz is then the way towards the light; `spot`, and a directional
+// light's C = (1, 0, 0), are there for a shade() of one's own that reads the type from them.
 //
 // The C++ side prepends `#version 330 core`, `#define MAX_LIGHTS`, `REPORT_EXACT` (0 or 1) and
 // `#line 1`. The viewer, which draws one scene many times, also compiles the scene in:
@@ -34,15 +35,20 @@ out vec4 fragColor;
 
 struct Light {
   bool enabled;
+  int type;          // POINT_LIGHT, DIRECTIONAL_LIGHT or SPOT_LIGHT
   vec4 position;     // Pl with w = 1; a directional light: the way towards it, w = 0
   vec3 direction;    // a spot's axis D, world space
   vec3 diffuse;      // I_l
   vec3 specular;     // I_s
   vec3 attenuation;  // C = (c0, c1, c2); (1, 0, 0) for a directional light
-  bool spot;
+  bool spot;         // type == SPOT_LIGHT
   float cosCutoff;   // cos ε
   float exponent;    // n
 };
+
+const int POINT_LIGHT = 0;  // Light.type, as the C++ side sets it (render/phong_uniforms.cpp)
+const int DIRECTIONAL_LIGHT = 1;
+const int SPOT_LIGHT = 2;
 
 uniform mat4 view;
 uniform Light lights[MAX_LIGHTS];
@@ -55,8 +61,8 @@ uniform int lightCount;
 bool isSpot(int i) { return ((SPOT_LIGHTS >> i) & 1) != 0; }
 bool isDirectional(int i) { return ((DIRECTIONAL_LIGHTS >> i) & 1) != 0; }
 #else
-bool isSpot(int i) { return lights[i].spot; }
-bool isDirectional(int i) { return lights[i].position.w == 0.0; }
+bool isSpot(int i) { return lights[i].type == SPOT_LIGHT; }
+bool isDirectional(int i) { return lights[i].type == DIRECTIONAL_LIGHT; }
 #endif
 #ifndef SPECULAR_LIGHTS
 #define SPECULAR_LIGHTS -1  // every light: the mask is only a shortcut
@@ -120,14 +126,14 @@ struct Incidence {
 vec3 eyeDirection(vec3 d) { return vec3(view * vec4(d, 0.0)); }
 
 // Light i as the corrected model sees it: L from the fragment towards the light, the distance d
-// for f_att (a directional light's C = (1, 0, 0) makes f_att 1), and for a spot, s.
+// for f_att (a directional light has none: f_att = 1), and for a spot, s.
 Incidence corrected(int i, vec3 P) {
   Light light = lights[i];
-  // w as a constant where the type is compiled in: the products by w below then fold away.
+  // w from the type, a constant where the type is compiled in: the product by w then folds away.
   vec4 lightEye = view * vec4(light.position.xyz, isDirectional(i) ? 0.0 : 1.0);
   vec3 toLight = lightEye.xyz - P * lightEye.w;  // w = 0: already the way towards the light
   vec3 L = normalize(toLight);
-  float fatt = attenuation(light.attenuation, length(toLight) * lightEye.w);
+  float fatt = isDirectional(i) ? 1.0 : attenuation(light.attenuation, distance(lightEye.xyz, P));
   float s = 1.0;
   if (isSpot(i)) {
     s = spotFalloff(dot(normalize(eyeDirection(light.direction)), -L), light.cosCutoff,

@@ -107,15 +107,12 @@ PhongUniforms PhongUniforms::lookUp(GLuint program, const std::string& fragment_
   u.light_count = at("lightCount", GL_INT);
   for (int i = 0; i < kMaxLights; ++i) {
     const std::string light = "lights[" + std::to_string(i) + "].";
-    u.lights[std::size_t(i)] = {at(light + "enabled", GL_BOOL),
-                                at(light + "position", GL_FLOAT_VEC4),
-                                at(light + "direction", GL_FLOAT_VEC3),
-                                at(light + "diffuse", GL_FLOAT_VEC3),
-                                at(light + "specular", GL_FLOAT_VEC3),
-                                at(light + "attenuation", GL_FLOAT_VEC3),
-                                at(light + "spot", GL_BOOL),
-                                at(light + "cosCutoff", GL_FLOAT),
-                                at(light + "exponent", GL_FLOAT)};
+    u.lights[std::size_t(i)] = {
+        at(light + "enabled", GL_BOOL),           at(light + "type", GL_INT),
+        at(light + "position", GL_FLOAT_VEC4),    at(light + "direction", GL_FLOAT_VEC3),
+        at(light + "diffuse", GL_FLOAT_VEC3),     at(light + "specular", GL_FLOAT_VEC3),
+        at(light + "attenuation", GL_FLOAT_VEC3), at(light + "spot", GL_BOOL),
+        at(light + "cosCutoff", GL_FLOAT),        at(light + "exponent", GL_FLOAT)};
   }
   u.map_light = at("mapLight", GL_INT);
   u.map_range = at("mapRange", GL_FLOAT_VEC2);
@@ -128,6 +125,19 @@ PhongUniforms PhongUniforms::lookUp(GLuint program, const std::string& fragment_
 namespace {
 
 void set(GLint location, const glm::vec3& v) { glUniform3fv(location, 1, glm::value_ptr(v)); }
+
+// Light.type: phong.frag's POINT_LIGHT, DIRECTIONAL_LIGHT, SPOT_LIGHT.
+int shaderLightType(LightType type) {
+  switch (type) {
+    case LightType::Point:
+      return 0;
+    case LightType::Directional:
+      return 1;
+    case LightType::Spot:
+      return 2;
+  }
+  return 0;
+}
 
 }  // namespace
 
@@ -157,8 +167,12 @@ void PhongUniforms::setScene(const Scene& scene, const glm::mat4& model_matrix,
     const Light& light = scene.lights[k];
     const LightLocations& l = lights[std::size_t(order[k])];
     const bool directional = light.type == LightType::Directional;
-    // Homogeneous, as the course writes lights: a point with w = 1; a directional light with
-    // w = 0, pointing towards the light (it travels along `direction`).
+    // The type, which phong.frag reads. The rest is the contract a shade() of one's own may read
+    // the type from (docs/grading.md, tests/students/): a position homogeneous, as the course
+    // writes lights (a point with w = 1; a directional light with w = 0, pointing towards the
+    // light: it travels along `direction`), `spot`, and C = (1, 0, 0) for a directional light,
+    // so that 1/(c0 + c1·d + c2·d²) with d = |Pl − P|·w is its f_att = 1.
+    glUniform1i(l.type, shaderLightType(light.type));
     const glm::vec4 position =
         directional ? glm::vec4(-light.direction, 0.0f) : glm::vec4(light.position, 1.0f);
     glUniform1i(l.enabled, light.enabled);
@@ -166,7 +180,6 @@ void PhongUniforms::setScene(const Scene& scene, const glm::mat4& model_matrix,
     set(l.direction, light.direction);
     set(l.diffuse, light.diffuse);
     set(l.specular, light.specular);
-    // f_att = 1 for a light at infinity: C = (1, 0, 0).
     set(l.attenuation, directional ? glm::vec3(1.0f, 0.0f, 0.0f) : light.attenuation);
     glUniform1i(l.spot, light.type == LightType::Spot);
     glUniform1f(l.cos_cutoff, std::cos(glm::radians(light.cutoff_deg)));  // cos ε

@@ -19,7 +19,8 @@ std::vector<int> shaderLightOrder(const Scene& scene);
 
 struct PhongUniforms {
   struct LightLocations {
-    GLint enabled, position, direction, diffuse, specular, attenuation, spot, cos_cutoff, exponent;
+    GLint enabled, type, position, direction, diffuse, specular, attenuation, spot, cos_cutoff,
+        exponent;
   };
 
   GLint model = -1, view = -1, projection = -1, normal_matrix = -1;
