@@ -106,11 +106,11 @@ std::vector<Slide> loadLessonSlides(const Lesson& lesson, std::map<std::string, 
     const std::optional<Comparison>& compare = lesson.steps[i].compare;
     if (!compare) continue;
     Slide& slide = slides[i];
-    slide.left_label = toString(slide.scene.lighting_model);
     if (compare->lighting_model) {
       slide.split_right = slide.scene;
       slide.split_right->lighting_model = *compare->lighting_model;
-      slide.right_label = toString(*compare->lighting_model);
+      slide.left_label = comparisonLabel(slide.scene.lighting_model, *compare->lighting_model);
+      slide.right_label = comparisonLabel(*compare->lighting_model, slide.scene.lighting_model);
     } else {
       slide.split_right = slides[std::size_t(compare->step)].scene;
       slide.left_label = "step " + std::to_string(i + 1);
