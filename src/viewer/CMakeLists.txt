@@ -33,6 +33,7 @@ add_library(phong_viewer STATIC
   key_bindings.cpp
   overlay_cache.cpp
   panel.cpp
+  panel_sections.cpp
   scene_edit.cpp
   shader_watch.cpp
   shader_trial.cpp

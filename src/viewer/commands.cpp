@@ -135,36 +135,9 @@ CommandResult toggleTerm(bool& term, const char* name) {
   return {Effect::None, std::string(name) + " term " + (term ? "on" : "off")};
 }
 
-CommandResult dispatch(const ViewerCommand& c, ViewerState& state) {
-  Scene& scene = state.scene;
-  const int count = int(scene.lights.size());
-  switch (c.command) {
-    case Command::SelectLight:
-      if (c.index >= count) {
-        return {Effect::None, "no light " + std::to_string(c.index + 1) + " (the scene has " +
-                                  std::to_string(count) + ")"};
-      }
-      state.selected_light = c.index;
-      return {Effect::None, lightLabel(state) + " selected"};
-    case Command::CycleLight:
-      if (count == 0) return {Effect::None, "the scene has no lights"};
-      state.selected_light = ((state.selected_light + c.index) % count + count) % count;
-      return {Effect::None, lightLabel(state) + " selected"};
-    case Command::MoveLight:
-    case Command::TiltLight:
-    case Command::ToggleLight:
-    case Command::AdjustAttenuation:
-    case Command::AdjustCutoff:
-    case Command::AdjustExponent:
-      return editLight(c, state);
-    case Command::ToggleAmbient:
-      return toggleTerm(scene.terms.ambient, "ambient");
-    case Command::ToggleDiffuse:
-      return toggleTerm(scene.terms.diffuse, "diffuse");
-    case Command::ToggleSpecular:
-      return toggleTerm(scene.terms.specular, "specular");
-    case Command::ToggleEmissive:
-      return toggleTerm(scene.terms.emissive, "emissive");
+// M and Shift+M: the code axis, and up the ladder.
+CommandResult changeModel(Command command, Scene& scene) {
+  switch (command) {
     case Command::ToggleLightingModel:
       // The code axis: the corrected model and the report's code, a Phong model, so on the
       // phong rung (from another rung, M goes to the report's code).
@@ -180,36 +153,16 @@ CommandResult dispatch(const ViewerCommand& c, ViewerState& state) {
       scene.lighting_model = ladder[(at + 1) % ladder.size()];
       return {Effect::None, std::string("lighting model: ") + toString(scene.lighting_model)};
     }
-    case Command::OrbitCamera:
-      orbitCamera(scene.camera, c.axis.x * c.amount, c.axis.y * c.amount);
-      return {};
-    case Command::ZoomCamera:
-      zoomCamera(scene.camera, c.axis.x * c.amount);
-      return {};
-    case Command::ResetCamera:
-      scene.camera = state.home_camera;
-      return {Effect::None, "camera reset"};
-    case Command::ToggleHelp:
-      state.show_help = !state.show_help;
-      return {};
-    case Command::TogglePanel:
-      state.show_panel = !state.show_panel;
-      return {};
-    case Command::ToggleGizmos:
-      state.show_gizmos = !state.show_gizmos;
-      return {};
-    case Command::SaveScene:
-      return {Effect::SaveScene, ""};
-    case Command::Screenshot:
-      return {Effect::Screenshot, ""};
-    case Command::WindowScreenshot:
-      return {Effect::WindowScreenshot, ""};
-    case Command::ReloadShaders:
-      return {Effect::ReloadShaders, ""};
-    case Command::NextStep:
-      return {Effect::None, goToStep(state, state.step + 1)};
-    case Command::PreviousStep:
-      return {Effect::None, goToStep(state, state.step - 1)};
+    default:
+      break;
+  }
+  return {};
+}
+
+// B, Shift+B, Shift+G, N: one comparison at a time (the split, its difference, the grid),
+// and the step's code beside it.
+CommandResult changeComparison(Command command, ViewerState& state) {
+  switch (command) {
     case Command::ToggleSplitDifference:
       state.show_grid = false;
       if (!state.split) {
@@ -253,6 +206,96 @@ CommandResult dispatch(const ViewerCommand& c, ViewerState& state) {
       return {Effect::None,
               state.split ? "split view: " + splitLeftLabel(state) + " | " + splitRightLabel(state)
                           : "split view off"};
+    default:
+      break;
+  }
+  return {};
+}
+
+CommandResult undoOrRedo(Command command, ViewerState& state) {
+  switch (command) {
+    case Command::Undo:
+      if (!state.history.undo(state.scene)) return {Effect::None, "nothing to undo"};
+      recheckUnsaved(state);  // back at the file's scene: nothing unsaved
+      return {Effect::None, "undone (" + std::to_string(state.history.undoSteps()) + " more)"};
+    case Command::Redo:
+      if (!state.history.redo(state.scene)) return {Effect::None, "nothing to redo"};
+      recheckUnsaved(state);
+      return {Effect::None, "redone (" + std::to_string(state.history.redoSteps()) + " more)"};
+    default:
+      break;
+  }
+  return {};
+}
+
+CommandResult dispatch(const ViewerCommand& c, ViewerState& state) {
+  Scene& scene = state.scene;
+  const int count = int(scene.lights.size());
+  switch (c.command) {
+    case Command::SelectLight:
+      if (c.index >= count) {
+        return {Effect::None, "no light " + std::to_string(c.index + 1) + " (the scene has " +
+                                  std::to_string(count) + ")"};
+      }
+      state.selected_light = c.index;
+      return {Effect::None, lightLabel(state) + " selected"};
+    case Command::CycleLight:
+      if (count == 0) return {Effect::None, "the scene has no lights"};
+      state.selected_light = ((state.selected_light + c.index) % count + count) % count;
+      return {Effect::None, lightLabel(state) + " selected"};
+    case Command::MoveLight:
+    case Command::TiltLight:
+    case Command::ToggleLight:
+    case Command::AdjustAttenuation:
+    case Command::AdjustCutoff:
+    case Command::AdjustExponent:
+      return editLight(c, state);
+    case Command::ToggleAmbient:
+      return toggleTerm(scene.terms.ambient, "ambient");
+    case Command::ToggleDiffuse:
+      return toggleTerm(scene.terms.diffuse, "diffuse");
+    case Command::ToggleSpecular:
+      return toggleTerm(scene.terms.specular, "specular");
+    case Command::ToggleEmissive:
+      return toggleTerm(scene.terms.emissive, "emissive");
+    case Command::ToggleLightingModel:
+    case Command::CycleLightingModel:
+      return changeModel(c.command, scene);
+    case Command::OrbitCamera:
+      orbitCamera(scene.camera, c.axis.x * c.amount, c.axis.y * c.amount);
+      return {};
+    case Command::ZoomCamera:
+      zoomCamera(scene.camera, c.axis.x * c.amount);
+      return {};
+    case Command::ResetCamera:
+      scene.camera = state.home_camera;
+      return {Effect::None, "camera reset"};
+    case Command::ToggleHelp:
+      state.show_help = !state.show_help;
+      return {};
+    case Command::TogglePanel:
+      state.show_panel = !state.show_panel;
+      return {};
+    case Command::ToggleGizmos:
+      state.show_gizmos = !state.show_gizmos;
+      return {};
+    case Command::SaveScene:
+      return {Effect::SaveScene, ""};
+    case Command::Screenshot:
+      return {Effect::Screenshot, ""};
+    case Command::WindowScreenshot:
+      return {Effect::WindowScreenshot, ""};
+    case Command::ReloadShaders:
+      return {Effect::ReloadShaders, ""};
+    case Command::NextStep:
+      return {Effect::None, goToStep(state, state.step + 1)};
+    case Command::PreviousStep:
+      return {Effect::None, goToStep(state, state.step - 1)};
+    case Command::ToggleSplitDifference:
+    case Command::ToggleGrid:
+    case Command::ToggleCode:
+    case Command::ToggleSplit:
+      return changeComparison(c.command, state);
     case Command::PickPoint:
       return {Effect::PickUnderCursor, ""};
     case Command::CycleMap:
@@ -263,13 +306,8 @@ CommandResult dispatch(const ViewerCommand& c, ViewerState& state) {
     case Command::ClearPick:
       return {Effect::ClearPick, "inspector off"};
     case Command::Undo:
-      if (!state.history.undo(state.scene)) return {Effect::None, "nothing to undo"};
-      recheckUnsaved(state);  // back at the file's scene: nothing unsaved
-      return {Effect::None, "undone (" + std::to_string(state.history.undoSteps()) + " more)"};
     case Command::Redo:
-      if (!state.history.redo(state.scene)) return {Effect::None, "nothing to redo"};
-      recheckUnsaved(state);
-      return {Effect::None, "redone (" + std::to_string(state.history.redoSteps()) + " more)"};
+      return undoOrRedo(c.command, state);
     case Command::ReloadFromDisk:
       return {Effect::ReloadFromDisk, ""};
     case Command::OpenFile:

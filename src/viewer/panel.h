@@ -48,6 +48,9 @@ class Panel {
   int hoveredLight() const { return hovered_light_; }
 
  private:
+  void placeWindow();  // docked to the right edge, its width for the UI scale
+  bool drawModelSection(ViewerState& state);
+  Effect drawFilesSections(ViewerState& state, const PanelInfo& info);  // shaders, files, view
   bool drawSceneSection(ViewerState& state);
   bool drawCameraSection(ViewerState& state);
   bool drawLightList(ViewerState& state);
