@@ -147,8 +147,8 @@ void renderSequence(HeadlessRenderer& renderer, const Slide& slide, const Render
     const int samples = std::min(sequence.frames, 256);
     for (int k = 0; k < samples; ++k) {
       const int i = samples > 1 ? int(std::int64_t(k) * (sequence.frames - 1) / (samples - 1)) : 0;
-      caption_band = std::max(
-          caption_band, captionBandHeight(width, height, scenes.describe(i, sequence.frames)));
+      caption_band =
+          std::max(caption_band, captionBandFor(slide, scenes.describe(i, sequence.frames)));
     }
   }
   const auto frameSlide = [&](int i) {

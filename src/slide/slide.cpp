@@ -14,11 +14,14 @@ namespace phong {
 
 int slideWidth(const Slide& slide) { return slide.scene.render.width + slide.code_width; }
 
+int captionBandFor(const Slide& slide, const std::string& caption) {
+  return caption.empty() ? 0
+                         : captionBandHeight(slideWidth(slide), slide.scene.render.height, caption);
+}
+
 int slideCaptionBand(const Slide& slide) {
   if (slide.caption.empty()) return 0;
-  return slide.caption_band >= 0
-             ? slide.caption_band
-             : captionBandHeight(slideWidth(slide), slide.scene.render.height, slide.caption);
+  return slide.caption_band >= 0 ? slide.caption_band : captionBandFor(slide, slide.caption);
 }
 
 int gridHeight(const Slide& slide) {

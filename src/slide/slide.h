@@ -45,6 +45,8 @@ int slideWidth(const Slide& slide);
 // The rows at the bottom that the caption stands over (0 without a caption). A grid lies above
 // them; a single frame or a split runs under the caption.
 int slideCaptionBand(const Slide& slide);
+// The band `caption` would need on this slide (a sequence sizes its grid by its tallest).
+int captionBandFor(const Slide& slide, const std::string& caption);
 
 // The height of a grid's tiles together: the slide's, less the caption's band when it has one
 // (the caption covers no tile).
