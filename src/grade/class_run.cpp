@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <map>
 
@@ -15,6 +16,7 @@
 #include "process/child_process.h"
 #include "util/error.h"
 #include "util/files.h"
+#include "util/interrupt.h"
 #include "util/paths.h"
 #include "util/text.h"
 
@@ -151,6 +153,60 @@ std::string classSummary(const std::vector<Submission>& submissions,
   return out;
 }
 
+// Each student's own `phong-demo grade FILE --json`, --jobs at a time: a child that dies with
+// this run (Ctrl+C, SIGTERM, kill -9 of it), with its own sandbox under it. A child that cannot
+// be started (the system's limit on processes) is tried again once one has ended; with none
+// running, the student is said not graded, and the class goes on.
+void runGradings(const std::string& exe, const std::vector<Submission>& submissions,
+                 const ClassOptions& options, std::vector<StudentResult>& results,
+                 const std::function<void(std::size_t)>& print) {
+  ChildGroup children("the class was not graded");
+  std::map<int, std::size_t> student_of_child;
+  std::size_t next = 0;
+  // False when no child could be made now.
+  const auto launch = [&](std::size_t i) {
+    const Submission& s = submissions[i];
+    if (!s.problem.empty()) {
+      results[i].outcome = "not graded";
+      results[i].diagnosis = s.problem;
+      print(i);
+      return true;
+    }
+    ChildSpec spec;
+    spec.argv = {exe, "grade", s.file, "--json"};
+    spec.argv.insert(spec.argv.end(), options.grade_args.begin(), options.grade_args.end());
+    if (!options.report_dir.empty()) {
+      spec.argv.push_back("--report");
+      spec.argv.push_back(options.report_dir + "/" + s.student);
+    }
+    spec.output = ChildSpec::Output::Capture;
+    try {
+      student_of_child[children.start(spec)] = i;
+    } catch (const Interrupted&) {
+      throw;
+    } catch (const Error& error) {
+      if (children.running() > 0) return false;  // again when one has ended
+      results[i].outcome = "not graded";
+      results[i].diagnosis = error.what();
+      print(i);
+    }
+    return true;
+  };
+  while (next < submissions.size() || children.running() > 0) {
+    while (next < submissions.size() && int(children.running()) < options.jobs) {
+      if (!launch(next)) break;
+      ++next;
+    }
+    if (children.running() == 0) continue;
+    const auto [id, child] = children.waitAny();
+    const std::size_t i = student_of_child.at(id);
+    const int code =
+        child.kind == ChildOutcome::Kind::Exited ? child.exit_code : 128 + child.signal;
+    results[i] = interpret(code, child.out, child.err);
+    print(i);
+  }
+}
+
 }  // namespace
 
 std::vector<Submission> findSubmissions(const std::string& folder) {
@@ -224,39 +280,7 @@ int gradeClass(const ClassOptions& options) {
     std::fflush(stdout);
   };
 
-  // Each student's own `phong-demo grade FILE --json`, --jobs at a time: a child that dies with
-  // this run (Ctrl+C, SIGTERM, kill -9 of it), with its own sandbox under it.
-  ChildGroup children("the class was not graded");
-  std::map<int, std::size_t> student_of_child;
-  std::size_t next = 0;
-  const auto launch = [&](std::size_t i) {
-    const Submission& s = submissions[i];
-    if (!s.problem.empty()) {
-      results[i].outcome = "not graded";
-      results[i].diagnosis = s.problem;
-      print(i);
-      return;
-    }
-    ChildSpec spec;
-    spec.argv = {exe, "grade", s.file, "--json"};
-    spec.argv.insert(spec.argv.end(), options.grade_args.begin(), options.grade_args.end());
-    if (!options.report_dir.empty()) {
-      spec.argv.push_back("--report");
-      spec.argv.push_back(options.report_dir + "/" + s.student);
-    }
-    spec.output = ChildSpec::Output::Capture;
-    student_of_child[children.start(spec)] = i;
-  };
-  while (next < submissions.size() || children.running() > 0) {
-    while (next < submissions.size() && int(children.running()) < options.jobs) launch(next++);
-    if (children.running() == 0) continue;
-    const auto [id, child] = children.waitAny();
-    const std::size_t i = student_of_child.at(id);
-    const int code =
-        child.kind == ChildOutcome::Kind::Exited ? child.exit_code : 128 + child.signal;
-    results[i] = interpret(code, child.out, child.err);
-    print(i);
-  }
+  runGradings(exe, submissions, options, results, print);
 
   const std::string summary = classSummary(submissions, results);
   std::printf("%s", summary.c_str());

@@ -88,10 +88,14 @@ void makeLifeline() {
 // The watchdog, forked beside the child and put in its group: it blocks until the lifeline's
 // end of file, then kills the group, itself included. Only async-signal-safe calls.
 [[noreturn]] void watchOver(pid_t child) {
-  ::close(lifeline[1]);
   ::setpgid(0, child);
+  forgetInterruptWatchInChild();  // a signal to the group ends it, as it ends the child
+  // Nothing of the parent's is held open but the lifeline's read end, as descriptor 3: not
+  // the write end, not the other children's pipes, not the viewer's window.
+  if (lifeline[0] != 3) ::dup2(lifeline[0], 3);
+  ::close_range(4, ~0U, 0);
   char byte;
-  while (::read(lifeline[0], &byte, 1) < 0 && errno == EINTR) {
+  while (::read(3, &byte, 1) < 0 && errno == EINTR) {
   }
   ::killpg(child, SIGKILL);
   ::_exit(0);
@@ -104,6 +108,8 @@ void becomeChild(pid_t parent, const ChildSpec& spec, int out_fd, int err_fd) {
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // dies with the parent, kill -9 of it included
   if (::getppid() != parent) ::_exit(kCannotExec);  // the parent died before the line above
   ::close(lifeline[1]);  // only the parent holds the lifeline: its end is the watchdog's signal
+  ::close(lifeline[0]);
+  lifeline[0] = lifeline[1] = -1;  // a work child that runs children of its own makes its own
   forgetInterruptWatchInChild();
   if (spec.memory_bytes > 0 && !kAddressSanitizer) {
     const rlimit memory{rlim_t(spec.memory_bytes), rlim_t(spec.memory_bytes)};
@@ -238,7 +244,7 @@ int ChildGroup::start(const ChildSpec& spec) {
     made = ::pipe2(out, O_CLOEXEC) == 0 && ::pipe2(err, O_CLOEXEC) == 0;
   } else if (spec.output == ChildSpec::Output::Discard) {
     out[1] = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
-    err[1] = ::dup(out[1]);
+    err[1] = ::fcntl(out[1], F_DUPFD_CLOEXEC, 0);
     made = out[1] >= 0 && err[1] >= 0;
   }
   if (made && spec.argv.empty()) made = ::pipe2(progress, O_CLOEXEC) == 0;
@@ -323,6 +329,7 @@ std::pair<int, ChildOutcome> ChildGroup::waitAny() {
     }
     const int ready = ::poll(fds.data(), nfds_t(fds.size()), int(wait_s * 1000.0) + 1);
     if (ready < 0 && errno != EINTR) throw Error("", systemError("cannot wait for a child"));
+    if (InterruptWatch::signal() == 0) InterruptWatch::drainWakeUps();  // a signal not ours
     for (const auto& child : children_) {
       for (int* fd : {&child->out, &child->err, &child->progress}) child->drain(*fd, false);
     }
@@ -332,7 +339,11 @@ std::pair<int, ChildOutcome> ChildGroup::waitAny() {
 ChildOutcome runChild(const ChildSpec& spec, const std::string& on_interrupt) {
   ChildGroup group(on_interrupt);
   group.start(spec);
-  return group.waitAny().second;
+  ChildOutcome outcome = group.waitAny().second;
+  // Ctrl+C while the child's end was being read: said, not swallowed.
+  if (const int signal = InterruptWatch::signal(); signal != 0)
+    throw Interrupted(signal, on_interrupt);
+  return outcome;
 }
 
 std::string signalName(int signal) {

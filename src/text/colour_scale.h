@@ -1,6 +1,7 @@
-// A colour scale burnt into a frame, for headless PNGs (`render --show`, the viewer's F12 of a
-// map): the same box as the viewer's legend over its 3-D view (viewer/map_legend.h), at the
-// top-left corner, sized to the frame: a title, and a bar from its low value to its high one.
+// A colour scale burnt into a frame: a false-colour map's legend, a difference's range. The one
+// box, for headless PNGs (`render --show`) and the viewer's window alike (the slide's chrome,
+// slide/slide.h), at the top-left corner, sized to the frame: a title, and a bar from its low
+// value to its high one.
 #pragma once
 
 #include <string>

@@ -12,6 +12,8 @@ namespace {
 constexpr std::array<int, 3> kSignals = {SIGINT, SIGTERM, SIGHUP};
 
 std::atomic<int> arrived{0};
+// The dispositions the outermost watch replaced: restored when it ends, and in a child.
+std::array<struct sigaction, 3> saved{};
 std::atomic<int> watches{0};
 // The self-pipe: the handler writes a byte, poll() sees it (a signal between a check and a
 // poll() would otherwise be missed).
@@ -43,8 +45,11 @@ InterruptWatch::InterruptWatch() {
   action.sa_handler = onInterrupt;
   sigemptyset(&action.sa_mask);
   for (std::size_t i = 0; i < kSignals.size(); ++i) {
-    ::sigaction(kSignals[i], &action, &previous_[i]);
+    ::sigaction(kSignals[i], nullptr, &previous_[i]);
+    if (previous_[i].sa_handler == SIG_IGN) continue;  // nohup's SIGHUP: still ignored
+    ::sigaction(kSignals[i], &action, nullptr);
   }
+  saved = previous_;
 }
 
 InterruptWatch::~InterruptWatch() {
@@ -59,11 +64,16 @@ int InterruptWatch::signal() { return arrived; }
 
 int InterruptWatch::readableOnSignal() { return wake_pipe[0]; }
 
+void InterruptWatch::drainWakeUps() {
+  char drained[64];
+  while (wake_pipe[0] >= 0 && ::read(wake_pipe[0], drained, sizeof drained) > 0) {
+  }
+}
+
 void forgetInterruptWatchInChild() {
-  struct sigaction action = {};
-  action.sa_handler = SIG_DFL;
-  sigemptyset(&action.sa_mask);
-  for (const int signal : kSignals) ::sigaction(signal, &action, nullptr);
+  if (watches > 0) {
+    for (std::size_t i = 0; i < kSignals.size(); ++i) ::sigaction(kSignals[i], &saved[i], nullptr);
+  }
   if (wake_pipe[0] >= 0) ::close(wake_pipe[0]);
   if (wake_pipe[1] >= 0) ::close(wake_pipe[1]);
   wake_pipe[0] = wake_pipe[1] = -1;

@@ -1,7 +1,8 @@
 // Ctrl+C, `kill` and a closed terminal (SIGINT, SIGTERM, SIGHUP) asked of a long piece of work:
 // while an InterruptWatch lives, those signals are recorded instead of ending the process, so
 // that the work can stop where it stands, end its children and remove its temporaries as the
-// error unwinds. One watch at a time; nested ones share the first's record.
+// error unwinds. One watch at a time; nested ones share the first's record. A signal the
+// process was started ignoring (`nohup`: SIGHUP) stays ignored.
 #pragma once
 
 #include <array>
@@ -23,6 +24,8 @@ class InterruptWatch {
   static int signal();
   // A descriptor that becomes readable when one arrives, for poll() beside a child's pipes.
   static int readableOnSignal();
+  // Empties it (a signal that was not one of the three, or already dealt with).
+  static void drainWakeUps();
 
  private:
   bool outermost_ = false;

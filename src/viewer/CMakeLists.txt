@@ -49,7 +49,6 @@ add_library(phong_viewer STATIC
   lesson_overlay.cpp
   pixel_inspector.cpp
   pixel_panel.cpp
-  map_legend.cpp
   scene_history.cpp
   plot.cpp
   redraw_schedule.cpp

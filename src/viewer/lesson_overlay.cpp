@@ -12,7 +12,6 @@
 #include "shading/false_colour.h"
 #include "text/code_view.h"
 #include "viewer/gizmo_geometry.h"
-#include "viewer/map_legend.h"
 #include "viewer/overlay_list.h"
 #include "viewer/view_regions.h"
 

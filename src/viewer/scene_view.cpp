@@ -227,9 +227,9 @@ ImageRGBA8 SceneView::capture(const ViewerState& state, PixelSize area) {
   if (state.split && state.split_difference && map == nullptr && !gridShown(state)) {
     Slide slide = viewSlide(state, area);  // Shift+B: the difference where the halves were
     slide.split_right.reset();
+    const ImageRGBA8& difference = splitDifference(state, frameSize(state, area));
     return composeSlide(
-        slide, [&](const Scene&) { return splitDifference(state, frameSize(state, area)); },
-        std::nullopt);
+        slide, [&](const Scene&) { return difference; }, viewLegend(state, differenceLargest()));
   }
   // The slide the view shows, composed as `render` composes it (slide/slide.h): the tiles drawn
   // offscreen, labelled, the map's legend, the caption.
@@ -237,8 +237,7 @@ ImageRGBA8 SceneView::capture(const ViewerState& state, PixelSize area) {
     useModelOf(scene);
     return captureSceneOffscreen(*renderer_, scene, scene.render.width, scene.render.height, map);
   };
-  const std::optional<MapLegend> legend =
-      map != nullptr ? std::optional<MapLegend>(mapLegend(*map)) : std::nullopt;
+  const std::optional<MapLegend> legend = viewLegend(state, differenceLargest());
   Slide slide = viewSlide(state, area);
   if (map != nullptr) slide.split_right.reset();  // a map shows the left side whole
   ImageRGBA8 image = composeSlide(slide, draw, legend);

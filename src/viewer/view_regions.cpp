@@ -51,6 +51,15 @@ Slide viewSlide(const ViewerState& state, PixelSize area) {
   return slide;
 }
 
+std::optional<MapLegend> viewLegend(const ViewerState& state, int difference_largest) {
+  if (state.map) return mapLegend(*state.map);
+  if (state.split && state.split_difference && !gridShown(state)) {
+    return MapLegend{"|" + splitLeftLabel(state) + " − " + splitRightLabel(state) + "|",
+                     viridisSteps(64), "0", std::to_string(difference_largest) + "/255"};
+  }
+  return std::nullopt;
+}
+
 PixelSize frameSize(const ViewerState& state, PixelSize area) {
   if (area.empty() || !codeShown(state)) return area;
   return {std::max(area.width - codeColumnWidth(area.width), 1), area.height};

@@ -6,9 +6,11 @@
 // the slide's.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "platform/glfw_window.h"
+#include "shading/false_colour.h"
 #include "slide/slide.h"
 
 namespace phong {
@@ -29,6 +31,10 @@ bool codeShown(const ViewerState& state);
 Slide viewSlide(const ViewerState& state, PixelSize area);
 // The 3-D view's size in `area`: the slide's frame.
 PixelSize frameSize(const ViewerState& state, PixelSize area);
+
+// What the slide's legend says: the false-colour map shown, or the split's difference (Shift+B)
+// and its largest channel difference; none otherwise.
+std::optional<MapLegend> viewLegend(const ViewerState& state, int difference_largest);
 
 // The regions of the view, in order: one; left then right; or the grid's tiles.
 std::vector<ViewRegion> viewRegions(const ViewerState& state, PixelSize area);

@@ -19,7 +19,6 @@
 #include "viewer/gizmos.h"
 #include "viewer/imgui_layer.h"
 #include "viewer/lesson_overlay.h"
-#include "viewer/map_legend.h"
 #include "viewer/scene_edit.h"
 #include "viewer/scene_view.h"
 #include "viewer/shader_trial.h"

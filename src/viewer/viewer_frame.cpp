@@ -17,7 +17,6 @@
 #include "viewer/gizmos.h"
 #include "viewer/imgui_layer.h"
 #include "viewer/lesson_overlay.h"
-#include "viewer/map_legend.h"
 #include "viewer/scene_edit.h"
 #include "viewer/scene_view.h"
 #include "viewer/slide_chrome.h"
@@ -109,9 +108,8 @@ void ViewerApp::drawScene(const PixelSize& area) {
   Slide slide = viewSlide(state_, area);
   const bool difference_shown = state_.split && state_.split_difference && !gridShown(state_);
   if (state_.map || difference_shown) slide.split_right.reset();  // one image, whole
-  const std::optional<MapLegend> legend =
-      state_.map ? std::optional<MapLegend>(mapLegend(*state_.map)) : std::nullopt;
-  chrome_->draw(slide, legend, scene_view_->differenceLargest());
+  chrome_->draw(slide, viewLegend(state_, scene_view_->differenceLargest()),
+                scene_view_->differenceLargest());
   if (std::getenv("PHONG_VIEWER_LAYOUT_LOG") != nullptr) {
     const std::string line = chrome_->layoutLine(slide);
     if (!line.empty() && line != chrome_layout_said_) {
@@ -132,12 +130,6 @@ Effect ViewerApp::drawUi(const PixelSize& framebuffer, const PixelSize& area) {
   }
   imgui_->beginFrame();
   Effect panel_effect = Effect::None;
-  if (state_.split && state_.split_difference && scene_view_->hasDifference() &&
-      !gridShown(state_)) {
-    drawColourScale(
-        "|" + splitLeftLabel(state_) + " − " + splitRightLabel(state_) + "|", viridisSteps(64), "0",
-        std::to_string(scene_view_->differenceLargest()) + "/255", imgui_->lectureFonts());
-  }
   inspector_.drawLabels(state_, framebuffer, window_.windowSize(), area);
   if (!gridShown(state_)) {
     drawOffscreenLights(state_, view_window_width_, float(window_.windowSize().height));

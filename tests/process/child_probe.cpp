@@ -37,7 +37,7 @@ const char* kindName(ChildOutcome::Kind kind) {
 ChildSpec looping(bool exec) {
   ChildSpec spec;
   if (exec) {
-    spec.argv = {"/bin/sh", "-c", "sleep 987654 & while :; do :; done"};
+    spec.argv = {"/bin/sh", "-c", "sleep 987654 & echo sleeping $!; while :; do :; done"};
   } else {
     spec.work = [](const phong::ChildProgress& progress) {
       progress("looping");
@@ -113,7 +113,7 @@ int main(int argc, char** argv) {
     if (mode == "outcomes") return outcomes();
     if (mode == "timeout") {
       ChildSpec spec = looping(true);
-      spec.timeout_s = 0.5;
+      spec.timeout_s = 1.0;
       printOutcome("timeout", phong::runChild(spec, "stopped"));
       return 0;
     }

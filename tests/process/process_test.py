@@ -14,6 +14,7 @@
 usage: process_test.py PHONG_DEMO_EXE SOURCE_DIR   (the probe: $PHONG_CHILD_PROBE)
 """
 import os
+import select
 import shutil
 import signal
 import subprocess
@@ -52,6 +53,24 @@ def left_after(predicate, seconds=10.0):
         time.sleep(0.1)
 
 
+def read_line(process, wanted, seconds):
+    """The first line of the process's stdout that is `wanted`, or "" after `seconds`."""
+    deadline = time.monotonic() + seconds
+    pending = b""
+    while time.monotonic() < deadline:
+        ready, _, _ = select.select([process.stdout], [], [], 0.2)
+        if not ready:
+            continue
+        chunk = os.read(process.stdout.fileno(), 4096)
+        if not chunk:
+            return ""
+        pending += chunk
+        for line in pending.decode(errors="replace").splitlines():
+            if line == wanted:
+                return line + "\n"
+    return ""
+
+
 def children_of(pid):
     return {child: info for child, info in processes().items() if info[0] == pid}
 
@@ -73,17 +92,20 @@ def check_outcomes(probe):
     check("a program that does not exist exits 127", "missing exited exit=127" in
           lines.get("missing", ""), done.stdout)
     done = subprocess.run([probe, "timeout"], capture_output=True, text=True, timeout=60)
-    check("a child past its time limit is killed", done.stdout.startswith("timeout timed-out"),
+    check("a child past its time limit is killed", "timeout timed-out" in done.stdout,
           done.stdout + done.stderr)
-    left = left_after(lambda pid, info: info[3].startswith("sleep 987654"), 5)
-    check("... and what it started with it", not left, str(left))
+    started = [int(line.split()[1]) for line in done.stdout.splitlines()
+               if line.startswith("sleeping ")]
+    check("... what it started had started", len(started) == 1, done.stdout)
+    left = left_after(lambda pid, info: pid in started, 5)
+    check("... and is gone with it", not left, str(left))
 
 
 def check_signals(probe):
     for mode in ("work-loop", "exec-loop"):
         for sig in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP, signal.SIGKILL):
             parent = subprocess.Popen([probe, mode], stdout=subprocess.PIPE, text=True)
-            started = parent.stdout.readline()
+            started = read_line(parent, "started", 30)
             deadline = time.monotonic() + 10
             groups = set()
             while time.monotonic() < deadline:  # the child, its watchdog, what the shell starts
@@ -148,9 +170,8 @@ def check_program(exe, source_dir):
             check("Ctrl+C on grade loop.frag stops it at once, in one line",
                   grade.returncode == 1 and "interrupted (Ctrl+C): nothing was graded" in err,
                   err)
-        except subprocess.TimeoutExpired:
+        except subprocess.TimeoutExpired:  # a survivor may hold its pipes: no wait for them
             grade.kill()
-            grade.communicate()
             check("Ctrl+C on grade loop.frag stops it", False, "still running 20 s after Ctrl+C")
         left = left_after(mentions)
         check("... and leaves nothing running", not left, str(left))
@@ -165,13 +186,15 @@ def check_program(exe, source_dir):
                                     "--report", report], stdout=subprocess.PIPE,
                                    stderr=subprocess.PIPE, text=True)
             time.sleep(5)
-            grading = {pid for pid, info in processes().items() if students in info[3]}
+            # The students' own `grade FILE --json` (not the class run, nor its watchdogs).
+            grading = {pid for pid, info in processes().items()
+                       if students in info[3] and "--json" in info[3]}
             run.send_signal(sig)
             try:
                 _, err = run.communicate(timeout=20)
-            except subprocess.TimeoutExpired:
+            except subprocess.TimeoutExpired:  # a survivor may hold its pipes: no wait for them
                 run.kill()
-                _, err = run.communicate()
+                err = "still running 20 s after the signal"
             name = signal.Signals(sig).name
             check(f"{name} of a class run: its students' gradings had started",
                   len(grading) >= 2, str(grading))

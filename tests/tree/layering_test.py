@@ -45,7 +45,11 @@ ALLOWED = {
             "video"} | BELOW_RENDER,
 }
 # Child processes are started in process/ alone: fork, exec and posix_spawn appear nowhere else.
-CHILD_START = re.compile(r"\b(fork|vfork|posix_spawnp?|exec[lv]p?e?|execvpe|system|popen)\s*\(")
+CHILD_START = re.compile(r"\b(fork|vfork|_Fork|clone3?|posix_spawnp?|exec[lv]p?e?|execvpe|execveat|"
+                         r"fexecve|system|popen|daemon)\s*\(|\b(SYS_clone3?|SYS_fork|SYS_vfork)\b")
+# Comments, then string and character literals (raw strings included), are not code.
+NOT_CODE = re.compile(r'//[^\n]*|/\*.*?\*/|R"([^(\s]*)\(.*?\)\1"|"(?:\\.|[^"\\\n])*"|'
+                      r"'(?:\\.|[^'\\\n])+'", re.S)
 # Build targets that are not a folder's: the generated loader and the ImGui backends sit with gl
 # and viewer; phong_warnings is flags only.
 EXTRA_TARGETS = {"phong_glad": "gl", "phong_imgui_backends": "viewer", "phong_warnings": "util"}
@@ -81,9 +85,9 @@ def violations(src):
                 found.append(f"{path.relative_to(src.parent)}: includes <{header}>, but {layer}/ "
                              "is plain data (no UI toolkit, window system or GL)")
         if layer != "process":
-            code = re.sub(r"//[^\n]*|/\*.*?\*/|\"(?:\\.|[^\"\\])*\"", "", text, flags=re.S)
-            for call in CHILD_START.findall(code):
-                found.append(f"{path.relative_to(src.parent)}: calls {call}(), but child "
+            code = NOT_CODE.sub("", text)
+            for call, raw in CHILD_START.findall(code):
+                found.append(f"{path.relative_to(src.parent)}: calls {call or raw}, but child "
                              "processes are started in process/ only")
         for used in INCLUDE.findall(text):
             if used in ALLOWED and used != layer and used not in ALLOWED[layer]:
@@ -110,13 +114,15 @@ def self_test(source):
         (copy / "text" / "toolkit.cpp").write_text("#include <imgui.h>\n")
         (copy / "slide" / "upward.cpp").write_text('#include "headless/render_job.h"\n')
         (copy / "headless" / "runs.cpp").write_text('#include "process/child_process.h"\n')
-        (copy / "viewer" / "spawns.cpp").write_text("int f() { return ::fork(); }\n")
+        (copy / "viewer" / "spawns.cpp").write_text(
+            "char q() { return '\"'; }  // a quote in a character, then a call\n"
+            "int f() { return ::fork(); }\nconst char* s = \"execv(\";\n")
         cmake = copy / "CMakeLists.txt"
         cmake.write_text(cmake.read_text() + "\ntarget_link_libraries(phong_util PUBLIC phong_app)\n")
         found = violations(copy)
     expected = ["scene/upward.cpp: includes render/", "phong_util links phong_app",
                 "text/toolkit.cpp: includes <imgui.h>", "slide/upward.cpp: includes headless/",
-                "headless/runs.cpp: includes process/", "viewer/spawns.cpp: calls fork()"]
+                "headless/runs.cpp: includes process/", "viewer/spawns.cpp: calls fork"]
     missing = [e for e in expected if not any(e in v for v in found)]
     if missing:
         print("layering_test: the check missed: " + "; ".join(missing))

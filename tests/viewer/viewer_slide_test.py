@@ -5,6 +5,8 @@ xwd) what `render --captions --code` writes for that step at the window's size: 
 the pixels within 24/255. The rest is the HUD, which stands in the slide's free space, and the
 edges of glyphs, which two font rasterisers may draw a little differently.
 
+And a scene's split view (B) against `render --split`, the halves and their labels.
+
 The same layout is one code path (slide/slide.h: the viewer blends the slide's chrome over the
 tiles it draws), so a second layout anywhere, a label moved, a caption band of another height or
 a code column of another width fails here.
@@ -64,8 +66,9 @@ def lesson_in_window(exe, xvfb, lesson, width, height, scale, work):
     worst = 0.0
     try:
         viewer.wait_for_window()
+        time.sleep(1.0)
+        _, _, before = screen_png(viewer, os.path.join(work, "with-panel.png"))
         viewer.keys("p")  # the panel hidden: the window is the slide (settled_screen waits)
-        before = None
         for step, slide in enumerate(expected, start=1):
             if step > 1:
                 viewer.keys("Next")
@@ -83,6 +86,32 @@ def lesson_in_window(exe, xvfb, lesson, width, height, scale, work):
           f"its slide (at most {worst:.2f} % of pixels over {TOLERANCE}/255)")
 
 
+def split_in_window(exe, xvfb, source, work):
+    """A scene's split (B, gizmos hidden with G) is `render --split report-exact`'s slide: the
+    halves cut at the divider, both labels."""
+    scene = os.path.join(source, "assets", "scenes", "default.json")
+    width, height = 1280, 720
+    expected = os.path.join(work, "split.png")
+    done = subprocess.run([exe, "render", scene, "--split", "report-exact", "--width", str(width),
+                           "--height", str(height), "-o", expected], capture_output=True,
+                          text=True, timeout=120)
+    check(done.returncode == 0, f"render --split: {done.stderr}")
+    viewer = Viewer(exe, [scene, "--width", str(width), "--height", str(height), "--ui-scale",
+                          "2"], xvfb)
+    try:
+        viewer.wait_for_window()
+        time.sleep(1.0)
+        _, _, before = screen_png(viewer, os.path.join(work, "split-before.png"))
+        viewer.keys("p", "g", "b")
+        shown = os.path.join(work, "split-window.png")
+        settled_screen(viewer, shown, before)
+        same, percent, said = compare(exe, expected, shown, shown.replace(".png", ".diff.png"))
+        check(same, f"the window's split is not render --split's slide:\n{said}")
+    finally:
+        viewer.kill()
+    print(f"ok  the default scene split (B) is render --split's slide ({percent:.2f} % over)")
+
+
 def main():
     require_tools()
     exe, source = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
@@ -93,6 +122,7 @@ def main():
                 for lesson in ("report.json", "models.json"):
                     lesson_in_window(exe, xvfb, os.path.join(source, "assets", "lessons", lesson),
                                      width, height, scale, work)
+            split_in_window(exe, xvfb, source, work)
     finally:
         xvfb.stop()
 
