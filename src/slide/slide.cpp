@@ -125,8 +125,9 @@ ImageRGBA8 compose(const Slide& slide, const TileDrawer& draw,
                            slide.split_divider);
     }
     if (legend) {
-      // What the map shows and its range, as the viewer's F shows them (one description).
-      burnColourScale(image, legend->title, legend->bar, legend->low, legend->high);
+      // What the map shows and its range (one description); under a split's labels.
+      const int below = slide.split_right ? splitLabelsHeight(image.height) : 0;
+      burnColourScale(image, legend->title, legend->bar, legend->low, legend->high, 0, below);
     }
   }
   if (slide.code_width > 0) image = withCodeColumn(slide, image);

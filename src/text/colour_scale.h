@@ -15,8 +15,10 @@ namespace phong {
 
 // `bar`: its colours left to right, 0..1 (empty: the title alone), from `low` to `high`. A
 // map's are shading/false_colour.h's mapLegend(). `size_px`: the text's line height (0: sized to
-// the frame, as captions are; a tile of a grid passes the whole frame's).
+// the frame, as captions are; a tile of a grid passes the whole frame's). `below`: rows left
+// free above the box (a split's side labels stand there).
 void burnColourScale(ImageRGBA8& image, const std::string& title, const std::vector<glm::vec3>& bar,
-                     const std::string& low, const std::string& high, int size_px = 0);
+                     const std::string& low, const std::string& high, int size_px = 0,
+                     int below = 0);
 
 }  // namespace phong

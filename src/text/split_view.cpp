@@ -6,6 +6,22 @@
 
 namespace phong {
 
+namespace {
+
+TextStyle labelStyle(int height) {
+  TextStyle style;
+  style.size_px = std::max(12, height / 28);
+  return style;
+}
+
+}  // namespace
+
+int splitLabelsHeight(int height) {
+  const TextStyle style = labelStyle(height);
+  // The label's box: its text from the margin down, and the backing's padding under it.
+  return style.size_px / 2 + textHeight(style) + style.size_px / 8;
+}
+
 ImageRGBA8 composeSplit(const ImageRGBA8& left, const ImageRGBA8& right,
                         const std::string& left_label, const std::string& right_label,
                         float divider) {
@@ -20,8 +36,7 @@ ImageRGBA8 composeSplit(const ImageRGBA8& left, const ImageRGBA8& right,
       p[0] = p[1] = p[2] = p[3] = 255;  // the divider: 2 px of white
     }
   }
-  TextStyle style;
-  style.size_px = std::max(12, out.height / 28);
+  const TextStyle style = labelStyle(out.height);
   const int margin = style.size_px / 2;
   burnText(out, margin, margin, left_label, style);
   burnText(out, out.width - margin - textWidth(right_label, style), margin, right_label, style);

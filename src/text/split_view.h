@@ -9,6 +9,8 @@
 namespace phong {
 
 // `divider` is the fraction of the width where the right frame starts (0.5: the middle).
+// splitLabelsHeight: the rows the labels take at the top of a frame `height` px high.
+int splitLabelsHeight(int height);
 ImageRGBA8 composeSplit(const ImageRGBA8& left, const ImageRGBA8& right,
                         const std::string& left_label, const std::string& right_label,
                         float divider = 0.5f);

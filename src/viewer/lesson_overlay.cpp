@@ -48,7 +48,8 @@ void drawHud(const ViewerState& state, const LectureFonts& fonts, float view_wid
   const OverlayList draw("##hud");
   const float size = fonts.caption->FontSize * overlayScale() * 0.7f;
   const ImVec2 extent = fonts.caption->CalcTextSizeA(size, 1e9f, 0.0f, text.c_str());
-  const float top = gridShown(state)
+  // Over a grid or a split the slide's labels stand along the top: the HUD goes to the bottom.
+  const float top = gridShown(state) || state.split
                         ? ImGui::GetIO().DisplaySize.y - caption_height - extent.y - size * 0.6f
                         : size * 0.4f;
   const ImVec2 at(view_width - extent.x - size * 0.6f, top);

@@ -13,8 +13,8 @@ namespace phong {
 
 // With the panel hidden: a small line at the top right naming the selected light, the model
 // and, in a lesson, the step.
-// Over a grid it stands at the bottom right, above the caption (`caption_height` high): the
-// tiles' labels and the difference tile's scale are along their tops.
+// Over a grid or a split it stands at the bottom right, above the caption (`caption_height`
+// high): the tiles' and sides' labels and the difference tile's scale are along their tops.
 void drawHud(const ViewerState& state, const LectureFonts& fonts, float view_width,
              float caption_height);
 // An arrow at the 3-D view's edge for each light outside it, in its colour, with its number (the

@@ -49,14 +49,18 @@ void SceneView::useModelOf(const Scene& scene) {
   uploaded_mesh_ = scene.mesh_path;
 }
 
-const ImageRGBA8& SceneView::differenceOf(const Scene& a, const Scene& b, int width, int height) {
+const ImageRGBA8& SceneView::differenceOf(const Scene& a, const Scene& b, int width, int height,
+                                          const MapSpec* map) {
+  const std::string map_text = map != nullptr ? map->text : "";
   if (!difference_ || difference_->left != a || difference_->right != b ||
-      difference_->width != width || difference_->height != height) {
+      difference_->width != width || difference_->height != height ||
+      difference_->map_text != map_text) {
+    // Of what the tiles show: their frames, or their false-colour maps (as render's grid).
     useModelOf(a);
-    const ImageRGBA8 left = captureSceneOffscreen(*renderer_, a, width, height);
+    const ImageRGBA8 left = captureSceneOffscreen(*renderer_, a, width, height, map);
     useModelOf(b);
-    const ImageRGBA8 right = captureSceneOffscreen(*renderer_, b, width, height);
-    difference_ = Difference{a, b, width, height, differenceBetween(left, right)};
+    const ImageRGBA8 right = captureSceneOffscreen(*renderer_, b, width, height, map);
+    difference_ = Difference{a, b, width, height, map_text, differenceBetween(left, right)};
     ++difference_version_;
   }
   return difference_->map.image;
@@ -109,9 +113,24 @@ DrawReport SceneView::draw(ViewerState& state, PixelSize area) {
     // The map of the scene as it is, on the GPU; a program that does not build (a student's
     // phong.frag without showMap) turns the map off, said once.
     try {
-      renderer_->drawMap(state.scene, size.width, size.height, *state.map);
+      if (state.split) {
+        // Both sides' maps, each through the scissor, as render --split --show composes them.
+        const int split = int(state.split_divider * float(size.width) + 0.5f);
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(0, 0, split, size.height);
+        renderer_->drawMap(state.scene, size.width, size.height, *state.map);
+        const Scene right = splitRightScene(state);
+        useModelOf(right);
+        glScissor(split, 0, size.width - split, size.height);
+        renderer_->drawMap(right, size.width, size.height, *state.map);
+        glDisable(GL_SCISSOR_TEST);
+        useModelOf(state.scene);
+      } else {
+        renderer_->drawMap(state.scene, size.width, size.height, *state.map);
+      }
       return report;
     } catch (const Error& error) {
+      glDisable(GL_SCISSOR_TEST);
       state.map.reset();
       report.message = std::string("no false-colour map: ") + error.what();
     }
@@ -187,8 +206,9 @@ bool SceneView::drawGrid(const ViewerState& state, PixelSize area, std::string* 
       const ViewRegion& a = regions[std::size_t(region.difference_of[0])];
       const ViewRegion& b = regions[std::size_t(region.difference_of[1])];
       try {
-        drawImage(differenceOf(a.scene, b.scene, tile.width, tile.height), tile.x, tile.y,
-                  size.height);
+        drawImage(differenceOf(a.scene, b.scene, tile.width, tile.height,
+                               state.map ? &*state.map : nullptr),
+                  tile.x, tile.y, size.height);
       } catch (const Error& error) {
         // One of the two programs does not build: the tile stays black, the error is said.
         glEnable(GL_SCISSOR_TEST);
@@ -238,8 +258,7 @@ ImageRGBA8 SceneView::capture(const ViewerState& state, PixelSize area) {
     return captureSceneOffscreen(*renderer_, scene, scene.render.width, scene.render.height, map);
   };
   const std::optional<MapLegend> legend = viewLegend(state, differenceLargest());
-  Slide slide = viewSlide(state, area);
-  if (map != nullptr) slide.split_right.reset();  // a map shows the left side whole
+  const Slide slide = viewSlide(state, area);
   ImageRGBA8 image = composeSlide(slide, draw, legend);
   useModelOf(state.scene);
   return image;

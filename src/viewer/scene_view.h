@@ -65,7 +65,9 @@ class SceneView {
   // The grid of variants, each tile at its place; false when a tile's program did not build.
   bool drawGrid(const ViewerState& state, PixelSize size, std::string* shader_error);
   // |a − b| of two scenes' frames at width × height, made again only when one changed.
-  const ImageRGBA8& differenceOf(const Scene& a, const Scene& b, int width, int height);
+  // Of their false-colour maps when `map` is set.
+  const ImageRGBA8& differenceOf(const Scene& a, const Scene& b, int width, int height,
+                                 const MapSpec* map = nullptr);
 
   std::unique_ptr<Renderer> renderer_;
   std::map<std::string, ModelData> models_;  // a lesson's meshes, by path ("" otherwise)
@@ -75,6 +77,7 @@ class SceneView {
   struct Difference {
     Scene left, right;
     int width = 0, height = 0;
+    std::string map_text;  // the false-colour map it is of ("" the frames)
     DifferenceMap map;
   };
   std::optional<Difference> difference_;

@@ -107,7 +107,7 @@ void ViewerApp::drawScene(const PixelSize& area) {
   // The slide's chrome over the tiles: what `render --captions --code` burns into the PNG.
   Slide slide = viewSlide(state_, area);
   const bool difference_shown = state_.split && state_.split_difference && !gridShown(state_);
-  if (state_.map || difference_shown) slide.split_right.reset();  // one image, whole
+  if (difference_shown && !state_.map) slide.split_right.reset();  // one image, whole
   chrome_->draw(slide, viewLegend(state_, scene_view_->differenceLargest()),
                 scene_view_->differenceLargest());
   if (std::getenv("PHONG_VIEWER_LAYOUT_LOG") != nullptr) {
