@@ -135,6 +135,38 @@ CommandResult toggleTerm(bool& term, const char* name) {
   return {Effect::None, std::string(name) + " term " + (term ? "on" : "off")};
 }
 
+// 1 ... 9, Tab and Shift+Tab.
+CommandResult selectLight(const ViewerCommand& c, ViewerState& state) {
+  const int count = int(state.scene.lights.size());
+  if (c.command == Command::CycleLight) {
+    if (count == 0) return {Effect::None, "the scene has no lights"};
+    state.selected_light = ((state.selected_light + c.index) % count + count) % count;
+    return {Effect::None, lightLabel(state) + " selected"};
+  }
+  if (c.index >= count) {
+    return {Effect::None, "no light " + std::to_string(c.index + 1) + " (the scene has " +
+                              std::to_string(count) + ")"};
+  }
+  state.selected_light = c.index;
+  return {Effect::None, lightLabel(state) + " selected"};
+}
+
+// What the app does for a command that only asks it (files, screenshots, shaders).
+Effect appEffect(Command command) {
+  switch (command) {
+    case Command::SaveScene:
+      return Effect::SaveScene;
+    case Command::Screenshot:
+      return Effect::Screenshot;
+    case Command::WindowScreenshot:
+      return Effect::WindowScreenshot;
+    case Command::ReloadShaders:
+      return Effect::ReloadShaders;
+    default:
+      return Effect::None;
+  }
+}
+
 // M and Shift+M: the code axis, and up the ladder.
 CommandResult changeModel(Command command, Scene& scene) {
   switch (command) {
@@ -230,19 +262,10 @@ CommandResult undoOrRedo(Command command, ViewerState& state) {
 
 CommandResult dispatch(const ViewerCommand& c, ViewerState& state) {
   Scene& scene = state.scene;
-  const int count = int(scene.lights.size());
   switch (c.command) {
     case Command::SelectLight:
-      if (c.index >= count) {
-        return {Effect::None, "no light " + std::to_string(c.index + 1) + " (the scene has " +
-                                  std::to_string(count) + ")"};
-      }
-      state.selected_light = c.index;
-      return {Effect::None, lightLabel(state) + " selected"};
     case Command::CycleLight:
-      if (count == 0) return {Effect::None, "the scene has no lights"};
-      state.selected_light = ((state.selected_light + c.index) % count + count) % count;
-      return {Effect::None, lightLabel(state) + " selected"};
+      return selectLight(c, state);
     case Command::MoveLight:
     case Command::TiltLight:
     case Command::ToggleLight:
@@ -280,13 +303,10 @@ CommandResult dispatch(const ViewerCommand& c, ViewerState& state) {
       state.show_gizmos = !state.show_gizmos;
       return {};
     case Command::SaveScene:
-      return {Effect::SaveScene, ""};
     case Command::Screenshot:
-      return {Effect::Screenshot, ""};
     case Command::WindowScreenshot:
-      return {Effect::WindowScreenshot, ""};
     case Command::ReloadShaders:
-      return {Effect::ReloadShaders, ""};
+      return {appEffect(c.command), ""};
     case Command::NextStep:
       return {Effect::None, goToStep(state, state.step + 1)};
     case Command::PreviousStep:

@@ -32,8 +32,8 @@ KeyBinding withIndex(KeyBinding b, int index) {
   return b;
 }
 
-std::vector<KeyBinding> buildBindings() {
-  std::vector<KeyBinding> t;
+// Selecting a light, moving and tilting it, its parameters in steps.
+void addLightKeys(std::vector<KeyBinding>& t) {
   const char* select_what = "select light 1 ... 9, in the scene's order";
   for (int i = 0; i < 9; ++i) {
     const Key key = static_cast<Key>(static_cast<int>(Key::Num1) + i);
@@ -113,7 +113,10 @@ std::vector<KeyBinding> buildBindings() {
     t.push_back(stepped(bind(s.key, s.command, s.keys, s.what), glm::vec3(s.sign, s.which, 0),
                         s.step, s.shift_step));
   }
+}
 
+// The terms on and off, and the lighting model (its table: scene/lighting_model.h).
+void addShadingKeys(std::vector<KeyBinding>& t) {
   t.push_back(bind(Key::Z, Command::ToggleAmbient, "Z", "ambient term (Ia Ka) on / off"));
   t.push_back(bind(Key::X, Command::ToggleDiffuse, "X", "diffuse terms of all lights on / off"));
   t.push_back(bind(Key::C, Command::ToggleSpecular, "C", "specular terms of all lights on / off"));
@@ -132,7 +135,10 @@ std::vector<KeyBinding> buildBindings() {
     return "lighting model: " + names + " (" + helps + ")";
   }();
   t.push_back(bind(Key::M, Command::ToggleLightingModel, "M", codes.c_str()));
+}
 
+// The camera: orbit, zoom, reset.
+void addCameraKeys(std::vector<KeyBinding>& t) {
   const char* orbit_what = "orbit the camera around its target, degrees";
   t.push_back(stepped(bind(Key::Left, Command::OrbitCamera, "arrow keys", orbit_what),
                       glm::vec3(-1, 0, 0), 5.0f, 15.0f));
@@ -148,7 +154,11 @@ std::vector<KeyBinding> buildBindings() {
   t.push_back(stepped(bind(Key::Equal, Command::ZoomCamera, "- / =", zoom_what), glm::vec3(1, 0, 0),
                       1.0f, 4.0f));
   t.push_back(bind(Key::R, Command::ResetCamera, "R", "reset the camera to the scene's"));
+}
 
+// What is shown (panel, help, gizmos, grid, code, split, maps, the inspector), the files, undo, the
+// lesson's steps, quit.
+void addViewKeys(std::vector<KeyBinding>& t) {
   t.push_back(bind(Key::H, Command::ToggleHelp, "H / F1", "show / hide this help"));
   t.push_back(bind(Key::F1, Command::ToggleHelp, "H / F1", "show / hide this help"));
   t.push_back(bind(Key::P, Command::TogglePanel, "P", "show / hide the panel"));
@@ -214,6 +224,15 @@ std::vector<KeyBinding> buildBindings() {
                        kModCtrl));
   t.push_back(bind(Key::Escape, Command::Quit, "Esc",
                    "quit (exit code 0); with unsaved changes a second Esc quits without saving"));
+}
+
+std::vector<KeyBinding> buildBindings() {
+  // One table, in the order the help lists it.
+  std::vector<KeyBinding> t;
+  addLightKeys(t);
+  addShadingKeys(t);
+  addCameraKeys(t);
+  addViewKeys(t);
   return t;
 }
 }  // namespace
