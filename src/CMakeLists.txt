@@ -22,7 +22,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # Requires: stb, whose 
 find_package(GIF REQUIRED)
 
 add_library(phong_util STATIC
-  util/files.cpp util/memory.cpp util/paths.cpp util/text.cpp util/interrupt.cpp)
+  util/files.cpp util/memory.cpp util/paths.cpp util/text.cpp util/interrupt.cpp util/source_text.cpp)
 target_include_directories(phong_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phong_util PUBLIC phong_warnings)
 

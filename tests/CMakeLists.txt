@@ -56,6 +56,8 @@ phong_add_test(shader_program_test SOURCES render/shader_program_test.cpp
 phong_add_test(static_buffer_test SOURCES render/static_buffer_test.cpp
   LIBS phong_render phong_platform LABELS gl)
 phong_add_test(memory_test SOURCES util/memory_test.cpp LIBS phong_util)
+# What editors save is a shader: a BOM, CRLF, Latin-1 comments; binary and UTF-16 are not.
+phong_add_test(source_text_test SOURCES util/source_text_test.cpp LIBS phong_util)
 phong_add_test(gltf_loader_test
   SOURCES gltf/gltf_loader_test.cpp gltf/gltf_malformed_test.cpp gltf/gltf_hostile_input_test.cpp
     gltf/gltf_shared_samples_test.cpp support/gltf_builders.cpp

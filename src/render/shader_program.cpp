@@ -10,6 +10,7 @@
 #include "util/error.h"
 #include "util/files.h"
 #include "util/paths.h"
+#include "util/source_text.h"
 #include "util/text.h"
 
 namespace phong {
@@ -19,12 +20,10 @@ namespace {
 constexpr std::uint64_t kMaxShaderFileBytes = kMiB;
 
 std::string readText(const std::string& path) {
-  std::string text = readFileText(path, kMaxShaderFileBytes, "shader files");
-  // A PNG or an archive handed in for a shader: said so, not "syntax error at line 1".
-  if (text.find('\0') != std::string::npos || !validUtf8(text)) {
-    throw Error(shaderDisplayName(path), "is not a GLSL shader: it holds binary data, not text");
-  }
-  return text;
+  // A PNG or an archive handed in for a shader: said so, not "syntax error at line 1"; a BOM,
+  // CRLF or a Latin-1 comment: taken (util/source_text.h).
+  return glslSourceText(readFileText(path, kMaxShaderFileBytes, "shader files"),
+                        shaderDisplayName(path));
 }
 
 std::string infoLog(GLuint object, bool is_program) {

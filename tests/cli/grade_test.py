@@ -290,6 +290,39 @@ def main(exe, source):
               done.returncode == 1 and " FAIL " in next(
                   (l for l in done.stdout.splitlines() if l.startswith("report_exact ")), ""),
               done.stdout[-400:])
+    # As editors save it: Notepad's BOM and CRLF, a Spanish comment in Latin-1, old Mac CR line
+    # ends: full marks; the same shader in UTF-16 is refused with that reason, exit 2.
+    inline = os.path.join(source, "tests", "students", "correct_inline.frag")
+    with open(inline, encoding="utf-8") as f:
+        inline_text = f.read()
+    with tempfile.TemporaryDirectory(prefix="phong_grade_encodings_") as tmp:
+        saved = {
+            "bom_crlf.frag": b"\xef\xbb\xbf" + inline_text.replace("\n", "\r\n").encode(),
+            "latin1.frag": ("// direcci\u00f3n de la luz, atenuaci\u00f3n\n" +
+                            inline_text).encode("latin-1", errors="replace"),
+            "cr.frag": inline_text.replace("\n", "\r").encode(),
+        }
+        for name, data in saved.items():
+            path = os.path.join(tmp, name)
+            with open(path, "wb") as f:
+                f.write(data)
+            done = run(exe, path)
+            check(f"a correct shader saved as {name} scores full marks",
+                  done.returncode == 0 and re.search(r"score: (\d+)/\1\n", done.stdout) is not None,
+                  done.stdout[-300:] + done.stderr)
+        utf16 = os.path.join(tmp, "utf16.frag")
+        with open(utf16, "wb") as f:
+            f.write(inline_text.encode("utf-16"))
+        done = run(exe, utf16)
+        check("a shader saved as UTF-16 is refused as such, exit 2",
+              done.returncode == 2 and "is UTF-16 text" in done.stderr, done.stderr)
+        code = os.path.join(tmp, "accent_in_code.frag")
+        with open(code, "w", encoding="utf-8") as f:
+            f.write(inline_text.replace("vec3 shade(", "float \u00e9 = 1.0;\nvec3 shade(", 1))
+        done = run(exe, code)
+        check("a non-ASCII character in code is named at its line and column, exit 2",
+              done.returncode == 2 and re.search(r"line \d+, column \d+: '\u00e9' \(U\+00E9\)",
+                                                 done.stderr) is not None, done.stderr)
     done = run(exe, shader, "--report-exact-cases")
     check("the project's shader passes the report's case too",
           done.returncode == 0 and "FAIL" not in done.stdout, done.stdout[-300:])
