@@ -62,9 +62,12 @@ StudentResult interpret(int exit_code, const std::string& out, const std::string
       result.diagnosis = best["mistake"].get<std::string>() + " (" +
                          std::to_string(best["matched"].get<int>()) + " of " +
                          std::to_string(doc["failing"].get<int>()) + " failing cases)";
-      // A pair counts as each of its two mistakes in the class's summary.
-      for (const nlohmann::json& name : best["mistakes"]) {
-        result.mistakes.push_back(name.get<std::string>());
+      // A pair counts as each of its two mistakes in the class's summary, and a mistake
+      // counts only where it explains all of the student's failing cases.
+      if (best["matched"].get<int>() >= doc["failing"].get<int>() - doc.value("flat", 0)) {
+        for (const nlohmann::json& name : best["mistakes"]) {
+          result.mistakes.push_back(name.get<std::string>());
+        }
       }
     } else {
       result.diagnosis = "no known mistake matches";

@@ -47,6 +47,8 @@ void explainWorstPixel(CaseDrawer& reference, const Scene& scene, WorstPixel& wo
   r.x = worst.x;
   r.y = worst.y;
   r.scene = scene;
+  r.slide_width = scene.render.width;  // the case's frame is the whole image graded
+  r.slide_height = scene.render.height;
   r.rendered_8bit = worst.expected;
   const std::optional<SurfaceSample> sample =
       reference.probe(scene)[std::size_t(worst.y * scene.render.width + worst.x)];

@@ -67,7 +67,7 @@ std::string formatGradeReport(const GradeReport& r) {
   if (!r.worst) return out;
   out += worstPixelSentence(r) + "\n";
   // Where no known mistake explains it, the student needs the equations at that pixel.
-  if (r.matches.empty() || r.matches.front().matched < r.failing) {
+  if (r.matches.empty() || r.matches.front().matched < r.explainable()) {
     const std::string command = worstPixelCommand(r);
     out += "the expected colour there" +
            (command.empty() ? std::string(":") : ", as `" + command + "` explains it:") + "\n";
@@ -96,31 +96,56 @@ std::string matchSentence(const MistakeMatch& m, int failing) {
          std::to_string(failing) + " failing cases";
 }
 
-std::vector<std::string> diagnosisSentences(const GradeReport& r) {
-  if (r.failing == 0) return {};
-  if (r.matches.empty()) {
-    std::string out = "no known mistake matches";
-    if (!r.isolated.empty())
-      return {out + "; drawn one light and one term at a time: " + r.isolated};
-    out += "; the failing cases say which terms differ:";
-    for (const CaseGrade& c : r.cases) {
-      if (!c.passed) out += " " + c.name;
-    }
-    return {out};
-  }
-  std::vector<std::string> out;
+namespace {
+
+// The best matches, at most three sentences; two that explain as many cases are said as a tie.
+void addMatchSentences(const GradeReport& r, std::vector<std::string>& out) {
   std::size_t i = 0;
   // Two that explain as many cases: the cases cannot tell them apart, and the grader says so
   // rather than guess (grade --mistake-matrix shows which suites can).
   if (r.matches.size() > 1 && r.matches[1].matched == r.matches[0].matched) {
-    out.push_back(matchSentence(r.matches[0], r.failing) + ", and equally " + r.matches[1].name() +
-                  ": these cases cannot tell the two apart");
+    out.push_back(matchSentence(r.matches[0], r.explainable()) + ", and equally " +
+                  r.matches[1].name() + ": these cases cannot tell the two apart");
     i = 2;
   }
-  for (; i < r.matches.size() && out.size() < 3; ++i) {
-    out.push_back(matchSentence(r.matches[i], r.failing));
+  for (std::size_t said = 0; i < r.matches.size() && said < 3; ++i, ++said) {
+    out.push_back(matchSentence(r.matches[i], r.explainable()));
   }
-  if (!r.isolated.empty()) out.push_back("drawn one light and one term at a time: " + r.isolated);
+}
+
+}  // namespace
+
+std::vector<std::string> diagnosisSentences(const GradeReport& r) {
+  if (r.failing == 0) return {};
+  std::vector<std::string> out;
+  const std::string isolated =
+      r.isolated.empty() ? "" : "drawn one light and one term at a time: " + r.isolated;
+  // What explains every failing case that shows the scene comes first: a known mistake (or
+  // two), then the cases whose frames show nothing, said as what they are.
+  if (r.explainable() > 0 && !r.matches.empty() && r.matches.front().matched >= r.explainable()) {
+    addMatchSentences(r, out);
+    if (!r.degenerate.empty()) out.push_back(r.degenerate);
+    if (!isolated.empty()) out.push_back(isolated);
+    return out;
+  }
+  if (!r.degenerate.empty()) out.push_back(r.degenerate);
+  if (r.explainable() == 0) return out;  // nothing else to explain
+  if (r.matches.empty()) {
+    std::string none = "no known mistake matches";
+    if (!isolated.empty()) {
+      out.push_back(none + "; " + isolated);
+      return out;
+    }
+    none += "; the failing cases say which terms differ:";
+    for (const CaseGrade& c : r.cases) {
+      if (!c.passed) none += " " + c.name;
+    }
+    out.push_back(none);
+    return out;
+  }
+  // No mistake explains them all: the lights and terms that differ, then the partial matches.
+  if (!isolated.empty()) out.push_back(isolated);
+  addMatchSentences(r, out);
   return out;
 }
 
@@ -161,10 +186,12 @@ std::string formatGradeReportJson(const GradeReport& r) {
   }
   json out = {{"score", {r.passed, r.cases.size()}},
               {"failing", r.failing},
+              {"flat", r.flat},
               {"cases", cases},
               {"not_graded", r.not_graded},
               {"other_models", r.other_models},
               {"isolated", r.isolated},
+              {"degenerate", r.degenerate},
               {"diagnosis", matches}};
   if (r.worst) {
     const WorstPixel& w = *r.worst;

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
@@ -51,22 +52,73 @@ class GradeProgress {
   bool shown_ = false;
 };
 
-// How many failing cases a shader's frames match the student's in.
+// Whether every pixel of the frame has one colour, and which.
+bool flatColour(const ImageRGBA8& frame, std::array<int, 3>* colour) {
+  if (frame.pixels.size() < 4) return false;
+  for (std::size_t i = 4; i < frame.pixels.size(); i += 4) {
+    if (!std::equal(frame.pixels.begin(), frame.pixels.begin() + 3, frame.pixels.begin() + i)) {
+      return false;
+    }
+  }
+  *colour = {frame.pixels[0], frame.pixels[1], frame.pixels[2]};
+  return true;
+}
+
+// "your frames are black in 13 of 30 cases": the failing cases whose student frame is one flat
+// colour (and whose expected frame is not), by the colour most of them are.
+std::string degenerateSentence(const std::vector<std::size_t>& failing,
+                               const std::vector<bool>& flat,
+                               const std::vector<std::array<int, 3>>& colours, std::size_t cases) {
+  std::map<std::array<int, 3>, int> count;
+  int total = 0;
+  for (std::size_t i : failing) {
+    if (!flat[i]) continue;
+    ++count[colours[i]];
+    ++total;
+  }
+  if (total == 0) return "";
+  const auto most = std::max_element(
+      count.begin(), count.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+  const std::array<int, 3>& c = most->first;
+  const std::string colour = c == std::array<int, 3>{0, 0, 0} ? "black"
+                             : c == std::array<int, 3>{255, 255, 255}
+                                 ? "white"
+                                 : "one flat colour (" + std::to_string(c[0]) + ", " +
+                                       std::to_string(c[1]) + ", " + std::to_string(c[2]) + ")";
+  return "your frames are " + colour + (count.size() > 1 ? " or another flat colour" : "") +
+         " in " + std::to_string(total) + " of " + std::to_string(cases) +
+         " cases: nothing of the scene shows (a NaN, a discard, a test that never holds?)";
+}
+
+// How many failing cases a shader's frames match the student's in. A case counts only where the
+// shader draws it otherwise than the project's (the mistake shows there) and the student's frame
+// is not one flat colour: a black frame is not a mistake's because that mistake's is black too.
 class FailingCases {
  public:
   FailingCases(const std::vector<Scene>& scenes, const std::vector<std::size_t>& failing,
                const std::vector<ImageRGBA8>& student_frames,
+               const std::vector<ImageRGBA8>& expected_frames, const std::vector<bool>& flat,
                const std::map<std::string, ModelData>& models, const GradeJob& job)
-      : scenes_(scenes), failing_(failing), frames_(student_frames), models_(models), job_(job) {}
+      : scenes_(scenes),
+        failing_(failing),
+        frames_(student_frames),
+        expected_(expected_frames),
+        flat_(flat),
+        models_(models),
+        job_(job) {}
 
   int matched(Renderer& renderer, bool report_exact) const {
     CaseDrawer drawer(renderer, models_);
     int matched = 0;
     for (std::size_t i : failing_) {
+      if (flat_[i]) continue;
       Scene scene = scenes_[i];
       if (report_exact) scene.lighting_model.code = Code::Report;
-      const ImageDiff diff = compareImages(drawer.draw(scene), frames_[i], job_.tolerance);
-      matched += diff.passes(job_.max_bad_percent);
+      const ImageRGBA8 drawn = drawer.draw(scene);
+      if (compareImages(drawn, expected_[i], job_.tolerance).passes(job_.max_bad_percent)) {
+        continue;  // the mistake does not show in this case
+      }
+      matched += compareImages(drawn, frames_[i], job_.tolerance).passes(job_.max_bad_percent);
     }
     return matched;
   }
@@ -75,6 +127,8 @@ class FailingCases {
   const std::vector<Scene>& scenes_;
   const std::vector<std::size_t>& failing_;
   const std::vector<ImageRGBA8>& frames_;
+  const std::vector<ImageRGBA8>& expected_;
+  const std::vector<bool>& flat_;
   const std::map<std::string, ModelData>& models_;
   const GradeJob& job_;
 };
@@ -133,7 +187,9 @@ GradeReport gradeShader(const GradeJob& job) {
   report.not_graded = not_graded;
   report.other_models = other_models;
   std::vector<std::size_t> failing;
-  std::vector<ImageRGBA8> student_frames(scenes.size());
+  std::vector<ImageRGBA8> student_frames(scenes.size()), expected_frames(scenes.size());
+  std::vector<bool> flat(scenes.size(), false);
+  std::vector<std::array<int, 3>> flat_colours(scenes.size());
   GradeProgress progress(job.on_progress);
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     progress.show("case", i, scenes.size(), cases[i].name);
@@ -153,6 +209,8 @@ GradeReport gradeShader(const GradeJob& job) {
     report.passed += grade.passed;
     if (!grade.passed) {
       failing.push_back(i);
+      std::array<int, 3> ignored{};
+      flat[i] = flatColour(student_frames[i], &flat_colours[i]) && !flatColour(expected, &ignored);
       const PixelDifference most = largestDifference(expected, student_frames[i]);
       if (!report.worst || most.difference > report.worst->difference) {
         WorstPixel worst;
@@ -169,13 +227,16 @@ GradeReport gradeShader(const GradeJob& job) {
       }
     }
     if (!grade.passed && job.keep_frames) {
-      grade.expected = std::move(expected);
-      grade.actual = student_frames[i];  // the diagnosis below still needs its own
+      grade.expected = expected;  // the diagnosis below still needs both
+      grade.actual = student_frames[i];
     }
+    if (!grade.passed) expected_frames[i] = std::move(expected);
     report.cases.push_back(std::move(grade));
   }
   report.failing = int(failing.size());
   if (failing.empty()) return report;
+  report.degenerate = degenerateSentence(failing, flat, flat_colours, scenes.size());
+  for (std::size_t i : failing) report.flat += flat[i] ? 1 : 0;
   for (std::size_t i : failing) {
     if (cases[i].name == report.worst->case_name) {
       explainWorstPixel(expected_drawer, scenes[i], *report.worst);
@@ -185,7 +246,7 @@ GradeReport gradeShader(const GradeJob& job) {
 
   // The known mistakes, drawn for the failing cases only: the catalogue's, then the report's.
   MistakeShaders shaders;
-  const FailingCases against(scenes, failing, student_frames, models, job);
+  const FailingCases against(scenes, failing, student_frames, expected_frames, flat, models, job);
   const std::vector<Mistake>& mistakes = shaders.catalogue();
   std::vector<Candidate> candidates;
   for (const Mistake& mistake : mistakes) {
@@ -211,7 +272,8 @@ GradeReport gradeShader(const GradeJob& job) {
   // that explain some (the six that explain most) is made together, the report's code drawn with
   // a catalogue mistake made in it. Every pair that explains every failing case comes first:
   // where two do, the diagnosis says the cases cannot tell them apart.
-  if (report.matches.empty() || report.matches.front().matched < report.failing) {
+  if (report.explainable() > 0 &&
+      (report.matches.empty() || report.matches.front().matched < report.explainable())) {
     const std::size_t partial = std::min<std::size_t>(6, report.matches.size());
     std::vector<MistakeMatch> pairs;
     const std::size_t pair_count = partial * (partial - 1) / 2;
@@ -228,7 +290,7 @@ GradeReport gradeShader(const GradeJob& job) {
         const std::unique_ptr<Renderer> variant = shaders.build(made);
         if (!variant) continue;  // both replace the same text: not a pair one can make
         const int matched = against.matched(*variant, !first.mistake || !second.mistake);
-        if (matched < report.failing) continue;
+        if (matched < report.explainable()) continue;
         pairs.push_back({{says(first).first, says(second).first},
                          {says(first).second, says(second).second},
                          matched});
@@ -236,7 +298,8 @@ GradeReport gradeShader(const GradeJob& job) {
     }
     report.matches.insert(report.matches.begin(), pairs.begin(), pairs.end());
   }
-  if (report.matches.empty() || report.matches.front().matched < report.failing) {
+  if (report.explainable() > 0 &&
+      (report.matches.empty() || report.matches.front().matched < report.explainable())) {
     progress.show("isolating", 0, 1, "lights and terms");
     CaseDrawer reference_again(reference, models), student_again(*built, models);
     report.isolated = isolateDifference(reference_again, student_again, scenes, failing,

@@ -61,10 +61,17 @@ struct GradeReport {
   // Where no known mistake explains every failing case: which light types and terms differ,
   // found by drawing the failing cases again one light and one term at a time ("" otherwise).
   std::string isolated;
+  // Where the student's frames are one flat colour in failing cases (black: a NaN, a discard, a
+  // cone tested in radians against degrees), said as such: "your frames are black in 13 of 30
+  // cases". No mistake is matched in those cases by virtue of being black too. "" otherwise.
+  std::string degenerate;
   // Best first; only those matching at least one case. Where no single mistake explains every
   // failing case, two made at once that do come first.
   std::vector<MistakeMatch> matches;
   int failing = 0;
+  int flat = 0;  // failing cases whose student frame is one flat colour (see degenerate)
+  // The failing cases a diagnosis can explain: those whose frame shows something.
+  int explainable() const { return failing - flat; }
   std::optional<WorstPixel> worst;  // where some case fails
 };
 

@@ -323,6 +323,16 @@ def main(exe, source):
         check("a non-ASCII character in code is named at its line and column, exit 2",
               done.returncode == 2 and re.search(r"line \d+, column \d+: '\u00e9' \(U\+00E9\)",
                                                  done.stderr) is not None, done.stderr)
+    # A shader that draws black is said to draw black, and no mistake is named for it because
+    # that mistake's frames are black too (light_vector_reversed's are, in most cases); the
+    # worst pixel's breakdown gives the case's real size.
+    done = run(exe, os.path.join(source, "tests", "students", "black_returns_zero.frag"))
+    first = next((l for l in done.stdout.splitlines() if l.startswith("diagnosis: ")), "")
+    check("a shader that draws black: its frames said black, no mistake named",
+          done.returncode == 1 and
+          re.match(r"diagnosis: your frames are black in (\d+) of \1 cases", first) is not None and
+          "your frames match" not in done.stdout and "pixel (" in done.stdout and
+          " of 160x120," in done.stdout, done.stdout[:1500])
     done = run(exe, shader, "--report-exact-cases")
     check("the project's shader passes the report's case too",
           done.returncode == 0 and "FAIL" not in done.stdout, done.stdout[-300:])
