@@ -47,6 +47,30 @@ SlideChromeView::SlideChromeView(const std::string& shader_dir)
 
 std::string SlideChromeView::reload() { return program_.reload(); }
 
+void SlideChromeView::addRuns(const std::vector<std::uint8_t>& flipped, int from_x, int to_x) {
+  const std::size_t row = std::size_t(width_) * 4;
+  const std::size_t first_run = runs_.size();
+  for (int y = 0; y < height_; ++y) {
+    const std::uint8_t* pixels = flipped.data() + std::size_t(y) * row;
+    int x0 = to_x, x1 = from_x;
+    for (int x = from_x; x < to_x; ++x) {
+      if (pixels[std::size_t(x) * 4 + 3] != 0) {
+        x0 = std::min(x0, x);
+        x1 = x + 1;
+      }
+    }
+    if (x1 <= x0) continue;
+    if (runs_.size() > first_run && runs_.back().y1 == y) {
+      Rows& run = runs_.back();
+      run.y1 = y + 1;
+      run.x0 = std::min(run.x0, x0);
+      run.x1 = std::max(run.x1, x1);
+    } else {
+      runs_.push_back({y, y + 1, x0, x1});
+    }
+  }
+}
+
 void SlideChromeView::draw(const Slide& slide, const std::optional<MapLegend>& legend,
                            int difference_largest) {
   const std::string key = chromeKey(slide, legend, difference_largest);
@@ -57,27 +81,15 @@ void SlideChromeView::draw(const Slide& slide, const std::optional<MapLegend>& l
     // GL's rows from the bottom: texel (x, y) is framebuffer pixel (x, y) (shaders/overlay.frag).
     std::vector<std::uint8_t> flipped(chrome.pixels.size());
     const std::size_t row = std::size_t(width_) * 4;
-    runs_.clear();
     for (int y = 0; y < height_; ++y) {
-      const std::uint8_t* source = chrome.pixel(0, height_ - 1 - y);
-      std::copy_n(source, row, flipped.data() + std::size_t(y) * row);
-      int x0 = width_, x1 = 0;
-      for (int x = 0; x < width_; ++x) {
-        if (source[std::size_t(x) * 4 + 3] != 0) {
-          x0 = std::min(x0, x);
-          x1 = x + 1;
-        }
-      }
-      if (x1 <= x0) continue;
-      if (!runs_.empty() && runs_.back().y1 == y) {
-        Rows& run = runs_.back();
-        run.y1 = y + 1;
-        run.x0 = std::min(run.x0, x0);
-        run.x1 = std::max(run.x1, x1);
-      } else {
-        runs_.push_back({y, y + 1, x0, x1});
-      }
+      std::copy_n(chrome.pixel(0, height_ - 1 - y), row, flipped.data() + std::size_t(y) * row);
     }
+    // The frame's part and the code column's apart: a row with a label at the left and code at
+    // the right is then blended where they are, not across the whole tile between them.
+    runs_.clear();
+    const int frame_width = std::min(slide.scene.render.width, width_);
+    addRuns(flipped, 0, frame_width);
+    addRuns(flipped, frame_width, width_);
     texture_ = GlTexture(genTexture());
     glBindTexture(GL_TEXTURE_2D, texture_.get());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);

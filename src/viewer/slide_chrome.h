@@ -32,6 +32,9 @@ class SlideChromeView {
   std::string layoutLine(const Slide& slide) const;
 
  private:
+  // The rows of [from_x, to_x) that hold something, merged where they follow each other.
+  void addRuns(const std::vector<std::uint8_t>& flipped, int from_x, int to_x);
+
   ReloadableProgram program_;  // uniform: rectNdc
   GlVertexArray empty_vertex_array_;
   GlTexture texture_;
