@@ -53,7 +53,7 @@ enum class Command {
   MapOff,
   ToggleSplitDifference,
   ToggleGrid,
-  ToggleCode,  // a lesson step's code beside the caption (N)
+  ToggleCode,  // a lesson step's code beside the frame (N)
   CycleLightingModel,
   Undo,
   Redo,

@@ -166,8 +166,9 @@ void addViewKeys(std::vector<KeyBinding>& t) {
   t.push_back(withMods(bind(Key::G, Command::ToggleGrid, "Shift+G",
                             "the grid of variants (a lesson step's, or view --variant) off / on"),
                        kModShift));
-  t.push_back(bind(Key::N, Command::ToggleCode, "N",
-                   "a lesson step's code beside its caption (the step's \"code\") off / on"));
+  t.push_back(bind(
+      Key::N, Command::ToggleCode, "N",
+      "a lesson step's code beside its frame, above the caption (the step's \"code\") off / on"));
   t.push_back(
       withMods(bind(Key::S, Command::SaveScene, "Ctrl+S",
                     "save the scene (to --save-to, default NAME.saved.json beside the opened file; "

@@ -49,7 +49,8 @@ struct ViewerState {
   // grid while show_grid (Shift+G turns it off and on again).
   VariantGrid grid;
   bool show_grid = false;
-  // A lesson step's code (its "code") beside the caption; N hides it and shows it again.
+  // A lesson step's code (its "code") beside the frame, above the caption; N hides it and shows
+  // it again.
   bool show_code = true;
   VariantGrid command_line_grid;  // --variant: the grid of every scene or step without its own
   // The variants' scenes for the scene as it is, made again when it changed.
