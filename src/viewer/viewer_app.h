@@ -63,8 +63,8 @@ class ViewerApp {
   // chrome, the UI, then presenting it.
   void drawFrame(const PixelSize& framebuffer);
   bool pickFromCommandLine(const PixelSize& framebuffer);  // false: the pick was bad usage
-  void drawScene(const PixelSize& area);
-  Effect drawUi(const PixelSize& framebuffer, const PixelSize& area);
+  int drawScene(const PixelSize& area);  // the slide's caption band, in framebuffer rows
+  Effect drawUi(const PixelSize& framebuffer, const PixelSize& area, int caption_band);
   void afterFrame(const PixelSize& framebuffer, const PixelSize& area, bool whole);
   bool dragDivider(const InputEvent& event);  // true: the event moved the split's divider
   // The 3-D view: left of the panel, and of a lesson step's code when it is shown.

@@ -75,7 +75,7 @@ bool ViewerApp::pickFromCommandLine(const PixelSize& framebuffer) {
   return true;
 }
 
-void ViewerApp::drawScene(const PixelSize& area) {
+int ViewerApp::drawScene(const PixelSize& area) {
   const PixelSize view = frameSize(state_, area);
   const DrawReport drawn = scene_view_->draw(state_, area);
   if (!drawn.message.empty()) report(drawn.message);
@@ -117,10 +117,10 @@ void ViewerApp::drawScene(const PixelSize& area) {
     }
     chrome_layout_said_ = line;
   }
+  return slideCaptionBand(slide);
 }
 
-Effect ViewerApp::drawUi(const PixelSize& framebuffer, const PixelSize& area) {
-  const PixelSize view = frameSize(state_, area);
+Effect ViewerApp::drawUi(const PixelSize& framebuffer, const PixelSize& area, int caption_band) {
   if (state_.ui_scale != imgui_->uiScale()) {
     imgui_->setUiScale(state_.ui_scale);
     char text[96];
@@ -137,7 +137,7 @@ Effect ViewerApp::drawUi(const PixelSize& framebuffer, const PixelSize& area) {
   if (state_.show_panel) panel_effect = panel_.draw(state_, panel_info_);
   // The HUD stands in the slide's free space: above the caption's band.
   const float to_window = float(window_.windowSize().height) / float(std::max(area.height, 1));
-  const float caption_height = float(slideCaptionBand(viewSlide(state_, area))) * to_window;
+  const float caption_height = float(caption_band) * to_window;
   drawHud(state_, imgui_->lectureFonts(), view_window_width_, caption_height);
   drawShaderBanner(panel_info_.shader_log, imgui_->lectureFonts(), view_window_width_);
   drawQuitQuestion(state_, imgui_->lectureFonts(), view_window_width_,
@@ -151,7 +151,6 @@ Effect ViewerApp::drawUi(const PixelSize& framebuffer, const PixelSize& area) {
   if (!state_.show_open) open_candidates_read_ = false;
   panel_info_.open_candidates = &open_candidates_;
   panel_.drawOpenList(state_, panel_info_);
-  (void)view;
   return panel_effect;
 }
 
@@ -163,8 +162,8 @@ void ViewerApp::drawFrame(const PixelSize& framebuffer) {
   const PixelSize view = frameSize(state_, area);
   view_window_width_ =
       float(view.width) * float(window_.windowSize().width) / float(std::max(framebuffer.width, 1));
-  drawScene(area);
-  const Effect panel_effect = drawUi(framebuffer, area);
+  const int caption_band = drawScene(area);
+  const Effect panel_effect = drawUi(framebuffer, area, caption_band);
   // The panel's strip, right of the slide: the background with the panel over it.
   Backdrop strip;
   strip.rect = {area.width, 0, framebuffer.width, framebuffer.height};
