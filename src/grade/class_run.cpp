@@ -55,20 +55,27 @@ StudentResult interpret(int exit_code, const std::string& out, const std::string
     result.passed = doc["score"][0].get<int>();
     result.cases = doc["score"][1].get<int>();
     const nlohmann::json& diagnosis = doc["diagnosis"];
+    // The failing cases a mistake can explain: those whose frames show the scene.
+    const int explainable = doc["failing"].get<int>() - doc.value("flat", 0);
+    // "your frames are black in 30 of 30 cases", without what follows its colon.
+    const std::string flat = doc.value("degenerate", std::string());
     if (result.passed == result.cases) {
       result.diagnosis = "full marks";
     } else if (diagnosis.is_array() && !diagnosis.empty()) {
       const nlohmann::json& best = diagnosis[0];
       result.diagnosis = best["mistake"].get<std::string>() + " (" +
                          std::to_string(best["matched"].get<int>()) + " of " +
-                         std::to_string(doc["failing"].get<int>()) + " failing cases)";
+                         std::to_string(explainable) + " failing cases)";
+      if (!flat.empty()) result.diagnosis += "; " + flat.substr(0, flat.find(':'));
       // A pair counts as each of its two mistakes in the class's summary, and a mistake
       // counts only where it explains all of the student's failing cases.
-      if (best["matched"].get<int>() >= doc["failing"].get<int>() - doc.value("flat", 0)) {
+      if (best["matched"].get<int>() >= explainable) {
         for (const nlohmann::json& name : best["mistakes"]) {
           result.mistakes.push_back(name.get<std::string>());
         }
       }
+    } else if (!flat.empty()) {
+      result.diagnosis = flat.substr(0, flat.find(':'));
     } else {
       result.diagnosis = "no known mistake matches";
     }
