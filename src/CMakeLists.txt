@@ -147,7 +147,8 @@ target_link_libraries(phong_process PUBLIC phong_util)
 # Grading: a student's shade() against the project's, the diagnosis, the reports, a class.
 add_library(phong_grade STATIC
   grade/grade.cpp grade/submission.cpp grade/cases.cpp grade/diagnosis.cpp grade/format.cpp grade/mistake_matrix.cpp
-  grade/report_html.cpp grade/mistake_catalogue.cpp grade/glsl_pattern.cpp grade/sandbox.cpp
+  grade/report_html.cpp grade/mistake_catalogue.cpp grade/glsl_pattern.cpp grade/glsl_tokens.cpp
+  grade/mutants.cpp grade/sweep.cpp grade/adequacy.cpp grade/variant_folder.cpp grade/sandbox.cpp
   grade/class_run.cpp)
 target_link_libraries(phong_grade PUBLIC phong_headless phong_process
   PRIVATE nlohmann_json::nlohmann_json)

@@ -5,6 +5,7 @@
 
 #include "app/command_line.h"
 #include "app/commands.h"
+#include "grade/adequacy.h"
 #include "grade/class_run.h"
 #include "grade/mistake_matrix.h"
 #include "grade/submission.h"
@@ -15,7 +16,8 @@ namespace {
 const char kUsage[] =
     "usage: phong-demo grade STUDENT.frag [options]\n"
     "       phong-demo grade DIR [--jobs N] [--csv OUT.csv] [--report DIR] [options]   (a class)\n"
-    "       phong-demo grade --mistake-matrix [--cases DIR|LESSON.json]";
+    "       phong-demo grade --mistake-matrix [--cases DIR|LESSON.json]\n"
+    "       phong-demo grade --adequacy [--cases DIR|LESSON.json] [--sweep N] [--equivalent]";
 const char kDescription[] =
     "Builds STUDENT.frag in place of shaders/phong.frag (same inputs, uniforms and outputs),\n"
     "renders every case with it and with the project's shader, and compares them. For the cases\n"
@@ -30,6 +32,10 @@ const char kDescription[] =
     "\n"
     "--mistake-matrix: each known mistake against the correct shader and every other over the\n"
     "cases; exit 1 when two cannot be told apart (a name the grader gives would be a guess).\n"
+    "\n"
+    "--adequacy: every single-edit mutant of the project's shade() graded as a student's shader;\n"
+    "killed, equivalent (changes no pixel of --sweep scenes) and surviving per operator; exit 1\n"
+    "when one survives (a mistake the cases would give full marks).\n"
     "\n"
     "exit codes: 0 every case passes, 1 some fail, 2 the shader does not build or bad usage,\n"
     "3 the submission did not finish (timed out, crashed, out of memory: --timeout, "
@@ -88,7 +94,24 @@ int runGradeCommand(const std::vector<std::string>& args) {
   app.add_flag("--mistake-matrix", mistake_matrix,
                "draw each known mistake over the cases and say whether the grader can tell each "
                "from the correct shader and from every other (docs/grading.md)");
+  bool adequacy = false, list_equivalent = false;
+  int sweep = 240;
+  app.add_flag("--adequacy", adequacy,
+               "grade every single-edit mutant of the project's shade() and say which the cases "
+               "miss (docs/grading.md, \"Mutation adequacy\")");
+  app.add_option("--sweep", sweep,
+                 "--adequacy: how many generated scenes decide that a mutant no case fails is "
+                 "equivalent (default 240)")
+      ->check(integerIn(1, 10000))
+      ->type_name("N");
+  app.add_flag("--equivalent", list_equivalent, "--adequacy: also list the equivalent mutants");
   if (!parseCommandLine(app, "grade", args)) return kExitOk;
+  if (adequacy) {
+    if (!inputs.empty()) throw UsageError("grade", "--adequacy grades no submission");
+    const AdequacyReport report = measureAdequacy(job, sweep, 1);
+    std::cout << formatAdequacy(report, list_equivalent);
+    return report.count(MutantVerdict::Kind::Surviving) == 0 ? kExitOk : kExitFailure;
+  }
   if (mistake_matrix) {
     if (!inputs.empty()) throw UsageError("grade", "--mistake-matrix grades no submission");
     const MistakeMatrix matrix = buildMistakeMatrix(job);

@@ -133,13 +133,9 @@ MistakeShaders::MistakeShaders()
     : project_(phongShaderFiles(shaderDirectory())),
       catalogue_path_(shaderDirectory() + "/mistakes.json"),
       source_(readFileText(project_.fragment_path, kMiB, "shader files")),
-      mistakes_(readMistakeCatalogue(catalogue_path_)),
-      folder_(fs::temp_directory_path() / ("phong_grade_" + std::to_string(::getpid()))) {}
+      mistakes_(readMistakeCatalogue(catalogue_path_)) {}
 
-MistakeShaders::~MistakeShaders() {
-  std::error_code ec;
-  fs::remove_all(folder_, ec);
-}
+MistakeShaders::~MistakeShaders() = default;
 
 std::unique_ptr<Renderer> MistakeShaders::build(const std::vector<const Mistake*>& made) {
   // Every mistake placed in the project's shader as it is (an error there is the catalogue's);
@@ -157,10 +153,7 @@ std::unique_ptr<Renderer> MistakeShaders::build(const std::vector<const Mistake*
     name += (name.empty() ? "" : "+") + mistake->name;
   }
   const std::string text = applyEdits(std::move(edits), source_, project_.fragment_path);
-  fs::create_directories(folder_);
-  const std::string path = (folder_ / (std::to_string(built_++) + "-" + name + ".frag")).string();
-  writeFileAtomic(path, std::vector<std::uint8_t>(text.begin(), text.end()));
-  return std::make_unique<Renderer>(ShaderFiles{project_.vertex_path, path});
+  return std::make_unique<Renderer>(ShaderFiles{project_.vertex_path, folder_.write(name, text)});
 }
 
 }  // namespace phong

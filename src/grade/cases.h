@@ -10,6 +10,7 @@
 
 #include "gltf/model_data.h"
 #include "grade/mistake_catalogue.h"
+#include "grade/variant_folder.h"
 #include "image/image.h"
 #include "render/renderer.h"
 #include "scene/scene.h"
@@ -53,8 +54,8 @@ class CaseDrawer {
   std::string uploaded_;  // mesh_path of the model the renderer holds
 };
 
-// shaders/phong.frag with catalogue mistakes made in it, each variant written to a temporary
-// folder (removed with this) and built as a Renderer.
+// shaders/phong.frag with catalogue mistakes made in it, each variant written to a private
+// temporary folder (removed with this) and built as a Renderer.
 class MistakeShaders {
  public:
   MistakeShaders();  // reads the project's shader and shaders/mistakes.json; throws phong::Error
@@ -71,8 +72,7 @@ class MistakeShaders {
   ShaderFiles project_;
   std::string catalogue_path_, source_;
   std::vector<Mistake> mistakes_;
-  std::filesystem::path folder_;
-  int built_ = 0;
+  VariantFolder folder_;
 };
 
 // The report's code as written, as the grader names it beside the catalogue's mistakes.

@@ -1,62 +1,18 @@
 #include "grade/glsl_pattern.h"
 
-#include <cctype>
 #include <set>
 #include <vector>
 
+#include "grade/glsl_tokens.h"
 #include "util/error.h"
 
 namespace phong {
 namespace {
 
-struct Token {
-  std::string text;
-  std::size_t begin = 0, end = 0;
-  bool name = false;       // an identifier
-  bool after_dot = false;  // a struct field or swizzle
-};
-
-bool nameStart(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
-bool nameChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
-
-std::vector<Token> tokenize(const std::string& s) {
-  std::vector<Token> out;
-  std::size_t i = 0;
-  while (i < s.size()) {
-    const char c = s[i];
-    if (std::isspace(static_cast<unsigned char>(c))) {
-      ++i;
-    } else if (s.compare(i, 2, "//") == 0) {
-      while (i < s.size() && s[i] != '\n') ++i;
-    } else if (s.compare(i, 2, "/*") == 0) {
-      const std::size_t close = s.find("*/", i + 2);
-      i = close == std::string::npos ? s.size() : close + 2;
-    } else {
-      Token t;
-      t.begin = i;
-      if (nameStart(c)) {
-        while (i < s.size() && nameChar(s[i])) ++i;
-        t.name = true;
-      } else if (std::isdigit(static_cast<unsigned char>(c)) ||
-                 (c == '.' && i + 1 < s.size() &&
-                  std::isdigit(static_cast<unsigned char>(s[i + 1])))) {
-        while (i < s.size() && (nameChar(s[i]) || s[i] == '.')) ++i;  // 1.0, 1e-3f, 0x1F
-      } else {
-        ++i;
-      }
-      t.end = i;
-      t.text = s.substr(t.begin, t.end - t.begin);
-      t.after_dot = t.name && !out.empty() && out.back().text == ".";
-      out.push_back(std::move(t));
-    }
-  }
-  return out;
-}
-
 // The shader's local variables and function parameters: a name declared after a type (GLSL's
 // own or a struct of the shader) inside a function body or a parameter list; not a struct's
 // field, not a global.
-std::set<std::string> localNames(const std::vector<Token>& tokens) {
+std::set<std::string> localNames(const std::vector<GlslToken>& tokens) {
   std::set<std::string> types = {"void",  "bool",  "int",   "uint",     "float", "double",
                                  "vec2",  "vec3",  "vec4",  "ivec2",    "ivec3", "ivec4",
                                  "bvec2", "bvec3", "bvec4", "uvec2",    "uvec3", "uvec4",
@@ -96,15 +52,15 @@ std::set<std::string> localNames(const std::vector<Token>& tokens) {
 
 std::optional<GlslMatch> findGlslPattern(const std::string& source, const std::string& pattern,
                                          const std::string& shader) {
-  const std::vector<Token> text = tokenize(source), want = tokenize(pattern);
+  const std::vector<GlslToken> text = tokenizeGlsl(source), want = tokenizeGlsl(pattern);
   if (want.empty()) return std::nullopt;
   const std::set<std::string> locals = localNames(text);
   std::set<std::string> present;  // names the shader uses, not as a field
-  for (const Token& t : text) {
+  for (const GlslToken& t : text) {
     if (t.name && !t.after_dot) present.insert(t.text);
   }
   // A name of the pattern stands for a local when it is one, or when the shader lost it.
-  const auto stands_for_a_local = [&](const Token& t) {
+  const auto stands_for_a_local = [&](const GlslToken& t) {
     return t.name && !t.after_dot && (locals.count(t.text) || !present.count(t.text));
   };
   std::optional<GlslMatch> found;
@@ -114,8 +70,8 @@ std::optional<GlslMatch> findGlslPattern(const std::string& source, const std::s
     std::set<std::string> taken;
     bool same = true;
     for (std::size_t k = 0; k < want.size() && same; ++k) {
-      const Token& w = want[k];
-      const Token& s = text[at + k];
+      const GlslToken& w = want[k];
+      const GlslToken& s = text[at + k];
       if (stands_for_a_local(w)) {
         if (!s.name || s.after_dot || !locals.count(s.text)) {
           same = false;
@@ -143,7 +99,7 @@ std::optional<GlslMatch> findGlslPattern(const std::string& source, const std::s
 
 std::set<std::string> glslNames(const std::string& text) {
   std::set<std::string> out;
-  for (const Token& t : tokenize(text)) {
+  for (const GlslToken& t : tokenizeGlsl(text)) {
     if (t.name && !t.after_dot) out.insert(t.text);
   }
   return out;
@@ -153,7 +109,7 @@ std::string renameGlslNames(const std::string& text,
                             const std::map<std::string, std::string>& names) {
   std::string out;
   std::size_t copied = 0;
-  for (const Token& t : tokenize(text)) {
+  for (const GlslToken& t : tokenizeGlsl(text)) {
     const auto renamed = names.find(t.text);
     if (!t.name || t.after_dot || renamed == names.end()) continue;
     out += text.substr(copied, t.begin - copied) + renamed->second;
