@@ -94,6 +94,10 @@ int runGradeCommand(const std::vector<std::string>& args) {
   app.add_flag("--mistake-matrix", mistake_matrix,
                "draw each known mistake over the cases and say whether the grader can tell each "
                "from the correct shader and from every other (docs/grading.md)");
+  bool draw_mutants = false;
+  app.add_flag("--draw-mutants", draw_mutants,
+               "draw the mutants' frames of the cases now and keep them (docs/grading.md); grade "
+               "does it itself the first time a diagnosis needs them");
   bool adequacy = false, list_equivalent = false;
   int sweep = 240;
   app.add_flag("--adequacy", adequacy,
@@ -106,6 +110,11 @@ int runGradeCommand(const std::vector<std::string>& args) {
       ->type_name("N");
   app.add_flag("--equivalent", list_equivalent, "--adequacy: also list the equivalent mutants");
   if (!parseCommandLine(app, "grade", args)) return kExitOk;
+  if (draw_mutants) {
+    if (!inputs.empty()) throw UsageError("grade", "--draw-mutants grades no submission");
+    limits.memory_bytes = std::uint64_t(memory_mb) << 20;
+    return drawMutantFramesSandboxed(job, limits) ? kExitOk : kExitFailure;
+  }
   if (adequacy) {
     if (!inputs.empty()) throw UsageError("grade", "--adequacy grades no submission");
     const AdequacyReport report = measureAdequacy(job, sweep, 1);
@@ -143,6 +152,7 @@ int runGradeCommand(const std::vector<std::string>& args) {
     throw UsageError("grade", "--jobs and --csv are for a class: give a folder of submissions");
   }
   job.student = inputs.front();
+  job.mutants = GradeJob::Mutants::Ask;
   limits.memory_bytes = std::uint64_t(memory_mb) << 20;
   return gradeSubmission(job, {json, junit, gradescope, report_dir}, limits);
 }

@@ -171,6 +171,13 @@ void runGradings(const std::string& exe, const std::vector<Submission>& submissi
                  const ClassOptions& options, std::vector<StudentResult>& results,
                  const std::function<void(std::size_t)>& print) {
   ChildGroup children("the class was not graded");
+  // The mutants' frames once for the whole class, before any student: else the first --jobs
+  // students would each draw them.
+  ChildSpec draw;
+  draw.argv = {exe, "grade", "--draw-mutants"};
+  draw.argv.insert(draw.argv.end(), options.grade_args.begin(), options.grade_args.end());
+  children.start(draw);
+  children.waitAny();
   std::map<int, std::size_t> student_of_child;
   std::size_t next = 0;
   // False when no child could be made now.

@@ -82,6 +82,14 @@ std::string formatGradeReport(const GradeReport& r) {
 }
 
 std::string matchSentence(const MistakeMatch& m, int failing) {
+  if (m.edit) {
+    // A generated mutant: the edit in words and in code, where the project's shader has it.
+    const MatchedEdit& e = *m.edit;
+    return "your frames match the project's shade() with " + e.says + " (" + e.op_what +
+           "), in " + std::to_string(m.matched) + " of " + std::to_string(failing) +
+           " failing cases: phong.frag line " + std::to_string(e.line) + ", in " + e.function +
+           "(): `" + e.line_before + "` as `" + e.line_after + "`";
+  }
   std::string what;
   if (m.names.size() == 1) {
     what = m.names[0] + " (" + m.says[0] + ")";
@@ -181,8 +189,14 @@ std::string formatGradeReportJson(const GradeReport& r) {
   for (const MistakeMatch& m : r.matches) {
     std::string says;
     for (const std::string& part : m.says) says += (says.empty() ? "" : "; and ") + part;
-    matches.push_back(
-        {{"mistake", m.name()}, {"mistakes", m.names}, {"says", says}, {"matched", m.matched}});
+    json match = {{"mistake", m.name()}, {"mistakes", m.names}, {"says", says},
+                  {"matched", m.matched}, {"sentence", matchSentence(m, r.explainable())}};
+    if (m.edit) {
+      match["edit"] = {{"id", m.edit->id},         {"operator", m.edit->op_what},
+                       {"function", m.edit->function}, {"line", m.edit->line},
+                       {"before", m.edit->line_before}, {"after", m.edit->line_after}};
+    }
+    matches.push_back(std::move(match));
   }
   json out = {{"score", {r.passed, r.cases.size()}},
               {"failing", r.failing},

@@ -11,8 +11,11 @@
 #include <memory>
 
 #include "grade/cases.h"
+#include "grade/mutant_diagnosis.h"
+#include "grade/mutant_frames.h"
 #include "image/image_diff.h"
 #include "render/renderer.h"
+#include "scene/scene_json.h"
 #include "util/error.h"
 #include "util/files.h"
 #include "util/paths.h"
@@ -139,6 +142,34 @@ struct Candidate {
   int matched = 0;
 };
 
+// Beyond the catalogue: the generated mutants whose frames explain every failing case, put
+// first (grade/mutant_diagnosis.h); or, where their frames are not on disk and the job asks,
+// the report says so and nothing else.
+void mutantDiagnosis(const GradeJob& job, const std::vector<GradeCase>& cases,
+                     const std::vector<Scene>& scenes, const std::vector<std::uint64_t>& hashes,
+                     const FailingCases& against, const std::vector<ImageRGBA8>& student_frames,
+                     const std::vector<std::size_t>& failing, const std::vector<bool>& flat,
+                     GradeReport& report) {
+  if (job.mutants == GradeJob::Mutants::Off) return;
+  std::vector<std::string> names, texts;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    names.push_back(cases[i].name);
+    texts.push_back(sceneToJson(scenes[i]));
+  }
+  const std::string source =
+      readFileText(phongShaderFiles(shaderDirectory()).fragment_path, kMiB, "shader files");
+  const std::optional<MutantFrames> frames =
+      loadMutantFrames(mutantFramesKey(job, names, texts, hashes), generateMutants(source));
+  if (!frames) {
+    report.mutants_missing = job.mutants == GradeJob::Mutants::Ask;
+    return;
+  }
+  const std::vector<MistakeMatch> edits =
+      matchMutants(*frames, {student_frames, failing, flat, report.explainable()},
+                   [&](Renderer& renderer) { return against.matched(renderer, false); });
+  report.matches.insert(report.matches.begin(), edits.begin(), edits.end());
+}
+
 }  // namespace
 
 std::string MistakeMatch::name() const {
@@ -190,10 +221,12 @@ GradeReport gradeShader(const GradeJob& job) {
   std::vector<ImageRGBA8> student_frames(scenes.size()), expected_frames(scenes.size());
   std::vector<bool> flat(scenes.size(), false);
   std::vector<std::array<int, 3>> flat_colours(scenes.size());
+  std::vector<std::uint64_t> expected_hashes;  // the mutant frames' key (grade/mutant_frames.h)
   GradeProgress progress(job.on_progress);
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     progress.show("case", i, scenes.size(), cases[i].name);
     ImageRGBA8 expected = expected_drawer.draw(scenes[i]);
+    expected_hashes.push_back(frameHash(expected));
     student_frames[i] = student_drawer.draw(scenes[i]);
     const ImageDiff diff = compareImages(expected, student_frames[i], job.tolerance);
     CaseGrade grade;
@@ -265,7 +298,7 @@ GradeReport gradeShader(const GradeJob& job) {
   for (const Candidate& c : candidates) {
     if (c.matched == 0) break;
     const auto [name, text] = says(c);
-    report.matches.push_back({{name}, {text}, c.matched});
+    report.matches.push_back({{name}, {text}, c.matched, std::nullopt});
   }
 
   // Two mistakes at once: where no single one explains every failing case, each pair of those
@@ -293,11 +326,18 @@ GradeReport gradeShader(const GradeJob& job) {
         if (matched < report.explainable()) continue;
         pairs.push_back({{says(first).first, says(second).first},
                          {says(first).second, says(second).second},
-                         matched});
+                         matched, std::nullopt});
       }
     }
     report.matches.insert(report.matches.begin(), pairs.begin(), pairs.end());
   }
+  if (report.explainable() > 0 &&
+      (report.matches.empty() || report.matches.front().matched < report.explainable())) {
+    progress.show("mutants", 0, 1, "the edits that explain the failing cases");
+    mutantDiagnosis(job, cases, scenes, expected_hashes, against, student_frames, failing, flat,
+                    report);
+  }
+  if (report.mutants_missing) return report;
   if (report.explainable() > 0 &&
       (report.matches.empty() || report.matches.front().matched < report.explainable())) {
     progress.show("isolating", 0, 1, "lights and terms");

@@ -34,6 +34,12 @@ struct GradeJob {
   // Told where grading is ("case spot_only", "mistake blinn_phong") before each draw: the
   // sandbox's progress pipe (grade/sandbox.h), so a timeout can say where it happened.
   std::function<void(const std::string&)> on_progress;
+  // Beyond the catalogue, the generated mutants' frames (grade/mutant_frames.h): Off; IfDrawn,
+  // used where they are on disk; Ask, and where they are not, the report says so
+  // (mutants_missing) and nothing else, for the caller to draw them (outside the sandbox: no
+  // student's code runs there) and grade again.
+  enum class Mutants { Off, IfDrawn, Ask };
+  Mutants mutants = Mutants::IfDrawn;
 };
 
 struct CaseGrade {
@@ -46,10 +52,22 @@ struct CaseGrade {
   ImageRGBA8 expected, actual;  // the project's frame and the student's: failing, keep_frames
 };
 
-// One known mistake, or two made at once, and how many failing cases it explains.
+// A generated mutant's edit (grade/mutants.h), where a match is one.
+struct MatchedEdit {
+  std::string id;        // "drop_normalize@195:12/1"
+  std::string op_what;   // what its operator does: "normalize() left out"
+  std::string says;      // "normalize(-P) written (-P)"
+  std::string function;  // the function of phong.frag it is in
+  int line = 0;
+  std::string line_before, line_after;  // that line of phong.frag, and as the mutant has it
+};
+
+// One known mistake, or two made at once, or a generated mutant, and how many failing cases it
+// explains.
 struct MistakeMatch {
   std::vector<std::string> names, says;  // one each; two for a pair
   int matched = 0;                       // failing cases whose student frame matches this mistake's
+  std::optional<MatchedEdit> edit;       // a generated mutant: names[0] is "edit:" + its id
   std::string name() const;              // "blinn_phong", or "blinn_phong+hard_edged_spot"
 };
 
@@ -73,6 +91,9 @@ struct GradeReport {
   // The failing cases a diagnosis can explain: those whose frame shows something.
   int explainable() const { return failing - flat; }
   std::optional<WorstPixel> worst;  // where some case fails
+  // GradeJob::Mutants::Ask and no catalogue mistake explains every case, but the mutants'
+  // frames of this suite are not on disk: nothing else of the report is to be said.
+  bool mutants_missing = false;
 };
 
 // The student's file does not build: the driver's message at its file and line, as the viewer's

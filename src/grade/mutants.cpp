@@ -212,7 +212,11 @@ class Generator {
   Generator(const std::string& source) : source_(source), t_(tokenizeGlsl(source)) {}
 
   std::vector<Mutant> run() {
-    for (Function& f : findFunctions(t_)) {
+    std::vector<Function> functions = findFunctions(t_);
+    for (const Function& f : functions) {
+      if (f.name != "shade") helpers_.insert(f.name);
+    }
+    for (Function& f : functions) {
       markDead(t_, f);
       f_ = &f;
       visible_.clear();
@@ -323,6 +327,8 @@ class Generator {
     comparisons(i);
     if (tok.number || s == "true" || s == "false") constants(i);
     squares(i);
+    scales(i);
+    calls(i);
     statements(i);
     conditions(i);
   }
@@ -388,6 +394,27 @@ class Generator {
     }
     if (t_[i - 1].text == "*" && t_[i - 2].text == it) return;  // the second d of d * d
     add("square", {i, i}, "(" + it + " * " + it + ")");
+  }
+
+  // A float value doubled: 2·α for α, 2·n for n.
+  void scales(std::size_t i) {
+    const std::string it = item(i);
+    if (it.empty() || (!floats().count(it) && it != "shininess" && it != "light.exponent"))
+      return;
+    if (kTypes.count(t_[i - 1].text) || t_[i + 1].text == "=") return;
+    add("scale", {t_[i].after_dot ? i - 2 : i, i}, "(2.0 * " + it + ")");
+  }
+
+  // A helper of the shader's own left out around its one argument: eyeDirection(D) as D.
+  void calls(std::size_t i) {
+    if (!t_[i].name || t_[i].after_dot || t_[i + 1].text != "(" || !helpers_.count(t_[i].text))
+      return;
+    const std::size_t close = closingToken(t_, i + 1);
+    for (std::size_t k = i + 2; k < close; ++k) {
+      if (t_[k].text == ",") return;  // one argument only
+      if (t_[k].text == "(") k = closingToken(t_, k);
+    }
+    add("drop_call", {i, close}, "(" + text({i + 2, close - 1}) + ")");
   }
 
   std::set<std::string> floats() const {
@@ -471,6 +498,7 @@ class Generator {
   Tokens t_;
   Function* f_ = nullptr;
   std::set<std::string> visible_;
+  std::set<std::string> helpers_;  // the mutated functions a body may call
   std::set<std::string> made_;
   std::map<std::string, int> ordinal_;
   std::vector<Mutant> out_;
@@ -490,6 +518,8 @@ const std::vector<MutationOperator>& mutationOperators() {
       {"comparison", "a comparison or logical operator changed (>= for >, || for &&)"},
       {"constant", "a constant changed (0 for 1, true for false)"},
       {"square", "d·d written for d, or d for d·d"},
+      {"scale", "a value doubled (2·α for α)"},
+      {"drop_call", "a helper of one argument left out (eyeDirection(D) as D)"},
       {"drop_statement", "a statement left out (a guard and what it guards, an assignment)"},
       {"drop_condition", "a condition left out (an if's guard, a ternary's choice)"},
       {"ignore_switch", "a term switch or a light's enabled ignored"},

@@ -1,16 +1,23 @@
 #include "grade/submission.h"
 
+#include <unistd.h>
+
 #include <iostream>
 #include <new>
 
 #include <nlohmann/json.hpp>
 
+#include "grade/mutant_frames.h"
 #include "grade/report_html.h"
 #include "util/error.h"
 #include "util/files.h"
 
 namespace phong {
 namespace {
+
+// The sandboxed grading's word that the mutants' frames of this suite are not on disk yet
+// (GradeJob::Mutants::Ask): never seen outside this file.
+constexpr int kExitNeedsMutants = 10;
 
 void writeText(const std::string& path, const std::string& text) {
   writeFileAtomic(path, std::vector<std::uint8_t>(text.begin(), text.end()));
@@ -37,6 +44,7 @@ int gradeInChild(GradeJob& job, const SubmissionOutputs& outputs) {
     std::cerr << "phong-demo: error: " << error.what() << "\n";
     return int(kExitFailure);
   }
+  if (report.mutants_missing) return kExitNeedsMutants;  // nothing written: graded again
   if (!outputs.junit.empty()) writeText(outputs.junit, formatGradeReportJunit(report));
   if (!outputs.report_dir.empty()) writeGradeReport(report, job, outputs.report_dir);
   if (!outputs.gradescope.empty()) {
@@ -48,6 +56,34 @@ int gradeInChild(GradeJob& job, const SubmissionOutputs& outputs) {
 }
 
 }  // namespace
+
+bool drawMutantFramesSandboxed(const GradeJob& job, const SandboxLimits& limits) {
+  SandboxLimits drawing = limits;
+  drawing.timeout_s = kMutantFramesTimeout;
+  if (::isatty(STDERR_FILENO) == 1) {
+    std::cerr << "phong-demo: drawing the mutants' frames of this suite, once (kept in "
+              << mutantCacheFolder() << ")\n";
+  }
+  const SandboxResult result = runSandboxed(
+      [&](const ChildProgress& progress) {
+        GradeJob drawn = job;
+        drawn.on_progress = progress;
+        try {
+          buildMutantFrames(drawn);
+        } catch (const Error& error) {
+          std::cerr << "phong-demo: warning: " << error.what()
+                    << "; the diagnosis goes on without the mutants\n";
+          return int(kExitFailure);
+        }
+        return int(kExitOk);
+      },
+      drawing);
+  if (result.outcome == SandboxResult::Outcome::Finished) return result.exit_code == kExitOk;
+  std::cerr << "phong-demo: warning: drawing the mutants' frames "
+            << describeUnfinished(result, drawing)
+            << "; the diagnosis goes on without the mutants\n";
+  return false;
+}
 
 int gradeSubmission(GradeJob job, const SubmissionOutputs& outputs, const SandboxLimits& limits) {
   job.keep_frames = !outputs.report_dir.empty();  // only the report shows frames
@@ -61,12 +97,22 @@ int gradeSubmission(GradeJob job, const SubmissionOutputs& outputs, const Sandbo
   // The whole grading of the submission runs in a child process of its own, bounded in time
   // and memory: a shader that never ends, crashes the driver or exhausts memory ends the child,
   // and says so (exit 3), never hangs or kills the grader.
-  const SandboxResult result = runSandboxed(
-      [&](const ChildProgress& progress) {
-        job.on_progress = progress;
-        return gradeInChild(job, outputs);
-      },
-      limits);
+  const auto grade = [&] {
+    return runSandboxed(
+        [&](const ChildProgress& progress) {
+          job.on_progress = progress;
+          return gradeInChild(job, outputs);
+        },
+        limits);
+  };
+  SandboxResult result = grade();
+  if (result.outcome == SandboxResult::Outcome::Finished &&
+      result.exit_code == kExitNeedsMutants) {
+    // No student's code runs while the mutants are drawn: a sandbox of their own, its own time.
+    drawMutantFramesSandboxed(job, limits);
+    job.mutants = GradeJob::Mutants::IfDrawn;
+    result = grade();
+  }
   if (result.outcome == SandboxResult::Outcome::Finished) return result.exit_code;
   const std::string what = describeUnfinished(result, limits);
   if (outputs.json) {
