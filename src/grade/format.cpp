@@ -112,8 +112,12 @@ void addMatchSentences(const GradeReport& r, std::vector<std::string>& out) {
   // Two that explain as many cases: the cases cannot tell them apart, and the grader says so
   // rather than guess (grade --mistake-matrix shows which suites can).
   if (r.matches.size() > 1 && r.matches[1].matched == r.matches[0].matched) {
+    const MistakeMatch& other = r.matches[1];
     out.push_back(matchSentence(r.matches[0], r.explainable()) + ", and equally " +
-                  r.matches[1].name() + ": these cases cannot tell the two apart");
+                  (other.edit ? "with " + other.edit->says + " (line " +
+                                    std::to_string(other.edit->line) + ")"
+                              : other.name()) +
+                  ": these cases cannot tell the two apart");
     i = 2;
   }
   for (std::size_t said = 0; i < r.matches.size() && said < 3; ++i, ++said) {

@@ -96,6 +96,7 @@ std::string degenerateSentence(const std::vector<std::size_t>& failing,
 // How many failing cases a shader's frames match the student's in. A case counts only where the
 // shader draws it otherwise than the project's (the mistake shows there) and the student's frame
 // is not one flat colour: a black frame is not a mistake's because that mistake's is black too.
+// A mistake that changes a case the student passes was not made (contradicted).
 class FailingCases {
  public:
   FailingCases(const std::vector<Scene>& scenes, const std::vector<std::size_t>& failing,
@@ -124,6 +125,24 @@ class FailingCases {
       matched += compareImages(drawn, frames_[i], job_.tolerance).passes(job_.max_bad_percent);
     }
     return matched;
+  }
+
+  // Whether the shader draws a case the student passes otherwise than the project: then the
+  // student did not make that mistake, however many failing cases it matches.
+  bool contradicted(Renderer& renderer, bool report_exact) const {
+    CaseDrawer drawer(renderer, models_);
+    std::vector<bool> failing(scenes_.size(), false);
+    for (std::size_t i : failing_) failing[i] = true;
+    for (std::size_t i = 0; i < scenes_.size(); ++i) {
+      if (failing[i]) continue;
+      Scene scene = scenes_[i];
+      if (report_exact) scene.lighting_model.code = Code::Report;
+      if (!compareImages(drawer.draw(scene), expected_[i], job_.tolerance)
+               .passes(job_.max_bad_percent)) {
+        return true;
+      }
+    }
+    return false;
   }
 
  private:
@@ -263,7 +282,7 @@ GradeReport gradeShader(const GradeJob& job) {
       grade.expected = expected;  // the diagnosis below still needs both
       grade.actual = student_frames[i];
     }
-    if (!grade.passed) expected_frames[i] = std::move(expected);
+    expected_frames[i] = std::move(expected);  // a mistake must not change a passing case
     report.cases.push_back(std::move(grade));
   }
   report.failing = int(failing.size());
@@ -286,9 +305,13 @@ GradeReport gradeShader(const GradeJob& job) {
     progress.show("mistake", std::size_t(&mistake - mistakes.data()), mistakes.size(),
                   mistake.name);
     const std::unique_ptr<Renderer> variant = shaders.build({&mistake});
-    candidates.push_back({&mistake, against.matched(*variant, false)});
+    int matched = against.matched(*variant, false);
+    if (matched > 0 && against.contradicted(*variant, false)) matched = 0;
+    candidates.push_back({&mistake, matched});
   }
-  candidates.push_back({nullptr, against.matched(reference, true)});
+  const int report_matched = against.matched(reference, true);
+  candidates.push_back(
+      {nullptr, report_matched > 0 && against.contradicted(reference, true) ? 0 : report_matched});
   const auto says = [](const Candidate& c) {
     return c.mistake ? std::make_pair(c.mistake->name, c.mistake->says)
                      : std::make_pair(std::string(kReportExactName), std::string(kReportExactSays));
@@ -322,8 +345,9 @@ GradeReport gradeShader(const GradeJob& job) {
         }
         const std::unique_ptr<Renderer> variant = shaders.build(made);
         if (!variant) continue;  // both replace the same text: not a pair one can make
-        const int matched = against.matched(*variant, !first.mistake || !second.mistake);
-        if (matched < report.explainable()) continue;
+        const bool report_exact = !first.mistake || !second.mistake;
+        const int matched = against.matched(*variant, report_exact);
+        if (matched < report.explainable() || against.contradicted(*variant, report_exact)) continue;
         pairs.push_back({{says(first).first, says(second).first},
                          {says(first).second, says(second).second},
                          matched, std::nullopt});
@@ -338,8 +362,11 @@ GradeReport gradeShader(const GradeJob& job) {
                     report);
   }
   if (report.mutants_missing) return report;
+  // Where no mistake explains every case, or only a generated edit does (its code says where,
+  // not which light and term that changes), which lights and terms differ.
   if (report.explainable() > 0 &&
-      (report.matches.empty() || report.matches.front().matched < report.explainable())) {
+      (report.matches.empty() || report.matches.front().matched < report.explainable() ||
+       report.matches.front().edit)) {
     progress.show("isolating", 0, 1, "lights and terms");
     CaseDrawer reference_again(reference, models), student_again(*built, models);
     report.isolated = isolateDifference(reference_again, student_again, scenes, failing,

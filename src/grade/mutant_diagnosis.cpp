@@ -16,7 +16,7 @@ constexpr std::size_t kConfirmed = 6;
 
 struct Ranked {
   std::size_t mutant;
-  int other_failures;  // cases the mutant fails that the student passes
+  int other_failures;  // cases the mutant fails that the student passes: none, to be named
   double distance;     // mean thumbnail distance over the explainable failing cases
 };
 
@@ -61,13 +61,13 @@ std::vector<MistakeMatch> matchMutants(const MutantFrames& mutants, const Studen
     for (std::size_t c = 0; c < fails_too.size(); ++c) {
       r.other_failures += mutants.fails[m][c] && !fails_too[c];
     }
+    // A case the student passes that the mutant fails: the student did not make that edit.
+    if (r.other_failures > 0) continue;
     r.distance /= student.explainable;
     ranked.push_back(r);
   }
-  std::sort(ranked.begin(), ranked.end(), [](const Ranked& a, const Ranked& b) {
-    return a.other_failures != b.other_failures ? a.other_failures < b.other_failures
-                                                : a.distance < b.distance;
-  });
+  std::sort(ranked.begin(), ranked.end(),
+            [](const Ranked& a, const Ranked& b) { return a.distance < b.distance; });
   if (ranked.size() > kConfirmed) ranked.resize(kConfirmed);
 
   const ShaderFiles project = phongShaderFiles(shaderDirectory());

@@ -21,8 +21,8 @@ struct StudentFailures {
   int explainable = 0;
 };
 
-// The mutants that explain every explainable failing case, best first (fewest other cases
-// failed, then closest thumbnails). `matched` draws a renderer over the failing cases and counts
+// The mutants that explain every explainable failing case and fail no case the student passes,
+// best first (closest thumbnails). `matched` draws a renderer over the failing cases and counts
 // those it explains (grade.cpp's FailingCases).
 std::vector<MistakeMatch> matchMutants(const MutantFrames& mutants, const StudentFailures& student,
                                        const std::function<int(Renderer&)>& matched);
