@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 #include <glm/glm.hpp>
@@ -40,6 +41,104 @@ int whereInCone(CaseDrawer& reference, const Scene& scene, std::size_t light,
   return where;
 }
 
+float luminance(const std::uint8_t* p) { return float(p[0]) + float(p[1]) + float(p[2]); }
+
+// How a term's lone draw differs where it is seen: the student's value over the expected one,
+// pixel by pixel, and for the specular term its highlight's place, size and peak.
+struct TermShape {
+  std::vector<float> ratios;  // actual / expected, where the expected term is bright enough
+  int highlights = 0;         // specular draws compared, whose expected highlight shows
+  double offset = 0, area = 0, peak = 0;  // summed over them: pixels apart, area and peak ratios
+  int missing = 0, extra = 0;             // draws where only one of the two has a highlight
+};
+
+struct Highlight {
+  float peak = 0;
+  int x = 0, y = 0;
+  int area = 0;  // pixels at half its peak or more
+};
+
+Highlight highlightOf(const ImageRGBA8& image) {
+  Highlight h;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const float l = luminance(image.pixel(x, y));
+      if (l > h.peak) h = {l, x, y, 0};
+    }
+  }
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) h.area += luminance(image.pixel(x, y)) >= 0.5f * h.peak;
+  }
+  return h;
+}
+
+void measureTerm(const ImageRGBA8& expected, const ImageRGBA8& actual, bool specular,
+                 TermShape& shape) {
+  constexpr float kSeen = 24.0f;  // of 765: dimmer than this, a ratio is mostly rounding
+  for (int y = 0; y < expected.height; ++y) {
+    for (int x = 0; x < expected.width; ++x) {
+      const float e = luminance(expected.pixel(x, y));
+      if (e >= kSeen) shape.ratios.push_back(luminance(actual.pixel(x, y)) / e);
+    }
+  }
+  if (!specular) return;
+  const Highlight e = highlightOf(expected), a = highlightOf(actual);
+  if (e.peak < kSeen && a.peak < kSeen) return;
+  if (a.peak < kSeen) {
+    ++shape.missing;
+    return;
+  }
+  if (e.peak < kSeen) {
+    ++shape.extra;
+    return;
+  }
+  ++shape.highlights;
+  shape.offset += std::hypot(double(a.x - e.x), double(a.y - e.y));
+  shape.area += double(a.area) / double(std::max(e.area, 1));
+  shape.peak += double(a.peak) / double(e.peak);
+}
+
+std::string twoFigures(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, v >= 10 ? "%.0f" : "%.2g", v);
+  return text;
+}
+
+// "the spot lights' specular term is about 2.9 times the expected throughout" where every seen pixel's ratio is
+// about the same (a factor too many or too few); and the highlight's place, size and peak.
+std::string describeShape(const std::string& whose, const char* term, TermShape& shape) {
+  std::vector<std::string> said;
+  if (shape.ratios.size() >= 20) {
+    std::sort(shape.ratios.begin(), shape.ratios.end());
+    const float q1 = shape.ratios[shape.ratios.size() / 4];
+    const float median = shape.ratios[shape.ratios.size() / 2];
+    const float q3 = shape.ratios[shape.ratios.size() * 3 / 4];
+    if (median > 0.02f && (q3 - q1) / median < 0.25f && std::abs(median - 1.0f) > 0.08f) {
+      said.push_back(whose + term + " term is about " +
+                     twoFigures(median) +
+                     " times the expected throughout (a factor too many or too few)");
+    }
+  }
+  if (shape.missing > 0 && shape.highlights == 0) {
+    said.push_back(whose + "highlight is missing");
+  } else if (shape.extra > 0 && shape.highlights == 0) {
+    said.push_back("there is a highlight where " + whose + "term has none");
+  } else if (shape.highlights > 0) {
+    const double n = shape.highlights, offset = shape.offset / n, area = shape.area / n,
+                 peak = shape.peak / n;
+    std::string h = whose + "highlight";
+    std::vector<std::string> how;
+    if (offset > 2.0) how.push_back("sits " + twoFigures(offset) + " px from where it should");
+    if (area < 0.8) how.push_back("is narrower (" + twoFigures(area) + " of its area: a larger α?)");
+    if (area > 1.25) how.push_back("is wider (" + twoFigures(area) + " times its area: a smaller α?)");
+    if (peak < 0.85) how.push_back("is dimmer at its peak (" + twoFigures(peak) + " of it)");
+    if (peak > 1.15) how.push_back("is brighter at its peak (" + twoFigures(peak) + " times it)");
+    for (std::size_t i = 0; i < how.size(); ++i) h += (i == 0 ? " " : ", ") + how[i];
+    if (!how.empty()) said.push_back(h);
+  }
+  return listed(said);
+}
+
 }  // namespace
 
 void explainWorstPixel(CaseDrawer& reference, const Scene& scene, WorstPixel& worst) {
@@ -70,6 +169,7 @@ std::string isolateDifference(CaseDrawer& reference, CaseDrawer& student,
   int seen[3][kTerms] = {};
   bool unlit_seen[kTerms] = {}, unlit_differs[kTerms] = {};
   int spot_where = 0;  // whereInCone's bits, over every spot draw that differs
+  TermShape shapes[3][2];  // [type][diffuse, specular]: how the draws that differ differ
   for (std::size_t i : failing) {
     const Scene& base = scenes[i];
     for (int term : {kAmbient, kEmissive}) {
@@ -95,6 +195,10 @@ std::string isolateDifference(CaseDrawer& reference, CaseDrawer& student,
         cell = std::max(cell, differs ? 2 : 1);
         if (differs && base.lights[k].type == LightType::Spot) {
           spot_where |= whereInCone(reference, scene, k, expected, actual, tolerance);
+        }
+        if (differs) {
+          measureTerm(expected, actual, term == kSpecular,
+                      shapes[int(base.lights[k].type)][term]);
         }
       }
     }
@@ -147,6 +251,26 @@ std::string isolateDifference(CaseDrawer& reference, CaseDrawer& student,
                        (matching_terms.size() == 1 ? " term" : " terms"));
   }
   if (!matching.empty()) out += "; " + listed(matching) + " match";
+  // How each term differs, over every light type that differs in it (named where one does).
+  for (int term : {kDiffuse, kSpecular}) {
+    TermShape pooled;
+    std::vector<std::string> types;
+    for (int type = 0; type < 3; ++type) {
+      const TermShape& t = shapes[type][term];
+      if (t.ratios.empty() && t.highlights + t.missing + t.extra == 0) continue;
+      types.push_back(type_names[type]);
+      pooled.ratios.insert(pooled.ratios.end(), t.ratios.begin(), t.ratios.end());
+      pooled.highlights += t.highlights;
+      pooled.offset += t.offset;
+      pooled.area += t.area;
+      pooled.peak += t.peak;
+      pooled.missing += t.missing;
+      pooled.extra += t.extra;
+    }
+    const std::string whose = types.size() == 1 ? "the " + types[0] + " lights' " : "the ";
+    const std::string shape = describeShape(whose, term_names[term], pooled);
+    if (!shape.empty()) out += "; " + shape;
+  }
   return out;
 }
 

@@ -106,19 +106,30 @@ std::string matchSentence(const MistakeMatch& m, int failing) {
 
 namespace {
 
-// The best matches, at most three sentences; two that explain as many cases are said as a tie.
+// The best matches, at most three sentences. Where more than one explains as many cases, the
+// cases cannot tell them apart, and the grader says so rather than guess (grade
+// --mistake-matrix and --adequacy show which suites can).
+std::string shortName(const MistakeMatch& m) {
+  return m.edit ? "with " + m.edit->says + " (line " + std::to_string(m.edit->line) + ")"
+                : m.name();
+}
+
 void addMatchSentences(const GradeReport& r, std::vector<std::string>& out) {
+  std::size_t tied = 1;
+  while (tied < r.matches.size() && r.matches[tied].matched == r.matches[0].matched) ++tied;
   std::size_t i = 0;
-  // Two that explain as many cases: the cases cannot tell them apart, and the grader says so
-  // rather than guess (grade --mistake-matrix shows which suites can).
-  if (r.matches.size() > 1 && r.matches[1].matched == r.matches[0].matched) {
-    const MistakeMatch& other = r.matches[1];
-    out.push_back(matchSentence(r.matches[0], r.explainable()) + ", and equally " +
-                  (other.edit ? "with " + other.edit->says + " (line " +
-                                    std::to_string(other.edit->line) + ")"
-                              : other.name()) +
-                  ": these cases cannot tell the two apart");
-    i = 2;
+  if (tied > 1) {
+    std::string others;
+    const std::size_t named = std::min<std::size_t>(tied, 4);
+    for (std::size_t k = 1; k < named; ++k) {
+      others += (k == 1 ? "" : k + 1 == named && tied == named ? " and " : ", ") +
+                shortName(r.matches[k]);
+    }
+    if (tied > named) others += " and " + std::to_string(tied - named) + " more";
+    out.push_back(matchSentence(r.matches[0], r.explainable()) + ", and equally " + others +
+                  (tied == 2 ? ": these cases cannot tell the two apart"
+                             : ": these cases cannot tell them apart"));
+    i = tied;
   }
   for (std::size_t said = 0; i < r.matches.size() && said < 3; ++i, ++said) {
     out.push_back(matchSentence(r.matches[i], r.explainable()));
