@@ -109,6 +109,11 @@ int runGradeCommand(const std::vector<std::string>& args) {
       ->check(integerIn(1, 10000))
       ->type_name("N");
   app.add_flag("--equivalent", list_equivalent, "--adequacy: also list the equivalent mutants");
+  std::string write_mutants;
+  app.add_option("--write-mutants", write_mutants,
+                 "--adequacy: also write each mutant the cases kill into DIR as a student's "
+                 "file (DIR/<operator>-<line>-<column>-<n>.frag), to grade as a class")
+      ->type_name("DIR");
   if (!parseCommandLine(app, "grade", args)) return kExitOk;
   if (draw_mutants) {
     if (!inputs.empty()) throw UsageError("grade", "--draw-mutants grades no submission");
@@ -119,6 +124,7 @@ int runGradeCommand(const std::vector<std::string>& args) {
     if (!inputs.empty()) throw UsageError("grade", "--adequacy grades no submission");
     const AdequacyReport report = measureAdequacy(job, sweep, 1);
     std::cout << formatAdequacy(report, list_equivalent);
+    if (!write_mutants.empty()) writeKilledMutants(report, write_mutants);
     return report.count(MutantVerdict::Kind::Surviving) == 0 ? kExitOk : kExitFailure;
   }
   if (mistake_matrix) {

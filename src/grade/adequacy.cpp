@@ -1,6 +1,7 @@
 #include "grade/adequacy.h"
 
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <memory>
 
@@ -78,6 +79,24 @@ AdequacyReport measureAdequacy(const GradeJob& job, int sweep_count, unsigned se
     report.verdicts.push_back(verdict);
   }
   return report;
+}
+
+void writeKilledMutants(const AdequacyReport& report, const std::string& folder) {
+  const std::string source =
+      readFileText(phongShaderFiles(shaderDirectory()).fragment_path, kMiB, "shader files");
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  if (ec) throw Error(folder, "cannot make the folder: " + ec.message());
+  for (std::size_t i = 0; i < report.mutants.size(); ++i) {
+    if (report.verdicts[i].kind != MutantVerdict::Kind::Killed) continue;
+    const Mutant& m = report.mutants[i];
+    std::string name = m.id;
+    for (char& c : name) {
+      if (c == '@' || c == ':' || c == '/') c = '-';
+    }
+    const std::string text = "// mutant " + m.id + ": " + m.says() + "\n" + applyMutant(m, source);
+    writeFileAtomic(folder + "/" + name + ".frag", std::vector<std::uint8_t>(text.begin(), text.end()));
+  }
 }
 
 std::string formatAdequacy(const AdequacyReport& report, bool list_equivalent) {

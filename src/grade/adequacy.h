@@ -39,4 +39,9 @@ AdequacyReport measureAdequacy(const GradeJob& job, int sweep_count, unsigned se
 // mutant with the sweep scene that shows it, then (all) the equivalent ones with why.
 std::string formatAdequacy(const AdequacyReport& report, bool list_equivalent);
 
+// Each killed mutant written into `folder` (made if missing) as a student's file,
+// <operator>-<line>-<column>-<n>.frag, its edit said in a first comment line. Throws
+// phong::Error.
+void writeKilledMutants(const AdequacyReport& report, const std::string& folder);
+
 }  // namespace phong

@@ -187,6 +187,15 @@ void PhongUniforms::setScene(const Scene& scene, const glm::mat4& model_matrix,
     ++count;
   }
   glUniform1i(light_count, count);
+  // The slots past lightCount hold no light: off and dark, not the last scene's lights (a
+  // shade() of one's own that loops to MAX_LIGHTS reads them; docs/lighting.md).
+  for (std::size_t slot = std::size_t(count); slot < lights.size(); ++slot) {
+    const LightLocations& l = lights[slot];
+    glUniform1i(l.enabled, 0);
+    set(l.diffuse, glm::vec3(0.0f));
+    set(l.specular, glm::vec3(0.0f));
+    set(l.attenuation, glm::vec3(1.0f, 0.0f, 0.0f));
+  }
 }
 
 std::vector<int> shaderLightOrder(const Scene& scene) {
