@@ -2,12 +2,14 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # What every test runs with, whatever the shell that started ctest exported: this tree's data
-# (not a PHONG_DEMO_DATA_DIR left set), Mesa's shader cache in the build tree (not $HOME's, which
-# may be absent or read-only), and none of Mesa's debug switches (they print on stderr, which the
-# CLI tests read).
+# (not a PHONG_DEMO_DATA_DIR left set), Mesa's shader cache and the grader's mutant frames in the
+# build tree (not $HOME's, which may be absent or read-only; the tests of the cache itself use
+# folders of their own), and none of Mesa's debug switches (they print on stderr, which the CLI
+# tests read).
 set(PHONG_TEST_ENVIRONMENT
   "PHONG_DEMO_DATA_DIR=${CMAKE_SOURCE_DIR}"
-  "MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa-shader-cache")
+  "MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa-shader-cache"
+  "PHONG_DEMO_CACHE_DIR=${CMAKE_BINARY_DIR}/phong-demo-cache")
 set(PHONG_TEST_ENVIRONMENT_MODIFICATION
   "MESA_DEBUG=unset:" "LIBGL_DEBUG=unset:" "LP_DEBUG=unset:" "GALLIVM_DEBUG=unset:")
 function(phong_test_environment)
@@ -205,6 +207,8 @@ add_dependencies(cli_inspect_test phong-demo)
 # The mistake catalogue after phong.frag's locals are renamed (no GL).
 phong_add_test(mistake_catalogue_test SOURCES grade/mistake_catalogue_test.cpp
   LIBS phong_grade)
+# The mutant generator over phong.frag and a small shade() (no GL).
+phong_add_test(mutants_test SOURCES grade/mutants_test.cpp LIBS phong_grade)
 phong_add_test(gpu_map_test SOURCES render/gpu_map_test.cpp LIBS phong_headless LABELS gl)
 target_compile_definitions(gpu_map_test PRIVATE PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 phong_add_test(lighting_models_test SOURCES render/lighting_models_test.cpp LIBS phong_headless
@@ -231,6 +235,23 @@ add_test(NAME grade_test
           $<TARGET_FILE:phong-demo> ${CMAKE_SOURCE_DIR})
 set_tests_properties(grade_test PROPERTIES LABELS cli TIMEOUT 600)
 phong_test_environment(grade_test)
+
+# grade --adequacy: no mutant survives the suite, one that a one-case suite lets through is
+# listed; each killed mutant graded as a class is explained in full (the confusion test); the
+# mutant frames drawn once, used warm, and drawn again when corrupt or stale.
+add_test(NAME adequacy_test
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/adequacy_test.py
+          $<TARGET_FILE:phong-demo> ${CMAKE_SOURCE_DIR})
+set_tests_properties(adequacy_test PROPERTIES LABELS cli TIMEOUT 1500)
+phong_test_environment(adequacy_test)
+
+# tests/students/: every correct shader (BOM, Latin-1, CRLF, CR, tabs) full marks, every wrong
+# one failing with a diagnosis that names the part that differs.
+add_test(NAME students_test
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/students_test.py
+          $<TARGET_FILE:phong-demo> ${CMAKE_SOURCE_DIR})
+set_tests_properties(students_test PROPERTIES LABELS cli TIMEOUT 900)
+phong_test_environment(students_test)
 
 # The grade report and the frame suite's report in headless Chromium: the compare views' frames
 # the same size, keys, a mouse drag and flicker through the browser's own input events.
