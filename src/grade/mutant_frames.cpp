@@ -176,6 +176,7 @@ std::optional<MutantFrames> loadMutantFrames(std::uint64_t key,
   try {
     if (!fileExists(path)) return std::nullopt;
     bytes = readFileBytes(path, 256 * kMiB, "mutant frames");
+    allowReplacingInput(path);  // the cache's own file, not the user's: drawn again over it
   } catch (const Error&) {
     return std::nullopt;
   }

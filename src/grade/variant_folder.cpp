@@ -27,6 +27,8 @@ VariantFolder::VariantFolder() {
 }
 
 VariantFolder::~VariantFolder() {
+  // The variants were read as inputs; once gone, their inodes may be a report's next file.
+  for (const std::string& written : written_paths_) allowReplacingInput(written);
   std::error_code ec;
   fs::remove_all(path_, ec);
 }
@@ -36,8 +38,10 @@ std::string VariantFolder::write(const std::string& name, const std::string& tex
   for (char c : name.substr(0, 80)) {
     safe += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ? c : '_';
   }
-  const std::string path = path_ + "/" + std::to_string(written_++) + "-" + safe + ".frag";
+  const std::string path =
+      path_ + "/" + std::to_string(written_paths_.size()) + "-" + safe + ".frag";
   writeFileAtomic(path, std::vector<std::uint8_t>(text.begin(), text.end()));
+  written_paths_.push_back(path);
   return path;
 }
 

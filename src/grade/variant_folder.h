@@ -1,9 +1,11 @@
 // A private folder for the shader variants grading builds (catalogue mistakes, mutants): made
 // with mkdtemp (a name no one else can take or predict), removed with everything in it when
-// this goes.
+// this goes, and forgotten as inputs read (util/files.h): a file written after may take a
+// variant's inode.
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace phong {
 
@@ -19,7 +21,7 @@ class VariantFolder {
 
  private:
   std::string path_;
-  int written_ = 0;
+  std::vector<std::string> written_paths_;
 };
 
 }  // namespace phong
