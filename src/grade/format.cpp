@@ -66,8 +66,10 @@ std::string formatGradeReport(const GradeReport& r) {
   }
   if (!r.worst) return out;
   out += worstPixelSentence(r) + "\n";
-  // Where no known mistake explains it, the student needs the equations at that pixel.
-  if (r.matches.empty() || r.matches.front().matched < r.explainable()) {
+  // Where no known mistake explains it (a generated edit says where, not what the equations
+  // give), the student needs the equations at that pixel.
+  if (r.matches.empty() || r.matches.front().matched < r.explainable() ||
+      r.matches.front().edit) {
     const std::string command = worstPixelCommand(r);
     out += "the expected colour there" +
            (command.empty() ? std::string(":") : ", as `" + command + "` explains it:") + "\n";

@@ -395,20 +395,40 @@ def main(exe, source):
               done.returncode == 1 and "diagnosis: your frames match report_exact" in done.stdout,
               done.stdout[-300:])
 
-        # A mistake outside the catalogue: the failing cases drawn one light and one term at a
-        # time say where it is.
-        outside = os.path.join(tmp, "spot_squared.frag")
+        # A mistake outside the catalogue and the mutants (3n for n): the failing cases drawn
+        # one light and one term at a time say where it is.
+        outside = os.path.join(tmp, "spot_cubed.frag")
         with open(outside, "w", encoding="utf-8") as f:
+            f.write(text.replace("return pow((cosTheta - cosCutoff) / (1.0 - cosCutoff), n);",
+                                 "return pow((cosTheta - cosCutoff) / (1.0 - cosCutoff), 3.0 * n);",
+                                 1))
+        done = run(exe, outside)
+        check("a mistake outside the catalogue is placed: only spot lights, inside the cone",
+              done.returncode == 1 and "drawn one light and one term at a time: only spot lights "
+              "differ, in the diffuse and specular terms, inside the cone; point and directional "
+              "lights" in done.stdout, done.stdout[-500:])
+        check_worst_pixel(exe, done.stdout)
+
+        # One a single edit makes (2n for n): said as that edit, at its line, with those the
+        # cases cannot tell from it (s·s for s is the same).
+        doubled = os.path.join(tmp, "spot_squared.frag")
+        with open(doubled, "w", encoding="utf-8") as f:
             f.write(text.replace("return pow((cosTheta - cosCutoff) / (1.0 - cosCutoff), n);",
                                  "return pow((cosTheta - cosCutoff) / (1.0 - cosCutoff), 2.0 * n);",
                                  1))
-        done = run(exe, outside)
-        check("a mistake outside the catalogue is placed: only spot lights, the diffuse term, "
-              "inside the cone",
-              done.returncode == 1 and "drawn one light and one term at a time: only spot lights "
-              "differ, in the diffuse term, inside the cone; point and directional lights"
-              in done.stdout, done.stdout[-500:])
-        check_worst_pixel(exe, done.stdout)
+        done = run(exe, doubled)
+        first = next((line for line in done.stdout.splitlines()
+                      if line.startswith("diagnosis:")), "")
+        check("a single edit outside the catalogue is named as the edit, with its ties",
+              done.returncode == 1 and first.startswith("diagnosis: your frames match the "
+                                                        "project's shade() with ") and
+              "n written (2.0 * n)" in first and "s written (s * s)" in first and
+              "cannot tell them apart" in first, first or done.stdout[-400:])
+        graded = json.loads(run(exe, doubled, "--json").stdout or "{}")
+        edit = ((graded.get("diagnosis") or [{}])[0]).get("edit", {})
+        check("... and --json carries the edit: its line, before and after",
+              edit.get("line", 0) > 0 and edit.get("before", "") != edit.get("after", "") and
+              graded["diagnosis"][0]["mistake"].startswith("edit:"), str(graded)[-400:])
 
         # Two mistakes at once: no single one explains every failing case; the pair does.
         both = os.path.join(tmp, "two_at_once.frag")
