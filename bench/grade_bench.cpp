@@ -101,7 +101,11 @@ void BM_DrawMutantFrames(benchmark::State& state) {
   phong::GradeJob job;
   job.cases_dir = kSource + "/tests/frames/scenes";
   int mutants = 0;
-  for (auto _ : state) mutants = phong::buildMutantFrames(job);
+  for (auto _ : state) {
+    std::error_code ec;
+    std::filesystem::remove_all(kFolder + "/mutant-cache", ec);  // uncached: drawn every time
+    mutants = phong::buildMutantFrames(job);
+  }
   state.counters["mutants"] = mutants;
 }
 

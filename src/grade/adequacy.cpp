@@ -62,7 +62,8 @@ AdequacyReport measureAdequacy(const GradeJob& job, int sweep_count, unsigned se
     }
     if (verdict.killed_by.empty()) {
       if (sweep_expected.empty()) {
-        for (const Scene& scene : report.sweep) sweep_expected.push_back(reference_drawer.draw(scene));
+        for (const Scene& scene : report.sweep)
+          sweep_expected.push_back(reference_drawer.draw(scene));
       }
       verdict.kind = MutantVerdict::Kind::Equivalent;
       for (std::size_t s = 0; s < report.sweep.size(); ++s) {
@@ -95,7 +96,8 @@ void writeKilledMutants(const AdequacyReport& report, const std::string& folder)
       if (c == '@' || c == ':' || c == '/') c = '-';
     }
     const std::string text = "// mutant " + m.id + ": " + m.says() + "\n" + applyMutant(m, source);
-    writeFileAtomic(folder + "/" + name + ".frag", std::vector<std::uint8_t>(text.begin(), text.end()));
+    writeFileAtomic(folder + "/" + name + ".frag",
+                    std::vector<std::uint8_t>(text.begin(), text.end()));
   }
 }
 

@@ -104,8 +104,9 @@ std::string twoFigures(double v) {
   return text;
 }
 
-// "the spot lights' specular term is about 2.9 times the expected throughout" where every seen pixel's ratio is
-// about the same (a factor too many or too few); and the highlight's place, size and peak.
+// "the spot lights' specular term is about 2.9 times the expected throughout" where every seen
+// pixel's ratio is about the same (a factor too many or too few); and the highlight's place, size
+// and peak.
 std::string describeShape(const std::string& whose, const char* term, TermShape& shape) {
   std::vector<std::string> said;
   if (shape.ratios.size() >= 20) {
@@ -114,8 +115,7 @@ std::string describeShape(const std::string& whose, const char* term, TermShape&
     const float median = shape.ratios[shape.ratios.size() / 2];
     const float q3 = shape.ratios[shape.ratios.size() * 3 / 4];
     if (median > 0.02f && (q3 - q1) / median < 0.25f && std::abs(median - 1.0f) > 0.08f) {
-      said.push_back(whose + term + " term is about " +
-                     twoFigures(median) +
+      said.push_back(whose + term + " term is about " + twoFigures(median) +
                      " times the expected throughout (a factor too many or too few)");
     }
   }
@@ -129,8 +129,10 @@ std::string describeShape(const std::string& whose, const char* term, TermShape&
     std::string h = whose + "highlight";
     std::vector<std::string> how;
     if (offset > 2.0) how.push_back("sits " + twoFigures(offset) + " px from where it should");
-    if (area < 0.8) how.push_back("is narrower (" + twoFigures(area) + " of its area: a larger α?)");
-    if (area > 1.25) how.push_back("is wider (" + twoFigures(area) + " times its area: a smaller α?)");
+    if (area < 0.8)
+      how.push_back("is narrower (" + twoFigures(area) + " of its area: a larger α?)");
+    if (area > 1.25)
+      how.push_back("is wider (" + twoFigures(area) + " times its area: a smaller α?)");
     if (peak < 0.85) how.push_back("is dimmer at its peak (" + twoFigures(peak) + " of it)");
     if (peak > 1.15) how.push_back("is brighter at its peak (" + twoFigures(peak) + " times it)");
     for (std::size_t i = 0; i < how.size(); ++i) h += (i == 0 ? " " : ", ") + how[i];
@@ -159,6 +161,42 @@ void explainWorstPixel(CaseDrawer& reference, const Scene& scene, WorstPixel& wo
   r.reference_8bit = eightBitColour(r.terms.encoded);
 }
 
+void drawWorstPixelTerms(CaseDrawer& reference, CaseDrawer& student, const Scene& scene,
+                         WorstPixel& worst) {
+  const auto add = [&](const std::string& what, const Scene& alone) {
+    const ImageRGBA8 expected = reference.draw(alone), yours = student.draw(alone);
+    TermAtPixel t;
+    t.what = what;
+    for (int c = 0; c < 3; ++c) {
+      t.expected[std::size_t(c)] = expected.pixel(worst.x, worst.y)[c];
+      t.yours[std::size_t(c)] = yours.pixel(worst.x, worst.y)[c];
+    }
+    worst.terms.push_back(t);
+  };
+  if (scene.terms.ambient || scene.terms.emissive) {
+    Scene unlit = scene;
+    for (Light& light : unlit.lights) light.enabled = false;
+    for (const bool ambient : {true, false}) {
+      if (!(ambient ? scene.terms.ambient : scene.terms.emissive)) continue;
+      unlit.terms = Terms{ambient, false, false, !ambient};
+      add(ambient ? "ambient" : "emissive", unlit);
+    }
+  }
+  for (std::size_t k = 0; k < scene.lights.size(); ++k) {
+    if (!scene.lights[k].enabled) continue;
+    Scene one = scene;
+    for (std::size_t j = 0; j < one.lights.size(); ++j) one.lights[j].enabled = j == k;
+    const std::string light =
+        "lights[" + std::to_string(k) + "] " + toString(scene.lights[k].type) +
+        (scene.lights[k].name.empty() ? "" : " \"" + scene.lights[k].name + "\"");
+    for (const bool diffuse : {true, false}) {
+      if (!(diffuse ? scene.terms.diffuse : scene.terms.specular)) continue;
+      one.terms = Terms{false, diffuse, !diffuse, false};
+      add(light + (diffuse ? " diffuse" : " specular"), one);
+    }
+  }
+}
+
 std::string isolateDifference(CaseDrawer& reference, CaseDrawer& student,
                               const std::vector<Scene>& scenes,
                               const std::vector<std::size_t>& failing, int tolerance,
@@ -168,7 +206,7 @@ std::string isolateDifference(CaseDrawer& reference, CaseDrawer& student,
   enum Term { kDiffuse, kSpecular, kAmbient, kEmissive, kTerms };
   int seen[3][kTerms] = {};
   bool unlit_seen[kTerms] = {}, unlit_differs[kTerms] = {};
-  int spot_where = 0;  // whereInCone's bits, over every spot draw that differs
+  int spot_where = 0;      // whereInCone's bits, over every spot draw that differs
   TermShape shapes[3][2];  // [type][diffuse, specular]: how the draws that differ differ
   for (std::size_t i : failing) {
     const Scene& base = scenes[i];
@@ -197,8 +235,7 @@ std::string isolateDifference(CaseDrawer& reference, CaseDrawer& student,
           spot_where |= whereInCone(reference, scene, k, expected, actual, tolerance);
         }
         if (differs) {
-          measureTerm(expected, actual, term == kSpecular,
-                      shapes[int(base.lights[k].type)][term]);
+          measureTerm(expected, actual, term == kSpecular, shapes[int(base.lights[k].type)][term]);
         }
       }
     }

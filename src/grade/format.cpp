@@ -2,6 +2,7 @@
 // results.json (grade/grade.h).
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
@@ -66,10 +67,23 @@ std::string formatGradeReport(const GradeReport& r) {
   }
   if (!r.worst) return out;
   out += worstPixelSentence(r) + "\n";
+  if (!r.worst->terms.empty()) {
+    // The student's own values there, term by term: where a term alone differs, it is marked.
+    out += "the worst pixel term by term, each drawn alone:\n";
+    std::size_t width = 0;
+    for (const TermAtPixel& t : r.worst->terms) width = std::max(width, t.what.size());
+    for (const TermAtPixel& t : r.worst->terms) {
+      int apart = 0;
+      for (std::size_t c = 0; c < 3; ++c)
+        apart = std::max(apart, std::abs(t.yours[c] - t.expected[c]));
+      out += "    " + t.what + std::string(width - t.what.size(), ' ') + "  yours " + rgb(t.yours) +
+             ", expected " + rgb(t.expected) +
+             (apart > 3 ? "  <- " + std::to_string(apart) + "/255 apart" : "") + "\n";
+    }
+  }
   // Where no known mistake explains it (a generated edit says where, not what the equations
   // give), the student needs the equations at that pixel.
-  if (r.matches.empty() || r.matches.front().matched < r.explainable() ||
-      r.matches.front().edit) {
+  if (r.matches.empty() || r.matches.front().matched < r.explainable() || r.matches.front().edit) {
     const std::string command = worstPixelCommand(r);
     out += "the expected colour there" +
            (command.empty() ? std::string(":") : ", as `" + command + "` explains it:") + "\n";
@@ -87,8 +101,8 @@ std::string matchSentence(const MistakeMatch& m, int failing) {
   if (m.edit) {
     // A generated mutant: the edit in words and in code, where the project's shader has it.
     const MatchedEdit& e = *m.edit;
-    return "your frames match the project's shade() with " + e.says + " (" + e.op_what +
-           "), in " + std::to_string(m.matched) + " of " + std::to_string(failing) +
+    return "your frames match the project's shade() with " + e.says + " (" + e.op_what + "), in " +
+           std::to_string(m.matched) + " of " + std::to_string(failing) +
            " failing cases: phong.frag line " + std::to_string(e.line) + ", in " + e.function +
            "(): `" + e.line_before + "` as `" + e.line_after + "`";
   }
@@ -124,7 +138,9 @@ void addMatchSentences(const GradeReport& r, std::vector<std::string>& out) {
     std::string others;
     const std::size_t named = std::min<std::size_t>(tied, 4);
     for (std::size_t k = 1; k < named; ++k) {
-      others += (k == 1 ? "" : k + 1 == named && tied == named ? " and " : ", ") +
+      others += (k == 1                            ? ""
+                 : k + 1 == named && tied == named ? " and "
+                                                   : ", ") +
                 shortName(r.matches[k]);
     }
     if (tied > named) others += " and " + std::to_string(tied - named) + " more";
@@ -206,12 +222,15 @@ std::string formatGradeReportJson(const GradeReport& r) {
   for (const MistakeMatch& m : r.matches) {
     std::string says;
     for (const std::string& part : m.says) says += (says.empty() ? "" : "; and ") + part;
-    json match = {{"mistake", m.name()}, {"mistakes", m.names}, {"says", says},
-                  {"matched", m.matched}, {"sentence", matchSentence(m, r.explainable())}};
+    json match = {{"mistake", m.name()},
+                  {"mistakes", m.names},
+                  {"says", says},
+                  {"matched", m.matched},
+                  {"sentence", matchSentence(m, r.explainable())}};
     if (m.edit) {
-      match["edit"] = {{"id", m.edit->id},         {"operator", m.edit->op_what},
-                       {"function", m.edit->function}, {"line", m.edit->line},
-                       {"before", m.edit->line_before}, {"after", m.edit->line_after}};
+      match["edit"] = {
+          {"id", m.edit->id},     {"operator", m.edit->op_what},   {"function", m.edit->function},
+          {"line", m.edit->line}, {"before", m.edit->line_before}, {"after", m.edit->line_after}};
     }
     matches.push_back(std::move(match));
   }
@@ -232,6 +251,11 @@ std::string formatGradeReportJson(const GradeReport& r) {
                           {"yours", w.actual},
                           {"expected", w.expected},
                           {"breakdown", json::parse(formatPixelReportJson(w.breakdown))}};
+    json terms = json::array();
+    for (const TermAtPixel& t : w.terms) {
+      terms.push_back({{"term", t.what}, {"yours", t.yours}, {"expected", t.expected}});
+    }
+    out["worst_pixel"]["terms"] = terms;
   }
   return out.dump() + "\n";
 }

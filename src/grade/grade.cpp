@@ -292,6 +292,7 @@ GradeReport gradeShader(const GradeJob& job) {
   for (std::size_t i : failing) {
     if (cases[i].name == report.worst->case_name) {
       explainWorstPixel(expected_drawer, scenes[i], *report.worst);
+      drawWorstPixelTerms(expected_drawer, student_drawer, scenes[i], *report.worst);
       break;
     }
   }
@@ -347,10 +348,12 @@ GradeReport gradeShader(const GradeJob& job) {
         if (!variant) continue;  // both replace the same text: not a pair one can make
         const bool report_exact = !first.mistake || !second.mistake;
         const int matched = against.matched(*variant, report_exact);
-        if (matched < report.explainable() || against.contradicted(*variant, report_exact)) continue;
+        if (matched < report.explainable() || against.contradicted(*variant, report_exact))
+          continue;
         pairs.push_back({{says(first).first, says(second).first},
                          {says(first).second, says(second).second},
-                         matched, std::nullopt});
+                         matched,
+                         std::nullopt});
       }
     }
     report.matches.insert(report.matches.begin(), pairs.begin(), pairs.end());

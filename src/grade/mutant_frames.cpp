@@ -240,6 +240,7 @@ int buildMutantFrames(const GradeJob& job) {
   MutantFrames frames;
   frames.key = mutantFramesKey(job, names, texts, hashes);
   frames.mutants = generateMutants(source);
+  if (loadMutantFrames(frames.key, frames.mutants)) return 0;  // drawn before, and whole
   VariantFolder folder;
   for (const Mutant& mutant : frames.mutants) {
     if (job.on_progress) job.on_progress("drawing mutant " + mutant.id);

@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "grade/mutants.h"
-#include "scene/scene.h"
 #include "image/image.h"
+#include "scene/scene.h"
 
 namespace phong {
 
@@ -48,9 +48,9 @@ std::uint64_t frameHash(const ImageRGBA8& frame);
 
 struct MutantFrames {
   std::uint64_t key = 0;
-  std::vector<Mutant> mutants;                // generateMutants of the project's shader
-  std::vector<bool> builds;                   // [m]
-  std::vector<std::vector<bool>> fails;       // [m][case], under the job's tolerance
+  std::vector<Mutant> mutants;                 // generateMutants of the project's shader
+  std::vector<bool> builds;                    // [m]
+  std::vector<std::vector<bool>> fails;        // [m][case], under the job's tolerance
   std::vector<std::vector<Thumbnail>> thumbs;  // [m][case]: empty where m passes the case
 };
 
@@ -63,8 +63,9 @@ std::string mutantCachePath(std::uint64_t key);
 std::optional<MutantFrames> loadMutantFrames(std::uint64_t key, const std::vector<Mutant>& mutants);
 
 // Draws every mutant over the job's cases and keeps the result on disk (atomically: two graders
-// drawing at once leave one whole file). Returns how many mutants were drawn. Throws
-// phong::Error. The project's shaders only: no student's code runs here.
+// drawing at once leave one whole file), unless a whole file of the same key is there already.
+// Returns how many mutants were drawn (0: they were on disk). Throws phong::Error. The
+// project's shaders only: no student's code runs here.
 int buildMutantFrames(const GradeJob& job);
 
 }  // namespace phong

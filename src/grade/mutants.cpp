@@ -18,8 +18,8 @@ const std::vector<std::vector<std::string>> kSwapGroups = {
 };
 
 // Names that choose the model, not a term of it: left as they are.
-const std::set<std::string> kModelNames = {"CORRECTED", "BLINN_PHONG", "FLAT", "lambert",
-                                           "REPORT_EXACT", "LIGHTING_MODEL"};
+const std::set<std::string> kModelNames = {"CORRECTED", "BLINN_PHONG",  "FLAT",
+                                           "lambert",   "REPORT_EXACT", "LIGHTING_MODEL"};
 // The term switches and a light's own switch: a condition made of one is a switch a student
 // can ignore.
 const std::set<std::string> kSwitches = {"useAmbient", "useDiffuse", "useSpecular", "useEmissive",
@@ -161,8 +161,8 @@ std::size_t conditionBegin(const Tokens& t, std::size_t q) {
       if (depth == 0) return i + 1;
       --depth;
     }
-    if (depth == 0 && (s == "=" || s == "," || s == "return" || s == "?" || s == ":" ||
-                       s == ";" || s == "{" || s == "+=" || s == "&&" || s == "||")) {
+    if (depth == 0 && (s == "=" || s == "," || s == "return" || s == "?" || s == ":" || s == ";" ||
+                       s == "{" || s == "+=" || s == "&&" || s == "||")) {
       return i + 1;
     }
   }
@@ -191,8 +191,8 @@ bool ternaryArms(const Tokens& t, std::size_t q, std::size_t* colon, std::size_t
 void markDead(const Tokens& t, Function& f) {
   for (std::size_t i = f.first; i <= f.last; ++i) {
     // if (BLINN_PHONG) { … } / if (FLAT) …: another model's block.
-    if (t[i].text == "if" && t[i + 1].text == "(" && (t[i + 2].text == "BLINN_PHONG" ||
-                                                       t[i + 2].text == "FLAT")) {
+    if (t[i].text == "if" && t[i + 1].text == "(" &&
+        (t[i + 2].text == "BLINN_PHONG" || t[i + 2].text == "FLAT")) {
       const std::size_t close = closingToken(t, i + 1);
       const std::size_t body_end =
           t[close + 1].text == "{" ? closingToken(t, close + 1) : primaryEnd(t, close + 1);
@@ -336,7 +336,7 @@ class Generator {
   void swaps(std::size_t i) {
     const std::string it = item(i);
     if (it.empty() || (i > 0 && kTypes.count(t_[i - 1].text))) return;  // not a declaration
-    if (i + 1 < t_.size() && t_[i + 1].text == "=") return;              // nor an assignment
+    if (i + 1 < t_.size() && t_[i + 1].text == "=") return;             // nor an assignment
     const std::size_t first = t_[i].after_dot ? i - 2 : i;
     for (const auto& group : kSwapGroups) {
       if (std::find(group.begin(), group.end(), it) == group.end()) continue;
@@ -363,7 +363,7 @@ class Generator {
 
   void comparisons(std::size_t i) {
     static const std::map<std::string, std::vector<std::string>> kChanges = {
-        {">", {">=", "<"}}, {">=", {">"}}, {"<", {"<=", ">"}}, {"<=", {"<"}},
+        {">", {">=", "<"}}, {">=", {">"}},  {"<", {"<=", ">"}}, {"<=", {"<"}},
         {"==", {"!="}},     {"!=", {"=="}}, {"&&", {"||"}},     {"||", {"&&"}}};
     const auto change = kChanges.find(t_[i].text);
     if (change != kChanges.end()) {
@@ -399,8 +399,7 @@ class Generator {
   // A float value doubled: 2·α for α, 2·n for n.
   void scales(std::size_t i) {
     const std::string it = item(i);
-    if (it.empty() || (!floats().count(it) && it != "shininess" && it != "light.exponent"))
-      return;
+    if (it.empty() || (!floats().count(it) && it != "shininess" && it != "light.exponent")) return;
     if (kTypes.count(t_[i - 1].text) || t_[i + 1].text == "=") return;
     add("scale", {t_[i].after_dot ? i - 2 : i, i}, "(2.0 * " + it + ")");
   }
@@ -528,9 +527,9 @@ const std::vector<MutationOperator>& mutationOperators() {
 }
 
 const std::vector<std::string>& mutatedFunctions() {
-  static const std::vector<std::string> kFunctions = {
-      "attenuation", "spotFalloff", "eyeDirection", "corrected", "phongTerm", "contribution",
-      "shade"};
+  static const std::vector<std::string> kFunctions = {"attenuation", "spotFalloff", "eyeDirection",
+                                                      "corrected",   "phongTerm",   "contribution",
+                                                      "shade"};
   return kFunctions;
 }
 
@@ -549,9 +548,7 @@ std::string Mutant::says() const {
   return shorten(before) + " written " + shorten(edit.text);
 }
 
-std::vector<Mutant> generateMutants(const std::string& source) {
-  return Generator(source).run();
-}
+std::vector<Mutant> generateMutants(const std::string& source) { return Generator(source).run(); }
 
 std::string applyMutant(const Mutant& mutant, const std::string& source) {
   std::string out = source;

@@ -26,8 +26,8 @@ const std::vector<MutationOperator>& mutationOperators();
 const std::vector<std::string>& mutatedFunctions();
 
 struct Mutant {
-  std::string op;        // a MutationOperator's name
-  std::string function;  // where the edit is
+  std::string op;            // a MutationOperator's name
+  std::string function;      // where the edit is
   int line = 0, column = 0;  // of the edit in the source, 1-based
   MistakeEdit edit;          // the source's [begin, end) and what replaces it
   std::string before;        // the source's text at the edit, as written

@@ -106,8 +106,7 @@ int gradeSubmission(GradeJob job, const SubmissionOutputs& outputs, const Sandbo
         limits);
   };
   SandboxResult result = grade();
-  if (result.outcome == SandboxResult::Outcome::Finished &&
-      result.exit_code == kExitNeedsMutants) {
+  if (result.outcome == SandboxResult::Outcome::Finished && result.exit_code == kExitNeedsMutants) {
     // No student's code runs while the mutants are drawn: a sandbox of their own, its own time.
     drawMutantFramesSandboxed(job, limits);
     job.mutants = GradeJob::Mutants::IfDrawn;

@@ -49,8 +49,12 @@ Light sweepLight(Draw& draw, const glm::vec3& eye_side) {
   light.diffuse = draw.colour(0.2f);
   light.specular = draw.chance(0.75f) ? draw.colour(0.3f) : glm::vec3(0.0f);
   if (light.type != LightType::Directional) {
-    light.attenuation = draw.pick<glm::vec3>(
-        {{1, 0, 0}, {1, 0.3f, 0}, {1, 0, 0.2f}, {1, 0.2f, 0.05f}, {0.5f, 0.2f, 0.1f}, {0.3f, 0, 0}});
+    light.attenuation = draw.pick<glm::vec3>({{1, 0, 0},
+                                              {1, 0.3f, 0},
+                                              {1, 0, 0.2f},
+                                              {1, 0.2f, 0.05f},
+                                              {0.5f, 0.2f, 0.1f},
+                                              {0.3f, 0, 0}});
   }
   light.cutoff_deg = draw.uniform(6.0f, 60.0f);
   light.exponent = draw.pick<float>({0.5f, 1.0f, 2.0f, 8.0f, 32.0f});
@@ -74,9 +78,9 @@ std::vector<Scene> sweepScenes(int count, unsigned seed, int width, int height,
     Scene scene;
     const int model = draw.below(3);
     scene.mesh = scene.mesh_path = meshes[std::size_t(model)];
-    scene.transform.rotation_deg = model == 2 ? glm::vec3(0.0f)
-                                              : glm::vec3(draw.uniform(-60, 60),
-                                                          draw.uniform(-180, 180), 0.0f);
+    scene.transform.rotation_deg =
+        model == 2 ? glm::vec3(0.0f)
+                   : glm::vec3(draw.uniform(-60, 60), draw.uniform(-180, 180), 0.0f);
     glm::vec3 eye = draw.unit();
     if (model == 2) eye = glm::normalize(glm::vec3(eye.x, 1.2f + std::abs(eye.y), eye.z));
     scene.camera.position = eye * (model == 2 ? draw.uniform(6, 10) : draw.uniform(4, 7));

@@ -33,9 +33,9 @@ TEST(Mutants, EveryOperatorMakesSomeOfPhongFrag) {
   const std::vector<Mutant> mutants = generateMutants(projectShader());
   ASSERT_GT(mutants.size(), 150u);
   for (const MutationOperator& op : mutationOperators()) {
-    EXPECT_TRUE(std::any_of(mutants.begin(), mutants.end(),
-                            [&](const Mutant& m) { return m.op == op.name; }))
-        << op.name;
+    EXPECT_TRUE(std::any_of(mutants.begin(), mutants.end(), [&](const Mutant& m) {
+      return m.op == op.name;
+    })) << op.name;
   }
 }
 
@@ -78,20 +78,20 @@ TEST(Mutants, NoneInAnotherModelsCode) {
 
 TEST(Mutants, StudentsEditsAreAmongThem) {
   const std::vector<Mutant> m = generateMutants(projectShader());
-  EXPECT_TRUE(find(m, "shade", "drop_normalize", "normalize(-P)", "(-P)"));          // V not unit
-  EXPECT_TRUE(find(m, "phongTerm", "swap", "light.Is", "light.Il"));                 // Il for Is
-  EXPECT_TRUE(find(m, "phongTerm", "swap", "Ks", "Kd"));                             // Kd for Ks
-  EXPECT_TRUE(find(m, "phongTerm", "ignore_switch", "useSpecular &&", ""));          // switch
-  EXPECT_TRUE(find(m, "shade", "ignore_switch", "if (useAmbient)", ""));             // switch
-  EXPECT_TRUE(find(m, "attenuation", "square", "d * d", "d"));                       // c2·d
-  EXPECT_TRUE(find(m, "corrected", "drop_factor", "fatt *", ""));                    // no f_att
-  EXPECT_TRUE(find(m, "phongTerm", "scale", "shininess", "(2.0 * shininess)"));      // 2·α
-  EXPECT_TRUE(find(m, "phongTerm", "drop_clamp", "max(NdotL, 0.0)", "(NdotL)"));     // N·L < 0
+  EXPECT_TRUE(find(m, "shade", "drop_normalize", "normalize(-P)", "(-P)"));       // V not unit
+  EXPECT_TRUE(find(m, "phongTerm", "swap", "light.Is", "light.Il"));              // Il for Is
+  EXPECT_TRUE(find(m, "phongTerm", "swap", "Ks", "Kd"));                          // Kd for Ks
+  EXPECT_TRUE(find(m, "phongTerm", "ignore_switch", "useSpecular &&", ""));       // switch
+  EXPECT_TRUE(find(m, "shade", "ignore_switch", "if (useAmbient)", ""));          // switch
+  EXPECT_TRUE(find(m, "attenuation", "square", "d * d", "d"));                    // c2·d
+  EXPECT_TRUE(find(m, "corrected", "drop_factor", "fatt *", ""));                 // no f_att
+  EXPECT_TRUE(find(m, "phongTerm", "scale", "shininess", "(2.0 * shininess)"));   // 2·α
+  EXPECT_TRUE(find(m, "phongTerm", "drop_clamp", "max(NdotL, 0.0)", "(NdotL)"));  // N·L < 0
   EXPECT_TRUE(find(m, "corrected", "drop_call", "eyeDirection(light.direction)",
-                   "(light.direction)"));                                            // D in world
+                   "(light.direction)"));  // D in world
   EXPECT_TRUE(find(m, "phongTerm", "drop_condition", "if (specular && useSpecular && NdotL > 0.0)",
                    ""));  // the whole guard, and each of its conjuncts
-  EXPECT_TRUE(find(m, "phongTerm", "drop_condition", "&& NdotL > 0.0", ""));         // no guard
+  EXPECT_TRUE(find(m, "phongTerm", "drop_condition", "&& NdotL > 0.0", ""));  // no guard
 }
 
 TEST(Mutants, ASmallShadeOfOnesOwn) {

@@ -176,6 +176,8 @@ def check_program(exe, source_dir):
         left = left_after(mentions)
         check("... and leaves nothing running", not left, str(left))
 
+        # The mutants' frames drawn ahead: a class draws them before its first student.
+        subprocess.run([exe, "grade", "--draw-mutants"], capture_output=True, timeout=600)
         students = os.path.join(tmp, "class")
         os.mkdir(students)
         for name in ("ana", "ben", "cai"):
@@ -185,10 +187,16 @@ def check_program(exe, source_dir):
             run = subprocess.Popen([exe, "grade", students, "--jobs", "2", "--timeout", "60",
                                     "--report", report], stdout=subprocess.PIPE,
                                    stderr=subprocess.PIPE, text=True)
-            time.sleep(5)
-            # The students' own `grade FILE --json` (not the class run, nor its watchdogs).
-            grading = {pid for pid, info in processes().items()
-                       if students in info[3] and "--json" in info[3]}
+            # The students' own `grade FILE --json` (not the class run, nor its watchdogs),
+            # once two have started (after the class's look at the mutants' frames).
+            grading = set()
+            for _ in range(40):
+                time.sleep(0.5)
+                grading = {pid for pid, info in processes().items()
+                           if students in info[3] and "--json" in info[3]}
+                if len(grading) >= 2:
+                    break
+            time.sleep(2)  # into the loop
             run.send_signal(sig)
             try:
                 _, err = run.communicate(timeout=20)
