@@ -245,6 +245,13 @@ add_test(NAME adequacy_test
 set_tests_properties(adequacy_test PROPERTIES LABELS cli TIMEOUT 1500)
 phong_test_environment(adequacy_test)
 
+# A hostile class: every entry accounted for, names safe per format, outputs independent.
+add_test(NAME hostile_class_test
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_class_test.py
+          $<TARGET_FILE:phong-demo> ${CMAKE_SOURCE_DIR})
+set_tests_properties(hostile_class_test PROPERTIES LABELS cli TIMEOUT 600)
+phong_test_environment(hostile_class_test)
+
 # tests/students/: every correct shader (BOM, Latin-1, CRLF, CR, tabs) full marks, every wrong
 # one failing with a diagnosis that names the part that differs.
 add_test(NAME students_test

@@ -91,8 +91,14 @@ StudentResult interpret(int exit_code, const std::string& out, const std::string
   return result;
 }
 
-std::string csvField(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+// RFC 4180, and a cell a spreadsheet would take for a formula (= + - @, a tab or a CR first)
+// made text with a leading apostrophe, as OWASP recommends against formula injection.
+std::string csvField(const std::string& raw) {
+  std::string text = utf8Repaired(raw);
+  if (!text.empty() && std::string("=+-@\t\r").find(text[0]) != std::string::npos) {
+    text = "'" + text;
+  }
+  if (text.find_first_of(",\"\n\r") == std::string::npos && text == raw) return text;
   std::string out = "\"";
   for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
   return out + "\"";
@@ -104,17 +110,18 @@ std::string classPage(const std::vector<Submission>& submissions,
   for (std::size_t i = 0; i < submissions.size(); ++i) {
     const StudentResult& r = results[i];
     const bool page = r.outcome == "graded";
-    const std::string name = markupEscaped(submissions[i].student);
-    rows += "<tr class=\"" + std::string(r.passed == r.cases && page ? "pass" : "fail") +
-            "\"><td>" +
-            (page ? "<a href=\"" + urlPathSegment(submissions[i].student) + "/index.html\">" +
-                        name + "</a>"
-                  : name) +
-            "</td><td>" +
-            (page ? std::to_string(r.passed) + "/" + std::to_string(r.cases) : "&mdash;") +
-            "</td><td>" +
-            markupEscaped(r.outcome == "graded" ? r.diagnosis : r.outcome + ": " + r.diagnosis) +
-            "</td></tr>\n";
+    const std::string name = markupEscaped(utf8Repaired(submissions[i].student));
+    rows +=
+        "<tr class=\"" + std::string(r.passed == r.cases && page ? "pass" : "fail") + "\"><td>" +
+        (page
+             ? "<a href=\"" + urlPathSegment(submissions[i].slug) + "/index.html\">" + name + "</a>"
+             : name) +
+        "</td><td>" +
+        (page ? std::to_string(r.passed) + "/" + std::to_string(r.cases) : "&mdash;") +
+        "</td><td>" +
+        markupEscaped(
+            utf8Repaired(r.outcome == "graded" ? r.diagnosis : r.outcome + ": " + r.diagnosis)) +
+        "</td></tr>\n";
   }
   return "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>phong-demo "
          "grade: the class</title>\n<style>\n" +
@@ -127,7 +134,7 @@ std::string classPage(const std::vector<Submission>& submissions,
 
 // The class as the terminal shows it after the students' lines.
 std::string classSummary(const std::vector<Submission>& submissions,
-                         const std::vector<StudentResult>& results) {
+                         const std::vector<StudentResult>& results, std::size_t not_submissions) {
   std::map<std::string, int> scores, mistakes, outcomes;
   int full = 0;
   for (const StudentResult& r : results) {
@@ -140,7 +147,11 @@ std::string classSummary(const std::vector<Submission>& submissions,
     for (const std::string& m : r.mistakes) mistakes[m] += 1;
   }
   std::string out = "class: " + std::to_string(submissions.size()) + " submissions, " +
-                    std::to_string(full) + " with full marks\n";
+                    std::to_string(full) + " with full marks" +
+                    (not_submissions == 0 ? std::string()
+                                          : "; " + std::to_string(not_submissions) +
+                                                " other entries, not submissions (listed above)") +
+                    "\n";
   std::vector<std::pair<std::string, int>> ordered(scores.begin(), scores.end());
   std::sort(ordered.begin(), ordered.end(), [](const auto& a, const auto& b) {
     const int x = std::stoi(a.first), y = std::stoi(b.first);
@@ -194,7 +205,7 @@ void runGradings(const std::string& exe, const std::vector<Submission>& submissi
     spec.argv.insert(spec.argv.end(), options.grade_args.begin(), options.grade_args.end());
     if (!options.report_dir.empty()) {
       spec.argv.push_back("--report");
-      spec.argv.push_back(options.report_dir + "/" + s.student);
+      spec.argv.push_back(options.report_dir + "/" + s.slug);
     }
     spec.output = ChildSpec::Output::Capture;
     try {
@@ -226,49 +237,118 @@ void runGradings(const std::string& exe, const std::vector<Submission>& submissi
 
 }  // namespace
 
-std::vector<Submission> findSubmissions(const std::string& folder) {
+namespace {
+
+// A name's extension is .frag whatever its case, and whatever spaces end the name ("gus.frag ").
+bool fragName(std::string name) {
+  while (!name.empty() && (name.back() == ' ' || name.back() == '\t')) name.pop_back();
+  if (name.size() < 6) return false;
+  std::string ext = name.substr(name.size() - 5);
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
+  return ext == ".frag";
+}
+
+// Why an entry of a class (or of a student's folder) is skipped, "" for a shader to consider.
+std::string skipReason(const fs::directory_entry& entry) {
+  const std::string name = entry.path().filename().string();
+  std::error_code ec;
+  if (name == "__MACOSX") return "a macOS zip's resource folder, skipped";
+  if (!name.empty() && name[0] == '.') return "hidden, skipped";
+  if (entry.is_symlink(ec) && !fs::exists(entry.path(), ec)) return "a link to nothing";
+  if (fs::exists(entry.path() / kClassReportMark, ec)) {
+    return "the report of an earlier class run, skipped";
+  }
+  if (entry.is_directory(ec)) return "";
+  if (!entry.is_regular_file(ec)) return "not a regular file (a FIFO, a socket or a device)";
+  if (!fragName(name)) return "not a shader (a submission is a .frag, or a folder holding one)";
+  return "";
+}
+
+}  // namespace
+
+std::vector<Submission> findSubmissions(const std::string& folder,
+                                        std::vector<std::string>* not_submissions) {
   std::vector<Submission> out;
+  std::vector<std::string> skipped;
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(folder, ec)) {
     const std::string name = entry.path().filename().string();
-    if (name.empty() || name[0] == '.') continue;
-    if (entry.is_regular_file(ec) && entry.path().extension() == ".frag") {
-      out.push_back({entry.path().stem().string(), entry.path().string(), ""});
-    } else if (entry.is_directory(ec)) {
-      std::vector<std::string> frags;
-      for (const auto& inner : fs::directory_iterator(entry.path(), ec)) {
-        if (inner.is_regular_file(ec) && inner.path().extension() == ".frag") {
-          frags.push_back(inner.path().string());
-        }
-      }
-      std::sort(frags.begin(), frags.end());
-      Submission submission{name, frags.empty() ? "" : frags.front(), ""};
-      if (frags.empty()) submission.problem = "holds no .frag file";
-      if (frags.size() > 1) {
-        const auto phong = std::find_if(frags.begin(), frags.end(), [](const std::string& f) {
-          return fs::path(f).filename() == "phong.frag";
-        });
-        if (phong != frags.end()) {
-          submission.file = *phong;
-        } else {
-          submission.problem =
-              "holds " + std::to_string(frags.size()) + " .frag files and none is phong.frag";
-        }
+    if (const std::string why = skipReason(entry); !why.empty()) {
+      skipped.push_back(name + ": " + why);
+      continue;
+    }
+    std::error_code kind_ec;
+    if (!entry.is_directory(kind_ec)) {
+      std::string stem = name.substr(0, name.find_last_of('.'));
+      Submission submission{stem, entry.path().string(), "", name, ""};
+      if (name.size() < 5 || name.compare(name.size() - 5, 5, ".frag") != 0) {
+        skipped.push_back(name + ": taken as a submission (its name is not quite .frag)");
       }
       out.push_back(std::move(submission));
+      continue;
     }
+    std::vector<std::string> frags, others;
+    for (const auto& inner : fs::directory_iterator(entry.path(), ec)) {
+      if (skipReason(inner).empty() && !inner.is_directory(kind_ec)) {
+        frags.push_back(inner.path().string());
+      }
+    }
+    std::sort(frags.begin(), frags.end());
+    Submission submission{name, frags.empty() ? "" : frags.front(), "", name + "/", ""};
+    if (frags.empty()) submission.problem = "holds no .frag file";
+    if (frags.size() > 1) {
+      const auto phong = std::find_if(frags.begin(), frags.end(), [](const std::string& f) {
+        return fs::path(f).filename() == "phong.frag";
+      });
+      if (phong != frags.end()) {
+        submission.file = *phong;
+      } else {
+        submission.problem =
+            "holds " + std::to_string(frags.size()) + " .frag files and none is phong.frag";
+      }
+    }
+    out.push_back(std::move(submission));
   }
   if (ec) throw Error(folder, "cannot list the submissions: " + ec.message());
+  // Two entries that would be one student (dup.frag and dup/): each is named by its entry.
+  std::map<std::string, int> uses;
+  for (const Submission& s : out) ++uses[s.student];
+  for (Submission& s : out) {
+    if (uses[s.student] > 1) s.student = s.entry;
+  }
   std::sort(out.begin(), out.end(),
             [](const Submission& a, const Submission& b) { return a.student < b.student; });
+  // Report pages by a slug of ASCII letters, digits, - and _, unique ("dup", "dup-2"), never by
+  // the raw name (a name may be "index.html", "..", or bytes no browser takes).
+  std::map<std::string, int> slugs;
+  for (Submission& s : out) {
+    std::string slug;
+    for (const char c : s.student) {
+      const bool keep = std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_';
+      if (static_cast<unsigned char>(c) < 0x80 && keep) {
+        slug += c;
+      } else if (slug.empty() || slug.back() != '_') {
+        slug += '_';
+      }
+    }
+    if (slug.size() > 60) slug.resize(60);
+    if (slug.empty() || slug == "_" || slug == "index") slug = "student_" + slug;
+    const int n = ++slugs[slug];
+    s.slug = n == 1 ? slug : slug + "-" + std::to_string(n);
+  }
+  std::sort(skipped.begin(), skipped.end());
+  if (not_submissions) *not_submissions = skipped;
   if (out.empty()) {
-    throw Error(folder, "holds no submissions (a .frag each, or a folder each holding one)");
+    throw Error(folder, "holds no submissions (a .frag each, or a folder each holding one)" +
+                            std::string(skipped.empty() ? "" : "; " + skipped.front()));
   }
   return out;
 }
 
 int gradeClass(const ClassOptions& options) {
-  const std::vector<Submission> submissions = findSubmissions(options.folder);
+  std::vector<std::string> not_submissions;
+  const std::vector<Submission> submissions = findSubmissions(options.folder, &not_submissions);
   // The students' files are read by the children, not here: the outputs are checked against
   // them by name before anything runs.
   std::vector<std::string> inputs;
@@ -280,28 +360,67 @@ int gradeClass(const ClassOptions& options) {
       throw Error(options.report_dir, "is the submissions' folder: the report goes elsewhere");
     }
   }
+  // No output inside the class (the next run would grade it) or inside another output.
+  const auto inside = [](const std::string& path, const std::string& folder) {
+    std::error_code ec;
+    const fs::path p = fs::weakly_canonical(path, ec), f = fs::weakly_canonical(folder, ec);
+    const auto [end, _] = std::mismatch(f.begin(), f.end(), p.begin(), p.end());
+    return end == f.end();
+  };
+  for (const std::string& output : {options.csv, options.report_dir}) {
+    if (!output.empty() && inside(output, options.folder)) {
+      throw Error(output, "is inside the class folder " + options.folder +
+                              ": the next run would take it for a submission");
+    }
+  }
+  if (!options.csv.empty() && !options.report_dir.empty() &&
+      inside(options.csv, options.report_dir)) {
+    throw Error(options.csv, "is inside the report folder " + options.report_dir +
+                                 ": one output would write over the other");
+  }
   const std::string exe = executablePath();
   if (exe.empty()) throw Error("/proc/self/exe", "cannot find the program itself");
+  for (const std::string& line : not_submissions) {
+    std::printf("not a submission: %s\n", terminalSafe(line).c_str());
+  }
   std::vector<StudentResult> results(submissions.size());
   MadeFolders made("the report");
   if (!options.report_dir.empty()) made.make(options.report_dir);
 
+  // A student's name and what their grading said reach the terminal escaped: no name can move
+  // the cursor or erase the line above it. Columns by display width, not bytes.
   std::size_t name_width = 8;
-  for (const Submission& s : submissions) name_width = std::max(name_width, s.student.size());
+  for (const Submission& s : submissions) {
+    name_width = std::max(name_width, displayWidth(terminalSafe(s.student)));
+  }
   const auto print = [&](std::size_t i) {
     const StudentResult& r = results[i];
     const std::string score =
         r.outcome == "graded" ? std::to_string(r.passed) + "/" + std::to_string(r.cases) : "-";
-    std::printf("%-*s %7s  %s\n", int(name_width), submissions[i].student.c_str(), score.c_str(),
-                (r.outcome == "graded" ? r.diagnosis : r.outcome + ": " + r.diagnosis).c_str());
+    const std::string name = terminalSafe(submissions[i].student);
+    std::printf(
+        "%s%s %7s  %s\n", name.c_str(), std::string(name_width - displayWidth(name), ' ').c_str(),
+        score.c_str(),
+        terminalSafe(r.outcome == "graded" ? r.diagnosis : r.outcome + ": " + r.diagnosis).c_str());
     std::fflush(stdout);
   };
 
   runGradings(exe, submissions, options, results, print);
 
-  const std::string summary = classSummary(submissions, results);
+  const std::string summary = classSummary(submissions, results, not_submissions.size());
   std::printf("%s", summary.c_str());
-  StagedFiles outputs;
+  // Each output on its own: one that cannot be written (a full disk, a folder in its place)
+  // never loses another, and the run says which.
+  bool outputs_written = true;
+  const auto write = [&](const std::string& path, const std::string& text, const char* what) {
+    try {
+      writeFileAtomic(path, std::vector<std::uint8_t>(text.begin(), text.end()));
+    } catch (const Error& error) {
+      std::fprintf(stderr, "phong-demo: error: %s (the %s; the other outputs are written)\n",
+                   terminalSafe(error.what()).c_str(), what);
+      outputs_written = false;
+    }
+  };
   if (!options.csv.empty()) {
     std::string csv = "student,file,passed,cases,outcome,diagnosis\n";
     for (std::size_t i = 0; i < submissions.size(); ++i) {
@@ -310,15 +429,16 @@ int gradeClass(const ClassOptions& options) {
              std::to_string(r.passed) + "," + std::to_string(r.cases) + "," + csvField(r.outcome) +
              "," + csvField(r.diagnosis) + "\n";
     }
-    outputs.add(options.csv, std::vector<std::uint8_t>(csv.begin(), csv.end()));
+    write(options.csv, csv, "CSV");
   }
   if (!options.report_dir.empty()) {
-    const std::string page = classPage(submissions, results, summary);
-    outputs.add(options.report_dir + "/index.html",
-                std::vector<std::uint8_t>(page.begin(), page.end()));
+    write(options.report_dir + "/" + kClassReportMark,
+          "phong-demo grade DIR --report: a class report, not a student\n", "report's mark");
+    write(options.report_dir + "/index.html", classPage(submissions, results, summary),
+          "class page");
   }
-  outputs.commit();
   made.keep();
+  if (!outputs_written) return kExitOutputs;
   const bool all_full = std::all_of(results.begin(), results.end(), [](const StudentResult& r) {
     return r.outcome == "graded" && r.passed == r.cases;
   });

@@ -1,6 +1,7 @@
 #include "util/text.h"
 
 #include <cstdint>
+#include <cstdio>
 
 namespace phong {
 
@@ -107,6 +108,70 @@ std::string markupEscaped(std::string_view text) {
     }
   }
   return out;
+}
+
+namespace {
+
+// The length of the well-formed UTF-8 sequence at text[i], 0 where there is none.
+std::size_t utf8SequenceAt(std::string_view text, std::size_t i) {
+  const unsigned char c = static_cast<unsigned char>(text[i]);
+  if (c < 0x80) return 1;
+  std::size_t n = (c & 0xE0) == 0xC0 ? 2 : (c & 0xF0) == 0xE0 ? 3 : (c & 0xF8) == 0xF0 ? 4 : 0;
+  if (n == 0 || i + n > text.size()) return 0;
+  return validUtf8(text.substr(i, n)) ? n : 0;
+}
+
+}  // namespace
+
+std::string terminalSafe(std::string_view text) {
+  std::string out;
+  char hex[8];
+  for (std::size_t i = 0; i < text.size();) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    const std::size_t n = utf8SequenceAt(text, i);
+    // C1 controls (U+0080..U+009F) are two bytes, 0xC2 0x80..0x9F: escaped as the rest.
+    const bool c1 = n == 2 && c == 0xC2 && static_cast<unsigned char>(text[i + 1]) < 0xA0;
+    if (n == 0 || c < 0x20 || c == 0x7f || c1) {
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      out += hex;
+      ++i;
+      if (c1) {
+        std::snprintf(hex, sizeof hex, "\\x%02x", static_cast<unsigned char>(text[i]));
+        out += hex;
+        ++i;
+      }
+      continue;
+    }
+    if (c == '\\') {
+      out += "\\\\";
+      ++i;
+      continue;
+    }
+    out.append(text.substr(i, n));
+    i += n;
+  }
+  return out;
+}
+
+std::string utf8Repaired(std::string_view text) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t n = utf8SequenceAt(text, i);
+    if (n == 0) {
+      out += "\xEF\xBF\xBD";  // U+FFFD
+      ++i;
+    } else {
+      out.append(text.substr(i, n));
+      i += n;
+    }
+  }
+  return out;
+}
+
+std::size_t displayWidth(std::string_view text) {
+  std::size_t columns = 0;
+  for (const char ch : text) columns += (static_cast<unsigned char>(ch) & 0xC0) != 0x80;
+  return columns;
 }
 
 }  // namespace phong

@@ -26,4 +26,17 @@ std::string urlPathSegment(std::string_view name);
 // `text` as XML or HTML character data or a quoted attribute value: & < > " ' as entities.
 std::string markupEscaped(std::string_view text);
 
+// `text` for a terminal, whole: control characters (ESC, CR, a newline, DEL, C1) and bytes that
+// are not UTF-8 shown escaped as \x1b, \xe9; a backslash as \\. A name a student chose cannot
+// move the cursor, erase a line or colour the rest of the output.
+std::string terminalSafe(std::string_view text);
+
+// `text` as well-formed UTF-8: each byte that is not, U+FFFD (an HTML page whatever a file
+// name's bytes).
+std::string utf8Repaired(std::string_view text);
+
+// How many columns `text` takes on a terminal: its UTF-8 code points (combining and wide
+// characters apart), so that a table of names lines up whatever their bytes.
+std::size_t displayWidth(std::string_view text);
+
 }  // namespace phong

@@ -174,10 +174,16 @@ def check_class(exe, source, tmp, text, mistake):
     check("a folder with no submissions is one line, exit 1",
           done.returncode == 1 and len(done.stderr.splitlines()) == 1 and
           "holds no submissions" in done.stderr, done.stderr)
-    done = run(exe, subs, "--report", os.path.join(subs, "ana.frag"))
+    a_file = os.path.join(tmp, "a_file")
+    open(a_file, "w").write("not a folder\n")
+    done = run(exe, subs, "--report", a_file)
     check("a class report folder that is a file is one line, nothing graded",
           done.returncode == 1 and "not a folder" in done.stderr and done.stdout == "",
           done.stdout + done.stderr)
+    done = run(exe, subs, "--report", os.path.join(subs, "ana.frag"))
+    check("a class report folder inside the class is refused, nothing graded",
+          done.returncode == 1 and "inside the class folder" in done.stderr and
+          done.stdout == "", done.stdout + done.stderr)
     done = run(exe, subs, "--csv", os.path.join(subs, "bob.frag"))
     check("--csv onto a submission is refused", done.returncode == 1 and
           "output is the input" in done.stderr and done.stdout == "", done.stderr)

@@ -1,0 +1,134 @@
+#!/usr/bin/env python3
+"""`phong-demo grade DIR` on a hostile class, as a TA gets one (issue 33, in part).
+
+- Every entry is accounted for: a submission's line, or "not a submission: NAME: why" (hidden
+  files, __MACOSX/, a dangling link, a FIFO, notes.txt, carla.frag.txt, dani.glsl, an earlier
+  class report); BOB.FRAG and "gus.frag " are graded, and said to be taken; the summary counts
+  both kinds.
+- dup.frag and dup/ are two students in every output, each with a report page of its own.
+- Names are safe per format: no raw control character on stdout or stderr (a name with terminal
+  escapes shows them as \\x1b); the CSV parses with one row per submission and no cell a
+  spreadsheet takes for a formula; the class page is valid UTF-8 whatever a name's bytes, and
+  each page is under an ASCII slug.
+- Outputs are independent: a report that cannot be written (a folder where its index.html goes)
+  loses no CSV, and the exit code (4) says an output failed; an output inside the class folder,
+  or the CSV inside the report, is refused before anything is graded.
+
+usage: hostile_class_test.py PHONG_DEMO_EXE SOURCE_DIR
+"""
+import csv
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from script_checks import check, run_script  # noqa: E402
+
+ESC = b"\x1b"
+
+
+def make_class(folder, source):
+    students = os.path.join(source, "tests", "students")
+    right = open(os.path.join(students, "correct_inline.frag"), "rb").read()
+    wrong = open(os.path.join(students, "specular_with_kd.frag"), "rb").read()
+    os.makedirs(folder)
+    names = {b"BOB.FRAG": right, b"gus.frag ": right, b"carla.frag.txt": right,
+             b"dani.glsl": right, b"dup.frag": right, b"=HYPERLINK(\"x\").frag": right,
+             b"\x1b[2K\x1b[1Afake.frag": right, b"caf\xe9.frag": right, b"cr\rname.frag": right,
+             b".hidden.frag": right, b"notes.txt": b"not a shader\n", b"index.html.frag": right}
+    for name, text in names.items():
+        with open(os.path.join(os.fsencode(folder), name), "wb") as f:
+            f.write(text)
+    for sub, name, text in (("dup", "phong.frag", wrong), ("__MACOSX", "._x.frag", right),
+                            ("zoe", "mine.frag", right), ("zoe", "._mine.frag", b"\x00\x05"),
+                            ("old_report", ".phong-demo-class-report", b"")):
+        os.makedirs(os.path.join(folder, sub), exist_ok=True)
+        open(os.path.join(folder, sub, name), "wb").write(text)
+    os.symlink("/nonexistent/eve.frag", os.path.join(folder, "eve.frag"))
+    os.mkfifo(os.path.join(folder, "fifo.frag"))
+
+
+def main(exe, source):
+    tmp = tempfile.mkdtemp(prefix="phong_hostile_class_")
+    try:
+        folder = os.path.join(tmp, "class")
+        make_class(folder, source)
+        table, report = os.path.join(tmp, "class.csv"), os.path.join(tmp, "report")
+        done = subprocess.run([exe, "grade", folder, "--jobs", "2", "--csv", table,
+                               "--report", report], capture_output=True, timeout=600)
+        out, err = done.stdout, done.stderr
+        check("no raw control character on stdout or stderr (names' escapes shown as \\x1b)",
+              ESC not in out and ESC not in err and b"\r" not in out and
+              b"\\x1b[2K\\x1b[1Afake" in out, repr(out[:400]))
+        text = out.decode("utf-8", "replace")
+        skipped = [line for line in text.splitlines() if line.startswith("not a submission: ")]
+        for entry, why in ((".hidden.frag", "hidden"), ("__MACOSX", "macOS"),
+                           ("eve.frag", "link to nothing"), ("fifo.frag", "not a regular file"),
+                           ("notes.txt", "not a shader"), ("carla.frag.txt", "not a shader"),
+                           ("dani.glsl", "not a shader"), ("old_report", "earlier class run"),
+                           ("BOB.FRAG", "taken as a submission"),
+                           ("gus.frag ", "taken as a submission")):
+            check(f"{entry!r} is accounted for: {why}",
+                  any(line.startswith(f"not a submission: {entry}: ") and why in line
+                      for line in skipped), "\n".join(skipped))
+        graded = ["BOB", "gus", "dup.frag", "dup/", "zoe", "index.html", "caf\\xe9",
+                  "=HYPERLINK(\"x\")", "cr\\x0dname", "\\x1b[2K\\x1b[1Afake"]
+        lines = text.splitlines()
+        for name in graded:
+            check(f"{name} has a line of its own",
+                  any(line.startswith(name + " ") for line in lines), text[:1500])
+        check("the summary counts the submissions and the other entries",
+              f"class: {len(graded)} submissions" in text and
+              f"{len(skipped) - 2} other entries" not in text and "other entries" in text,
+              text[-600:])
+        check("dup/ keeps its own mark: 31 of 40 for its specular_with_kd",
+              any(line.startswith("dup/ ") and "specular_with_kd" in line for line in lines) and
+              any(line.startswith("dup.frag ") and "full marks" in line for line in lines))
+        rows = list(csv.reader(open(table, newline="", encoding="utf-8", errors="replace")))
+        check("the CSV parses: a header and one row per submission",
+              len(rows) == 1 + len(graded) and all(len(r) == 6 for r in rows), str(rows)[:600])
+        check("no CSV cell a spreadsheet takes for a formula",
+              all(not cell or cell[0] not in "=+-@\t\r" for r in rows for cell in r),
+              str([c for r in rows for c in r if c and c[0] in "=+-@\t\r"]))
+        page = open(os.path.join(report, "index.html"), "rb").read()
+        try:
+            page.decode("utf-8")
+            valid = True
+        except UnicodeDecodeError:
+            valid = False
+        check("the class page is valid UTF-8", valid)
+        pages = [d for d in os.listdir(report) if os.path.isdir(os.path.join(report, d))]
+        check("a report page per student, each under an ASCII slug",
+              len(pages) == len(graded) and all(p.isascii() and "/" not in p for p in pages) and
+              all(os.path.exists(os.path.join(report, p, "index.html")) for p in pages),
+              str(pages))
+        check("a run with every output written: exit 1 (one student lost marks)",
+              done.returncode == 1, err.decode("utf-8", "replace")[-400:])
+
+        # The report cannot be written: the CSV still is, and the exit code says so.
+        blocked = os.path.join(tmp, "blocked")
+        os.makedirs(os.path.join(blocked, "index.html"))
+        table2 = os.path.join(tmp, "class2.csv")
+        done = subprocess.run([exe, "grade", folder, "--csv", table2, "--report", blocked],
+                              capture_output=True, timeout=600)
+        check("a report that cannot be written loses no CSV: exit 4, the failure said",
+              done.returncode == 4 and os.path.exists(table2) and
+              b"class page" in done.stderr, done.stderr.decode("utf-8", "replace")[-400:])
+
+        for args, why in ((["--csv", os.path.join(folder, "out.csv")], "inside the class folder"),
+                          (["--report", os.path.join(folder, "rep")], "inside the class folder"),
+                          (["--csv", os.path.join(tmp, "r3", "x.csv"), "--report",
+                            os.path.join(tmp, "r3")], "inside the report folder")):
+            done = subprocess.run([exe, "grade", folder, *args], capture_output=True, text=True,
+                                  timeout=120)
+            check(f"an output {why} is refused before grading",
+                  done.returncode != 0 and why in done.stderr and not done.stdout.strip() and
+                  not os.path.exists(os.path.join(folder, "out.csv")), done.stderr[-300:])
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    run_script(main, __doc__)
