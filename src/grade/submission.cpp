@@ -9,6 +9,7 @@
 
 #include "grade/mutant_frames.h"
 #include "grade/report_html.h"
+#include "grade/variant_folder.h"
 #include "util/error.h"
 #include "util/files.h"
 
@@ -97,6 +98,9 @@ int gradeSubmission(GradeJob job, const SubmissionOutputs& outputs, const Sandbo
   // The whole grading of the submission runs in a child process of its own, bounded in time
   // and memory: a shader that never ends, crashes the driver or exhausts memory ends the child,
   // and says so (exit 3), never hangs or kills the grader.
+  // The child's temporary files go in a folder this process removes, however the child ends.
+  const GradeTempRoot temp;
+  setVariantRoot(temp.path());
   const auto grade = [&] {
     return runSandboxed(
         [&](const ChildProgress& progress) {

@@ -1,9 +1,13 @@
 #include "grade/variant_folder.h"
 
+#include <signal.h>
 #include <stdlib.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cctype>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <vector>
@@ -15,15 +19,67 @@ namespace fs = std::filesystem;
 
 namespace phong {
 
-VariantFolder::VariantFolder() {
-  std::error_code ec;
-  std::string pattern = (fs::temp_directory_path(ec) / "phong_grade_XXXXXX").string();
+namespace {
+
+std::string& variantRoot() {
+  static std::string root;
+  return root;
+}
+
+// mkdtemp under `parent`: a name no one can take or predict.
+std::string madeTemporaryFolder(const fs::path& parent) {
+  std::string pattern = (parent / "phong_grade_XXXXXX").string();
   std::vector<char> name(pattern.begin(), pattern.end());
   name.push_back('\0');
   if (::mkdtemp(name.data()) == nullptr) {
     throw Error(pattern, std::string("cannot make a temporary folder: ") + std::strerror(errno));
   }
-  path_ = name.data();
+  return name.data();
+}
+
+// The grading folders of graders that are gone: ours (same user), holding an `owner` pid that
+// no process has.
+void removeDeadGradersFolders(const fs::path& temp) {
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(temp, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("phong_grade_", 0) != 0 || !entry.is_directory(ec)) continue;
+    struct stat info;
+    if (::lstat(entry.path().c_str(), &info) != 0 || info.st_uid != ::getuid()) continue;
+    std::FILE* owner = std::fopen((entry.path() / "owner").c_str(), "r");
+    if (owner == nullptr) continue;  // not a root of ours: a VariantFolder, or another's
+    long pid = 0;
+    const bool read = std::fscanf(owner, "%ld", &pid) == 1;
+    std::fclose(owner);
+    if (read && pid > 0 && ::kill(pid_t(pid), 0) != 0 && errno == ESRCH) {
+      fs::remove_all(entry.path(), ec);
+    }
+  }
+}
+
+}  // namespace
+
+void setVariantRoot(const std::string& folder) { variantRoot() = folder; }
+
+GradeTempRoot::GradeTempRoot() {
+  std::error_code ec;
+  const fs::path temp = fs::temp_directory_path(ec);
+  removeDeadGradersFolders(temp);
+  path_ = madeTemporaryFolder(temp);
+  const std::string pid = std::to_string(::getpid()) + "\n";
+  writeFileAtomic(path_ + "/owner", std::vector<std::uint8_t>(pid.begin(), pid.end()));
+}
+
+GradeTempRoot::~GradeTempRoot() {
+  std::error_code ec;
+  fs::remove_all(path_, ec);
+}
+
+VariantFolder::VariantFolder() {
+  std::error_code ec;
+  const fs::path parent =
+      variantRoot().empty() ? fs::temp_directory_path(ec) : fs::path(variantRoot());
+  path_ = madeTemporaryFolder(parent);
 }
 
 VariantFolder::~VariantFolder() {

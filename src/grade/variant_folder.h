@@ -9,6 +9,25 @@
 
 namespace phong {
 
+// Where VariantFolders are made from now on in this process and its children: a folder of a
+// GradeTempRoot ("" for the system's temporary folder).
+void setVariantRoot(const std::string& folder);
+
+// A grading's own temporary folder, made by the parent before its sandbox (which may be killed
+// at any point: what the child leaves, this removes). Its `owner` file holds this process's
+// pid: a folder whose owner is dead (a grader killed with -9) is removed by the next grader.
+class GradeTempRoot {
+ public:
+  GradeTempRoot();  // cleans the dead ones, makes its own; throws phong::Error
+  ~GradeTempRoot();
+  GradeTempRoot(const GradeTempRoot&) = delete;
+  GradeTempRoot& operator=(const GradeTempRoot&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
 class VariantFolder {
  public:
   VariantFolder();  // throws phong::Error where the temporary folder cannot be made

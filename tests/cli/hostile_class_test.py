@@ -13,6 +13,8 @@
 - Outputs are independent: a report that cannot be written (a folder where its index.html goes)
   loses no CSV, and the exit code (4) says an output failed; an output inside the class folder,
   or the CSV inside the report, is refused before anything is graded.
+- Temporary folders: a submission that times out leaves none; a grader killed with -9 leaves
+  one that the next removes (its owner pid is gone).
 
 usage: hostile_class_test.py PHONG_DEMO_EXE SOURCE_DIR
 """
@@ -126,6 +128,26 @@ def main(exe, source):
             check(f"an output {why} is refused before grading",
                   done.returncode != 0 and why in done.stderr and not done.stdout.strip() and
                   not os.path.exists(os.path.join(folder, "out.csv")), done.stderr[-300:])
+
+        # Temporary folders: none left after a submission that times out; a dead grader's is
+        # removed by the next (its owner pid gone), another user's or a live one's is kept.
+        private = os.path.join(tmp, "tmpdir")
+        os.makedirs(os.path.join(private, "phong_grade_dead"))
+        open(os.path.join(private, "phong_grade_dead", "owner"), "w").write("999999999\n")
+        os.makedirs(os.path.join(private, "phong_grade_alive"))
+        open(os.path.join(private, "phong_grade_alive", "owner"), "w").write(f"{os.getpid()}\n")
+        text = open(os.path.join(source, "shaders", "phong.frag")).read()
+        looping = os.path.join(tmp, "loop.frag")
+        open(looping, "w").write(text.replace(
+            "vec3 shade(vec3 P, vec3 N, vec3 Kd, vec3 Ke) {",
+            "vec3 shade(vec3 P, vec3 N, vec3 Kd, vec3 Ke) {\n"
+            "  for (int j = 0; j < lightCount;) { Kd = Kd * 0.5 + 0.1; }", 1))
+        done = subprocess.run([exe, "grade", looping, "--timeout", "2"], capture_output=True,
+                              text=True, timeout=120, env=dict(os.environ, TMPDIR=private))
+        check("a submission that times out leaves no temporary folder; a dead grader's is "
+              "removed, a live one's kept",
+              done.returncode == 3 and sorted(os.listdir(private)) == ["phong_grade_alive"],
+              str(os.listdir(private)) + done.stderr[-200:])
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
 
