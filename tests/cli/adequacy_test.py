@@ -76,7 +76,8 @@ def check_confusion(exe, tmp):
     check("--write-mutants: each killed mutant as a student's file", len(files) > 150,
           done.stderr[-300:])
     table = os.path.join(tmp, "mutants.csv")
-    done = grade(exe, mutants, "--jobs", "2", "--csv", table)
+    # A generous limit: this is no test of timeouts, and ctest may run it beside others.
+    done = grade(exe, mutants, "--jobs", "2", "--csv", table, "--timeout", "300")
     rows = list(csv.DictReader(open(table))) if os.path.exists(table) else []
     check("the mutants graded as a class: a row each", len(rows) == len(files),
           f"{len(rows)} rows for {len(files)} files: {done.stderr[-300:]}")

@@ -45,7 +45,9 @@ def main(exe, source):
           b"\t" in raw["correct_tabs.frag"])
     for entry in entries:
         path = os.path.join(folder, entry["file"])
-        done = subprocess.run([exe, "grade", path], capture_output=True, text=True, timeout=600)
+        # A generous limit: this is no test of timeouts, and ctest may run it beside others.
+        done = subprocess.run([exe, "grade", path, "--timeout", "300"], capture_output=True,
+                              text=True, timeout=600)
         lines = diagnosis_lines(done.stdout)
         if entry["expect"] == "full":
             check(f"{entry['file']}: full marks", done.returncode == 0 and not lines,
