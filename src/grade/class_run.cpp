@@ -1,5 +1,9 @@
 #include "grade/class_run.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -239,6 +243,33 @@ void runGradings(const std::string& exe, const std::vector<Submission>& submissi
 
 namespace {
 
+// One class run at a time into a report folder: an flock on DIR/.phong-demo-class-report.lock,
+// held while this run lives (the kernel lets it go however the run ends, kill -9 included).
+class ReportLock {
+ public:
+  explicit ReportLock(const std::string& report_dir) {
+    if (report_dir.empty()) return;
+    const std::string path = report_dir + "/.phong-demo-class-report.lock";
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
+    if (fd_ < 0) throw Error(path, std::string("cannot lock the report: ") + std::strerror(errno));
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      ::close(fd_);
+      fd_ = -1;
+      throw Error(report_dir,
+                  "another class run is writing this report; wait for it, or give another "
+                  "--report folder");
+    }
+  }
+  ~ReportLock() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  ReportLock(const ReportLock&) = delete;
+  ReportLock& operator=(const ReportLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
 // A name's extension is .frag whatever its case, and whatever spaces end the name ("gus.frag ").
 bool fragName(std::string name) {
   while (!name.empty() && (name.back() == ' ' || name.back() == '\t')) name.pop_back();
@@ -380,12 +411,13 @@ int gradeClass(const ClassOptions& options) {
   }
   const std::string exe = executablePath();
   if (exe.empty()) throw Error("/proc/self/exe", "cannot find the program itself");
-  for (const std::string& line : not_submissions) {
-    std::printf("not a submission: %s\n", terminalSafe(line).c_str());
-  }
   std::vector<StudentResult> results(submissions.size());
   MadeFolders made("the report");
   if (!options.report_dir.empty()) made.make(options.report_dir);
+  const ReportLock lock(options.report_dir);
+  for (const std::string& line : not_submissions) {
+    std::printf("not a submission: %s\n", terminalSafe(line).c_str());
+  }
 
   // A student's name and what their grading said reach the terminal escaped: no name can move
   // the cursor or erase the line above it. Columns by display width, not bytes.

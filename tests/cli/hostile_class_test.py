@@ -13,6 +13,7 @@
 - Outputs are independent: a report that cannot be written (a folder where its index.html goes)
   loses no CSV, and the exit code (4) says an output failed; an output inside the class folder,
   or the CSV inside the report, is refused before anything is graded.
+- Two class runs into one report folder: the second is refused while the first runs (a lock).
 - Temporary folders: a submission that times out leaves none; a grader killed with -9 leaves
   one that the next removes (its owner pid is gone).
 
@@ -24,6 +25,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
 from script_checks import check, run_script  # noqa: E402
@@ -144,6 +146,28 @@ def main(exe, source):
             "  for (int j = 0; j < lightCount;) { Kd = Kd * 0.5 + 0.1; }", 1))
         done = subprocess.run([exe, "grade", looping, "--timeout", "2"], capture_output=True,
                               text=True, timeout=120, env=dict(os.environ, TMPDIR=private))
+        # Two class runs into one report folder: the second is refused while the first runs.
+        slow = os.path.join(tmp, "slow_class")
+        os.makedirs(slow)
+        shutil.copy(looping, os.path.join(slow, "loop.frag"))
+        shared = os.path.join(tmp, "shared_report")
+        first = subprocess.Popen([exe, "grade", slow, "--timeout", "30", "--report", shared],
+                                 stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        try:
+            for _ in range(100):  # until the first holds the lock
+                if os.path.exists(os.path.join(shared, ".phong-demo-class-report.lock")):
+                    break
+                time.sleep(0.1)
+            time.sleep(0.5)
+            second = subprocess.run([exe, "grade", folder, "--report", shared],
+                                    capture_output=True, text=True, timeout=120)
+            check("a second class run into a report folder in use is refused, nothing graded",
+                  second.returncode == 1 and "another class run is writing this report" in
+                  second.stderr and not second.stdout, second.stdout[-300:] + second.stderr)
+        finally:
+            first.kill()
+            first.wait()
+
         check("a submission that times out leaves no temporary folder; a dead grader's is "
               "removed, a live one's kept",
               done.returncode == 3 and sorted(os.listdir(private)) == ["phong_grade_alive"],
