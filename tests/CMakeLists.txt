@@ -252,6 +252,13 @@ add_test(NAME hostile_class_test
 set_tests_properties(hostile_class_test PROPERTIES LABELS cli TIMEOUT 600)
 phong_test_environment(hostile_class_test)
 
+# --jobs 8 on 2 cores: the time limits count the student's CPU time, the diagnosis has its own.
+add_test(NAME class_load_test
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/class_load_test.py
+          $<TARGET_FILE:phong-demo> ${CMAKE_SOURCE_DIR})
+set_tests_properties(class_load_test PROPERTIES LABELS cli TIMEOUT 900)
+phong_test_environment(class_load_test)
+
 # tests/students/: every correct shader (BOM, Latin-1, CRLF, CR, tabs) full marks, every wrong
 # one failing with a diagnosis that names the part that differs.
 add_test(NAME students_test

@@ -12,6 +12,7 @@
 #include "app/version_text.h"
 #include "util/error.h"
 #include "util/paths.h"
+#include "util/text.h"
 
 namespace phong {
 namespace {
@@ -98,22 +99,23 @@ int runCli(int argc, char** argv) {
   try {
     return dispatch(std::vector<std::string>(argv + 1, argv + argc));
   } catch (const UsageError& error) {
-    std::cerr << "phong-demo: " << error.what() << " (see 'phong-demo "
+    std::cerr << "phong-demo: " << terminalSafeLines(error.what()) << " (see 'phong-demo "
               << (error.command().empty() ? "" : error.command() + " ") << "--help')\n";
     return kExitUsage;
   } catch (const Error& error) {
-    std::cerr << "phong-demo: error: " << error.what() << "\n";
+    // A file name's bytes are the user's: a name with terminal escapes is shown, not obeyed.
+    std::cerr << "phong-demo: error: " << terminalSafeLines(error.what()) << "\n";
     return kExitFailure;
   } catch (const std::bad_alloc&) {
     std::cerr << "phong-demo: error: out of memory\n";
     return kExitFailure;
   } catch (const std::filesystem::filesystem_error& error) {
-    std::cerr << "phong-demo: error: " << error.path1().string() << ": " << error.code().message()
-              << "\n";
+    std::cerr << "phong-demo: error: " << terminalSafe(error.path1().string()) << ": "
+              << error.code().message() << "\n";
     return kExitFailure;
   } catch (const std::exception& error) {
     // Not expected: every layer throws phong::Error. Still one line, never a crash.
-    std::cerr << "phong-demo: error: " << error.what() << "\n";
+    std::cerr << "phong-demo: error: " << terminalSafeLines(error.what()) << "\n";
     return kExitFailure;
   }
 }

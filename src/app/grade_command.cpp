@@ -24,7 +24,7 @@ const char kDescription[] =
     "that fail, it names the known mistake (shaders/mistakes.json, or the report's own code)\n"
     "whose frames match (docs/grading.md). --report DIR writes the same as an HTML page, with\n"
     "the failing cases' frames under a slider. Each submission is graded in a child process,\n"
-    "bounded by --timeout and --memory-limit.\n"
+    "bounded by --timeout (the CPU time of its drawing), --diagnosis-timeout and --memory-limit.\n"
     "\n"
     "DIR (a class): every submission of DIR, a .frag each or a folder each holding one, --jobs\n"
     "at a time; one line per student, then the score distribution and the mistakes by how many\n"
@@ -63,13 +63,22 @@ int runGradeCommand(const std::vector<std::string>& args) {
       ->type_name("OUT.xml");
   SandboxLimits limits;
   app.add_option("--timeout", limits.timeout_s,
-                 "seconds the whole grading of a submission may take (default 20); past it the "
-                 "shader is stopped and the submission reported as timed out (exit 3)")
+                 "seconds of CPU time drawing the student's cases may use (default 20; every "
+                 "thread's, so a loaded machine does not shorten it; and at most 10 times as "
+                 "much wall-clock time); past it the submission is reported as timed out (exit "
+                 "3)")
       ->check(numberIn(0.1, 3600))
       ->type_name("S");
-  double memory_mb = double(limits.memory_bytes >> 20);
+  app.add_option("--diagnosis-timeout", limits.diagnosis_timeout_s,
+                 "seconds of CPU time the diagnosis after them may use (default 60); past it "
+                 "the score stands and the diagnosis says it was cut short")
+      ->check(numberIn(0.1, 3600))
+      ->type_name("S");
+  double memory_mb = 0;
   app.add_option("--memory-limit", memory_mb,
-                 "MiB of address space a submission's grading may use (default 4096)")
+                 "MiB of address space each submission's grading may use (default 4096, or "
+                 "less where --jobs of them would pass 3/4 of this machine's memory, never under "
+                 "1024)")
       ->check(numberIn(256, 1 << 20))
       ->type_name("MB");
   std::string gradescope;
@@ -115,6 +124,7 @@ int runGradeCommand(const std::vector<std::string>& args) {
                  "file (DIR/<operator>-<line>-<column>-<n>.frag), to grade as a class")
       ->type_name("DIR");
   if (!parseCommandLine(app, "grade", args)) return kExitOk;
+  if (memory_mb == 0) memory_mb = double(defaultMemoryLimit(jobs) >> 20);
   if (draw_mutants) {
     if (!inputs.empty()) throw UsageError("grade", "--draw-mutants grades no submission");
     limits.memory_bytes = std::uint64_t(memory_mb) << 20;
@@ -150,7 +160,8 @@ int runGradeCommand(const std::vector<std::string>& args) {
       options.grade_args.insert(options.grade_args.end(), {"--cases", job.cases_dir});
     if (job.report_exact_cases) options.grade_args.push_back("--report-exact-cases");
     options.grade_args.insert(options.grade_args.end(),
-                              {"--timeout", std::to_string(limits.timeout_s), "--memory-limit",
+                              {"--timeout", std::to_string(limits.timeout_s), "--diagnosis-timeout",
+                               std::to_string(limits.diagnosis_timeout_s), "--memory-limit",
                                std::to_string(long(memory_mb))});
     return gradeClass(options);
   }

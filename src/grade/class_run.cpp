@@ -8,6 +8,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <functional>
@@ -17,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "grade/report_html.h"
+#include "grade/sandbox.h"
 #include "process/child_process.h"
 #include "util/error.h"
 #include "util/files.h"
@@ -80,6 +82,8 @@ StudentResult interpret(int exit_code, const std::string& out, const std::string
       }
     } else if (!flat.empty()) {
       result.diagnosis = flat.substr(0, flat.find(':'));
+    } else if (doc.value("diagnosis_cut_short", std::string()) != "") {
+      result.diagnosis = "diagnosis cut short";
     } else {
       result.diagnosis = "no known mistake matches";
     }
@@ -193,6 +197,11 @@ void runGradings(const std::string& exe, const std::vector<Submission>& submissi
   draw.argv.insert(draw.argv.end(), options.grade_args.begin(), options.grade_args.end());
   children.start(draw);
   children.waitAny();
+  // Each student's drawing on its share of the cores (llvmpipe takes them all by default): as
+  // fast in all, and a memory limit sized to it (grade/sandbox.h).
+  if (const char* set = std::getenv("LP_NUM_THREADS"); set == nullptr || *set == '\0') {
+    ::setenv("LP_NUM_THREADS", std::to_string(drawingThreads(options.jobs)).c_str(), 1);
+  }
   std::map<int, std::size_t> student_of_child;
   std::size_t next = 0;
   // False when no child could be made now.

@@ -159,6 +159,11 @@ void addMatchSentences(const GradeReport& r, std::vector<std::string>& out) {
 std::vector<std::string> diagnosisSentences(const GradeReport& r) {
   if (r.failing == 0) return {};
   std::vector<std::string> out;
+  if (!r.diagnosis_cut_short.empty()) {
+    if (!r.degenerate.empty()) out.push_back(r.degenerate);
+    out.push_back(r.diagnosis_cut_short);
+    return out;
+  }
   const std::string isolated =
       r.isolated.empty() ? "" : "drawn one light and one term at a time: " + r.isolated;
   // What explains every failing case that shows the scene comes first: a known mistake (or
@@ -242,6 +247,7 @@ std::string formatGradeReportJson(const GradeReport& r) {
               {"other_models", r.other_models},
               {"isolated", r.isolated},
               {"degenerate", r.degenerate},
+              {"diagnosis_cut_short", r.diagnosis_cut_short},
               {"diagnosis", matches}};
   if (r.worst) {
     const WorstPixel& w = *r.worst;
@@ -257,7 +263,7 @@ std::string formatGradeReportJson(const GradeReport& r) {
     }
     out["worst_pixel"]["terms"] = terms;
   }
-  return out.dump() + "\n";
+  return out.dump(-1, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
 std::string formatGradeReportJunit(const GradeReport& r) {
@@ -267,12 +273,12 @@ std::string formatGradeReportJunit(const GradeReport& r) {
   out += "<testsuite name=\"phong-demo grade\" tests=\"" + std::to_string(r.cases.size()) +
          "\" failures=\"" + std::to_string(r.failing) + "\">\n";
   for (const CaseGrade& c : r.cases) {
-    out += "  <testcase classname=\"grade\" name=\"" + markupEscaped(c.name) + "\"";
+    out += "  <testcase classname=\"grade\" name=\"" + markupEscaped(utf8Repaired(c.name)) + "\"";
     if (c.passed) {
       out += "/>\n";
       continue;
     }
-    out += ">\n    <failure message=\"" + markupEscaped(diagnosis) + "\">" +
+    out += ">\n    <failure message=\"" + markupEscaped(utf8Repaired(diagnosis)) + "\">" +
            std::to_string(c.bad_pixels) + " pixels over the tolerance, at most " +
            std::to_string(c.max_difference) + "/255</failure>\n  </testcase>\n";
   }
@@ -302,7 +308,7 @@ std::string formatGradeReportGradescope(const GradeReport& r) {
   }
   const json out = {{"score", r.passed},       {"max_score", r.cases.size()},   {"output", output},
                     {"visibility", "visible"}, {"stdout_visibility", "hidden"}, {"tests", tests}};
-  return out.dump(2) + "\n";
+  return out.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
 std::string formatGradescopeNotGraded(const std::string& why) {
@@ -311,7 +317,7 @@ std::string formatGradescopeNotGraded(const std::string& why) {
                     {"visibility", "visible"},
                     {"stdout_visibility", "hidden"},
                     {"tests", json::array()}};
-  return out.dump(2) + "\n";
+  return out.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace phong

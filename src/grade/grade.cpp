@@ -286,16 +286,22 @@ GradeReport gradeShader(const GradeJob& job) {
     report.cases.push_back(std::move(grade));
   }
   report.failing = int(failing.size());
+  progress.clear();
+  if (job.on_diagnosis) job.on_diagnosis();  // the student's drawing is done: its time ends
   if (failing.empty()) return report;
   report.degenerate = degenerateSentence(failing, flat, flat_colours, scenes.size());
   for (std::size_t i : failing) report.flat += flat[i] ? 1 : 0;
-  for (std::size_t i : failing) {
-    if (cases[i].name == report.worst->case_name) {
-      explainWorstPixel(expected_drawer, scenes[i], *report.worst);
-      drawWorstPixelTerms(expected_drawer, student_drawer, scenes[i], *report.worst);
-      break;
-    }
+  // The worst pixel explained by the project's own drawing; then, term by term, the student's
+  // drawn too (the diagnosis: the student's code runs there again).
+  const auto worst_case = std::find_if(failing.begin(), failing.end(), [&](std::size_t i) {
+    return cases[i].name == report.worst->case_name;
+  });
+  explainWorstPixel(expected_drawer, scenes[*worst_case], *report.worst);
+  if (!job.diagnose) {
+    report.diagnosis_cut_short = job.diagnosis_cut_short;
+    return report;
   }
+  drawWorstPixelTerms(expected_drawer, student_drawer, scenes[*worst_case], *report.worst);
 
   // The known mistakes, drawn for the failing cases only: the catalogue's, then the report's.
   MistakeShaders shaders;

@@ -40,6 +40,13 @@ struct GradeJob {
   // student's code runs there) and grade again.
   enum class Mutants { Off, IfDrawn, Ask };
   Mutants mutants = Mutants::IfDrawn;
+  // Told once the student's cases are drawn, before the diagnosis: the sandbox's time for the
+  // student's shader ends there, the diagnosis's begins (grade/sandbox.h).
+  std::function<void()> on_diagnosis;
+  // False: the score only, no diagnosis, and `diagnosis_cut_short` says why (a diagnosis that
+  // did not finish in its own time: the score stands).
+  bool diagnose = true;
+  std::string diagnosis_cut_short;
 };
 
 struct CaseGrade {
@@ -94,6 +101,8 @@ struct GradeReport {
   // GradeJob::Mutants::Ask and no catalogue mistake explains every case, but the mutants'
   // frames of this suite are not on disk: nothing else of the report is to be said.
   bool mutants_missing = false;
+  // "the diagnosis did not finish (...): the score stands", where it was left out ("" else).
+  std::string diagnosis_cut_short;
 };
 
 // The student's file does not build: the driver's message at its file and line, as the viewer's

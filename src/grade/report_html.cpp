@@ -101,7 +101,7 @@ std::string formatGradeReportHtml(const GradeReport& r, const GradeJob& job, con
                 "A case passes when at most %g %% of its pixels differ by more than %d/255 in "
                 "some channel.",
                 job.max_bad_percent, job.tolerance);
-  const std::string student = markupEscaped(job.student);
+  const std::string student = markupEscaped(utf8Repaired(job.student));
   std::string out = "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" +
                     student + ": phong-demo grade</title>\n<style>\n" + css +
                     "</style></head><body>\n<h1>phong-demo grade</h1>\n<p><code>" + student +

@@ -12,6 +12,8 @@
 #include "grade/variant_folder.h"
 #include "util/error.h"
 #include "util/files.h"
+#include "util/interrupt.h"
+#include "util/text.h"
 
 namespace phong {
 namespace {
@@ -59,12 +61,14 @@ int gradeInChild(GradeJob& job, const SubmissionOutputs& outputs) {
 }  // namespace
 
 bool drawMutantFramesSandboxed(const GradeJob& job, const SandboxLimits& limits) {
-  SandboxLimits drawing = limits;
-  drawing.timeout_s = kMutantFramesTimeout;
+  const std::vector<ChildPhase> drawing = {
+      {kMutantFramesTimeout, kWallPerCpuSecond * kMutantFramesTimeout}};
   if (::isatty(STDERR_FILENO) == 1) {
     std::cerr << "phong-demo: drawing the mutants' frames of this suite, once (kept in "
               << mutantCacheFolder() << ")\n";
   }
+  const GradeTempRoot temp;  // the mutants' shaders, as files
+  const VariantRootScope variants(temp.path());
   const SandboxResult result = runSandboxed(
       [&](const ChildProgress& progress) {
         GradeJob drawn = job;
@@ -78,15 +82,18 @@ bool drawMutantFramesSandboxed(const GradeJob& job, const SandboxLimits& limits)
         }
         return int(kExitOk);
       },
-      drawing);
+      drawing, limits.memory_bytes, temp.path());
   if (result.outcome == SandboxResult::Outcome::Finished) return result.exit_code == kExitOk;
   std::cerr << "phong-demo: warning: drawing the mutants' frames "
-            << describeUnfinished(result, drawing)
+            << describeUnfinished(result, drawing, limits.memory_bytes)
             << "; the diagnosis goes on without the mutants\n";
   return false;
 }
 
 int gradeSubmission(GradeJob job, const SubmissionOutputs& outputs, const SandboxLimits& limits) {
+  // Ctrl+C, SIGTERM or SIGHUP from here on: recorded, the child ended, the temporary folder
+  // removed, and said; never a process ended between its children with its folder left.
+  const InterruptWatch interrupts;
   job.keep_frames = !outputs.report_dir.empty();  // only the report shows frames
   // Before any case is drawn: no output may replace an input (the writer checks again).
   for (const std::string& output : {outputs.junit, outputs.gradescope}) {
@@ -98,16 +105,19 @@ int gradeSubmission(GradeJob job, const SubmissionOutputs& outputs, const Sandbo
   // The whole grading of the submission runs in a child process of its own, bounded in time
   // and memory: a shader that never ends, crashes the driver or exhausts memory ends the child,
   // and says so (exit 3), never hangs or kills the grader.
-  // The child's temporary files go in a folder this process removes, however the child ends.
+  // The child's temporary files go in a folder this process removes, however the child ends
+  // (and its watchdog, should this process be killed first).
   const GradeTempRoot temp;
-  setVariantRoot(temp.path());
+  const VariantRootScope variants(temp.path());
+  const std::vector<ChildPhase> phases = gradingPhases(limits);
   const auto grade = [&] {
     return runSandboxed(
         [&](const ChildProgress& progress) {
           job.on_progress = progress;
+          job.on_diagnosis = [&progress] { progress(kNextChildPhase); };
           return gradeInChild(job, outputs);
         },
-        limits);
+        phases, limits.memory_bytes, temp.path());
   };
   SandboxResult result = grade();
   if (result.outcome == SandboxResult::Outcome::Finished && result.exit_code == kExitNeedsMutants) {
@@ -116,15 +126,28 @@ int gradeSubmission(GradeJob job, const SubmissionOutputs& outputs, const Sandbo
     job.mutants = GradeJob::Mutants::IfDrawn;
     result = grade();
   }
+  if (result.outcome != SandboxResult::Outcome::Finished && result.phase >= 1) {
+    // The student's cases were drawn in their time; the diagnosis did not finish in its own.
+    // The score stands: graded again without the diagnosis, which says why it is missing.
+    job.diagnose = false;
+    job.diagnosis_cut_short = "the diagnosis was cut short: it " +
+                              describeUnfinished(result, phases, limits.memory_bytes) +
+                              "; the score stands";
+    result = grade();
+  }
   if (result.outcome == SandboxResult::Outcome::Finished) return result.exit_code;
-  const std::string what = describeUnfinished(result, limits);
+  const std::string what = describeUnfinished(result, phases, limits.memory_bytes);
   if (outputs.json) {
-    std::cout << nlohmann::json({{"student", job.student}, {"unfinished", what}}).dump() << "\n";
+    // The name's bytes as UTF-8 (a Latin-1 file name too): JSON holds nothing else.
+    std::cout
+        << nlohmann::json({{"student", utf8Repaired(job.student)}, {"unfinished", what}}).dump()
+        << "\n";
   }
   if (!outputs.gradescope.empty()) {
     writeText(outputs.gradescope, formatGradescopeNotGraded("did not finish: " + what));
   }
-  std::cerr << "phong-demo: error: " << job.student << ": " << what << "; nothing was graded\n";
+  std::cerr << "phong-demo: error: " << terminalSafe(job.student) << ": " << what
+            << "; nothing was graded\n";
   return kExitUnfinished;
 }
 

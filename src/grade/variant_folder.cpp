@@ -59,7 +59,11 @@ void removeDeadGradersFolders(const fs::path& temp) {
 
 }  // namespace
 
-void setVariantRoot(const std::string& folder) { variantRoot() = folder; }
+VariantRootScope::VariantRootScope(const std::string& folder) : previous_(variantRoot()) {
+  variantRoot() = folder;
+}
+
+VariantRootScope::~VariantRootScope() { variantRoot() = previous_; }
 
 GradeTempRoot::GradeTempRoot() {
   std::error_code ec;

@@ -9,9 +9,18 @@
 
 namespace phong {
 
-// Where VariantFolders are made from now on in this process and its children: a folder of a
-// GradeTempRoot ("" for the system's temporary folder).
-void setVariantRoot(const std::string& folder);
+// Where VariantFolders are made in this process and its children while it lives: a
+// GradeTempRoot's folder (else the system's temporary folder); then the root as it was.
+class VariantRootScope {
+ public:
+  explicit VariantRootScope(const std::string& folder);
+  ~VariantRootScope();
+  VariantRootScope(const VariantRootScope&) = delete;
+  VariantRootScope& operator=(const VariantRootScope&) = delete;
+
+ private:
+  std::string previous_;
+};
 
 // A grading's own temporary folder, made by the parent before its sandbox (which may be killed
 // at any point: what the child leaves, this removes). Its `owner` file holds this process's

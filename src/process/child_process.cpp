@@ -14,6 +14,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <new>
 
 #include "util/error.h"
@@ -85,9 +86,69 @@ void makeLifeline() {
   }
 }
 
+// Whether a process has ended: no such pid, or a zombie (killed, not yet reaped by whoever
+// inherited it). Async-signal-safe.
+bool processGone(pid_t pid) {
+  if (::kill(pid, 0) != 0 && errno == ESRCH) return true;
+  char path[32] = "/proc/";
+  char digits[16];
+  int n = 0;
+  for (long value = pid; value > 0 && n < 15; value /= 10) digits[n++] = char('0' + value % 10);
+  int at = 6;
+  while (n > 0) path[at++] = digits[--n];
+  std::memcpy(path + at, "/stat", 6);
+  const int fd = ::open(path, O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return true;
+  char stat[512];
+  const ssize_t got = ::read(fd, stat, sizeof stat - 1);
+  ::close(fd);
+  if (got <= 0) return true;
+  // "pid (name) S ...": the state follows the last ')'.
+  const char* state = nullptr;
+  for (ssize_t i = 0; i < got; ++i) {
+    if (stat[i] == ')') state = stat + i;
+  }
+  return state == nullptr || state + 2 >= stat + got || state[2] == 'Z' || state[2] == 'X';
+}
+
+// `name` under `parent_fd` and everything in it, with system calls only (a watchdog may be
+// forked from a process with threads). Symbolic links are removed, never followed.
+void removeTree(int parent_fd, const char* name, int depth) {
+  if (::unlinkat(parent_fd, name, 0) == 0 || errno != EISDIR || depth > 16) return;
+  const int fd = ::openat(parent_fd, name, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0) return;
+  // linux_dirent64, as getdents64(2) gives it.
+  struct Entry {
+    std::uint64_t inode;
+    std::int64_t offset;
+    unsigned short length;
+    unsigned char type;
+    char name[1];
+  };
+  alignas(Entry) char buffer[4096];
+  // Removing while reading may skip an entry: passes until the folder goes.
+  for (int pass = 0; pass < 4; ++pass) {
+    ::lseek(fd, 0, SEEK_SET);
+    long got;
+    while ((got = ::syscall(SYS_getdents64, fd, buffer, sizeof buffer)) > 0) {
+      for (long at = 0; at < got;) {
+        const Entry* entry = reinterpret_cast<const Entry*>(buffer + at);
+        at += entry->length;
+        const char* n = entry->name;
+        if (n[0] == '.' && (n[1] == '\0' || (n[1] == '.' && n[2] == '\0'))) continue;
+        removeTree(fd, n, depth + 1);
+      }
+    }
+    if (::unlinkat(parent_fd, name, AT_REMOVEDIR) == 0) break;
+  }
+  ::close(fd);
+}
+
 // The watchdog, forked beside the child and put in its group: it blocks until the lifeline's
-// end of file, then kills the group, itself included. Only async-signal-safe calls.
-[[noreturn]] void watchOver(pid_t child) {
+// end of file, then kills the group, itself included; where the child had a folder to remove,
+// it kills the child first, waits until it is gone and removes the folder. Only
+// async-signal-safe calls.
+[[noreturn]] void watchOver(pid_t child, const char* folder) {
   ::setpgid(0, child);
   forgetInterruptWatchInChild();  // a signal to the group ends it, as it ends the child
   // Nothing of the parent's is held open but the lifeline's read end, as descriptor 3: not
@@ -96,6 +157,12 @@ void makeLifeline() {
   ::close_range(4, ~0U, 0);
   char byte;
   while (::read(3, &byte, 1) < 0 && errno == EINTR) {
+  }
+  if (folder[0] != '\0') {
+    ::kill(child, SIGKILL);
+    const timespec a_moment{0, 10 * 1000 * 1000};
+    for (int i = 0; i < 500 && !processGone(child); ++i) ::nanosleep(&a_moment, nullptr);
+    removeTree(AT_FDCWD, folder, 0);
   }
   ::killpg(child, SIGKILL);
   ::_exit(0);
@@ -150,9 +217,49 @@ struct ChildGroup::Child {
   Clock::time_point started;
   double timeout_s = 0;
   bool runs_a_program = false;  // exec'd: 121 is then its own exit code, not OutOfMemory
+  std::vector<ChildPhase> phases;
+  std::size_t phase = 0;
+  double phase_cpu_start = 0;
+  Clock::time_point phase_started;
+  clockid_t cpu_clock{};
+  bool has_cpu_clock = false;
+  double last_cpu = 0;
 
+  // Its CPU time so far, every thread's (the last reading once it can no longer be read).
+  double cpuSeconds() {
+    timespec t{};
+    if (has_cpu_clock && ::clock_gettime(cpu_clock, &t) == 0) {
+      last_cpu = double(t.tv_sec) + double(t.tv_nsec) * 1e-9;
+    }
+    return last_cpu;
+  }
   bool timedOut(Clock::time_point now) const {
     return timeout_s > 0 && now - started >= std::chrono::duration<double>(timeout_s);
+  }
+  bool inPhase() const { return phase < phases.size(); }
+  // Past its phase's CPU bound (1), wall-clock bound (2), or neither (0).
+  int overPhase(Clock::time_point now) {
+    if (!inPhase()) return 0;
+    const ChildPhase& bound = phases[phase];
+    if (bound.cpu_s > 0 && cpuSeconds() - phase_cpu_start >= bound.cpu_s) return 1;
+    if (bound.wall_s > 0 && now - phase_started >= std::chrono::duration<double>(bound.wall_s)) {
+      return 2;
+    }
+    return 0;
+  }
+  // The progress lines read so far: the last one said, or the next phase started.
+  void takeProgress() {
+    for (std::size_t end; (end = progress_text.find('\n')) != std::string::npos;) {
+      std::string line = progress_text.substr(0, end);
+      progress_text.erase(0, end + 1);
+      if (line == kNextChildPhase) {
+        ++phase;
+        phase_cpu_start = cpuSeconds();
+        phase_started = Clock::now();
+      } else {
+        outcome.progress = std::move(line);
+      }
+    }
   }
   // Reads what one of its pipes has; closes it at its end.
   void drain(int& fd, bool block) {
@@ -167,6 +274,7 @@ struct ChildGroup::Child {
       }
       std::string& into = &fd == &out ? outcome.out : &fd == &err ? outcome.err : progress_text;
       into.append(buffer, std::size_t(n));
+      if (&fd == &progress) takeProgress();
       if (!block) return;
     }
   }
@@ -179,6 +287,7 @@ struct ChildGroup::Child {
   }
   // Kills what is left of its group, reads its pipes to their end and reaps it.
   void finish(bool killed) {
+    const double cpu = cpuSeconds();
     ::killpg(pid, SIGKILL);  // the child's group: anything it started
     if (killed) ::kill(pid, SIGKILL);
     for (int* fd : {&out, &err, &progress}) {
@@ -198,10 +307,9 @@ struct ChildGroup::Child {
     }
     closeFd(pid_fd);
     outcome.seconds = std::chrono::duration<double>(Clock::now() - started).count();
-    for (std::size_t end; (end = progress_text.find('\n')) != std::string::npos;) {
-      outcome.progress = progress_text.substr(0, end);
-      progress_text.erase(0, end + 1);
-    }
+    takeProgress();
+    outcome.phase = phase;
+    outcome.phase_cpu_s = std::max(cpu - phase_cpu_start, 0.0);
     if (killed) {
       outcome.kind = ChildOutcome::Kind::TimedOut;
     } else if (WIFSIGNALED(status)) {
@@ -230,6 +338,7 @@ int ChildGroup::start(const ChildSpec& spec) {
   child->id = next_id_++;
   child->timeout_s = spec.timeout_s;
   child->runs_a_program = !spec.argv.empty();
+  child->phases = spec.phases;
   // Everything the child needs is made here, before fork: after it, only system calls.
   std::vector<std::string> argv_text = spec.argv;
   std::vector<char*> argv;
@@ -256,7 +365,7 @@ int ChildGroup::start(const ChildSpec& spec) {
   std::fflush(stdout);  // what is buffered here is written once, not once more by the child
   std::fflush(stderr);
   const pid_t parent = ::getpid();
-  child->started = Clock::now();
+  child->started = child->phase_started = Clock::now();
   const pid_t pid = ::fork();
   if (pid < 0) {
     const std::string message = systemError("cannot start a child process");
@@ -275,11 +384,12 @@ int ChildGroup::start(const ChildSpec& spec) {
   closeFd(err[1]);
   closeFd(progress[1]);
   const pid_t watchdog = ::fork();
-  if (watchdog == 0) watchOver(pid);
+  if (watchdog == 0) watchOver(pid, spec.remove_if_orphaned.c_str());
   if (watchdog > 0) ::setpgid(watchdog, pid);  // as the watchdog does
   // No watchdog (no process to be had): PDEATHSIG still ends the child with this process.
   child->watchdog = watchdog;
   child->pid_fd = openPidFd(pid);
+  child->has_cpu_clock = ::clock_getcpuclockid(pid, &child->cpu_clock) == 0;
   child->out = out[0];
   child->err = err[0];
   child->progress = progress[0];
@@ -301,9 +411,11 @@ std::pair<int, ChildOutcome> ChildGroup::waitAny() {
     const Clock::time_point now = Clock::now();
     for (auto it = children_.begin(); it != children_.end(); ++it) {
       Child& child = **it;
-      const bool timed_out = child.timedOut(now);
+      const int over = child.overPhase(now);
+      const bool timed_out = over != 0 || child.timedOut(now);
       if (!timed_out && !child.exited()) continue;
       child.finish(timed_out);
+      child.outcome.over_cpu = over == 1;
       std::pair<int, ChildOutcome> done{child.id, std::move(child.outcome)};
       children_.erase(it);
       return done;
@@ -322,6 +434,8 @@ std::pair<int, ChildOutcome> ChildGroup::waitAny() {
             child->timeout_s - std::chrono::duration<double>(now - child->started).count();
         wait_s = std::min(wait_s, std::max(left, 0.0));
       }
+      if (child->inPhase())
+        wait_s = std::min(wait_s, 0.05);  // its CPU time, read 20 times a second
     }
     if (!every_exit_seen) wait_s = std::min(wait_s, 0.005);  // no pidfd: look every 5 ms
     if (InterruptWatch::readableOnSignal() >= 0) {

@@ -23,8 +23,18 @@ namespace phong {
 
 class InterruptWatch;
 
-// Called in a work child to say where it is: one short line ("case spot_only").
+// Called in a work child to say where it is: one short line ("case spot_only"), or
+// kNextChildPhase to start the next of its phases (ChildSpec::phases).
 using ChildProgress = std::function<void(const std::string&)>;
+inline constexpr char kNextChildPhase[] = "\x1enext phase";
+
+// One phase of a work child's time. CPU time is every thread's, as the kernel counts it: the
+// same however loaded the machine, where wall-clock time stretches with the load. Wall-clock
+// time is the bound still where the work waits on something else (a GPU driver's draw).
+struct ChildPhase {
+  double cpu_s = 0;   // 0: no bound
+  double wall_s = 0;  // 0: no bound
+};
 
 struct ChildSpec {
   // A program: argv[0] is its path (executablePath() for this program itself). Or, when argv is
@@ -35,7 +45,14 @@ struct ChildSpec {
   std::function<int(const ChildProgress&)> work;
   enum class Output { Inherit, Capture, Discard };
   Output output = Output::Inherit;  // stdout and stderr alike
-  double timeout_s = 0;             // 0: no limit
+  double timeout_s = 0;             // wall-clock seconds, the whole child; 0: no limit
+  // A work child's phases, in order: the first runs from its start, each kNextChildPhase starts
+  // the next (a child past its last phase has no bound but timeout_s). Past a phase's bound the
+  // child is killed (ChildOutcome::TimedOut, with the phase).
+  std::vector<ChildPhase> phases;
+  // A folder the child works in that the parent removes after it: where the parent dies first
+  // (kill -9 included), the watchdog removes it once the child is dead. "" : none.
+  std::string remove_if_orphaned;
   // RLIMIT_AS; 0: none. Not set in an AddressSanitizer build, whose shadow memory no such limit
   // holds.
   std::uint64_t memory_bytes = 0;
@@ -49,6 +66,12 @@ struct ChildOutcome {
   std::string out, err;  // Output::Capture: what it wrote
   std::string progress;  // a work child: the last line it reported ("" when none)
   double seconds = 0;    // how long it ran
+  // A work child with phases: the phase it was in when it ended (0 first), the CPU seconds it
+  // used in that phase, and whether it was killed for that phase's CPU bound (else, TimedOut,
+  // for wall-clock time).
+  std::size_t phase = 0;
+  double phase_cpu_s = 0;
+  bool over_cpu = false;
 };
 
 // The children this process waits for. Destroying the group (an error unwinding, a return)

@@ -104,7 +104,15 @@ std::string markupEscaped(std::string_view text) {
         out += "&#39;";
         break;
       default:
-        out += c;
+        // A control character is no character of XML 1.0, escaped or not (a JUnit file with
+        // one does not parse): shown as the terminal shows it.
+        if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r') {
+          char hex[8];
+          std::snprintf(hex, sizeof hex, "\\x%02x", static_cast<unsigned char>(c));
+          out += hex;
+        } else {
+          out += c;
+        }
     }
   }
   return out;
@@ -149,6 +157,18 @@ std::string terminalSafe(std::string_view text) {
     }
     out.append(text.substr(i, n));
     i += n;
+  }
+  return out;
+}
+
+std::string terminalSafeLines(std::string_view text) {
+  std::string out;
+  std::size_t start = 0;
+  for (std::size_t i = 0; i <= text.size(); ++i) {
+    if (i < text.size() && text[i] != '\n' && text[i] != '\t') continue;
+    out += terminalSafe(text.substr(start, i - start));
+    if (i < text.size()) out += text[i];
+    start = i + 1;
   }
   return out;
 }

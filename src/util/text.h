@@ -30,6 +30,9 @@ std::string markupEscaped(std::string_view text);
 // are not UTF-8 shown escaped as \x1b, \xe9; a backslash as \\. A name a student chose cannot
 // move the cursor, erase a line or colour the rest of the output.
 std::string terminalSafe(std::string_view text);
+// The same for a message of several lines (a driver's log under a file name): its newlines and
+// tabs kept, everything else as terminalSafe shows it. Every error this program prints.
+std::string terminalSafeLines(std::string_view text);
 
 // `text` as well-formed UTF-8: each byte that is not, U+FFFD (an HTML page whatever a file
 // name's bytes).

@@ -1,10 +1,12 @@
 #include "viewer/shader_trial.h"
 
+#include <stdlib.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -20,28 +22,32 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The scene as a file the trial can read: the mesh by its absolute path.
-std::string writeTrialScene(const Scene& scene) {
-  Scene trial = scene;
-  std::error_code ec;
-  trial.mesh = fs::absolute(scene.mesh_path, ec).string();
-  const std::string text = sceneToJson(trial);
-  const std::string path =
-      (fs::temp_directory_path() / ("phong-trial-" + std::to_string(::getpid()) + ".json"))
-          .string();
-  writeFileAtomic(path, std::vector<std::uint8_t>(text.begin(), text.end()));
-  return path;
-}
-
-// The trial's scene file, removed however the trial ends.
+// The trial's scene, as a file in a folder of its own (mkdtemp: a name no one can take or
+// predict), removed however the trial ends: by this process, or by the trial's watchdog where
+// this process is killed first.
 struct TrialScene {
-  std::string path;
-  TrialScene() = default;
+  std::string folder, path;
+  explicit TrialScene(const Scene& scene) {
+    std::error_code ec;
+    std::string pattern = (fs::temp_directory_path(ec) / "phong-trial-XXXXXX").string();
+    if (::mkdtemp(pattern.data()) == nullptr) throw Error(pattern, "cannot make a folder");
+    folder = pattern;
+    Scene trial = scene;
+    trial.mesh = fs::absolute(scene.mesh_path, ec).string();  // read from anywhere
+    const std::string text = sceneToJson(trial);
+    path = folder + "/scene.json";
+    try {
+      writeFileAtomic(path, std::vector<std::uint8_t>(text.begin(), text.end()));
+    } catch (const Error&) {
+      fs::remove_all(folder, ec);
+      throw;
+    }
+  }
   TrialScene(const TrialScene&) = delete;
   TrialScene& operator=(const TrialScene&) = delete;
   ~TrialScene() {
     std::error_code ec;
-    if (!path.empty()) fs::remove(path, ec);
+    fs::remove_all(folder, ec);
   }
 };
 
@@ -51,13 +57,13 @@ std::string trialShader(const Scene& scene, const std::string& fragment_path, in
                         double timeout_s) {
   const std::string self = executablePath();
   if (self.empty()) return "";  // nowhere to try it: the viewer builds it as before
-  TrialScene trial_scene;
+  std::unique_ptr<TrialScene> trial_scene;
   try {
-    trial_scene.path = writeTrialScene(scene);
+    trial_scene = std::make_unique<TrialScene>(scene);
   } catch (const Error&) {
-    return "";
+    return "";  // nowhere to write it: the viewer builds it as before
   }
-  const std::string& scene_path = trial_scene.path;
+  const std::string& scene_path = trial_scene->path;
   ChildSpec spec;
   const std::string size[] = {std::to_string(std::max(width, 1)),
                               std::to_string(std::max(height, 1))};
@@ -65,6 +71,7 @@ std::string trialShader(const Scene& scene, const std::string& fragment_path, in
   spec.argv.insert(spec.argv.end(), {"--width", size[0], "--height", size[1]});
   spec.output = ChildSpec::Output::Discard;
   spec.timeout_s = timeout_s;
+  spec.remove_if_orphaned = trial_scene->folder;
   std::string verdict;
   try {
     const ChildOutcome trial = runChild(spec, "the edited shader was not taken");

@@ -355,8 +355,8 @@ def main(exe, source):
         lines = done.stderr.splitlines()
         check("a shader that never ends times out in a named case, exit 3",
               done.returncode == 3 and len(lines) == 1 and
-              re.match(r"phong-demo: error: .*looping\.frag: timed out after 3 s in case \w+",
-                       lines[0]) is not None and done.stdout == "", done.stderr)
+              re.match(r"phong-demo: error: .*looping\.frag: timed out after 3 s of CPU time in "
+                       r"case \w+", lines[0]) is not None and done.stdout == "", done.stderr)
         survivors = []
         for pid in filter(str.isdigit, os.listdir("/proc")):
             try:
@@ -367,8 +367,8 @@ def main(exe, source):
                 pass
         check("... and leaves no process drawing it", not survivors, str(survivors))
         done = run(exe, looping, "--timeout", "3", "--json")
-        check("--json says so too", done.returncode == 3 and
-              "timed out after 3 s" in json.loads(done.stdout or "{}").get("unfinished", ""),
+        check("--json says so too", done.returncode == 3 and "timed out after 3 s of CPU time" in
+              json.loads(done.stdout or "{}").get("unfinished", ""),
               done.stdout + done.stderr)
         if "ASAN_OPTIONS" not in os.environ:  # ASan's shadow memory does not fit any limit
             done = run(exe, shader, "--memory-limit", "256")

@@ -13,6 +13,9 @@
 - Outputs are independent: a report that cannot be written (a folder where its index.html goes)
   loses no CSV, and the exit code (4) says an output failed; an output inside the class folder,
   or the CSV inside the report, is refused before anything is graded.
+- One submission with such a name (terminal escapes, a Latin-1 byte): its JSON parses (graded,
+  or did not finish), its JUnit XML parses, its report page is valid UTF-8, and no raw control
+  character reaches stdout or stderr.
 - Two class runs into one report folder: the second is refused while the first runs (a lock).
 - Temporary folders: a submission that times out leaves none; a grader killed with -9 leaves
   one that the next removes (its owner pid is gone).
@@ -20,12 +23,14 @@
 usage: hostile_class_test.py PHONG_DEMO_EXE SOURCE_DIR
 """
 import csv
+import json
 import os
 import shutil
 import subprocess
 import sys
 import tempfile
 import time
+import xml.etree.ElementTree as ElementTree
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
 from script_checks import check, run_script  # noqa: E402
@@ -130,6 +135,39 @@ def main(exe, source):
             check(f"an output {why} is refused before grading",
                   done.returncode != 0 and why in done.stderr and not done.stdout.strip() and
                   not os.path.exists(os.path.join(folder, "out.csv")), done.stderr[-300:])
+
+        # One hostile name, graded alone: every output parses.
+        lone = os.path.join(os.fsencode(tmp), b"\x1b[2K\xe9vil.frag")
+        shutil.copy(os.path.join(source, "tests", "students", "specular_with_kd.frag"),
+                    os.fsdecode(lone))
+        junit, page = os.path.join(tmp, "lone.xml"), os.path.join(tmp, "lone_report")
+        done = subprocess.run([exe, "grade", lone, "--json", "--junit", junit, "--report", page],
+                              capture_output=True, timeout=600)
+        try:
+            graded = json.loads(done.stdout)
+            ElementTree.parse(junit)
+            html = open(os.path.join(page, "index.html"), "rb").read().decode("utf-8")
+            parsed = graded.get("failing", 0) > 0 and "\\x1b" in html and ESC not in html.encode()
+        except (ValueError, OSError, ElementTree.ParseError) as error:
+            parsed = False
+            done.stderr += str(error).encode()
+        check("a hostile name graded alone: its JSON and JUnit parse, its page is valid UTF-8 "
+              "with the escape shown", done.returncode == 1 and parsed, done.stderr[-300:])
+        looping_name = os.path.join(os.fsencode(tmp), b"\x1b[1A\xe9loop.frag")
+        text = open(os.path.join(source, "shaders", "phong.frag")).read()
+        open(looping_name, "w").write(text.replace(
+            "vec3 shade(vec3 P, vec3 N, vec3 Kd, vec3 Ke) {",
+            "vec3 shade(vec3 P, vec3 N, vec3 Kd, vec3 Ke) {\n"
+            "  for (int j = 0; j < lightCount;) { Kd = Kd * 0.5 + 0.1; }", 1))
+        done = subprocess.run([exe, "grade", looping_name, "--json", "--timeout", "1"],
+                              capture_output=True, timeout=120)
+        try:
+            unfinished = json.loads(done.stdout).get("unfinished", "")
+        except ValueError:
+            unfinished = ""
+        check("... one that does not finish: its JSON parses, stderr shows the name escaped",
+              done.returncode == 3 and "timed out" in unfinished and ESC not in done.stderr and
+              b"\\x1b[1A\\xe9loop.frag" in done.stderr, repr(done.stdout + done.stderr)[-300:])
 
         # Temporary folders: none left after a submission that times out; a dead grader's is
         # removed by the next (its owner pid gone), another user's or a live one's is kept.

@@ -5,6 +5,10 @@
 //   child_probe exec-loop     /bin/sh looping, with a `sleep` of its own in its group; likewise
 //   child_probe timeout       a looping child under a 0.5 s limit; prints "timed-out PID"
 //   child_probe outcomes      exit codes, a signal, capture, progress; prints one line each
+//   child_probe phases        phases bounded in CPU time: a child that sleeps 2 s of a 0.5 s
+//                             phase then loops in the next; prints its outcome and phase
+//   child_probe orphan FOLDER a looping child whose FOLDER the watchdog removes should this
+//                             process die first; prints "started", then waits
 #include <unistd.h>
 
 #include <csignal>
@@ -103,6 +107,38 @@ int outcomes() {
   return 0;
 }
 
+// A phase's CPU bound is not wall-clock time: sleeping 2 s uses none of a 0.5 s phase. The next
+// phase, a loop, is killed at its own 0.5 s of CPU time.
+int phases() {
+  ChildSpec spec;
+  spec.phases = {{0.5, 30}, {0.5, 30}};
+  spec.work = [](const phong::ChildProgress& progress) {
+    progress("sleeping");
+    ::sleep(2);
+    progress(phong::kNextChildPhase);
+    progress("looping");
+    for (volatile unsigned i = 0;; i = i + 1) {
+    }
+    return 0;
+  };
+  const ChildOutcome outcome = phong::runChild(spec, "stopped");
+  std::printf("phases %s phase=%zu over_cpu=%d cpu=%.2f seconds=%.2f progress=[%s]\n",
+              kindName(outcome.kind), outcome.phase, int(outcome.over_cpu), outcome.phase_cpu_s,
+              outcome.seconds, outcome.progress.c_str());
+  return 0;
+}
+
+int orphan(const std::string& folder) {
+  phong::ChildGroup group("stopped");
+  ChildSpec spec = looping(false);
+  spec.remove_if_orphaned = folder;
+  group.start(spec);
+  std::printf("started\n");
+  std::fflush(stdout);
+  group.waitAny();
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -111,6 +147,8 @@ int main(int argc, char** argv) {
     if (mode == "work-loop") return waitForLoop(false);
     if (mode == "exec-loop") return waitForLoop(true);
     if (mode == "outcomes") return outcomes();
+    if (mode == "phases") return phases();
+    if (mode == "orphan" && argc > 2) return orphan(argv[2]);
     if (mode == "timeout") {
       ChildSpec spec = looping(true);
       spec.timeout_s = 1.0;
@@ -122,6 +160,7 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
     return 1;
   }
-  std::fprintf(stderr, "usage: child_probe work-loop|exec-loop|timeout|outcomes\n");
+  std::fprintf(stderr,
+               "usage: child_probe work-loop|exec-loop|timeout|outcomes|phases|orphan FOLDER\n");
   return 2;
 }

@@ -8,8 +8,12 @@
 - No child outlives its parent: a looping child (forked work, and an exec'd shell with a
   `sleep` of its own in its group) is gone, group and all, after SIGINT, SIGTERM, SIGHUP and
   SIGKILL of the parent; the first three also make the parent say it was interrupted.
+- Phases bounded in CPU time: a child that sleeps 2 s is not stopped by its phase's 0.5 s of
+  CPU time; in its next phase, a loop is, at 0.5 s of CPU time, and the outcome says which phase.
+- A child's folder (ChildSpec::remove_if_orphaned) is removed by its watchdog when the parent is
+  killed with -9: the folder, its subfolder and a link in it go; what the link points to stays.
 - The real program: `grade loop.frag` stopped by Ctrl+C, and a class run (`grade DIR`) stopped
-  by SIGTERM or kill -9, leave no process of theirs behind.
+  by Ctrl+C, SIGTERM or kill -9, leave no process of theirs behind and no temporary folder.
 
 usage: process_test.py PHONG_DEMO_EXE SOURCE_DIR   (the probe: $PHONG_CHILD_PROBE)
 """
@@ -147,6 +151,48 @@ def check_signals(probe):
                 os.killpg(group, signal.SIGKILL)
 
 
+def check_phases(probe):
+    done = subprocess.run([probe, "phases"], capture_output=True, text=True, timeout=60)
+    fields = dict(f.split("=", 1) for f in done.stdout.split()[2:] if "=" in f)
+    check("a phase's CPU bound leaves a sleeping child be, and stops the next phase's loop",
+          done.stdout.startswith("phases timed-out ") and fields.get("phase") == "1" and
+          fields.get("over_cpu") == "1" and 0.5 <= float(fields.get("cpu", 0)) < 1.5 and
+          float(fields.get("seconds", 0)) >= 2.0, done.stdout + done.stderr)
+
+
+def check_orphan_folder(probe):
+    with tempfile.TemporaryDirectory(prefix="phong_orphan_test_") as tmp:
+        folder = os.path.join(tmp, "work")
+        os.makedirs(os.path.join(folder, "sub"))
+        for name in ("a", os.path.join("sub", "b")):
+            open(os.path.join(folder, name), "w").write("x")
+        kept = os.path.join(tmp, "kept")
+        open(kept, "w").write("not the child's")
+        os.symlink(kept, os.path.join(folder, "link"))
+        parent = subprocess.Popen([probe, "orphan", folder], stdout=subprocess.PIPE, text=True)
+        started = read_line(parent, "started", 30)
+        time.sleep(0.3)
+        parent.kill()
+        parent.wait()
+        parent.stdout.close()
+        deadline = time.monotonic() + 10
+        while os.path.exists(folder) and time.monotonic() < deadline:
+            time.sleep(0.1)
+        check("kill -9 of the parent: the watchdog removes the child's folder, not what a link "
+              "in it points to", started == "started\n" and not os.path.exists(folder) and
+              os.path.exists(kept), f"{started!r}, {os.listdir(tmp)}")
+        left = left_after(lambda pid, info: folder in info[3])
+        check("... and no process of it is left", not left, str(left))
+
+
+def temp_left(private, seconds=10.0):
+    """What is left in a private TMPDIR once its processes have had `seconds` to go."""
+    deadline = time.monotonic() + seconds
+    while os.listdir(private) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    return os.listdir(private)
+
+
 def write_looping(source_dir, path):
     with open(os.path.join(source_dir, "shaders", "phong.frag"), encoding="utf-8") as f:
         text = f.read()
@@ -161,7 +207,10 @@ def check_program(exe, source_dir):
         looping = os.path.join(tmp, "loop.frag")
         write_looping(source_dir, looping)
         mentions = lambda pid, info: tmp in info[3]  # noqa: E731
-        grade = subprocess.Popen([exe, "grade", looping, "--timeout", "60"],
+        private = os.path.join(tmp, "tmpdir")  # the gradings' TMPDIR: what they leave shows
+        os.mkdir(private)
+        env = dict(os.environ, TMPDIR=private)
+        grade = subprocess.Popen([exe, "grade", looping, "--timeout", "60"], env=env,
                                  stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         time.sleep(4)  # building, then drawing the loop
         grade.send_signal(signal.SIGINT)
@@ -175,6 +224,8 @@ def check_program(exe, source_dir):
             check("Ctrl+C on grade loop.frag stops it", False, "still running 20 s after Ctrl+C")
         left = left_after(mentions)
         check("... and leaves nothing running", not left, str(left))
+        left = temp_left(private)
+        check("... and no temporary folder", not left, str(left))
 
         # The mutants' frames drawn ahead: a class draws them before its first student.
         subprocess.run([exe, "grade", "--draw-mutants"], capture_output=True, timeout=600)
@@ -182,11 +233,11 @@ def check_program(exe, source_dir):
         os.mkdir(students)
         for name in ("ana", "ben", "cai"):
             shutil.copy(looping, os.path.join(students, name + ".frag"))
-        for sig in (signal.SIGTERM, signal.SIGKILL):
+        for sig in (signal.SIGINT, signal.SIGTERM, signal.SIGKILL):
             report = os.path.join(tmp, f"report_{sig}")
             run = subprocess.Popen([exe, "grade", students, "--jobs", "2", "--timeout", "60",
                                     "--report", report], stdout=subprocess.PIPE,
-                                   stderr=subprocess.PIPE, text=True)
+                                   stderr=subprocess.PIPE, text=True, env=env)
             # The students' own `grade FILE --json` (not the class run, nor its watchdogs),
             # once two have started (after the class's look at the mutants' frames).
             grading = set()
@@ -203,14 +254,16 @@ def check_program(exe, source_dir):
             except subprocess.TimeoutExpired:  # a survivor may hold its pipes: no wait for them
                 run.kill()
                 err = "still running 20 s after the signal"
-            name = signal.Signals(sig).name
+            name = {signal.SIGINT: "Ctrl+C"}.get(sig, signal.Signals(sig).name)
             check(f"{name} of a class run: its students' gradings had started",
                   len(grading) >= 2, str(grading))
-            if sig == signal.SIGTERM:
+            if sig != signal.SIGKILL:
                 check(f"{name} of a class run: it says so", run.returncode == 1 and
-                      "interrupted (SIGTERM): the class was not graded" in err, err)
+                      f"interrupted ({name}): the class was not graded" in err, err)
             left = left_after(mentions)
             check(f"{name} of a class run: no grading of it is left", not left, str(left))
+            left = temp_left(private)
+            check(f"{name} of a class run: no temporary folder is left", not left, str(left))
 
 
 def main(exe, source_dir):
@@ -220,6 +273,8 @@ def main(exe, source_dir):
         return
     check_outcomes(probe)
     check_signals(probe)
+    check_phases(probe)
+    check_orphan_folder(probe)
     check_program(exe, source_dir)
 
 

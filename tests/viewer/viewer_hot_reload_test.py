@@ -90,13 +90,16 @@ def main():
     with open(gizmo_frag) as f:
         good_gizmo = f.read()
     shot_path = os.path.join(work, "shot.png")
+    private = os.path.join(work, "tmpdir")  # the viewer's TMPDIR: what its trials leave shows
+    os.makedirs(private)
 
     xvfb = Xvfb()
     viewer = None
     try:
         viewer = Viewer(exe, [scene_path, "--screenshot-to", shot_path, "--width", "320",
                               "--height", "240"], xvfb, {"PHONG_DEMO_DATA_DIR": data,
-                                                     "PHONG_SHADER_TRIAL_SECONDS": "8"})
+                                                     "PHONG_SHADER_TRIAL_SECONDS": "8",
+                                                     "TMPDIR": private})
         viewer.wait_for_window()
         viewer.keys("F12")
         good = take_file(shot_path, 30, viewer)
@@ -163,6 +166,8 @@ def main():
         viewer.keys("F12")
         same, text = same_picture(exe, good, take_file(shot_path, 30, viewer))
         check(same, f"after a looping edit the picture changed (the old program must stay):\n{text}")
+        trials = [n for n in os.listdir(private) if n.startswith("phong-trial-")]
+        check(not trials, f"a trial that timed out left its scene behind: {trials}")
         saved_at = save_like_an_editor(frag, good_source)
         viewer.wait_for_line(lambda l: "shaders reloaded" in l, 10, saved_at)
         print(f"looping edit refused: {report}")
@@ -181,6 +186,7 @@ def main():
         check(code == 0, f"Esc ended the viewer with exit code {code}:\n{viewer.stderr_text()}")
         viewer = None
         student_view(exe, source_dir, work, scene_path, data, good, xvfb)
+        killed_mid_trial(exe, scene_path, data, frag, looping, good_source, private, xvfb)
     except Exception:
         print(f"artefacts kept in {work}", file=sys.stderr)
         raise
@@ -189,6 +195,42 @@ def main():
             viewer.kill()
         xvfb.stop()
     shutil.rmtree(work, ignore_errors=True)
+
+
+def killed_mid_trial(exe, scene_path, data, frag, looping, good_source, private, xvfb):
+    """kill -9 of the viewer while an edit's trial runs: the trial process goes with it, and
+    its watchdog removes the trial's folder."""
+    viewer = Viewer(exe, [scene_path, "--width", "320", "--height", "240"], xvfb,
+                    {"PHONG_DEMO_DATA_DIR": data, "PHONG_SHADER_TRIAL_SECONDS": "60",
+                     "TMPDIR": private})
+    try:
+        viewer.wait_for_window()
+        save_like_an_editor(frag, looping)
+        trials, deadline = [], time.monotonic() + 30
+        while not trials and time.monotonic() < deadline:
+            trials = [n for n in os.listdir(private) if n.startswith("phong-trial-")]
+            time.sleep(0.1)
+        check(trials, "a looping edit started no trial (no phong-trial-* folder)")
+        time.sleep(0.5)
+        viewer.kill()  # SIGKILL
+        deadline = time.monotonic() + 10
+        while os.listdir(private) and time.monotonic() < deadline:
+            time.sleep(0.1)
+        check(not os.listdir(private),
+              f"kill -9 of the viewer mid-trial left {os.listdir(private)} in TMPDIR")
+        left = []
+        for pid in filter(str.isdigit, os.listdir("/proc")):
+            try:
+                with open(f"/proc/{pid}/cmdline", "rb") as f:
+                    if private.encode() in f.read():
+                        left.append(pid)
+            except OSError:
+                pass
+        check(not left, f"kill -9 of the viewer mid-trial left the trial running: {left}")
+        print("kill -9 mid-trial: the trial and its folder are gone")
+    finally:
+        viewer.kill()
+        save_like_an_editor(frag, good_source)
 
 
 def student_view(exe, source_dir, work, scene_path, data, good, xvfb):

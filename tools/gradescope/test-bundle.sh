@@ -38,7 +38,7 @@ checks = {  # evaluated for the one submission only: a result that was not grade
     and lines[0] == "graded: phong.frag",
     "mistake": lambda: 0 < r["score"] < r["max_score"] and "blinn_phong" in said,
     "broken": lambda: r["score"] == 0 and said.startswith("does not build: "),
-    "looping": lambda: r["score"] == 0 and "did not finish: timed out after 10 s" in said,
+    "looping": lambda: r["score"] == 0 and "did not finish: timed out after 10 s of CPU time" in said,
     "macos_zip": lambda: r["score"] == r["max_score"] and lines[0] == "graded: mine.frag",
     "two_shaders": lambda: r["score"] == r["max_score"] and lines[0] == "graded: phong.frag",
     "cannot_choose": lambda: r["score"] == 0 and "cannot choose: a.frag, b.frag" in r["output"],
