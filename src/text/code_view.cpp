@@ -56,16 +56,17 @@ std::string numbered(const CodeExcerpt& excerpt, int line) {
   return number + "  " + untabbed(excerpt.lines[std::size_t(line)]);
 }
 
-int rowCount(const CodeExcerpt& excerpt, int line, std::size_t columns) {
-  return int(codeRows(excerpt, line, columns).size());
+int rowCount(const CodeExcerpt& excerpt, int line, std::size_t columns, bool wrap_all) {
+  return int(codeRows(excerpt, line, columns, wrap_all).size());
 }
 
 // The lines of an excerpt shown in at most `rows` rows: all, or a window around the highlighted
 // ones, an elision mark (-1) for each run left out.
-std::vector<int> shownLines(const CodeExcerpt& excerpt, int rows, std::size_t columns) {
+std::vector<int> shownLines(const CodeExcerpt& excerpt, int rows, std::size_t columns,
+                            bool wrap_all) {
   const int count = int(excerpt.lines.size());
   int total = 0;
-  for (int i = 0; i < count; ++i) total += rowCount(excerpt, i, columns);
+  for (int i = 0; i < count; ++i) total += rowCount(excerpt, i, columns, wrap_all);
   std::vector<int> out;
   if (total <= rows) {
     for (int i = 0; i < count; ++i) out.push_back(i);
@@ -78,9 +79,9 @@ std::vector<int> shownLines(const CodeExcerpt& excerpt, int rows, std::size_t co
       first == excerpt.highlighted.end() ? 0 : int(first - excerpt.highlighted.begin());
   int last = centre;
   for (int i = centre; i < count; ++i) last = excerpt.highlighted[std::size_t(i)] ? i : last;
-  int begin = centre, end = centre + 1, used = rowCount(excerpt, centre, columns);
+  int begin = centre, end = centre + 1, used = rowCount(excerpt, centre, columns, wrap_all);
   int span = 0;
-  for (int i = centre; i <= last; ++i) span += rowCount(excerpt, i, columns);
+  for (int i = centre; i <= last; ++i) span += rowCount(excerpt, i, columns, wrap_all);
   if (span + 2 <= rows) {
     end = last + 1;
     used = span;
@@ -92,7 +93,7 @@ std::vector<int> shownLines(const CodeExcerpt& excerpt, int rows, std::size_t co
       continue;
     }
     const int marks = (std::min(begin, next) > 0 ? 1 : 0) + (std::max(end, next + 1) < count);
-    const int more = rowCount(excerpt, next, columns);
+    const int more = rowCount(excerpt, next, columns, wrap_all);
     if (used + more + marks > rows) break;
     used += more;
     if (below) {
@@ -111,18 +112,34 @@ std::vector<int> shownLines(const CodeExcerpt& excerpt, int rows, std::size_t co
 
 int codeColumnWidth(int slide_width) { return slide_width * 9 / 25; }  // 36 %
 
-std::vector<std::string> codeRows(const CodeExcerpt& excerpt, int line, std::size_t columns) {
+std::vector<std::string> codeRows(const CodeExcerpt& excerpt, int line, std::size_t columns,
+                                  bool wrap_all) {
   if (line < 0) return {"  …"};
   const std::string text = numbered(excerpt, line);
   columns = std::max<std::size_t>(columns, 12);
   if (codepointCount(text) <= columns) return {text};
-  if (!excerpt.highlighted[std::size_t(line)]) return {firstCodepoints(text, columns - 1) + "…"};
-  // A line the step is about is wrapped, whole, its rows indented past the number.
-  std::vector<std::string> rows = {firstCodepoints(text, columns)};
+  if (!wrap_all && !excerpt.highlighted[std::size_t(line)]) {
+    return {firstCodepoints(text, columns - 1) + "…"};
+  }
+  // A line the step is about (or every line, where they all fit so) is wrapped, whole, its rows
+  // indented past the number: at a space where there is one in the row's second half (a name or
+  // a number is never cut), else at the row's end.
   const std::string indent(std::size_t(numberWidth(excerpt)) + 4, ' ');
-  const std::size_t step = columns - indent.size();
-  for (std::size_t at = columns; at < codepointCount(text); at += step) {
-    rows.push_back(indent + firstCodepoints(dropCodepoints(text, at), step));
+  std::vector<std::string> rows;
+  std::string rest = text;
+  for (std::size_t width = columns; !rest.empty(); width = columns - indent.size()) {
+    if (!rows.empty()) rest = rest.substr(std::min(rest.find_first_not_of(' '), rest.size()));
+    if (rest.empty()) break;
+    std::size_t take = std::min(width, codepointCount(rest));
+    if (take < codepointCount(rest)) {
+      const std::string row = firstCodepoints(rest, width + 1);  // a space just past it counts
+      const std::size_t space = row.rfind(' ');
+      if (space != std::string::npos && codepointCount(row.substr(0, space)) >= width / 2) {
+        take = codepointCount(row.substr(0, space));
+      }
+    }
+    rows.push_back((rows.empty() ? "" : indent) + firstCodepoints(rest, take));
+    rest = dropCodepoints(rest, take);
   }
   return rows;
 }
@@ -151,14 +168,27 @@ CodeLayout layOutCode(const std::vector<CodeExcerpt>& excerpts, int width, int h
     for (const CodeExcerpt& excerpt : excerpts) {
       rows += 2;  // the title, and a gap
       for (int i = 0; i < int(excerpt.lines.size()); ++i) {
-        rows += rowCount(excerpt, i, layout.columns);
+        rows += rowCount(excerpt, i, layout.columns, layout.wrap_all);
       }
     }
     return rows;
   };
-  // The longest line in a row, within the bounds; then smaller while the rows overflow.
   smallest = std::max(smallest, 1);
   largest = std::max(largest, smallest);
+  // Every line whole, wrapped where long, at the largest size that fits: a short excerpt fills
+  // the column at the caption's size instead of shrinking to its longest line.
+  layout.wrap_all = true;
+  for (int px = largest; px >= smallest; --px) {
+    setSize(px);
+    if (layout.columns >= kLeastWrappedColumns && rowsNeeded() * layout.line_height <= height) {
+      for (const CodeExcerpt& excerpt : excerpts) {
+        layout.shown.push_back(shownLines(excerpt, 1 << 30, layout.columns, true));
+      }
+      return layout;
+    }
+  }
+  // Else the longest line in a row, within the bounds; then smaller while the rows overflow.
+  layout.wrap_all = false;
   setSize(std::clamp(int(float(width) / (advance * float(longest))), smallest, largest));
   while (layout.line_px > smallest && rowsNeeded() * layout.line_height > height) {
     setSize(layout.line_px - 1);
@@ -168,7 +198,7 @@ CodeLayout layOutCode(const std::vector<CodeExcerpt>& excerpts, int width, int h
   // Where they do not fit, the rows are shared out evenly, less each title and gap.
   const int share = std::max(3, room / std::max(int(excerpts.size()), 1) - 2);
   for (const CodeExcerpt& excerpt : excerpts) {
-    layout.shown.push_back(shownLines(excerpt, fits ? 1 << 30 : share, layout.columns));
+    layout.shown.push_back(shownLines(excerpt, fits ? 1 << 30 : share, layout.columns, false));
   }
   return layout;
 }
@@ -200,7 +230,7 @@ void burnCode(ImageRGBA8& image, int x, int y, int width, int height,
       const bool marked = i >= 0 && excerpt.highlighted[std::size_t(i)];
       TextStyle style = code;
       if (!marked) style.red = style.green = style.blue = 190;
-      for (const std::string& row : codeRows(excerpt, i, layout.columns)) {
+      for (const std::string& row : codeRows(excerpt, i, layout.columns, layout.wrap_all)) {
         if (pen + layout.line_height > bottom) break;
         if (marked) {
           fill(image, x + margin / 2, pen - layout.line_px / 12, x + width - margin / 2,

@@ -147,9 +147,10 @@ TEST_F(LessonCli, CodeTakesAColumnBesideTheFrameWithItsLineHighlighted) {
   const int area = (kW - column) * kH;
   EXPECT_GT(ground, area / 2) << "the column's dark ground";
   EXPECT_GT(ink, 200) << "the code's text";
-  // One highlighted line: its band a line high (about a 60th to a 30th of the height).
+  // One highlighted line: its band a line high (a 60th to a 30th of the height), or two rows
+  // where the line wraps at the caption's size (text/code_view.h).
   EXPECT_GE(band_rows, kH / 60);
-  EXPECT_LE(band_rows, kH / 15);
+  EXPECT_LE(band_rows, kH / 12);
   EXPECT_EQ(
       maxDifference(readPng(path("plain/02-c.png")), readPng(path("code/02-c.png")), 0, kW, 0, kH),
       0);

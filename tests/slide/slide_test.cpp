@@ -8,6 +8,7 @@
 
 #include "shading/difference_map.h"
 #include "slide/slide.h"
+#include "text/burned_text.h"
 #include "text/code_view.h"
 
 namespace phong {
@@ -141,6 +142,59 @@ TEST(SlideChrome, TheCodeColumnBesideTheFrame) {
   slide.title = "The code";
   slide.caption = "Its highlighted line.";
   expectWindowIsSlide(slide);
+}
+
+// The height of an H's ink drawn at `line_px` in the code's font: baseline to cap top.
+int capHeight(int line_px) {
+  ImageRGBA8 image;
+  image.width = 4 * line_px;
+  image.height = 2 * line_px;
+  image.pixels.assign(std::size_t(image.width * image.height * 4), 0);
+  TextStyle style;
+  style.mono = true;
+  style.backing = false;
+  style.size_px = line_px;
+  burnText(image, 0, 0, "H", style);
+  int top = image.height, bottom = -1;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      if (image.pixels[std::size_t((y * image.width + x) * 4)] > 128) {
+        top = std::min(top, y);
+        bottom = std::max(bottom, y);
+      }
+    }
+  }
+  return bottom - top + 1;
+}
+
+// A short excerpt fills the code column at 1080p at the caption's size, its long lines wrapped
+// whole, instead of shrinking to the longest line: glyphs at least 20 px from baseline to cap
+// top (the back of a lecture room). A long one still fits, smaller, its other lines cut.
+TEST(CodeView, AShortExcerptFillsTheColumnAtTheCaptionsSize) {
+  const CodeExcerpt excerpt = {
+      "phong.frag: lightWeight()",
+      21,
+      {"// f_att · s: 1 for a directional light",
+       "float lightWeight(Light light, vec3 P, vec3 L) {",
+       "  if (light.type == DIRECTIONAL_LIGHT) return 1.0;",
+       "  float weight = attenuation(light.attenuation, distance(vec3(view * light.position), P));",
+       "  return weight;", "}"},
+      {false, false, false, true, false, false}};
+  const int width = codeColumnWidth(1920) - 2 * (codeColumnWidth(1920) / 40);
+  const CodeLayout layout = layOutCode({excerpt}, width, 900, 1080 / 60, 1080 / 30);
+  EXPECT_TRUE(layout.wrap_all);
+  EXPECT_GE(capHeight(layout.line_px), 20) << layout.line_px << " px lines";
+  ASSERT_EQ(layout.shown.size(), 1u);
+  EXPECT_EQ(layout.shown[0].size(), excerpt.lines.size());  // every line, none elided
+  EXPECT_EQ(codeRows(excerpt, 3, layout.columns, true).size() > 1, true);  // wrapped, not cut
+  CodeExcerpt long_one = excerpt;
+  for (int i = 0; i < 60; ++i) {
+    long_one.lines.push_back("  weight = weight * attenuation(light.attenuation, 1.0 + d * d);");
+    long_one.highlighted.push_back(false);
+  }
+  const CodeLayout smaller = layOutCode({long_one}, width, 900, 1080 / 60, 1080 / 30);
+  EXPECT_FALSE(smaller.wrap_all);
+  EXPECT_LT(smaller.line_px, layout.line_px);
 }
 
 TEST(SlideChrome, TheTilesAreTransparentAndTheRestIsNot) {
