@@ -2,61 +2,27 @@
 //
 //   I = Ia·Ka + Ke + Σ f_att · s · ( Il·Kd·max(N·L, 0) + Is·Ks·max(R·V, 0)^α ),  clamped to [0, 1]
 //
-// Lights arrive in world space, as the scene file writes them, in one array: point lights, then
-// directional, then spots. Each says its type once, in `type`, which this file reads. Its
-// position is also homogeneous, as the course writes it: w = 1 for a point or a spot, w = 0 for a
-// directional light, whose xyz is then the way towards the light; `spot`, and a directional
-// light's C = (1, 0, 0), are there for a shade() of one's own that reads the type from them.
+// This file is an exercise file: shade() and its helpers. What they read (the Light array,
+// view, ambient, Ks, shininess, the term switches) is contract.glsl's, compiled before it; the
+// fragment's inputs, textures and main() are the harness's (harness/main.frag), after it.
+// Lights arrive in world space, in one array: point lights, then directional, then spots. Each
+// says its type once, in `type`. Its position is also homogeneous, as the course writes it:
+// w = 1 for a point or a spot, w = 0 for a directional light, whose xyz is then the way towards
+// the light.
 //
-// The C++ side prepends `#version 330 core`, `#define MAX_LIGHTS`, `REPORT_EXACT` (0 or 1) and
-// `#line 1`. The viewer, which draws one scene many times, also compiles the scene in:
-// `LIGHT_COUNT`, and the bit masks `SPOT_LIGHTS` and `DIRECTIONAL_LIGHTS` (light i is a spot, a
-// directional light), `SPECULAR_LIGHTS` (light i has Is·Ks ≠ 0) and `ENABLED_LIGHTS` (light i is
-// on: one that is off adds nothing, and costs nothing), and `NO_COLOR_TEXTURE` /
-// `NO_EMISSIVE_TEXTURE` where the model has no such texture (main). The loop then unrolls, each
-// light is read at a constant index, and what is constant for a light (its type, a zero specular
-// term) is compiled out: about twice as fast per pixel on llvmpipe. Without them (one-frame
-// `render`) one program serves every scene.
+// The C++ side prepends `#version 330 core`, `#define MAX_LIGHTS`, `REPORT_EXACT` (0 or 1),
+// `LIGHTING_MODEL`, then contract.glsl and harness/lights.glsl. The viewer, which draws one
+// scene many times, also compiles the scene in: `LIGHT_COUNT`, and the bit masks `SPOT_LIGHTS`
+// and `DIRECTIONAL_LIGHTS` (light i is a spot, a directional light), `SPECULAR_LIGHTS` (light i
+// has Is·Ks ≠ 0) and `ENABLED_LIGHTS` (light i is on: one that is off adds nothing, and costs
+// nothing), which this file reads below. The loop then unrolls, each light is read at a
+// constant index, and what is constant for a light (its type, a zero specular term) is compiled
+// out: about twice as fast per pixel on llvmpipe. Without them (one-frame `render`) one program
+// serves every scene.
 //
 // Gouraud (LIGHTING_MODEL 4) sums at the vertices: this file's functions are then compiled into
 // the vertex stage too, before phong.vert, with GOURAUD_VERTEX_STAGE defined (gouraudVertex).
 
-#ifndef GOURAUD_VERTEX_STAGE
-in vec3 vPositionEye;
-in vec3 vNormalEye;
-in vec2 vTexcoord;
-#if LIGHTING_MODEL == 4
-in vec3 vLitDiffuse;   // gouraudVertex's sums, interpolated across the triangle
-in vec3 vLitSpecular;
-#endif
-
-out vec4 fragColor;
-#endif
-
-struct Light {
-  bool enabled;
-  int type;          // POINT_LIGHT, DIRECTIONAL_LIGHT or SPOT_LIGHT
-  vec4 position;     // Pl with w = 1; a directional light: the way towards it, w = 0
-  vec3 direction;    // a spot's axis D, world space
-  vec3 diffuse;      // I_l
-  vec3 specular;     // I_s
-  vec3 attenuation;  // C = (c0, c1, c2); (1, 0, 0) for a directional light
-  bool spot;         // type == SPOT_LIGHT
-  float cosCutoff;   // cos ε
-  float exponent;    // n
-};
-
-const int POINT_LIGHT = 0;  // Light.type, as the C++ side sets it (render/phong_uniforms.cpp)
-const int DIRECTIONAL_LIGHT = 1;
-const int SPOT_LIGHT = 2;
-
-uniform mat4 view;
-uniform Light lights[MAX_LIGHTS];
-
-#ifndef LIGHT_COUNT
-uniform int lightCount;
-#define LIGHT_COUNT lightCount
-#endif
 #ifdef SPOT_LIGHTS
 bool isSpot(int i) { return ((SPOT_LIGHTS >> i) & 1) != 0; }
 bool isDirectional(int i) { return ((DIRECTIONAL_LIGHTS >> i) & 1) != 0; }
@@ -73,21 +39,6 @@ bool hasSpecular(int i) { return ((SPECULAR_LIGHTS >> i) & 1) != 0; }
 #endif
 bool mayBeOn(int i) { return ((ENABLED_LIGHTS >> i) & 1) != 0; }
 
-uniform vec3 ambient;        // I_a
-uniform vec3 Ks;             // specular reflectance
-uniform float shininess;     // α
-uniform vec4 baseColorFactor;
-uniform vec3 emissiveFactor;
-uniform sampler2D colorTex;     // K_d texture (white when the mesh has none)
-uniform sampler2D emissiveTex;  // K_e texture (white; the factor is black when there is none)
-uniform bool doubleSided;       // glTF material: a back face is lit as seen, normal turned round
-
-// Which terms are summed (the viewer toggles them).
-uniform bool useAmbient;
-uniform bool useDiffuse;
-uniform bool useSpecular;
-uniform bool useEmissive;
-
 // Which equations: the corrected model, or the report's code as written (docs/lighting.md,
 // "The report's code as written"). REPORT_EXACT is prepended as 0 or 1; being a
 // constant, the branch not taken is compiled out.
@@ -98,7 +49,6 @@ const bool CORRECTED = (REPORT_EXACT == 0);
 #define LIGHTING_MODEL 0
 #endif
 const bool BLINN_PHONG = (LIGHTING_MODEL == 2);  // the lobe max(N·H, 0)^α, H = normalize(L + V)
-const bool FLAT = (LIGHTING_MODEL == 3);         // one normal per face
 
 // f_att = 1 / (c0 + c1·d + c2·d²)
 float attenuation(vec3 C, float d) {
@@ -225,12 +175,7 @@ void gouraudVertex(vec3 P, vec3 N, out vec3 diffuseLight, out vec3 specularLight
 }
 #endif
 
-// The sRGB transfer function (IEC 61966-2-1), for SRGB_OUTPUT: linear results encoded.
-vec3 srgbEncode(vec3 c) {
-  return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
-}
-
-#ifndef GOURAUD_VERTEX_STAGE  // the fragment stage's own: maps and main()
+#ifndef GOURAUD_VERTEX_STAGE  // the fragment stage's own: the maps
 #ifdef SHOW_MAP
 // False-colour maps (docs/inspector.md): one quantity of the sum instead of the colour, from the
 // functions above. SHOW_MAP is 1 N·L, 2 f_att, 3 s, 4 max(R·V, 0) (0 where N·L <= 0), each of
@@ -257,36 +202,4 @@ vec3 showMap(vec3 P, vec3 N) {
 }
 #endif
 
-void main() {
-  // NO_COLOR_TEXTURE / NO_EMISSIVE_TEXTURE (the viewer's, where no primitive has that texture):
-  // the white texture's 1 · factor is the factor, without the sample.
-#ifdef NO_COLOR_TEXTURE
-  vec3 Kd = baseColorFactor.rgb;
-#else
-  vec3 Kd = texture(colorTex, vTexcoord).rgb * baseColorFactor.rgb;
-#endif
-#ifdef NO_EMISSIVE_TEXTURE
-  vec3 Ke = emissiveFactor;
-#else
-  vec3 Ke = texture(emissiveTex, vTexcoord).rgb * emissiveFactor;
-#endif
-  vec3 N = normalize(vNormalEye);
-  if (doubleSided && !gl_FrontFacing) N = -N;
-  // Flat: the face's own normal, from how P changes across the pixel (it faces the eye).
-  if (FLAT) N = normalize(cross(dFdx(vPositionEye), dFdy(vPositionEye)));
-#ifdef SHOW_MAP
-  fragColor = vec4(showMap(vPositionEye, N), 1.0);
-#else
-#if LIGHTING_MODEL == 4
-  // Gouraud: the vertices' light, interpolated, times this pixel's Kd (gouraudVertex).
-  vec3 color = clamp((useEmissive ? Ke : vec3(0.0)) + Kd * vLitDiffuse + vLitSpecular, 0.0, 1.0);
-#else
-  vec3 color = shade(vPositionEye, N, Kd, Ke);
-#endif
-#ifdef SRGB_OUTPUT
-  color = srgbEncode(color);
-#endif
-  fragColor = vec4(color, 1.0);
-#endif
-}
 #endif  // GOURAUD_VERTEX_STAGE

@@ -252,6 +252,13 @@ add_test(NAME hostile_class_test
 set_tests_properties(hostile_class_test PROPERTIES LABELS cli TIMEOUT 600)
 phong_test_environment(hostile_class_test)
 
+# `handout DIR`: the kit for students, with no solution in it.
+add_test(NAME handout_test
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/handout_test.py
+          $<TARGET_FILE:phong-demo> ${CMAKE_SOURCE_DIR})
+set_tests_properties(handout_test PROPERTIES LABELS cli TIMEOUT 600)
+phong_test_environment(handout_test)
+
 # --jobs 8 on 2 cores: the time limits count the student's CPU time, the diagnosis has its own.
 add_test(NAME class_load_test
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/class_load_test.py

@@ -29,6 +29,7 @@ const char kMainHelp[] =
     "  inspect INPUT --pixel X Y                   explain one pixel: every term of the sum\n"
     "  grade STUDENT.frag                          grade a student's shade(), name the mistake\n"
     "  check LESSON.json                           measure what a lesson's captions claim\n"
+    "  handout DIR                                 write the exercise's kit for students\n"
     "\n"
     "  phong-demo COMMAND --help   options of one command\n"
     "  phong-demo --version        the version, and the libraries it was built against\n"
@@ -41,7 +42,8 @@ struct Command {
 };
 const Command kCommands[] = {{"view", runViewCommand},       {"render", runRenderCommand},
                              {"compare", runCompareCommand}, {"inspect", runInspectCommand},
-                             {"grade", runGradeCommand},     {"check", runCheckCommand}};
+                             {"grade", runGradeCommand},     {"check", runCheckCommand},
+                             {"handout", runHandoutCommand}};
 
 // Levenshtein distance, for "did you mean".
 std::size_t editDistance(const std::string& a, const std::string& b) {

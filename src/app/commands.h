@@ -18,6 +18,7 @@ int runViewCommand(const std::vector<std::string>& args);
 int runInspectCommand(const std::vector<std::string>& args);
 int runGradeCommand(const std::vector<std::string>& args);
 int runCheckCommand(const std::vector<std::string>& args);
+int runHandoutCommand(const std::vector<std::string>& args);
 
 // The parsers alone (tests): nullopt when --help was asked for and printed.
 // `*list_devices` (when given) is set by --list-devices, which needs no input or output.

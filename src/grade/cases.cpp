@@ -132,7 +132,9 @@ std::vector<std::optional<SurfaceSample>> CaseDrawer::probe(const Scene& scene) 
 MistakeShaders::MistakeShaders()
     : project_(phongShaderFiles(shaderDirectory())),
       catalogue_path_(shaderDirectory() + "/mistakes.json"),
-      source_(readFileText(project_.fragment_path, kMiB, "shader files")),
+      // The whole stage: a mistake may be in the harness's main() (the normal not renormalised).
+      source_(wholeFragmentStage(shaderDirectory(),
+                                 readFileText(project_.fragment_path, kMiB, "shader files"))),
       mistakes_(readMistakeCatalogue(catalogue_path_)) {}
 
 MistakeShaders::~MistakeShaders() = default;

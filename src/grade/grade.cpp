@@ -201,7 +201,13 @@ std::vector<std::string> gradeInputs(const GradeJob& job) {
   const std::string shaders = shaderDirectory();
   const ShaderFiles project = phongShaderFiles(shaders);
   const std::string cases = job.cases_dir.empty() ? defaultGradeCases() : job.cases_dir;
-  std::vector<std::string> inputs = {job.student, cases, project.vertex_path, project.fragment_path,
+  std::vector<std::string> inputs = {job.student,
+                                     cases,
+                                     project.vertex_path,
+                                     project.fragment_path,
+                                     shaders + "/contract.glsl",
+                                     shaders + "/harness/lights.glsl",
+                                     shaders + "/harness/main.frag",
                                      shaders + "/mistakes.json"};
   std::error_code ec;
   if (fs::is_directory(cases, ec)) {

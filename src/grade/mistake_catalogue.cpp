@@ -89,12 +89,45 @@ std::vector<Mistake> readMistakeCatalogue(const std::string& path) {
   return parseMistakeCatalogue(readFileText(path, kMiB, "mistake catalogues"), path);
 }
 
+namespace {
+
+// Whether `at` is inside a comment of `source` (GLSL has no strings to hide one in).
+bool insideComment(const std::string& source, std::size_t at) {
+  for (std::size_t i = 0; i < source.size() && i <= at;) {
+    if (source.compare(i, 2, "//") == 0) {
+      const std::size_t end = std::min(source.find('\n', i), source.size());
+      if (at < end) return true;
+      i = end;
+    } else if (source.compare(i, 2, "/*") == 0) {
+      const std::size_t end = std::min(source.find("*/", i + 2), source.size());
+      if (at < end + 2) return true;
+      i = end + 2;
+    } else {
+      ++i;
+    }
+  }
+  return false;
+}
+
+// The first place `from` is written in code, not in a comment (contract.glsl's comments quote
+// shade()'s signature); npos where none.
+std::size_t findInCode(const std::string& source, const std::string& from) {
+  const bool is_comment = from.rfind("//", 0) == 0 || from.rfind("/*", 0) == 0;
+  for (std::size_t at = source.find(from); at != std::string::npos;
+       at = source.find(from, at + 1)) {
+    if (is_comment || !insideComment(source, at)) return at;
+  }
+  return std::string::npos;
+}
+
+}  // namespace
+
 std::vector<MistakeEdit> locateMistake(const Mistake& mistake, const std::string& source,
                                        const std::string& catalogue, const std::string& shader) {
   std::vector<MistakeEdit> edits;
   for (const auto& [from, to] : mistake.replace) {
     // As written first; else as GLSL whose local names may have been renamed since.
-    const std::size_t at = source.find(from);
+    const std::size_t at = findInCode(source, from);
     if (at != std::string::npos) {
       edits.push_back({at, at + from.size(), to});
       continue;

@@ -139,7 +139,9 @@ std::uint64_t mutantFramesKey(const GradeJob& job, const std::vector<std::string
   Fnv64 h;
   h.add(kMagic);
   h.add(&kVersion, sizeof kVersion);
-  h.add(readFileText(project.fragment_path, kMiB, "shader files"));
+  // The whole stage a mutant is drawn in: the exercise file and the harness around it.
+  h.add(wholeFragmentStage(shaderDirectory(),
+                           readFileText(project.fragment_path, kMiB, "shader files")));
   h.add(readFileText(project.vertex_path, kMiB, "shader files"));
   h.add(std::to_string(job.width) + "x" + std::to_string(job.height) + " tolerance " +
         std::to_string(job.tolerance) + " " + std::to_string(job.max_bad_percent));

@@ -139,6 +139,16 @@ std::string withoutOwnVersion(std::string text, const std::string& path) {
   return text;
 }
 
+}  // namespace
+
+bool isExerciseFile(const std::string& text) {
+  static const std::regex comments(R"(//[^\n]*|/\*[\s\S]*?\*/)");
+  static const std::regex defines_main(R"(\bvoid\s+main\s*\(\s*(void\s*)?\))");
+  return !std::regex_search(std::regex_replace(text, comments, " "), defines_main);
+}
+
+namespace {
+
 GlShader compileSource(GLenum stage, const std::string& source) {
   GlShader shader(glCreateShader(stage));
   const char* text = source.c_str();
@@ -160,6 +170,95 @@ GlShader compileStage(GLenum stage, const std::string& path, const ShaderVariant
   return shader;
 }
 
+// One file of a stage put together from several, numbered from its own `#line` (Mesa does not
+// report the source number of `#line L S`: each part's lines are a range of their own instead).
+struct StagePart {
+  std::string path;  // as errors name it
+  std::string text;
+  int first_line;  // the number its line 1 has
+};
+
+// An exercise file's stage: the preamble, contract.glsl and harness/lights.glsl, the file (its
+// line 1 is line 1), then `after` (harness/main.frag, or phong.vert for Gouraud's vertex stage).
+std::vector<StagePart> exerciseParts(const std::string& harness_dir, const std::string& path,
+                                     const std::string& own, const std::string& after_path) {
+  const auto part = [&](const std::string& file, int first_line) {
+    return StagePart{file, withoutOwnVersion(readText(file), file) + "\n", first_line};
+  };
+  return {part(harness_dir + "/contract.glsl", 1000001),
+          part(harness_dir + "/harness/lights.glsl", 2000001), StagePart{path, own + "\n", 1},
+          part(after_path, 3000001)};
+}
+
+std::string joinedParts(const ShaderVariant& variant, const std::vector<StagePart>& parts,
+                        const std::string& extra_defines) {
+  std::string preamble = shaderPreamble(variant);
+  preamble.erase(preamble.rfind("#line 1\n"));
+  std::string source = preamble + extra_defines;
+  for (const StagePart& part : parts) {
+    source += "#line " + std::to_string(part.first_line) + "\n" + part.text;
+  }
+  return source;
+}
+
+// The first error of a stage put together from parts, at the part and line it is in. An error
+// in the exercise file that redeclares what the contract declares says so.
+[[noreturn]] void throwPartsCompileError(const std::vector<StagePart>& parts,
+                                         const std::string& log, const std::string& exercise) {
+  std::istringstream lines(log);
+  for (std::string text; std::getline(lines, text);) {
+    int line = 0;
+    std::string message;
+    if (!parseShaderLogLine(text, &line, &message) || isWarning(message)) continue;
+    const StagePart* in = nullptr;  // the part whose range holds the line
+    for (const StagePart& part : parts) {
+      if (part.first_line <= line && (in == nullptr || part.first_line > in->first_line)) {
+        in = &part;
+      }
+    }
+    if (in == nullptr) break;  // the preamble's: not a file's
+    const auto [about, said] = aboutLine(line - in->first_line + 1, message, in->text);
+    std::string hint;
+    if (in->path == exercise &&
+        (said.find("redeclar") != std::string::npos || said.find("redefin") != std::string::npos ||
+         said.find("previously") != std::string::npos ||
+         said.find("already") != std::string::npos)) {
+      hint = " (contract.glsl declares it before your file: remove the line)";
+    }
+    throw Error(shaderDisplayName(in->path) + ":" + std::to_string(about), said + hint);
+  }
+  throw Error(shaderDisplayName(exercise),
+              log.empty() ? "does not compile" : log.substr(0, log.find('\n')));
+}
+
+// COMPILE_IN_LIGHTS (harness/lights.glsl) where the scene's lights are compiled in and the file
+// does not read their masks itself.
+std::string exerciseDefines(const ShaderVariant& variant, const std::string& own) {
+  static const std::regex reads_masks(R"(\bLIGHT_COUNT\b)");
+  return variant.fixedCounts() && !std::regex_search(own, reads_masks)
+             ? "#define COMPILE_IN_LIGHTS 1\n"
+             : "";
+}
+
+GlShader compileExerciseFragment(const ShaderFiles& files, const std::string& own,
+                                 const ShaderVariant& variant) {
+  static const std::regex defines_shade(R"(\bvec3\s+shade\s*\()");
+  if (!std::regex_search(own, defines_shade)) {
+    throw Error(shaderDisplayName(files.fragment_path),
+                "has neither main() nor vec3 shade(vec3 P, vec3 N, vec3 Kd, vec3 Ke): the "
+                "exercise is to write shade() (contract.glsl says what it is given)");
+  }
+  const std::string harness = parentDirectory(files.vertex_path);
+  const std::vector<StagePart> parts =
+      exerciseParts(harness, files.fragment_path, own, harness + "/harness/main.frag");
+  GlShader shader =
+      compileSource(GL_FRAGMENT_SHADER, joinedParts(variant, parts, exerciseDefines(variant, own)));
+  if (!compiled(shader)) {
+    throwPartsCompileError(parts, infoLog(shader.get(), false), files.fragment_path);
+  }
+  return shader;
+}
+
 // Gouraud's vertex stage: the fragment file's functions (GOURAUD_VERTEX_STAGE defined) and then
 // the vertex file, numbered on from the fragment file's last line (Mesa does not report the
 // source number of `#line L S`): an error names the file and line it is in.
@@ -175,6 +274,21 @@ GlShader compileGouraudVertexStage(const ShaderFiles& files, const ShaderVariant
     throw Error(shaderDisplayName(files.fragment_path),
                 "has no gouraudVertex(): the Gouraud model sums the light at the vertices with "
                 "it, this file compiled into the vertex stage (docs/lighting.md, \"Gouraud\")");
+  }
+  if (isExerciseFile(fragment)) {
+    // The harness's contract and lights, the file's functions, then phong.vert.
+    const std::vector<StagePart> parts = exerciseParts(
+        parentDirectory(files.vertex_path), files.fragment_path, fragment, files.vertex_path);
+    GlShader shader = compileSource(
+        GL_VERTEX_SHADER,
+        joinedParts(variant, parts,
+                    "#define GOURAUD_VERTEX_STAGE 1\n" + exerciseDefines(variant, fragment)));
+    if (compiled(shader)) return shader;
+    try {
+      throwPartsCompileError(parts, infoLog(shader.get(), false), files.fragment_path);
+    } catch (const Error& error) {
+      throw Error(error.file(), error.message() + " (the Gouraud model's vertex stage)");
+    }
   }
   std::string source = shaderPreamble(variant);
   source.insert(source.rfind("#line 1\n"), "#define GOURAUD_VERTEX_STAGE 1\n");
@@ -215,6 +329,14 @@ std::string shaderDisplayName(const std::string& path) {
   } catch (const Error&) {
     return path;  // no data folder: nothing to shorten against
   }
+}
+
+std::string wholeFragmentStage(const std::string& shader_dir, const std::string& exercise_text) {
+  std::string whole;
+  for (const char* part : {"/contract.glsl", "/harness/lights.glsl"}) {
+    whole += readText(shader_dir + part) + "\n";
+  }
+  return whole + exercise_text + "\n" + readText(shader_dir + "/harness/main.frag");
 }
 
 ShaderFiles phongShaderFiles(const std::string& shader_dir) {
@@ -272,7 +394,10 @@ std::string shaderPreamble(const ShaderVariant& variant) {
 
 GlProgram buildProgram(const ShaderFiles& files, const ShaderVariant& variant) {
   // The fragment stage first: an error in phong.frag is its own, also under Gouraud.
-  const GlShader fragment = compileStage(GL_FRAGMENT_SHADER, files.fragment_path, variant);
+  const std::string own = withoutOwnVersion(readText(files.fragment_path), files.fragment_path);
+  const GlShader fragment = isExerciseFile(own)
+                                ? compileExerciseFragment(files, own, variant)
+                                : compileStage(GL_FRAGMENT_SHADER, files.fragment_path, variant);
   const GlShader vertex = variant.lighting_model.rung == Rung::Gouraud
                               ? compileGouraudVertexStage(files, variant)
                               : compileStage(GL_VERTEX_SHADER, files.vertex_path, variant);

@@ -23,6 +23,16 @@ std::string shaderDisplayName(const std::string& path);
 
 ShaderFiles phongShaderFiles(const std::string& shader_dir);
 
+// Whether `text` is an exercise file: a shade() and its helpers, no main() of its own, built
+// inside the harness (shaders/contract.glsl before it, shaders/harness/main.frag after it). A
+// file with a main() is the whole fragment stage, as courses handed it out before.
+bool isExerciseFile(const std::string& text);
+
+// An exercise file's text as the whole fragment stage in one file (contract.glsl,
+// harness/lights.glsl, the file, harness/main.frag from `shader_dir`): what the mistake
+// catalogue patches, since a mistake may be in main() (the normal not renormalised).
+std::string wholeFragmentStage(const std::string& shader_dir, const std::string& exercise_text);
+
 // The shader's one light array holds every light (MAX_LIGHTS): the point lights first, then the
 // directional, then the spots, each in the scene's order (shaderLightOrder, phong_uniforms.h).
 constexpr int kMaxLights = 3 * kMaxLightsPerType;

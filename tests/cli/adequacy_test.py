@@ -131,11 +131,10 @@ def check_cache(exe, source, tmp):
 
     # Another phong.frag (a comment added): another key, another file.
     data = os.path.join(tmp, "data")
-    os.makedirs(os.path.join(data, "shaders"))
+    os.makedirs(data)
     for name in ("assets", "tests"):
         os.symlink(os.path.join(source, name), os.path.join(data, name))
-    for name in os.listdir(os.path.join(source, "shaders")):
-        shutil.copy(os.path.join(source, "shaders", name), os.path.join(data, "shaders", name))
+    shutil.copytree(os.path.join(source, "shaders"), os.path.join(data, "shaders"))
     with open(os.path.join(data, "shaders", "phong.frag"), "a") as f:
         f.write("// a comment: the same shader, another text\n")
     again = grade(exe, student, env=dict(env, PHONG_DEMO_DATA_DIR=data))

@@ -255,7 +255,7 @@ def check_mistake_matrix(exe, source, tmp):
         doc = json.load(f)
     twin = dict(doc["mistakes"][0], name="blinn_phong_again")
     invisible = {"name": "changes_nothing", "says": "a comment added",
-                 "replace": [["vec3 shade(", "// nothing\nvec3 shade("]]}
+                 "replace": [["vec3 shade(vec3 P", "// nothing\nvec3 shade(vec3 P"]]}
     doc["mistakes"] += [twin, invisible]
     with open(path, "w", encoding="utf-8") as f:
         json.dump(doc, f)
@@ -377,10 +377,18 @@ def main(exe, source):
                                             "the memory limit is 256 MiB" in done.stderr),
                   done.stderr)
 
+        # Each mistake made in phong.frag (an exercise file, graded inside the harness), or, for
+        # one in the harness's main() (the normal not renormalised), in the whole stage as one
+        # file (graded as a course's whole file is).
+        whole = "\n".join(open(os.path.join(source, "shaders", part), encoding="utf-8").read()
+                          for part in ("contract.glsl", os.path.join("harness", "lights.glsl"),
+                                       "phong.frag", os.path.join("harness", "main.frag")))
         for mistake in catalogue:
-            mistaken = text
+            in_exercise = all(before in text for before, _ in mistake["replace"])
+            mistaken = text if in_exercise else whole
             for before, after in mistake["replace"]:
-                check(f"{mistake['name']}: its text is in phong.frag", before in mistaken)
+                check(f"{mistake['name']}: its text is in phong.frag or the harness",
+                      before in mistaken)
                 mistaken = mistaken.replace(before, after, 1)
             student = os.path.join(tmp, mistake["name"] + ".frag")
             with open(student, "w", encoding="utf-8") as f:

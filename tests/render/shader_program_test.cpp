@@ -40,10 +40,21 @@ fs::path copyShaders(const std::string& name) {
   const fs::path dir = test::uniqueTempPath(name);
   fs::remove_all(dir);
   fs::create_directories(dir);
-  for (const auto& entry : fs::directory_iterator(shaderDirectory())) {
-    fs::copy_file(entry.path(), dir / entry.path().filename());
-  }
+  fs::copy(shaderDirectory(), dir, fs::copy_options::recursive);  // harness/ too
   return dir;
+}
+
+// The whole fragment stage as one file, as courses handed it out before the harness: the
+// contract, the harness's lights, the exercise file and the harness's main(), written over
+// dir/phong.frag (built without the harness: it has a main() of its own).
+void writeWholeStage(const fs::path& dir) {
+  std::string whole;
+  for (const char* part :
+       {"contract.glsl", "harness/lights.glsl", "phong.frag", "harness/main.frag"}) {
+    std::ifstream in(dir / part);
+    whole += std::string(std::istreambuf_iterator<char>(in), {}) + "\n";
+  }
+  std::ofstream(dir / "phong.frag") << whole;
 }
 
 // Replaces `line` (1-based) of a file with `text`.
@@ -173,7 +184,8 @@ TEST_F(ShaderTest, GouraudsVertexStageBuildsAndNamesTheFileOfAnError) {
   expectError("phong.vert", vertex_line, "aTexcoordQ");
   fs::copy_file(shaderDirectory() + "/phong.vert", dir / "phong.vert",
                 fs::copy_options::overwrite_existing);
-  // A student's phong.frag of before the ladder: main() and gl_FrontFacing in the vertex stage.
+  // A whole stage of before the ladder: main() and gl_FrontFacing in the vertex stage.
+  writeWholeStage(dir);
   for (int guard; (guard = lineOf(dir / "phong.frag", "#ifndef GOURAUD_VERTEX_STAGE")) > 0;)
     replaceLine(dir / "phong.frag", guard, "#if 1");
   expectError("phong.frag", lineOf(dir / "phong.frag", "gl_FrontFacing"),
@@ -192,6 +204,46 @@ TEST_F(ShaderTest, GouraudsVertexStageBuildsAndNamesTheFileOfAnError) {
               0u)
         << error.what();
   }
+  fs::remove_all(dir);
+}
+
+// An exercise file (a shade() and its helpers, no main) is built inside the harness: what it
+// redeclares of the contract, or a missing shade(), is said of its own line and in words; the
+// whole stage (a main() of its own) builds without the harness.
+TEST_F(ShaderTest, AnExerciseFileAndAWholeStageBothBuild) {
+  const fs::path dir = copyShaders("phong_shader_kinds");
+  // shaders/phong.frag is an exercise file, drawn through the harness with the lights uniforms
+  // and compiled in: both build.
+  for (const int light_count : {-1, 2}) {
+    ShaderVariant variant;
+    variant.light_count = light_count;
+    variant.spot_lights = 2;
+    variant.enabled_lights = 3;
+    EXPECT_NO_THROW(buildProgram(phongShaderFiles(dir.string()), variant));
+  }
+  const fs::path exercise = dir / "mine.frag";
+  fs::copy_file(dir / "phong.frag", exercise);
+  const int use = 1;  // a line of the contract's, copied above the file's own
+  replaceLine(exercise, use, "uniform vec3 ambient;");
+  try {
+    buildProgram({(dir / "phong.vert").string(), exercise.string()}, ShaderVariant());
+    FAIL() << "an exercise file that redeclares the contract built";
+  } catch (const Error& error) {
+    const std::string what = error.what();
+    EXPECT_EQ(what.rfind(exercise.string() + ":" + std::to_string(use) + ": ", 0), 0u) << what;
+    EXPECT_NE(what.find("contract.glsl declares it"), std::string::npos) << what;
+  }
+  std::ofstream(exercise) << "float helper(float x) { return x; }\n";
+  try {
+    buildProgram({(dir / "phong.vert").string(), exercise.string()}, ShaderVariant());
+    FAIL() << "a file with neither main() nor shade() built";
+  } catch (const Error& error) {
+    EXPECT_NE(std::string(error.what()).find("has neither main() nor vec3 shade("),
+              std::string::npos)
+        << error.what();
+  }
+  writeWholeStage(dir);  // phong.frag: the whole stage, main() and all
+  EXPECT_NO_THROW(buildProgram(phongShaderFiles(dir.string()), ShaderVariant()));
   fs::remove_all(dir);
 }
 
@@ -246,6 +298,7 @@ TEST_F(ShaderTest, AStudentsVersionLineIsTakenOrRefusedInWords) {
 // with the wrong call: the renderer refuses it by name and type.
 TEST_F(ShaderTest, AUniformOfAnotherTypeIsNamedWithBothTypes) {
   const fs::path dir = copyShaders("phong_shader_uniform_type");
+  writeWholeStage(dir);  // a file that declares the contract's uniforms itself
   const int line = lineOf(dir / "phong.frag", "uniform vec3 ambient;");
   ASSERT_GT(line, 0);
   replaceLine(dir / "phong.frag", line, "uniform vec4 ambient;");

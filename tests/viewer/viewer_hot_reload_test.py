@@ -43,23 +43,23 @@ def save_like_an_editor(path, text):
 
 
 def broken_version(source):
-    """phong.frag with an undeclared name used inside main(): (text, the 1-based line of it)."""
+    """phong.frag with an undeclared name used inside shade(): (text, the 1-based line of it)."""
     lines = source.split("\n")
     for i, line in enumerate(lines):
-        if re.match(r"\s*void\s+main\s*\(\s*\)\s*\{", line):
+        if re.match(r"\s*vec3\s+shade\s*\(.*\)\s*\{", line):
             lines.insert(i + 1, "  float broken = undeclared_on_purpose;")
             return "\n".join(lines), i + 2
-    check(False, "phong.frag has no `void main() {` line")
+    check(False, "phong.frag has no `vec3 shade(...) {` line")
 
 
 def inverted_version(source):
-    """phong.frag whose output is 1 - colour: a valid edit that shows."""
-    output = re.search(r"\bout\s+vec4\s+(\w+)\s*;", source)
-    check(output is not None, "phong.frag declares no `out vec4` colour")
-    name = output.group(1)
-    renamed = re.sub(r"\bvoid\s+main\s*\(\s*\)", "void phongMain()", source, count=1)
-    return renamed + (f"\nvoid main() {{\n  phongMain();\n"
-                      f"  {name} = vec4(vec3(1.0) - {name}.rgb, 1.0);\n}}\n")
+    """phong.frag whose shade() returns 1 - colour: a valid edit that shows."""
+    signature = re.search(r"\bvec3\s+shade\s*\(([^)]*)\)\s*\{", source)
+    check(signature is not None, "phong.frag defines no shade()")
+    renamed = source[:signature.start()] + f"vec3 shadeAsWritten({signature.group(1)}) {{" + \
+        source[signature.end():]
+    return renamed + ("\nvec3 shade(vec3 P, vec3 N, vec3 Kd, vec3 Ke) {\n"
+                      "  return vec3(1.0) - shadeAsWritten(P, N, Kd, Ke);\n}\n")
 
 
 def same_picture(exe, expected, actual):

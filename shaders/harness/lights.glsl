@@ -1,0 +1,37 @@
+// lights.glsl: the harness between contract.glsl and an exercise file (a shade() and its
+// helpers). The viewer, which draws one scene many times, compiles the scene's lights in
+// (LIGHT_COUNT, and bit i of SPOT_LIGHTS, DIRECTIONAL_LIGHTS, SPECULAR_LIGHTS and ENABLED_LIGHTS
+// for light i); without them (one-frame `render`) one program serves every scene.
+//
+// Where they are compiled in and the exercise file does not read them itself (a student's
+// shade(): COMPILE_IN_LIGHTS), its `lightCount` and `lights` become the scene's, constant where
+// they are constant: its loop over the lights unrolls, and each light's type, whether it is on,
+// and a specular term that is 0 (Is·Ks = 0) are constants, so that the branches they decide and
+// the terms they zero are compiled out (llvmpipe runs both sides of a branch). The file's code
+// is unchanged: the same names, the same values.
+
+#ifndef LIGHT_COUNT
+#define LIGHT_COUNT lightCount
+#endif
+
+#ifdef COMPILE_IN_LIGHTS
+bool compiledInBit(int mask, int i) { return ((mask >> i) & 1) != 0; }
+
+Light[MAX_LIGHTS] compiledInLights() {
+  Light scene[MAX_LIGHTS];
+  for (int i = 0; i < MAX_LIGHTS; ++i) {
+    scene[i] = lights[i];
+    scene[i].enabled = i < LIGHT_COUNT && compiledInBit(ENABLED_LIGHTS, i);
+    scene[i].type = compiledInBit(SPOT_LIGHTS, i)          ? SPOT_LIGHT
+                    : compiledInBit(DIRECTIONAL_LIGHTS, i) ? DIRECTIONAL_LIGHT
+                                                           : POINT_LIGHT;
+    scene[i].spot = scene[i].type == SPOT_LIGHT;
+    scene[i].position.w = scene[i].type == DIRECTIONAL_LIGHT ? 0.0 : 1.0;
+    if (!compiledInBit(SPECULAR_LIGHTS, i)) scene[i].specular = vec3(0.0);
+  }
+  return scene;
+}
+
+#define lightCount LIGHT_COUNT
+#define lights compiledInLights()
+#endif

@@ -1,0 +1,66 @@
+#include "grade/handout.h"
+
+#include <stdlib.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+
+#include "util/error.h"
+#include "util/files.h"
+#include "util/paths.h"
+
+namespace phong {
+namespace {
+
+namespace fs = std::filesystem;
+
+// What the kit holds: its file, and where in the data folder it comes from.
+struct KitFile {
+  const char* name;
+  const char* source;
+};
+constexpr KitFile kKit[] = {{"phong.frag", "/assets/kit/phong.frag"},
+                            {"contract.glsl", "/shaders/contract.glsl"},
+                            {"README.md", "/assets/kit/README.md"}};
+
+}  // namespace
+
+std::vector<std::string> writeHandout(const std::string& folder) {
+  std::error_code ec;
+  if (fs::exists(fs::symlink_status(folder, ec)) &&
+      (!fs::is_directory(folder, ec) || !fs::is_empty(folder, ec))) {
+    throw Error(folder, "exists and is not an empty folder: handout writes a kit of its own");
+  }
+  const std::string data = dataDirectory();
+  // Every file read before anything is written: a data folder that lacks one loses nothing.
+  std::vector<std::string> texts;
+  for (const KitFile& file : kKit) {
+    texts.push_back(readFileText(data + file.source, kMiB, "kit files"));
+  }
+  const fs::path target = fs::absolute(folder, ec);
+  std::string pattern =
+      (target.parent_path() / ("." + target.filename().string() + "-XXXXXX")).string();
+  if (::mkdtemp(pattern.data()) == nullptr) {
+    throw Error(folder, std::string("cannot make the kit beside it: ") + std::strerror(errno));
+  }
+  std::vector<std::string> written;
+  try {
+    for (std::size_t i = 0; i < texts.size(); ++i) {
+      writeFileAtomic(pattern + "/" + kKit[i].name,
+                      std::vector<std::uint8_t>(texts[i].begin(), texts[i].end()));
+      written.push_back(kKit[i].name);
+    }
+    fs::remove(folder, ec);  // an empty folder given: the kit takes its place
+    fs::rename(pattern, folder);
+  } catch (const fs::filesystem_error& error) {
+    fs::remove_all(pattern, ec);
+    throw Error(folder, std::string("cannot write the kit: ") + error.code().message());
+  } catch (...) {
+    fs::remove_all(pattern, ec);
+    throw;
+  }
+  return written;
+}
+
+}  // namespace phong
