@@ -30,22 +30,22 @@ vec3 shade(vec3 P, vec3 N, vec3 Kd, vec3 Ke) {
 
   for (int i = 0; i < lightCount; ++i) {
     Light light = lights[i];
-    if (!light.enabled) continue;
+    if (light.enabled) {
+      // TODO 4, the light vector L: the unit vector from P towards the light, in eye space.
+      // view * light.position is the light in eye space; where its w is 0 (a directional
+      // light), it is already the way towards the light.
 
-    // TODO 4, the light vector L: the unit vector from P towards the light, in eye space.
-    // view * light.position is the light in eye space; where its w is 0 (a directional
-    // light), it is already the way towards the light.
+      // TODO 5, the weight f_att · s: 1 for a DIRECTIONAL_LIGHT; attenuation() at the
+      // distance d from P for the others; and for a SPOT_LIGHT, times spotFalloff() with D,
+      // the spot's axis light.direction, taken to eye space as a direction (w = 0).
 
-    // TODO 5, the weight f_att · s: 1 for a DIRECTIONAL_LIGHT; attenuation() at the distance
-    // d from P for the others; and for a SPOT_LIGHT, times spotFalloff() with D, the spot's
-    // axis light.direction, taken to eye space as a direction (w = 0).
+      // TODO 6, the diffuse term (difusa): Il·Kd·max(N·L, 0), when useDiffuse.
 
-    // TODO 6, the diffuse term (difusa): Il·Kd·max(N·L, 0), when useDiffuse.
+      // TODO 7, the specular term (especular): Is·Ks·max(R·V, 0)^α with R = reflect(−L, N),
+      // and none where N·L <= 0 (the light is behind the surface), when useSpecular.
 
-    // TODO 7, the specular term (especular): Is·Ks·max(R·V, 0)^α with R = reflect(−L, N), and
-    // none where N·L <= 0 (the light is behind the surface), when useSpecular.
-
-    // Then: color += weight * (the diffuse term + the specular term);
+      // Then: color += weight * (the diffuse term + the specular term);
+    }
   }
   return clamp(color, 0.0, 1.0);
 }

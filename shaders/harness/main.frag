@@ -25,6 +25,9 @@ vec3 srgbEncode(vec3 c) {
 }
 
 void main() {
+#ifdef COMPILE_IN_LIGHTS
+  compileInLights();  // harness/lights.glsl: the scene's lights, constant where they are
+#endif
   // NO_COLOR_TEXTURE / NO_EMISSIVE_TEXTURE (the viewer's, where no primitive has that texture):
   // the white texture's 1 · factor is the factor, without the sample.
 #ifdef NO_COLOR_TEXTURE

@@ -279,10 +279,9 @@ GlShader compileGouraudVertexStage(const ShaderFiles& files, const ShaderVariant
     // The harness's contract and lights, the file's functions, then phong.vert.
     const std::vector<StagePart> parts = exerciseParts(
         parentDirectory(files.vertex_path), files.fragment_path, fragment, files.vertex_path);
+    // No COMPILE_IN_LIGHTS: phong.vert's main() fills no compiled-in lights.
     GlShader shader = compileSource(
-        GL_VERTEX_SHADER,
-        joinedParts(variant, parts,
-                    "#define GOURAUD_VERTEX_STAGE 1\n" + exerciseDefines(variant, fragment)));
+        GL_VERTEX_SHADER, joinedParts(variant, parts, "#define GOURAUD_VERTEX_STAGE 1\n"));
     if (compiled(shader)) return shader;
     try {
       throwPartsCompileError(parts, infoLog(shader.get(), false), files.fragment_path);
