@@ -78,7 +78,7 @@ int runGradeCommand(const std::vector<std::string>& args) {
   app.add_option("--memory-limit", memory_mb,
                  "MiB of address space each submission's grading may use (default 4096, or "
                  "less where --jobs of them would pass 3/4 of this machine's memory, never under "
-                 "1024)")
+                 "what one needs: 512 MiB and 128 MiB per llvmpipe thread)")
       ->check(numberIn(256, 1 << 20))
       ->type_name("MB");
   std::string gradescope;

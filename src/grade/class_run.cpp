@@ -192,16 +192,17 @@ void runGradings(const std::string& exe, const std::vector<Submission>& submissi
   ChildGroup children("the class was not graded");
   // The mutants' frames once for the whole class, before any student: else the first --jobs
   // students would each draw them.
+  // Each child's drawing (the mutants' too, under the same memory limit) on its share of the cores
+  // (llvmpipe takes them all by default): as fast in all, and a memory limit sized to it
+  // (grade/sandbox.h).
+  if (const char* set = std::getenv("LP_NUM_THREADS"); set == nullptr || *set == '\0') {
+    ::setenv("LP_NUM_THREADS", std::to_string(drawingThreads(options.jobs)).c_str(), 1);
+  }
   ChildSpec draw;
   draw.argv = {exe, "grade", "--draw-mutants"};
   draw.argv.insert(draw.argv.end(), options.grade_args.begin(), options.grade_args.end());
   children.start(draw);
   children.waitAny();
-  // Each student's drawing on its share of the cores (llvmpipe takes them all by default): as
-  // fast in all, and a memory limit sized to it (grade/sandbox.h).
-  if (const char* set = std::getenv("LP_NUM_THREADS"); set == nullptr || *set == '\0') {
-    ::setenv("LP_NUM_THREADS", std::to_string(drawingThreads(options.jobs)).c_str(), 1);
-  }
   std::map<int, std::size_t> student_of_child;
   std::size_t next = 0;
   // False when no child could be made now.

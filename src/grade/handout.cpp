@@ -1,6 +1,7 @@
 #include "grade/handout.h"
 
 #include <stdlib.h>
+#include <sys/stat.h>
 
 #include <cerrno>
 #include <cstring>
@@ -38,12 +39,18 @@ std::vector<std::string> writeHandout(const std::string& folder) {
   for (const KitFile& file : kKit) {
     texts.push_back(readFileText(data + file.source, kMiB, "kit files"));
   }
-  const fs::path target = fs::absolute(folder, ec);
+  // "kit/" as a shell completes it: the folder kit, beside which the kit is made.
+  fs::path target = fs::absolute(folder, ec).lexically_normal();
+  if (target.filename().empty()) target = target.parent_path();
   std::string pattern =
       (target.parent_path() / ("." + target.filename().string() + "-XXXXXX")).string();
   if (::mkdtemp(pattern.data()) == nullptr) {
     throw Error(folder, std::string("cannot make the kit beside it: ") + std::strerror(errno));
   }
+  // mkdtemp's folder is the owner's alone; a kit is for others to read (as the umask allows).
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  fs::permissions(pattern, fs::perms(0777 & ~mask), ec);
   std::vector<std::string> written;
   try {
     for (std::size_t i = 0; i < texts.size(); ++i) {
@@ -51,8 +58,7 @@ std::vector<std::string> writeHandout(const std::string& folder) {
                       std::vector<std::uint8_t>(texts[i].begin(), texts[i].end()));
       written.push_back(kKit[i].name);
     }
-    fs::remove(folder, ec);  // an empty folder given: the kit takes its place
-    fs::rename(pattern, folder);
+    fs::rename(pattern, target);  // an empty folder given: the kit takes its place
   } catch (const fs::filesystem_error& error) {
     fs::remove_all(pattern, ec);
     throw Error(folder, std::string("cannot write the kit: ") + error.code().message());

@@ -30,8 +30,10 @@ std::uint64_t defaultMemoryLimit(int jobs) {
 }
 
 std::vector<ChildPhase> gradingPhases(const SandboxLimits& limits) {
+  // Then the outputs, written by the project's code alone: no bound but the child's own end.
   return {{limits.timeout_s, kWallPerCpuSecond * limits.timeout_s},
-          {limits.diagnosis_timeout_s, kWallPerCpuSecond * limits.diagnosis_timeout_s}};
+          {limits.diagnosis_timeout_s, kWallPerCpuSecond * limits.diagnosis_timeout_s},
+          {0, 0}};
 }
 
 SandboxResult runSandboxed(const std::function<int(const ChildProgress&)>& work,

@@ -38,7 +38,8 @@ int drawingThreads(int jobs);
 // docs/grading.md: glibc reserves address space for a malloc arena per thread).
 std::uint64_t defaultMemoryLimit(int jobs);
 
-// The phases of a grading's child: its cases, then its diagnosis.
+// The phases of a grading's child: its cases, its diagnosis, then its outputs (unbounded: the
+// child writes them once the grading is done, and is never killed half-way through them).
 std::vector<ChildPhase> gradingPhases(const SandboxLimits& limits);
 
 struct SandboxResult {

@@ -48,6 +48,8 @@ int gradeInChild(GradeJob& job, const SubmissionOutputs& outputs) {
     return int(kExitFailure);
   }
   if (report.mutants_missing) return kExitNeedsMutants;  // nothing written: graded again
+  // The outputs' phase (gradingPhases): unbounded, never killed half-way through a file.
+  if (job.on_progress) job.on_progress(kNextChildPhase);
   if (!outputs.junit.empty()) writeText(outputs.junit, formatGradeReportJunit(report));
   if (!outputs.report_dir.empty()) writeGradeReport(report, job, outputs.report_dir);
   if (!outputs.gradescope.empty()) {
@@ -126,7 +128,7 @@ int gradeSubmission(GradeJob job, const SubmissionOutputs& outputs, const Sandbo
     job.mutants = GradeJob::Mutants::IfDrawn;
     result = grade();
   }
-  if (result.outcome != SandboxResult::Outcome::Finished && result.phase >= 1) {
+  if (result.outcome != SandboxResult::Outcome::Finished && result.phase == 1) {
     // The student's cases were drawn in their time; the diagnosis did not finish in its own.
     // The score stands: graded again without the diagnosis, which says why it is missing.
     job.diagnose = false;

@@ -411,9 +411,11 @@ std::pair<int, ChildOutcome> ChildGroup::waitAny() {
     const Clock::time_point now = Clock::now();
     for (auto it = children_.begin(); it != children_.end(); ++it) {
       Child& child = **it;
-      const int over = child.overPhase(now);
-      const bool timed_out = over != 0 || child.timedOut(now);
-      if (!timed_out && !child.exited()) continue;
+      // A child that has ended ended in time, whatever its CPU time reads now.
+      const bool ended = child.exited();
+      const int over = ended ? 0 : child.overPhase(now);
+      const bool timed_out = !ended && (over != 0 || child.timedOut(now));
+      if (!timed_out && !ended) continue;
       child.finish(timed_out);
       child.outcome.over_cpu = over == 1;
       std::pair<int, ChildOutcome> done{child.id, std::move(child.outcome)};

@@ -51,6 +51,7 @@ ShaderVariant Renderer::variantFor(const Scene& scene) const {
       if (light.type == LightType::Spot) key.spot_lights |= bit;
       if (light.type == LightType::Directional) key.directional_lights |= bit;
       if (material_specular && light.specular != glm::vec3(0.0f)) key.specular_lights |= bit;
+      if (light.specular != glm::vec3(0.0f)) key.specular_intensity_lights |= bit;
       if (light.enabled) key.enabled_lights |= bit;
       ++key.light_count;
     }

@@ -218,6 +218,18 @@ std::string joinedParts(const ShaderVariant& variant, const std::vector<StagePar
     }
     if (in == nullptr) break;  // the preamble's: not a file's
     const auto [about, said] = aboutLine(line - in->first_line + 1, message, in->text);
+    const bool harness = in->path.find("/harness/") != std::string::npos ||
+                         (in->path.size() >= 14 &&
+                          in->path.compare(in->path.size() - 14, 14, "/contract.glsl") == 0);
+    if (harness) {
+      // The harness's own lines are right: what breaks them is the file before them (a `}`
+      // missing at its end, another shade(), a name of the harness's taken).
+      throw Error(shaderDisplayName(exercise),
+                  "does not build with the harness after it: " + said + " (at " +
+                      shaderDisplayName(in->path) + ":" + std::to_string(about) +
+                      "): is a `}` missing at the end of your file, or is your shade() not vec3 "
+                      "shade(vec3 P, vec3 N, vec3 Kd, vec3 Ke)? (contract.glsl)");
+    }
     std::string hint;
     if (in->path == exercise &&
         (said.find("redeclar") != std::string::npos || said.find("redefin") != std::string::npos ||
@@ -344,10 +356,12 @@ ShaderFiles phongShaderFiles(const std::string& shader_dir) {
 
 bool ShaderVariant::operator<(const ShaderVariant& other) const {
   return std::tie(lighting_model, encoding, light_count, spot_lights, directional_lights,
-                  specular_lights, enabled_lights, color_texture, emissive_texture, map) <
+                  specular_lights, enabled_lights, specular_intensity_lights, color_texture,
+                  emissive_texture, map) <
          std::tie(other.lighting_model, other.encoding, other.light_count, other.spot_lights,
                   other.directional_lights, other.specular_lights, other.enabled_lights,
-                  other.color_texture, other.emissive_texture, other.map);
+                  other.specular_intensity_lights, other.color_texture, other.emissive_texture,
+                  other.map);
 }
 
 namespace {
@@ -383,6 +397,8 @@ std::string shaderPreamble(const ShaderVariant& variant) {
     text += "#define SPOT_LIGHTS " + std::to_string(variant.spot_lights) + "\n";
     text += "#define DIRECTIONAL_LIGHTS " + std::to_string(variant.directional_lights) + "\n";
     text += "#define SPECULAR_LIGHTS " + std::to_string(variant.specular_lights) + "\n";
+    text += "#define SPECULAR_INTENSITY_LIGHTS " +
+            std::to_string(variant.specular_intensity_lights) + "\n";
     text += "#define ENABLED_LIGHTS " + std::to_string(variant.enabled_lights) + "\n";
     if (!variant.color_texture) text += "#define NO_COLOR_TEXTURE 1\n";
     if (!variant.emissive_texture) text += "#define NO_EMISSIVE_TEXTURE 1\n";

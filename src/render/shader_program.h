@@ -55,6 +55,9 @@ struct ShaderVariant {
   // does not need is compiled out: llvmpipe runs both sides of a branch, so only a constant removes
   // the R·V and pow whose product is 0 anyway.
   unsigned spot_lights = 0, directional_lights = 0, specular_lights = 0, enabled_lights = 0;
+  // Bit i: light i's own I_s ≠ 0 (SPECULAR_INTENSITY_LIGHTS): an exercise file's compiled-in
+  // lights (harness/lights.glsl) take I_s = 0 as the constant it is, whatever Ks.
+  unsigned specular_intensity_lights = 0;
   // With the lights compiled in: false where no primitive of the model has a K_d (K_e) texture,
   // so that the program takes the factor alone (NO_COLOR_TEXTURE, NO_EMISSIVE_TEXTURE) instead of
   // sampling the white texture: the same value, and on llvmpipe a texture sample is a fifth of a

@@ -65,6 +65,15 @@ def main(exe, source):
         done = subprocess.run([exe, "view", "--help"], capture_output=True, text=True, timeout=60)
         check("... and view takes --shader", "--shader" in done.stdout, done.stdout[-200:])
 
+        # "kit2/" as a shell completes it, into an empty folder: the kit, readable by others.
+        empty = os.path.join(tmp, "kit2")
+        os.makedirs(empty)
+        done = subprocess.run([exe, "handout", empty + "/"], capture_output=True, text=True,
+                              timeout=60)
+        check("handout kit/ into an empty folder writes the kit there, readable by others",
+              done.returncode == 0 and sorted(os.listdir(empty)) == files and
+              os.stat(empty).st_mode & 0o005 == 0o005, done.stderr + oct(os.stat(empty).st_mode))
+
         # A folder that is not empty: refused, nothing of it touched.
         taken = os.path.join(tmp, "taken")
         os.makedirs(taken)

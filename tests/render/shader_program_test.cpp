@@ -233,6 +233,22 @@ TEST_F(ShaderTest, AnExerciseFileAndAWholeStageBothBuild) {
     EXPECT_EQ(what.rfind(exercise.string() + ":" + std::to_string(use) + ": ", 0), 0u) << what;
     EXPECT_NE(what.find("contract.glsl declares it"), std::string::npos) << what;
   }
+  // A `}` missing at its end breaks the harness's first line after it: said of the file.
+  {
+    std::ifstream in(shaderDirectory() + "/../tests/students/exercise_correct.frag");
+    std::string text(std::istreambuf_iterator<char>(in), {});
+    text.erase(text.rfind('}'));
+    std::ofstream(exercise) << text;
+  }
+  try {
+    buildProgram({(dir / "phong.vert").string(), exercise.string()}, ShaderVariant());
+    FAIL() << "an exercise file without its last } built";
+  } catch (const Error& error) {
+    const std::string what = error.what();
+    EXPECT_EQ(what.rfind(exercise.string() + ": does not build with the harness after it: ", 0), 0u)
+        << what;
+    EXPECT_NE(what.find("is a `}` missing at the end of your file"), std::string::npos) << what;
+  }
   std::ofstream(exercise) << "float helper(float x) { return x; }\n";
   try {
     buildProgram({(dir / "phong.vert").string(), exercise.string()}, ShaderVariant());
