@@ -141,10 +141,33 @@ std::string withoutOwnVersion(std::string text, const std::string& path) {
 
 }  // namespace
 
+namespace {
+
+// `text` with each comment a space, scanned by hand: std::regex recurses once per character it
+// matches, and a student's comment may be a megabyte long.
+std::string withoutComments(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size();) {
+    if (text.compare(i, 2, "//") == 0) {
+      i = std::min(text.find('\n', i), text.size());
+      out += ' ';
+    } else if (text.compare(i, 2, "/*") == 0) {
+      const std::size_t end = text.find("*/", i + 2);
+      i = end == std::string::npos ? text.size() : end + 2;
+      out += ' ';
+    } else {
+      out += text[i++];
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 bool isExerciseFile(const std::string& text) {
-  static const std::regex comments(R"(//[^\n]*|/\*[\s\S]*?\*/)");
   static const std::regex defines_main(R"(\bvoid\s+main\s*\(\s*(void\s*)?\))");
-  return !std::regex_search(std::regex_replace(text, comments, " "), defines_main);
+  return !std::regex_search(withoutComments(text), defines_main);
 }
 
 namespace {

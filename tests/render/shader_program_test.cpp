@@ -249,6 +249,10 @@ TEST_F(ShaderTest, AnExerciseFileAndAWholeStageBothBuild) {
         << what;
     EXPECT_NE(what.find("is a `}` missing at the end of your file"), std::string::npos) << what;
   }
+  // A main() in a comment is no main(), however long the comment (no regex recursion).
+  EXPECT_TRUE(isExerciseFile(std::string("// void main() {}\n/* ") + std::string(1 << 20, 'x') +
+                             " */\nvec3 shade(vec3 P, vec3 N, vec3 Kd, vec3 Ke) { return P; }"));
+  EXPECT_FALSE(isExerciseFile("void main ( void ) { }"));
   std::ofstream(exercise) << "float helper(float x) { return x; }\n";
   try {
     buildProgram({(dir / "phong.vert").string(), exercise.string()}, ShaderVariant());
