@@ -38,7 +38,7 @@ import subprocess
 import tempfile
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from script_checks import check, run_script  # noqa: E402
+from script_checks import check, processes_mentioning, run_script  # noqa: E402
 
 
 
@@ -357,14 +357,7 @@ def main(exe, source):
               done.returncode == 3 and len(lines) == 1 and
               re.match(r"phong-demo: error: .*looping\.frag: timed out after 3 s of CPU time in "
                        r"case \w+", lines[0]) is not None and done.stdout == "", done.stderr)
-        survivors = []
-        for pid in filter(str.isdigit, os.listdir("/proc")):
-            try:
-                with open(f"/proc/{pid}/cmdline", "rb") as f:
-                    if looping.encode() in f.read():
-                        survivors.append(pid)
-            except OSError:
-                pass
+        survivors = processes_mentioning(looping)
         check("... and leaves no process drawing it", not survivors, str(survivors))
         done = run(exe, looping, "--timeout", "3", "--json")
         check("--json says so too", done.returncode == 3 and "timed out after 3 s of CPU time" in

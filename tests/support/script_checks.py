@@ -35,6 +35,20 @@ def osmesa_built(exe):
                    for line in version.splitlines())
 
 
+def processes_mentioning(text):
+    """The pids of the processes whose command line holds `text` (a path of the test's own)."""
+    import os
+    found = []
+    for pid in filter(str.isdigit, os.listdir("/proc")):
+        try:
+            with open(f"/proc/{pid}/cmdline", "rb") as f:
+                if text.encode() in f.read():
+                    found.append(pid)
+        except OSError:
+            pass
+    return found
+
+
 def run_script(main, usage):
     """Runs main(PHONG_DEMO_EXE, SOURCE_DIR) from the command line; exit 1 on any failure."""
     if len(sys.argv) != 3:

@@ -28,6 +28,7 @@ import tempfile
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from script_checks import processes_mentioning  # noqa: E402
 from viewer_test_support import (Viewer, Xvfb, check, require_tools, run_test,  # noqa: E402
                                  take_file)
 
@@ -218,14 +219,7 @@ def killed_mid_trial(exe, scene_path, data, frag, looping, good_source, private,
             time.sleep(0.1)
         check(not os.listdir(private),
               f"kill -9 of the viewer mid-trial left {os.listdir(private)} in TMPDIR")
-        left = []
-        for pid in filter(str.isdigit, os.listdir("/proc")):
-            try:
-                with open(f"/proc/{pid}/cmdline", "rb") as f:
-                    if private.encode() in f.read():
-                        left.append(pid)
-            except OSError:
-                pass
+        left = processes_mentioning(private)
         check(not left, f"kill -9 of the viewer mid-trial left the trial running: {left}")
         print("kill -9 mid-trial: the trial and its folder are gone")
     finally:
