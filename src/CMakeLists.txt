@@ -100,6 +100,11 @@ add_library(phong_glad STATIC ${GLAD_DIR}/src/gl.c)
 target_include_directories(phong_glad SYSTEM PUBLIC ${GLAD_DIR}/include)
 set_target_properties(phong_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# GLSL read as tokens, and the mistake catalogue's edits over it: the grader's mistakes, and the
+# ladder's rungs made from the solution by the same edits (shaders/mistakes.json, "models").
+add_library(phong_glsl STATIC glsl/glsl_tokens.cpp glsl/glsl_pattern.cpp glsl/mistake_catalogue.cpp)
+target_link_libraries(phong_glsl PUBLIC phong_scene PRIVATE nlohmann_json::nlohmann_json)
+
 add_library(phong_gl STATIC gl/gl.cpp gl/framebuffer.cpp gl/read_pixels.cpp gl/static_buffer.cpp)
 target_link_libraries(phong_gl PUBLIC phong_glad phong_image)
 
@@ -108,7 +113,7 @@ add_library(phong_render STATIC
   render/gpu_model.cpp
   render/phong_uniforms.cpp
   render/renderer.cpp)
-target_link_libraries(phong_render PUBLIC phong_gl phong_scene phong_gltf phong_shading)
+target_link_libraries(phong_render PUBLIC phong_gl phong_glsl phong_scene phong_gltf phong_shading)
 
 # --- platforms: OSMesa (headless) and, with the viewer, the GLFW window --------------------------
 # OSMesa's header only, where it is built (PHONG_OSMESA): the library is opened at run time
@@ -129,7 +134,7 @@ endif()
 
 # --- the slide: one type, one layout and one composition for render, sequences and the window --
 add_library(phong_slide STATIC slide/slide.cpp slide/lesson_slides.cpp)
-target_link_libraries(phong_slide PUBLIC phong_text phong_load phong_scene phong_shading)
+target_link_libraries(phong_slide PUBLIC phong_text phong_load phong_scene phong_shading phong_glsl)
 
 # --- the sessions over the renderer ---------------------------------------------------------------
 add_library(phong_headless STATIC
@@ -147,7 +152,7 @@ target_link_libraries(phong_process PUBLIC phong_util)
 # Grading: a student's shade() against the project's, the diagnosis, the reports, a class.
 add_library(phong_grade STATIC
   grade/grade.cpp grade/submission.cpp grade/cases.cpp grade/diagnosis.cpp grade/format.cpp grade/mistake_matrix.cpp
-  grade/report_html.cpp grade/mistake_catalogue.cpp grade/glsl_pattern.cpp grade/glsl_tokens.cpp
+  grade/report_html.cpp
   grade/mutants.cpp grade/mutant_frames.cpp grade/mutant_diagnosis.cpp grade/sweep.cpp grade/adequacy.cpp grade/variant_folder.cpp grade/sandbox.cpp grade/handout.cpp
   grade/class_run.cpp)
 target_link_libraries(phong_grade PUBLIC phong_headless phong_process

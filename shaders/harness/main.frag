@@ -19,6 +19,11 @@ uniform sampler2D colorTex;     // K_d texture (white when the mesh has none)
 uniform sampler2D emissiveTex;  // K_e texture (white; the factor is black when there is none)
 uniform bool doubleSided;       // glTF material: a back face is lit as seen, normal turned round
 
+// Flat shading's normal: the face's own, from how P changes across the pixel (it faces the eye).
+vec3 flatNormal(vec3 P) {
+  return normalize(cross(dFdx(P), dFdy(P)));
+}
+
 // The sRGB transfer function (IEC 61966-2-1), for SRGB_OUTPUT: linear results encoded.
 vec3 srgbEncode(vec3 c) {
   return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
@@ -43,14 +48,13 @@ void main() {
   vec3 N = normalize(vNormalEye);
   if (doubleSided && !gl_FrontFacing) N = -N;
 #if LIGHTING_MODEL == 3
-  // Flat: the face's own normal, from how P changes across the pixel (it faces the eye).
-  N = normalize(cross(dFdx(vPositionEye), dFdy(vPositionEye)));
+  N = flatNormal(vPositionEye);
 #endif
 #ifdef SHOW_MAP
-  fragColor = vec4(showMap(vPositionEye, N), 1.0);  // phong.frag's false-colour maps
+  fragColor = vec4(showMap(vPositionEye, N), 1.0);  // harness/maps.glsl
 #else
 #if LIGHTING_MODEL == 4
-  // Gouraud: the vertices' light, interpolated, times this pixel's Kd (gouraudVertex).
+  // Gouraud: the vertices' light, interpolated, times this pixel's Kd (harness/gouraud.glsl).
   vec3 color = clamp((useEmissive ? Ke : vec3(0.0)) + Kd * vLitDiffuse + vLitSpecular, 0.0, 1.0);
 #else
   vec3 color = shade(vPositionEye, N, Kd, Ke);

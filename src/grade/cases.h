@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "glsl/mistake_catalogue.h"
 #include "gltf/model_data.h"
-#include "grade/mistake_catalogue.h"
 #include "grade/variant_folder.h"
 #include "image/image.h"
 #include "render/renderer.h"

@@ -4,7 +4,7 @@
 #include <map>
 #include <set>
 
-#include "grade/glsl_tokens.h"
+#include "glsl/glsl_tokens.h"
 
 namespace phong {
 namespace {
@@ -13,19 +13,16 @@ using Tokens = std::vector<GlslToken>;
 
 // Values a student could write one for another: the same kind, the same GLSL type.
 const std::vector<std::vector<std::string>> kSwapGroups = {
-    {"L", "V", "N", "P", "R", "toLight", "light.L"},  // directions and the point
-    {"Kd", "Ks", "Ke", "ambient", "light.Il", "light.Is", "light.diffuse", "light.specular"},
+    {"L", "V", "N", "P", "R", "D"},  // directions and the point
+    {"Kd", "Ks", "Ke", "ambient", "light.diffuse", "light.specular"},
 };
 
-// Names that choose the model, not a term of it: left as they are.
-const std::set<std::string> kModelNames = {"CORRECTED", "BLINN_PHONG",  "FLAT",
-                                           "lambert",   "REPORT_EXACT", "LIGHTING_MODEL"};
 // The term switches and a light's own switch: a condition made of one is a switch a student
 // can ignore.
 const std::set<std::string> kSwitches = {"useAmbient", "useDiffuse", "useSpecular", "useEmissive",
                                          "light.enabled"};
-const std::set<std::string> kTypes = {"float", "int",  "bool",      "vec2",  "vec3",
-                                      "vec4",  "mat4", "Incidence", "Light", "void"};
+const std::set<std::string> kTypes = {"float", "int",  "bool",  "vec2", "vec3",
+                                      "vec4",  "mat4", "Light", "void"};
 const std::set<std::string> kKeywords = {"if", "for", "while", "return", "else"};
 
 struct Span {
@@ -109,25 +106,10 @@ bool binaryAt(const Tokens& t, std::size_t k) {
   return (p.name && !kKeywords.count(p.text)) || p.number || p.text == ")" || p.text == "]";
 }
 
-std::string joined(const Tokens& t, Span s) {
-  std::string out;
-  for (std::size_t i = s.begin; i <= s.end && i < t.size(); ++i) {
-    const bool tight = i == s.begin || t[i].text == "." || t[i - 1].text == "." ||
-                       t[i].text == "(" || t[i].text == ")" || t[i - 1].text == "(" ||
-                       t[i].text == "," || t[i].text == "[" || t[i].text == "]" ||
-                       t[i - 1].text == "[" || (t[i - 1].text == "-" && !binaryAt(t, i - 1)) ||
-                       t[i - 1].text == "!";
-    out += (tight ? "" : " ") + t[i].text;
-    if (t[i].text == ",") out += " ";
-  }
-  return out;
-}
-
-// A function's body, and the parts of it only another model runs.
+// A function's body.
 struct Function {
   std::string name;
   std::size_t first = 0, last = 0;  // the tokens of its body, between its braces
-  std::vector<Span> dead;
 };
 
 std::vector<Function> findFunctions(const Tokens& t) {
@@ -188,36 +170,13 @@ bool ternaryArms(const Tokens& t, std::size_t q, std::size_t* colon, std::size_t
   return false;
 }
 
-void markDead(const Tokens& t, Function& f) {
-  for (std::size_t i = f.first; i <= f.last; ++i) {
-    // if (BLINN_PHONG) { … } / if (FLAT) …: another model's block.
-    if (t[i].text == "if" && t[i + 1].text == "(" &&
-        (t[i + 2].text == "BLINN_PHONG" || t[i + 2].text == "FLAT")) {
-      const std::size_t close = closingToken(t, i + 1);
-      const std::size_t body_end =
-          t[close + 1].text == "{" ? closingToken(t, close + 1) : primaryEnd(t, close + 1);
-      f.dead.push_back({i, body_end});
-    }
-    if (t[i].text != "?") continue;
-    const std::string condition = joined(t, {conditionBegin(t, i), i - 1});
-    std::size_t colon = 0, end = 0;
-    if (!ternaryArms(t, i, &colon, &end)) continue;
-    if (condition == "CORRECTED") f.dead.push_back({colon + 1, end});
-    if (condition == "!light.lambert") f.dead.push_back({i + 1, colon - 1});
-  }
-}
-
 class Generator {
  public:
   Generator(const std::string& source) : source_(source), t_(tokenizeGlsl(source)) {}
 
   std::vector<Mutant> run() {
     std::vector<Function> functions = findFunctions(t_);
-    for (const Function& f : functions) {
-      if (f.name != "shade") helpers_.insert(f.name);
-    }
     for (Function& f : functions) {
-      markDead(t_, f);
       f_ = &f;
       visible_.clear();
       for (std::size_t i = f.first - 1; i-- > 0 && t_[i].text != "{" && t_[i].text != "}";) {
@@ -238,19 +197,9 @@ class Generator {
     return t_[i].text;
   }
 
-  bool live(Span s) const {
-    for (const Span& d : f_->dead) {
-      if (s.begin <= d.end && d.begin <= s.end) return false;
-    }
-    for (std::size_t i = s.begin; i <= s.end; ++i) {
-      if (kModelNames.count(t_[i].text)) return false;
-    }
-    return true;
-  }
-
   // Tokens [s.begin, s.end] replaced by `text`.
   void add(const std::string& op, Span s, const std::string& text) {
-    if (s.begin > s.end || s.end > f_->last || s.begin < f_->first || !live(s)) return;
+    if (s.begin > s.end || s.end > f_->last || s.begin < f_->first) return;
     MistakeEdit edit{t_[s.begin].begin, t_[s.end].end, text};
     if (source_.compare(edit.begin, edit.end - edit.begin, text) == 0) return;
     std::string result = source_;
@@ -328,7 +277,6 @@ class Generator {
     if (tok.number || s == "true" || s == "false") constants(i);
     squares(i);
     scales(i);
-    calls(i);
     statements(i);
     conditions(i);
   }
@@ -402,18 +350,6 @@ class Generator {
     if (it.empty() || (!floats().count(it) && it != "shininess" && it != "light.exponent")) return;
     if (kTypes.count(t_[i - 1].text) || t_[i + 1].text == "=") return;
     add("scale", {t_[i].after_dot ? i - 2 : i, i}, "(2.0 * " + it + ")");
-  }
-
-  // A helper of the shader's own left out around its one argument: eyeDirection(D) as D.
-  void calls(std::size_t i) {
-    if (!t_[i].name || t_[i].after_dot || t_[i + 1].text != "(" || !helpers_.count(t_[i].text))
-      return;
-    const std::size_t close = closingToken(t_, i + 1);
-    for (std::size_t k = i + 2; k < close; ++k) {
-      if (t_[k].text == ",") return;  // one argument only
-      if (t_[k].text == "(") k = closingToken(t_, k);
-    }
-    add("drop_call", {i, close}, "(" + text({i + 2, close - 1}) + ")");
   }
 
   std::set<std::string> floats() const {
@@ -497,7 +433,6 @@ class Generator {
   Tokens t_;
   Function* f_ = nullptr;
   std::set<std::string> visible_;
-  std::set<std::string> helpers_;  // the mutated functions a body may call
   std::set<std::string> made_;
   std::map<std::string, int> ordinal_;
   std::vector<Mutant> out_;
@@ -518,7 +453,6 @@ const std::vector<MutationOperator>& mutationOperators() {
       {"constant", "a constant changed (0 for 1, true for false)"},
       {"square", "d·d written for d, or d for d·d"},
       {"scale", "a value doubled (2·α for α)"},
-      {"drop_call", "a helper of one argument left out (eyeDirection(D) as D)"},
       {"drop_statement", "a statement left out (a guard and what it guards, an assignment)"},
       {"drop_condition", "a condition left out (an if's guard, a ternary's choice)"},
       {"ignore_switch", "a term switch or a light's enabled ignored"},
@@ -527,9 +461,9 @@ const std::vector<MutationOperator>& mutationOperators() {
 }
 
 const std::vector<std::string>& mutatedFunctions() {
-  static const std::vector<std::string> kFunctions = {"attenuation", "spotFalloff", "eyeDirection",
-                                                      "corrected",   "phongTerm",   "contribution",
-                                                      "shade"};
+  static const std::vector<std::string> kFunctions = {
+      "attenuation", "spotFalloff", "toLight",      "lightAttenuation",
+      "lightSpot",   "diffuseTerm", "specularTerm", "shade"};
   return kFunctions;
 }
 

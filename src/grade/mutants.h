@@ -1,6 +1,6 @@
 // The single-edit mutants of the project's shade() and its helpers (docs/grading.md, "Mutation
 // adequacy"): each a mistake a student could make in one place, made by an operator over GLSL
-// tokens (grade/glsl_tokens.h). They measure the graded suite (a mutant no case tells from the
+// tokens (glsl/glsl_tokens.h). They measure the graded suite (a mutant no case tells from the
 // project's shader is a mistake the grader would give full marks) and, beyond the catalogue,
 // name the edit a student's frames match.
 #pragma once
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "grade/mistake_catalogue.h"
+#include "glsl/mistake_catalogue.h"
 
 namespace phong {
 
@@ -20,9 +20,8 @@ struct MutationOperator {
 // Every operator, in the order `grade --adequacy` lists them.
 const std::vector<MutationOperator>& mutationOperators();
 
-// The functions of shaders/phong.frag that are mutated: the corrected model's sum. The code only
-// another model runs (a BLINN_PHONG block, the arm of a `CORRECTED ?` choice the corrected model
-// does not take, the report's spot without N·L) is left alone, as are the model's constants.
+// The functions of shaders/phong.frag that are mutated: the solution's shade() and every helper
+// (the file holds nothing else; the other models are edits of it, shaders/mistakes.json).
 const std::vector<std::string>& mutatedFunctions();
 
 struct Mutant {

@@ -7,6 +7,7 @@
 #include <tuple>
 #include <utility>
 
+#include "glsl/mistake_catalogue.h"
 #include "util/error.h"
 #include "util/files.h"
 #include "util/paths.h"
@@ -201,16 +202,58 @@ struct StagePart {
   int first_line;  // the number its line 1 has
 };
 
-// An exercise file's stage: the preamble, contract.glsl and harness/lights.glsl, the file (its
-// line 1 is line 1), then `after` (harness/main.frag, or phong.vert for Gouraud's vertex stage).
+// An exercise file's stage: the preamble, contract.glsl and harness/lights.glsl, `before` (the
+// harness's that must precede the file), the file (its line 1 is line 1), then `after` (what
+// calls it: harness/main.frag, or phong.vert for Gouraud's vertex stage). Each part is numbered
+// from a range of its own.
 std::vector<StagePart> exerciseParts(const std::string& harness_dir, const std::string& path,
-                                     const std::string& own, const std::string& after_path) {
-  const auto part = [&](const std::string& file, int first_line) {
-    return StagePart{file, withoutOwnVersion(readText(file), file) + "\n", first_line};
+                                     const std::string& own, const std::vector<std::string>& before,
+                                     const std::vector<std::string>& after) {
+  int first_line = 1000001;
+  const auto part = [&](const std::string& file) {
+    StagePart out{file, withoutOwnVersion(readText(file), file) + "\n", first_line};
+    first_line += 1000000;
+    return out;
   };
-  return {part(harness_dir + "/contract.glsl", 1000001),
-          part(harness_dir + "/harness/lights.glsl", 2000001), StagePart{path, own + "\n", 1},
-          part(after_path, 3000001)};
+  std::vector<StagePart> parts = {part(harness_dir + "/contract.glsl"),
+                                  part(harness_dir + "/harness/lights.glsl")};
+  for (const std::string& file : before) parts.push_back(part(file));
+  parts.push_back(StagePart{path, own + "\n", 1});
+  for (const std::string& file : after) parts.push_back(part(file));
+  return parts;
+}
+
+// The exercise file as the model draws it: the report's code as written and Blinn-Phong are the
+// file with the mistake catalogue's edits (shaders/mistakes.json, "models"; docs/lighting.md,
+// "The ladder"). Gouraud sums the corrected model at its vertices, as the CPU reference does.
+std::string asModelDraws(const std::string& own, const std::string& path,
+                         const std::string& harness_dir, const LightingModel& model) {
+  if (model.rung == Rung::Gouraud) return own;
+  std::vector<Mistake> edits;
+  const bool report = model.code == Code::Report, blinn = model.rung == Rung::BlinnPhong;
+  if (!report && !blinn) return own;
+  const std::string catalogue = harness_dir + "/mistakes.json";
+  const ModelEdits models = readModelEdits(catalogue);
+  if (report) edits = models.report_exact;
+  if (blinn) edits.insert(edits.end(), models.blinn_phong.begin(), models.blinn_phong.end());
+  std::string text = own;
+  try {
+    for (const Mistake& edit : edits) {
+      const std::string edited = applyMistake(edit, text, catalogue, path);
+      // The same lines: an error's line number stays the file's own.
+      if (std::count(edited.begin(), edited.end(), '\n') !=
+          std::count(text.begin(), text.end(), '\n'))
+        throw Error(catalogue, "models: " + edit.name + " adds or removes a line");
+      text = edited;
+    }
+  } catch (const Error& error) {
+    throw Error(shaderDisplayName(path), std::string("cannot be drawn as ") +
+                                             (report ? "the report's code" : "Blinn-Phong") +
+                                             ": that model is this file with the edits of " +
+                                             shaderDisplayName(catalogue) + "'s \"models\", and " +
+                                             error.message());
+  }
+  return text;
 }
 
 std::string joinedParts(const ShaderVariant& variant, const std::vector<StagePart>& parts,
@@ -284,8 +327,24 @@ GlShader compileExerciseFragment(const ShaderFiles& files, const std::string& ow
                 "exercise is to write shade() (contract.glsl says what it is given)");
   }
   const std::string harness = parentDirectory(files.vertex_path);
-  const std::vector<StagePart> parts =
-      exerciseParts(harness, files.fragment_path, own, harness + "/harness/main.frag");
+  // (Three searches: std::regex recurses once per character a [\s\S]* between them matches.)
+  static const std::regex map_helpers[] = {std::regex(R"(\bvec3\s+toLight\s*\()"),
+                                           std::regex(R"(\bfloat\s+lightAttenuation\s*\()"),
+                                           std::regex(R"(\bfloat\s+lightSpot\s*\()")};
+  if (variant.map != 0 &&
+      !std::all_of(std::begin(map_helpers), std::end(map_helpers),
+                   [&](const std::regex& r) { return std::regex_search(own, r); })) {
+    throw Error(shaderDisplayName(files.fragment_path),
+                "has no vec3 toLight(Light, vec3), float lightAttenuation(Light, vec3) and float "
+                "lightSpot(Light, vec3): a false-colour map shows what these helpers of the "
+                "solution's compute (docs/inspector.md)");
+  }
+  std::vector<std::string> after;
+  if (variant.map != 0) after.push_back(harness + "/harness/maps.glsl");
+  after.push_back(harness + "/harness/main.frag");
+  const std::vector<StagePart> parts = exerciseParts(
+      harness, files.fragment_path,
+      asModelDraws(own, files.fragment_path, harness, variant.lighting_model), {}, after);
   GlShader shader =
       compileSource(GL_FRAGMENT_SHADER, joinedParts(variant, parts, exerciseDefines(variant, own)));
   if (!compiled(shader)) {
@@ -294,26 +353,21 @@ GlShader compileExerciseFragment(const ShaderFiles& files, const std::string& ow
   return shader;
 }
 
-// Gouraud's vertex stage: the fragment file's functions (GOURAUD_VERTEX_STAGE defined) and then
-// the vertex file, numbered on from the fragment file's last line (Mesa does not report the
-// source number of `#line L S`): an error names the file and line it is in.
+// Gouraud's vertex stage (GOURAUD_VERTEX_STAGE defined): an exercise file's shade(), called by
+// harness/gouraud.glsl, then phong.vert; or a whole file's functions, its gouraudVertex() among
+// them, then phong.vert numbered on from the file's last line (Mesa does not report the source
+// number of `#line L S`): an error names the file and line it is in.
 GlShader compileGouraudVertexStage(const ShaderFiles& files, const ShaderVariant& variant) {
   const std::string vertex = withoutOwnVersion(readText(files.vertex_path), files.vertex_path);
   const std::string fragment =
       withoutOwnVersion(readText(files.fragment_path), files.fragment_path) + "\n";
   const int fragment_lines = int(std::count(fragment.begin(), fragment.end(), '\n'));
-  // phong.vert calls it: without it the driver's error would name phong.vert, a file the
-  // student did not touch.
-  static const std::regex defines_it(R"(\bvoid\s+gouraudVertex\s*\()");
-  if (!std::regex_search(fragment, defines_it)) {
-    throw Error(shaderDisplayName(files.fragment_path),
-                "has no gouraudVertex(): the Gouraud model sums the light at the vertices with "
-                "it, this file compiled into the vertex stage (docs/lighting.md, \"Gouraud\")");
-  }
   if (isExerciseFile(fragment)) {
-    // The harness's contract and lights, the file's functions, then phong.vert.
-    const std::vector<StagePart> parts = exerciseParts(
-        parentDirectory(files.vertex_path), files.fragment_path, fragment, files.vertex_path);
+    // The harness's contract and lights, gouraud.glsl, the file's functions, then phong.vert.
+    const std::string harness = parentDirectory(files.vertex_path);
+    const std::vector<StagePart> parts =
+        exerciseParts(harness, files.fragment_path, fragment, {harness + "/harness/gouraud.glsl"},
+                      {files.vertex_path});
     // No COMPILE_IN_LIGHTS: phong.vert's main() fills no compiled-in lights.
     GlShader shader = compileSource(
         GL_VERTEX_SHADER, joinedParts(variant, parts, "#define GOURAUD_VERTEX_STAGE 1\n"));
@@ -323,6 +377,14 @@ GlShader compileGouraudVertexStage(const ShaderFiles& files, const ShaderVariant
     } catch (const Error& error) {
       throw Error(error.file(), error.message() + " (the Gouraud model's vertex stage)");
     }
+  }
+  // A whole file of its own (a course's older handout): its gouraudVertex(), which phong.vert
+  // calls; without it the driver's error would name phong.vert, a file the student did not touch.
+  static const std::regex defines_it(R"(\bvoid\s+gouraudVertex\s*\()");
+  if (!std::regex_search(fragment, defines_it)) {
+    throw Error(shaderDisplayName(files.fragment_path),
+                "has no gouraudVertex(): the Gouraud model sums the light at the vertices with "
+                "it, this file compiled into the vertex stage (docs/lighting.md, \"Gouraud\")");
   }
   std::string source = shaderPreamble(variant);
   source.insert(source.rfind("#line 1\n"), "#define GOURAUD_VERTEX_STAGE 1\n");

@@ -16,6 +16,9 @@ struct StepCode {
   std::string written;  // the path as the lesson gives it, for messages
   std::string part;     // a function's name, or a `// part: NAME` section's
   std::string label;    // what the excerpt's title calls the file; "": the file's name
+  // "": the file as it is; "report_exact" or "blinn_phong": the file as that model draws it,
+  // with the edits of the mistake catalogue beside it (shaders/mistakes.json, "models").
+  std::string model;
   std::vector<std::string> highlight;  // each marks the lines of the part that hold it
 };
 

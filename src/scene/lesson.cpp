@@ -211,7 +211,8 @@ StepClaim readClaim(const LessonReader& r, const json& value, const std::string&
   return claim;
 }
 
-// "code": [{"file": F, "part": NAME, "highlight": [TEXT, ...], "label": L}, ...], one or two.
+// "code": [{"file": F, "part": NAME, "highlight": [TEXT, ...], "label": L, "model": M}, ...],
+// one or two.
 std::vector<StepCode> readCode(const LessonReader& r, const json& value, const std::string& path,
                                const std::string& base_dir) {
   if (!value.is_array() || value.empty() || value.size() > kMaxCodeExcerpts) {
@@ -221,7 +222,7 @@ std::vector<StepCode> readCode(const LessonReader& r, const json& value, const s
   for (std::size_t i = 0; i < value.size(); ++i) {
     const std::string where = path + "[" + std::to_string(i) + "]";
     const json& entry = value[i];
-    r.expectObject(entry, where, {"file", "part", "highlight", "label"});
+    r.expectObject(entry, where, {"file", "part", "highlight", "label", "model"});
     if (!entry.contains("file") || !entry.contains("part"))
       r.fail(where, "needs a file and a part");
     StepCode code;
@@ -233,6 +234,13 @@ std::vector<StepCode> readCode(const LessonReader& r, const json& value, const s
       r.fail(where + ".part", "must be a function's or a part's name (letters, digits, _)");
     }
     if (entry.contains("label")) code.label = r.text(entry["label"], where + ".label", 60);
+    if (entry.contains("model")) {
+      code.model = r.text(entry["model"], where + ".model", 64);
+      if (code.model != "report_exact" && code.model != "blinn_phong") {
+        r.fail(where + ".model",
+               "must be report_exact or blinn_phong (shaders/mistakes.json's models)");
+      }
+    }
     if (entry.contains("highlight")) {
       const json& marks = entry["highlight"];
       if (!marks.is_array()) r.fail(where + ".highlight", "must be an array of text");

@@ -102,7 +102,7 @@ float spotFactor(float cos_theta, float cutoff_deg, float exponent) {
 namespace {
 
 // Gouraud: the corrected sum at each vertex of the point's triangle, with Kd = 1 and Ke = 0 (the
-// pixel's Kd multiplies it afterwards), split into its diffuse and specular light.
+// pixel's Kd multiplies it afterwards), split into its diffuse and specular light, each clamped.
 GouraudTerms gouraudTerms(const Scene& scene, const glm::mat4& view, const SurfaceSample& sample) {
   Scene at_vertex = scene;
   at_vertex.lighting_model = {Rung::Phong, Code::Corrected};
@@ -128,6 +128,10 @@ GouraudTerms gouraudTerms(const Scene& scene, const glm::mat4& view, const Surfa
       vertex.diffuse_light += weight * light.diffuse;
       vertex.specular_light += weight * light.specular;
     }
+    // Each clamped at the vertex, as shade() clamps its sum and fixed-function OpenGL a vertex's
+    // primary and secondary colour (harness/gouraud.glsl makes each with one shade()).
+    vertex.diffuse_light = glm::clamp(vertex.diffuse_light, 0.0f, 1.0f);
+    vertex.specular_light = glm::clamp(vertex.specular_light, 0.0f, 1.0f);
     out.diffuse_light += out.barycentric[k] * vertex.diffuse_light;
     out.specular_light += out.barycentric[k] * vertex.specular_light;
   }

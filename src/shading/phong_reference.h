@@ -69,8 +69,8 @@ struct LightTerms {
 // Gouraud's sum at one vertex, split where the pixel's Kd goes (docs/lighting.md, "Gouraud").
 struct GouraudVertex {
   SurfaceVertex vertex;
-  glm::vec3 diffuse_light{0.0f};   // Ia + Σ f_att·s·Il·max(N·L, 0): the light per unit Kd
-  glm::vec3 specular_light{0.0f};  // Σ f_att·s·Is·Ks·max(R·V, 0)^α
+  glm::vec3 diffuse_light{0.0f};  // Ia + Σ f_att·s·Il·max(N·L, 0), the light per unit Kd, clamped
+  glm::vec3 specular_light{0.0f};  // Σ f_att·s·Is·Ks·max(R·V, 0)^α, clamped to [0, 1]
 };
 
 // Gouraud at a point: its triangle's vertex sums, and their interpolation at P.

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "glsl/mistake_catalogue.h"
 #include "scene/scene_overrides.h"
 #include "shading/false_colour.h"
 #include "util/error.h"
@@ -59,6 +60,22 @@ void checkClaim(const StepClaim& claim, const Scene& scene, const std::string& w
   }
 }
 
+// A step's code as its model draws it: the file with the edits that make that model of it
+// (the catalogue beside the file, shaders/mistakes.json's "models"), so that Blinn-Phong's
+// lobe is shown as it is drawn, from the one solution.
+std::string asModelWrites(const std::string& text, const StepCode& code) {
+  if (code.model.empty()) return text;
+  const std::string catalogue =
+      code.file.substr(0, code.file.find_last_of('/') + 1) + "mistakes.json";
+  const ModelEdits models = readModelEdits(catalogue);
+  std::string out = text;
+  for (const Mistake& edit :
+       code.model == "blinn_phong" ? models.blinn_phong : models.report_exact) {
+    out = applyMistake(edit, out, catalogue, code.written);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<Slide> loadLessonSlides(const Lesson& lesson, std::map<std::string, ModelData>& models,
@@ -89,8 +106,8 @@ std::vector<Slide> loadLessonSlides(const Lesson& lesson, std::map<std::string, 
     for (std::size_t k = 0; k < step.code.size(); ++k) {
       const StepCode& code = step.code[k];
       try {
-        slide.code.push_back(
-            cutCodeExcerpt(readFileText(code.file, kMaxCodeFileBytes, "code files"), code));
+        slide.code.push_back(cutCodeExcerpt(
+            asModelWrites(readFileText(code.file, kMaxCodeFileBytes, "code files"), code), code));
       } catch (const Error& error) {
         const Error said(lesson.path, "steps[" + std::to_string(i) + "].code[" + std::to_string(k) +
                                           "]: " + error.what());

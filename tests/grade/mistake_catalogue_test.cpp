@@ -9,8 +9,9 @@
 
 #include <gtest/gtest.h>
 
-#include "grade/glsl_pattern.h"
-#include "grade/mistake_catalogue.h"
+#include "glsl/glsl_pattern.h"
+#include "glsl/mistake_catalogue.h"
+#include "render/shader_program.h"
 #include "util/error.h"
 #include "util/files.h"
 #include "util/paths.h"
@@ -18,19 +19,13 @@
 namespace phong {
 namespace {
 
-// Local variables and parameters of shaders/phong.frag, and new names for them.
-const std::vector<std::pair<std::string, std::string>> kRenames = {{"NdotL", "nDotL"},
-                                                                   {"toLight", "towardsLight"},
-                                                                   {"lightEye", "lightInEye"},
-                                                                   {"R", "reflected"},
-                                                                   {"color", "total"},
-                                                                   {"V", "toEye"},
-                                                                   {"N", "normal"},
-                                                                   {"d", "dist"},
-                                                                   {"C", "coefficients"},
-                                                                   {"cosTheta", "cosAt"},
-                                                                   {"cosCutoff", "cosEdge"},
-                                                                   {"n", "falloff"}};
+// Local variables and parameters of shaders/phong.frag (and of the harness's main(), which the
+// catalogue patches with it), and new names for them.
+const std::vector<std::pair<std::string, std::string>> kRenames = {
+    {"Pl", "lightAt"},        {"R", "reflected"}, {"color", "total"},    {"V", "toEye"},
+    {"N", "normal"},          {"d", "dist"},      {"C", "coefficients"}, {"cosTheta", "cosAt"},
+    {"cosCutoff", "cosEdge"}, {"n", "falloff"},   {"L", "towardsLight"}, {"D", "axis"},
+    {"terms", "lit"},         {"light", "lamp"}};
 
 // Every whole word `from` not after a '.' (a field), as a careful editor's rename would.
 std::string renamed(std::string text) {
@@ -43,7 +38,8 @@ std::string renamed(std::string text) {
 TEST(MistakeCatalogue, EachMistakeStillAppliesAfterLocalsAreRenamed) {
   const std::string shader = shaderDirectory() + "/phong.frag";
   const std::string catalogue = shaderDirectory() + "/mistakes.json";
-  const std::string source = readFileText(shader, kMiB, "shaders");
+  const std::string source =
+      wholeFragmentStage(shaderDirectory(), readFileText(shader, kMiB, "shaders"));
   const std::string source_renamed = renamed(source);
   ASSERT_NE(source_renamed, source);
   for (const auto& [from, to] : kRenames) {
@@ -65,7 +61,8 @@ TEST(MistakeCatalogue, EachMistakeStillAppliesAfterLocalsAreRenamed) {
 TEST(MistakeCatalogue, PairsThatTouchTheSameTextOverlap) {
   const std::string shader = shaderDirectory() + "/phong.frag";
   const std::string catalogue = shaderDirectory() + "/mistakes.json";
-  const std::string source = readFileText(shader, kMiB, "shaders");
+  const std::string source =
+      wholeFragmentStage(shaderDirectory(), readFileText(shader, kMiB, "shaders"));
   const std::vector<Mistake> mistakes = readMistakeCatalogue(catalogue);
   const auto place = [&](const std::string& name) {
     for (const Mistake& m : mistakes) {
@@ -77,7 +74,7 @@ TEST(MistakeCatalogue, PairsThatTouchTheSameTextOverlap) {
     const MistakeEdit x = place(a), y = place(b);
     return x.begin < y.end && y.begin < x.end;
   };
-  EXPECT_TRUE(overlap("blinn_phong", "specular_with_kd"));         // one line between them
+  EXPECT_TRUE(overlap("blinn_phong", "specular_times_n_dot_l"));   // the same return line
   EXPECT_TRUE(overlap("fixed_function_spot", "hard_edged_spot"));  // the same line
   EXPECT_FALSE(overlap("blinn_phong", "hard_edged_spot"));
   EXPECT_FALSE(overlap("ambient_without_kd", "attenuation_d_for_d_squared"));

@@ -61,37 +61,34 @@ TEST(Mutants, EachIsOneEditUnlikeTheSourceAndTheOthers) {
   }
 }
 
-TEST(Mutants, NoneInAnotherModelsCode) {
-  const std::string source = projectShader();
-  const std::size_t report = source.find("Incidence reportExact(int i, vec3 P) {");
-  const std::size_t report_end = source.find("\n}\n", report);
-  const std::size_t blinn = source.find("if (BLINN_PHONG) {");
-  const std::size_t blinn_end = source.find("return color;\n  }", blinn);
-  ASSERT_NE(report, std::string::npos);
-  ASSERT_NE(blinn, std::string::npos);
-  for (const Mutant& m : generateMutants(source)) {
-    EXPECT_FALSE(m.edit.begin >= report && m.edit.begin < report_end) << m.id;
-    EXPECT_FALSE(m.edit.end > blinn && m.edit.begin < blinn_end) << m.id;
-    EXPECT_EQ(m.before.find("CORRECTED"), std::string::npos) << m.id;
+// The solution holds shade() and its helpers only: each is mutated (a helper left out of the list
+// would be a part of the sum no mutant measures the suite on).
+TEST(Mutants, EveryFunctionOfTheSolutionIsMutated) {
+  const std::vector<Mutant> mutants = generateMutants(projectShader());
+  for (const std::string& function : mutatedFunctions()) {
+    EXPECT_TRUE(std::any_of(mutants.begin(), mutants.end(), [&](const Mutant& m) {
+      return m.function == function;
+    })) << function;
   }
 }
 
 TEST(Mutants, StudentsEditsAreAmongThem) {
   const std::vector<Mutant> m = generateMutants(projectShader());
-  EXPECT_TRUE(find(m, "shade", "drop_normalize", "normalize(-P)", "(-P)"));       // V not unit
-  EXPECT_TRUE(find(m, "phongTerm", "swap", "light.Is", "light.Il"));              // Il for Is
-  EXPECT_TRUE(find(m, "phongTerm", "swap", "Ks", "Kd"));                          // Kd for Ks
-  EXPECT_TRUE(find(m, "phongTerm", "ignore_switch", "useSpecular &&", ""));       // switch
-  EXPECT_TRUE(find(m, "shade", "ignore_switch", "if (useAmbient)", ""));          // switch
-  EXPECT_TRUE(find(m, "attenuation", "square", "d * d", "d"));                    // c2·d
-  EXPECT_TRUE(find(m, "corrected", "drop_factor", "fatt *", ""));                 // no f_att
-  EXPECT_TRUE(find(m, "phongTerm", "scale", "shininess", "(2.0 * shininess)"));   // 2·α
-  EXPECT_TRUE(find(m, "phongTerm", "drop_clamp", "max(NdotL, 0.0)", "(NdotL)"));  // N·L < 0
-  EXPECT_TRUE(find(m, "corrected", "drop_call", "eyeDirection(light.direction)",
-                   "(light.direction)"));  // D in world
-  EXPECT_TRUE(find(m, "phongTerm", "drop_condition", "if (specular && useSpecular && NdotL > 0.0)",
-                   ""));  // the whole guard, and each of its conjuncts
-  EXPECT_TRUE(find(m, "phongTerm", "drop_condition", "&& NdotL > 0.0", ""));  // no guard
+  EXPECT_TRUE(find(m, "shade", "drop_normalize", "normalize(-P)", "(-P)"));          // V not unit
+  EXPECT_TRUE(find(m, "diffuseTerm", "swap", "light.diffuse", "Kd"));                // Kd for Il
+  EXPECT_TRUE(find(m, "specularTerm", "swap", "Ks", "light.specular"));              // Is for Ks
+  EXPECT_TRUE(find(m, "shade", "ignore_switch", "if (useSpecular)", ""));            // switch
+  EXPECT_TRUE(find(m, "shade", "ignore_switch", "if (useAmbient)", ""));             // switch
+  EXPECT_TRUE(find(m, "shade", "ignore_switch", "if (light.enabled)", ""));          // a light off
+  EXPECT_TRUE(find(m, "attenuation", "square", "d * d", "d"));                       // c2·d
+  EXPECT_TRUE(find(m, "shade", "drop_factor", "lightAttenuation(light, P) *", ""));  // no f_att
+  EXPECT_TRUE(find(m, "specularTerm", "scale", "shininess", "(2.0 * shininess)"));   // 2·α
+  EXPECT_TRUE(find(m, "diffuseTerm", "drop_clamp", "max(dot(N, L), 0.0)", "(dot(N, L))"));
+  EXPECT_TRUE(find(m, "toLight", "drop_factor", "view *", ""));  // the light in world space
+  EXPECT_TRUE(find(m, "specularTerm", "drop_statement", "if (dot(N, L) <= 0.0) return vec3(0.0);",
+                   ""));  // no guard
+  EXPECT_TRUE(find(m, "lightAttenuation", "drop_statement",
+                   "if (light.type == DIRECTIONAL_LIGHT) return 1.0;", ""));  // f_att at infinity
 }
 
 TEST(Mutants, ASmallShadeOfOnesOwn) {

@@ -184,12 +184,15 @@ TEST_F(ShaderTest, GouraudsVertexStageBuildsAndNamesTheFileOfAnError) {
   expectError("phong.vert", vertex_line, "aTexcoordQ");
   fs::copy_file(shaderDirectory() + "/phong.vert", dir / "phong.vert",
                 fs::copy_options::overwrite_existing);
-  // A whole stage of before the ladder: main() and gl_FrontFacing in the vertex stage.
+  // A whole stage with a gouraudVertex() of its own that does not know it is compiled into the
+  // vertex stage too: its main()'s dFdx is the vertex stage's error, said of phong.frag.
   writeWholeStage(dir);
-  for (int guard; (guard = lineOf(dir / "phong.frag", "#ifndef GOURAUD_VERTEX_STAGE")) > 0;)
-    replaceLine(dir / "phong.frag", guard, "#if 1");
-  expectError("phong.frag", lineOf(dir / "phong.frag", "gl_FrontFacing"),
-              "GOURAUD_VERTEX_STAGE defined");
+  std::ofstream(dir / "phong.frag", std::ios::app)
+      << "void gouraudVertex(vec3 P, vec3 N, out vec3 diffuseLight, out vec3 specularLight) {\n"
+         "  diffuseLight = shade(P, N, vec3(1.0), vec3(0.0));\n"
+         "  specularLight = vec3(0.0);\n"
+         "}\n";
+  expectError("phong.frag", lineOf(dir / "phong.frag", "dFdx"), "GOURAUD_VERTEX_STAGE defined");
   // Without gouraudVertex() at all: said of phong.frag, not of the phong.vert that calls it.
   const int definition = lineOf(dir / "phong.frag", "void gouraudVertex(");
   ASSERT_GT(definition, 0);
@@ -341,11 +344,11 @@ TEST_F(ShaderTest, AUniformOfAnotherTypeIsNamedWithBothTypes) {
 // compiles it, reports its error once, and falls back to the last program that built.
 TEST_F(ShaderTest, APrewarmThatFailsLeavesTheErrorToTheDraw) {
   const fs::path dir = copyShaders("phong_shader_prewarm");
-  const int line = lineOf(dir / "phong.frag", "const bool CORRECTED");
+  const int line = lineOf(dir / "phong.frag", "float attenuation(vec3 C, float d) {");
   ASSERT_GT(line, 0);
   replaceLine(dir / "phong.frag", line,
               "#if REPORT_EXACT == 1\nbroken_in_report_exact;\n#endif\n"
-              "const bool CORRECTED = (REPORT_EXACT == 0);");
+              "float attenuation(vec3 C, float d) {");
   Renderer renderer(phongShaderFiles(dir.string()), LightCounts::CompiledIn);  // corrected: builds
   Scene scene;
   scene.lighting_model = kReportExact;
@@ -364,10 +367,10 @@ TEST_F(ShaderTest, APrewarmThatFailsLeavesTheErrorToTheDraw) {
 TEST_F(ShaderTest, CompileErrorNamesTheErrorNotAnEarlierWarning) {
   const fs::path dir = copyShaders("phong_shader_warning");
   // An uninitialised variable is a warning on Mesa; the undeclared Q below it is the error.
-  const int warning_line = lineOf(dir / "phong.frag", "const bool CORRECTED");
+  const int warning_line = lineOf(dir / "phong.frag", "float attenuation(vec3 C, float d) {");
   ASSERT_GT(warning_line, 0);
   replaceLine(dir / "phong.frag", warning_line,
-              "const bool CORRECTED = (REPORT_EXACT == 0); float warnMe() { float q; return q; }");
+              "float warnMe() { float q; return q; } float attenuation(vec3 C, float d) {");
   const int error_line = lineOf(dir / "phong.frag", "vec3 V = normalize(-P);");
   replaceLine(dir / "phong.frag", error_line, "  vec3 V = normalize(-Q);");
   try {

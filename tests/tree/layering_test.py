@@ -20,9 +20,11 @@ import sys
 import tempfile
 
 # What each layer may use, besides itself. The order of the list is the order of the layers:
-# grade above headless, headless above slide, slide above text and image; process (the one
+# grade above headless, headless above slide, slide above text and image; glsl (GLSL as tokens,
+# the catalogue's edits) under render and slide, which draw and show the ladder's rungs with them;
+# process (the one
 # child runner) is used by grade and viewer only.
-BELOW_RENDER = {"gl", "scene", "gltf", "image", "shading", "util"}
+BELOW_RENDER = {"gl", "glsl", "scene", "gltf", "image", "shading", "util"}
 ALLOWED = {
     "util": set(),
     "scene": {"util"},
@@ -30,6 +32,7 @@ ALLOWED = {
     "gltf": {"image", "util"},
     "video": {"image", "util"},
     "shading": {"scene", "image", "util"},
+    "glsl": {"scene", "util"},
     "text": {"image", "shading", "scene", "util"},
     "load": {"scene", "gltf", "image", "shading", "util"},
     "gl": {"image", "util"},
@@ -56,7 +59,8 @@ EXTRA_TARGETS = {"phong_glad": "gl", "phong_imgui_backends": "viewer", "phong_wa
 
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([a-z_]+)/[^"]+"', re.M)
 # The plain-data layers: no UI toolkit, no window system, no GL (nor the layers that bring them).
-PLAIN_DATA = {"util", "scene", "image", "text", "gltf", "video", "shading", "load", "slide"}
+PLAIN_DATA = {"util", "scene", "image", "text", "gltf", "video", "shading", "load", "slide",
+              "glsl"}
 TOOLKIT = re.compile(r'^\s*#\s*include\s*[<"]((?:imgui|GLFW/|glad/|EGL/|GL/)[^>"]*)[>"]', re.M)
 LINK = re.compile(r"target_link_libraries\(\s*(phong_\w+)([^)]*)\)", re.S)
 

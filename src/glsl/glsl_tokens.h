@@ -1,5 +1,5 @@
 // GLSL read as tokens, whitespace and comments apart: what the catalogue's pattern matcher
-// (grade/glsl_pattern.h) and the mutant generator (grade/mutants.h) work on.
+// (glsl/glsl_pattern.h) and the mutant generator (grade/mutants.h) work on.
 #pragma once
 
 #include <string>

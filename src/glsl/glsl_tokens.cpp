@@ -1,4 +1,4 @@
-#include "grade/glsl_tokens.h"
+#include "glsl/glsl_tokens.h"
 
 #include <array>
 #include <cctype>

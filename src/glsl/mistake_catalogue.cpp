@@ -1,4 +1,4 @@
-#include "grade/mistake_catalogue.h"
+#include "glsl/mistake_catalogue.h"
 
 #include <algorithm>
 #include <cctype>
@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "grade/glsl_pattern.h"
+#include "glsl/glsl_pattern.h"
 #include "scene/strict_json.h"
 #include "util/error.h"
 #include "util/files.h"
@@ -35,14 +35,47 @@ bool isIdentifier(const std::string& name) {
          });
 }
 
+// "models": {"report_exact": [NAME, ...], "blinn_phong": [NAME, ...]}: each rung the
+// mistakes of those names, applied in that order.
+ModelEdits modelsIn(const json& doc, const std::vector<Mistake>& mistakes,
+                    const std::string& file) {
+  ModelEdits out;
+  const auto models = doc.find("models");
+  if (models == doc.end()) return out;
+  if (!models->is_object()) throw Error(file, "models: must be an object");
+  for (const auto& [key, names] : models->items()) {
+    std::vector<Mistake>* rung = key == "report_exact"  ? &out.report_exact
+                                 : key == "blinn_phong" ? &out.blinn_phong
+                                                        : nullptr;
+    if (rung == nullptr) {
+      throw Error(
+          file, "models." + printable(key, false) + ": unknown model (report_exact, blinn_phong)");
+    }
+    if (!names.is_array() || names.empty()) {
+      throw Error(file, "models." + key + ": must be a non-empty array of mistake names");
+    }
+    for (const json& name : names) {
+      const auto it = std::find_if(mistakes.begin(), mistakes.end(), [&](const Mistake& m) {
+        return name.is_string() && m.name == name.get_ref<const std::string&>();
+      });
+      if (it == mistakes.end()) {
+        throw Error(file, "models." + key + ": " + printable(name.dump(), false) +
+                              " is not a mistake's name");
+      }
+      rung->push_back(*it);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<Mistake> parseMistakeCatalogue(const std::string& text, const std::string& file) {
   const json doc = parseStrictJson(text, file);
   if (!doc.is_object()) throw Error(file, "must be a JSON object with \"mistakes\"");
   for (const auto& [key, value] : doc.items()) {
-    if (key != "about" && key != "mistakes") {
-      throw Error(file, printable(key, false) + ": unknown key (about, mistakes)");
+    if (key != "about" && key != "mistakes" && key != "models") {
+      throw Error(file, printable(key, false) + ": unknown key (about, mistakes, models)");
     }
   }
   const auto mistakes = doc.find("mistakes");
@@ -82,11 +115,21 @@ std::vector<Mistake> parseMistakeCatalogue(const std::string& text, const std::s
     }
     out.push_back(std::move(m));
   }
+  modelsIn(doc, out, file);  // checked here too: a wrong "models" is the catalogue's error
   return out;
 }
 
 std::vector<Mistake> readMistakeCatalogue(const std::string& path) {
   return parseMistakeCatalogue(readFileText(path, kMiB, "mistake catalogues"), path);
+}
+
+ModelEdits parseModelEdits(const std::string& text, const std::string& file) {
+  const std::vector<Mistake> mistakes = parseMistakeCatalogue(text, file);
+  return modelsIn(parseStrictJson(text, file), mistakes, file);
+}
+
+ModelEdits readModelEdits(const std::string& path) {
+  return parseModelEdits(readFileText(path, kMiB, "mistake catalogues"), path);
 }
 
 namespace {

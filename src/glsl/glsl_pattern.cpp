@@ -1,9 +1,9 @@
-#include "grade/glsl_pattern.h"
+#include "glsl/glsl_pattern.h"
 
 #include <set>
 #include <vector>
 
-#include "grade/glsl_tokens.h"
+#include "glsl/glsl_tokens.h"
 #include "util/error.h"
 
 namespace phong {
