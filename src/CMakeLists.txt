@@ -153,7 +153,7 @@ target_link_libraries(phong_process PUBLIC phong_util)
 add_library(phong_grade STATIC
   grade/grade.cpp grade/submission.cpp grade/cases.cpp grade/diagnosis.cpp grade/format.cpp grade/mistake_matrix.cpp
   grade/report_html.cpp
-  grade/mutants.cpp grade/mutant_frames.cpp grade/mutant_diagnosis.cpp grade/sweep.cpp grade/adequacy.cpp grade/variant_folder.cpp grade/sandbox.cpp grade/handout.cpp
+  grade/kit_frames.cpp grade/mutants.cpp grade/mutant_frames.cpp grade/mutant_diagnosis.cpp grade/sweep.cpp grade/adequacy.cpp grade/variant_folder.cpp grade/sandbox.cpp grade/handout.cpp
   grade/class_run.cpp)
 target_link_libraries(phong_grade PUBLIC phong_headless phong_process
   PRIVATE nlohmann_json::nlohmann_json)

@@ -7,8 +7,11 @@
 #include "app/commands.h"
 #include "grade/adequacy.h"
 #include "grade/class_run.h"
+#include "grade/kit_frames.h"
 #include "grade/mistake_matrix.h"
 #include "grade/submission.h"
+#include "util/error.h"
+#include "util/paths.h"
 
 namespace phong {
 namespace {
@@ -123,6 +126,13 @@ int runGradeCommand(const std::vector<std::string>& args) {
                  "--adequacy: also write each mutant the cases kill into DIR as a student's "
                  "file (DIR/<operator>-<line>-<column>-<n>.frag), to grade as a class")
       ->type_name("DIR");
+  std::string kit;
+  bool no_kit = false;
+  app.add_option("--kit", kit,
+                 "a self-check: grade against this kit's reference frames, without the solution "
+                 "(a file inside a kit is graded so by itself)")
+      ->type_name("DIR");
+  app.add_flag("--no-kit", no_kit, "grade a file inside a kit against the solution all the same");
   if (!parseCommandLine(app, "grade", args)) return kExitOk;
   if (memory_mb == 0) memory_mb = double(defaultMemoryLimit(jobs) >> 20);
   if (draw_mutants) {
@@ -169,6 +179,12 @@ int runGradeCommand(const std::vector<std::string>& args) {
     throw UsageError("grade", "--jobs and --csv are for a class: give a folder of submissions");
   }
   job.student = inputs.front();
+  job.kit = !kit.empty() ? kit : no_kit ? "" : kitHolding(job.student);
+  if (job.kit.empty() && !std::filesystem::is_regular_file(shaderDirectory() + "/phong.frag", ec)) {
+    throw Error(shaderDirectory() + "/phong.frag",
+                "is not here (the solution stays with the lecturer): grade a file inside the kit "
+                "phong-demo handout wrote, or give --kit DIR");
+  }
   job.mutants = GradeJob::Mutants::Ask;
   limits.memory_bytes = std::uint64_t(memory_mb) << 20;
   return gradeSubmission(job, {json, junit, gradescope, report_dir}, limits);

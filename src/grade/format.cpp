@@ -13,6 +13,14 @@
 namespace phong {
 namespace {
 
+// What a kit's self-check is, said where it ran (GradeReport::kit).
+std::string kitModeSentence(const GradeReport& r) {
+  return "a self-check against the kit's reference frames (" + r.kit +
+         "/reference): the score is the one the solution gives; the diagnosis names only the "
+         "known mistakes, from their frames in the kit. The full diagnosis (each term drawn alone "
+         "at the worst pixel, two mistakes at once, single edits) runs where the solution is.";
+}
+
 using json = nlohmann::ordered_json;
 
 // "a, b, c": the names of a not-graded line.
@@ -51,6 +59,7 @@ std::string formatGradeReport(const GradeReport& r) {
     out += line;
   }
   out += "score: " + std::to_string(r.passed) + "/" + std::to_string(r.cases.size()) + "\n";
+  if (!r.kit.empty()) out += "mode: " + kitModeSentence(r) + "\n";
   if (!r.not_graded.empty()) {
     out += "not graded: " + std::to_string(r.not_graded.size()) +
            " case(s) drawn with the report's code as written (" + commaList(r.not_graded) +
@@ -248,6 +257,8 @@ std::string formatGradeReportJson(const GradeReport& r) {
               {"isolated", r.isolated},
               {"degenerate", r.degenerate},
               {"diagnosis_cut_short", r.diagnosis_cut_short},
+              {"mode", r.kit.empty() ? "solution" : "kit"},
+              {"kit", r.kit},
               {"diagnosis", matches}};
   if (r.worst) {
     const WorstPixel& w = *r.worst;
@@ -301,6 +312,7 @@ std::string formatGradeReportGradescope(const GradeReport& r) {
                      {"visibility", "visible"}});
   }
   std::string output = "score: " + std::to_string(r.passed) + "/" + std::to_string(r.cases.size());
+  if (!r.kit.empty()) output += "\n" + kitModeSentence(r);
   for (const std::string& sentence : diagnosisSentences(r)) output += "\n" + sentence;
   if (r.worst) output += "\n" + worstPixelSentence(r);
   if (!r.not_graded.empty()) {

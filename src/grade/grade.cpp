@@ -9,8 +9,10 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include "grade/cases.h"
+#include "grade/kit_frames.h"
 #include "grade/mutant_diagnosis.h"
 #include "grade/mutant_frames.h"
 #include "image/image_diff.h"
@@ -218,6 +220,56 @@ std::vector<std::string> gradeInputs(const GradeJob& job) {
   return inputs;
 }
 
+namespace {
+
+// The kit's frames for the job's cases, which must be the kit's (the same suite, size and
+// tolerance): a kit made by another version's suite is refused, not half compared.
+KitFrames kitFramesFor(const GradeJob& job, const std::vector<GradeCase>& cases) {
+  KitFrames kit = readKitFrames(job.kit);
+  std::vector<std::string> names;
+  for (const GradeCase& c : cases) names.push_back(c.name);
+  if (names != kit.cases || kit.width != job.width || kit.height != job.height ||
+      kit.tolerance != job.tolerance || kit.max_bad_percent != job.max_bad_percent) {
+    throw Error(job.kit + "/" + kKitIndexFile,
+                "was made for other cases or another size or tolerance than this grading's: "
+                "grade with the kit's own (no --cases, --size or --tolerance), or ask for a "
+                "kit made by this phong-demo (phong-demo handout)");
+  }
+  return kit;
+}
+
+// The catalogue's mistakes named from the kit's frames of them, as the full diagnosis names them
+// from their drawing (FailingCases): a failing case counts where the mistake shows and the
+// student's frame matches it; a mistake that shows in a case the student passes was not made.
+std::vector<MistakeMatch> kitMatches(const KitFrames& kit, const std::vector<std::size_t>& failing,
+                                     const std::vector<ImageRGBA8>& student_frames,
+                                     const std::vector<bool>& flat, const GradeJob& job) {
+  std::vector<bool> fails(kit.cases.size(), false);
+  for (std::size_t i : failing) fails[i] = true;
+  std::vector<MistakeMatch> out;
+  for (const KitFrames::Mistake& m : kit.mistakes) {
+    int matched = 0;
+    bool contradicted = false;
+    for (const auto& [i, frame] : m.at) {
+      if (!fails[i]) {
+        contradicted = true;
+        break;
+      }
+      if (!flat[i]) {
+        matched +=
+            compareImages(frame, student_frames[i], job.tolerance).passes(job.max_bad_percent);
+      }
+    }
+    if (matched > 0 && !contradicted) out.push_back({{m.name}, {m.says}, matched, std::nullopt});
+  }
+  std::stable_sort(out.begin(), out.end(), [](const MistakeMatch& a, const MistakeMatch& b) {
+    return a.matched > b.matched;
+  });
+  return out;
+}
+
+}  // namespace
+
 GradeReport gradeShader(const GradeJob& job) {
   const ShaderFiles project = phongShaderFiles(shaderDirectory());
   // The cases, their meshes loaded once (each uploaded once per renderer when it changes).
@@ -226,20 +278,28 @@ GradeReport gradeShader(const GradeJob& job) {
   const std::vector<GradeCase> cases = loadGradeCases(job, models, &not_graded, &other_models);
   checkReadable(job.student, kMiB, "shader files");
 
+  // A kit's self-check: its frames stand for the solution's, which is not drawn
+  // (grade/kit_frames.h).
+  std::optional<KitFrames> kit;
+  if (!job.kit.empty()) kit = kitFramesFor(job, cases);
   std::unique_ptr<HeadlessContext> context =
       makeHeadlessContext(job.width, job.height, job.headless);
-  Renderer reference(project);
+  std::unique_ptr<Renderer> reference;
+  if (!kit) reference = std::make_unique<Renderer>(project);
   std::unique_ptr<Renderer> built;
   try {
     built = std::make_unique<Renderer>(ShaderFiles{project.vertex_path, job.student});
   } catch (const Error& error) {
     throw StudentShaderError(error.file(), error.message());
   }
-  CaseDrawer expected_drawer(reference, models), student_drawer(*built, models);
+  std::optional<CaseDrawer> expected_drawer;
+  if (reference) expected_drawer.emplace(*reference, models);
+  CaseDrawer student_drawer(*built, models);
 
   std::vector<Scene> scenes;
   for (const GradeCase& c : cases) scenes.push_back(c.scene);
   GradeReport report;
+  if (kit) report.kit = kit->folder;
   report.not_graded = not_graded;
   report.other_models = other_models;
   std::vector<std::size_t> failing;
@@ -250,7 +310,7 @@ GradeReport gradeShader(const GradeJob& job) {
   GradeProgress progress(job.on_progress);
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     progress.show("case", i, scenes.size(), cases[i].name);
-    ImageRGBA8 expected = expected_drawer.draw(scenes[i]);
+    ImageRGBA8 expected = kit ? kit->reference[i] : expected_drawer->draw(scenes[i]);
     expected_hashes.push_back(frameHash(expected));
     student_frames[i] = student_drawer.draw(scenes[i]);
     const ImageDiff diff = compareImages(expected, student_frames[i], job.tolerance);
@@ -302,12 +362,21 @@ GradeReport gradeShader(const GradeJob& job) {
   const auto worst_case = std::find_if(failing.begin(), failing.end(), [&](std::size_t i) {
     return cases[i].name == report.worst->case_name;
   });
-  explainWorstPixel(expected_drawer, scenes[*worst_case], *report.worst);
+  if (kit) {
+    // The worst pixel's equations are the CPU reference's, at the surface found there (a probe,
+    // not the shading: the student's renderer draws it alike). Its terms drawn alone and the
+    // full diagnosis need the solution: the catalogue's mistakes are named from the kit's frames.
+    explainWorstPixel(student_drawer, scenes[*worst_case], *report.worst);
+    if (job.diagnose) report.matches = kitMatches(*kit, failing, student_frames, flat, job);
+    report.diagnosis_cut_short = job.diagnose ? "" : job.diagnosis_cut_short;
+    return report;
+  }
+  explainWorstPixel(*expected_drawer, scenes[*worst_case], *report.worst);
   if (!job.diagnose) {
     report.diagnosis_cut_short = job.diagnosis_cut_short;
     return report;
   }
-  drawWorstPixelTerms(expected_drawer, student_drawer, scenes[*worst_case], *report.worst);
+  drawWorstPixelTerms(*expected_drawer, student_drawer, scenes[*worst_case], *report.worst);
 
   // The known mistakes, drawn for the failing cases only: the catalogue's, then the report's.
   MistakeShaders shaders;
@@ -322,9 +391,9 @@ GradeReport gradeShader(const GradeJob& job) {
     if (matched > 0 && against.contradicted(*variant, false)) matched = 0;
     candidates.push_back({&mistake, matched});
   }
-  const int report_matched = against.matched(reference, true);
+  const int report_matched = against.matched(*reference, true);
   candidates.push_back(
-      {nullptr, report_matched > 0 && against.contradicted(reference, true) ? 0 : report_matched});
+      {nullptr, report_matched > 0 && against.contradicted(*reference, true) ? 0 : report_matched});
   const auto says = [](const Candidate& c) {
     return c.mistake ? std::make_pair(c.mistake->name, c.mistake->says)
                      : std::make_pair(std::string(kReportExactName), std::string(kReportExactSays));
@@ -383,7 +452,7 @@ GradeReport gradeShader(const GradeJob& job) {
       (report.matches.empty() || report.matches.front().matched < report.explainable() ||
        report.matches.front().edit)) {
     progress.show("isolating", 0, 1, "lights and terms");
-    CaseDrawer reference_again(reference, models), student_again(*built, models);
+    CaseDrawer reference_again(*reference, models), student_again(*built, models);
     report.isolated = isolateDifference(reference_again, student_again, scenes, failing,
                                         job.tolerance, job.max_bad_percent);
   }

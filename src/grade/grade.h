@@ -47,6 +47,10 @@ struct GradeJob {
   // did not finish in its own time: the score stands).
   bool diagnose = true;
   std::string diagnosis_cut_short;
+  // A kit (grade/kit_frames.h): its reference frames stand for the solution, which is not drawn,
+  // and the diagnosis is the catalogue's mistakes named from their frames in it (the self-check).
+  // "": graded against the solution, the full diagnosis.
+  std::string kit;
 };
 
 struct CaseGrade {
@@ -103,6 +107,7 @@ struct GradeReport {
   bool mutants_missing = false;
   // "the diagnosis did not finish (...): the score stands", where it was left out ("" else).
   std::string diagnosis_cut_short;
+  std::string kit;  // the kit whose reference frames it was graded against (GradeJob::kit)
 };
 
 // The student's file does not build: the driver's message at its file and line, as the viewer's

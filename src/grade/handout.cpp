@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "grade/kit_frames.h"
 #include "util/error.h"
 #include "util/files.h"
 #include "util/paths.h"
@@ -58,6 +59,8 @@ std::vector<std::string> writeHandout(const std::string& folder) {
                       std::vector<std::uint8_t>(texts[i].begin(), texts[i].end()));
       written.push_back(kKit[i].name);
     }
+    // The self-check's data: the solution's frame of each graded case, and the known mistakes'.
+    for (const std::string& file : writeKitFrames(pattern, GradeJob{})) written.push_back(file);
     fs::rename(pattern, target);  // an empty folder given: the kit takes its place
   } catch (const fs::filesystem_error& error) {
     fs::remove_all(pattern, ec);

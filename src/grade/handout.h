@@ -1,7 +1,8 @@
 // `phong-demo handout DIR`: what a lecturer hands out for the exercise. The starter
 // (assets/kit/phong.frag: shade() returns the ambient term alone, a TODO per part of the sum),
-// the contract it is given (shaders/contract.glsl) and the students' README (assets/kit). No
-// solution: the project's shaders/phong.frag stays with the lecturer.
+// the contract it is given (shaders/contract.glsl), the students' README (assets/kit), and the
+// self-check's frames (grade/kit_frames.h: drawn here, where the solution is). No solution: the
+// project's shaders/phong.frag stays with the lecturer.
 #pragma once
 
 #include <string>

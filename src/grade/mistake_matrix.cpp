@@ -32,7 +32,7 @@ std::vector<std::pair<std::string, std::string>> MistakeMatrix::confused() const
   return out;
 }
 
-MistakeMatrix buildMistakeMatrix(const GradeJob& job) {
+MistakeFrames drawMistakeFrames(const GradeJob& job) {
   std::map<std::string, ModelData> models;
   std::vector<std::string> not_graded;
   const std::vector<GradeCase> cases = loadGradeCases(job, models, &not_graded);
@@ -41,28 +41,34 @@ MistakeMatrix buildMistakeMatrix(const GradeJob& job) {
   Renderer reference(phongShaderFiles(shaderDirectory()));
   MistakeShaders shaders;
 
-  // frames[0]: the correct shader's; then each mistake's, the report's code last.
-  std::vector<std::vector<ImageRGBA8>> frames;
+  MistakeFrames out;
+  for (const GradeCase& c : cases) out.cases.push_back(c.name);
   const auto drawAll = [&](Renderer& renderer, bool report_exact) {
     CaseDrawer drawer(renderer, models);
-    std::vector<ImageRGBA8> out;
+    std::vector<ImageRGBA8> drawn;
     for (const GradeCase& c : cases) {
       Scene scene = c.scene;
       if (report_exact) scene.lighting_model.code = Code::Report;
-      out.push_back(drawer.draw(scene));
+      drawn.push_back(drawer.draw(scene));
     }
-    frames.push_back(std::move(out));
+    out.frames.push_back(std::move(drawn));
   };
   drawAll(reference, false);
-  MistakeMatrix matrix;
-  matrix.cases = int(cases.size());
   for (const Mistake& mistake : shaders.catalogue()) {
     drawAll(*shaders.build({&mistake}), false);
-    matrix.names.push_back(mistake.name);
+    out.names.push_back(mistake.name);
   }
   drawAll(reference, true);
-  matrix.names.push_back(kReportExactName);
+  out.names.push_back(kReportExactName);
+  return out;
+}
 
+MistakeMatrix buildMistakeMatrix(const GradeJob& job) {
+  const MistakeFrames drawn = drawMistakeFrames(job);
+  const std::vector<std::vector<ImageRGBA8>>& frames = drawn.frames;
+  MistakeMatrix matrix;
+  matrix.cases = int(drawn.cases.size());
+  matrix.names = drawn.names;
   const auto same = [&](const ImageRGBA8& a, const ImageRGBA8& b) {
     return compareImages(a, b, job.tolerance).passes(job.max_bad_percent);
   };
@@ -71,7 +77,7 @@ MistakeMatrix buildMistakeMatrix(const GradeJob& job) {
   matrix.explained.assign(n, std::vector<int>(n, 0));
   for (std::size_t a = 0; a < n; ++a) {
     const std::vector<ImageRGBA8>& made = frames[a + 1];
-    for (std::size_t c = 0; c < cases.size(); ++c) {
+    for (std::size_t c = 0; c < drawn.cases.size(); ++c) {
       if (same(frames[0][c], made[c])) continue;  // the case does not see mistake a
       matrix.failing[a] += 1;
       for (std::size_t b = 0; b < n; ++b) matrix.explained[a][b] += same(frames[b + 1][c], made[c]);

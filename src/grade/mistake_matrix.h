@@ -26,8 +26,17 @@ struct MistakeMatrix {
   std::vector<std::pair<std::string, std::string>> confused() const;
 };
 
-// Draws every case of the job's suite with the correct shader and with each mistake; throws
-// phong::Error.
+// Every case of the job's suite drawn with the correct shader and with each mistake.
+struct MistakeFrames {
+  std::vector<std::string> cases;  // the cases' names
+  std::vector<std::string> names;  // the catalogue's mistakes, then report_exact
+  // frames[0]: the correct shader's, one per case; frames[a + 1]: mistake a's.
+  std::vector<std::vector<ImageRGBA8>> frames;
+};
+// Throws phong::Error.
+MistakeFrames drawMistakeFrames(const GradeJob& job);
+
+// The matrix of those frames (drawMistakeFrames); throws phong::Error.
 MistakeMatrix buildMistakeMatrix(const GradeJob& job);
 
 // A row per mistake (its failing cases, the other mistake closest to it), then what cannot be

@@ -224,11 +224,13 @@ std::vector<StagePart> exerciseParts(const std::string& harness_dir, const std::
 }
 
 // The exercise file as the model draws it: the report's code as written and Blinn-Phong are the
-// file with the mistake catalogue's edits (shaders/mistakes.json, "models"; docs/lighting.md,
+// solution with the mistake catalogue's edits (shaders/mistakes.json, "models"; docs/lighting.md,
 // "The ladder"). Gouraud sums the corrected model at its vertices, as the CPU reference does.
+// Another file (a student's) is drawn as it is written in every model: a report-exact case then
+// asks whether its shade() is the report's, as a whole file's REPORT_EXACT branch would.
 std::string asModelDraws(const std::string& own, const std::string& path,
                          const std::string& harness_dir, const LightingModel& model) {
-  if (model.rung == Rung::Gouraud) return own;
+  if (model.rung == Rung::Gouraud || path != harness_dir + "/phong.frag") return own;
   std::vector<Mistake> edits;
   const bool report = model.code == Code::Report, blinn = model.rung == Rung::BlinnPhong;
   if (!report && !blinn) return own;

@@ -394,9 +394,18 @@ def main(exe, source):
                   first or done.stdout[-300:] + done.stderr)
 
         report = os.path.join(tmp, "report_exact.frag")
+        # The report's code as written: the solution with the catalogue's report slips, the
+        # edits the report-exact rung draws (mistakes.json's "models").
+        with open(os.path.join(source, "shaders", "mistakes.json"), encoding="utf-8") as f:
+            catalogue_doc = json.load(f)
+        by_name = {m["name"]: m for m in catalogue_doc["mistakes"]}
+        as_report = text
+        for name in catalogue_doc["models"]["report_exact"]:
+            for before, after in by_name[name]["replace"]:
+                check(f"report_exact: {name}'s text is in phong.frag", before in as_report)
+                as_report = as_report.replace(before, after, 1)
         with open(report, "w", encoding="utf-8") as f:
-            f.write(text.replace("const bool CORRECTED = (REPORT_EXACT == 0);",
-                                 "const bool CORRECTED = false;", 1))
+            f.write(as_report)
         done = run(exe, report, "--report-exact-cases")
         check("the report's code is named report_exact",
               done.returncode == 1 and "diagnosis: your frames match report_exact" in done.stdout,
@@ -416,8 +425,8 @@ def main(exe, source):
               "lights" in done.stdout, done.stdout[-500:])
         check_worst_pixel(exe, done.stdout)
 
-        # One a single edit makes (2n for n): said as that edit, at its line, with those the
-        # cases cannot tell from it (s·s for s is the same).
+        # One a single edit makes (2n for n): said as that edit, at its line, with the one the
+        # cases cannot tell from it (n doubled where lightSpot() passes it is the same).
         doubled = os.path.join(tmp, "spot_squared.frag")
         with open(doubled, "w", encoding="utf-8") as f:
             f.write(text.replace("return pow((cosTheta - cosCutoff) / (1.0 - cosCutoff), n);",
@@ -429,8 +438,9 @@ def main(exe, source):
         check("a single edit outside the catalogue is named as the edit, with its ties",
               done.returncode == 1 and first.startswith("diagnosis: your frames match the "
                                                         "project's shade() with ") and
-              "n written (2.0 * n)" in first and "s written (s * s)" in first and
-              "cannot tell them apart" in first, first or done.stdout[-400:])
+              "n written (2.0 * n)" in first and
+              "light.exponent written (2.0 * light.exponent)" in first and
+              "cannot tell the two apart" in first, first or done.stdout[-400:])
         graded = json.loads(run(exe, doubled, "--json").stdout or "{}")
         edit = ((graded.get("diagnosis") or [{}])[0]).get("edit", {})
         check("... and --json carries the edit: its line, before and after",

@@ -20,7 +20,7 @@ PHONG_DEMO = os.environ.get("PHONG_DEMO", os.path.join(REPO, "build", "phong-dem
 
 # The deliberate regression: L left unnormalised in the corrected model's lights (corrected() in
 # shaders/phong.frag), the classic slip the suite exists to catch.
-MUTATION = ("vec3 L = normalize(toLight);", "vec3 L = toLight;")
+MUTATION = ("return normalize(Pl.xyz - P * Pl.w);", "return Pl.xyz - P * Pl.w;")
 
 
 def digest(path):
