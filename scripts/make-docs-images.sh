@@ -33,7 +33,7 @@ for step in 03-attenuation-the-light-at-0-0-6-then-twice-as-far \
 done
 rm -rf "$slides"
 echo "make-docs-images: wrote three slides of the report lesson to docs/images/lessons/"
-# A slide with its code beside it (render --code): step 7, phong.frag's corrected() over the
+# A slide with its code beside it (render --code): step 7, phong.frag's lightAttenuation() over the
 # report's attenuation.
 slides=$(mktemp -d)
 "$exe" render assets/lessons/report.json --out-dir "$slides" --captions --code --width 960 \

@@ -1,8 +1,9 @@
 // Vertex stage: positions and normals to eye space, where shade() works.
 // The C++ side prepends `#version 330 core`, the MAX_LIGHTS and REPORT_EXACT #defines and
-// `#line 1` (the same preamble as phong.frag's). For Gouraud (LIGHTING_MODEL 4) phong.frag comes
-// first in this stage, GOURAUD_VERTEX_STAGE defined: it declares the lights, `view` among the
-// uniforms, and gouraudVertex(), the sum at this vertex.
+// `#line 1` (the same preamble as phong.frag's). For Gouraud (LIGHTING_MODEL 4) the exercise file
+// comes first in this stage, GOURAUD_VERTEX_STAGE defined, inside contract.glsl and
+// harness/gouraud.glsl: they declare the lights, `view` among the uniforms, and gouraudVertex(),
+// the sum at this vertex (a whole file of its own declares them itself).
 
 layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec3 aNormal;

@@ -1,7 +1,8 @@
 // The report's GLSL as it writes it (the course report, in Spanish), in the order
 // it gives it, typing slips and all: a lesson step shows a part of it beside shaders/phong.frag
 // (docs/lessons.md, "code"). phong-demo never compiles this file; `lighting_model:
-// report-exact` is its arithmetic in phong.frag, and docs/lighting.md says where it goes wrong.
+// report-exact` is its arithmetic, drawn as phong.frag with the mistake catalogue's four report
+// slips (shaders/mistakes.json, "models"), and docs/lighting.md says where it goes wrong.
 
 // part: diffuse
 //intensidad difusa 2

@@ -234,8 +234,8 @@ def check_mistake_matrix(exe, source, tmp):
     frag = os.path.join(renamed_data, "shaders", "phong.frag")
     with open(frag, encoding="utf-8") as f:
         shader = f.read()
-    for old_name, new_name in (("NdotL", "nDotL"), ("toLight", "towardsLight"),
-                               ("lightEye", "lightInEye"), ("color", "total"), ("d", "dist")):
+    for old_name, new_name in (("L", "towardsLight"), ("Pl", "lightAt"), ("terms", "lit"),
+                               ("color", "total"), ("d", "dist")):
         shader = re.sub(r"(^|[^.\w])" + old_name + r"\b", r"\g<1>" + new_name, shader)
     with open(frag, "w", encoding="utf-8") as f:
         f.write(shader)

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """`phong-demo handout DIR`: the kit a lecturer hands out (issue 34, in part).
 
-- It writes the starter phong.frag, contract.glsl and README.md, and nothing else.
+- It writes the starter phong.frag, contract.glsl, README.md and the self-check's reference/.
 - No solution in it: no file of the kit is the project's phong.frag, and the starter graded
   unchanged scores at most a third of the cases.
 - The starter is an exercise file a first-year student can read: at most 120 lines, none of the

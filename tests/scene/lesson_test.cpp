@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include <gtest/gtest.h>
 
@@ -249,6 +250,39 @@ TEST(Lesson, AStepsCodeIsCutFromTheFileAndAnAbsentPartIsRefused) {
   ASSERT_EQ(kept.size(), 1u);
   EXPECT_TRUE(kept[0].code.empty());
   fs::remove_all(dir);
+}
+
+// The shipped lessons show the exercise: every excerpt is cut from a file as a student or a
+// course reads it, none shows the tool's machinery (the preprocessor, the light masks, the
+// compiled-in lights, the term juggling of a rung), and Blinn-Phong's lobe is shown as that model
+// draws the solution (its H), not as a copy.
+TEST(Lesson, NoExcerptOfTheShippedLessonsShowsTheHarnessesMachinery) {
+  const std::vector<std::string> machinery = {
+      "#if",         "#define",    "#ifdef",         "LIGHT_COUNT", "_LIGHTS",      "mayBeOn",
+      "hasSpecular", "compiledIn", "LIGHTING_MODEL", "SHOW_MAP",    "REPORT_EXACT", "CORRECTED"};
+  std::map<std::string, ModelData> models;
+  int excerpts = 0;
+  bool blinn_h = false;
+  for (const char* name : {"report.json", "models.json"}) {
+    const std::vector<Slide> slides =
+        loadLessonSlides(loadLesson(kSource + "/assets/lessons/" + name), models);
+    for (const Slide& slide : slides) {
+      for (const CodeExcerpt& excerpt : slide.code) {
+        ++excerpts;
+        for (const std::string& line : excerpt.lines) {
+          for (const std::string& word : machinery) {
+            EXPECT_EQ(line.find(word), std::string::npos)
+                << name << ": " << excerpt.title << ": " << line;
+          }
+          if (excerpt.title.find("Blinn-Phong") != std::string::npos &&
+              line.find("vec3 H = normalize(L + V);") != std::string::npos)
+            blinn_h = true;
+        }
+      }
+    }
+  }
+  EXPECT_GE(excerpts, 16);
+  EXPECT_TRUE(blinn_h) << "Blinn-Phong's excerpt is the solution with the catalogue's edit";
 }
 
 }  // namespace

@@ -57,7 +57,7 @@ submit() {  # NAME FILE: the submission holds FILE as phong.frag
 }
 
 work=$(mktemp -d)
-sed 's|vec3 R = reflect(-light.L, N);|vec3 H = normalize(light.L + V);|; s|pow(max(dot(R, V), 0.0), shininess)|pow(max(dot(N, H), 0.0), shininess)|' \
+sed 's|vec3 R = reflect(-L, N);|vec3 H = normalize(L + V);|; s|pow(max(dot(R, V), 0.0), shininess)|pow(max(dot(N, H), 0.0), shininess)|' \
   "$repo/shaders/phong.frag" >"$work/mistake.frag"
 sed 's|vec3 V = normalize(-P);|vec3 V = normalize(-P)|' "$repo/shaders/phong.frag" >"$work/broken.frag"
 sed 's|vec3 shade(vec3 P, vec3 N, vec3 Kd, vec3 Ke) {|&\n  for (int j = 0; j < lightCount;) { Kd = Kd * 0.5 + 0.1; }|' \
