@@ -13,14 +13,6 @@
 namespace phong {
 namespace {
 
-// What a kit's self-check is, said where it ran (GradeReport::kit).
-std::string kitModeSentence(const GradeReport& r) {
-  return "a self-check against the kit's reference frames (" + r.kit +
-         "/reference): the score is the one the solution gives; the diagnosis names only the "
-         "known mistakes, from their frames in the kit. The full diagnosis (each term drawn alone "
-         "at the worst pixel, two mistakes at once, single edits) runs where the solution is.";
-}
-
 using json = nlohmann::ordered_json;
 
 // "a, b, c": the names of a not-graded line.
@@ -36,6 +28,14 @@ std::string rgb(const std::array<int, 3>& c) {
 }
 
 }  // namespace
+
+// What a kit's self-check is, said where it ran (GradeReport::kit).
+std::string kitModeSentence(const GradeReport& r) {
+  return "a self-check against the kit's reference frames (" + r.kit +
+         "/reference): the score is the one the solution gives; the diagnosis names only the "
+         "known mistakes, from their frames in the kit. The full diagnosis (each term drawn alone "
+         "at the worst pixel, two mistakes at once, single edits) runs where the solution is.";
+}
 
 std::string changedRegionText(const CaseGrade& c) {
   if (c.box_x1 < 0) return "";

@@ -126,6 +126,9 @@ GradeReport gradeShader(const GradeJob& job);
 std::vector<std::string> gradeInputs(const GradeJob& job);
 
 std::string formatGradeReport(const GradeReport& report);
+// What a kit's self-check is, said wherever it ran (GradeReport::kit): the text, JSON-less
+// formats and the HTML report.
+std::string kitModeSentence(const GradeReport& report);
 // Where a case differs, "x 40..119, y 30..89" (image pixels, inclusive); "" where nothing does.
 std::string changedRegionText(const CaseGrade& grade);
 // The diagnosis as sentences, best match first (at most three), as the table's text prints them

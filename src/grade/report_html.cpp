@@ -102,13 +102,15 @@ std::string formatGradeReportHtml(const GradeReport& r, const GradeJob& job, con
                 "some channel.",
                 job.max_bad_percent, job.tolerance);
   const std::string student = markupEscaped(utf8Repaired(job.student));
-  std::string out = "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" +
-                    student + ": phong-demo grade</title>\n<style>\n" + css +
-                    "</style></head><body>\n<h1>phong-demo grade</h1>\n<p><code>" + student +
-                    "</code> against the project's <code>shaders/phong.frag</code>, " +
-                    std::to_string(r.cases.size()) + " cases at " + std::to_string(job.width) +
-                    "×" + std::to_string(job.height) + ": <b>score " + std::to_string(r.passed) +
-                    "/" + std::to_string(r.cases.size()) + "</b>. " + rule + "</p>\n";
+  std::string out =
+      "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" + student +
+      ": phong-demo grade</title>\n<style>\n" + css +
+      "</style></head><body>\n<h1>phong-demo grade</h1>\n<p><code>" + student +
+      (r.kit.empty() ? "</code> against the project's <code>shaders/phong.frag</code>, "
+                     : "</code>: " + markupEscaped(utf8Repaired(kitModeSentence(r))) + " ") +
+      std::to_string(r.cases.size()) + " cases at " + std::to_string(job.width) + "×" +
+      std::to_string(job.height) + ": <b>score " + std::to_string(r.passed) + "/" +
+      std::to_string(r.cases.size()) + "</b>. " + rule + "</p>\n";
   out += "<h2>Summary</h2>\n" + summaryTable(r);
   out += "<h2>Diagnosis</h2>\n";
   const std::vector<std::string> sentences = diagnosisSentences(r);

@@ -77,6 +77,15 @@ def main(exe, source):
               with_solution.get("mode") == "solution" and with_solution.get("score") == score,
               f"{with_solution.get('score')} {score}")
 
+        page = os.path.join(tmp, "page")
+        subprocess.run([exe, "grade", os.path.join(kit, "phong.frag"), "--report", page],
+                       capture_output=True, text=True, timeout=600)
+        html = open(os.path.join(page, "index.html"), encoding="utf-8").read() \
+            if os.path.isfile(os.path.join(page, "index.html")) else ""
+        check("... and its --report page says it is a self-check, not the solution's grading",
+              "a self-check against the kit" in html and "shaders/phong.frag</code>," not in html,
+              html[:300])
+
         index = json.load(open(os.path.join(kit, "reference", "kit.json"), encoding="utf-8"))
         cases = sorted(n[:-5] for n in os.listdir(os.path.join(source, "tests", "frames", "scenes")))
         check("reference/: the solution's frame of every graded case",
