@@ -49,7 +49,7 @@ slides=$(mktemp -d)
 "$exe" render assets/lessons/models.json --out-dir "$slides" --captions --width 960 --height 540
 for step in 01-flat-shading-one-normal-per-face \
             02-gouraud-the-sum-at-the-vertices-on-a-coarse-sphere \
-            04-blinn-phong-at-the-that-matches-the-highlight \
+            04-blinn-phong-at-the-alpha-that-matches-the-highlight \
             06-linear-and-srgb-output-the-report-s-dark-reds; do
   cp "$slides/$step.png" "$lessons/models-$step.png"
 done

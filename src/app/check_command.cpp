@@ -74,10 +74,16 @@ int runCheckCommand(const std::vector<std::string>& args) {
     if (!result.holds) ++failed;
   }
   const int without = int(lesson.steps.size()) - steps;
-  std::printf(
-      "%s: %d of %zu claims hold, on %d steps%s\n", input.c_str(), int(results.size()) - failed,
-      results.size(), steps,
-      without > 0 ? (" (" + std::to_string(without) + " steps claim nothing)").c_str() : "");
+  const auto count = [](int n, const char* one, const char* many) {
+    return std::to_string(n) + " " + (n == 1 ? one : many);
+  };
+  const int held = int(results.size()) - failed;
+  std::printf("%s: %d of %s %s, on %s%s\n", input.c_str(), held,
+              count(int(results.size()), "claim", "claims").c_str(), held == 1 ? "holds" : "hold",
+              count(steps, "step", "steps").c_str(),
+              without > 0
+                  ? (" (" + count(without, "step claims", "steps claim") + " nothing)").c_str()
+                  : "");
   return failed == 0 ? kExitOk : kExitFailure;
 }
 

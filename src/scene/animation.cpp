@@ -142,8 +142,8 @@ SceneSequence::SceneSequence(const Scene& base, std::vector<AnimationSpec> specs
     from.sets.emplace_back(spec.path, sweepEnd(spec.from, spec.text).dump());
     to.sets.emplace_back(spec.path, sweepEnd(spec.to, spec.text).dump());
   }
-  applySceneOverrides(from_, from, file_);
-  applySceneOverrides(to_, to, file_);
+  applySceneOverrides(from_, from, file_, "the sweep's start");
+  applySceneOverrides(to_, to, file_, "the sweep's end");
   for (const AnimationSpec& spec : specs_) {
     if (spec.kind == AnimationSpec::Kind::Orbit && spec.light >= int(base.lights.size())) {
       throw Error(file_, spec.text + ": the scene has " + std::to_string(base.lights.size()) +

@@ -3,7 +3,9 @@
 #include "scene/lesson.h"
 
 #include <cctype>
+#include <cstdint>
 #include <filesystem>
+#include <map>
 #include <regex>
 #include <tuple>
 
@@ -186,6 +188,11 @@ StepClaim readClaim(const LessonReader& r, const json& value, const std::string&
     r.expectObject(value, path, {"map", "tile", "over", "range"});
     claim.kind = StepClaim::Kind::MapRange;
     claim.map = r.text(value["map"], path + ".map", 40);
+    // On a grid, which tile's map is claimed must be said: tile 1 by default would be a guess.
+    if (!value.contains("tile") && tiles > 1) {
+      r.fail(path, "a map claim on a step of " + std::to_string(tiles) +
+                       " tiles needs \"tile\": which one (1 to " + std::to_string(tiles) + ")");
+    }
     claim.a = value.contains("tile") ? readTile(r, value["tile"], path + ".tile", tiles) : 0;
     claim.region = value.contains("over") ? readRegion(r, value["over"], path + ".over", true)
                                           : std::string("model");
@@ -271,6 +278,7 @@ LessonStep readStep(const LessonReader& r, const json& value, const std::string&
   if (value.contains("scene")) {
     const std::string scene = r.text(value["scene"], path + ".scene", 4096);
     step.scene_path = (std::filesystem::path(base_dir) / scene).lexically_normal().string();
+    step.scene_written = scene;
   } else if (index == 0) {
     r.fail(path, "the first step needs a scene (\"scene\": \"FILE.json\")");
   }
@@ -335,21 +343,58 @@ Lesson loadLesson(const std::string& path) {
   return parseLesson(readFileText(path, kMaxSceneFileBytes, "lesson files"), path);
 }
 
+namespace {
+
+// A title's letters as a file name's: ASCII as it is, Greek letters by their names (α alpha,
+// ε epsilon: the report's symbols), accented Latin ones without their accent (ó o, ñ n); "" for
+// any other character, which separates words.
+std::string fileNameLetters(std::uint32_t c) {
+  static const std::map<std::uint32_t, const char*> kNames = {
+      {0x3b1, "alpha"},  {0x3b2, "beta"},  {0x3b3, "gamma"}, {0x3b4, "delta"}, {0x3b5, "epsilon"},
+      {0x3b6, "zeta"},   {0x3b7, "eta"},   {0x3b8, "theta"}, {0x3b9, "iota"},  {0x3ba, "kappa"},
+      {0x3bb, "lambda"}, {0x3bc, "mu"},    {0x3bd, "nu"},    {0x3be, "xi"},    {0x3c0, "pi"},
+      {0x3c1, "rho"},    {0x3c3, "sigma"}, {0x3c2, "sigma"}, {0x3c4, "tau"},   {0x3c5, "upsilon"},
+      {0x3c6, "phi"},    {0x3c7, "chi"},   {0x3c8, "psi"},   {0x3c9, "omega"}, {0x3a3, "sigma"},
+      {0x394, "delta"},  {0x3a9, "omega"}, {0x3a6, "phi"},   {0x398, "theta"}, {0x39b, "lambda"},
+      {0x3a0, "pi"},     {0xe1, "a"},      {0xe9, "e"},      {0xed, "i"},      {0xf3, "o"},
+      {0xfa, "u"},       {0xf1, "n"},      {0xfc, "u"},      {0xe0, "a"},      {0xe8, "e"},
+      {0xe7, "c"},       {0xc1, "a"},      {0xc9, "e"},      {0xcd, "i"},      {0xd3, "o"},
+      {0xda, "u"},       {0xd1, "n"}};
+  if (c < 0x80) {
+    return std::isalnum(int(c)) ? std::string(1, char(std::tolower(int(c)))) : std::string();
+  }
+  const auto it = kNames.find(c);
+  return it == kNames.end() ? std::string() : it->second;
+}
+
+}  // namespace
+
 std::string stepFileStem(const Lesson& lesson, int step) {
   char number[16];
   std::snprintf(number, sizeof number, "%02d-", step + 1);
   std::string stem = number;
+  const std::string& title = lesson.steps.at(std::size_t(step)).title;
   bool dash = false;
-  for (unsigned char c : lesson.steps.at(std::size_t(step)).title) {
-    if (std::isalnum(c)) {
-      if (dash && stem.back() != '-') stem += '-';
-      stem += char(std::tolower(c));
-      dash = false;
-    } else {
+  for (std::size_t i = 0; i < title.size() && stem.size() < 60;) {
+    // One UTF-8 character (the title is checked UTF-8 when the lesson is read).
+    const unsigned char lead = static_cast<unsigned char>(title[i]);
+    const int length = lead < 0x80 ? 1 : lead >= 0xf0 ? 4 : lead >= 0xe0 ? 3 : 2;
+    std::uint32_t c = length == 1 ? lead : lead & (0x3f >> (length - 1));
+    for (int k = 1; k < length && i + std::size_t(k) < title.size(); ++k)
+      c = (c << 6) | (static_cast<unsigned char>(title[i + std::size_t(k)]) & 0x3f);
+    i += std::size_t(length);
+    const std::string letters = fileNameLetters(c);
+    if (letters.empty()) {
       dash = true;
+      continue;
     }
-    if (stem.size() >= 60) break;
+    // A Greek name is a word of its own: "α = 32" is alpha-32, "Il4" stays il4.
+    if ((dash || letters.size() > 1) && stem.back() != '-') stem += '-';
+    stem += letters;
+    dash = letters.size() > 1;
   }
+  if (stem.size() > 60) stem.resize(60);
+  while (stem.back() == '-') stem.pop_back();
   return stem;
 }
 

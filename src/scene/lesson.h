@@ -49,6 +49,7 @@ struct LessonStep {
   std::string title;
   std::string caption;
   std::string scene_path;  // resolved against the lesson's folder; "" : the previous step's scene
+  std::string scene_written;  // the path as the lesson writes it, for messages
   std::vector<std::pair<std::string, std::string>> sets;  // (PATH, VALUE as JSON), in file order
   std::optional<Comparison> compare;
   VariantGrid grid;               // "variants" (and "difference"): small multiples; else empty

@@ -164,7 +164,8 @@ std::vector<Assignment> assignments(const SceneOverrides& overrides) {
 
 void checkSceneOverrides(const SceneOverrides& overrides) { assignments(overrides); }
 
-void applySceneOverrides(Scene& scene, const SceneOverrides& overrides, const std::string& file) {
+void applySceneOverrides(Scene& scene, const SceneOverrides& overrides, const std::string& file,
+                         const std::string& from) {
   if (overrides.empty()) return;
   std::vector<Assignment> all;
   if (overrides.only_light) {
@@ -188,7 +189,7 @@ void applySceneOverrides(Scene& scene, const SceneOverrides& overrides, const st
   try {
     scene = parseScene(document.dump(), file, ".");
   } catch (const Error& error) {
-    throw Error(file, error.message() + " (after the command line's overrides)");
+    throw Error(file, error.message() + " (after " + from + ")");
   }
   scene.mesh = mesh;
   scene.mesh_path = mesh_path;

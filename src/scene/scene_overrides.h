@@ -39,7 +39,9 @@ void checkSceneOverrides(const SceneOverrides& overrides);
 
 // Applies every override; throws phong::Error(file, "<path>: <what> (--set ...)") on a path the
 // scene has no field for, a value its parser refuses, or a light index past the last light. The
-// mesh cannot be overridden (it is loaded before).
-void applySceneOverrides(Scene& scene, const SceneOverrides& overrides, const std::string& file);
+// mesh cannot be overridden (it is loaded before). A scene the overrides make invalid is said
+// "(after <from>)": the command line's overrides, a variant's set, an animation's ends.
+void applySceneOverrides(Scene& scene, const SceneOverrides& overrides, const std::string& file,
+                         const std::string& from = "the command line's overrides");
 
 }  // namespace phong

@@ -104,7 +104,7 @@ Scene variantScene(const Scene& base, const SceneVariant& variant, const std::st
   SceneOverrides overrides;
   overrides.sets = variant.sets;
   try {
-    applySceneOverrides(scene, overrides, file);
+    applySceneOverrides(scene, overrides, file, "its set");
   } catch (const Error& error) {
     throw Error(file, "variant " + printable(variant.label) + ": " + error.message());
   }

@@ -7,6 +7,7 @@
 #include "shading/false_colour.h"
 #include "util/error.h"
 #include "util/files.h"
+#include "util/text.h"
 
 namespace phong {
 namespace {
@@ -41,7 +42,11 @@ void checkClaim(const StepClaim& claim, const Scene& scene, const std::string& w
         spec = parseMapSpec(claim.map);
         checkMapSpec(spec, scene, file);
       } catch (const Error& error) {
-        throw Error(file, where + ".map: " + error.message());
+        // A claim takes one map more than render --show: distance:K.
+        throw Error(file, where + ".map: " +
+                              (spec.text.empty() ? printable(claim.map) + " " + error.message() +
+                                                       " (or, in a claim, distance:K: d of light K)"
+                                                 : error.message()));
       }
       if (!mapRange(spec)) {
         throw Error(file, where + ".map: " + claim.map +
@@ -86,8 +91,21 @@ std::vector<Slide> loadLessonSlides(const Lesson& lesson, std::map<std::string, 
     Slide slide;
     slide.title = step.title;
     slide.caption = step.caption;
-    slide.scene = step.scene_path.empty() ? slides.back().scene
-                                          : loadInputShared(step.scene_path, models, options);
+    if (step.scene_path.empty()) {
+      slide.scene = slides.back().scene;
+    } else {
+      try {
+        slide.scene = loadInputShared(step.scene_path, models, options);
+      } catch (const Error& error) {
+        // The step, the field and the path as resolved: a lesson's paths are relative to it.
+        const bool resolved = step.scene_written != step.scene_path;
+        throw Error(lesson.path,
+                    "steps[" + std::to_string(i) + "].scene: " + step.scene_written +
+                        (resolved ? " (" + step.scene_path + ", relative to the lesson's folder)"
+                                  : std::string()) +
+                        ": " + (error.file() == step.scene_path ? error.message() : error.what()));
+      }
+    }
     SceneOverrides overrides;
     overrides.sets = step.sets;
     try {

@@ -205,11 +205,13 @@ TEST_F(GridCli, AFalseClaimFailsAndSaysWhatWasMeasured) {
   EXPECT_NE(out[5].find("1 of 4 claims hold"), std::string::npos) << out[5];
   // A claim that names what its tile's scene lacks is said when the lesson is read, naming it.
   const std::vector<std::pair<std::string, std::string>> bad = {
-      {R"({"map": "distance:x", "over": "lit", "range": [0, 1]})",
+      {R"({"map": "distance:x", "tile": 1, "over": "lit", "range": [0, 1]})",
        "steps[0].claims[0].map: the step's scene has no lights[x]"},
-      {R"({"map": "term:diffuse", "range": [0, 1]})", "is shown as colours"},
+      {R"({"map": "term:diffuse", "tile": 2, "range": [0, 1]})", "is shown as colours"},
       {R"({"differ": [1, 2], "where": "inside_cone:1", "at_least": 5})", "lights[1] is not a spot"},
-      {R"({"map": "attenuation:7", "range": [0, 1]})", "steps[0].claims[0].map: "},
+      {R"({"map": "attenuation:7", "tile": 1, "range": [0, 1]})", "steps[0].claims[0].map: "},
+      {R"({"map": "nope:1", "tile": 1, "range": [0, 1]})", "or, in a claim, distance:K"},
+      {R"({"map": "n_dot_l:0", "range": [0, 1]})", "needs \"tile\": which one (1 to 2)"},
   };
   for (const auto& [claim, says] : bad) {
     const std::string file = path("bad.json");

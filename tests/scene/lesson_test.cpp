@@ -75,6 +75,11 @@ TEST(Lesson, TheReportLessonResolvesStepByStep) {
   }
   EXPECT_EQ(compared, 4);
   EXPECT_EQ(stepFileStem(lesson, 0), "01-the-guided-light-alone");
+  // The report's symbols by name in a file name (ε, π), an accent without it, N·L as words.
+  EXPECT_EQ(stepFileStem(lesson, 5), "06-the-spot-il4-epsilon-pi-10-n-0-5-at-0-0-5-and-at-0-0-2-5");
+  Lesson titled = lesson;
+  titled.steps[0].title = "Blinn-Phong at the α that matches: iluminación, N·L";
+  EXPECT_EQ(stepFileStem(titled, 0), "01-blinn-phong-at-the-alpha-that-matches-iluminacion-n-l");
 }
 
 TEST(Lesson, AStepComparedWithAnotherCarriesThatStepsScene) {
@@ -121,6 +126,12 @@ TEST(Lesson, EveryMalformedFileIsOneErrorNamingTheField) {
            scene + "}]}",
        "lesson.json: steps[0].set: "},
       {R"({"title": "t", "title": "u", "steps": []})", "lesson.json: "},
+      // A map claim on a grid must name its tile (tile 1 by default would be a guess).
+      {R"({"title": "t", "steps": [{"title": "a", "caption": "b.", "variants": [{"label": "x"},
+          {"label": "y"}], "claims": [{"map": "n_dot_l:0", "range": [0, 1]}], )" +
+           scene + "}]}",
+       "lesson.json: steps[0].claims[0]: a map claim on a step of 2 tiles needs \"tile\": which "
+       "one (1 to 2)"},
       {R"({"title": "t", "steps": [{"title": "a", "caption": "b.", "variants": [{"label": "x"}], )" +
            scene + "}]}",
        "lesson.json: steps[0].variants: a grid shows 2 to 4 variants, not 1"},
@@ -249,6 +260,27 @@ TEST(Lesson, AStepsCodeIsCutFromTheFileAndAnAbsentPartIsRefused) {
       {}, StepCodeNeed::Optional);
   ASSERT_EQ(kept.size(), 1u);
   EXPECT_TRUE(kept[0].code.empty());
+  fs::remove_all(dir);
+}
+
+// A scene path a lesson gets wrong is said with the step, the field and the path as resolved
+// (a lesson's paths are relative to its folder), in one line.
+TEST(Lesson, AMissingSceneIsSaidWithItsStepFieldAndResolvedPath) {
+  const fs::path dir = test::uniqueTempPath("phong_lesson_scene");
+  fs::create_directories(dir / "lessons");
+  const std::string path = (dir / "lessons" / "l.json").string();
+  std::ofstream(path) << R"({"title": "t", "steps": [{"title": "a", "caption": "b.", "scene": )"
+                         R"("../scenes/gone.json"}]})";
+  std::map<std::string, ModelData> models;
+  try {
+    loadLessonSlides(loadLesson(path), models);
+    ADD_FAILURE() << "a lesson whose scene is gone was read";
+  } catch (const Error& error) {
+    const std::string what = error.what();
+    EXPECT_EQ(what, path + ": steps[0].scene: ../scenes/gone.json (" +
+                        (dir / "scenes" / "gone.json").string() +
+                        ", relative to the lesson's folder): not found");
+  }
   fs::remove_all(dir);
 }
 
