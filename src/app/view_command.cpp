@@ -36,9 +36,10 @@ std::optional<ViewOptions> parseViewCommand(const std::vector<std::string>& args
                  "where F12 writes the 3-D view (default: phong-demo-NNNN.png in the current "
                  "folder)")
       ->type_name("PATH");
-  app.add_option("--window-screenshot-to", options.window_screenshot_to,
-                 "where F11 writes the whole window (default: phong-demo-window-NNNN.png in the "
-                 "current folder)")
+  app.add_option(
+         "--window-screenshot-to", options.window_screenshot_to,
+         "where Ctrl+F12 writes the whole window (default: phong-demo-window-NNNN.png in the "
+         "current folder)")
       ->type_name("PATH");
   app.add_option("--width", options.width, "window width at start (default 1280)")
       ->check(integerIn(1, kMaxRenderEdge))
@@ -70,6 +71,9 @@ std::optional<ViewOptions> parseViewCommand(const std::vector<std::string>& args
       ->type_name("FILE.frag");
   VariantOptions variants;
   addVariantOptions(app, variants, "the 3-D view", "Shift+G turns the grid off and on");
+  app.add_flag("--present", options.present,
+               "open as a presentation: full screen, the panel hidden (Shift+F11 and F11 go back "
+               "to the window)");
   app.add_flag("--no-vsync", no_vsync, "do not wait for the display's refresh");
   app.add_flag("--no-panel-cache", no_panel_cache,
                "draw the panel every frame, not only when it changes (the same pixels, slower: "

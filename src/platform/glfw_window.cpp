@@ -284,6 +284,24 @@ void GlfwWindow::presentRegion(int x, int y, int width, int height) {
 bool GlfwWindow::takeRefreshRequest() { return std::exchange(refresh_requested_, false); }
 void GlfwWindow::setTitle(const std::string& title) { glfwSetWindowTitle(window_, title.c_str()); }
 
+bool GlfwWindow::fullScreen() const { return glfwGetWindowMonitor(window_) != nullptr; }
+
+bool GlfwWindow::setFullScreen(bool on) {
+  if (on == fullScreen()) return true;
+  if (!on) {
+    glfwSetWindowMonitor(window_, nullptr, windowed_x_, windowed_y_, windowed_width_,
+                         windowed_height_, GLFW_DONT_CARE);
+    return true;
+  }
+  GLFWmonitor* monitor = glfwGetPrimaryMonitor();
+  const GLFWvidmode* mode = monitor != nullptr ? glfwGetVideoMode(monitor) : nullptr;
+  if (mode == nullptr) return false;
+  glfwGetWindowPos(window_, &windowed_x_, &windowed_y_);
+  glfwGetWindowSize(window_, &windowed_width_, &windowed_height_);
+  glfwSetWindowMonitor(window_, monitor, 0, 0, mode->width, mode->height, mode->refreshRate);
+  return true;
+}
+
 void GlfwWindow::takeEvents(std::vector<InputEvent>& events) {
   events.clear();
   std::swap(events, queue_);

@@ -61,6 +61,10 @@ class GlfwWindow {
   // draws may then differ (redraw_schedule.h). ImGui's own callbacks chain to these.
   bool takeChanges() { return std::exchange(changed_, false); }
   void setTitle(const std::string& title);
+  // Full screen on the primary monitor at its mode's size, or back to the window it was (its
+  // place and size kept). False: there is no monitor to fill (nothing changes).
+  bool setFullScreen(bool on);
+  bool fullScreen() const;
 
   // Moves the queued events into `events` (cleared first); capacity is kept on both sides so a
   // frame allocates nothing.
@@ -84,6 +88,7 @@ class GlfwWindow {
   static void onFocus(GLFWwindow* window, int focused);
   static void onCursorEnter(GLFWwindow* window, int entered);
   static GlfwWindow& owner(GLFWwindow* window);
+  int windowed_x_ = 0, windowed_y_ = 0, windowed_width_ = 0, windowed_height_ = 0;
 
   GLFWwindow* window_ = nullptr;
   std::vector<InputEvent> queue_;

@@ -66,11 +66,12 @@ struct LightTerms {
   glm::vec3 contribution{0.0f};    // f_att · s · (diffuse + specular); 0 when disabled
 };
 
-// Gouraud's sum at one vertex, split where the pixel's Kd goes (docs/lighting.md, "Gouraud").
+// Gouraud's sum at one vertex, split where the pixel's Kd goes (docs/lighting.md, "Gouraud"),
+// each part clamped to [0, 1] at the vertex.
 struct GouraudVertex {
   SurfaceVertex vertex;
-  glm::vec3 diffuse_light{0.0f};  // Ia + Σ f_att·s·Il·max(N·L, 0), the light per unit Kd, clamped
-  glm::vec3 specular_light{0.0f};  // Σ f_att·s·Is·Ks·max(R·V, 0)^α, clamped to [0, 1]
+  glm::vec3 diffuse_light{0.0f};   // Ia + Σ f_att·s·Il·max(N·L, 0): the light per unit Kd
+  glm::vec3 specular_light{0.0f};  // Σ f_att·s·Is·Ks·max(R·V, 0)^α
 };
 
 // Gouraud at a point: its triangle's vertex sums, and their interpolation at P.

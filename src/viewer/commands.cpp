@@ -37,6 +37,8 @@ constexpr CommandInfo kCommands[] = {
     {Command::SaveScene, "save scene", false},
     {Command::Screenshot, "screenshot", false},
     {Command::WindowScreenshot, "window screenshot", false},
+    {Command::ToggleFullScreen, "full screen", false},
+    {Command::TogglePresentation, "presentation", false},
     {Command::ReloadShaders, "reload shaders", false},
     {Command::NextStep, "next step", false},
     {Command::PreviousStep, "previous step", false},
@@ -299,6 +301,25 @@ CommandResult dispatch(const ViewerCommand& c, ViewerState& state) {
     case Command::TogglePanel:
       state.show_panel = !state.show_panel;
       return {};
+    case Command::ToggleFullScreen:
+      state.full_screen = !state.full_screen;
+      if (!state.full_screen && state.presenting) {
+        state.presenting = false;
+        state.show_panel = state.panel_before_presenting;
+      }
+      return {Effect::FullScreen, ""};
+    case Command::TogglePresentation:
+      // The slide alone on the whole screen, and back to the window as it was.
+      state.presenting = !state.presenting;
+      if (state.presenting) {
+        state.panel_before_presenting = state.show_panel;
+        state.show_panel = false;
+      } else {
+        state.show_panel = state.panel_before_presenting;
+      }
+      state.full_screen = state.presenting;
+      return {Effect::FullScreen,
+              state.presenting ? "presentation: Shift+F11 or F11 goes back" : ""};
     case Command::ToggleGizmos:
       state.show_gizmos = !state.show_gizmos;
       return {};

@@ -43,6 +43,8 @@ enum class Command {
   SaveScene,
   Screenshot,
   WindowScreenshot,
+  ToggleFullScreen,    // F11
+  TogglePresentation,  // Shift+F11, view --present: full screen, the panel hidden
   ReloadShaders,
   NextStep,
   PreviousStep,
@@ -85,6 +87,7 @@ enum class Effect {
   SaveScene,
   Screenshot,
   WindowScreenshot,
+  FullScreen,  // to full screen or back: ViewerState::full_screen says which
   ReloadShaders,
   PickUnderCursor,  // the inspector: the surface point under the mouse
   ClearPick,

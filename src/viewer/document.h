@@ -42,7 +42,7 @@ class Document {
   // The window's title when it must change ("phong-demo — <file>", * for unsaved changes).
   std::optional<std::string> newTitle(const ViewerState& state);
   std::string nextScreenshotPath();        // F12: --screenshot-to, or a numbered file
-  std::string nextWindowScreenshotPath();  // F11
+  std::string nextWindowScreenshotPath();  // Ctrl+F12
 
  private:
   const ViewOptions& options_;

@@ -176,8 +176,14 @@ void addViewKeys(std::vector<KeyBinding>& t) {
                kModCtrl));
   t.push_back(bind(Key::F12, Command::Screenshot, "F12",
                    "screenshot of the 3-D view alone (to --screenshot-to)"));
-  t.push_back(bind(Key::F11, Command::WindowScreenshot, "F11",
-                   "screenshot of the whole window, panel and gizmos included"));
+  t.push_back(withMods(bind(Key::F12, Command::WindowScreenshot, "Ctrl+F12",
+                            "screenshot of the whole window, panel and gizmos included"),
+                       kModCtrl));
+  t.push_back(bind(Key::F11, Command::ToggleFullScreen, "F11", "full screen / back to the window"));
+  t.push_back(withMods(bind(Key::F11, Command::TogglePresentation, "Shift+F11",
+                            "presentation: full screen with the panel hidden (view --present) / "
+                            "back, the panel as it was"),
+                       kModShift));
   t.push_back(bind(Key::F5, Command::ReloadShaders, "F5", "reload the shaders now"));
   const char* next_what = "a lesson's next / previous step (as written: edits are dropped)";
   t.push_back(bind(Key::PageDown, Command::NextStep, "PageDown / PageUp", next_what));

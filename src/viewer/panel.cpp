@@ -144,7 +144,7 @@ Effect Panel::drawFilesSections(ViewerState& state, const PanelInfo& info) {
     ImGui::SameLine();
     if (ImGui::Button("3-D view (F12)")) effect = Effect::Screenshot;
     ImGui::SameLine();
-    if (ImGui::Button("window (F11)")) effect = Effect::WindowScreenshot;
+    if (ImGui::Button("window (Ctrl+F12)")) effect = Effect::WindowScreenshot;
     ImGui::Checkbox("gizmos (G)", &state.show_gizmos);
     ImGui::SameLine();
     ImGui::Checkbox("help (H)", &state.show_help);

@@ -89,6 +89,13 @@ ViewerApp::ViewerApp(const ViewOptions& options, const std::string& opened_path,
     state_.show_panel = true;
     benchmark_ = std::make_unique<ViewerBenchmark>(options_.benchmark_frames);
   }
+  if (options.present) {
+    // As Shift+F11 makes it: the slide alone on the whole screen.
+    state_.presenting = true;
+    state_.panel_before_presenting = state_.show_panel;
+    state_.show_panel = false;
+    state_.full_screen = window_.setFullScreen(true);
+  }
   panel_info_.gl_renderer = glRendererName() + " | " + glVersionName();
   panel_info_.scene_file = document_.openedPath();
   panel_info_.save_path = document_.savePath();

@@ -90,6 +90,12 @@ void ViewerApp::perform(Effect effect) {
     case Effect::WindowScreenshot:
       window_screenshot_pending_ = true;
       break;
+    case Effect::FullScreen:
+      if (!window_.setFullScreen(state_.full_screen)) {
+        state_.full_screen = false;
+        report("no monitor to fill: the window stays as it is");
+      }
+      break;
     case Effect::ReloadShaders:
       reloadShaders("F5");
       break;

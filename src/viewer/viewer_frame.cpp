@@ -2,7 +2,7 @@
 // (view_regions.h's viewSlide): the scene view draws its tiles, the gizmos and the inspector's
 // arrows stand in them, the slide's chrome (labels, legends, caption, code) is blended over
 // them as `render --captions --code` composes it (slide_chrome.h), and the UI (panel, HUD,
-// banners) comes last. Also F12, Ctrl+F12, the pick and the benchmark's bare frame.
+// banners) comes last. Also F12, Ctrl+F12 (the window), the pick and the benchmark's bare frame.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>

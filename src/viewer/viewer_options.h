@@ -16,10 +16,11 @@ struct ViewOptions {
   std::string input;                 // scene (.json) or model (.gltf/.glb); empty: default scene
   std::string save_to;               // Ctrl+S; empty: savePath()
   std::string screenshot_to;         // F12; empty: a numbered file in the current folder
-  std::string window_screenshot_to;  // F11; empty: a numbered file in the current folder
-  std::string shader;                // --shader: the fragment shader in place of phong.frag
-  int width = 1280, height = 720;    // window size at start, screen coordinates
-  int benchmark_frames = 0;          // > 0: render that many frames, print timings, exit
+  std::string window_screenshot_to;  // Ctrl+F12; empty: a numbered file in the current folder
+  bool present = false;            // --present: open as Shift+F11 makes it (full screen, no panel)
+  std::string shader;              // --shader: the fragment shader in place of phong.frag
+  int width = 1280, height = 720;  // window size at start, screen coordinates
+  int benchmark_frames = 0;        // > 0: render that many frames, print timings, exit
   bool vsync = true;
   float ui_scale = 0.0f;  // --ui-scale; 0: the monitor's content scale
   // --pick X Y: the inspector on the surface point at framebuffer pixel (X, Y) from the first

@@ -29,6 +29,9 @@ struct ViewerState {
   Camera home_camera;      // the camera as opened: what "reset camera" goes back to
   int selected_light = 0;  // index into scene.lights; -1 when the scene has none
   bool show_panel = true;
+  // F11: the window fills the screen; Shift+F11 (view --present): that, with the panel hidden,
+  // and back to the panel as it was before (panel_before_presenting).
+  bool full_screen = false, presenting = false, panel_before_presenting = true;
   bool show_help = false;
   bool show_gizmos = true;
   bool unsaved_changes = false;

@@ -3,14 +3,15 @@
 
 Opens a test scene, selects lights with 1 / 2 / Tab and moves them with A D Q E W S (and Shift),
 saves with Ctrl+S and takes F12 screenshots; then turns the lighting model, a term, a light, a
-spot's cut-off and axis, and the camera, saves and shoots again; F11; resizes the window and
+spot's cut-off and axis, and the camera, saves and shoots again; Ctrl+F12; F11 and Shift+F11; resizes the window and
 shoots again; Esc. Asserts:
 
 - each saved light moved by exactly the expected multiples of 0.25 (1.0 with Shift), and nothing
   else moved; the other keys changed exactly their fields; the saved camera is the orbited one;
 - each F12 screenshot equals `phong-demo render` of the scene saved with it, at the
   screenshot's size, within 3/255 on 99.9 % of pixels;
-- F11 wrote the window as shown (the same size, not the 3-D view alone);
+- Ctrl+F12 wrote the window as shown (the same size, not the 3-D view alone);
+- F11 made the window the screen's size and back, and Shift+F11 (the presentation) too;
 - F12 is the 3-D view left of the docked panel (the whole window with the panel hidden); after a
   resize it has the new height and still equals the headless render;
 - Esc ends the program with exit code 0, and no GL error was reported;
@@ -162,9 +163,22 @@ def main():
         check(abs(distance[0] - distance[1]) < 1e-4, f"orbiting changed the distance {distance}")
         render_and_compare(exe, saved2, shot2, work, "phase2")
 
-        viewer.keys("F11")
+        viewer.keys("ctrl+F12")
         window_shot = take_file(window_path, 30, viewer)
-        check(png_size(window_shot) == (640, 480), "F11 shot is not the window's size")
+        check(png_size(window_shot) == (640, 480), "Ctrl+F12 shot is not the window's size")
+
+        # F11: full screen, the X screen's size, and back to the window as it was; Shift+F11,
+        # the presentation, the same with the panel hidden, and back with the panel.
+        for key, what in (("F11", "full screen"), ("shift+F11", "the presentation")):
+            viewer.keys(key)
+            viewer.keys("ctrl+F12")
+            shot = take_file(window_path, 30, viewer)
+            check(png_size(shot) == (1600, 1000),
+                  f"{key}: {what} is {png_size(shot)}, not the screen's 1600x1000")
+            viewer.keys(key)
+            viewer.keys("ctrl+F12")
+            shot = take_file(window_path, 30, viewer)
+            check(png_size(shot) == (640, 480), f"{key} again: the window is {png_size(shot)}")
 
         # Phase 3: a resized window renders at its new framebuffer size, and F12 follows it.
         viewer.resize(480, 360)

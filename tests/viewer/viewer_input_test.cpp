@@ -112,7 +112,19 @@ TEST(ViewerKeys, CtrlSSavesAndDoesNotMove) {
 TEST(ViewerKeys, EffectKeys) {
   ViewerState state = testState();
   EXPECT_EQ(handleKey(press(Key::F12), state).effect, Effect::Screenshot);
-  EXPECT_EQ(handleKey(press(Key::F11), state).effect, Effect::WindowScreenshot);
+  EXPECT_EQ(handleKey(press(Key::F12, kModCtrl), state).effect, Effect::WindowScreenshot);
+  // F11 full screen and back, as lecturers expect; Shift+F11 the presentation (the panel hidden,
+  // and as it was after).
+  ASSERT_TRUE(state.show_panel);
+  EXPECT_EQ(handleKey(press(Key::F11), state).effect, Effect::FullScreen);
+  EXPECT_TRUE(state.full_screen);
+  EXPECT_TRUE(state.show_panel);
+  EXPECT_EQ(handleKey(press(Key::F11), state).effect, Effect::FullScreen);
+  EXPECT_FALSE(state.full_screen);
+  EXPECT_EQ(handleKey(press(Key::F11, kModShift), state).effect, Effect::FullScreen);
+  EXPECT_TRUE(state.full_screen && state.presenting && !state.show_panel);
+  EXPECT_EQ(handleKey(press(Key::F11), state).effect, Effect::FullScreen);  // F11 ends it too
+  EXPECT_TRUE(!state.full_screen && !state.presenting && state.show_panel);
   EXPECT_EQ(handleKey(press(Key::F5), state).effect, Effect::ReloadShaders);
   EXPECT_EQ(handleKey(press(Key::Escape), state).effect, Effect::Quit);
   EXPECT_EQ(handleKey(repeat(Key::F12), state).effect, Effect::None);  // one shot per press

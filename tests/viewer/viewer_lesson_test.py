@@ -174,9 +174,15 @@ def main():
             if scale == "1":
                 # The title bar's arrow collapses the panel to a strip; the view grows beside it.
                 viewer.click(891, 20)
-                time.sleep(0.3)
-                viewer.keys("F12")
-                collapsed, _ = png_size(take_file(shot_path, 30, viewer))
+                # ImGui takes a click over two frames (press, release): each F12 draws one, so
+                # the shot is asked again until the view has grown (at most 20 times), not
+                # after a guessed wait that a loaded machine outlasts.
+                for _ in range(20):
+                    time.sleep(0.2)
+                    viewer.keys("F12")
+                    collapsed, _ = png_size(take_file(shot_path, 30, viewer))
+                    if collapsed > width:
+                        break
                 check(1280 - 80 <= collapsed < 1280,
                       f"collapsed, the panel leaves a {collapsed}-px view of 1280")
                 viewer.click(1280 - 10 - 44 + 11, 20)  # the strip's arrow

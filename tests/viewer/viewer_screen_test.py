@@ -7,7 +7,7 @@ view otherwise. This test reads the window as the X server holds it, not the GL 
 asserts that it is the whole frame as drawn:
 
 - after keys that change the scene and the panel (D moves light 1: the panel's position fields
-  change), the screen, read before F11, equals F11's capture of the frame that follows (3/255),
+  change), the screen, read before Ctrl+F12, equals Ctrl+F12's capture of the frame that follows (3/255),
   except in the panel's frame-rate readout at its top, which changes four times a second;
 - the same after the panel is hidden and shown again (the view's size changes twice), and after
   the window is resized;
@@ -57,23 +57,23 @@ def main():
 
         def capture_frame():
             since = time.monotonic()
-            viewer.keys("F11")
+            viewer.keys("ctrl+F12")
             drawn = take_file(window_shot, 60, viewer)
             viewer.wait_for_line(lambda line: "window written" in line, 30, since)
             return drawn
 
         def screen_equals_frame(label):
-            # The screen first, as the frames since the last change presented it; then F11, which
-            # writes the whole frame it was pressed in from the GL back buffer. (F11 draws the
+            # The screen first, as the frames since the last change presented it; then Ctrl+F12, which
+            # writes the whole frame it was pressed in from the GL back buffer. (Ctrl+F12 draws the
             # strip and presents the whole window itself: read after it, the screen would agree
             # whatever the frames before it presented.) Its message in the panel is the one an
-            # earlier F11 left there: the panel shows the same text.
+            # earlier Ctrl+F12 left there: the panel shows the same text.
             time.sleep(0.5)
             screen = os.path.join(workdir, f"{label}.screen.png")
             width, height, rows = screen_png(viewer, screen)
             drawn = capture_frame()
             result = compare(exe, drawn, screen)
-            check(result["same_size"], f"{label}: the screen is {width}x{height}, F11's "
+            check(result["same_size"], f"{label}: the screen is {width}x{height}, Ctrl+F12's "
                   f"{result['expected_size']}")
             region = result.get("changed_region")
             if result["bad_pixels"] > 0:
