@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The viewer's frame time with four fragment shaders of the same sum, under Xvfb, the default
-# scene at 1280×720: the project's shaders/phong.frag (an exercise file that reads the compiled-in
-# light masks itself); a student's exercise file (tests/students/exercise_correct.frag: only
+# scene at 1280×720: the project's shaders/phong.frag (the solution, an exercise file like a
+# student's, its lights made constant by harness/lights.glsl); a student's exercise file (tests/students/exercise_correct.frag: only
 # shade(), its lights made constant by harness/lights.glsl), once as it is, its light loop with
 # a `continue` (Mesa 22.3 does not unroll such a loop), and once with `if (light.enabled) {...}`
 # instead; and a whole-stage file that knows no masks (tests/students/correct_inline.frag).
