@@ -91,11 +91,20 @@ void Panel::placeWindow() {
     // On a projector (--ui-scale 2 at 1920×1080) the panel takes at most 30 % of the width, so
     // that the 3-D view keeps the room: its text wraps instead. At scale 1 it stays 390 px.
     // (its 10-px margins on both sides counted in the share)
-    const float width = std::min(kPanelWidth * scale,
-                                 std::max(kPanelWidth, kMaxPanelShare * io.DisplaySize.x - 20.0f));
-    ImGui::SetNextWindowSize(ImVec2(width, io.DisplaySize.y - 20.0f),
-                             scale != sized_for_scale_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver);
+    const float largest = std::max(kPanelWidth, kMaxPanelShare * io.DisplaySize.x - 20.0f);
+    const float width = std::min(kPanelWidth * scale, largest);
+    if (scale != sized_for_scale_) {
+      ImGui::SetNextWindowSize(ImVec2(width, io.DisplaySize.y - 20.0f), ImGuiCond_Always);
+    } else if (io.DisplaySize.x != sized_for_display_[0] ||
+               io.DisplaySize.y != sized_for_display_[1]) {
+      // The window resized (full screen, a projector's size): the panel takes its full height
+      // again, its width as the user left it, within the share the view keeps.
+      ImGui::SetNextWindowSize(ImVec2(std::min(drawn_width_ > 0.0f ? drawn_width_ : width, largest),
+                                      io.DisplaySize.y - 20.0f),
+                               ImGuiCond_Always);
+    }
     sized_for_scale_ = scale;
+    sized_for_display_ = {io.DisplaySize.x, io.DisplaySize.y};
     ImGui::SetNextWindowSizeConstraints(
         ImVec2(std::min(250.0f, io.DisplaySize.x), std::min(100.0f, io.DisplaySize.y)),
         ImVec2(std::max(250.0f, io.DisplaySize.x - 20.0f),
@@ -158,6 +167,19 @@ Effect Panel::draw(ViewerState& state, const PanelInfo& info) {
   const bool open = ImGui::Begin("phong-demo (P hides, H helps)", &state.show_panel);
   left_ = ImGui::GetWindowPos().x - 10.0f;
   const bool collapsed = ImGui::IsWindowCollapsed();
+  if (!collapsed) drawn_width_ = ImGui::GetWindowWidth();
+  if (log_layout_) {
+    char line[160];
+    std::snprintf(
+        line, sizeof line, "layout: the panel from x %.0f, %.0f wide, y %.0f to %.0f, of %.0fx%.0f",
+        double(ImGui::GetWindowPos().x), double(ImGui::GetWindowWidth()),
+        double(ImGui::GetWindowPos().y), double(ImGui::GetWindowPos().y + ImGui::GetWindowHeight()),
+        double(ImGui::GetIO().DisplaySize.x), double(ImGui::GetIO().DisplaySize.y));
+    if (line != panel_said_) {
+      panel_said_ = line;
+      std::fprintf(stderr, "phong-demo: %s\n", line);
+    }
+  }
   if (collapsed_ && !collapsed) sized_for_scale_ = 0.0f;  // expanded: its width again
   collapsed_ = collapsed;
   if (!open) {

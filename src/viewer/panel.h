@@ -62,6 +62,9 @@ class Panel {
 
   float left_ = 0.0f;
   float sized_for_scale_ = 1.0f;
+  std::array<float, 2> sized_for_display_{0.0f, 0.0f};  // the window the panel was sized for
+  float drawn_width_ = 0.0f;  // its width as last drawn (the user's, if resized)
+  std::string panel_said_;    // the last layout line of the panel (PHONG_VIEWER_LAYOUT_LOG)
   bool collapsed_ = false;
   static constexpr float kStripWidth = 44.0f;  // the collapsed panel, at the 14-px font
   int hovered_light_ = -1;

@@ -11,7 +11,8 @@ shoots again; Esc. Asserts:
 - each F12 screenshot equals `phong-demo render` of the scene saved with it, at the
   screenshot's size, within 3/255 on 99.9 % of pixels;
 - Ctrl+F12 wrote the window as shown (the same size, not the 3-D view alone);
-- F11 made the window the screen's size and back, and Shift+F11 (the presentation) too;
+- F11 made the window the screen's size and back, the panel its full height at once, and
+  Shift+F11 (the presentation) too;
 - F12 is the 3-D view left of the docked panel (the whole window with the panel hidden); after a
   resize it has the new height and still equals the headless render;
 - Esc ends the program with exit code 0, and no GL error was reported;
@@ -30,6 +31,7 @@ import os
 import shutil
 import sys
 import tempfile
+import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
 from viewer_test_support import (Viewer, Xvfb, check, load_json, png_size, render_and_compare,  # noqa: E402
@@ -107,7 +109,8 @@ def main():
     try:
         viewer = Viewer(exe, [scene_path, "--save-to", saved_path, "--screenshot-to", shot_path,
                               "--window-screenshot-to", window_path, "--width", "640",
-                              "--height", "480"], xvfb)
+                              "--height", "480"], xvfb,
+                        extra_env={"PHONG_VIEWER_LAYOUT_LOG": "1"})
         viewer.wait_for_window()
 
         # Phase 1: select and move.
@@ -170,11 +173,16 @@ def main():
         # F11: full screen, the X screen's size, and back to the window as it was; Shift+F11,
         # the presentation, the same with the panel hidden, and back with the panel.
         for key, what in (("F11", "full screen"), ("shift+F11", "the presentation")):
+            since = time.monotonic()
             viewer.keys(key)
             viewer.keys("ctrl+F12")
             shot = take_file(window_path, 30, viewer)
             check(png_size(shot) == (1600, 1000),
                   f"{key}: {what} is {png_size(shot)}, not the screen's 1600x1000")
+            if key == "F11":
+                # The panel follows the window: its full height at once, no gap below it.
+                viewer.wait_for_line(lambda l: "layout: the panel from" in l and
+                                     "y 10 to 990, of 1600x1000" in l, 30, since=since)
             viewer.keys(key)
             viewer.keys("ctrl+F12")
             shot = take_file(window_path, 30, viewer)
