@@ -1,6 +1,7 @@
 #include "headless/lesson_claims.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <optional>
 
@@ -24,6 +25,28 @@ struct MeasuredTile {
 int brightness(const ImageRGBA8& image, std::size_t pixel) {
   const std::uint8_t* p = &image.pixels[pixel * 4];
   return std::max({int(p[0]), int(p[1]), int(p[2])});
+}
+
+// The brightest channel the light gives a pixel: its colour less what the surface emits (the
+// CPU's Ke there), so that glowing edges do not pass for a lit model.
+int litBrightness(const ImageRGBA8& image, std::size_t pixel, const ShadeTerms& terms) {
+  const std::uint8_t* p = &image.pixels[pixel * 4];
+  int out = 0;
+  for (int c = 0; c < 3; ++c) {
+    const int emitted = int(std::lround(255.0f * std::clamp(terms.emissive[c], 0.0f, 1.0f)));
+    out = std::max(out, int(p[c]) - emitted);
+  }
+  return out;
+}
+
+// The brightest lit channel of a tile's model; -1 where the tile shows no model.
+int tileBrightest(const MeasuredTile& tile) {
+  int brightest = -1;
+  for (std::size_t i = 0; i < tile.terms.size(); ++i) {
+    if (tile.terms[i])
+      brightest = std::max(brightest, litBrightness(tile.frame, i, *tile.terms[i]));
+  }
+  return brightest;
 }
 
 // Tiles as the claims number them, each measured over the part of the slide it shows.
@@ -151,21 +174,29 @@ ClaimResult check(const StepClaim& claim, const std::vector<MeasuredTile>& tiles
   ClaimResult result;
   switch (claim.kind) {
     case StepClaim::Kind::Brightest: {
-      int brightest = 0;
-      long pixels = 0;
+      // One tile's, or every tile's: the dimmest of them must reach the level.
+      int dimmest = 256;
+      std::size_t which = 0;
       for (std::size_t t = 0; t < tiles.size(); ++t) {
         if (claim.a >= 0 && int(t) != claim.a) continue;
-        for (std::size_t i = 0; i < tiles[t].terms.size(); ++i) {
-          if (!tiles[t].terms[i]) continue;
-          brightest = std::max(brightest, brightness(tiles[t].frame, i));
-          ++pixels;
+        const int brightest = tileBrightest(tiles[t]);
+        if (brightest < dimmest) {
+          dimmest = brightest;
+          which = t;
         }
       }
-      result.holds = pixels > 0 && brightest >= claim.threshold;  // no model: nothing shown
-      result.sentence =
-          (claim.a >= 0 ? quoted(tiles[std::size_t(claim.a)]) : std::string("the slide")) +
-          format(": the model's brightest channel is %.0f/255, claimed at least %.0f", brightest,
-                 claim.threshold);
+      result.holds = dimmest >= claim.threshold;  // no model (-1): nothing shown
+      if (claim.a >= 0 || tiles.size() == 1) {
+        result.sentence =
+            (claim.a >= 0 ? quoted(tiles[std::size_t(claim.a)]) : std::string("the slide")) +
+            format(": the model's brightest lit channel is %.0f/255, claimed at least %.0f",
+                   std::max(dimmest, 0), claim.threshold);
+      } else {
+        result.sentence =
+            "every tile: the dimmest, " + quoted(tiles[which]) +
+            format(", has its brightest lit channel at %.0f/255, claimed at least %.0f",
+                   std::max(dimmest, 0), claim.threshold);
+      }
       return result;
     }
     case StepClaim::Kind::Brighter: {

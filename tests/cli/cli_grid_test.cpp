@@ -180,6 +180,33 @@ TEST_F(GridCli, EveryClaimOfTheModelsLessonHolds) {
   }
 }
 
+// `brightest` is every tile's, unless it names one, and counts the light a surface is given,
+// not the light it emits: the cube's glowing edges with every light off pass for no lit model.
+TEST_F(GridCli, BrightestIsEveryTilesAndLeavesTheGlowOut) {
+  const std::string lesson = path("bright.json");
+  const auto check = [&](const std::string& claim) {
+    std::ofstream(lesson) << R"({"title": "t", "steps": [{
+      "title": "glow", "caption": "The cube.", "scene": ")"
+                          << kSource << R"(/assets/scenes/default.json",
+      "variants": [{"label": "lit"}, {"label": "dark", "set": {"lights[0].enabled": false,
+        "lights[1].enabled": false, "lights[2].enabled": false, "lights[3].enabled": false,
+        "ambient": [0, 0, 0]}}],
+      "claims": [)" << claim
+                          << "]}]}";
+    return runProcess({kExe, "check", lesson});
+  };
+  const auto every = check(R"({"brightest": 150})");
+  EXPECT_EQ(every.exit_code, 1) << every.out;
+  EXPECT_NE(every.out.find("FAILS  every tile: the dimmest, \"dark\", has its brightest lit "
+                           "channel at 0/255"),
+            std::string::npos)
+      << every.out;
+  const auto lit = check(R"({"brightest": 150, "tile": 1})");
+  EXPECT_EQ(lit.exit_code, 0) << lit.out;
+  const auto dark = check(R"({"brightest": 1, "tile": 2})");
+  EXPECT_EQ(dark.exit_code, 1) << "the emissive edges counted as light: " << dark.out;
+}
+
 TEST_F(GridCli, AFalseClaimFailsAndSaysWhatWasMeasured) {
   const std::string lesson = path("false.json");
   std::ofstream(lesson) << R"({"title": "t", "steps": [{
@@ -199,7 +226,10 @@ TEST_F(GridCli, AFalseClaimFailsAndSaysWhatWasMeasured) {
   EXPECT_EQ(out[1].rfind("  FAILS  \"far\" is brighter than \"near\"", 0), 0u) << out[1];
   EXPECT_EQ(out[2].rfind("  FAILS  attenuation:1 on the part lit by lights[1] of \"near\"", 0), 0u)
       << out[2];
-  EXPECT_EQ(out[3].rfind("  FAILS  the slide: the model's brightest channel is ", 0), 0u) << out[3];
+  EXPECT_EQ(out[3].rfind(
+                "  FAILS  every tile: the dimmest, \"far\", has its brightest lit channel at ", 0),
+            0u)
+      << out[3];
   EXPECT_EQ(out[4].rfind("  holds  \"near\" and \"far\" differ on the model by up to ", 0), 0u)
       << out[4];
   EXPECT_NE(out[5].find("1 of 4 claims hold"), std::string::npos) << out[5];
