@@ -243,7 +243,11 @@ ClaimResult check(const StepClaim& claim, const std::vector<MeasuredTile>& tiles
             where + ": no pixel is there, claimed " + format("%.3g to %.3g", claim.low, claim.high);
         return result;
       }
-      result.holds = low >= claim.low && high <= claim.high;
+      // Within the range up to float rounding (1e-4 of the range's size, and at least 1e-5):
+      // a value computed at the bound, R·V = 1 at a highlight's peak, is 1.0000001 on some
+      // machines and sizes.
+      const float slack = std::max(1e-5f, 1e-4f * float(claim.high - claim.low));
+      result.holds = low >= claim.low - slack && high <= claim.high + slack;
       result.sentence = where + format(": %.3g to %.3g, claimed within %.3g to %.3g", low, high,
                                        claim.low, claim.high);
       return result;
