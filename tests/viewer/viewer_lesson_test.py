@@ -186,9 +186,12 @@ def main():
                 check(1280 - 80 <= collapsed < 1280,
                       f"collapsed, the panel leaves a {collapsed}-px view of 1280")
                 viewer.click(1280 - 10 - 44 + 11, 20)  # the strip's arrow
-                time.sleep(0.3)
-                viewer.keys("F12")
-                expanded, _ = png_size(take_file(shot_path, 30, viewer))
+                for _ in range(20):  # as above: asked again until the panel is back
+                    time.sleep(0.2)
+                    viewer.keys("F12")
+                    expanded, _ = png_size(take_file(shot_path, 30, viewer))
+                    if expanded < collapsed:
+                        break
                 check(expanded == width, f"expanded again the view is {expanded}, not {width}")
             if scale == "2":
                 check("UI scale 2.00: the panel's font 28 px" in viewer.stderr_text(),
