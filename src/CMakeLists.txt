@@ -82,8 +82,7 @@ target_link_libraries(phong_shading PUBLIC phong_scene phong_image)
 
 # Text drawn into images (captions, labels, the split view's halves), with stb_truetype.
 add_library(phong_text STATIC
-  text/ui_font.cpp text/burned_text.cpp text/split_view.cpp text/colour_scale.cpp
-  text/grid_view.cpp text/code_view.cpp)
+  text/ui_font.cpp text/burned_text.cpp text/code_view.cpp)
 target_link_libraries(phong_text PUBLIC phong_image phong_shading glm::glm PRIVATE PkgConfig::STB)
 
 add_library(phong_load STATIC load/load_input.cpp load/model_lights.cpp)
@@ -133,7 +132,7 @@ if(PHONG_BUILD_VIEWER)
 endif()
 
 # --- the slide: one type, one layout and one composition for render, sequences and the window --
-add_library(phong_slide STATIC slide/slide.cpp slide/lesson_slides.cpp)
+add_library(phong_slide STATIC slide/slide.cpp slide/slide_layout.cpp slide/lesson_slides.cpp)
 target_link_libraries(phong_slide PUBLIC phong_text phong_load phong_scene phong_shading phong_glsl)
 
 # --- the sessions over the renderer ---------------------------------------------------------------

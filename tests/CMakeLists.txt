@@ -85,6 +85,10 @@ if(PHONG_BUILD_VIEWER)
     LABELS viewer-logic)
   phong_add_test(viewer_logic_test SOURCES viewer/viewer_logic_test.cpp LIBS phong_viewer
     LABELS viewer-logic)
+  # Every step of both lessons laid out at every size the window takes (issue 35).
+  phong_add_test(slide_layout_test SOURCES viewer/slide_layout_test.cpp LIBS phong_viewer
+    LABELS viewer-logic)
+  target_compile_definitions(slide_layout_test PRIVATE PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   phong_add_test(viewer_gl_test SOURCES viewer/viewer_gl_test.cpp LIBS phong_viewer phong_headless
     LABELS "viewer-window;gl")
   phong_add_test(overlay_cache_test SOURCES viewer/overlay_cache_test.cpp LIBS phong_viewer

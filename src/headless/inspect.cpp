@@ -101,30 +101,23 @@ Inspected inspectedStep(const InspectJob& job) {
   }
   out.x = job.x;
   out.y = job.y;
-  if (!slide.variants.empty()) {
-    const std::vector<TileRect> tiles =
-        gridTiles(int(slide.variants.size()) + (slide.difference ? 1 : 0), slide.scene.render.width,
-                  gridHeight(slide));
-    const int tile = tileAt(tiles, job.x, job.y);
-    if (tile < 0 || tile >= int(slide.variants.size())) {
-      const char* where = job.y >= gridHeight(slide) ? " lies in the caption's band"
-                          : tile < 0                 ? " lies between the tiles"
-                                                     : " lies on the difference map";
-      throw InspectBadUsage("--pixel", std::to_string(job.x) + " " + std::to_string(job.y) + where +
-                                           " of step " + std::to_string(job.step) +
-                                           ": nothing to inspect there");
-    }
-    out.scene = tileScenes(slide)[std::size_t(tile)];
-    out.tile = slide.variant_labels[std::size_t(tile)];
-    out.x = job.x - tiles[std::size_t(tile)].x;
-    out.y = job.y - tiles[std::size_t(tile)].y;
-  } else if (slide.split_right && job.x >= slide.scene.render.width / 2) {
-    out.scene = *slide.split_right;  // right of composeSplit's divider, at 0.5
-    out.tile = slide.right_label;
-  } else {
-    out.scene = slide.scene;
-    if (slide.split_right) out.tile = slide.left_label;
+  const std::vector<SlideTile> tiles = slideTiles(slide);
+  std::vector<TileRect> shown;
+  for (const SlideTile& tile : tiles) shown.push_back(tile.shown);
+  const int tile = tileAt(shown, job.x, job.y);
+  if (tile < 0 || tiles[std::size_t(tile)].difference) {
+    const char* where = job.y >= gridHeight(slide) ? " lies in the caption's band"
+                        : tile < 0                 ? " lies between the tiles"
+                                                   : " lies on the difference map";
+    throw InspectBadUsage("--pixel", std::to_string(job.x) + " " + std::to_string(job.y) + where +
+                                         " of step " + std::to_string(job.step) +
+                                         ": nothing to inspect there");
   }
+  const SlideTile& picked = tiles[std::size_t(tile)];
+  out.scene = picked.scene;
+  out.tile = picked.label;
+  out.x = job.x - picked.frame.x;
+  out.y = job.y - picked.frame.y;
   return out;
 }
 

@@ -51,17 +51,16 @@ int tileBrightest(const MeasuredTile& tile) {
 
 // Tiles as the claims number them, each measured over the part of the slide it shows.
 std::vector<MeasuredTile> measureTiles(HeadlessRenderer& renderer, const Slide& slide) {
+  // Each tile's scene at its frame's size (above the caption's band); a grid's difference tile
+  // is no scene.
   std::vector<std::pair<Scene, std::string>> scenes;
-  if (!slide.variants.empty()) {
-    const std::vector<Scene> tiles = tileScenes(slide);
-    for (std::size_t i = 0; i < tiles.size(); ++i) {
-      scenes.emplace_back(tiles[i], slide.variant_labels[i]);
-    }
-  } else if (slide.split_right) {
-    scenes.emplace_back(slide.scene, slide.left_label);
-    scenes.emplace_back(*slide.split_right, slide.right_label);
-  } else {
-    scenes.emplace_back(slide.scene, "the frame");
+  std::vector<TileRect> shown;
+  for (const SlideTile& tile : slideTiles(slide)) {
+    if (tile.difference) continue;
+    scenes.emplace_back(tile.scene,
+                        slide.variants.empty() && !slide.split_right ? "the frame" : tile.label);
+    shown.push_back({tile.shown.x - tile.frame.x, tile.shown.y - tile.frame.y, tile.shown.width,
+                     tile.shown.height});
   }
   std::vector<MeasuredTile> out;
   for (std::size_t t = 0; t < scenes.size(); ++t) {
@@ -69,12 +68,11 @@ std::vector<MeasuredTile> measureTiles(HeadlessRenderer& renderer, const Slide& 
     const std::vector<std::optional<SurfaceSample>> samples = renderer.probeSurfaces(tile.scene);
     const glm::mat4 view = tile.scene.camera.view();
     const int width = tile.scene.render.width;
-    const int split = width / 2;  // composeSplit's divider at 0.5
     tile.terms.resize(samples.size());
     for (std::size_t i = 0; i < samples.size(); ++i) {
-      const int x = int(i % std::size_t(width));
-      // A split's sides show only their half: a claim about a side is about what shows of it.
-      const bool shows = !slide.split_right || (t == 0 ? x < split : x >= split);
+      const int x = int(i % std::size_t(width)), y = int(i / std::size_t(width));
+      // A split's sides show only their part: a claim about a side is about what shows of it.
+      const bool shows = shown[t].contains(x, y);
       if (samples[i] && shows) tile.terms[i] = explainShade(tile.scene, view, *samples[i]);
     }
     out.push_back(std::move(tile));

@@ -18,8 +18,6 @@
 #include "slide/lesson_slides.h"
 #include "text/burned_text.h"
 #include "text/code_view.h"
-#include "text/colour_scale.h"
-#include "text/split_view.h"
 #include "util/error.h"
 #include "util/files.h"
 

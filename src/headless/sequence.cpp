@@ -139,9 +139,10 @@ void renderSequence(HeadlessRenderer& renderer, const Slide& slide, const Render
   for (const Scene& variant : slide.variants) {
     variant_scenes.emplace_back(variant, sequence.specs, job.inputs.front());
   }
-  // Captioned, a grid keeps one size: its band is the tallest any frame's caption needs.
+  // Captioned, the frame (or the split, or the grid) keeps one size: the caption's band is the
+  // tallest any frame's caption needs.
   int caption_band = -1;
-  if (job.captions && !slide.variants.empty()) {
+  if (job.captions) {
     // Up to 256 frames evenly apart, the first and the last among them: the captions differ
     // only in their numbers.
     const int samples = std::min(sequence.frames, 256);

@@ -19,16 +19,19 @@ TileRect cell(const GridShape& shape, int index, int width, int height) {
 }
 
 // Of the shapes with room for `count` tiles, one to three rows, the one whose tiles are largest
-// in their smaller side (each tile shows the whole framing in it: tileScene); fewer empty cells
-// first on a tie.
+// in their smaller side (each tile shows the whole framing in it: tileScene). A shape that fills
+// every cell is taken over one that leaves a cell black unless the latter's tiles are more than
+// a fifth larger: three variants beside a lesson's code stand in a row, not in two rows of two
+// with an empty cell.
 GridShape shapeFor(int count, int width, int height) {
   GridShape best;
   int best_side = -1, best_empty = 0;
   for (int rows = 1; rows <= std::min(3, count); ++rows) {
     const GridShape shape{rows, (count + rows - 1) / rows};
     const TileRect tile = cell(shape, 0, width, height);
-    const int side = std::min(tile.width, tile.height);
     const int empty = rows * shape.columns - count;
+    // An empty cell counts against its shape: its tiles are taken as 5/6 their size.
+    const int side = std::min(tile.width, tile.height) * (empty > 0 ? 5 : 6);
     if (side > best_side || (side == best_side && empty < best_empty)) {
       best = shape;
       best_side = side;

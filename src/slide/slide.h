@@ -42,14 +42,14 @@ struct Slide {
 // The slide's whole width: its frame's and its code column's.
 int slideWidth(const Slide& slide);
 
-// The rows at the bottom that the caption stands over (0 without a caption). A grid lies above
-// them; a single frame or a split runs under the caption.
+// The rows at the bottom that are the caption's band (0 without a caption): the frame, the split
+// or the grid lies above them, so that the caption covers no part of a tile.
 int slideCaptionBand(const Slide& slide);
 // The band `caption` would need on this slide (a sequence sizes its grid by its tallest).
 int captionBandFor(const Slide& slide, const std::string& caption);
 
-// The height of a grid's tiles together: the slide's, less the caption's band when it has one
-// (the caption covers no tile).
+// The height of the frame (or the split, or the grid's tiles together): the slide's, less the
+// caption's band when it has one.
 int gridHeight(const Slide& slide);
 
 // Where a slide shows which scene, in slide pixels from the top left.
@@ -63,7 +63,7 @@ struct SlideTile {
 };
 
 // The tiles in order: the one frame; left then right; or the grid's variants, then its
-// difference tile.
+// difference tile. Each tile's scene is sized to its frame (a split's sides: both the frame's).
 std::vector<SlideTile> slideTiles(const Slide& slide);
 
 // The scenes of a grid's tiles, each at its tile's size and framing (scene/variants.h's
@@ -74,7 +74,8 @@ std::vector<Scene> tileScenes(const Slide& slide);
 using TileDrawer = std::function<ImageRGBA8(const Scene&)>;
 
 // The slide's picture: every tile drawn by `draw`, composed, labelled and captioned, the code in
-// its column. `legend`: the false-colour map the tiles show, said on the slide.
+// its column, each box where slide/slide_layout.h places it. `legend`: the false-colour map the
+// tiles show, said on the slide.
 ImageRGBA8 composeSlide(const Slide& slide, const TileDrawer& draw,
                         const std::optional<MapLegend>& legend);
 

@@ -121,7 +121,9 @@ float advance(SizedFont& f, unsigned int c) {
   return glyph != nullptr ? glyph->advance : 0.0f;
 }
 
-void shadeBox(ImageRGBA8& image, int x0, int y0, int x1, int y1) {
+}  // namespace
+
+void shadeRect(ImageRGBA8& image, int x0, int y0, int x1, int y1) {
   x0 = std::max(x0, 0), y0 = std::max(y0, 0);
   x1 = std::min(x1, image.width), y1 = std::min(y1, image.height);
   for (int y = y0; y < y1; ++y) {
@@ -132,6 +134,8 @@ void shadeBox(ImageRGBA8& image, int x0, int y0, int x1, int y1) {
     }
   }
 }
+
+namespace {
 
 void drawLine(ImageRGBA8& image, int x, int y, const std::string& text, const TextStyle& style) {
   SizedFont& f = fontOfSize(style.size_px, style.mono);
@@ -158,8 +162,10 @@ void drawLine(ImageRGBA8& image, int x, int y, const std::string& text, const Te
   }
 }
 
+}  // namespace
+
 // Greedy word wrap: as many words per line as fit in max_width.
-std::vector<std::string> wrap(const std::string& text, int max_width, const TextStyle& style) {
+std::vector<std::string> wrapText(const std::string& text, int max_width, const TextStyle& style) {
   std::vector<std::string> lines;
   std::string line;
   std::size_t at = 0;
@@ -180,8 +186,6 @@ std::vector<std::string> wrap(const std::string& text, int max_width, const Text
   return lines;
 }
 
-}  // namespace
-
 int textWidth(const std::string& text, const TextStyle& style) {
   SizedFont& f = fontOfSize(style.size_px, style.mono);
   float width = 0.0f;
@@ -194,15 +198,15 @@ int textHeight(const TextStyle& style) { return style.size_px; }
 void burnText(ImageRGBA8& image, int x, int y, const std::string& text, const TextStyle& style) {
   const int pad = style.size_px / 4;
   if (style.backing) {
-    shadeBox(image, x - pad, y - pad / 2, x + textWidth(text, style) + pad,
-             y + textHeight(style) + pad / 2);
+    shadeRect(image, x - pad, y - pad / 2, x + textWidth(text, style) + pad,
+              y + textHeight(style) + pad / 2);
   }
   drawLine(image, x, y, text, style);
 }
 
 int burnWrapped(ImageRGBA8& image, int x, int y, int max_width, const std::string& text,
                 const TextStyle& style) {
-  const std::vector<std::string> lines = wrap(text, max_width, style);
+  const std::vector<std::string> lines = wrapText(text, max_width, style);
   const int line_height = textHeight(style);
   for (std::size_t i = 0; i < lines.size(); ++i) {
     burnText(image, x, y + int(i) * line_height, lines[i], style);
@@ -210,46 +214,29 @@ int burnWrapped(ImageRGBA8& image, int x, int y, int max_width, const std::strin
   return int(lines.size()) * line_height;
 }
 
-namespace {
-
-// The caption's layout in a width × height frame: sized to the frame, as the viewer sizes its
-// overlay, readable from the back of a room.
-struct CaptionLayout {
-  TextStyle body, heading;
-  int margin = 0, width = 0, top = 0;
-};
-
-CaptionLayout captionLayout(int image_width, int image_height, const std::string& caption) {
-  CaptionLayout layout;
-  layout.body.size_px = std::max(12, image_height / 30);
-  layout.heading = layout.body;
-  layout.heading.size_px = std::max(14, image_height / 22);
-  layout.heading.red = 255, layout.heading.green = 220, layout.heading.blue = 120;
-  layout.margin = layout.body.size_px;
-  layout.width = image_width - 2 * layout.margin;
-  const int caption_lines = int(wrap(caption, layout.width, layout.body).size());
-  const int total =
-      textHeight(layout.heading) + caption_lines * textHeight(layout.body) + layout.margin / 2;
-  layout.top = image_height - layout.margin - total;
-  return layout;
-}
-
-}  // namespace
-
-int captionBandHeight(int width, int height, const std::string& caption) {
-  const CaptionLayout layout = captionLayout(width, height, caption);
-  return std::clamp(height - (layout.top - layout.margin / 2), 0, height);
-}
-
-void burnCaption(ImageRGBA8& image, const std::string& title, const std::string& caption) {
-  CaptionLayout layout = captionLayout(image.width, image.height, caption);
-  TextStyle& body = layout.body;
-  TextStyle& heading = layout.heading;
-  const int margin = layout.margin, width = layout.width, top = layout.top;
-  shadeBox(image, 0, top - margin / 2, image.width, image.height);
-  heading.backing = body.backing = false;
-  burnText(image, margin, top, title, heading);
-  burnWrapped(image, margin, top + textHeight(heading) + margin / 2, width, caption, body);
+FittedText fitText(const std::string& text, int size_px, int smallest, int max_width, bool mono) {
+  TextStyle style;
+  style.mono = mono;
+  smallest = std::max(1, std::min(smallest, size_px));
+  for (style.size_px = size_px; style.size_px > smallest; --style.size_px) {
+    if (textWidth(text, style) <= max_width) return {text, style.size_px};
+  }
+  if (textWidth(text, style) <= max_width) return {text, smallest};
+  // Cut at a codepoint: the longest start that fits with the ellipsis after it.
+  const std::vector<unsigned int> points = codepoints(text);
+  std::size_t bytes = 0, fitting = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const unsigned char lead = static_cast<unsigned char>(text[bytes]);
+    bytes += lead < 0x80 ? 1 : lead < 0xE0 ? 2 : lead < 0xF0 ? 3 : 4;
+    std::string cut = text.substr(0, bytes);
+    while (!cut.empty() && cut.back() == ' ') cut.pop_back();
+    if (textWidth(cut + "…", style) > max_width) break;
+    fitting = bytes;
+  }
+  if (fitting == 0) return {"", smallest};
+  std::string cut = text.substr(0, fitting);
+  while (!cut.empty() && cut.back() == ' ') cut.pop_back();
+  return {cut + "…", smallest};
 }
 
 }  // namespace phong

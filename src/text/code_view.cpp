@@ -203,15 +203,32 @@ CodeLayout layOutCode(const std::vector<CodeExcerpt>& excerpts, int width, int h
   return layout;
 }
 
+namespace {
+
+int columnMargin(int width) { return std::max(4, width / 40); }
+
+CodeLayout columnLayout(const std::vector<CodeExcerpt>& excerpts, int width, int height,
+                        int slide_height) {
+  const int margin = columnMargin(width);
+  return layOutCode(excerpts, width - 2 * margin, height - 2 * margin,
+                    std::max(10, slide_height / 60), std::max(10, slide_height / 30));
+}
+
+}  // namespace
+
+int codeLinePixels(const std::vector<CodeExcerpt>& excerpts, int width, int height,
+                   int slide_height) {
+  if (excerpts.empty() || width < 40 || height < 40) return 0;
+  return columnLayout(excerpts, width, height, slide_height).line_px;
+}
+
 void burnCode(ImageRGBA8& image, int x, int y, int width, int height,
               const std::vector<CodeExcerpt>& excerpts) {
   const unsigned char ground[3] = {22, 22, 28}, band[3] = {92, 70, 16};
   fill(image, x, y, x + width, y + height, ground);
   if (excerpts.empty() || width < 40 || height < 40) return;
-  const int margin = std::max(4, width / 40);
-  const CodeLayout layout =
-      layOutCode(excerpts, width - 2 * margin, height - 2 * margin, std::max(10, image.height / 60),
-                 std::max(10, image.height / 30));
+  const int margin = columnMargin(width);
+  const CodeLayout layout = columnLayout(excerpts, width, height, image.height);
   TextStyle code;
   code.mono = true;
   code.backing = false;

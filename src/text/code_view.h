@@ -43,6 +43,11 @@ CodeLayout layOutCode(const std::vector<CodeExcerpt>& excerpts, int width, int h
 std::vector<std::string> codeRows(const CodeExcerpt& excerpt, int line, std::size_t columns,
                                   bool wrap_all = false);
 
+// The line size burnCode sets `excerpts` at in a width × height column of a slide
+// `slide_height` high.
+int codeLinePixels(const std::vector<CodeExcerpt>& excerpts, int width, int height,
+                   int slide_height);
+
 // Draws `excerpts` into the rectangle (x, y, width, height) of `image` (top-left origin), on a
 // dark ground, laid out by layOutCode: lines at most a 30th of the image's height, at least a
 // 60th (18 px at 1080p, what the back of a room still reads).

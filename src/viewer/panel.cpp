@@ -22,6 +22,15 @@ constexpr float kMaxPanelShare = 0.30f;  // of the window's width, at larger sca
 
 }  // namespace
 
+float dockedPanelWidth(float display_width, float ui_scale) {
+  return std::min(kPanelWidth * ui_scale,
+                  std::max(kPanelWidth, kMaxPanelShare * display_width - 20.0f));
+}
+
+float dockedPanelLeft(float display_width, float ui_scale) {
+  return display_width - 10.0f - dockedPanelWidth(display_width, ui_scale);
+}
+
 Panel::Panel() : log_layout_(std::getenv("PHONG_VIEWER_LAYOUT_LOG") != nullptr) {}
 
 void Panel::drawLobeSection(const PixelInspection& inspection, const ViewerState& state) {
@@ -92,7 +101,7 @@ void Panel::placeWindow() {
     // that the 3-D view keeps the room: its text wraps instead. At scale 1 it stays 390 px.
     // (its 10-px margins on both sides counted in the share)
     const float largest = std::max(kPanelWidth, kMaxPanelShare * io.DisplaySize.x - 20.0f);
-    const float width = std::min(kPanelWidth * scale, largest);
+    const float width = dockedPanelWidth(io.DisplaySize.x, scale);
     if (scale != sized_for_scale_) {
       ImGui::SetNextWindowSize(ImVec2(width, io.DisplaySize.y - 20.0f), ImGuiCond_Always);
     } else if (io.DisplaySize.x != sized_for_display_[0] ||

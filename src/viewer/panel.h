@@ -31,6 +31,12 @@ struct PanelInfo {
   const std::vector<std::string>* open_candidates = nullptr;  // Ctrl+O's list
 };
 
+// The docked panel's width as a UI scale sizes it in a window `display_width` wide (window
+// pixels): 390 px at scale 1, more at larger scales, but at most 30 % of the window; and its left
+// edge (10 px from the right edge). The user may resize it afterwards.
+float dockedPanelWidth(float display_width, float ui_scale);
+float dockedPanelLeft(float display_width, float ui_scale);
+
 class Panel {
  public:
   Panel();

@@ -105,7 +105,21 @@ void SceneView::drawImage(const ImageRGBA8& image, int x, int y, int view_height
 DrawReport SceneView::draw(ViewerState& state, PixelSize area) {
   DrawReport report;
   const PixelSize size = frameSize(state, area);  // the 3-D view: the slide's frame
+  // The frame stands at the area's top, the caption's band under it: GL counts rows from the
+  // bottom, so the frame's first row is the band's height up. Everything drawn for it stays in
+  // it (the scissor), and the band and the code column are the chrome's.
+  const int bottom = area.height - size.height;
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  renderer_->setViewportOrigin(0, bottom);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(0, bottom, size.width, size.height);
+  struct Restore {
+    Renderer& renderer;
+    ~Restore() {
+      renderer.setViewportOrigin(0, 0);
+      glDisable(GL_SCISSOR_TEST);
+    }
+  } restore{*renderer_};
   useModelOf(state.scene);
   std::string shader_error;
   bool drawn = true;
@@ -116,44 +130,41 @@ DrawReport SceneView::draw(ViewerState& state, PixelSize area) {
       if (state.split) {
         // Both sides' maps, each through the scissor, as render --split --show composes them.
         const int split = int(state.split_divider * float(size.width) + 0.5f);
-        glEnable(GL_SCISSOR_TEST);
-        glScissor(0, 0, split, size.height);
+        glScissor(0, bottom, split, size.height);
         renderer_->drawMap(state.scene, size.width, size.height, *state.map);
         const Scene right = splitRightScene(state);
         useModelOf(right);
-        glScissor(split, 0, size.width - split, size.height);
+        glScissor(split, bottom, size.width - split, size.height);
         renderer_->drawMap(right, size.width, size.height, *state.map);
-        glDisable(GL_SCISSOR_TEST);
         useModelOf(state.scene);
       } else {
         renderer_->drawMap(state.scene, size.width, size.height, *state.map);
       }
       return report;
     } catch (const Error& error) {
-      glDisable(GL_SCISSOR_TEST);
+      glScissor(0, bottom, size.width, size.height);
       state.map.reset();
       report.message = std::string("no false-colour map: ") + error.what();
     }
   }
   if (state.split && state.split_difference) {
-    drawImage(splitDifference(state, size), 0, 0, size.height);
+    drawImage(splitDifference(state, size), 0, 0, area.height);
     return report;
   }
   if (gridShown(state)) {
+    renderer_->setViewportOrigin(0, 0);
     drawn = drawGrid(state, area, &shader_error);
   } else if (state.split) {
     // Each half through the scissor: the renderer's clear and draw stay inside it.
     const int split = int(state.split_divider * float(size.width) + 0.5f);
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(0, 0, split, size.height);
+    glScissor(0, bottom, split, size.height);
     drawn = renderer_->drawOrFallBack(state.scene, size.width, size.height, &shader_error);
     const Scene right = splitRightScene(state);
     useModelOf(right);
-    glScissor(split, 0, size.width - split, size.height);
+    glScissor(split, bottom, size.width - split, size.height);
     std::string right_error;
     drawn = renderer_->drawOrFallBack(right, size.width, size.height, &right_error) && drawn;
     if (shader_error.empty()) shader_error = right_error;
-    glDisable(GL_SCISSOR_TEST);
   } else {
     drawn = renderer_->drawOrFallBack(state.scene, size.width, size.height, &shader_error);
   }

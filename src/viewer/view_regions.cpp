@@ -61,8 +61,10 @@ std::optional<MapLegend> viewLegend(const ViewerState& state, int difference_lar
 }
 
 PixelSize frameSize(const ViewerState& state, PixelSize area) {
-  if (area.empty() || !codeShown(state)) return area;
-  return {std::max(area.width - codeColumnWidth(area.width), 1), area.height};
+  if (area.empty()) return area;
+  if (!state.lesson) return area;  // no code, no caption: the whole area
+  const Slide slide = viewSlide(state, area);
+  return {slide.scene.render.width, gridHeight(slide)};
 }
 
 std::vector<ViewRegion> viewRegions(const ViewerState& state, PixelSize area) {

@@ -29,7 +29,8 @@ bool codeShown(const ViewerState& state);
 // the right as `render --code` lays it out. The 3-D view is the slide's frame:
 // slide.scene.render's size, from the top left.
 Slide viewSlide(const ViewerState& state, PixelSize area);
-// The 3-D view's size in `area`: the slide's frame.
+// The 3-D view's size in `area`: the slide's frame, left of a step's code and above its
+// caption's band (the view's top-left corner is the area's).
 PixelSize frameSize(const ViewerState& state, PixelSize area);
 
 // What the slide's legend says: the false-colour map shown, or the split's difference (Shift+B)

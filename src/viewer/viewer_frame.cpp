@@ -101,8 +101,9 @@ int ViewerApp::drawScene(const PixelSize& area) {
                     glm::ivec2(tile->frame.x, view.height - tile->frame.y - tile->frame.height));
     }
   } else if (state_.show_gizmos || inspector_.active()) {
+    // The frame at the area's top, above the caption's band (GL's rows from the bottom).
     gizmos_->draw(state_.scene, state_.selected_light, view.width, view.height, state_.show_gizmos,
-                  inspector_.arrows());
+                  inspector_.arrows(), glm::ivec2(0, area.height - view.height));
   }
   // The slide's chrome over the tiles: what `render --captions --code` burns into the PNG.
   Slide slide = viewSlide(state_, area);
@@ -132,7 +133,11 @@ Effect ViewerApp::drawUi(const PixelSize& framebuffer, const PixelSize& area, in
   Effect panel_effect = Effect::None;
   inspector_.drawLabels(state_, framebuffer, window_.windowSize(), area);
   if (!gridShown(state_)) {
-    drawOffscreenLights(state_, view_window_width_, float(window_.windowSize().height));
+    // In the frame: above the caption's band.
+    const PixelSize view = frameSize(state_, area);
+    drawOffscreenLights(state_, view_window_width_,
+                        float(view.height) * float(window_.windowSize().height) /
+                            float(std::max(framebuffer.height, 1)));
   }
   if (state_.show_panel) panel_effect = panel_.draw(state_, panel_info_);
   // The HUD stands in the slide's free space: above the caption's band.
