@@ -1,5 +1,6 @@
 // `phong-demo check LESSON.json`: measures every claim of a lesson's steps on the frames render
 // would write (headless/lesson_claims.h) and says, claim by claim, what was measured.
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -62,28 +63,39 @@ int runCheckCommand(const std::vector<std::string>& args) {
   for (auto& [path, model] : models) renderer.adoptModel(path, std::move(model));
   const std::vector<ClaimResult> results =
       checkLessonClaims(renderer, lesson, std::move(slides), job);
-  int failed = 0, steps = 0, last_step = -1;
+  int failed = 0, claims = 0, warnings = 0, last_step = -1;
+  std::vector<bool> claimed(lesson.steps.size(), false);
   for (const ClaimResult& result : results) {
     if (result.step != last_step) {
       std::printf("step %d: %s\n", result.step + 1,
                   lesson.steps[std::size_t(result.step)].title.c_str());
       last_step = result.step;
-      ++steps;
     }
-    std::printf("  %s  %s\n", result.holds ? "holds" : "FAILS", result.sentence.c_str());
-    if (!result.holds) ++failed;
+    const bool claim = result.verdict == ClaimResult::Verdict::Claim;
+    const char* verdict = !claim
+                              ? (result.verdict == ClaimResult::Verdict::Warns ? "warns" : "shows")
+                          : result.holds ? "holds"
+                                         : "FAILS";
+    std::printf("  %s  %s\n", verdict, result.sentence.c_str());
+    if (claim) {
+      claimed[std::size_t(result.step)] = true;
+      ++claims;
+      if (!result.holds) ++failed;
+    }
+    if (result.verdict == ClaimResult::Verdict::Warns) ++warnings;
   }
+  const int steps = int(std::count(claimed.begin(), claimed.end(), true));
   const int without = int(lesson.steps.size()) - steps;
   const auto count = [](int n, const char* one, const char* many) {
     return std::to_string(n) + " " + (n == 1 ? one : many);
   };
-  const int held = int(results.size()) - failed;
-  std::printf("%s: %d of %s %s, on %s%s\n", input.c_str(), held,
-              count(int(results.size()), "claim", "claims").c_str(), held == 1 ? "holds" : "hold",
-              count(steps, "step", "steps").c_str(),
-              without > 0
-                  ? (" (" + count(without, "step claims", "steps claim") + " nothing)").c_str()
-                  : "");
+  const int held = claims - failed;
+  std::printf(
+      "%s: %d of %s %s, on %s%s%s\n", input.c_str(), held, count(claims, "claim", "claims").c_str(),
+      held == 1 ? "holds" : "hold", count(steps, "step", "steps").c_str(),
+      without > 0 ? (" (" + count(without, "step claims", "steps claim") + " nothing)").c_str()
+                  : "",
+      warnings > 0 ? ("; " + count(warnings, "warning", "warnings")).c_str() : "");
   return failed == 0 ? kExitOk : kExitFailure;
 }
 

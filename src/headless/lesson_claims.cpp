@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "headless/headless_renderer.h"
+#include "shading/difference_map.h"
 #include "shading/false_colour.h"
 #include "shading/phong_reference.h"
 #include "util/error.h"
@@ -197,6 +198,16 @@ ClaimResult check(const StepClaim& claim, const std::vector<MeasuredTile>& tiles
       }
       return result;
     }
+    case StepClaim::Kind::Dim: {
+      const int brightest = tileBrightest(tiles[std::size_t(claim.a)]);
+      result.holds = brightest >= 0 && brightest < claim.threshold;
+      result.sentence = quoted(tiles[std::size_t(claim.a)]) +
+                        format(
+                            " is dim by design: its brightest lit channel is %.0f/255, "
+                            "claimed under %.0f",
+                            std::max(brightest, 0), claim.threshold);
+      return result;
+    }
     case StepClaim::Kind::Brighter: {
       double mean[2] = {0, 0};
       bool shown[2] = {false, false};
@@ -284,6 +295,44 @@ ClaimResult check(const StepClaim& claim, const std::vector<MeasuredTile>& tiles
   return result;
 }
 
+// What a step shows that no claim says, said beside its claims: a tile too dim for a projector
+// (under kDimBelow, unless a "dim" claim says its caption means it), and a grid's difference
+// tile's figure, the top of its scale, as differenceBetween makes it for the slide and the window
+// from these same frames.
+std::vector<ClaimResult> stepNotes(const LessonStep& step, const Slide& slide,
+                                   const std::vector<MeasuredTile>& tiles) {
+  std::vector<ClaimResult> notes;
+  for (std::size_t t = 0; t < tiles.size(); ++t) {
+    const bool said = std::any_of(step.claims.begin(), step.claims.end(), [&](const StepClaim& c) {
+      return c.kind == StepClaim::Kind::Dim && c.a == int(t);
+    });
+    const int brightest = tileBrightest(tiles[t]);
+    if (said || brightest < 0 || brightest >= kDimBelow) continue;
+    ClaimResult note;
+    note.verdict = ClaimResult::Verdict::Warns;
+    note.sentence = quoted(tiles[t]) +
+                    format(
+                        ": its brightest lit channel is %.0f/255, under %.0f: dark on a "
+                        "projector (brighter lights, or a caption that says so and a \"dim\" "
+                        "claim)",
+                        brightest, kDimBelow);
+    notes.push_back(std::move(note));
+  }
+  if (slide.difference) {
+    const auto [a, b] = *slide.difference;
+    const DifferenceMap difference =
+        differenceBetween(tiles[std::size_t(a)].frame, tiles[std::size_t(b)].frame);
+    ClaimResult note;
+    note.verdict = ClaimResult::Verdict::Shows;
+    note.sentence = "the difference tile \"" +
+                    differenceLabel(tiles[std::size_t(a)].label, tiles[std::size_t(b)].label) +
+                    "\"" + ": up to " + std::to_string(difference.largest) +
+                    "/255 over the whole tile, the top of its scale";
+    notes.push_back(std::move(note));
+  }
+  return notes;
+}
+
 }  // namespace
 
 std::vector<ClaimResult> checkLessonClaims(HeadlessRenderer& renderer, const Lesson& lesson,
@@ -291,13 +340,16 @@ std::vector<ClaimResult> checkLessonClaims(HeadlessRenderer& renderer, const Les
   std::vector<ClaimResult> results;
   for (std::size_t i = 0; i < slides.size(); ++i) {
     const LessonStep& step = lesson.steps[i];
-    if (step.claims.empty()) continue;
     const Slide slide = lessonSlide(lesson, int(i), std::move(slides[i]), job);
     const std::vector<MeasuredTile> tiles = measureTiles(renderer, slide);
     for (const StepClaim& claim : step.claims) {
       ClaimResult result = check(claim, tiles, lesson.path);
       result.step = int(i);
       results.push_back(std::move(result));
+    }
+    for (ClaimResult& note : stepNotes(step, slide, tiles)) {
+      note.step = int(i);
+      results.push_back(std::move(note));
     }
   }
   return results;

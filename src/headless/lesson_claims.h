@@ -16,12 +16,17 @@ namespace phong {
 class HeadlessRenderer;
 
 struct ClaimResult {
+  // A claim, which holds or not; or what the step shows that no claim says: a warning (a tile
+  // too dim for a projector) or a figure (the difference tile's scale).
+  enum class Verdict { Claim, Warns, Shows };
+  Verdict verdict = Verdict::Claim;
   int step = 0;          // 0-based
   std::string sentence;  // what was claimed and what was measured, one line
-  bool holds = false;
+  bool holds = false;    // a claim's
 };
 
-// Checks every claim of `lesson` under `job`'s options (its size, overrides), in step order.
+// Checks every claim of `lesson` under `job`'s options (its size, overrides), in step order,
+// each step's warnings and figures after its claims.
 // Throws phong::Error when a claim cannot be measured at all (a map of a light the scene lacks).
 std::vector<ClaimResult> checkLessonClaims(HeadlessRenderer& renderer, const Lesson& lesson,
                                            std::vector<Slide> slides, const RenderJob& job);

@@ -160,8 +160,8 @@ std::string readRegion(const LessonReader& r, const json& value, const std::stri
                    printable(region));
 }
 
-// One of "claims": {"brightest": N}, {"brighter": [A, B]}, {"map": M, "tile": A, "over": R,
-// "range": [LOW, HIGH]}, {"differ": [A, B], "where": R, "at_least": N},
+// One of "claims": {"brightest": N}, {"dim": TILE}, {"brighter": [A, B]}, {"map": M, "tile": A,
+// "over": R, "range": [LOW, HIGH]}, {"differ": [A, B], "where": R, "at_least": N},
 // {"same": [A, B], "where": R, "at_most": N}.
 StepClaim readClaim(const LessonReader& r, const json& value, const std::string& path, int tiles) {
   if (!value.is_object()) r.fail(path, "must be an object");
@@ -180,6 +180,11 @@ StepClaim readClaim(const LessonReader& r, const json& value, const std::string&
     claim.kind = StepClaim::Kind::Brightest;
     claim.threshold = level("brightest");
     claim.a = value.contains("tile") ? readTile(r, value["tile"], path + ".tile", tiles) : -1;
+  } else if (value.contains("dim")) {
+    r.expectObject(value, path, {"dim"});
+    claim.kind = StepClaim::Kind::Dim;
+    claim.a = readTile(r, value["dim"], path + ".dim", tiles);
+    claim.threshold = kDimBelow;
   } else if (value.contains("brighter")) {
     r.expectObject(value, path, {"brighter"});
     claim.kind = StepClaim::Kind::Brighter;
@@ -213,7 +218,7 @@ StepClaim readClaim(const LessonReader& r, const json& value, const std::string&
     if (!value.contains(bound)) r.fail(path, std::string("needs ") + bound + " (out of 255)");
     claim.threshold = level(bound);
   } else {
-    r.fail(path, "must be one of brightest, brighter, map, differ, same (docs/lessons.md)");
+    r.fail(path, "must be one of brightest, dim, brighter, map, differ, same (docs/lessons.md)");
   }
   return claim;
 }

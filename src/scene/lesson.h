@@ -27,6 +27,10 @@ struct Comparison {
 // on the GPU frames of its tiles and on the CPU reference at their pixels. Tiles are numbered
 // from 1 as on screen: a plain step has tile 1, a comparison 1 (left) and 2 (right), a grid its
 // variants in order.
+// Under this brightest lit channel (out of 255) a tile reads as dark on a projector: `check` warns
+// of it, unless a "dim" claim says the caption means it.
+constexpr int kDimBelow = 100;
+
 struct StepClaim {
   enum class Kind {
     Brightest,  // the brightest channel on the model, in `tiles` (all: 0), is >= at_least /255
@@ -34,6 +38,8 @@ struct StepClaim {
     MapRange,   // the map's values over `region` of tile a lie in [low, high]
     Differs,    // tiles a and b differ somewhere in `region` by >= at_least /255
     Same,       // tiles a and b differ nowhere in `region` by more than at_most /255
+    Dim,        // tile a is dim by design, as its caption says: its brightest lit channel is
+                // under kDimBelow (check warns of any other tile that dim)
   };
   Kind kind = Kind::Brightest;
   int a = 0, b = 0;    // 0-based tiles; Brightest: a = -1 for every tile

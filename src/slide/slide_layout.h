@@ -1,9 +1,9 @@
 // Where everything on a slide (slide/slide.h) stands: its tiles, the caption's band, the code
 // column, and every box of text: each tile's label, each legend, the caption. Computed once
 // from the slide and its size; the composition (composeSlide, slideChrome, so the PNG and the
-// window) draws each box where this says, and the layout test (tests/slide/slide_layout_test)
-// checks the same boxes: no two overlap, none leaves the part of the slide it belongs to, and
-// the caption's band covers no tile.
+// window) draws each box where this says, and the layout test
+// (tests/viewer/slide_layout_test.cpp) checks the same boxes: no two overlap, none leaves the
+// part of the slide it belongs to, and the caption's band covers no tile.
 #pragma once
 
 #include <array>

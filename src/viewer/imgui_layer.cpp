@@ -141,7 +141,7 @@ bool ImGuiLayer::endFrame(int width, int height, const Backdrop& backdrop,
   }
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   ++direct_renders_;
-  return !backdrop.rect.empty();
+  return !backdrop.empty();  // (the slide's rects are the chrome's to draw without the cache)
 }
 
 void ImGuiLayer::setUiScale(float scale) {

@@ -188,7 +188,7 @@ void OverlayCache::renderIntoCache(const ImDrawData& data, const Backdrop& backd
   GLint previous = 0;
   glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.get());
-  if (!regions.empty() || !opaque.empty()) {
+  if (!regions.empty() || !opaque.empty() || !backdrop.slide_rects.empty()) {
     // Only the new regions are ever shown: clear them to transparent, the backdrop to its
     // colour (opaque), then let ImGui draw. Over the backdrop ImGui blends as it would straight
     // into the frame; elsewhere it accumulates premultiplied colour, blended over the scene.
@@ -210,17 +210,40 @@ void OverlayCache::renderIntoCache(const ImDrawData& data, const Backdrop& backd
     glDisable(GL_SCISSOR_TEST);
     glScissor(scissor_box[0], scissor_box[1], scissor_box[2], scissor_box[3]);
     glClearColor(clear_colour[0], clear_colour[1], clear_colour[2], clear_colour[3]);
+    copySlideRects(backdrop);
     if (!regions.empty()) ImGui_ImplOpenGL3_RenderDrawData(const_cast<ImDrawData*>(&data));
   }
   glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));
+  opaque_ = backdrop.slide_rects;
+  if (!opaque.empty()) opaque_.push_back(opaque);
   // A region wholly on the backdrop is written with it; one reaching out of it is blended whole
   // (on the backdrop its alpha is 1, so the blend gives the cached pixel as it is).
   regions.erase(std::remove_if(regions.begin(), regions.end(),
-                               [&](const PixelRect& r) { return inside(r, opaque); }),
+                               [&](const PixelRect& r) {
+                                 return std::any_of(
+                                     opaque_.begin(), opaque_.end(),
+                                     [&](const PixelRect& o) { return inside(r, o); });
+                               }),
                 regions.end());
   regions_.swap(regions);
-  backdrop_ = opaque;
   ++renders_;
+}
+
+void OverlayCache::copySlideRects(const Backdrop& backdrop) {
+  if (backdrop.slide_rects.empty() || backdrop.slide_texture == 0) return;
+  // The slide's chrome copied, not blended: its band and column are opaque.
+  glViewport(0, 0, width_, height_);
+  glDisable(GL_BLEND);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glUseProgram(program_.get());
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, backdrop.slide_texture);
+  glBindVertexArray(empty_vertex_array_.get());
+  for (const PixelRect& r : backdrop.slide_rects) drawRect(r, width_, height_);
+  glBindVertexArray(0);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glUseProgram(0);
 }
 
 void OverlayCache::drawRect(const PixelRect& r, int width, int height) {
@@ -237,6 +260,9 @@ bool OverlayCache::draw(const ImDrawData& data, int width, int height, const Bac
   drawDataSignature(data, next_signature_);
   append(next_signature_, backdrop.rect);
   append(next_signature_, backdrop.colour);
+  for (const PixelRect& r : backdrop.slide_rects) append(next_signature_, r);
+  append(next_signature_, backdrop.slide_texture);
+  append(next_signature_, backdrop.slide_version);
   bool changed = false;
   if (!valid_ || next_signature_ != signature_) {
     renderIntoCache(data, backdrop);
@@ -244,7 +270,7 @@ bool OverlayCache::draw(const ImDrawData& data, int width, int height, const Bac
     valid_ = true;
     changed = true;
   }
-  const bool write_backdrop = !backdrop_.empty() && (changed || !backdrop_on_screen);
+  const bool write_backdrop = !opaque_.empty() && (changed || !backdrop_on_screen);
   if (regions_.empty() && !write_backdrop) return false;
 
   glViewport(0, 0, width, height);
@@ -256,7 +282,9 @@ bool OverlayCache::draw(const ImDrawData& data, int width, int height, const Bac
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, texture_.get());
   glBindVertexArray(empty_vertex_array_.get());
-  if (write_backdrop) drawRect(backdrop_, width, height);  // opaque: written, not blended
+  if (write_backdrop) {
+    for (const PixelRect& r : opaque_) drawRect(r, width, height);  // opaque: written, not blended
+  }
   glEnable(GL_BLEND);
   glBlendEquation(GL_FUNC_ADD);
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);                     // premultiplied "over"

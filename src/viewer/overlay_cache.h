@@ -44,6 +44,13 @@ std::vector<PixelRect> drawDataRegions(const ImDrawData& data);
 struct Backdrop {
   PixelRect rect;  // empty: none
   float colour[3] = {0.0f, 0.0f, 0.0f};
+  // A lesson slide's parts that show no scene (the caption's band, the code column: the slide's
+  // chrome, slide_chrome.h), opaque too: copied from `slide_texture` (texel = framebuffer pixel),
+  // whose content `slide_version` names, with the UI over them.
+  std::vector<PixelRect> slide_rects;
+  unsigned slide_texture = 0;
+  unsigned long slide_version = 0;
+  bool empty() const { return rect.empty() && slide_rects.empty(); }
 };
 
 class OverlayCache {
@@ -70,6 +77,7 @@ class OverlayCache {
   void resize(int width, int height);
   void renderIntoCache(const ImDrawData& data, const Backdrop& backdrop);
   void drawRect(const PixelRect& r, int width, int height);
+  void copySlideRects(const Backdrop& backdrop);
 
   ReloadableProgram program_;         // uniform: rectNdc
   GlVertexArray empty_vertex_array_;  // core profile draws need one bound, even with no attributes
@@ -77,7 +85,7 @@ class OverlayCache {
   GlFramebuffer framebuffer_;
   int width_ = 0, height_ = 0;
   std::vector<PixelRect> regions_;  // what the cached texture holds, outside the backdrop
-  PixelRect backdrop_;              // the opaque rectangle it holds
+  std::vector<PixelRect> opaque_;   // the backdrop's opaque rectangles it holds
   std::vector<unsigned char> signature_, next_signature_;
   bool valid_ = false;
   long renders_ = 0;

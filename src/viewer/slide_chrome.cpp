@@ -47,10 +47,11 @@ SlideChromeView::SlideChromeView(const std::string& shader_dir)
 
 std::string SlideChromeView::reload() { return program_.reload(); }
 
-void SlideChromeView::addRuns(const std::vector<std::uint8_t>& flipped, int from_x, int to_x) {
+void SlideChromeView::addRuns(const std::vector<std::uint8_t>& flipped, int from_x, int to_x,
+                              int from_y, int to_y) {
   const std::size_t row = std::size_t(width_) * 4;
   const std::size_t first_run = runs_.size();
-  for (int y = 0; y < height_; ++y) {
+  for (int y = from_y; y < to_y; ++y) {
     const std::uint8_t* pixels = flipped.data() + std::size_t(y) * row;
     int x0 = to_x, x1 = from_x;
     for (int x = from_x; x < to_x; ++x) {
@@ -72,7 +73,7 @@ void SlideChromeView::addRuns(const std::vector<std::uint8_t>& flipped, int from
 }
 
 void SlideChromeView::draw(const Slide& slide, const std::optional<MapLegend>& legend,
-                           int difference_largest) {
+                           int difference_largest, bool parts_elsewhere) {
   const std::string key = chromeKey(slide, legend, difference_largest);
   if (key != key_) {
     const ImageRGBA8 chrome = slideChrome(slide, legend, difference_largest);
@@ -84,12 +85,16 @@ void SlideChromeView::draw(const Slide& slide, const std::optional<MapLegend>& l
     for (int y = 0; y < height_; ++y) {
       std::copy_n(chrome.pixel(0, height_ - 1 - y), row, flipped.data() + std::size_t(y) * row);
     }
-    // The frame's part and the code column's apart: a row with a label at the left and code at
-    // the right is then blended where they are, not across the whole tile between them.
+    // Over the frame, the rows that hold a label or a legend, blended where they are; the band
+    // under it and the column beside it (opaque) are parts of their own.
     runs_.clear();
+    opaque_parts_.clear();
     const int frame_width = std::min(slide.scene.render.width, width_);
-    addRuns(flipped, 0, frame_width);
-    addRuns(flipped, frame_width, width_);
+    const int band = std::clamp(slideCaptionBand(slide), 0, height_);
+    addRuns(flipped, 0, frame_width, band, height_);
+    if (band > 0) opaque_parts_.push_back({0, 0, width_, band});
+    if (frame_width < width_) opaque_parts_.push_back({frame_width, band, width_, height_});
+    ++version_;
     texture_ = GlTexture(genTexture());
     glBindTexture(GL_TEXTURE_2D, texture_.get());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -99,7 +104,7 @@ void SlideChromeView::draw(const Slide& slide, const std::optional<MapLegend>& l
     glBindTexture(GL_TEXTURE_2D, 0);
     key_ = key;
   }
-  if (runs_.empty()) return;
+  if (runs_.empty() && (parts_elsewhere || opaque_parts_.empty())) return;
   GLint viewport[4] = {0, 0, 0, 0};
   glGetIntegerv(GL_VIEWPORT, viewport);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -107,13 +112,21 @@ void SlideChromeView::draw(const Slide& slide, const std::optional<MapLegend>& l
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
   glDisable(GL_SCISSOR_TEST);
-  glEnable(GL_BLEND);
-  glBlendEquation(GL_FUNC_ADD);
-  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied "over", as slideChrome composes
   glUseProgram(program_.get());
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, texture_.get());
   glBindVertexArray(empty_vertex_array_.get());
+  glDisable(GL_BLEND);
+  if (!parts_elsewhere) {
+    for (const PixelRect& part : opaque_parts_) {  // opaque: written, not blended
+      glUniform4f(program_.uniform(), ndc(part.x0, width_), ndc(part.y0, height_),
+                  ndc(part.x1, width_), ndc(part.y1, height_));
+      glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    }
+  }
+  glEnable(GL_BLEND);
+  glBlendEquation(GL_FUNC_ADD);
+  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied "over", as slideChrome composes
   for (const Rows& run : runs_) {
     glUniform4f(program_.uniform(), ndc(run.x0, width_), ndc(run.y0, height_), ndc(run.x1, width_),
                 ndc(run.y1, height_));

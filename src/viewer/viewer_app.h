@@ -110,9 +110,9 @@ class ViewerApp {
   bool quit_ = false;
   int exit_code_ = 0;  // what run() returns: 0, or 2 for bad usage found once the window is open
   bool window_screenshot_pending_ = false;
-  bool strip_on_screen_ = false;    // the window shows the panel's strip as last drawn
-  PixelSize last_framebuffer_;      // the last non-empty size: F12 while minimised still works
-  std::string chrome_layout_said_;  // PHONG_VIEWER_LAYOUT_LOG: the code column's line, once
+  bool backdrop_on_screen_ = false;  // the window shows the strip, band and column as last drawn
+  PixelSize last_framebuffer_;       // the last non-empty size: F12 while minimised still works
+  std::string chrome_layout_said_;   // PHONG_VIEWER_LAYOUT_LOG: the code column's line, once
 };
 
 }  // namespace phong

@@ -109,8 +109,10 @@ int ViewerApp::drawScene(const PixelSize& area) {
   Slide slide = viewSlide(state_, area);
   const bool difference_shown = state_.split && state_.split_difference && !gridShown(state_);
   if (difference_shown && !state_.map) slide.split_right.reset();  // one image, whole
+  // The band and the code column: the overlay cache's to write, with the panel's strip, when
+  // they change (or the window does not keep them).
   chrome_->draw(slide, viewLegend(state_, scene_view_->differenceLargest()),
-                scene_view_->differenceLargest());
+                scene_view_->differenceLargest(), imgui_->cached());
   if (std::getenv("PHONG_VIEWER_LAYOUT_LOG") != nullptr) {
     const std::string line = chrome_->layoutLine(slide);
     if (!line.empty() && line != chrome_layout_said_) {
@@ -169,20 +171,23 @@ void ViewerApp::drawFrame(const PixelSize& framebuffer) {
       float(view.width) * float(window_.windowSize().width) / float(std::max(framebuffer.width, 1));
   const int caption_band = drawScene(area);
   const Effect panel_effect = drawUi(framebuffer, area, caption_band);
-  // The panel's strip, right of the slide: the background with the panel over it.
-  Backdrop strip;
-  strip.rect = {area.width, 0, framebuffer.width, framebuffer.height};
+  // The panel's strip, right of the slide: the background with the panel over it; and the
+  // slide's own parts that show no scene, its caption's band and code column.
+  Backdrop backdrop;
+  backdrop.rect = {area.width, 0, framebuffer.width, framebuffer.height};
   const glm::vec3& background = state_.scene.render.background;
-  std::copy(&background.r, &background.r + 3, strip.colour);
-  // Where the window can present a part of the frame, the strip is drawn only when the panel
-  // changed, and otherwise only the slide is presented: on llvmpipe the strip is a pass over
-  // ~300k pixels a frame (bench/viewer_frames.sh).
+  std::copy(&background.r, &background.r + 3, backdrop.colour);
+  backdrop.slide_rects = chrome_->opaqueParts();
+  backdrop.slide_texture = chrome_->texture();
+  backdrop.slide_version = chrome_->version();
+  // Where the window can present a part of the frame, these are drawn only when they changed,
+  // and otherwise only the slide's frame is presented: on llvmpipe the strip is a pass over
+  // ~300k pixels a frame, a lesson's band and code column as much again (bench/viewer_frames.sh).
   const bool refresh = window_.takeRefreshRequest();
-  const bool strip_kept =
-      window_.presentsRegions() && strip_on_screen_ && !refresh && !window_screenshot_pending_;
-  const bool strip_drawn =
-      imgui_->endFrame(framebuffer.width, framebuffer.height, strip, strip_kept);
-  afterFrame(framebuffer, area, strip_drawn || strip.rect.empty());
+  const bool kept =
+      window_.presentsRegions() && backdrop_on_screen_ && !refresh && !window_screenshot_pending_;
+  const bool written = imgui_->endFrame(framebuffer.width, framebuffer.height, backdrop, kept);
+  afterFrame(framebuffer, area, written || backdrop.empty() || !imgui_->cached());
   perform(panel_effect);
 }
 
@@ -204,9 +209,12 @@ void ViewerApp::afterFrame(const PixelSize& framebuffer, const PixelSize& area, 
   }
   if (whole || !window_.presentsRegions()) {
     window_.swapBuffers();
-    strip_on_screen_ = area.width < framebuffer.width;
+    backdrop_on_screen_ = true;
   } else {
-    window_.presentRegion(0, 0, area.width, area.height);  // the panel shows as it was
+    // The frame alone (the area's top; GL counts rows from the bottom): the panel, the band
+    // and the code column show as they were.
+    const PixelSize view = frameSize(state_, area);
+    window_.presentRegion(0, area.height - view.height, view.width, view.height);
   }
   if (const GLenum error = glGetError(); error != GL_NO_ERROR) {
     char text[64];

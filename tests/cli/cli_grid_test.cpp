@@ -161,6 +161,45 @@ TEST_F(GridCli, EveryClaimOfTheReportLessonHolds) {
   const auto big = runProcess(
       {kExe, "check", kLesson, "--width", "1920", "--height", "1080", "--captions", "--code"});
   EXPECT_EQ(big.exit_code, 0) << big.out << big.err;
+  // Every dim tile is dim by design, its caption saying so (a "dim" claim): none is warned of.
+  EXPECT_EQ(big.out.find("warns"), std::string::npos) << big.out;
+  EXPECT_NE(big.out.find("shows  the difference tile \"|corrected − report-exact|\": up to "),
+            std::string::npos)
+      << big.out;
+}
+
+// A tile under 100/255 is warned of, at the slide's size, unless a "dim" claim says the caption
+// means it; a "dim" claim on a bright tile fails. The difference tile's figure is the one its
+// scale shows on the slide (differenceBetween, the same frames).
+TEST_F(GridCli, ADimTileIsWarnedOfUnlessItsCaptionMeansIt) {
+  const std::string lesson = path("dim.json");
+  const auto check = [&](const std::string& claim) {
+    std::ofstream(lesson) << R"({"title": "t", "steps": [{
+      "title": "dim", "caption": "The far tile is dim by design.", "scene": ")"
+                          << kSource << R"(/assets/scenes/default.json",
+      "variants": [{"label": "lit"}, {"label": "far", "set": {"lights[0].enabled": false,
+        "lights[1].enabled": false, "lights[2].enabled": false, "lights[3].enabled": false,
+        "ambient": [0.1, 0.1, 0.1]}}], "difference": [1, 2],
+      "claims": [)" << claim
+                          << "]}]}";
+    return runProcess({kExe, "check", lesson});
+  };
+  const auto unsaid = check(R"({"brightest": 150, "tile": 1})");
+  EXPECT_EQ(unsaid.exit_code, 0) << unsaid.out;  // a warning fails nothing
+  EXPECT_NE(unsaid.out.find("  warns  \"far\": its brightest lit channel is "), std::string::npos)
+      << unsaid.out;
+  EXPECT_NE(unsaid.out.find("1 of 1 claim holds, on 1 step; 1 warning"), std::string::npos)
+      << unsaid.out;
+  EXPECT_NE(unsaid.out.find("  shows  the difference tile \"|lit − far|\": up to "),
+            std::string::npos)
+      << unsaid.out;
+  const auto said = check(R"({"dim": 2})");
+  EXPECT_EQ(said.exit_code, 0) << said.out;
+  EXPECT_EQ(said.out.find("warns"), std::string::npos) << said.out;
+  EXPECT_NE(said.out.find("  holds  \"far\" is dim by design"), std::string::npos) << said.out;
+  const auto wrong = check(R"({"dim": 1})");
+  EXPECT_EQ(wrong.exit_code, 1) << wrong.out;
+  EXPECT_NE(wrong.out.find("  FAILS  \"lit\" is dim by design"), std::string::npos) << wrong.out;
 }
 
 TEST_F(GridCli, EveryClaimOfTheModelsLessonHolds) {
@@ -176,7 +215,8 @@ TEST_F(GridCli, EveryClaimOfTheModelsLessonHolds) {
     const auto r = runProcess(args);
     EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
     EXPECT_EQ(r.out.find("FAILS"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("18 of 18 claims hold, on 6 steps"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("19 of 19 claims hold, on 6 steps"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("warns"), std::string::npos) << "a tile too dim to project: " << r.out;
   }
 }
 
@@ -222,7 +262,7 @@ TEST_F(GridCli, AFalseClaimFailsAndSaysWhatWasMeasured) {
   const auto r = runProcess({kExe, "check", lesson});
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
   const std::vector<std::string> out = test::lines(r.out);
-  ASSERT_EQ(out.size(), 6u) << r.out;
+  ASSERT_EQ(out.size(), 7u) << r.out;
   EXPECT_EQ(out[1].rfind("  FAILS  \"far\" is brighter than \"near\"", 0), 0u) << out[1];
   EXPECT_EQ(out[2].rfind("  FAILS  attenuation:1 on the part lit by lights[1] of \"near\"", 0), 0u)
       << out[2];
@@ -232,7 +272,8 @@ TEST_F(GridCli, AFalseClaimFailsAndSaysWhatWasMeasured) {
       << out[3];
   EXPECT_EQ(out[4].rfind("  holds  \"near\" and \"far\" differ on the model by up to ", 0), 0u)
       << out[4];
-  EXPECT_NE(out[5].find("1 of 4 claims hold"), std::string::npos) << out[5];
+  EXPECT_EQ(out[5].rfind("  warns  \"far\": its brightest lit channel is ", 0), 0u) << out[5];
+  EXPECT_NE(out[6].find("1 of 4 claims hold"), std::string::npos) << out[6];
   // A claim that names what its tile's scene lacks is said when the lesson is read, naming it.
   const std::vector<std::pair<std::string, std::string>> bad = {
       {R"({"map": "distance:x", "tile": 1, "over": "lit", "range": [0, 1]})",

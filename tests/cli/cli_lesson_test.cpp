@@ -94,16 +94,36 @@ TEST_F(LessonCli, ASplitFrameIsEachModelsFrameHalfEach) {
   EXPECT_EQ(split.pixel(half, kHeight / 2)[0], 255);  // the divider
 }
 
-TEST_F(LessonCli, CaptionsChangeOnlyTheBottomBand) {
-  ASSERT_EQ(runProcess(sized({kExe, "render", kLesson, "--out-dir", path("plain")})).exit_code, 0);
+// --captions: the caption in a band of its own under the frame, which is drawn above it at the
+// height left (the caption covers none of the model): the frame's rows are a plain render at
+// that height, the band's are black with the text in it.
+TEST_F(LessonCli, CaptionsTakeABandOfTheirOwnUnderTheFrame) {
+  const std::string lesson = path("grey.json");
+  std::ofstream(lesson) << R"js({"title": "t", "steps": [
+    {"title": "A title", "caption": "A caption under the frame.", "scene": ")js"
+                        << kReport << R"js(", "set": {"render.background": [0.5, 0.5, 0.5]}}]})js";
   const auto r =
-      runProcess(sized({kExe, "render", kLesson, "--out-dir", path("captioned"), "--captions"}));
+      runProcess(sized({kExe, "render", lesson, "--out-dir", path("captioned"), "--captions"}));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::string first = "01-the-guided-light-alone.png";
-  const ImageRGBA8 plain = readPng(path("plain/" + first));
-  const ImageRGBA8 captioned = readPng(path("captioned/" + first));
-  EXPECT_EQ(maxDifference(plain, captioned, 0, kWidth, 0, kHeight / 2), 0);
-  EXPECT_GT(maxDifference(plain, captioned, 0, kWidth, kHeight * 3 / 4, kHeight), 100);
+  const ImageRGBA8 captioned = readPng(path("captioned/01-a-title.png"));
+  ASSERT_EQ(captioned.height, kHeight);
+  // The band: the rows at the bottom whose left edge (left of the text's margin) is black.
+  int band = 0;
+  while (band < kHeight && captioned.pixel(1, kHeight - 1 - band)[0] == 0) ++band;
+  EXPECT_GT(band, kHeight / 8);
+  EXPECT_LT(band, kHeight / 2);
+  EXPECT_GT(captioned.pixel(1, kHeight - 1 - band)[0], 100) << "the grey frame above the band";
+  const auto plain =
+      runProcess({kExe, "render", lesson, "--out-dir", path("plain"), "--width",
+                  std::to_string(kWidth), "--height", std::to_string(kHeight - band)});
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  const ImageRGBA8 frame = readPng(path("plain/01-a-title.png"));
+  EXPECT_EQ(maxDifference(frame, captioned, 0, kWidth, 0, kHeight - band), 0);
+  int ink = 0;  // the caption's text, in the band
+  for (int y = kHeight - band; y < kHeight; ++y) {
+    for (int x = 0; x < kWidth; ++x) ink += captioned.pixel(x, y)[0] > 150 ? 1 : 0;
+  }
+  EXPECT_GT(ink, 50);
 }
 
 // --code: a step's code in a column at the right, the frame in the rest; the highlighted line
