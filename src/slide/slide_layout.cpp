@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <mutex>
 
 #include "shading/difference_map.h"
 #include "text/burned_text.h"
@@ -110,7 +111,7 @@ struct CaptionSizes {
   int band = 0;
 };
 
-CaptionSizes captionSizes(int width, int height, const std::string& caption) {
+CaptionSizes measureCaption(int width, int height, const std::string& caption) {
   CaptionSizes sizes;
   for (int body = std::max(kSmallestText, height / 30);; --body) {
     sizes.body = body;
@@ -125,6 +126,25 @@ CaptionSizes captionSizes(int width, int height, const std::string& caption) {
   }
   sizes.band = std::min(sizes.band, height);
   return sizes;
+}
+
+// The same caption at the same size is measured once: the window asks for its band several
+// times a frame (its frame's size, the chrome, the inspector), and wrapping measures every word.
+CaptionSizes captionSizes(int width, int height, const std::string& caption) {
+  struct Measured {
+    int width, height;
+    std::string caption;
+    CaptionSizes sizes;
+  };
+  static std::mutex mutex;
+  static std::vector<Measured> recent;  // the last few, newest last
+  const std::lock_guard<std::mutex> lock(mutex);
+  for (const Measured& m : recent) {
+    if (m.width == width && m.height == height && m.caption == caption) return m.sizes;
+  }
+  if (recent.size() >= 16) recent.erase(recent.begin());
+  recent.push_back({width, height, caption, measureCaption(width, height, caption)});
+  return recent.back().sizes;
 }
 
 SlideBox captionBox(const Slide& slide, const TileRect& band) {

@@ -106,13 +106,13 @@ DrawReport SceneView::draw(ViewerState& state, PixelSize area) {
   DrawReport report;
   const PixelSize size = frameSize(state, area);  // the 3-D view: the slide's frame
   // The frame stands at the area's top, the caption's band under it: GL counts rows from the
-  // bottom, so the frame's first row is the band's height up. Everything drawn for it stays in
-  // it (the scissor), and the band and the code column are the chrome's.
+  // bottom, so the frame's first row is the band's height up. A single frame's clear is not
+  // scissored (llvmpipe clears a whole framebuffer fast, a scissored part pixel by pixel): the
+  // band, the code column and the panel's strip it clears are written again before they are
+  // presented (the chrome, the overlay cache), or not presented at all.
   const int bottom = area.height - size.height;
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   renderer_->setViewportOrigin(0, bottom);
-  glEnable(GL_SCISSOR_TEST);
-  glScissor(0, bottom, size.width, size.height);
   struct Restore {
     Renderer& renderer;
     ~Restore() {
@@ -130,19 +130,21 @@ DrawReport SceneView::draw(ViewerState& state, PixelSize area) {
       if (state.split) {
         // Both sides' maps, each through the scissor, as render --split --show composes them.
         const int split = int(state.split_divider * float(size.width) + 0.5f);
+        glEnable(GL_SCISSOR_TEST);
         glScissor(0, bottom, split, size.height);
         renderer_->drawMap(state.scene, size.width, size.height, *state.map);
         const Scene right = splitRightScene(state);
         useModelOf(right);
         glScissor(split, bottom, size.width - split, size.height);
         renderer_->drawMap(right, size.width, size.height, *state.map);
+        glDisable(GL_SCISSOR_TEST);
         useModelOf(state.scene);
       } else {
         renderer_->drawMap(state.scene, size.width, size.height, *state.map);
       }
       return report;
     } catch (const Error& error) {
-      glScissor(0, bottom, size.width, size.height);
+      glDisable(GL_SCISSOR_TEST);
       state.map.reset();
       report.message = std::string("no false-colour map: ") + error.what();
     }
@@ -157,6 +159,7 @@ DrawReport SceneView::draw(ViewerState& state, PixelSize area) {
   } else if (state.split) {
     // Each half through the scissor: the renderer's clear and draw stay inside it.
     const int split = int(state.split_divider * float(size.width) + 0.5f);
+    glEnable(GL_SCISSOR_TEST);
     glScissor(0, bottom, split, size.height);
     drawn = renderer_->drawOrFallBack(state.scene, size.width, size.height, &shader_error);
     const Scene right = splitRightScene(state);
@@ -165,6 +168,7 @@ DrawReport SceneView::draw(ViewerState& state, PixelSize area) {
     std::string right_error;
     drawn = renderer_->drawOrFallBack(right, size.width, size.height, &right_error) && drawn;
     if (shader_error.empty()) shader_error = right_error;
+    glDisable(GL_SCISSOR_TEST);
   } else {
     drawn = renderer_->drawOrFallBack(state.scene, size.width, size.height, &shader_error);
   }
