@@ -1,5 +1,6 @@
 #include "viewer/gizmos.h"
 
+#include <algorithm>
 #include <cstddef>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -21,12 +22,16 @@ GizmoRenderer::GizmoRenderer(const std::string& shader_dir)
   glBindVertexArray(0);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   lines_.reserve(1024);
+  GLfloat range[2] = {1.0f, 1.0f};
+  glGetFloatv(GL_ALIASED_LINE_WIDTH_RANGE, range);
+  widest_line_ = std::max(1.0f, range[1]);
 }
 
 std::string GizmoRenderer::reload() { return program_.reload(); }
 
 void GizmoRenderer::draw(const Scene& scene, int selected_light, int width, int height, bool lights,
-                         const std::vector<GizmoVertex>* extra, glm::ivec2 origin) {
+                         const std::vector<GizmoVertex>* extra, glm::ivec2 origin,
+                         float line_width) {
   if (width <= 0 || height <= 0) return;
   lines_.clear();
   if (lights) buildGizmoLines(scene, selected_light, lines_);
@@ -50,7 +55,11 @@ void GizmoRenderer::draw(const Scene& scene, int selected_light, int width, int 
   glUseProgram(program_.get());
   glUniformMatrix4fv(program_.uniform(), 1, GL_FALSE, glm::value_ptr(view_projection));
   glBindVertexArray(vertex_array_.get());
+  // Wide lines: a core profile that is not forward-compatible (ours) still draws them.
+  const float width_px = std::clamp(line_width, 1.0f, widest_line_);
+  if (width_px != 1.0f) glLineWidth(width_px);
   glDrawArrays(GL_LINES, 0, GLsizei(lines_.size()));
+  if (width_px != 1.0f) glLineWidth(1.0f);
   glBindVertexArray(0);
   glUseProgram(0);
 }

@@ -23,8 +23,11 @@ class GizmoRenderer {
   // Lines over whatever is in the bound framebuffer (no depth test: always visible): the light
   // gizmos when `lights` is true, then `extra` (the inspector's arrows), in one draw. `origin`:
   // where the frame starts in the framebuffer (GL's bottom-left pixels; a grid's tile).
+  // `line_width`: in pixels (the UI scale's: a projector's arrows are as thick as its text),
+  // within what the driver draws.
   void draw(const Scene& scene, int selected_light, int width, int height, bool lights = true,
-            const std::vector<GizmoVertex>* extra = nullptr, glm::ivec2 origin = glm::ivec2(0));
+            const std::vector<GizmoVertex>* extra = nullptr, glm::ivec2 origin = glm::ivec2(0),
+            float line_width = 1.0f);
 
  private:
   ReloadableProgram program_;  // uniform: viewProjection
@@ -32,6 +35,7 @@ class GizmoRenderer {
   GlBuffer vertex_buffer_;
   std::size_t buffer_capacity_ = 0;  // vertices the buffer holds now
   std::vector<GizmoVertex> lines_;   // reused each frame
+  float widest_line_ = 1.0f;         // GL_ALIASED_LINE_WIDTH_RANGE's top
 };
 
 }  // namespace phong

@@ -135,7 +135,19 @@ void InspectorView::drawLabels(const ViewerState& state, PixelSize framebuffer, 
   if (inspection_.pixel) {
     const ImVec2 at(float(frame.x + inspection_.pixel->x) * sx,
                     float(frame.y + inspection_.pixel->y) * sy);
-    draw->AddCircle(at, 7.0f, IM_COL32(255, 255, 0, 255), 16, 2.0f);  // the marker
+    // The marker, sized with the UI: a ring round the point and four ticks reaching out past
+    // the mouse pointer, so that the point shows beside the cursor, not under it; each drawn
+    // dark under yellow, for any background.
+    const float s = std::max(1.0f, state.ui_scale);
+    const float ring = 8.0f * s, inner = 12.0f * s, outer = 26.0f * s, thick = 2.0f * s;
+    for (const auto& [colour, width] : {std::pair{IM_COL32(0, 0, 0, 200), thick + 2.0f * s},
+                                        std::pair{IM_COL32(255, 230, 0, 255), thick}}) {
+      draw->AddCircle(at, ring, colour, 24, width);
+      for (const ImVec2 d : {ImVec2(1, 0), ImVec2(-1, 0), ImVec2(0, 1), ImVec2(0, -1)}) {
+        draw->AddLine(ImVec2(at.x + d.x * inner, at.y + d.y * inner),
+                      ImVec2(at.x + d.x * outer, at.y + d.y * outer), colour, width);
+      }
+    }
   }
   for (const ArrowLabel& label : arrow_labels_) {
     const std::optional<glm::ivec2> tip =

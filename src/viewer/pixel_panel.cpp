@@ -35,7 +35,9 @@ void row(const char* name, const std::string& value) {
   ImGui::TableNextColumn();
   ImGui::TextUnformatted(name);
   ImGui::TableNextColumn();
-  ImGui::TextUnformatted(value.c_str());
+  // Wrapped at the column's edge (at a vector's commas), never cut: a projector's panel at UI
+  // scale 2 is narrower than the values at 14 px.
+  ImGui::TextWrapped("%s", value.c_str());
 }
 
 std::string eightBit(const std::array<int, 3>& c) {
@@ -54,7 +56,7 @@ bool lightRows(const LightTerms& l, const Light& light, const Scene& scene, bool
       std::string(open ? "v " : "> ") + "light " + std::to_string(l.index + 1);
   *clicked = ImGui::Selectable(title.c_str(), false, ImGuiSelectableFlags_SpanAllColumns);
   ImGui::TableNextColumn();
-  ImGui::Text("%s %s", toString(l.type), open ? "" : vec(l.contribution).c_str());
+  ImGui::TextWrapped("%s %s", toString(l.type), open ? "" : vec(l.contribution).c_str());
   const float top = ImGui::GetItemRectMin().y;
   const auto hovered = [&] {
     const float left = ImGui::GetWindowPos().x;

@@ -5,6 +5,7 @@
 // banners) comes last. Also F12, Ctrl+F12 (the window), the pick and the benchmark's bare frame.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -75,6 +76,13 @@ bool ViewerApp::pickFromCommandLine(const PixelSize& framebuffer) {
   return true;
 }
 
+namespace {
+
+// 1 px at UI scale 1, 2 px at 1.5, 3 px at 2: the arrows as thick as the text beside them.
+float gizmoLineWidth(float ui_scale) { return std::max(1.0f, std::round(1.5f * ui_scale - 0.5f)); }
+
+}  // namespace
+
 int ViewerApp::drawScene(const PixelSize& area) {
   const PixelSize view = frameSize(state_, area);
   const DrawReport drawn = scene_view_->draw(state_, area);
@@ -98,12 +106,14 @@ int ViewerApp::drawScene(const PixelSize& area) {
     if (const ViewRegion* tile = inspector_.activeRegion(viewRegions(state_, area))) {
       gizmos_->draw(tile->scene, -1, tile->frame.width, tile->frame.height, false,
                     inspector_.arrows(),
-                    glm::ivec2(tile->frame.x, view.height - tile->frame.y - tile->frame.height));
+                    glm::ivec2(tile->frame.x, area.height - tile->frame.y - tile->frame.height),
+                    gizmoLineWidth(state_.ui_scale));
     }
   } else if (state_.show_gizmos || inspector_.active()) {
     // The frame at the area's top, above the caption's band (GL's rows from the bottom).
     gizmos_->draw(state_.scene, state_.selected_light, view.width, view.height, state_.show_gizmos,
-                  inspector_.arrows(), glm::ivec2(0, area.height - view.height));
+                  inspector_.arrows(), glm::ivec2(0, area.height - view.height),
+                  gizmoLineWidth(state_.ui_scale));
   }
   // The slide's chrome over the tiles: what `render --captions --code` burns into the PNG.
   Slide slide = viewSlide(state_, area);
