@@ -64,8 +64,9 @@ std::optional<SlideBox> labelBox(const std::string& text, const TileRect& within
   return box;
 }
 
-// A legend in `within` from row `top` down: its title, and under it the bar from its low value
-// to its high one, each fitted to the width (the bar's numbers never cut at a tile's edge).
+// A legend in `within` from row `top` down: its title, and under it, on one row, the low value,
+// the bar and the high value, each fitted to the width (the numbers never cut at a tile's edge).
+// Two rows of text: a legend in a tile's corner keeps clear of the model it explains.
 std::optional<SlideBox> legendBox(const std::string& title, const MapLegend& legend,
                                   const TileRect& within, int top, int size, int tile) {
   const int margin = size / 2, pad = size / 4;
@@ -81,20 +82,21 @@ std::optional<SlideBox> legendBox(const std::string& title, const MapLegend& leg
   int right = x + widthOf(heading), bottom = top + heading.size_px;
   box.texts.push_back(heading);
   if (!legend.bar.empty()) {
-    // The scale's numbers a little smaller than the title; the bar at least as wide as they
-    // need, about eight characters, at most the room there is.
+    // The scale's numbers a little smaller than the title, either side of the bar; the bar
+    // about eight characters wide, or as wide as the title, within the room there is.
     const int small = std::max(kSmallestText, fitted.size_px * 4 / 5);
-    PlacedText low{legend.low, x, 0, small, kWhite}, high{legend.high, x, 0, small, kWhite};
-    const int numbers = widthOf(low) + widthOf(high) + small;
-    const int bar_width = std::min(room, std::max({widthOf(heading), 8 * fitted.size_px, numbers}));
-    const int bar_top = bottom + std::max(2, fitted.size_px / 4);
-    const int bar_height = std::max(4, fitted.size_px / 2);
-    box.bar = {x, bar_top, bar_width, bar_height};
+    const int gap = std::max(3, small / 3);
+    const int row = bottom + std::max(2, fitted.size_px / 5);
+    PlacedText low{legend.low, x, row, small, kWhite}, high{legend.high, x, row, small, kWhite};
+    const int numbers = widthOf(low) + widthOf(high) + 2 * gap;
+    const int bar_width = std::clamp(std::max(widthOf(heading) - numbers, 6 * fitted.size_px), 8,
+                                     std::max(8, room - numbers));
+    const int bar_height = std::max(4, small * 3 / 5);
+    box.bar = {x + widthOf(low) + gap, row + (small - bar_height) / 2, bar_width, bar_height};
     box.bar_colours = legend.bar;
-    low.y = high.y = bar_top + bar_height + 2;
-    high.x = x + bar_width - widthOf(high);
-    right = std::max(right, x + bar_width);
-    bottom = low.y + small;
+    high.x = box.bar.x + bar_width + gap;
+    right = std::max(right, high.x + widthOf(high));
+    bottom = row + small;
     box.texts.push_back(low);
     box.texts.push_back(high);
   }

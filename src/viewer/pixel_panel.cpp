@@ -14,10 +14,17 @@ namespace {
 
 // Three decimals at the panel's own size; two where a projector's scale leaves the column
 // narrow (the panel takes at most 30 % of the window), so that a vector fits its row.
+// A projector's panel (UI scale 1.5 and up, the font over 20 px): its column holds about 17
+// characters, and every row is kept to one line where it can be (the breakdown of four lights
+// then fits the panel at 1920×1080, unscrolled): shorter numbers, the hints left out.
+bool projectorPanel() { return ImGui::GetFontSize() > 20.0f; }
+
 std::string vec(const glm::vec3& v) {
   char text[96];
-  if (ImGui::GetFontSize() > 20.0f) {
-    std::snprintf(text, sizeof text, "(%.2f, %.2f, %.2f)", double(v.x), double(v.y), double(v.z));
+  if (projectorPanel()) {
+    // On a projector's panel (UI scale 1.5 and up) two decimals and no commas: a vector then
+    // stands on one line of the narrower column.
+    std::snprintf(text, sizeof text, "(%.2f %.2f %.2f)", double(v.x), double(v.y), double(v.z));
   } else {
     std::snprintf(text, sizeof text, "(%.3f, %.3f, %.3f)", double(v.x), double(v.y), double(v.z));
   }
@@ -30,18 +37,52 @@ std::string num(float value) {
   return text;
 }
 
+// `text` in the cell, on as many lines as it needs, broken at spaces only (ImGui's own wrapping
+// breaks after a '.', inside a number): never cut at the panel's edge.
+void wrappedValue(const std::string& text) {
+  const float width = ImGui::GetContentRegionAvail().x;
+  std::string line;
+  std::size_t at = 0;
+  while (at <= text.size()) {
+    std::size_t end = text.find(' ', at);
+    if (end == std::string::npos) end = text.size();
+    const std::string word = text.substr(at, end - at);
+    const std::string longer = line.empty() ? word : line + " " + word;
+    if (!line.empty() && ImGui::CalcTextSize(longer.c_str()).x > width) {
+      ImGui::TextUnformatted(line.c_str());
+      line = word;
+    } else {
+      line = longer;
+    }
+    at = end + 1;
+  }
+  ImGui::TextUnformatted(line.c_str());
+}
+
 void row(const char* name, const std::string& value) {
   ImGui::TableNextRow();
   ImGui::TableNextColumn();
   ImGui::TextUnformatted(name);
   ImGui::TableNextColumn();
-  // Wrapped at the column's edge (at a vector's commas), never cut: a projector's panel at UI
-  // scale 2 is narrower than the values at 14 px.
-  ImGui::TextWrapped("%s", value.c_str());
+  wrappedValue(value);
 }
 
 std::string eightBit(const std::array<int, 3>& c) {
-  return std::to_string(c[0]) + ", " + std::to_string(c[1]) + ", " + std::to_string(c[2]);
+  const char* between = projectorPanel() ? " " : ", ";
+  return std::to_string(c[0]) + between + std::to_string(c[1]) + between + std::to_string(c[2]);
+}
+
+// The light's kind in a few letters, for a projector's narrow name column.
+const char* shortType(LightType type) {
+  switch (type) {
+    case LightType::Point:
+      return "point";
+    case LightType::Directional:
+      return "dir.";
+    case LightType::Spot:
+      return "spot";
+  }
+  return "";
 }
 
 // One light's rows: its header with its share, and when `open` every factor; true when the mouse
@@ -53,10 +94,16 @@ bool lightRows(const LightTerms& l, const Light& light, const Scene& scene, bool
   ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, ImGui::GetColorU32(ImGuiCol_Header));
   ImGui::TableNextColumn();
   const std::string title =
-      std::string(open ? "v " : "> ") + "light " + std::to_string(l.index + 1);
+      std::string(open ? "v " : "> ") + (projectorPanel()
+                                             ? std::to_string(l.index + 1) + " " + shortType(l.type)
+                                             : "light " + std::to_string(l.index + 1));
   *clicked = ImGui::Selectable(title.c_str(), false, ImGuiSelectableFlags_SpanAllColumns);
   ImGui::TableNextColumn();
-  ImGui::TextWrapped("%s %s", toString(l.type), open ? "" : vec(l.contribution).c_str());
+  if (projectorPanel()) {
+    wrappedValue(open ? "" : vec(l.contribution));  // its type in its name
+  } else {
+    wrappedValue(std::string(toString(l.type)) + (open ? "" : " " + vec(l.contribution)));
+  }
   const float top = ImGui::GetItemRectMin().y;
   const auto hovered = [&] {
     const float left = ImGui::GetWindowPos().x;
@@ -74,7 +121,9 @@ bool lightRows(const LightTerms& l, const Light& light, const Scene& scene, bool
                                                          : ", from the eye";
     row(report ? "d (report)" : "d", num(*l.distance) + how);
   }
-  row("f_att", num(l.attenuation) + ", C = (" + num(c.x) + ", " + num(c.y) + ", " + num(c.z) + ")");
+  row("f_att", projectorPanel() ? num(l.attenuation)
+                                : num(l.attenuation) + ", C = (" + num(c.x) + ", " + num(c.y) +
+                                      ", " + num(c.z) + ")");
   if (l.spot) {
     if (l.cos_theta) {
       const float theta = glm::degrees(std::acos(std::clamp(*l.cos_theta, -1.0f, 1.0f)));
@@ -95,12 +144,12 @@ bool lightRows(const LightTerms& l, const Light& light, const Scene& scene, bool
     row("H", vec(l.h_eye) + "  normalize(L + V)");
     row("N·H | ^α", num(l.n_dot_h) + " | " + num(l.specular_power));
   } else {
-    row("R", vec(l.r_eye) + "  reflect(−L, N)");
+    row("R", vec(l.r_eye) + (projectorPanel() ? "" : "  reflect(−L, N)"));
     row("R·V | ^α", num(l.r_dot_v) + " | " + num(l.specular_power));
   }
   row("Il·Kd·N·L", vec(l.diffuse));
   row("Is·Ks·(R·V)^α", vec(l.specular));
-  row("× f_att·s", vec(l.contribution) + "  its share");
+  row("× f_att·s", vec(l.contribution) + (projectorPanel() ? "" : "  its share"));
   return hovered();
 }
 
@@ -117,8 +166,8 @@ void eightBitRows(const PixelInspection& inspection) {
     const std::array<int, 3>& r = inspection.reference_8bit;
     int worst = 0;
     for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(g[k] - r[k]));
-    row("GPU pixel",
-        eightBit(g) + " (" + std::to_string(worst) + "/255" + (worst <= 3 ? ")" : ", differ)"));
+    row("GPU pixel", eightBit(g) + " (" + std::to_string(worst) + (projectorPanel() ? "" : "/255") +
+                         (worst <= 3 ? ")" : ", differ)"));
   } else {
     row("GPU pixel", inspection.pixel ? "(split view: not read)" : "(off screen)");
   }

@@ -163,7 +163,8 @@ TEST(Lesson, EveryMalformedFileIsOneErrorNamingTheField) {
        "lesson.json: steps[0].claims[0].over: must be \"model\""},
       {R"({"title": "t", "steps": [{"title": "a", "caption": "b.", "claims": [{"glows": 1}], )" +
            scene + "}]}",
-       "lesson.json: steps[0].claims[0]: must be one of brightest, brighter, map, differ, same"},
+       "lesson.json: steps[0].claims[0]: must be one of brightest, dim, brighter, map, differ, "
+       "same"},
       {R"({"title": "t", "steps": [{"title": "a", "caption": "b.", "claims": [{"map": "n_dot_l:0",
            "range": [1, 0]}], )" +
            scene + "}]}",
