@@ -44,7 +44,22 @@ int runCompareCommand(const std::vector<std::string>& args) {
                  "share of pixels allowed over the tolerance (default 0.1)")
       ->check(numberIn(0.0, 100.0))
       ->type_name("P");
-  app.add_option("--diff", diff_path, "write a heat map of the difference over a dimmed EXPECTED")
+  int edge_gradient = 0;
+  app.add_option("--edges", edge_gradient,
+                 "the fuzzy comparison: pixels on an edge of either image (a Sobel gradient of "
+                 "G/255 or more, and their neighbours) are judged apart, against "
+                 "--max-edge-percent (default 0: every pixel alike)")
+      ->check(integerIn(0, 255))
+      ->type_name("G");
+  double max_edge_percent = 100.0;
+  app.add_option("--max-edge-percent", max_edge_percent,
+                 "with --edges: share of all pixels that may be edge pixels over the tolerance "
+                 "(default 100)")
+      ->check(numberIn(0.0, 100.0))
+      ->type_name("P");
+  app.add_option("--diff", diff_path,
+                 "write a heat map of the difference over a dimmed EXPECTED (with --edges, the "
+                 "edges blue)")
       ->type_name("DIFF.png");
   app.add_flag("--json", json, "print the figures as JSON");
   if (!parseCommandLine(app, "compare", args)) return kExitOk;
@@ -58,16 +73,17 @@ int runCompareCommand(const std::vector<std::string>& args) {
   } catch (const Error& error) {
     return failUnread(error);
   }
-  const ImageDiff diff = compareImages(expected, actual, tolerance);
+  const ImageDiff diff = compareImages(expected, actual, tolerance, edge_gradient);
+  const bool passes = diff.passes(max_bad_percent, max_edge_percent);
   if (!diff_path.empty()) {
     try {
-      writePngAtomic(toleranceHeatMap(expected, actual, tolerance), diff_path);
+      writePngAtomic(toleranceHeatMap(expected, actual, tolerance, edge_gradient), diff_path);
     } catch (const Error& error) {
       return failUnread(error);
     }
   }
   if (json) {
-    std::cout << formatDiffJson(diff, tolerance, max_bad_percent);
+    std::cout << formatDiffJson(diff, tolerance, max_bad_percent, max_edge_percent);
   } else {
     if (!diff.same_size) {
       std::cout << "sizes differ: " << files[0] << " is " << expected.width << "x"
@@ -76,10 +92,16 @@ int runCompareCommand(const std::vector<std::string>& args) {
     } else {
       std::cout << formatDiffText(diff, tolerance);
     }
-    std::cout << (diff.passes(max_bad_percent) ? "same" : "DIFFERENT") << " (at most "
-              << max_bad_percent << "% of pixels may differ by more than " << tolerance << ")\n";
+    const char* verdict = passes            ? (diff.max_channel_diff == 0 ? "identical" : "same")
+                          : !diff.same_size ? "DIFFERENT (sizes)"
+                          : diff.rgb_same   ? "DIFFERENT (alpha only)"
+                                            : "DIFFERENT";
+    std::cout << verdict << " (at most " << max_bad_percent << "% of pixels"
+              << (diff.fuzzy ? " off the edges" : "") << " may differ by more than " << tolerance;
+    if (diff.fuzzy) std::cout << ", and " << max_edge_percent << "% on them";
+    std::cout << ")\n";
   }
-  return diff.passes(max_bad_percent) ? kExitOk : kExitFailure;
+  return passes ? kExitOk : kExitFailure;
 }
 
 }  // namespace phong

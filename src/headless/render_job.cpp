@@ -13,6 +13,7 @@
 #include "image/grid_layout.h"
 #include "image/image.h"
 #include "load/load_input.h"
+#include "render/shader_program.h"
 #include "scene/lesson.h"
 #include "shading/false_colour.h"
 #include "slide/lesson_slides.h"
@@ -20,6 +21,7 @@
 #include "text/code_view.h"
 #include "util/error.h"
 #include "util/files.h"
+#include "util/paths.h"
 
 namespace phong {
 namespace {
@@ -40,6 +42,9 @@ struct Frame {
 struct PreparedInputs {
   std::vector<Frame> frames;
   std::map<std::string, ModelData> models;  // by mesh path, each loaded once
+  // Of several inputs, each that cannot be read or drawn, said in one line: the others are
+  // still written (a suite of scenes is not all or nothing when one scene is wrong).
+  std::vector<std::string> failed;
 };
 
 // The job's command-line changes, on one scene of an input.
@@ -144,9 +149,39 @@ void addLessonFrames(const RenderJob& job, const std::string& input, PreparedInp
   }
 }
 
+// Several inputs (not a sequence): each one's own failure is kept, not thrown.
+bool eachOnItsOwn(const RenderJob& job) { return job.inputs.size() > 1 && !job.sequence; }
+
+void prepareInput(const RenderJob& job, std::size_t i, PreparedInputs& prepared);
+
 PreparedInputs prepareInputs(const RenderJob& job) {
   PreparedInputs prepared;
   for (std::size_t i = 0; i < job.inputs.size(); ++i) {
+    if (!eachOnItsOwn(job)) {
+      prepareInput(job, i, prepared);
+      continue;
+    }
+    const std::size_t frames = prepared.frames.size();
+    try {
+      prepareInput(job, i, prepared);
+    } catch (const Error& error) {
+      prepared.frames.resize(frames);  // none of its frames (a lesson's steps)
+      prepared.failed.push_back(error.what());
+    }
+  }
+  // Two frames of one name would silently overwrite each other.
+  std::map<std::string, std::string> input_of;
+  for (const Frame& frame : prepared.frames) {
+    const auto [it, fresh] = input_of.emplace(frame.output, frame.input);
+    if (!fresh) {
+      throw Error(frame.input, "writes " + frame.output + ", as " + it->second + " does");
+    }
+  }
+  return prepared;
+}
+
+void prepareInput(const RenderJob& job, std::size_t i, PreparedInputs& prepared) {
+  {
     const std::string& input = job.inputs[i];
     const auto start = std::chrono::steady_clock::now();
     if (isLessonFile(input)) {
@@ -176,15 +211,6 @@ PreparedInputs prepareInputs(const RenderJob& job) {
                    input.c_str(), msSince(start));
     }
   }
-  // Two frames of one name would silently overwrite each other.
-  std::map<std::string, std::string> input_of;
-  for (const Frame& frame : prepared.frames) {
-    const auto [it, fresh] = input_of.emplace(frame.output, frame.input);
-    if (!fresh) {
-      throw Error(frame.input, "writes " + frame.output + ", as " + it->second + " does");
-    }
-  }
-  return prepared;
 }
 
 // Every file an output must not overwrite: the inputs and the models they name.
@@ -234,6 +260,12 @@ void runRenderJob(const RenderJob& job) {
     std::fprintf(stderr, "backend: %s\nGL_RENDERER: %s\nGL_VERSION: %s\n",
                  headless->backendName().c_str(), headless->glRenderer().c_str(),
                  headless->glVersion().c_str());
+    // What was drawn with: the frame suite says it, so that a run never tests other shaders
+    // than the ones it names.
+    std::fprintf(stderr, "data folder: %s\nfragment shader: %s\n", dataDirectory().c_str(),
+                 job.fragment_shader.empty()
+                     ? phongShaderFiles(shaderDirectory()).fragment_path.c_str()
+                     : job.fragment_shader.c_str());
     // llvmpipe compiles GLSL to machine code only at the first draw that uses a program: the
     // compile stage here is the front end, the JIT is in the first scene's draw.
     std::fprintf(stderr, "context: %.1f ms\nshader compile: %.1f ms (GLSL front end)\n",
@@ -256,11 +288,19 @@ void runRenderJob(const RenderJob& job) {
     made_out_dir.keep();
     return;
   }
-  // All or nothing: a failure at the last input leaves no PNG of the first ones either.
+  // The PNGs are written together, when every frame is made: a file that cannot be written
+  // leaves none of the others. Of several inputs, one that cannot be drawn (its lighting
+  // model's program does not build) is said and left out; the others are written.
   StagedFiles pngs;
   for (const Frame& frame : prepared.frames) {
-    const ImageRGBA8 image =
-        renderSlide(*headless, frame.slide, job.map ? &*job.map : nullptr, job.map_legend);
+    ImageRGBA8 image;
+    try {
+      image = renderSlide(*headless, frame.slide, job.map ? &*job.map : nullptr, job.map_legend);
+    } catch (const Error& error) {
+      if (!eachOnItsOwn(job)) throw;
+      prepared.failed.push_back(frame.input + ": not drawn: " + error.what());
+      continue;
+    }
     const auto start = std::chrono::steady_clock::now();
     pngs.add(frame.output, encodePngChecked(image, frame.output));
     if (job.verbose) {
@@ -274,6 +314,14 @@ void runRenderJob(const RenderJob& job) {
   }
   pngs.commit();
   made_out_dir.keep();
+  if (!prepared.failed.empty()) {
+    for (std::size_t i = 0; i + 1 < prepared.failed.size(); ++i) {
+      std::fprintf(stderr, "phong-demo: error: %s\n", prepared.failed[i].c_str());
+    }
+    throw Error("", prepared.failed.back() + " (" + std::to_string(prepared.failed.size()) +
+                        " of " + std::to_string(job.inputs.size()) +
+                        " inputs failed, each said; the others were written)");
+  }
 }
 
 }  // namespace phong

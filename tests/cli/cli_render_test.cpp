@@ -265,6 +265,24 @@ TEST_F(RenderCli, SeveralInputsAreAllOrNothing) {
   EXPECT_EQ(names, std::vector<std::string>{"report.png"});  // the folder, nothing else
 }
 
+TEST_F(RenderCli, OfSeveralScenesEachGoodOneIsWrittenAndEachBadOneNamed) {
+  // A suite of scenes is not all or nothing when one scene is wrong: the others' PNGs are
+  // written, each bad one said in its line, and the exit code says something failed.
+  const std::string bad = write("bad.json", R"({"mesh": "nowhere.gltf"})");
+  const std::string worse = write("worse.json", "{");
+  const auto r =
+      runProcess({kExe, "render", kScenes + "/default.json", bad, kScenes + "/report.json", worse,
+                  "--out-dir", path("out"), "--width", "16", "--height", "16"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find(bad + ": mesh: file not found"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(worse + ": "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("2 of 4 inputs failed"), std::string::npos) << r.err;
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(path("out"))) names.push_back(e.path().filename());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"default.png", "report.png"}));
+}
+
 TEST_F(RenderCli, FailedWriteLeavesNoTemporaryAndKeepsTheOldFile) {
   // A file-size limit makes the PNG write itself fail half-way (EFBIG), as a full disk would;
   // SIGXFSZ is ignored so that the write returns an error instead of killing the process.

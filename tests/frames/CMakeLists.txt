@@ -70,13 +70,21 @@ set(SUITE_TEST ${CMAKE_CURRENT_SOURCE_DIR}/suite_test.py)
 set(SUITE_ENV PHONG_DEMO=$<TARGET_FILE:phong-demo>
               SUITE_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/selftest)
 foreach(test_case determinism mutated_shader missing_reference update_rewrites_only_changed
-                  renderer_note bad_manifest)
+                  renderer_note bad_manifest compile_error_is_one_failure
+                  says_what_it_tested_and_speaks_junit)
   add_test(NAME regression.${test_case}
            COMMAND ${FRAMES_PYTHON} ${SUITE_TEST} -v SuiteTest.test_${test_case})
   set_tests_properties(regression.${test_case} PROPERTIES LABELS regression
                        ENVIRONMENT "${SUITE_ENV}" TIMEOUT 120)
   phong_test_environment(regression.${test_case})
 endforeach()
+
+# Tolerant on every driver, sensitive to every shading change (drivers_test.py): the suite on
+# llvmpipe, llvmpipe at 128 bits and softpipe, with the project's shaders and with 23 changes.
+add_test(NAME regression.drivers COMMAND ${FRAMES_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/drivers_test.py)
+set_tests_properties(regression.drivers PROPERTIES LABELS regression TIMEOUT 1500
+                     ENVIRONMENT "PHONG_DEMO=$<TARGET_FILE:phong-demo>;DRIVERS_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/drivers")
+phong_test_environment(regression.drivers)
 
 # The report's own test (frames_report.py alone, no phong-demo): the summary table, the slider, the
 # shared style and script of assets/report/.

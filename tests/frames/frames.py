@@ -24,7 +24,8 @@ import time
 sys.dont_write_bytecode = True
 from frames_common import (REPO, DEFAULT_MANIFEST, DEFAULT_REFERENCES, Paths, Result, SuiteError,
                            check_case, load_suite, locked, read_json, render, renderer_note,
-                           stored_renderer, write_text_atomic)  # noqa: E402
+                           shader_error, stored_renderer, write_text_atomic)  # noqa: E402
+from frames_junit import write_junit  # noqa: E402
 from frames_report import write_report  # noqa: E402
 
 UPDATE_ENV = "UPDATE_REFERENCES"
@@ -50,6 +51,9 @@ def parse_args(argv):
                         help="render with phong-demo render --backend B (auto, egl, osmesa)")
     parser.add_argument("--out-dir", default=os.path.join(REPO, "docs", "images", "figures"),
                         help="docs: where the figures go")
+    parser.add_argument("--junit", default="",
+                        help="run/update: also write JUnit XML, one testcase per case, each "
+                             "failure's figures in its message (for CI)")
     args = parser.parse_args(argv)
     build_dir = os.path.abspath(args.build_dir)
     default_exe = os.path.join(build_dir, "phong-demo")
@@ -77,14 +81,30 @@ def fresh_work_dir(paths):
             os.remove(stale)
 
 
+def check_data_folder(paths, info):
+    """A checkout's suite tests the checkout's shaders: drawn with another data folder's (an
+    installed program, another build's), it stops, unless --data-dir says which is meant."""
+    used = info.get("data_folder", "")
+    if paths.data_dir or not used or os.path.realpath(used) == os.path.realpath(REPO):
+        return
+    raise SuiteError(f"{paths.phong_demo} draws with the shaders of {used}, not this checkout's "
+                     f"({REPO}): pass --data-dir {REPO} to test the checkout's shaders, or "
+                     f"--data-dir {used} to test those")
+
+
 def do_render(paths, suite, cases):
     fresh_work_dir(paths)
     start = time.monotonic()
     ok, info, stderr = render(paths, suite, cases, paths.actual_dir)
     seconds = time.monotonic() - start
     info["render_seconds"] = round(seconds, 3)
+    info["render_error"] = "" if ok else (shader_error(stderr) or stderr.strip())
+    # Each input that could not be drawn is named on a line of its own (phong-demo render
+    # writes every other one).
+    info["render_errors"] = [] if ok else [l for l in stderr.splitlines() if "error: " in l]
     os.makedirs(paths.work_dir, exist_ok=True)
     write_text_atomic(paths.gl_file, json.dumps(info, indent=2) + "\n")
+    check_data_folder(paths, info)
     if not ok:
         # phong-demo's own lines name the file; the timing lines are noise here.
         lines = [l for l in stderr.splitlines() if "error" in l or "warning" in l] or [stderr]
@@ -92,6 +112,8 @@ def do_render(paths, suite, cases):
         return False, info
     print(f"frames: rendered {len(cases)} cases in {seconds:.2f} s into {paths.actual_dir}")
     print(f"frames: GL_RENDERER {info['gl_renderer']}, GL_VERSION {info['gl_version']}")
+    print(f"frames: drew with {info.get('fragment_shader', 'unknown')} (data folder "
+          f"{info.get('data_folder', 'unknown')}), {info.get('backend', 'unknown')}")
     note = renderer_note(info, stored_renderer(paths))
     if note:
         print("frames: " + note)
@@ -102,12 +124,18 @@ def describe(result, paths):
     """The lines one case prints: a pass in one line, a failure with everything needed to act."""
     f = result.figures
     if result.status == "passed":
+        if "interior_bad_percent" in f:
+            return (f"frames.{result.name}: passed (max difference {f.get('max_channel_diff')}/255;"
+                    f" over {result.tolerance}: {f['interior_bad_percent']:.4f}% of pixels off the "
+                    f"edges, {f['edge_bad_percent']:.4f}% on them)")
         return (f"frames.{result.name}: passed (max difference {f.get('max_channel_diff')}/255, "
                 f"{f.get('bad_percent', 0):.4f}% of pixels over {result.tolerance})")
     if result.status in ("updated", "added"):
         return f"frames.{result.name}: {result.message}"
+    edges = (f", off the edges; on them at most {f.get('max_edge_percent', 100):g}%"
+             if "interior_bad_percent" in f else "")
     lines = [f"frames.{result.name}: {result.status.upper()} (tolerance {result.tolerance}/255, "
-             f"at most {result.max_bad_percent:g}% of pixels over it)"]
+             f"at most {result.max_bad_percent:g}% of pixels over it{edges})"]
     if result.message:
         lines.append("  " + result.message)
     lines += ["  " + line for line in result.text.strip().splitlines()]
@@ -167,6 +195,16 @@ def cmd_run(args, suite, update):
     cases = suite.select(args.cases + args.names)
     start = time.monotonic()
     ok, gl_info = do_render(paths, suite, cases)
+    drawn = any(os.path.isfile(paths.actual(case.name)) for case in cases)
+    if not ok and not drawn and shader_error(gl_info.get("render_error", "")):
+        # A shader that does not build is one failure, the compiler's, not one per case.
+        message = gl_info["render_error"]
+        refresh_report(paths, suite, gl_info)
+        if args.junit:
+            write_junit(args.junit, [], message)
+        print(f"frames: the shaders do not build, no case was drawn:\n  {message}")
+        print(f"frames: report: {paths.report}")
+        return 1
     workers = max(1, min(4, os.cpu_count() or 1))
     with concurrent.futures.ThreadPoolExecutor(workers) as pool:
         results = list(pool.map(lambda c: check_case(paths, c, update, gl_info), cases))
@@ -174,6 +212,9 @@ def cmd_run(args, suite, update):
         save_result(paths, result)
         print(describe(result, paths))
     refresh_report(paths, suite, gl_info)
+    if args.junit:
+        write_junit(args.junit, results, "" if ok else gl_info.get("render_error", ""),
+                    paths.accept_command)
     bad = [r for r in results if not r.ok]
     seconds = time.monotonic() - start
     if update:

@@ -33,6 +33,10 @@ class Case:
     max_bad_percent: float
     why: str = ""
     figure: str = ""
+    # The fuzzy comparison (phong-demo compare --edges): pixels on an edge of either frame are
+    # judged apart, over the tolerance at most max_edge_percent of all pixels; 0: no edges.
+    edges: int = 0
+    max_edge_percent: float = 100.0
 
 
 @dataclass
@@ -74,7 +78,7 @@ def load_suite(manifest=DEFAULT_MANIFEST):
 
     check_keys(root, "", {"about", "defaults", "size", "cases"})
     defaults = root.get("defaults", {})
-    check_keys(defaults, "defaults", {"tolerance", "max_bad_percent"})
+    check_keys(defaults, "defaults", {"tolerance", "max_bad_percent", "edges", "max_edge_percent"})
     size = root.get("size", [320, 240])
     if (not isinstance(size, list) or len(size) != 2 or
             not all(isinstance(v, int) and 0 < v <= 16384 for v in size)):
@@ -84,7 +88,8 @@ def load_suite(manifest=DEFAULT_MANIFEST):
     for i, entry in enumerate(root.get("cases", [])):
         where = f"cases[{i}]"
         check_keys(entry, where,
-                   {"input", "shows", "tolerance", "max_bad_percent", "why", "figure"})
+                   {"input", "shows", "tolerance", "max_bad_percent", "edges", "max_edge_percent",
+                    "why", "figure"})
         if not isinstance(entry.get("input"), str):
             fail(f"{where}.input", "is required (a scene .json or a model .gltf/.glb)")
         path = os.path.normpath(os.path.join(base, entry["input"]))
@@ -101,12 +106,20 @@ def load_suite(manifest=DEFAULT_MANIFEST):
         percent = entry.get("max_bad_percent", defaults.get("max_bad_percent", 0.1))
         if type(percent) not in (int, float) or not 0 <= percent <= 100:
             fail(f"{where}.max_bad_percent", "must be a number in 0..100")
-        overrides = "tolerance" in entry or "max_bad_percent" in entry
+        edges = entry.get("edges", defaults.get("edges", 0))
+        if type(edges) is not int or not 0 <= edges <= 255:
+            fail(f"{where}.edges", "must be an integer in 0..255 (a Sobel gradient; 0: none)")
+        edge_percent = entry.get("max_edge_percent", defaults.get("max_edge_percent", 100))
+        if type(edge_percent) not in (int, float) or not 0 <= edge_percent <= 100:
+            fail(f"{where}.max_edge_percent", "must be a number in 0..100")
+        overrides = any(key in entry for key in
+                        ("tolerance", "max_bad_percent", "edges", "max_edge_percent"))
         if overrides and not entry.get("why"):
             fail(f"{where}.why", "a case that states its own tolerance says why")
         seen.add(name)
         cases.append(Case(name, path, entry.get("shows", ""), tolerance, float(percent),
-                          entry.get("why", ""), entry.get("figure", "")))
+                          entry.get("why", ""), entry.get("figure", ""), edges,
+                          float(edge_percent)))
     if not cases:
         fail("cases", "lists no case")
     return Suite(manifest, cases, size[0], size[1])
@@ -243,13 +256,28 @@ def render(paths, suite, cases, out_dir):
             info["gl_renderer"] = line[len("GL_RENDERER: "):].strip()
         elif line.startswith("GL_VERSION: "):
             info["gl_version"] = line[len("GL_VERSION: "):].strip()
+        elif line.startswith("data folder: "):
+            info["data_folder"] = line[len("data folder: "):].strip()
+        elif line.startswith("fragment shader: "):
+            info["fragment_shader"] = line[len("fragment shader: "):].strip()
     return done.returncode == 0, info, done.stderr
+
+
+def shader_error(stderr):
+    """The compiler's message when the render failed on a shader that does not build (one line
+    naming the file and line, as phong-demo prints it), else ""."""
+    for line in stderr.splitlines():
+        if ".frag:" in line or ".vert:" in line or ".glsl:" in line:
+            return line.strip()
+    return ""
 
 
 def compare(paths, case, expected, actual, diff_png=None, as_json=True):
     """Runs `phong-demo compare`; returns (exit code, stdout)."""
     command = [paths.phong_demo, "compare", expected, actual, "--tolerance", str(case.tolerance),
                "--max-bad-percent", repr(case.max_bad_percent)]
+    if case.edges:
+        command += ["--edges", str(case.edges), "--max-edge-percent", repr(case.max_edge_percent)]
     if as_json:
         command.append("--json")
     if diff_png:
@@ -302,7 +330,9 @@ def check_case(paths, case, update=False, gl_info=None):
     actual, reference = paths.actual(case.name), paths.reference(case.name)
     if not os.path.isfile(actual):
         result.status = "not-rendered"
-        result.message = (f"{actual}: not rendered (the render step failed or did not run: "
+        said = [line for line in (gl_info or {}).get("render_errors", []) if case.input in line]
+        result.message = (said[0] if said else
+                          f"{actual}: not rendered (the render step failed or did not run: "
                           f"see its output, frames.render under ctest)")
         return result
     if not os.path.isfile(reference):

@@ -122,6 +122,14 @@ def write_report(path, results, paths, gl_info, note):
              "<h1>phong-demo reference frames</h1>",
              f"<p>{len(results)} cases checked, <b>{len(bad)} failing</b>, {len(good)} passing "
              f"({html.escape(when)}). Rendered by {html.escape(renderer_label(gl_info))}.</p>"]
+    if gl_info.get("fragment_shader"):
+        parts.append(f"<p>Drawn with {html.escape(gl_info['fragment_shader'])} (data folder "
+                     f"{html.escape(gl_info.get('data_folder', 'unknown'))}), "
+                     f"{html.escape(gl_info.get('backend', 'unknown'))}.</p>")
+    if gl_info.get("render_error"):
+        # A shader that does not build: the one failure, the compiler's message at its line.
+        parts.append("<h2>The render failed</h2>"
+                     f"<pre class='failed'>{html.escape(gl_info['render_error'])}</pre>")
     if note:
         parts.append(f"<p class='note'>{html.escape(note)}</p>")
     parts.append("<h2>Summary</h2>" + _summary_table(results))

@@ -11,6 +11,7 @@ import subprocess
 import sys
 import tempfile
 import unittest
+import xml.etree.ElementTree as ET
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.normpath(os.path.join(HERE, "..", ".."))
@@ -138,6 +139,57 @@ class SuiteTest(unittest.TestCase):
         self.assertIn("accept this frame:", output)
         self.assertIn(os.path.join(work, "report.html"), output)
         self.assertEqual(references_digest(), before, "a failing run must not touch the references")
+
+    def test_compile_error_is_one_failure(self):
+        """A shader that does not build is one failure with the compiler's file and line, on the
+        terminal, in the report and in JUnit: not a failure per case, and no accept command."""
+        data = self.data_dir("broken")
+        shader = os.path.join(data, "shaders", "phong.frag")
+        with open(shader, encoding="utf-8") as f:
+            text = f.read()
+        with open(shader, "w", encoding="utf-8") as f:
+            f.write(text.replace("vec3 V = normalize(-P);", "vec3 V = normalize(-P)"))
+        work = os.path.join(self.tmp, "broken-run")
+        junit = os.path.join(self.tmp, "broken.xml")
+        code, output = self.frames("run", "--work-dir", work, "--data-dir", data, "--junit", junit)
+        self.assertEqual(code, 1, output)
+        self.assertIn("frames: the shaders do not build, no case was drawn:", output)
+        self.assertRegex(output, r"phong\.frag:\d+")
+        self.assertNotIn("NOT-RENDERED", output)
+        self.assertNotIn("accept", output)
+        with open(os.path.join(work, "report.html"), encoding="utf-8") as f:
+            self.assertRegex(f.read(), r"The render failed</h2><pre class='failed'>[^<]*phong\.frag:")
+        root = ET.parse(junit).getroot()
+        self.assertEqual(root.get("tests"), "1")
+        failure = root.find("testcase[@name='render']/failure")
+        self.assertRegex(failure.get("message"), r"phong\.frag:\d+")
+
+    def test_says_what_it_tested_and_speaks_junit(self):
+        """The run names the shader and data folder it drew with; a checkout's suite refuses a
+        program that draws another folder's shaders; JUnit names each failing case's figures."""
+        work = os.path.join(self.tmp, "said")
+        code, output = self.frames("run", "--work-dir", work, "--case", "point_only")
+        self.assertEqual(code, 0, output)
+        self.assertIn(f"frames: drew with {os.path.join(REPO, 'shaders', 'phong.frag')} (data "
+                      f"folder {REPO})", output)
+        elsewhere = self.data_dir("elsewhere")
+        env = dict(self.env, PHONG_DEMO_DATA_DIR=elsewhere)
+        code, output = self.frames("run", "--work-dir", work, "--case", "point_only", env=env)
+        self.assertEqual(code, 2, output)
+        self.assertIn(f"draws with the shaders of {elsewhere}, not this checkout's", output)
+        self.assertIn(f"--data-dir {REPO}", output)
+        junit = os.path.join(self.tmp, "mutated.xml")
+        code, output = self.frames("run", "--work-dir", work, "--data-dir",
+                                   self.data_dir("mutated", mutate=True), "--junit", junit,
+                                   "--case", "point_only", "--case", "ambient_only")
+        self.assertEqual(code, 1, output)
+        root = ET.parse(junit).getroot()
+        self.assertEqual((root.get("tests"), root.get("failures")), ("2", "1"))
+        failure = root.find("testcase[@name='point_only']/failure")
+        self.assertRegex(failure.get("message"), r"max difference \d+/255 \(tolerance 3\), "
+                                                 r"[0-9.]+% of pixels over it off the edges")
+        self.assertIsNone(root.find("testcase[@name='ambient_only']/failure"))
+        self.assertIn("--data-dir", failure.text)
 
     def test_missing_reference(self):
         """A case without a reference fails as 'missing' and no reference is created, both in

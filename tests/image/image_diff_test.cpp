@@ -94,5 +94,57 @@ TEST(ImageDiff, JsonCarriesEveryFigure) {
   EXPECT_EQ(json["expected_size"], nlohmann::json::array({10, 10}));
 }
 
+// A dark square on a grey frame, its left edge at column `left`.
+ImageRGBA8 square(int left, std::uint8_t inside = 20) {
+  ImageRGBA8 image = solid(40, 40, 180);
+  for (int y = 10; y < 30; ++y) {
+    for (int x = left; x < left + 20; ++x) {
+      std::uint8_t* p = image.pixel(x, y);
+      p[0] = p[1] = p[2] = inside;
+    }
+  }
+  return image;
+}
+
+// The fuzzy comparison: an edge one pixel over (another rasteriser's coverage) is no difference
+// on the edges, where strictly it is a column of 160/255; the same move with the square's
+// inside recoloured is one off the edges; a bright line that one frame has and the other has
+// not, all of it on an edge, is still one.
+TEST(ImageDiff, TheFuzzyComparisonLetsAnEdgeMoveButNotAShadingChange) {
+  const ImageRGBA8 expected = square(10);
+  const ImageDiff strict = compareImages(expected, square(11), 3);
+  EXPECT_FALSE(strict.passes(0.1));
+  const ImageDiff moved = compareImages(expected, square(11), 3, 24);
+  EXPECT_TRUE(moved.passes(0.1, 1.0)) << moved.edge_bad_pixels << " edge pixels over";
+  EXPECT_EQ(moved.edge_bad_pixels, 0);
+  EXPECT_GT(moved.edge_pixels, 0);
+  const ImageDiff recoloured = compareImages(expected, square(11, 60), 3, 24);
+  EXPECT_FALSE(recoloured.passes(0.1, 1.0));
+  EXPECT_GT(recoloured.interior_bad_pixels, 0);
+  ImageRGBA8 glint = expected;  // a 1-px bright line along the square's top edge
+  for (int x = 10; x < 30; ++x) glint.pixel(x, 10)[0] = glint.pixel(x, 10)[1] = 255;
+  const ImageDiff lined = compareImages(expected, glint, 3, 24);
+  EXPECT_EQ(lined.interior_bad_pixels, 0);  // every changed pixel lies on the edge
+  EXPECT_GE(lined.edge_bad_pixels, 18);
+  EXPECT_FALSE(lined.passes(0.1, 1.0));
+}
+
+TEST(ImageDiff, SaysWhatKindOfDifferenceItIs) {
+  const ImageRGBA8 a = solid(8, 8, 100);
+  EXPECT_EQ(compareImages(a, a, 3).kind(), "identical");
+  ImageRGBA8 alpha = a;
+  alpha.pixel(1, 1)[3] = 0;
+  const ImageDiff only_alpha = compareImages(a, alpha, 3);
+  EXPECT_EQ(only_alpha.kind(), "alpha only");
+  EXPECT_TRUE(std::isinf(only_alpha.psnr_db));  // RGB the same
+  EXPECT_NE(formatDiffText(only_alpha, 3).find("alpha alone differs"), std::string::npos);
+  EXPECT_EQ(compareImages(a, solid(4, 4, 100), 3).kind(), "sizes differ");
+  ImageRGBA8 rgb = a;
+  rgb.pixel(2, 2)[0] = 0;
+  EXPECT_EQ(compareImages(a, rgb, 3).kind(), "differs");
+  const nlohmann::json j = nlohmann::json::parse(formatDiffJson(only_alpha, 3, 0.1));
+  EXPECT_EQ(j["kind"], "alpha only");
+}
+
 }  // namespace
 }  // namespace phong
