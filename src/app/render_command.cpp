@@ -20,8 +20,9 @@ const char kDescription[] =
     "atomically.\n"
     "INPUT is a scene file (.json, see docs/scene-format.md) or a model (.gltf, .glb), which is\n"
     "framed by the default camera and lights. With several inputs, each goes to DIR/<name>.png,\n"
-    "all rendered in one process (one context, one shader compile). A lesson (.json with steps,\n"
-    "docs/lessons.md) writes one PNG per step: DIR/01-<title>.png, ...";
+    "all rendered in one process (one context, one shader compile); one that cannot be read or\n"
+    "drawn is said in its own line and left out, the others are written, and the exit code is 1.\n"
+    "A lesson (.json with steps, docs/lessons.md) writes one PNG per step: DIR/01-<title>.png, ...";
 
 std::string outputPath(const std::string& output, const std::string& out_dir,
                        const std::string& input) {

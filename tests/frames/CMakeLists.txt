@@ -71,7 +71,7 @@ set(SUITE_ENV PHONG_DEMO=$<TARGET_FILE:phong-demo>
               SUITE_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/selftest)
 foreach(test_case determinism mutated_shader missing_reference update_rewrites_only_changed
                   renderer_note bad_manifest compile_error_is_one_failure
-                  says_what_it_tested_and_speaks_junit)
+                  says_what_it_tested_and_speaks_junit renderer_set)
   add_test(NAME regression.${test_case}
            COMMAND ${FRAMES_PYTHON} ${SUITE_TEST} -v SuiteTest.test_${test_case})
   set_tests_properties(regression.${test_case} PROPERTIES LABELS regression

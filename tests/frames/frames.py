@@ -24,9 +24,10 @@ import time
 sys.dont_write_bytecode = True
 from frames_common import (REPO, DEFAULT_MANIFEST, DEFAULT_REFERENCES, Paths, Result, SuiteError,
                            check_case, load_suite, locked, read_json, render, renderer_note,
-                           shader_error, stored_renderer, write_text_atomic)  # noqa: E402
+                           shader_error, stored_renderer, use_reference_set,
+                           write_text_atomic)  # noqa: E402
 from frames_junit import write_junit  # noqa: E402
-from frames_report import write_report  # noqa: E402
+from frames_report import write_combined_report, write_report  # noqa: E402
 
 UPDATE_ENV = "UPDATE_REFERENCES"
 
@@ -51,6 +52,10 @@ def parse_args(argv):
                         help="render with phong-demo render --backend B (auto, egl, osmesa)")
     parser.add_argument("--out-dir", default=os.path.join(REPO, "docs", "images", "figures"),
                         help="docs: where the figures go")
+    parser.add_argument("--renderer-set", action="store_true",
+                        help="update: write the frames that differ into this renderer's own "
+                             "reference set, references/sets/<GL_RENDERER GL_VERSION>/, which "
+                             "runs on that renderer then compare with (docs/regression-testing.md)")
     parser.add_argument("--junit", default="",
                         help="run/update: also write JUnit XML, one testcase per case, each "
                              "failure's figures in its message (for CI)")
@@ -114,6 +119,7 @@ def do_render(paths, suite, cases):
     print(f"frames: GL_RENDERER {info['gl_renderer']}, GL_VERSION {info['gl_version']}")
     print(f"frames: drew with {info.get('fragment_shader', 'unknown')} (data folder "
           f"{info.get('data_folder', 'unknown')}), {info.get('backend', 'unknown')}")
+    print("frames: " + use_reference_set(paths, info, writing=paths.writing_set))
     note = renderer_note(info, stored_renderer(paths))
     if note:
         print("frames: " + note)
@@ -121,20 +127,22 @@ def do_render(paths, suite, cases):
 
 
 def describe(result, paths):
-    """The lines one case prints: a pass in one line, a failure with everything needed to act."""
+    """The lines one case prints: a pass in one line, a failure with everything needed to act.
+    Named as ctest names it: frames.<case>, frames_osmesa.<case> through OSMesa."""
     f = result.figures
+    prefix = "frames_osmesa" if paths.backend == "osmesa" else "frames"
     if result.status == "passed":
         if "interior_bad_percent" in f:
-            return (f"frames.{result.name}: passed (max difference {f.get('max_channel_diff')}/255;"
+            return (f"{prefix}.{result.name}: passed (max difference {f.get('max_channel_diff')}/255;"
                     f" over {result.tolerance}: {f['interior_bad_percent']:.4f}% of pixels off the "
                     f"edges, {f['edge_bad_percent']:.4f}% on them)")
-        return (f"frames.{result.name}: passed (max difference {f.get('max_channel_diff')}/255, "
+        return (f"{prefix}.{result.name}: passed (max difference {f.get('max_channel_diff')}/255, "
                 f"{f.get('bad_percent', 0):.4f}% of pixels over {result.tolerance})")
     if result.status in ("updated", "added"):
-        return f"frames.{result.name}: {result.message}"
+        return f"{prefix}.{result.name}: {result.message}"
     edges = (f", off the edges; on them at most {f.get('max_edge_percent', 100):g}%"
              if "interior_bad_percent" in f else "")
-    lines = [f"frames.{result.name}: {result.status.upper()} (tolerance {result.tolerance}/255, "
+    lines = [f"{prefix}.{result.name}: {result.status.upper()} (tolerance {result.tolerance}/255, "
              f"at most {result.max_bad_percent:g}% of pixels over it{edges})"]
     if result.message:
         lines.append("  " + result.message)
@@ -167,6 +175,22 @@ def saved_results(paths, suite):
 def refresh_report(paths, suite, gl_info):
     write_report(paths.report, saved_results(paths, suite), paths, gl_info,
                  renderer_note(gl_info, stored_renderer(paths)))
+    # ctest runs the suite twice, EGL in <build>/tests/frames and OSMesa in its osmesa/: one page
+    # holds every failing case of both, each with its accept command.
+    top = (os.path.dirname(paths.work_dir) if os.path.basename(paths.work_dir) == "osmesa"
+           else paths.work_dir)
+    runs = []
+    for title, folder, backend in (("EGL (the default backend)", top, paths.backend
+                                    if top == paths.work_dir else ""),
+                                   ("OSMesa", os.path.join(top, "osmesa"), "osmesa")):
+        if not os.path.isdir(os.path.join(folder, "results")):
+            continue
+        run_paths = dataclasses.replace(paths, work_dir=folder, backend=backend,
+                                        build_dir=paths.build_dir if folder == top else "")
+        info = read_json(run_paths.gl_file, {}) or {}
+        runs.append((title, saved_results(run_paths, suite), run_paths, info))
+    if len(runs) > 1:
+        write_combined_report(os.path.join(top, "every-backend.html"), runs)
 
 
 def cmd_check(args, suite):
@@ -176,6 +200,7 @@ def cmd_check(args, suite):
     case = suite.select(args.names)[0]
     paths = args.paths
     gl_info = read_json(paths.gl_file, {}) or {}
+    use_reference_set(paths, gl_info)
     result = check_case(paths, case, update=updating_from_env(), gl_info=gl_info)
     with locked(paths.work_dir):
         save_result(paths, result)
@@ -263,6 +288,9 @@ def main(argv):
             return cmd_check(args, suite)
         if args.command == "docs":
             return cmd_docs(args, suite)
+        if args.renderer_set and args.command != "update":
+            raise SuiteError("--renderer-set goes with update: it writes a renderer's set")
+        args.paths.writing_set = args.renderer_set
         return cmd_run(args, suite, update=args.command == "update")
     except SuiteError as e:
         print(f"frames: error: {e}", file=sys.stderr)

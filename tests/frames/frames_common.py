@@ -185,6 +185,10 @@ class Paths:
     data_dir: str = ""  # PHONG_DEMO_DATA_DIR for the render, empty: the program's own
     build_dir: str = ""  # set when phong_demo and work_dir follow the build tree's layout
     backend: str = ""  # phong-demo render --backend; empty: the program's default (auto)
+    # The reference set of this run's renderer (references/sets/<key>/), when it has one or
+    # `update --renderer-set` writes it: a case's frame there stands in for the default one.
+    set_dir: str = ""
+    writing_set: bool = False
 
     @property
     def actual_dir(self):
@@ -207,6 +211,10 @@ class Paths:
         return os.path.join(self.work_dir, "gl.json")
 
     def reference(self, name):
+        if self.set_dir:
+            own = os.path.join(self.set_dir, name + ".png")
+            if os.path.isfile(own):
+                return own
         return os.path.join(self.references, name + ".png")
 
     def actual(self, name):
@@ -226,6 +234,8 @@ class Paths:
             parts += ["--data-dir", self.data_dir]
         if self.backend:
             parts += ["--backend", self.backend]
+        if self.set_dir:
+            parts += ["--renderer-set"]  # the renderer's own set is what the run compared with
         for name in names:
             parts += ["--case", name]
         return shlex.join(parts)
@@ -379,13 +389,38 @@ def save_failure_images(paths, name, actual, reference):
 
 
 def write_reference(paths, name, actual, gl_info):
-    copy_atomic(actual, paths.reference(name))
-    record_renderer(paths, gl_info or read_json(paths.gl_file, {}), [name])
+    folder = paths.set_dir if paths.writing_set else paths.references
+    copy_atomic(actual, os.path.join(folder, name + ".png"))
+    record_renderer(paths, gl_info or read_json(paths.gl_file, {}), [name], folder)
 
 
-def record_renderer(paths, gl_info, names):
+def renderer_key(info):
+    """The folder name of a renderer's reference set: its GL_RENDERER and GL_VERSION, lowercase,
+    each run of other characters one '-' ("llvmpipe-llvm-15-0-6-256-bits-4-5-core-profile-...")."""
+    text = f"{info.get('gl_renderer', 'unknown')} {info.get('gl_version', 'unknown')}".lower()
+    return re.sub(r"[^a-z0-9]+", "-", text).strip("-")[:120]
+
+
+def use_reference_set(paths, info, writing=False):
+    """Points `paths` at the reference set of the renderer `info` names, when there is one (or
+    when `writing` it); returns the line that says which references the run compares with."""
+    folder = os.path.join(paths.references, "sets", renderer_key(info))
+    label = renderer_label(info)
+    if writing:
+        paths.set_dir, paths.writing_set = folder, True
+        return (f"writing the reference set of {label} into {folder}: the cases whose frame is "
+                f"beyond the tolerance of the default set's")
+    if not os.path.isdir(folder):
+        return f"references: the default set ({paths.references}); none is kept for {label}"
+    paths.set_dir = folder
+    own = len([f for f in os.listdir(folder) if f.endswith(".png")])
+    return (f"references: the set of {label} ({folder}), {own} case(s) of its own; the others "
+            f"from the default set")
+
+
+def record_renderer(paths, gl_info, names, folder=None):
     """renderer.json: the GL of the latest update, and per case the GL that made its frame."""
-    path = os.path.join(paths.references, RENDERER_FILE)
+    path = os.path.join(folder or paths.references, RENDERER_FILE)
     with locked(paths.work_dir):
         stored = read_json(path, {}) or {}
         stored.setdefault("cases", {})

@@ -85,6 +85,15 @@ def _figures_table(result):
                 ("PSNR", "inf" if psnr is None else f"{psnr:.2f} dB"),
                 ("changed region", box),
             ]
+            if "interior_bad_percent" in f:
+                rows += [
+                    ("off the edges", f"{f['interior_bad_pixels']} over the tolerance "
+                                      f"({f['interior_bad_percent']:.4f}%), largest "
+                                      f"{f['interior_max_diff']}/255"),
+                    ("on the edges", f"{f['edge_bad_pixels']} of {f['edge_pixels']} outside "
+                                     f"their neighbourhood ({f['edge_bad_percent']:.4f}% of all, "
+                                     f"at most {f.get('max_edge_percent', 100):g}%)"),
+                ]
     cells = "".join(f"<tr><td>{html.escape(k)}</td><td>{html.escape(str(v))}</td></tr>"
                     for k, v in rows)
     return f"<table class='figures'>{cells}</table>"
@@ -108,7 +117,7 @@ def _case_block(result, accept, report_dir):
             f"<p>{html.escape(result.shows)}</p>{message}"
             f"<div class='row'>{_compare(result, report_dir)}{images}"
             f"<div>{_figures_table(result)}</div></div>"
-            f"<p>accept this frame:</p><pre>{html.escape(accept)}</pre></div>")
+            f"<p>accept this frame:</p><pre class='accept'>{html.escape(accept)}</pre></div>")
 
 
 def write_report(path, results, paths, gl_info, note):
@@ -135,7 +144,7 @@ def write_report(path, results, paths, gl_info, note):
     parts.append("<h2>Summary</h2>" + _summary_table(results))
     if bad:
         parts.append("<p>Accept every changed frame with one command:</p>"
-                     f"<pre>{html.escape(paths.accept_command())}</pre>")
+                     f"<pre class='accept'>{html.escape(paths.accept_command())}</pre>")
         parts.append("<h2>Failing</h2>")
         parts += [_case_block(r, paths.accept_command([r.name]), report_dir) for r in bad]
     parts.append("<h2>Passing</h2><ul>")
@@ -146,4 +155,30 @@ def write_report(path, results, paths, gl_info, note):
         parts.append(f"<li><span class='passed'>{html.escape(r.name)}</span>: "
                      f"{html.escape(r.status)}{html.escape(detail)}</li>")
     parts.append(f"</ul><script>\n{_asset('compare.js', '</script')}</script></body></html>\n")
+    write_text_atomic(path, "".join(parts))
+
+
+def write_combined_report(path, runs):
+    """One page for several runs of the suite (ctest's EGL and OSMesa backends): per run its
+    renderer and what it drew with, every failing case with its frames and accept command, and
+    the command that accepts all of that run's changes. `runs`: (title, results, paths, gl_info)."""
+    report_dir = os.path.dirname(path)
+    when = datetime.datetime.now().isoformat(timespec="seconds")
+    parts = [f"<!doctype html><html><head><meta charset='utf-8'><title>phong-demo frames: every "
+             f"backend</title><style>\n{_asset('report.css', '</style')}</style></head><body>",
+             f"<h1>phong-demo reference frames, every backend</h1><p>{html.escape(when)}</p>"]
+    for title, results, paths, gl_info in runs:
+        bad = [r for r in results if not r.ok]
+        parts.append(f"<h2>{html.escape(title)}: {len(bad)} failing of {len(results)}</h2>"
+                     f"<p>Rendered by {html.escape(renderer_label(gl_info))}"
+                     f"{', drawn with ' + html.escape(gl_info['fragment_shader']) if gl_info.get('fragment_shader') else ''}"
+                     f"; its own report: <a href='{html.escape(os.path.relpath(paths.report, report_dir))}'>"
+                     f"{html.escape(os.path.relpath(paths.report, report_dir))}</a>.</p>")
+        if gl_info.get("render_error"):
+            parts.append(f"<pre class='failed'>{html.escape(gl_info['render_error'])}</pre>")
+        if bad:
+            parts.append("<p>Accept all of them:</p>"
+                         f"<pre class='accept'>{html.escape(paths.accept_command())}</pre>")
+            parts += [_case_block(r, paths.accept_command([r.name]), report_dir) for r in bad]
+    parts.append(f"<script>\n{_asset('compare.js', '</script')}</script></body></html>\n")
     write_text_atomic(path, "".join(parts))

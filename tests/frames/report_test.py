@@ -16,7 +16,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 
 from frames_common import REPO, Paths, Result  # noqa: E402
-from frames_report import write_report  # noqa: E402
+from frames_report import write_combined_report, write_report  # noqa: E402
 
 
 def tiny_png(path):
@@ -74,6 +74,36 @@ class ReportTest(unittest.TestCase):
         for name in ("report.css", "compare.js"):
             with open(os.path.join(REPO, "assets", "report", name), encoding="utf-8") as f:
                 self.assertIn(f.read(), text, f"assets/report/{name}, inlined")
+
+    def test_every_backend_on_one_page(self):
+        """ctest's EGL and OSMesa runs on one page: each run's failing cases with their accept
+        command (wrapped, not scrolled), and the figures off and on the edges."""
+        figures = {"same_size": True, "max_channel_diff": 40, "bad_pixels": 900,
+                   "total_pixels": 76800, "bad_percent": 1.2, "rmse": 2.0, "psnr_db": 40.0,
+                   "changed_region": None, "interior_bad_pixels": 700,
+                   "interior_bad_percent": 0.91, "interior_max_diff": 40, "edge_pixels": 9000,
+                   "edge_bad_pixels": 200, "edge_bad_percent": 0.26, "max_edge_percent": 1}
+        egl = Paths("phong-demo", os.path.join(self.tmp, "frames"))
+        osmesa = Paths("phong-demo", os.path.join(self.tmp, "frames", "osmesa"), backend="osmesa")
+        runs = [("EGL", [Result("spot_only", "failed", 3, 0.1, figures=figures)], egl,
+                 {"gl_renderer": "llvmpipe", "gl_version": "4.5",
+                  "fragment_shader": "/src/shaders/phong.frag"}),
+                ("OSMesa", [Result("cube", "failed", 3, 0.1, figures=figures),
+                            Result("sphere", "passed", 3, 0.1)], osmesa, {})]
+        page = os.path.join(self.tmp, "frames", "every-backend.html")
+        os.makedirs(os.path.dirname(page))
+        write_combined_report(page, runs)
+        with open(page, encoding="utf-8") as f:
+            text = f.read()
+        self.assertIn("<h2>EGL: 1 failing of 1</h2>", text)
+        self.assertIn("<h2>OSMesa: 1 failing of 2</h2>", text)
+        self.assertIn("drawn with /src/shaders/phong.frag", text)
+        self.assertLess(text.index("id='spot_only'"), text.index("id='cube'"))
+        self.assertNotIn("id='sphere'", text)
+        self.assertIn("--backend osmesa --case cube</pre>", text)
+        self.assertIn("<pre class='accept'>", text)
+        self.assertIn("700 over the tolerance (0.9100%), largest 40/255", text)
+        self.assertIn("200 of 9000 outside their neighbourhood (0.2600% of all, at most 1%)", text)
 
 
 if __name__ == "__main__":

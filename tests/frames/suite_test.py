@@ -191,6 +191,46 @@ class SuiteTest(unittest.TestCase):
         self.assertIsNone(root.find("testcase[@name='ambient_only']/failure"))
         self.assertIn("--data-dir", failure.text)
 
+    def test_renderer_set(self):
+        """Where no tolerance bridges two renderers (here: softpipe, compared strictly, with no
+        edges judged apart), `update --renderer-set` writes that renderer's own set; a run on it
+        then compares with that set and says so, a run on llvmpipe keeps the default set."""
+        with open(os.path.join(HERE, "cases.json"), encoding="utf-8") as f:
+            manifest = json.load(f)
+        manifest["defaults"] = {"tolerance": 3, "max_bad_percent": 0.1}  # strict: no edges
+        manifest["cases"] = [dict(c, input=os.path.join(HERE, c["input"]))
+                             for c in manifest["cases"]
+                             if c["input"].endswith(("directionals_several.json",
+                                                      "point_only.json"))]
+        strict = os.path.join(self.tmp, "strict.json")
+        with open(strict, "w", encoding="utf-8") as f:
+            json.dump(manifest, f)
+        references = os.path.join(self.tmp, "references")
+        shutil.copytree(REFERENCES, references)
+        softpipe = dict(self.env, GALLIUM_DRIVER="softpipe")
+        common = ["--manifest", strict, "--references", references]
+        work = os.path.join(self.tmp, "soft")
+        code, output = self.frames("run", "--work-dir", work, *common, env=softpipe)
+        self.assertEqual(code, 1, output)  # strictly, softpipe's edges fail
+        self.assertIn("none is kept for softpipe", output)
+        code, output = self.frames("update", "--renderer-set", "--work-dir", work, *common,
+                                   env=softpipe)
+        self.assertEqual(code, 0, output)
+        sets = os.path.join(references, "sets")
+        (key,) = os.listdir(sets)
+        self.assertTrue(key.startswith("softpipe-3-3-core-profile-mesa-"), key)
+        self.assertIn("directionals_several.png", os.listdir(os.path.join(sets, key)))
+        self.assertIn("renderer.json", os.listdir(os.path.join(sets, key)))
+        code, output = self.frames("run", "--work-dir", work, *common, env=softpipe)
+        self.assertEqual(code, 0, output)
+        self.assertIn(f"references: the set of softpipe / ", output)
+        self.assertIn(os.path.join(sets, key), output)
+        code, output = self.frames("run", "--work-dir", os.path.join(self.tmp, "llvm"), *common)
+        self.assertEqual(code, 0, output)
+        self.assertIn("references: the default set", output)
+        self.assertEqual(digest(os.path.join(references, "directionals_several.png")),
+                         digest(os.path.join(REFERENCES, "directionals_several.png")))
+
     def test_missing_reference(self):
         """A case without a reference fails as 'missing' and no reference is created, both in
         `run` and in ctest's per-case `check`."""
