@@ -19,6 +19,7 @@
 #include "gltf/gltf_images.h"
 #include "gltf/gltf_lights.h"
 #include "gltf/gltf_limits.h"
+#include "gltf/gltf_not_drawn.h"
 #include "gltf/gltf_prescan.h"
 #include "gltf/gltf_scene_walk.h"
 #include "gltf/gltf_validate.h"
@@ -97,11 +98,12 @@ ModelData load(const std::string& path) {
     if (extension == "KHR_lights_punctual") continue;  // read: gltf_lights.h
     out.warnings.push_back("extension " + extension + " is ignored");
   }
+  gltf::sayWhatIsNotDrawn(model, out.warnings);
   gltf::readLightsAndCameras(model, path, out);
   if (!model.animations.empty()) out.warnings.push_back("animations are ignored (rest pose)");
 
   const std::vector<glm::dmat4> world = gltf::worldMatrices(model);
-  std::map<int, glm::dmat4> skins;
+  std::map<int, std::optional<glm::dmat4>> skins;
   gltf::AttributeCache attributes(model, path);
   std::map<std::pair<int, int>, gltf::MeshPrimitive> cache;
   bool morphed = false, have_bounds = false;
@@ -117,7 +119,7 @@ ModelData load(const std::string& path) {
                             gltf::skinPlacement(model, node.skin, world, path, out.warnings))
                    .first;
       }
-      placement = skin->second;
+      if (skin->second) placement = *skin->second;  // else: where its node stands
     }
     const auto& primitives = model.meshes[node.mesh].primitives;
     for (int p = 0; p < int(primitives.size()); ++p) {
@@ -143,7 +145,11 @@ ModelData load(const std::string& path) {
       out.primitives.push_back(std::move(baked.primitive));
     }
   }
-  if (!skins.empty()) out.warnings.push_back("skins are ignored (drawn in the bind pose)");
+  if (!skins.empty()) {
+    out.warnings.push_back(
+        "skins are ignored (no skinning: each skinned mesh drawn rigidly, in "
+        "its bind pose where that is its rest pose)");
+  }
   if (morphed) out.warnings.push_back("morph targets are ignored (base geometry)");
   if (out.primitives.empty()) throw Error(path, "no triangle primitives in the drawn scene");
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <string>
 #include <utility>
 
 #include <glm/gtc/matrix_inverse.hpp>
@@ -83,8 +85,36 @@ std::vector<int> drawOrder(const Model& model) {
   return order;
 }
 
-glm::dmat4 skinPlacement(const Model& model, int index, const std::vector<glm::dmat4>& world,
-                         const std::string& path, std::vector<std::string>& warnings) {
+namespace {
+
+// Why a joint matrix cannot place a mesh, or "" when it can.
+std::string unusable(const glm::dmat4& m) {
+  double largest = 0.0;
+  for (int c = 0; c < 4; ++c) {
+    for (int r = 0; r < 4; ++r) {
+      if (!std::isfinite(m[c][r])) return "a value that is not finite";
+      largest = std::max(largest, std::abs(m[c][r]));
+    }
+  }
+  const double determinant = std::abs(glm::determinant(glm::dmat3(m)));
+  char text[96];
+  if (largest > 1e6) {
+    std::snprintf(text, sizeof text, "a value of %.3g", largest);
+    return text;
+  }
+  if (determinant < 1e-12 || determinant > 1e12) {
+    std::snprintf(text, sizeof text, "a scale (determinant) of %.3g", determinant);
+    return text;
+  }
+  return "";
+}
+
+}  // namespace
+
+std::optional<glm::dmat4> skinPlacement(const Model& model, int index,
+                                        const std::vector<glm::dmat4>& world,
+                                        const std::string& path,
+                                        std::vector<std::string>& warnings) {
   const tinygltf::Skin& skin = model.skins[index];
   std::vector<float> inverse_binds;
   if (skin.inverseBindMatrices != -1) {
@@ -97,6 +127,14 @@ glm::dmat4 skinPlacement(const Model& model, int index, const std::vector<glm::d
     return world[skin.joints[j]] * inverse_bind;
   };
   const glm::dmat4 placement = joint_matrix(0);
+  if (const std::string why = unusable(placement); !why.empty()) {
+    warnings.push_back(
+        "skins[" + std::to_string(index) + "]" +
+        (inverse_binds.empty() ? std::string(".joints[0]") : ".inverseBindMatrices[0]") +
+        ": joint 0's matrix has " + why +
+        ": the skin is left out, its meshes drawn where their nodes stand");
+    return std::nullopt;
+  }
   for (std::size_t j = 1; j < skin.joints.size(); ++j) {
     const glm::dmat4 other = joint_matrix(j);
     double difference = 0.0, size = 1.0;

@@ -2,6 +2,7 @@
 // composed in double precision and baked into the vertices, so the renderer sees one model space.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,10 +22,14 @@ std::vector<int> drawOrder(const tinygltf::Model& model);
 
 // A skinned mesh ignores its node's transform (glTF 2.0 §3.7.3.3): its joints place it. In the
 // bind pose every joint matrix (joint world × inverse bind) is the same rigid transform, and that
-// is what this returns; a rest pose other than the bind pose would need real skinning.
-glm::dmat4 skinPlacement(const tinygltf::Model& model, int index,
-                         const std::vector<glm::dmat4>& world, const std::string& path,
-                         std::vector<std::string>& warnings);
+// is what this returns; a rest pose other than the bind pose would need real skinning. Nothing
+// when the skin cannot place anything: a joint matrix not finite, or of an absurd scale (over
+// 1e6, or a determinant under 1e-12 or over 1e12): said, naming the element and the value, and
+// the mesh is then drawn where its node stands.
+std::optional<glm::dmat4> skinPlacement(const tinygltf::Model& model, int index,
+                                        const std::vector<glm::dmat4>& world,
+                                        const std::string& path,
+                                        std::vector<std::string>& warnings);
 
 // A primitive baked, and the bounds of its positions.
 struct BakedPrimitive {

@@ -145,8 +145,32 @@ bool Panel::drawModelSection(ViewerState& state) {
   return changed;
 }
 
+void Panel::drawFileWarnings(const PanelInfo& info) {
+  // Not drawn as written (a vertex colour, a metallic-roughness texture, a skin left out): said
+  // here too, for a user who never sees stderr.
+  const std::vector<std::string> none;
+  const std::vector<std::string>& warnings = info.file_warnings ? *info.file_warnings : none;
+  if (log_layout_) {
+    std::string said = "panel: " + std::to_string(warnings.size()) + " file warning(s)";
+    for (const std::string& warning : warnings) said += "\n  in the File section: " + warning;
+    if (said != warnings_said_) {
+      warnings_said_ = said;
+      std::fprintf(stderr, "phong-demo: %s\n", said.c_str());
+    }
+  }
+  if (warnings.empty()) return;
+  const std::string title =
+      "File: " + std::to_string(warnings.size()) +
+      (warnings.size() == 1 ? " part not drawn as written" : " parts not drawn as written");
+  if (!ImGui::CollapsingHeader(title.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) return;
+  ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.85f, 0.45f, 1.0f));
+  for (const std::string& warning : warnings) ImGui::TextWrapped("%s", warning.c_str());
+  ImGui::PopStyleColor();
+}
+
 Effect Panel::drawFilesSections(ViewerState& state, const PanelInfo& info) {
   Effect effect = Effect::None;
+  drawFileWarnings(info);
   if (ImGui::CollapsingHeader("Shaders", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::TextWrapped("%s", info.shader_status.c_str());
     if (!info.shader_log.empty()) {

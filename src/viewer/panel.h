@@ -29,6 +29,8 @@ struct PanelInfo {
   const PixelInspection* inspection = nullptr;  // the picked point's breakdown; null: none
   long picks = 0;                               // how many points were picked so far
   const std::vector<std::string>* open_candidates = nullptr;  // Ctrl+O's list
+  // What the model files hold that is not drawn as written: a section of their own.
+  const std::vector<std::string>* file_warnings = nullptr;
 };
 
 // The docked panel's width as a UI scale sizes it in a window `display_width` wide (window
@@ -57,6 +59,7 @@ class Panel {
   void placeWindow();  // docked to the right edge, its width for the UI scale
   bool drawModelSection(ViewerState& state);
   Effect drawFilesSections(ViewerState& state, const PanelInfo& info);  // shaders, files, view
+  void drawFileWarnings(const PanelInfo& info);
   bool drawSceneSection(ViewerState& state);
   bool drawCameraSection(ViewerState& state);
   bool drawLightList(ViewerState& state);
@@ -69,8 +72,9 @@ class Panel {
   float left_ = 0.0f;
   float sized_for_scale_ = 1.0f;
   std::array<float, 2> sized_for_display_{0.0f, 0.0f};  // the window the panel was sized for
-  float drawn_width_ = 0.0f;  // its width as last drawn (the user's, if resized)
-  std::string panel_said_;    // the last layout line of the panel (PHONG_VIEWER_LAYOUT_LOG)
+  float drawn_width_ = 0.0f;   // its width as last drawn (the user's, if resized)
+  std::string panel_said_;     // the last layout line of the panel (PHONG_VIEWER_LAYOUT_LOG)
+  std::string warnings_said_;  // PHONG_VIEWER_LAYOUT_LOG: the file warnings last said
   bool collapsed_ = false;
   static constexpr float kStripWidth = 44.0f;  // the collapsed panel, at the 14-px font
   int hovered_light_ = -1;

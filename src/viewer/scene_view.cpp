@@ -27,8 +27,20 @@ SceneView::SceneView(const std::string& shader, ModelData model, const std::stri
   setModel(std::move(model), mesh_path);
 }
 
+namespace {
+
+void addWarnings(const std::string& mesh_path, const ModelData& model,
+                 std::vector<std::string>& out) {
+  const std::string file = mesh_path.substr(mesh_path.find_last_of('/') + 1);
+  for (const std::string& warning : model.warnings) out.push_back(file + ": " + warning);
+}
+
+}  // namespace
+
 void SceneView::setModel(ModelData model, const std::string& mesh_path) {
   model_radius_ = std::max(model.bounds.radius(), 1e-3f);
+  file_warnings_.clear();
+  addWarnings(mesh_path, model, file_warnings_);
   // Shared, not copied: where the driver reads our memory (llvmpipe), it reads these vectors.
   renderer_->setModel(std::make_shared<const ModelData>(std::move(model)));
   uploaded_mesh_ = mesh_path;
@@ -37,6 +49,8 @@ void SceneView::setModel(ModelData model, const std::string& mesh_path) {
 
 void SceneView::setModels(std::map<std::string, ModelData> models) {
   models_ = std::move(models);
+  file_warnings_.clear();
+  for (const auto& [path, model] : models_) addWarnings(path, model, file_warnings_);
   uploaded_mesh_.clear();  // uploaded again from the new models
   warm_steps_.clear();     // other steps, perhaps other lights
 }

@@ -41,6 +41,9 @@ class SceneView {
   void setModels(std::map<std::string, ModelData> models);
   void useModelOf(const Scene& scene);
   float modelRadius() const { return model_radius_; }
+  // What the loaded model files hold that is not drawn as written (gltf/model_data.h's
+  // warnings), each after its file's name: the panel shows them, as `render` says them.
+  const std::vector<std::string>& fileWarnings() const { return file_warnings_; }
 
   // Draws into the default framebuffer's `size` (bottom-left); may change state (a map that does
   // not build is turned off; a lighting model whose program does not build is refused).
@@ -73,6 +76,7 @@ class SceneView {
   std::map<std::string, ModelData> models_;  // a lesson's meshes, by path ("" otherwise)
   std::string uploaded_mesh_;                // the mesh_path the renderer holds
   float model_radius_ = 1.0f;
+  std::vector<std::string> file_warnings_;
   std::set<int> warm_steps_;  // the lesson steps whose programs were built ahead
   struct Difference {
     Scene left, right;

@@ -97,6 +97,7 @@ ViewerApp::ViewerApp(const ViewOptions& options, const std::string& opened_path,
     state_.full_screen = window_.setFullScreen(true);
   }
   panel_info_.gl_renderer = glRendererName() + " | " + glVersionName();
+  panel_info_.file_warnings = &scene_view_->fileWarnings();
   panel_info_.scene_file = document_.openedPath();
   panel_info_.save_path = document_.savePath();
   panel_info_.shader_status = shader_watch_.active()

@@ -1,6 +1,7 @@
 // loadGltf() on valid models built in code (support/gltf_builders.h), converted exactly: index
 // widths, node transforms and winding, flat normals, strips and fans, samplers, sparse accessors,
 // scene selection, external files, GLB.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -304,6 +305,61 @@ TEST(GltfLoader, BinaryGlbMatchesGltf) {
   const std::string renamed = dir.file("actually-binary.gltf");
   fs::copy_file(glb, renamed);
   EXPECT_EQ(loadGltf(renamed).primitives.size(), 1u);
+}
+
+// Nothing of a file is left out without a word: each element the Phong model does not draw is
+// said once, by its path in the file (issue 38).
+TEST(GltfLoader, WhatIsNotDrawnIsSaidOnceNamingItsElement) {
+  TempDir dir;
+  Asset asset = makeQuad();
+  asset.primitive()["attributes"]["COLOR_0"] = 1;     // the normals' VEC3s, as colours
+  asset.primitive()["attributes"]["TEXCOORD_1"] = 2;  // the uvs again
+  json& material = asset.doc["materials"][0];
+  material["pbrMetallicRoughness"]["metallicRoughnessTexture"] = {{"index", 0}};
+  material["normalTexture"] = {{"index", 0}};
+  material["occlusionTexture"] = {{"index", 0}};
+  material["pbrMetallicRoughness"]["baseColorTexture"]["extensions"] = {
+      {"KHR_texture_transform", {{"scale", {2, 2}}}}};
+  const ModelData model = loadGltf(writeGltf(dir, asset));
+  const auto count = [&](const std::string& part) {
+    return std::count_if(model.warnings.begin(), model.warnings.end(),
+                         [&](const std::string& w) { return w.find(part) != std::string::npos; });
+  };
+  EXPECT_EQ(count("meshes[0].primitives[0].attributes.COLOR_0: vertex colours are not drawn"), 1);
+  EXPECT_EQ(count("meshes[0].primitives[0].attributes.TEXCOORD_1: not drawn"), 1);
+  EXPECT_EQ(count("materials[0].pbrMetallicRoughness.metallicRoughnessTexture: not drawn"), 1);
+  EXPECT_EQ(count("materials[0].normalTexture: not drawn"), 1);
+  EXPECT_EQ(count("materials[0].occlusionTexture: not drawn"), 1);
+  EXPECT_EQ(count("materials[0].pbrMetallicRoughness.baseColorTexture.extensions."
+                  "KHR_texture_transform: not in extensionsUsed"),
+            1);
+  // Declared, the extension is said once as the file's, not per texture.
+  asset.doc["extensionsUsed"] = {"KHR_texture_transform"};
+  const ModelData declared = loadGltf(writeGltf(dir, asset));
+  EXPECT_TRUE(hasWarning(declared, "extension KHR_texture_transform is ignored"));
+  EXPECT_FALSE(hasWarning(declared, "not in extensionsUsed"));
+}
+
+// A skin whose joint matrix is absurd (tinygltf's regression/unassigned-skeleton.gltf: a garbage
+// inverseBindMatrices[0]) is said with its element and value, and the mesh is drawn where its
+// node stands, not refused for a size the garbage gave it.
+TEST(GltfLoader, AnAbsurdSkinIsLeftOutAndSaid) {
+  TempDir dir;
+  Asset asset = makeQuad();
+  float matrix[16] = {1e18f, 0, 0, 0, 0, 1e18f, 0, 0, 0, 0, 1e18f, 0, 0, 0, 0, 1};
+  const int view = asset.addView(matrix, sizeof matrix);
+  const int accessor = asset.addAccessor(view, kFloat, 1, "MAT4");
+  asset.doc["nodes"].push_back({{"translation", {0, 0, 0}}});
+  asset.doc["skins"] = {{{"joints", {1}}, {"inverseBindMatrices", accessor}}};
+  asset.doc["nodes"][0]["skin"] = 0;
+  asset.doc["scenes"][0]["nodes"] = {0, 1};
+  const ModelData model = loadGltf(writeGltf(dir, asset));
+  EXPECT_TRUE(hasWarning(model,
+                         "skins[0].inverseBindMatrices[0]: joint 0's matrix has a value "
+                         "of 1e+18: the skin is left out"));
+  EXPECT_EQ(model.bounds.min, glm::vec3(0, 0, 0));  // the quad where its node stands
+  EXPECT_EQ(model.bounds.max, glm::vec3(1, 1, 0));
+  EXPECT_FALSE(hasWarning(model, "drawn rigidly with joint 0"));
 }
 
 }  // namespace

@@ -7,7 +7,9 @@
   click again opens;
 - three edits and three Ctrl+Z give back the scene exactly: Ctrl+S writes the same bytes as before
   the edits;
-- Ctrl+R reads the opened file again; a file broken on disk is said and the scene stays.
+- Ctrl+R reads the opened file again; a file broken on disk is said and the scene stays;
+- a model with vertex colours (COLOR_0, which the Phong model does not draw) opens with the panel's
+  "File" section naming the element, as `render` says it on stderr.
 
 usage: viewer_files_test.py PHONG_DEMO_EXE
 """
@@ -15,6 +17,7 @@ usage: viewer_files_test.py PHONG_DEMO_EXE
 import json
 import os
 import shutil
+import subprocess
 import sys
 import tempfile
 import time
@@ -82,6 +85,32 @@ def main():
         since = time.monotonic()
         viewer.keys("ctrl+r")
         viewer.wait_for_line(lambda l: "not opened:" in l and "a_other.json" in l, 30, since)
+        viewer.keys("Escape")
+        check(viewer.wait_exit() == 0, f"exit code {viewer.process.returncode}")
+        viewer = None
+        # A part of the file not drawn as written is in the panel, not only on stderr.
+        coloured = os.path.join(work, "coloured.gltf")
+        with open(os.path.join(SOURCE_DIR, "assets", "models", "sphere.gltf")) as f:
+            model = json.load(f)
+        # Its files beside it (a model's files stay in its folder: no absolute URI is read).
+        for uri in [model["buffers"][0]["uri"]] + [i["uri"] for i in model.get("images", [])]:
+            shutil.copy(os.path.join(SOURCE_DIR, "assets", "models", uri), work)
+        model["meshes"][0]["primitives"][0]["attributes"]["COLOR_0"] = 1
+        with open(coloured, "w") as f:
+            json.dump(model, f)
+        element = "meshes[0].primitives[0].attributes.COLOR_0: vertex colours are not drawn"
+        rendered = subprocess.run([exe, "render", coloured, "-o", os.path.join(work, "c.png"),
+                                   "--width", "32", "--height", "32"],
+                                  capture_output=True, text=True, timeout=60)
+        check(rendered.returncode == 0 and element in rendered.stderr,
+              f"render does not say {element}: {rendered.stderr}")
+        viewer = Viewer(exe, [coloured, "--width", "640", "--height", "480"], xvfb,
+                        extra_env={"PHONG_VIEWER_LAYOUT_LOG": "1"})
+        viewer.wait_for_window()
+        viewer.wait_for_line(lambda l: "file warning(s)" in l, 30)
+        viewer.wait_for_line(lambda l: "in the File section: coloured.gltf: " + element in l, 30)
+        check(any("panel: 1 file warning(s)" in l for _, l in viewer.lines),
+              f"the panel's File section: {viewer.stderr_text()}")
         viewer.keys("Escape")
         check(viewer.wait_exit() == 0, f"exit code {viewer.process.returncode}")
     finally:
