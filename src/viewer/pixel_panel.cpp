@@ -74,15 +74,7 @@ std::string eightBit(const std::array<int, 3>& c) {
 
 // The light's kind in a few letters, for a projector's narrow name column.
 const char* shortType(LightType type) {
-  switch (type) {
-    case LightType::Point:
-      return "point";
-    case LightType::Directional:
-      return "dir.";
-    case LightType::Spot:
-      return "spot";
-  }
-  return "";
+  return type == LightType::Directional ? "dir." : toString(type);  // the one long name cut
 }
 
 // One light's rows: its header with its share, and when `open` every factor; true when the mouse
