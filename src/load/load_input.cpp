@@ -51,14 +51,28 @@ void takeModelLights(Scene& scene, const ModelData& model, const std::string& me
   }
 }
 
-Scene sceneForModel(const std::string& path, const ModelData& model, const LoadOptions& options) {
+// `notes`: what the default view did that the model's own warnings do not say (printed here).
+Scene sceneForModel(const std::string& path, const ModelData& model, const LoadOptions& options,
+                    std::vector<std::string>& notes) {
   Scene scene = defaultSceneForModel(path, model.bounds.center(), model.bounds.radius());
-  if (options.model_lights && !model.lights.empty()) {
+  const std::string framing = framingNote(scene.transform);
+  if (!framing.empty()) notes.push_back(framing);
+  const bool wants_camera = options.model_camera || options.camera >= 0;
+  const bool rescaled = !framing.empty();
+  // The model's own lights and cameras stand at its own scale, not at the one it is drawn at.
+  if (rescaled && options.model_lights && !model.lights.empty()) {
+    notes.push_back("its own lights are not used: they stand at the model's scale, not the "
+                    "one it is drawn at (the default lights light it)");
+  } else if (options.model_lights && !model.lights.empty()) {
     takeModelLights(scene, model, path, options.print_warnings);
   }
-  if (options.model_camera || options.camera >= 0) {
+  if (rescaled && wants_camera && !model.cameras.empty()) {
+    notes.push_back("its own camera is not used: it stands at the model's scale (the default "
+                    "view frames it)");
+  } else if (wants_camera) {
     if (const auto camera = cameraFromModel(model, options.camera, path)) scene.camera = *camera;
   }
+  if (options.print_warnings) printWarnings(path, notes);
   validateScene(scene, path);
   return scene;
 }
@@ -88,7 +102,10 @@ LoadedInput loadInput(const std::string& path, const LoadOptions& options) {
   LoadedInput input;
   if (isModelFile(path)) {
     input.model = loadModel(path, options.print_warnings);
-    input.scene = sceneForModel(path, input.model, options);
+    std::vector<std::string> notes;
+    input.scene = sceneForModel(path, input.model, options, notes);
+    // Shown with the file's own warnings (the viewer's File section).
+    input.model.warnings.insert(input.model.warnings.end(), notes.begin(), notes.end());
   } else {
     Scene scene = loadScene(path);
     input.model = loadModel(scene.mesh_path, options.print_warnings);
@@ -103,7 +120,8 @@ Scene loadInputShared(const std::string& path, std::map<std::string, ModelData>&
     auto it = models.find(path);
     if (it == models.end())
       it = models.emplace(path, loadModel(path, options.print_warnings)).first;
-    return sceneForModel(path, it->second, options);
+    std::vector<std::string> notes;
+    return sceneForModel(path, it->second, options, notes);
   }
   Scene scene = loadScene(path);
   auto it = models.find(scene.mesh_path);

@@ -219,6 +219,70 @@ TEST_F(RenderCli, BareModelIsFramedByTheDefaultView) {
   EXPECT_EQ(border, 0);
 }
 
+// The share of pixels that are not black.
+double litShare(const ImageRGBA8& image) {
+  int lit = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const std::uint8_t* p = image.pixel(x, y);
+      lit += p[0] + p[1] + p[2] > 0;
+    }
+  }
+  return double(lit) / (image.width * image.height);
+}
+
+// A model placed as geodata often is, far from the origin (6.4e6, Earth's radius) and 1e5 across,
+// is drawn scaled down and centred; following the words it says, a scene file draws it too.
+TEST_F(RenderCli, AModelTooFarToFrameIsBroughtInAndItsAdviceIsAVisibleScene) {
+  const std::string model = write("far.gltf", R"({"asset": {"version": "2.0"},
+    "buffers": [{"byteLength": 36, "uri": "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}],
+    "bufferViews": [{"buffer": 0, "byteLength": 36}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+                   "min": [0, 0, 0], "max": [1, 1, 0]}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+    "nodes": [{"mesh": 0, "translation": [6.4e6, 0, 0], "scale": [1e5, 1e5, 1e5]}],
+    "scenes": [{"nodes": [0]}]})");
+  const auto r = runProcess(
+      {kExe, "render", model, "-o", path("far.png"), "--width", "64", "--height", "64"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto said = test::lines(r.err);
+  ASSERT_EQ(said.size(), 1u) << r.err;
+  EXPECT_NE(said[0].find("far.gltf: too large to frame as it is: drawn scaled by 1e-05 and "
+                         "centred on the origin"),
+            std::string::npos)
+      << r.err;
+  EXPECT_GT(litShare(readPng(path("far.png"))), 0.1);
+
+  // The advice, as written, in a scene file of the user's: the model (now a triangle of side 1
+  // about the origin, some 2 % of the default camera's view) in sight, lit by the ambient term.
+  const std::size_t begin = said[0].find("\"transform\": ");
+  const std::size_t end = said[0].find("} in its scene");
+  ASSERT_NE(begin, std::string::npos);
+  ASSERT_NE(end, std::string::npos);
+  const std::string scene = write(
+      "far.json", "{\"mesh\": \"far.gltf\", " + said[0].substr(begin, end + 1 - begin) + "}");
+  const auto followed = runProcess(
+      {kExe, "render", scene, "-o", path("followed.png"), "--width", "64", "--height", "64"});
+  ASSERT_EQ(followed.exit_code, 0) << followed.err;
+  EXPECT_GT(litShare(readPng(path("followed.png"))), 0.01);
+}
+
+// Beyond what a scene's transform can bring back, the model is refused, and no advice is given.
+TEST_F(RenderCli, AModelBeyondEveryTransformIsRefusedWithoutAdvice) {
+  const std::string model = write("vast.gltf", R"({"asset": {"version": "2.0"},
+    "buffers": [{"byteLength": 36, "uri": "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}],
+    "bufferViews": [{"buffer": 0, "byteLength": 36}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+                   "min": [0, 0, 0], "max": [1, 1, 0]}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+    "nodes": [{"mesh": 0, "scale": [1e17, 1e17, 1e17]}],
+    "scenes": [{"nodes": [0]}]})");
+  const auto r = runProcess({kExe, "render", model, "-o", path("vast.png")});
+  expectOneLineError(r, "vast.gltf: too large to draw: bounding sphere of radius 7.07e+16");
+  EXPECT_EQ(r.err.find("write a scene"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(path("vast.png")));
+}
+
 TEST_F(RenderCli, VerbosePrintsRendererAndStages) {
   const auto r = runProcess({kExe, "render", kScenes + "/default.json", "-o", path("v.png"),
                              "--width", "32", "--height", "24", "--verbose"});
