@@ -51,6 +51,7 @@ target_link_libraries(phong_image
 
 add_library(phong_gltf STATIC
   gltf/gltf_loader.cpp
+  gltf/gltf_document_shape.cpp
   gltf/gltf_not_drawn.cpp
   gltf/gltf_prescan.cpp
   gltf/gltf_validate.cpp

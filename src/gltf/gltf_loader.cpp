@@ -100,13 +100,12 @@ ModelData load(const std::string& path) {
   }
   gltf::sayWhatIsNotDrawn(model, out.warnings);
   gltf::readLightsAndCameras(model, path, out);
-  if (!model.animations.empty()) out.warnings.push_back("animations are ignored (rest pose)");
 
   const std::vector<glm::dmat4> world = gltf::worldMatrices(model);
   std::map<int, std::optional<glm::dmat4>> skins;
   gltf::AttributeCache attributes(model, path);
   std::map<std::pair<int, int>, gltf::MeshPrimitive> cache;
-  bool morphed = false, have_bounds = false;
+  bool have_bounds = false;
   for (int index : gltf::drawOrder(model)) {
     const tinygltf::Node& node = model.nodes[index];
     if (node.mesh == -1) continue;
@@ -123,7 +122,6 @@ ModelData load(const std::string& path) {
     }
     const auto& primitives = model.meshes[node.mesh].primitives;
     for (int p = 0; p < int(primitives.size()); ++p) {
-      morphed = morphed || !primitives[p].targets.empty();
       const auto key = std::make_pair(node.mesh, p);
       auto cached = cache.find(key);
       if (cached == cache.end()) {
@@ -145,12 +143,6 @@ ModelData load(const std::string& path) {
       out.primitives.push_back(std::move(baked.primitive));
     }
   }
-  if (!skins.empty()) {
-    out.warnings.push_back(
-        "skins are ignored (no skinning: each skinned mesh drawn rigidly, in "
-        "its bind pose where that is its rest pose)");
-  }
-  if (morphed) out.warnings.push_back("morph targets are ignored (base geometry)");
   if (out.primitives.empty()) throw Error(path, "no triangle primitives in the drawn scene");
 
   gltf::convertMaterials(model, out);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "gltf/gltf_element_names.h"
+
 namespace phong::gltf {
 namespace {
 
@@ -71,11 +73,54 @@ void sayAttributes(const tinygltf::Model& model, std::vector<std::string>& warni
   }
 }
 
+// Morph targets, animations and the scenes other than the drawn one: the file's motion and its
+// other views, each named.
+void sayMotionAndScenes(const tinygltf::Model& model, std::vector<std::string>& warnings) {
+  for (std::size_t m = 0; m < model.meshes.size(); ++m) {
+    const auto& primitives = model.meshes[m].primitives;
+    for (std::size_t p = 0; p < primitives.size(); ++p) {
+      if (primitives[p].targets.empty()) continue;
+      warnings.push_back(primitiveName(int(m), int(p)) +
+                         ".targets: morph targets not applied (the base geometry is drawn)");
+    }
+  }
+  for (std::size_t i = 0; i < model.animations.size(); ++i) {
+    warnings.push_back(elementName("animations", i) + ": not played (the rest pose is drawn)");
+  }
+  if (model.scenes.empty()) return;  // then every root is drawn
+  const std::size_t drawn = model.defaultScene >= 0 ? std::size_t(model.defaultScene) : 0;
+  for (std::size_t i = 0; i < model.scenes.size(); ++i) {
+    if (i == drawn) continue;
+    warnings.push_back(elementName("scenes", i) +
+                       ": not drawn (one scene is drawn: " + elementName("scenes", drawn) +
+                       (model.defaultScene >= 0 ? ", the file's \"scene\")" : ")"));
+  }
+  // A mesh on a node that no scene holds.
+  std::vector<bool> in_a_scene(model.nodes.size(), false);
+  for (const tinygltf::Scene& scene : model.scenes) {
+    std::vector<int> stack = scene.nodes;
+    while (!stack.empty()) {
+      const int node = stack.back();
+      stack.pop_back();
+      in_a_scene[std::size_t(node)] = true;
+      stack.insert(stack.end(), model.nodes[node].children.begin(),
+                   model.nodes[node].children.end());
+    }
+  }
+  for (std::size_t i = 0; i < model.nodes.size(); ++i) {
+    if (in_a_scene[i] || model.nodes[i].mesh < 0) continue;
+    warnings.push_back(elementName("nodes", i) + ": its mesh " +
+                       std::to_string(model.nodes[i].mesh) +
+                       " is not drawn (the node is in no scene)");
+  }
+}
+
 }  // namespace
 
 void sayWhatIsNotDrawn(const tinygltf::Model& model, std::vector<std::string>& warnings) {
   sayAttributes(model, warnings);
   sayMaterials(model, warnings);
+  sayMotionAndScenes(model, warnings);
 }
 
 }  // namespace phong::gltf

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "gltf/gltf_document_shape.h"
 #include "gltf/gltf_element_names.h"
 #include "gltf/gltf_limits.h"
 #include "util/error.h"
@@ -310,6 +311,7 @@ void checkDocument(std::string_view json, const std::string& path) {
       }
     }
   }
+  checkDocumentShape(document, path);
   // tinygltf reads an absent range and "range": 0 alike (0); glTF says a range, when given,
   // is > 0, and a light that reaches nowhere is a mistake to name, not a light to draw.
   const auto extensions = document.find("extensions");

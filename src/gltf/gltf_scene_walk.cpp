@@ -146,10 +146,14 @@ std::optional<glm::dmat4> skinPlacement(const Model& model, int index,
     }
     if (difference > 1e-4 * size) {
       warnings.push_back("skins[" + std::to_string(index) +
-                         "]: the rest pose is not the bind pose; drawn rigidly with joint 0");
-      break;
+                         "]: not applied (no skinning), and the rest pose is not the bind pose: "
+                         "its meshes drawn rigidly with joint 0");
+      return placement;
     }
   }
+  warnings.push_back("skins[" + std::to_string(index) +
+                     "]: not applied (no skinning): its meshes drawn rigidly, in the bind pose, "
+                     "which is their rest pose");
   return placement;
 }
 

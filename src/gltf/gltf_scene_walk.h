@@ -25,7 +25,7 @@ std::vector<int> drawOrder(const tinygltf::Model& model);
 // is what this returns; a rest pose other than the bind pose would need real skinning. Nothing
 // when the skin cannot place anything: a joint matrix not finite, or of an absurd scale (over
 // 1e6, or a determinant under 1e-12 or over 1e12): said, naming the element and the value, and
-// the mesh is then drawn where its node stands.
+// the mesh is then drawn where its node stands. Says once, in `warnings`, what became of the skin.
 std::optional<glm::dmat4> skinPlacement(const tinygltf::Model& model, int index,
                                         const std::vector<glm::dmat4>& world,
                                         const std::string& path,

@@ -343,6 +343,22 @@ TEST(GltfLoader, WhatIsNotDrawnIsSaidOnceNamingItsElement) {
 // A skin whose joint matrix is absurd (tinygltf's regression/unassigned-skeleton.gltf: a garbage
 // inverseBindMatrices[0]) is said with its element and value, and the mesh is drawn where its
 // node stands, not refused for a size the garbage gave it.
+// A mesh on a node that no scene holds is not drawn, and said; so is a scene not drawn.
+TEST(GltfLoader, AMeshInNoSceneAndASceneNotDrawnAreSaid) {
+  TempDir dir;
+  Asset asset = makeQuad();
+  asset.doc["nodes"].push_back({{"mesh", 0}, {"translation", {5, 0, 0}}});
+  asset.doc["nodes"].push_back({{"mesh", 0}, {"translation", {0, 5, 0}}});
+  asset.doc["scenes"].push_back({{"nodes", {2}}});
+  const ModelData model = loadGltf(writeGltf(dir, asset));
+  EXPECT_EQ(model.primitives.size(), 1u);
+  EXPECT_TRUE(hasWarning(model, "nodes[1]: its mesh 0 is not drawn (the node is in no scene)"));
+  EXPECT_TRUE(hasWarning(model,
+                         "scenes[1]: not drawn (one scene is drawn: scenes[0], the "
+                         "file's \"scene\")"));
+  EXPECT_FALSE(hasWarning(model, "nodes[2]"));  // in scenes[1], said with it
+}
+
 TEST(GltfLoader, AnAbsurdSkinIsLeftOutAndSaid) {
   TempDir dir;
   Asset asset = makeQuad();

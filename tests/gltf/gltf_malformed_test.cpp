@@ -57,9 +57,9 @@ const BadCase kBadCases[] = {
     {"PositionAccessorOutOfRange", [](Asset& a) { a.primitive()["attributes"]["POSITION"] = 42; },
      "meshes[0].primitives[0]: POSITION accessor 42 out of range (4 accessors)"},
     {"IndicesAccessorNegative", [](Asset& a) { a.primitive()["indices"] = -5; },
-     "meshes[0].primitives[0]: indices accessor -5 out of range"},
+     "meshes[0].primitives[0].indices: must be an index (an integer >= 0), not -5"},
     {"IndicesAccessorOutOfRange", [](Asset& a) { a.primitive()["indices"] = 42; },
-     "indices accessor out of bounds"},  // tinygltf's own words
+     "meshes[0].primitives[0]: indices accessor 42 out of range (4 accessors)"},
     {"MaterialOutOfRange", [](Asset& a) { a.primitive()["material"] = 3; },
      "meshes[0].primitives[0]: material 3 out of range (1 materials)"},
     {"NodeMeshOutOfRange", [](Asset& a) { a.doc["nodes"][0]["mesh"] = 5; },
@@ -289,6 +289,52 @@ const BadCase kBadCases[] = {
        }
      },
      "the accessors the scene reads decode to 1526 MiB"},
+    // The document's shape, before tinygltf parses it (its own words name no element, and it reads
+    // an optional member of the wrong type as absent).
+    {"RequiredMemberMissing", [](Asset& a) { a.doc["accessors"][2].erase("componentType"); },
+     "accessors[2]: componentType is missing (required)"},
+    {"OptionalMemberOfTheWrongType", [](Asset& a) { a.doc["accessors"][0]["bufferView"] = "0"; },
+     "accessors[0].bufferView: must be an index (an integer >= 0), not \"0\""},
+    {"IntegerWrittenAsAFraction", [](Asset& a) { a.doc["bufferViews"][0]["byteOffset"] = 1.5; },
+     "bufferViews[0].byteOffset: must be an integer >= 0, not 1.5"},
+    {"IntegerBeyondAnyBuffer", [](Asset& a) { a.doc["bufferViews"][0]["byteLength"] = 1e300; },
+     "bufferViews[0].byteLength: must be an integer >= 0, not 1e+300"},
+    {"ElementNotAnObject", [](Asset& a) { a.doc["textures"] = {5}; },
+     "textures[0]: must be an object, not 5"},
+    {"ArrayNotAnArray",
+     [](Asset& a) {
+       a.doc["nodes"] = {{"mesh", 0}};
+     },
+     "nodes: must be an array of objects, not an object"},
+    {"AttributeNotAnIndex", [](Asset& a) { a.primitive()["attributes"]["NORMAL"] = nullptr; },
+     "meshes[0].primitives[0].attributes.NORMAL: must be an index (an integer >= 0), not null"},
+    {"PrimitiveWithoutAttributes", [](Asset& a) { a.primitive().erase("attributes"); },
+     "meshes[0].primitives[0]: attributes is missing (required)"},
+    {"BaseColourOfTwoNumbers",
+     [](Asset& a) {
+       a.doc["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"] = {1, 1};
+     },
+     "materials[0].pbrMetallicRoughness.baseColorFactor: must be 4 numbers, not 2"},
+    {"PerspectiveCameraWithoutFov",
+     [](Asset& a) {
+       a.doc["cameras"] = {{{"type", "perspective"}, {"perspective", {{"znear", 0.1}}}}};
+     },
+     "cameras[0].perspective: yfov is missing (required)"},  // tinygltf: "in OrthographicCamera"
+    {"CameraWithoutItsTypesObject",
+     [](Asset& a) {
+       a.doc["cameras"] = {{{"type", "orthographic"}}};
+     },
+     "cameras[0]: orthographic is missing (required by its type)"},
+    {"SkinWithoutJoints", [](Asset& a) { a.doc["skins"] = {nlohmann::json::object()}; },
+     "skins[0]: joints is missing (required)"},  // tinygltf: "could not parse the file"
+    {"ChannelWithoutSampler",
+     [](Asset& a) {
+       a.doc["animations"] = {{{"channels", {{{"target", {{"path", "rotation"}}}}}},
+                               {"samplers", nlohmann::json::array()}}};
+     },
+     "animations[0].channels[0]: sampler is missing (required)"},
+    {"IndicesNotStored", [](Asset& a) { a.doc["accessors"][3].erase("bufferView"); },
+     "meshes[0].primitives[0]: indices accessors[3] has no bufferView"},
     {"InverseBindMatricesReadBeyondBudget",
      [](Asset& a) {
        a.doc["accessors"].push_back(

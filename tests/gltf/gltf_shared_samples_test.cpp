@@ -57,13 +57,16 @@ TEST(GltfLoader, SharedSampleSpecifics) {
   const ModelData sparse = load("SimpleSparseAccessor.gltf");
   // The base grid lies in y = 0..1; the sparse values move vertices 8, 10, 12 up to y = 2, 3, 4.
   EXPECT_FLOAT_EQ(sparse.bounds.max.y, 4.0f);
-  EXPECT_TRUE(hasWarning(load("AnimatedTriangle.gltf"), "animations are ignored"));
-  EXPECT_TRUE(hasWarning(load("SimpleSkin.gltf"), "skins are ignored"));
+  // Each part not drawn as written is named by its element.
+  EXPECT_TRUE(hasWarning(scenes, "scenes[0]: not drawn (one scene is drawn: scenes[1]"));
+  EXPECT_TRUE(hasWarning(load("AnimatedTriangle.gltf"), "animations[0]: not played"));
+  EXPECT_TRUE(hasWarning(load("SimpleSkin.gltf"), "skins[0]: not applied (no skinning)"));
   // Its joints, not its node, place a skinned mesh: RiggedSimple's cylinder stands along +y.
   const ModelData rigged = load("RiggedSimple.gltf");
   EXPECT_NEAR(rigged.bounds.max.y, 4.575f, 1e-3f);
   EXPECT_NEAR(rigged.bounds.max.z, 1.0f, 1e-3f);
-  EXPECT_TRUE(hasWarning(load("SimpleMorph.gltf"), "morph targets are ignored"));
+  EXPECT_TRUE(hasWarning(load("SimpleMorph.gltf"),
+                         "meshes[0].primitives[0].targets: morph targets not applied"));
   const ModelData textured = load("BoxTextured.gltf");
   ASSERT_EQ(textured.textures.size(), 1u);
   EXPECT_EQ(textured.textures[0].sampler.min_filter, 9986);
