@@ -10,6 +10,14 @@ endif()
 # The program is found at <build>/phong-demo, tests beside it.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
+# The web edition (web/CMakeLists.txt, scripts/web.sh): emscripten's compiler builds the site
+# alone, none of the native program, its tests or its tools.
+if(EMSCRIPTEN)
+  option(PHONG_WERROR "Treat the project's own compiler warnings as errors" OFF)
+  add_subdirectory(web)
+  return()
+endif()
+
 option(PHONG_BUILD_TESTS "Build the test suite" ON)
 option(PHONG_BUILD_VIEWER "Build the GLFW/ImGui viewer" ON)
 option(PHONG_BUILD_BENCHMARKS "Build the benchmarks" ON)

@@ -1,7 +1,8 @@
 # One static library per folder; each links only the layers below it (tests/tree/layering_test.py
 # checks both the #includes and these link lines):
 #
-#   app        the command line: parses, dispatches
+#   app        web             the command line: parses, dispatches; the web edition
+#                              (web/CMakeLists.txt builds it with emscripten's compiler)
 #   grade                      grading: cases, diagnosis, reports, a class
 #   headless   viewer          the two sessions, side by side
 #   slide      process         a slide's layout and composition; the one child runner

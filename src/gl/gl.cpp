@@ -5,6 +5,9 @@
 
 namespace phong {
 
+#ifdef __EMSCRIPTEN__
+void loadGlFunctions(GlProcAddressFunction) {}  // WebGL 2's functions are linked, not loaded
+#else
 void loadGlFunctions(GlProcAddressFunction get_proc_address) {
   const int version = gladLoadGL(reinterpret_cast<GLADloadfunc>(get_proc_address));
   if (version == 0) throw Error("GL", "cannot load GL functions from the current context");
@@ -14,6 +17,7 @@ void loadGlFunctions(GlProcAddressFunction get_proc_address) {
                           "; phong-demo needs 3.3 core");
   }
 }
+#endif
 
 static const char* glErrorName(GLenum error) {
   switch (error) {

@@ -8,7 +8,7 @@ namespace phong {
 namespace {
 
 // Below this a copy costs next to nothing, and a pinned store is whole pages.
-constexpr std::size_t kPinFromBytes = std::size_t(1) << 20;
+[[maybe_unused]] constexpr std::size_t kPinFromBytes = std::size_t(1) << 20;
 
 bool cpuRenderer() {
   // Mesa's software rasterizers name themselves first in GL_RENDERER ("llvmpipe (LLVM 15...)").
@@ -19,7 +19,13 @@ bool cpuRenderer() {
 }  // namespace
 
 bool pinsUploads(std::size_t bytes) {
+#ifdef __EMSCRIPTEN__
+  (void)bytes;
+  (void)cpuRenderer;
+  return false;  // WebGL copies every upload
+#else
   return bytes >= kPinFromBytes && GLAD_GL_AMD_pinned_memory && cpuRenderer();
+#endif
 }
 
 StaticBuffer::StaticBuffer(GLenum target, const void* data, std::size_t bytes, BufferUpload upload)

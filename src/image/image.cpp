@@ -5,10 +5,13 @@
 #include <cstdlib>
 #include <cstring>
 
+#ifndef __EMSCRIPTEN__
 #include <zlib.h>
+#endif
 
 #include <stb_image_resize.h>
 
+#ifndef __EMSCRIPTEN__  // the web edition has no zlib: stb's own deflate writes its PNGs
 namespace {
 
 // stb_image_write's own deflate is its slow part (~27 ms for an 800×600 frame, a tenth of
@@ -30,6 +33,7 @@ unsigned char* zlibCompress(unsigned char* data, int length, int* out_length, in
 // The writer is compiled here, private to this file (STATIC), so that the hook applies; Debian's
 // libstb still provides the reader and the resizer.
 #define STBIW_ZLIB_COMPRESS zlibCompress
+#endif
 #define STB_IMAGE_WRITE_STATIC
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #include <stb_image_write.h>

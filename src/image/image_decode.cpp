@@ -8,49 +8,11 @@
 #include <turbojpeg.h>
 
 #include "image/image.h"
+#include "image/image_format.h"
 #include "util/error.h"
 
 namespace phong {
 namespace {
-
-enum class Format { Png, Jpeg };
-
-// The format from the first bytes; the name of a known format glTF does not allow is an error.
-Format sniff(const std::uint8_t* bytes, std::size_t size, const std::string& source) {
-  const auto starts = [&](const char* magic, std::size_t offset = 0) {
-    const std::size_t n = std::strlen(magic);
-    return size >= offset + n && std::memcmp(bytes + offset, magic, n) == 0;
-  };
-  if (starts("\x89PNG\r\n\x1a\n")) return Format::Png;
-  if (size >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF) return Format::Jpeg;
-  const char* name = nullptr;
-  if (starts("GIF87a") || starts("GIF89a"))
-    name = "a GIF";
-  else if (starts("BM"))
-    name = "a BMP";
-  else if (starts("RIFF") && starts("WEBP", 8))
-    name = "a WebP";
-  else if (starts("\xABKTX"))
-    name = "a KTX";
-  else if (starts("P3") || starts("P6") || starts("P5") || starts("P2"))
-    name = "a PPM/PGM";
-  else if (starts("8BPS"))
-    name = "a PSD";
-  else if (starts("#?RADIANCE") || starts("#?RGBE"))
-    name = "an HDR";
-  if (name != nullptr) {
-    throw Error(source, std::string("is ") + name + " image; glTF textures must be PNG or JPEG");
-  }
-  throw Error(source, "not a readable image (neither PNG nor JPEG)");
-}
-
-void checkSize(std::uint32_t width, std::uint32_t height, const std::string& source) {
-  if (width == 0 || height == 0 || width > std::uint32_t(kMaxImageEdge) ||
-      height > std::uint32_t(kMaxImageEdge)) {
-    throw Error(source, "image size " + std::to_string(width) + "x" + std::to_string(height) +
-                            " is outside 1.." + std::to_string(kMaxImageEdge));
-  }
-}
 
 using SpngContext = std::unique_ptr<spng_ctx, decltype(&spng_ctx_free)>;
 
@@ -99,7 +61,7 @@ ImageRGBA8 decodePng(const std::uint8_t* bytes, std::size_t size, const std::str
   SpngContext context = openPng(bytes, size, source);
   spng_ihdr header;
   if (const int error = spng_get_ihdr(context.get(), &header)) failPng(error, source);
-  checkSize(header.width, header.height, source);
+  checkImageSize(header.width, header.height, source);
   std::size_t decoded_size = 0;
   if (const int error = spng_decoded_image_size(context.get(), SPNG_FMT_RGBA8, &decoded_size)) {
     failPng(error, source);
@@ -126,7 +88,7 @@ ImageRGBA8 decodeJpeg(const std::uint8_t* bytes, std::size_t size, const std::st
   }
   // A truncated file can end before its frame header: the decoder then reports no size at all.
   if (width <= 0 || height <= 0) throw Error(source, "not a readable JPEG (no frame header)");
-  checkSize(std::uint32_t(width), std::uint32_t(height), source);
+  checkImageSize(std::uint32_t(width), std::uint32_t(height), source);
   ImageRGBA8 image;
   image.width = width;
   image.height = height;
@@ -143,9 +105,9 @@ ImageRGBA8 decodeJpeg(const std::uint8_t* bytes, std::size_t size, const std::st
 bool imageSize(const std::uint8_t* bytes, std::size_t size, int* width, int* height) {
   if (bytes == nullptr || size < 8) return false;
   try {
-    const Format format = sniff(bytes, size, "");
-    return format == Format::Png ? pngSize(bytes, size, width, height)
-                                 : jpegSize(bytes, size, width, height);
+    const ImageFormat format = sniffImage(bytes, size, "");
+    return format == ImageFormat::Png ? pngSize(bytes, size, width, height)
+                                      : jpegSize(bytes, size, width, height);
   } catch (const Error&) {
     return false;
   }
@@ -154,8 +116,8 @@ bool imageSize(const std::uint8_t* bytes, std::size_t size, int* width, int* hei
 ImageRGBA8 decodeImage(const std::uint8_t* bytes, std::size_t size, const std::string& source) {
   if (bytes == nullptr || size == 0) throw Error(source, "image data is empty");
   if (size > std::size_t(INT32_MAX)) throw Error(source, "image data is larger than 2 GiB");
-  return sniff(bytes, size, source) == Format::Png ? decodePng(bytes, size, source)
-                                                   : decodeJpeg(bytes, size, source);
+  return sniffImage(bytes, size, source) == ImageFormat::Png ? decodePng(bytes, size, source)
+                                                             : decodeJpeg(bytes, size, source);
 }
 
 }  // namespace phong

@@ -61,14 +61,16 @@ Scene sceneForModel(const std::string& path, const ModelData& model, const LoadO
   const bool rescaled = !framing.empty();
   // The model's own lights and cameras stand at its own scale, not at the one it is drawn at.
   if (rescaled && options.model_lights && !model.lights.empty()) {
-    notes.push_back("its own lights are not used: they stand at the model's scale, not the "
-                    "one it is drawn at (the default lights light it)");
+    notes.push_back(
+        "its own lights are not used: they stand at the model's scale, not the "
+        "one it is drawn at (the default lights light it)");
   } else if (options.model_lights && !model.lights.empty()) {
     takeModelLights(scene, model, path, options.print_warnings);
   }
   if (rescaled && wants_camera && !model.cameras.empty()) {
-    notes.push_back("its own camera is not used: it stands at the model's scale (the default "
-                    "view frames it)");
+    notes.push_back(
+        "its own camera is not used: it stands at the model's scale (the default "
+        "view frames it)");
   } else if (wants_camera) {
     if (const auto camera = cameraFromModel(model, options.camera, path)) scene.camera = *camera;
   }

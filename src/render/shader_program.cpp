@@ -472,7 +472,13 @@ int shaderLightingModel(LightingModel model) {
 }  // namespace
 
 std::string shaderPreamble(const ShaderVariant& variant) {
+#ifdef __EMSCRIPTEN__
+  // The web edition's WebGL 2: the same sources as GLSL ES 3.00, floats and ints at full
+  // precision as on the desktop (the difference is these lines only: docs/web.md).
+  std::string text = "#version 300 es\nprecision highp float;\nprecision highp int;\n";
+#else
   std::string text = "#version 330 core\n";
+#endif
   text += "#define MAX_LIGHTS " + std::to_string(kMaxLights) + "\n";
   text += std::string("#define REPORT_EXACT ") +
           (variant.lighting_model.code == Code::Report ? "1" : "0") + "\n";

@@ -23,8 +23,7 @@ Transform bringWithinFrame(const std::string& model_path, const glm::vec3& cente
   Transform transform;
   if (radius <= kMaxFramed && glm::length(center) <= kMaxFramed) return transform;
   const double exponent = std::max(0.0, std::ceil(std::log10(double(radius))));
-  const float scale =
-      std::max(ranges::kScaleMagnitude.min, float(std::pow(10.0, -exponent)));
+  const float scale = std::max(ranges::kScaleMagnitude.min, float(std::pow(10.0, -exponent)));
   const glm::vec3 translation = -scale * center + glm::vec3(0.0f);  // + 0: no "-0" said
   const float reach = std::max(std::fabs(translation.x),
                                std::max(std::fabs(translation.y), std::fabs(translation.z)));
@@ -34,8 +33,8 @@ Transform bringWithinFrame(const std::string& model_path, const glm::vec3& cente
                   "too large to draw: bounding sphere of radius %.3g at distance %.3g from the "
                   "origin, beyond what a scene's transform brings into view (scale at least %g, "
                   "translation at most %g)",
-                  double(radius), double(glm::length(center)),
-                  double(ranges::kScaleMagnitude.min), double(ranges::kMaxCoordinate));
+                  double(radius), double(glm::length(center)), double(ranges::kScaleMagnitude.min),
+                  double(ranges::kMaxCoordinate));
     throw Error(model_path, text);
   }
   transform.scale = glm::vec3(scale);

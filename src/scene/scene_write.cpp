@@ -1,5 +1,7 @@
 // Scene → JSON in the file schema, every field written, in schema order.
 #include <charconv>
+#include <cstdio>
+#include <cstdlib>
 
 #include <nlohmann/json.hpp>
 
@@ -15,8 +17,18 @@ using Json = nlohmann::ordered_json;
 // "0.30000001192092896", and load → save → load stays exact.
 double shortest(float value) {
   char text[32];
+#if defined(_LIBCPP_VERSION) && _LIBCPP_VERSION < 15000
+  // libc++ 14 (emscripten 3.1.6's, the web edition on Debian 12) has no to_chars for floats:
+  // the fewest significant digits that read back as the same float, 9 at most.
+  for (int digits = 1; digits <= 9; ++digits) {
+    std::snprintf(text, sizeof text, "%.*g", digits, double(value));
+    if (std::strtof(text, nullptr) == value) break;
+  }
+  return std::strtod(text, nullptr);
+#else
   const auto result = std::to_chars(text, text + sizeof text, value);
   return std::strtod(std::string(text, result.ptr).c_str(), nullptr);
+#endif
 }
 
 Json vec3(const glm::vec3& v) { return Json::array({shortest(v.x), shortest(v.y), shortest(v.z)}); }

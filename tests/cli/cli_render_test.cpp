@@ -242,8 +242,8 @@ TEST_F(RenderCli, AModelTooFarToFrameIsBroughtInAndItsAdviceIsAVisibleScene) {
     "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
     "nodes": [{"mesh": 0, "translation": [6.4e6, 0, 0], "scale": [1e5, 1e5, 1e5]}],
     "scenes": [{"nodes": [0]}]})");
-  const auto r = runProcess(
-      {kExe, "render", model, "-o", path("far.png"), "--width", "64", "--height", "64"});
+  const auto r =
+      runProcess({kExe, "render", model, "-o", path("far.png"), "--width", "64", "--height", "64"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto said = test::lines(r.err);
   ASSERT_EQ(said.size(), 1u) << r.err;
@@ -259,8 +259,8 @@ TEST_F(RenderCli, AModelTooFarToFrameIsBroughtInAndItsAdviceIsAVisibleScene) {
   const std::size_t end = said[0].find("} in its scene");
   ASSERT_NE(begin, std::string::npos);
   ASSERT_NE(end, std::string::npos);
-  const std::string scene = write(
-      "far.json", "{\"mesh\": \"far.gltf\", " + said[0].substr(begin, end + 1 - begin) + "}");
+  const std::string scene =
+      write("far.json", "{\"mesh\": \"far.gltf\", " + said[0].substr(begin, end + 1 - begin) + "}");
   const auto followed = runProcess(
       {kExe, "render", scene, "-o", path("followed.png"), "--width", "64", "--height", "64"});
   ASSERT_EQ(followed.exit_code, 0) << followed.err;

@@ -46,6 +46,8 @@ ALLOWED = {
     "viewer": {"slide", "process", "render", "platform", "load", "text"} | BELOW_RENDER,
     "app": {"grade", "headless", "viewer", "slide", "render", "platform", "load", "text",
             "video"} | BELOW_RENDER,
+    # The web edition (web/CMakeLists.txt): the viewer's window-free parts over a WebGL canvas.
+    "web": {"viewer", "slide", "render", "platform", "load", "text"} | BELOW_RENDER,
 }
 # Child processes are started in process/ alone: fork, exec and posix_spawn appear nowhere else.
 CHILD_START = re.compile(r"\b(fork|vfork|_Fork|clone3?|posix_spawnp?|exec[lv]p?e?|execvpe|execveat|"

@@ -1,0 +1,159 @@
+#include "web/web_app.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "scene/scene_json.h"
+#include "scene/scene_overrides.h"
+#include "util/error.h"
+#include "util/files.h"
+#include "util/paths.h"
+#include "viewer/commands.h"
+#include "viewer/document.h"
+#include "viewer/key_bindings.h"
+#include "viewer/scene_edit.h"
+#include "viewer/view_regions.h"
+#include "viewer/viewer_options.h"
+#include "web/web_keys.h"
+
+namespace phong {
+namespace {
+
+// The site's own phong.frag, copied to where the page's edits go.
+void startShadeFile() {
+  std::filesystem::create_directories(std::filesystem::path(WebApp::kShadeFile).parent_path());
+  std::filesystem::copy_file(shaderDirectory() + "/phong.frag", WebApp::kShadeFile,
+                             std::filesystem::copy_options::overwrite_existing);
+}
+
+const ViewOptions& webViewOptions() {
+  static const ViewOptions options;  // the viewer's defaults: the model's own lights and camera
+  return options;
+}
+
+}  // namespace
+
+WebApp::WebApp(const std::string& path) : opened_path_(path) {
+  startShadeFile();
+  Document document(webViewOptions(), path);
+  std::string message;
+  std::optional<LoadedModels> loaded = document.reload(state_, &message);
+  if (!loaded) throw Error(path, message);
+  ModelData first = loaded->model ? *loaded->model : loaded->lesson_models.begin()->second;
+  view_ = std::make_unique<SceneView>(kShadeFile, std::move(first), state_.scene.mesh_path);
+  adopt(std::move(*loaded));
+  state_.show_panel = false;  // the page's panel is HTML
+  state_.show_code = false;   // the step's code is the page's too
+  state_.show_gizmos = false;
+}
+
+void WebApp::adopt(LoadedModels loaded) {
+  if (loaded.model) {
+    view_->setModel(std::move(*loaded.model), loaded.mesh_path);
+  } else {
+    view_->setModels(std::move(loaded.lesson_models));
+  }
+  view_->forgetPrewarm();
+  if (state_.lesson) status_ = goToStep(state_, state_.step);
+}
+
+std::string WebApp::open(const std::string& path) {
+  Document document(webViewOptions(), path);
+  state_.step = 0;
+  std::string message;
+  std::optional<LoadedModels> loaded = document.reload(state_, &message);
+  if (!loaded) return message;
+  opened_path_ = path;
+  adopt(std::move(*loaded));
+  return "";
+}
+
+void WebApp::draw(int width, int height) {
+  const DrawReport report = view_->draw(state_, PixelSize{width, height});
+  if (!report.status.empty()) status_ = report.status;
+  if (!report.message.empty()) status_ = report.message;
+}
+
+bool WebApp::key(const std::string& code, bool shift, bool ctrl, bool alt, bool repeat) {
+  KeyEvent event;
+  event.key = keyFromDomCode(code);
+  if (event.key == Key::Unknown) return false;
+  event.action = repeat ? KeyAction::Repeat : KeyAction::Press;
+  event.mods = (shift ? kModShift : 0u) | (ctrl ? kModCtrl : 0u) | (alt ? kModAlt : 0u);
+  const std::optional<ViewerCommand> command = mapKey(event);
+  if (!command) return false;
+  const CommandResult result = applyCommand(*command, state_);
+  state_.history.settle(state_.scene, false);
+  status_ = result.message;
+  if (result.effect == Effect::ReloadShaders) {
+    shader_error_ = view_->renderer().reloadShaders();
+    view_->forgetPrewarm();
+  }
+  return true;
+}
+
+std::string WebApp::goTo(int step) {
+  if (!state_.lesson) return "not a lesson";
+  status_ = goToStep(state_, std::clamp(step, 0, int(state_.lesson->slides.size()) - 1));
+  return status_;
+}
+
+std::string WebApp::set(const std::string& path, const std::string& value) {
+  SceneOverrides overrides;
+  overrides.sets.emplace_back(path, value);
+  Scene changed = state_.scene;
+  try {
+    applySceneOverrides(changed, overrides, "the page", "the page's panel");
+  } catch (const Error& error) {
+    return error.what();
+  }
+  state_.scene = std::move(changed);
+  state_.history.settle(state_.scene, false);  // one undo step, as a panel edit is
+  recheckUnsaved(state_);
+  return "";
+}
+
+std::string WebApp::compileShade(const std::string& source) {
+  // The module's own file system, which only this page writes: no other reader to protect.
+  std::ofstream(kShadeFile, std::ios::binary | std::ios::trunc) << source;
+  shader_error_ = view_->renderer().reloadShaders();
+  view_->forgetPrewarm();
+  return shader_error_;
+}
+
+std::string WebApp::stateJson(int width, int height) const {
+  nlohmann::json out;
+  out["opened"] = opened_path_;
+  out["scene"] = nlohmann::json::parse(sceneToJson(state_.scene));
+  out["selected_light"] = state_.selected_light;
+  out["status"] = status_;
+  out["shader_error"] = shader_error_;
+  out["split"] = state_.split;
+  out["grid"] = gridShown(state_);
+  if (state_.lesson) {
+    const Lesson& lesson = state_.lesson->lesson;
+    const LessonStep& step = lesson.steps.at(std::size_t(state_.step));
+    out["lesson"] = {{"title", lesson.title},
+                     {"step", state_.step},
+                     {"steps", lesson.steps.size()},
+                     {"step_title", step.title},
+                     {"caption", step.caption}};
+  }
+  nlohmann::json tiles = nlohmann::json::array();
+  for (const ViewRegion& region : viewRegions(state_, PixelSize{width, height})) {
+    tiles.push_back({{"x", region.shown.x},
+                     {"y", region.shown.y},
+                     {"width", region.shown.width},
+                     {"height", region.shown.height},
+                     {"label", region.label},
+                     {"difference", region.difference}});
+  }
+  out["tiles"] = std::move(tiles);
+  return out.dump();
+}
+
+}  // namespace phong
