@@ -26,8 +26,9 @@ packages=(
 # Installed where the distribution has it: Mesa 25.1 removed OSMesa, and without its header the
 # build leaves the OSMesa backend out (CMake's PHONG_OSMESA) and EGL renders everything.
 # Debian's chromium opens the HTML reports in the tests; Ubuntu ships it as a snap only, and there
-# the browser test is skipped.
-optional=(libosmesa6-dev chromium)
+# the browser test is skipped. emscripten builds the web edition (scripts/web.sh, docs/web.md);
+# its tests skip where it is absent.
+optional=(libosmesa6-dev chromium emscripten)
 
 installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"; }
 # The optional packages not installed that apt knows of (from its lists as they are now).

@@ -44,7 +44,8 @@ add_library(phong_scene STATIC
 target_link_libraries(phong_scene PUBLIC phong_util glm::glm nlohmann_json::nlohmann_json)
 
 add_library(phong_image STATIC
-  image/image.cpp image/image_decode.cpp image/image_diff.cpp image/grid_layout.cpp)
+  image/image.cpp image/image_format.cpp image/image_decode.cpp image/image_diff.cpp
+  image/grid_layout.cpp)
 target_link_libraries(phong_image
   PUBLIC phong_util
   PRIVATE PkgConfig::STB ZLIB::ZLIB PkgConfig::SPNG PkgConfig::TURBOJPEG)

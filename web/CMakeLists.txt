@@ -64,7 +64,8 @@ target_compile_definitions(phong-web PRIVATE PHONG_SOURCE_DIR="/phong" GLFW_INCL
   TINYGLTF_NO_INCLUDE_STB_IMAGE_WRITE)
 
 # The site's files in the module's own file system, under /phong as PHONG_SOURCE_DIR says: the
-# shaders, scenes, lessons and models, and the font the slide's layout measures labels with.
+# shaders, scenes, lessons and models, the report's code the lessons quote, the handout's
+# starter, and the font the slide's layout measures labels with.
 set(PHONG_WEB_FONT /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf)
 set(PHONG_WEB_DATA
   "SHELL:--preload-file ${CMAKE_SOURCE_DIR}/shaders@/phong/shaders"
@@ -72,6 +73,7 @@ set(PHONG_WEB_DATA
   "SHELL:--preload-file ${CMAKE_SOURCE_DIR}/assets/lessons@/phong/assets/lessons"
   "SHELL:--preload-file ${CMAKE_SOURCE_DIR}/assets/models@/phong/assets/models"
   "SHELL:--preload-file ${CMAKE_SOURCE_DIR}/assets/kit@/phong/assets/kit"
+  "SHELL:--preload-file ${CMAKE_SOURCE_DIR}/assets/report@/phong/assets/report"
   "SHELL:--preload-file ${PHONG_WEB_FONT}@${PHONG_WEB_FONT}")
 target_link_options(phong-web PRIVATE
   -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sALLOW_MEMORY_GROWTH=1 -sMODULARIZE=1

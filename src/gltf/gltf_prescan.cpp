@@ -146,7 +146,8 @@ bool writeWholeFile(std::string* err, const std::string&, const std::vector<unsi
 // tinygltf 2.8 and later ask an external file's size before reading it. The size of anything
 // but a regular file is given as 0: readWholeFile then refuses it by what it is, and enforces
 // the size limit for regular files, so the two callbacks never disagree.
-[[maybe_unused]] bool fileSize(std::size_t* size, std::string* err, const std::string& file, void* user_data) {
+[[maybe_unused]] bool fileSize(std::size_t* size, std::string* err, const std::string& file,
+                               void* user_data) {
   LoadContext& context = *static_cast<LoadContext*>(user_data);
   if (file.empty() || file[0] != '/' || !insideFolder(file, context.folder)) {
     refuse(context, file);

@@ -77,6 +77,8 @@ EMSCRIPTEN_KEEPALIVE const char* phong_compile(const char* source) {
   return say(app ? app->compileShade(source) : "not started");
 }
 
+EMSCRIPTEN_KEEPALIVE const char* phong_keys() { return say(phong::WebApp::keyHelpJson()); }
+
 EMSCRIPTEN_KEEPALIVE const char* phong_state(int width, int height) {
   if (!app) return say("{}");
   try {

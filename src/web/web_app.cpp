@@ -156,4 +156,10 @@ std::string WebApp::stateJson(int width, int height) const {
   return out.dump();
 }
 
+std::string WebApp::keyHelpJson() {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const HelpRow& row : keyHelpRows()) rows.push_back({row.keys, row.what});
+  return rows.dump();
+}
+
 }  // namespace phong

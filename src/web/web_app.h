@@ -50,6 +50,9 @@ class WebApp {
   // pixels, the status line and any shader error.
   std::string stateJson(int width, int height) const;
 
+  // The desktop viewer's key help (viewer/key_bindings.h's rows), as [[keys, what], ...].
+  static std::string keyHelpJson();
+
  private:
   void adopt(LoadedModels loaded);
 
