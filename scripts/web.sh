@@ -3,13 +3,15 @@
 # it), builds the renderer, scenes, glTF, lessons and the viewer's keyboard to WebAssembly, and
 # writes a static site to build-web/site/ (BUILD_WEB_DIR to change it).
 #
-# usage: scripts/web.sh            build the site
-#        scripts/web.sh --serve [PORT]   build it, then serve it on http://127.0.0.1:PORT/ (8000)
+# usage: scripts/web.sh                 build the site
+#        scripts/web.sh --serve [PORT]  build it, then serve it on http://127.0.0.1:PORT/ (8000)
+# The test suite builds its own (tests/web/): PHONG_WEB_NO_INSTALL=1 skips the installing, and
+# PHONG_WEB_TEST_SCENES=1 adds the frame suite's scenes (tests/frames/scenes) to the site.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir=${BUILD_WEB_DIR:-build-web}
 
-scripts/install-deps.sh
+[ "${PHONG_WEB_NO_INSTALL:-0}" = 1 ] || scripts/install-deps.sh
 if ! command -v emcmake >/dev/null; then
   echo "web: emscripten is not installed, and this distribution has no package for it" >&2
   exit 1
@@ -18,7 +20,10 @@ fi
 # Debian's nodejs finds the acorn module it needs only here.
 export NODE_PATH=/usr/share/nodejs${NODE_PATH:+:$NODE_PATH}
 
-emcmake cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DPHONG_WERROR=ON >/dev/null
+test_scenes=OFF
+[ "${PHONG_WEB_TEST_SCENES:-0}" = 1 ] && test_scenes=ON
+emcmake cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DPHONG_WERROR=ON \
+  -DPHONG_WEB_TEST_SCENES=$test_scenes >/dev/null
 cmake --build "$build_dir" -j"$(nproc)"
 
 # The site whole or not at all: made beside the old one, then put in its place.

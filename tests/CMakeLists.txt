@@ -71,6 +71,7 @@ phong_add_test(samples_render_test SOURCES render/samples_render_test.cpp
 phong_add_test(image_diff_test SOURCES image/image_diff_test.cpp
   LIBS phong_gltf phong_text phong_video nlohmann_json::nlohmann_json LABELS compare)
 add_subdirectory(frames)
+add_subdirectory(web)
 
 # --- viewer (issue 3) ------------------------------------------------------------------------
 if(PHONG_BUILD_VIEWER)

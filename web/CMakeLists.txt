@@ -75,6 +75,12 @@ set(PHONG_WEB_DATA
   "SHELL:--preload-file ${CMAKE_SOURCE_DIR}/assets/kit@/phong/assets/kit"
   "SHELL:--preload-file ${CMAKE_SOURCE_DIR}/assets/report@/phong/assets/report"
   "SHELL:--preload-file ${PHONG_WEB_FONT}@${PHONG_WEB_FONT}")
+# The test suite's site (tests/web/) also holds the frame suite's scenes, which it draws.
+option(PHONG_WEB_TEST_SCENES "Add tests/frames/scenes to the site" OFF)
+if(PHONG_WEB_TEST_SCENES)
+  list(APPEND PHONG_WEB_DATA
+       "SHELL:--preload-file ${CMAKE_SOURCE_DIR}/tests/frames/scenes@/phong/tests/frames/scenes")
+endif()
 target_link_options(phong-web PRIVATE
   -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sALLOW_MEMORY_GROWTH=1 -sMODULARIZE=1
   -sEXPORT_NAME=createPhongModule -sENVIRONMENT=web -sDISABLE_EXCEPTION_CATCHING=0

@@ -77,6 +77,10 @@ EMSCRIPTEN_KEEPALIVE const char* phong_compile(const char* source) {
   return say(app ? app->compileShade(source) : "not started");
 }
 
+EMSCRIPTEN_KEEPALIVE void phong_course_shade() {
+  if (app) app->useCourseShade();
+}
+
 EMSCRIPTEN_KEEPALIVE const char* phong_keys() { return say(phong::WebApp::keyHelpJson()); }
 
 EMSCRIPTEN_KEEPALIVE const char* phong_state(int width, int height) {

@@ -23,11 +23,10 @@
 namespace phong {
 namespace {
 
-// The site's own phong.frag, copied to where the page's edits go.
-void startShadeFile() {
-  std::filesystem::create_directories(std::filesystem::path(WebApp::kShadeFile).parent_path());
-  std::filesystem::copy_file(shaderDirectory() + "/phong.frag", WebApp::kShadeFile,
-                             std::filesystem::copy_options::overwrite_existing);
+// Where the page's edits go: the working folder, so that errors name the file "phong.frag".
+void enterShadeFolder() {
+  std::filesystem::create_directories(WebApp::kShadeFolder);
+  std::filesystem::current_path(WebApp::kShadeFolder);
 }
 
 const ViewOptions& webViewOptions() {
@@ -38,26 +37,40 @@ const ViewOptions& webViewOptions() {
 }  // namespace
 
 WebApp::WebApp(const std::string& path) : opened_path_(path) {
-  startShadeFile();
+  enterShadeFolder();
   Document document(webViewOptions(), path);
   std::string message;
   std::optional<LoadedModels> loaded = document.reload(state_, &message);
   if (!loaded) throw Error(path, message);
-  ModelData first = loaded->model ? *loaded->model : loaded->lesson_models.begin()->second;
-  view_ = std::make_unique<SceneView>(kShadeFile, std::move(first), state_.scene.mesh_path);
   adopt(std::move(*loaded));
   state_.show_panel = false;  // the page's panel is HTML
   state_.show_code = false;   // the step's code is the page's too
   state_.show_gizmos = false;
 }
 
+std::unique_ptr<SceneView> WebApp::makeView(const std::string& shader) const {
+  auto view = std::make_unique<SceneView>(shader, models_.at(state_.scene.mesh_path),
+                                          state_.scene.mesh_path);
+  if (models_.size() > 1) view->setModels(models_);
+  return view;
+}
+
 void WebApp::adopt(LoadedModels loaded) {
+  models_.clear();
   if (loaded.model) {
-    view_->setModel(std::move(*loaded.model), loaded.mesh_path);
+    models_.emplace(loaded.mesh_path, std::move(*loaded.model));
   } else {
-    view_->setModels(std::move(loaded.lesson_models));
+    models_ = std::move(loaded.lesson_models);
   }
-  view_->forgetPrewarm();
+  course_view_ = makeView("");
+  if (student_view_) {
+    try {
+      student_view_ = makeView(kShadeFile);
+    } catch (const Error& error) {
+      student_view_.reset();
+      shader_error_ = error.what();
+    }
+  }
   if (state_.lesson) status_ = goToStep(state_, state_.step);
 }
 
@@ -73,7 +86,7 @@ std::string WebApp::open(const std::string& path) {
 }
 
 void WebApp::draw(int width, int height) {
-  const DrawReport report = view_->draw(state_, PixelSize{width, height});
+  const DrawReport report = view().draw(state_, PixelSize{width, height});
   if (!report.status.empty()) status_ = report.status;
   if (!report.message.empty()) status_ = report.message;
 }
@@ -90,8 +103,8 @@ bool WebApp::key(const std::string& code, bool shift, bool ctrl, bool alt, bool 
   state_.history.settle(state_.scene, false);
   status_ = result.message;
   if (result.effect == Effect::ReloadShaders) {
-    shader_error_ = view_->renderer().reloadShaders();
-    view_->forgetPrewarm();
+    shader_error_ = view().renderer().reloadShaders();
+    view().forgetPrewarm();
   }
   return true;
 }
@@ -120,9 +133,25 @@ std::string WebApp::set(const std::string& path, const std::string& value) {
 std::string WebApp::compileShade(const std::string& source) {
   // The module's own file system, which only this page writes: no other reader to protect.
   std::ofstream(kShadeFile, std::ios::binary | std::ios::trunc) << source;
-  shader_error_ = view_->renderer().reloadShaders();
-  view_->forgetPrewarm();
+  if (!student_view_) {
+    try {
+      student_view_ = makeView(kShadeFile);  // its first program built from the file now
+      shader_error_.clear();
+    } catch (const Error& error) {
+      shader_error_ = error.what();  // the course's view keeps drawing
+      return shader_error_;
+    }
+  } else {
+    shader_error_ = student_view_->renderer().reloadShaders();
+    student_view_->forgetPrewarm();
+  }
+  drawing_student_ = true;
   return shader_error_;
+}
+
+void WebApp::useCourseShade() {
+  drawing_student_ = false;
+  shader_error_.clear();
 }
 
 std::string WebApp::stateJson(int width, int height) const {
@@ -132,6 +161,7 @@ std::string WebApp::stateJson(int width, int height) const {
   out["selected_light"] = state_.selected_light;
   out["status"] = status_;
   out["shader_error"] = shader_error_;
+  out["drawing"] = drawing_student_ ? "yours" : "the course's";
   out["split"] = state_.split;
   out["grid"] = gridShown(state_);
   if (state_.lesson) {

@@ -16,9 +16,10 @@ namespace phong {
 
 class WebApp {
  public:
-  // The page's shade() is compiled from this file, in the module's own file system: it starts as
-  // the site's shaders/phong.frag, and each edit the page sends replaces it.
-  static constexpr char kShadeFile[] = "/student/phong.frag";
+  // The page's shade(): this file, in the module's own file system (its folder the working
+  // one, so that errors name it "phong.frag:LINE:"), which each edit the page sends replaces.
+  static constexpr char kShadeFolder[] = "/student";
+  static constexpr char kShadeFile[] = "phong.frag";
 
   // Needs the WebGL 2 context current. Opens `path` (a scene, a model or a lesson, under /phong);
   // throws phong::Error naming the file and what is wrong.
@@ -41,9 +42,13 @@ class WebApp {
   // as `render --set PATH=VALUE` takes it: "" when applied, else the one-line error.
   std::string set(const std::string& path, const std::string& value);
 
-  // The page's shade(): written to kShadeFile and compiled. "" when it builds, else the
-  // compiler's first error, "phong.frag:LINE: message"; the last good program keeps drawing.
+  // The page's shade(): written to kShadeFile and compiled; from then on it draws the frames
+  // (until useCourseShade). "" when it builds, else the compiler's first error,
+  // "phong.frag:LINE: message", and the last good program keeps drawing.
   std::string compileShade(const std::string& source);
+  // The course's own shaders/phong.frag draws again, as before the first edit: the report's
+  // code and Blinn-Phong are its edits (shaders/mistakes.json), which a student's file is not.
+  void useCourseShade();
 
   // Everything the page shows around the canvas, as JSON (docs/web.md): the scene as its file
   // would hold it, the lesson's step, title and caption, the tiles and their labels in canvas
@@ -55,9 +60,17 @@ class WebApp {
 
  private:
   void adopt(LoadedModels loaded);
+  // A scene view over every model, drawing with `shader` ("" the course's phong.frag).
+  std::unique_ptr<SceneView> makeView(const std::string& shader) const;
+  SceneView& view() { return student_view_ && drawing_student_ ? *student_view_ : *course_view_; }
+  const SceneView& view() const {
+    return student_view_ && drawing_student_ ? *student_view_ : *course_view_;
+  }
 
   ViewerState state_;
-  std::unique_ptr<SceneView> view_;
+  std::map<std::string, ModelData> models_;  // every model the file draws, by mesh path
+  std::unique_ptr<SceneView> course_view_, student_view_;
+  bool drawing_student_ = false;
   std::string opened_path_;
   std::string status_, shader_error_;
 };

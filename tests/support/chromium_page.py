@@ -146,11 +146,17 @@ class ChromiumPage:
         self.mouse("mousePressed", x, y, 1, "left")
         self.mouse("mouseReleased", x, y, 0, "left")
 
-    def key(self, name, code, key_code):
-        """One key pressed and released (e.g. "ArrowRight", "ArrowRight", 39)."""
+    def key(self, name, code, key_code, modifiers=0):
+        """One key pressed and released (e.g. "ArrowRight", "ArrowRight", 39); modifiers as
+        DevTools counts them: Alt 1, Ctrl 2, Meta 4, Shift 8."""
         for kind in ("rawKeyDown", "keyUp"):
             self.call("Input.dispatchKeyEvent", {"type": kind, "key": name, "code": code,
-                                                 "windowsVirtualKeyCode": key_code})
+                                                 "windowsVirtualKeyCode": key_code,
+                                                 "modifiers": modifiers})
+
+    def type_text(self, text):
+        """Text typed where the focus is, as an input method commits it (input events fire)."""
+        self.call("Input.insertText", {"text": text})
 
     def screenshot(self, path):
         import base64

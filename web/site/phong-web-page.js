@@ -7,6 +7,7 @@
 const params = new URLSearchParams(location.search);
 const frameOnly = params.get("frame") === "1";
 const page = {module: null, width: 0, height: 0, state: null, shadeTimer: 0};
+window.phongPage = page;  // what the page shows, for its tests (tests/web/web_page_test.py)
 
 // ?scene=scenes/report.json and ?lesson=lessons/report.json name the site's assets folder.
 function openedPath() {
@@ -16,7 +17,7 @@ function openedPath() {
 
 function call(name, ...args) {
   const types = args.map(a => (typeof a === "number" ? "number" : "string"));
-  const returns = name === "phong_key" ? "number" : "string";
+  const returns = {phong_key: "number", phong_course_shade: null}[name] ?? "string";
   return page.module.ccall(name, returns, types, args);
 }
 
@@ -213,9 +214,11 @@ function startShadeEditor() {
     page.shadeTimer = setTimeout(() => compileShade(area.value), 400);
   });
   document.getElementById("course-shade").addEventListener("click", () => {
-    compileShade(page.module.FS.readFile("/phong/shaders/phong.frag", {encoding: "utf8"}));
-    document.getElementById("shade-status").textContent =
-        "the course's shade() draws the frames; edit yours to draw with it again";
+    call("phong_course_shade");
+    const status = document.getElementById("shade-status");
+    status.textContent = "the course's shade() draws the frames; edit yours to draw with it again";
+    status.className = "";
+    draw();
   });
 }
 
