@@ -55,3 +55,12 @@ for step in 01-flat-shading-one-normal-per-face \
 done
 rm -rf "$slides"
 echo "make-docs-images: wrote four slides of the models lesson to docs/images/lessons/"
+# The web edition's page (docs/web.md) as a student sees it: the report lesson's step 4, where a
+# site was built (scripts/web.sh) and Chromium is there.
+if [ -f build-web/site/phong-web.wasm ] && command -v chromium >/dev/null; then
+  python3 web/screenshot.py build-web/site "?lesson=lessons/report.json" 3 \
+    docs/images/web-lesson.png 1366 860
+  echo "make-docs-images: wrote docs/images/web-lesson.png"
+else
+  echo "make-docs-images: no site in build-web/site (scripts/web.sh): docs/images/web-lesson.png left as it is"
+fi

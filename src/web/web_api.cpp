@@ -4,9 +4,13 @@
 #include <emscripten/emscripten.h>
 #include <emscripten/html5.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
+
+#include "gl/gl.h"
 
 #include "util/error.h"
 #include "web/web_app.h"
@@ -59,6 +63,22 @@ EMSCRIPTEN_KEEPALIVE const char* phong_draw(int width, int height) {
     return say(error.what());
   }
   return say("");
+}
+
+// bench/web_frames.sh: the median time of `frames` frames at width × height, in ms, each drawn
+// and then waited for (one pixel read back: WebGL has no other wait for the GPU to finish).
+EMSCRIPTEN_KEEPALIVE double phong_bench(int frames, int width, int height) {
+  if (!app || frames <= 0) return -1.0;
+  std::vector<double> times;
+  for (int i = 0; i < frames; ++i) {
+    const double start = emscripten_get_now();
+    app->draw(width, height);
+    unsigned char pixel[4];
+    glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel);
+    times.push_back(emscripten_get_now() - start);
+  }
+  std::sort(times.begin(), times.end());
+  return times[times.size() / 2];
 }
 
 EMSCRIPTEN_KEEPALIVE int phong_key(const char* code, int shift, int ctrl, int alt, int repeat) {

@@ -71,7 +71,14 @@ void WebApp::adopt(LoadedModels loaded) {
       shader_error_ = error.what();
     }
   }
-  if (state_.lesson) status_ = goToStep(state_, state_.step);
+  words_ = state_.lesson;
+  if (state_.lesson) {
+    auto drawn = std::make_shared<ViewerLesson>(*state_.lesson);
+    for (LessonStep& step : drawn->lesson.steps) step.caption.clear();
+    for (Slide& slide : drawn->slides) slide.caption.clear();
+    state_.lesson = std::move(drawn);
+    status_ = goToStep(state_, state_.step);
+  }
 }
 
 std::string WebApp::open(const std::string& path) {
@@ -164,8 +171,8 @@ std::string WebApp::stateJson(int width, int height) const {
   out["drawing"] = drawing_student_ ? "yours" : "the course's";
   out["split"] = state_.split;
   out["grid"] = gridShown(state_);
-  if (state_.lesson) {
-    const Lesson& lesson = state_.lesson->lesson;
+  if (words_) {
+    const Lesson& lesson = words_->lesson;
     const LessonStep& step = lesson.steps.at(std::size_t(state_.step));
     out["lesson"] = {{"title", lesson.title},
                      {"step", state_.step},

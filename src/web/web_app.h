@@ -68,6 +68,9 @@ class WebApp {
   }
 
   ViewerState state_;
+  // A lesson as written, for the page's words; state_.lesson draws it without its captions,
+  // which the page sets under the canvas (the slide keeps no band for them).
+  std::shared_ptr<const ViewerLesson> words_;
   std::map<std::string, ModelData> models_;  // every model the file draws, by mesh path
   std::unique_ptr<SceneView> course_view_, student_view_;
   bool drawing_student_ = false;

@@ -8,6 +8,7 @@ const params = new URLSearchParams(location.search);
 const frameOnly = params.get("frame") === "1";
 const page = {module: null, width: 0, height: 0, state: null, shadeTimer: 0};
 window.phongPage = page;  // what the page shows, for its tests (tests/web/web_page_test.py)
+page.call = (...args) => call(...args);  // and for bench/web_frames.sh
 
 // ?scene=scenes/report.json and ?lesson=lessons/report.json name the site's assets folder.
 function openedPath() {
@@ -17,7 +18,8 @@ function openedPath() {
 
 function call(name, ...args) {
   const types = args.map(a => (typeof a === "number" ? "number" : "string"));
-  const returns = {phong_key: "number", phong_course_shade: null}[name] ?? "string";
+  const returns = {phong_key: "number", phong_bench: "number", phong_course_shade: null}[name] ??
+                  "string";
   return page.module.ccall(name, returns, types, args);
 }
 
@@ -257,7 +259,10 @@ async function start() {
     return;
   }
   draw();
-  document.body.dataset.firstFrameMs = String(Math.round(performance.now() - started));
+  // From the address opened (performance.now()'s origin) to the first frame drawn, and from the
+  // script's start: what bench/web_frames.sh reports.
+  document.body.dataset.firstFrameMs = String(Math.round(performance.now()));
+  document.body.dataset.moduleFrameMs = String(Math.round(performance.now() - started));
   document.body.dataset.ready = "1";
   if (frameOnly) return;
   document.addEventListener("keydown", onKey);
