@@ -188,6 +188,9 @@ std::string WebApp::stateJson(int width, int height) const {
                      {"height", region.shown.height},
                      {"label", region.label},
                      {"difference", region.difference}});
+    // The difference tile's scale, as the desktop slide's legend gives it: viridis over
+    // 0 .. its largest value.
+    if (region.difference) tiles.back()["largest"] = view().differenceLargest();
   }
   out["tiles"] = std::move(tiles);
   return out.dump();

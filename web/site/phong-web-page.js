@@ -81,6 +81,13 @@ function showLabels(tiles) {
     const label = document.createElement("span");
     label.className = "label";
     label.textContent = tile.label;
+    if (tile.difference) {
+      // Its scale, as the desktop slide's legend gives it: viridis, dark violet 0 to yellow.
+      const scale = document.createElement("span");
+      scale.className = "scale";
+      scale.textContent = `0 to ${tile.largest}/255`;
+      label.append(document.createElement("br"), scale);
+    }
     label.style.left = tile.x * scale + "px";
     label.style.top = tile.y * scale + "px";
     label.style.maxWidth = tile.width * scale + "px";
