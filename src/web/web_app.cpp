@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -41,7 +42,7 @@ WebApp::WebApp(const std::string& path) : opened_path_(path) {
   Document document(webViewOptions(), path);
   std::string message;
   std::optional<LoadedModels> loaded = document.reload(state_, &message);
-  if (!loaded) throw Error(path, message);
+  if (!loaded) throw std::runtime_error(message);  // "not opened: <file>: <what is wrong>"
   adopt(std::move(*loaded));
   state_.show_panel = false;  // the page's panel is HTML
   state_.show_code = false;   // the step's code is the page's too

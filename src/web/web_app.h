@@ -22,7 +22,7 @@ class WebApp {
   static constexpr char kShadeFile[] = "phong.frag";
 
   // Needs the WebGL 2 context current. Opens `path` (a scene, a model or a lesson, under /phong);
-  // throws phong::Error naming the file and what is wrong.
+  // throws std::runtime_error ("not opened: <file>: <what is wrong>") when it does not open.
   explicit WebApp(const std::string& path);
 
   // Another file; "" when it opened, else why not (the one shown stays).

@@ -5,12 +5,18 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "platform/input_events.h"
 
 namespace phong {
 
-// Key::Unknown for a code the viewer does not bind.
+// Every code the page passes on, with its key: one table (tests/web/web_keys_test.cpp checks
+// that every key the desktop binds is in it).
+const std::vector<std::pair<std::string, Key>>& domKeyCodes();
+
+// Key::Unknown for a code the table does not hold.
 Key keyFromDomCode(const std::string& code);
 
 }  // namespace phong

@@ -11,3 +11,9 @@ add_test(NAME web.page
 set_tests_properties(web.page PROPERTIES LABELS web TIMEOUT 600 SKIP_RETURN_CODE 77
                      FIXTURES_REQUIRED web_site)
 phong_test_environment(web.page)
+
+# The page's key names, natively (src/web/web_keys.cpp is plain C++): every key the desktop binds.
+if(PHONG_BUILD_VIEWER)
+  phong_add_test(web_keys_test SOURCES web_keys_test.cpp ${CMAKE_SOURCE_DIR}/src/web/web_keys.cpp
+    LIBS phong_viewer LABELS viewer-logic)
+endif()

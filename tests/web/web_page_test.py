@@ -9,7 +9,9 @@ served over HTTP as a static host serves it, driven by the browser's own input e
   changes with it;
 - a lesson steps forward and back (Ctrl+Right, Ctrl+Left, the Next button), its caption with it;
 - a broken edit of shade() names its line (phong.frag:LINE:) and the last good frame stays; the
-  edit mended, the frame is drawn by it.
+  edit mended, the frame is drawn by it;
+- a file the site does not hold is said by its path, and a value the ranges refuse (c0 = 0) is
+  said under its field, the scene left as it was.
 
 usage: web_page_test.py SITE_DIR PHONG_DEMO_EXE SOURCE_DIR
 Exit 77 (skipped, the reason said) where the site was not built (no emscripten) or there is no
@@ -139,6 +141,31 @@ def check_key_moves_light(page, base, work):
           "position" not in new or [float(v) for v in field] == new["position"], str(field))
 
 
+def check_bad_input(page, base):
+    """A file the site does not hold is said, naming it; a refused value is said by its field."""
+    page.open(f"{base}?scene=scenes/missing.json")
+    deadline = time.monotonic() + 60
+    error = None
+    while time.monotonic() < deadline and not error:
+        error = page.eval("document.body.dataset.error")
+        time.sleep(0.05)
+    check("a scene the site does not hold is said, by its path",
+          error is not None and "missing.json" in error and "not opened" in error, str(error))
+    check("and shown on the page",
+          page.eval("document.getElementById('status').textContent") == error)
+    open_page(page, f"{base}?scene=scenes/report.json")
+    before = state(page)["scene"]["lights"][0]["attenuation"]
+    page.eval("(() => { const row = document.querySelector('[data-path=\"lights[0].attenuation\"]');"
+              " const input = row.querySelector('input'); input.value = '0';"
+              " input.dispatchEvent(new Event('change')); })()")
+    said = page.eval("document.querySelector('[data-path=\"lights[0].attenuation\"] "
+                     ".field-error').textContent")
+    check("c0 = 0 is refused under its field, with the path and the range",
+          "lights[0].attenuation" in said and "c0 > 0" in said, said)
+    check("and the scene keeps its value",
+          state(page)["scene"]["lights"][0]["attenuation"] == before)
+
+
 def check_lesson_steps(page, base):
     open_page(page, f"{base}?lesson=lessons/report.json")
     page.click(*page.eval("(() => { const b = document.getElementById('frame')"
@@ -216,6 +243,7 @@ def main():
             for name, run in (("frames", lambda: check_frames(page, base, exe, source, work)),
                               ("keys", lambda: check_key_moves_light(page, base, work)),
                               ("lesson", lambda: check_lesson_steps(page, base)),
+                              ("bad_input", lambda: check_bad_input(page, base)),
                               ("edit", lambda: check_broken_edit(page, base, work))):
                 try:
                     run()
