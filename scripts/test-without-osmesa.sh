@@ -14,4 +14,5 @@ cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DPHONG_BUILD_TESTS=ON -DP
 cmake --build "$build_dir" -j"$(nproc)"
 "$build_dir/phong-demo" --version | grep -q "OSMesa *not built" ||
   { echo "test-without-osmesa: the build has OSMesa after all" >&2; exit 1; }
-ctest --test-dir "$build_dir" --output-on-failure -j"$(nproc)" "$@"
+# The web edition (label web) never reaches OSMesa in either build: scripts/test.sh tests it.
+ctest --test-dir "$build_dir" --output-on-failure -j"$(nproc)" -LE web "$@"
