@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The web edition beside the desktop, for the same scene at the same size (the report's scene,
-# 800×600): the site's size; the time from opening the page's address to its first frame, in
+# The web edition beside the desktop, for the same scene at the same size (the report's scene, at
+# the size an 800×600 viewer window with its panel leaves it): the site's size; the time from opening the page's address to its first frame, in
 # Debian's headless Chromium; the frame time there (WebGL 2 on SwiftShader) and the desktop
 # viewer's bare frame (`view --benchmark-frames`, llvmpipe, under Xvfb). Medians of RUNS runs.
 # usage: bench/web_frames.sh [SITE_DIR (build-web/site)] [BUILD_DIR (build)] [RUNS (3)]
@@ -17,34 +17,43 @@ trap 'kill ${BENCH_XVFB:-} 2>/dev/null || true' EXIT
 start_xvfb 1280x1024x24
 
 echo "site: $(du -sb "$site" | cut -f1) bytes ($(du -sh "$site" | cut -f1)): $(cd "$site" && ls | tr '\n' ' ')"
+# The viewer's bare frame: the scene alone at the size the viewer's panel leaves it ("bare frame:
+# median 4.57 ms (219 FPS): the scene alone, 390x600, ..."); the page is then timed at that size.
 native=()
+size=
 for _ in $(seq "$runs"); do
-  native+=("$(DISPLAY=$BENCH_DISPLAY "$exe" view assets/scenes/report.json --benchmark-frames 200 \
-    --width 800 --height 600 2>/dev/null | awk '/^bare frame:/ { print $3 }')")
+  line=$(DISPLAY=$BENCH_DISPLAY "$exe" view assets/scenes/report.json --benchmark-frames 200 \
+    --width 800 --height 600 2>/dev/null | grep '^bare frame:')
+  native+=("$(echo "$line" | awk '{ print $4 }')")
+  size=$(echo "$line" | sed -E 's/.*the scene alone, ([0-9]+x[0-9]+).*/\1/')
 done
-python3 - "$site" "$runs" "${native[@]}" <<'PY'
+python3 - "$site" "$runs" "$size" "${native[@]}" <<'PY'
 import functools, http.server, statistics, sys, threading, time
 sys.path.insert(0, "tests/support")
 from chromium_page import ChromiumPage
 
-site, runs, native = sys.argv[1], int(sys.argv[2]), [float(x) for x in sys.argv[3:] if x]
+site, runs = sys.argv[1], int(sys.argv[2])
+width, height = (int(v) for v in sys.argv[3].split("x"))
+native = [float(x) for x in sys.argv[4:] if x]
 class Quiet(http.server.SimpleHTTPRequestHandler):
     extensions_map = {**http.server.SimpleHTTPRequestHandler.extensions_map,
                       ".wasm": "application/wasm"}
     def log_message(self, *args): pass
 server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), functools.partial(Quiet, directory=site))
 threading.Thread(target=server.serve_forever, daemon=True).start()
-url = f"http://127.0.0.1:{server.server_address[1]}/?scene=scenes/report.json&width=800&height=600&frame=1"
+url = (f"http://127.0.0.1:{server.server_address[1]}/?scene=scenes/report.json"
+       f"&width={width}&height={height}&frame=1")
 first, frame = [], []
-with ChromiumPage(800, 600) as page:
+with ChromiumPage(max(width, 320), max(height, 240)) as page:
     for _ in range(runs):
         page.open(url)
         while not page.eval("document.body.dataset.ready"):
             time.sleep(0.02)
         first.append(float(page.eval("document.body.dataset.firstFrameMs")))
-        frame.append(page.eval("phongPage.call('phong_bench', 200, 800, 600)"))
+        frame.append(page.eval(f"phongPage.call('phong_bench', 200, {width}, {height})"))
 server.shutdown()
 med = statistics.median
+print(f"the report's scene at {width}x{height}")
 print(f"first frame (from the address opened): {med(first):.0f} ms  (runs: {', '.join(f'{x:.0f}' for x in first)})")
 print(f"frame, web (SwiftShader, headless Chromium): {med(frame):.2f} ms  (runs: {', '.join(f'{x:.2f}' for x in frame)})")
 if native:

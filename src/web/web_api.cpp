@@ -4,7 +4,6 @@
 #include <emscripten/emscripten.h>
 #include <emscripten/html5.h>
 
-#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -65,20 +64,17 @@ EMSCRIPTEN_KEEPALIVE const char* phong_draw(int width, int height) {
   return say("");
 }
 
-// bench/web_frames.sh: the median time of `frames` frames at width × height, in ms, each drawn
-// and then waited for (one pixel read back: WebGL has no other wait for the GPU to finish).
+// bench/web_frames.sh: the time of one frame at width × height, in ms: `frames` frames drawn,
+// then one pixel read back (WebGL has no other wait for the GPU to finish), over `frames`.
 EMSCRIPTEN_KEEPALIVE double phong_bench(int frames, int width, int height) {
   if (!app || frames <= 0) return -1.0;
-  std::vector<double> times;
-  for (int i = 0; i < frames; ++i) {
-    const double start = emscripten_get_now();
-    app->draw(width, height);
-    unsigned char pixel[4];
-    glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel);
-    times.push_back(emscripten_get_now() - start);
-  }
-  std::sort(times.begin(), times.end());
-  return times[times.size() / 2];
+  unsigned char pixel[4];
+  app->draw(width, height);  // the programs built and the GPU idle first
+  glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel);
+  const double start = emscripten_get_now();
+  for (int i = 0; i < frames; ++i) app->draw(width, height);
+  glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel);
+  return (emscripten_get_now() - start) / frames;
 }
 
 EMSCRIPTEN_KEEPALIVE int phong_key(const char* code, int shift, int ctrl, int alt, int repeat) {
