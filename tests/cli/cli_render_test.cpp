@@ -231,17 +231,23 @@ double litShare(const ImageRGBA8& image) {
   return double(lit) / (image.width * image.height);
 }
 
-// A model placed as geodata often is, far from the origin (6.4e6, Earth's radius) and 1e5 across,
-// is drawn scaled down and centred; following the words it says, a scene file draws it too.
-TEST_F(RenderCli, AModelTooFarToFrameIsBroughtInAndItsAdviceIsAVisibleScene) {
-  const std::string model = write("far.gltf", R"({"asset": {"version": "2.0"},
+// A glTF of one triangle, (0, 0, 0), (1, 0, 0), (0, 1, 0), on a node with `node_fields`.
+std::string triangleModel(const std::string& node_fields) {
+  return R"({"asset": {"version": "2.0"},
     "buffers": [{"byteLength": 36, "uri": "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}],
     "bufferViews": [{"buffer": 0, "byteLength": 36}],
     "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
                    "min": [0, 0, 0], "max": [1, 1, 0]}],
     "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
-    "nodes": [{"mesh": 0, "translation": [6.4e6, 0, 0], "scale": [1e5, 1e5, 1e5]}],
-    "scenes": [{"nodes": [0]}]})");
+    "nodes": [{"mesh": 0, )" +
+         node_fields + R"(}], "scenes": [{"nodes": [0]}]})";
+}
+
+// A model placed as geodata often is, far from the origin (6.4e6, Earth's radius) and 1e5 across,
+// is drawn scaled down and centred; following the words it says, a scene file draws it too.
+TEST_F(RenderCli, AModelTooFarToFrameIsBroughtInAndItsAdviceIsAVisibleScene) {
+  const std::string model =
+      write("far.gltf", triangleModel(R"("translation": [6.4e6, 0, 0], "scale": [1e5, 1e5, 1e5])"));
   const auto r =
       runProcess({kExe, "render", model, "-o", path("far.png"), "--width", "64", "--height", "64"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -269,14 +275,7 @@ TEST_F(RenderCli, AModelTooFarToFrameIsBroughtInAndItsAdviceIsAVisibleScene) {
 
 // Beyond what a scene's transform can bring back, the model is refused, and no advice is given.
 TEST_F(RenderCli, AModelBeyondEveryTransformIsRefusedWithoutAdvice) {
-  const std::string model = write("vast.gltf", R"({"asset": {"version": "2.0"},
-    "buffers": [{"byteLength": 36, "uri": "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}],
-    "bufferViews": [{"buffer": 0, "byteLength": 36}],
-    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
-                   "min": [0, 0, 0], "max": [1, 1, 0]}],
-    "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
-    "nodes": [{"mesh": 0, "scale": [1e17, 1e17, 1e17]}],
-    "scenes": [{"nodes": [0]}]})");
+  const std::string model = write("vast.gltf", triangleModel(R"("scale": [1e17, 1e17, 1e17])"));
   const auto r = runProcess({kExe, "render", model, "-o", path("vast.png")});
   expectOneLineError(r, "vast.gltf: too large to draw: bounding sphere of radius 7.07e+16");
   EXPECT_EQ(r.err.find("write a scene"), std::string::npos) << r.err;
