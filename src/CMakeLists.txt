@@ -14,6 +14,9 @@
 #              image           images: decoding, PNG, comparison (no GL)
 #   scene                      the scene as plain data, its JSON (no GL)
 #   util                       errors, paths, the one reader and the one writer
+# The lists of source files this build shares with the web edition (web/CMakeLists.txt).
+include(${CMAKE_CURRENT_SOURCE_DIR}/sources.cmake)
+
 find_package(CLI11 REQUIRED)
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
@@ -22,48 +25,20 @@ pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavut
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # Requires: stb, whose -lstb it adds
 find_package(GIF REQUIRED)
 
-add_library(phong_util STATIC
-  util/files.cpp util/memory.cpp util/paths.cpp util/text.cpp util/interrupt.cpp util/source_text.cpp)
+add_library(phong_util STATIC ${PHONG_UTIL_SOURCES} util/interrupt.cpp)
 target_include_directories(phong_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phong_util PUBLIC phong_warnings)
 
-add_library(phong_scene STATIC
-  scene/scene.cpp
-  scene/lighting_model.cpp
-  scene/scene_json.cpp
-  scene/scene_validate.cpp
-  scene/parameter_ranges.cpp
-  scene/scene_write.cpp
-  scene/strict_json.cpp
-  scene/scene_overrides.cpp
-  scene/animation.cpp
-  scene/default_view.cpp
-  scene/lesson.cpp
-  scene/variants.cpp
-  scene/code_excerpt.cpp)
+add_library(phong_scene STATIC ${PHONG_SCENE_SOURCES})
 target_link_libraries(phong_scene PUBLIC phong_util glm::glm nlohmann_json::nlohmann_json)
 
-add_library(phong_image STATIC
-  image/image.cpp image/image_format.cpp image/image_decode.cpp image/image_diff.cpp
-  image/grid_layout.cpp)
+add_library(phong_image STATIC ${PHONG_IMAGE_SOURCES} image/image_decode.cpp)
 target_link_libraries(phong_image
   PUBLIC phong_util
   PRIVATE PkgConfig::STB ZLIB::ZLIB PkgConfig::SPNG PkgConfig::TURBOJPEG)
 
 
-add_library(phong_gltf STATIC
-  gltf/gltf_loader.cpp
-  gltf/gltf_document_shape.cpp
-  gltf/gltf_not_drawn.cpp
-  gltf/gltf_prescan.cpp
-  gltf/gltf_validate.cpp
-  gltf/gltf_validate_nodes.cpp
-  gltf/gltf_accessors.cpp
-  gltf/gltf_scene_walk.cpp
-  gltf/gltf_images.cpp
-  gltf/gltf_lights.cpp
-  gltf/gltf_element_names.cpp
-  gltf/mipmaps.cpp)
+add_library(phong_gltf STATIC ${PHONG_GLTF_SOURCES})
 target_link_libraries(phong_gltf
   PUBLIC phong_image glm::glm
   PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json PkgConfig::STB)
@@ -80,16 +55,14 @@ set_target_properties(phong_encoders PROPERTIES OUTPUT_NAME phong-encoders PREFI
 target_include_directories(phong_encoders PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phong_encoders PRIVATE phong_warnings glm::glm PkgConfig::FFMPEG GIF::GIF)
 
-add_library(phong_shading STATIC shading/phong_reference.cpp shading/false_colour.cpp
-  shading/difference_map.cpp)
+add_library(phong_shading STATIC ${PHONG_SHADING_SOURCES})
 target_link_libraries(phong_shading PUBLIC phong_scene phong_image)
 
 # Text drawn into images (captions, labels, the split view's halves), with stb_truetype.
-add_library(phong_text STATIC
-  text/ui_font.cpp text/burned_text.cpp text/code_view.cpp)
+add_library(phong_text STATIC ${PHONG_TEXT_SOURCES})
 target_link_libraries(phong_text PUBLIC phong_image phong_shading glm::glm PRIVATE PkgConfig::STB)
 
-add_library(phong_load STATIC load/load_input.cpp load/model_lights.cpp)
+add_library(phong_load STATIC ${PHONG_LOAD_SOURCES})
 target_link_libraries(phong_load PUBLIC phong_scene phong_gltf phong_shading)
 
 # --- GL: the loader, generated at build time by glad 2 (loads through the current context) ----
@@ -105,17 +78,13 @@ set_target_properties(phong_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # GLSL read as tokens, and the mistake catalogue's edits over it: the grader's mistakes, and the
 # ladder's rungs made from the solution by the same edits (shaders/mistakes.json, "models").
-add_library(phong_glsl STATIC glsl/glsl_tokens.cpp glsl/glsl_pattern.cpp glsl/mistake_catalogue.cpp)
+add_library(phong_glsl STATIC ${PHONG_GLSL_SOURCES})
 target_link_libraries(phong_glsl PUBLIC phong_scene PRIVATE nlohmann_json::nlohmann_json)
 
-add_library(phong_gl STATIC gl/gl.cpp gl/framebuffer.cpp gl/read_pixels.cpp gl/static_buffer.cpp)
+add_library(phong_gl STATIC ${PHONG_GL_SOURCES})
 target_link_libraries(phong_gl PUBLIC phong_glad phong_image)
 
-add_library(phong_render STATIC
-  render/shader_program.cpp
-  render/gpu_model.cpp
-  render/phong_uniforms.cpp
-  render/renderer.cpp)
+add_library(phong_render STATIC ${PHONG_RENDER_SOURCES})
 target_link_libraries(phong_render PUBLIC phong_gl phong_glsl phong_scene phong_gltf phong_shading)
 
 # --- platforms: OSMesa (headless) and, with the viewer, the GLFW window --------------------------
@@ -136,7 +105,7 @@ if(PHONG_BUILD_VIEWER)
 endif()
 
 # --- the slide: one type, one layout and one composition for render, sequences and the window --
-add_library(phong_slide STATIC slide/slide.cpp slide/slide_layout.cpp slide/lesson_slides.cpp)
+add_library(phong_slide STATIC ${PHONG_SLIDE_SOURCES})
 target_link_libraries(phong_slide PUBLIC phong_text phong_load phong_scene phong_shading phong_glsl)
 
 # --- the sessions over the renderer ---------------------------------------------------------------

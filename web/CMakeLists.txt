@@ -21,37 +21,15 @@ endforeach()
 
 set(SRC ${CMAKE_SOURCE_DIR}/src)
 # What the site runs: the layers below the viewer, and the viewer's window-free parts (its
-# state, keyboard, commands and scene view), each file the desktop build compiles too.
+# state, keyboard, commands and scene view): the lists the desktop build compiles too.
+include(${SRC}/sources.cmake)
 set(PHONG_WEB_SOURCES
-  ${SRC}/util/files.cpp ${SRC}/util/memory.cpp ${SRC}/util/paths.cpp ${SRC}/util/text.cpp
-  ${SRC}/util/source_text.cpp
-  ${SRC}/scene/scene.cpp ${SRC}/scene/lighting_model.cpp ${SRC}/scene/scene_json.cpp
-  ${SRC}/scene/scene_validate.cpp ${SRC}/scene/parameter_ranges.cpp ${SRC}/scene/scene_write.cpp
-  ${SRC}/scene/strict_json.cpp ${SRC}/scene/scene_overrides.cpp ${SRC}/scene/animation.cpp
-  ${SRC}/scene/default_view.cpp ${SRC}/scene/lesson.cpp ${SRC}/scene/variants.cpp
-  ${SRC}/scene/code_excerpt.cpp
-  ${SRC}/image/image.cpp ${SRC}/image/image_format.cpp ${SRC}/image/image_decode_web.cpp
-  ${SRC}/image/image_diff.cpp ${SRC}/image/grid_layout.cpp
-  ${SRC}/gltf/gltf_loader.cpp ${SRC}/gltf/gltf_document_shape.cpp ${SRC}/gltf/gltf_not_drawn.cpp
-  ${SRC}/gltf/gltf_prescan.cpp ${SRC}/gltf/gltf_validate.cpp ${SRC}/gltf/gltf_validate_nodes.cpp
-  ${SRC}/gltf/gltf_accessors.cpp ${SRC}/gltf/gltf_scene_walk.cpp ${SRC}/gltf/gltf_images.cpp
-  ${SRC}/gltf/gltf_lights.cpp ${SRC}/gltf/gltf_element_names.cpp ${SRC}/gltf/mipmaps.cpp
-  ${SRC}/shading/phong_reference.cpp ${SRC}/shading/false_colour.cpp
-  ${SRC}/shading/difference_map.cpp
-  ${SRC}/text/ui_font.cpp ${SRC}/text/burned_text.cpp ${SRC}/text/code_view.cpp
-  ${SRC}/load/load_input.cpp ${SRC}/load/model_lights.cpp
-  ${SRC}/glsl/glsl_tokens.cpp ${SRC}/glsl/glsl_pattern.cpp ${SRC}/glsl/mistake_catalogue.cpp
-  ${SRC}/gl/gl.cpp ${SRC}/gl/framebuffer.cpp ${SRC}/gl/read_pixels.cpp ${SRC}/gl/static_buffer.cpp
-  ${SRC}/render/shader_program.cpp ${SRC}/render/gpu_model.cpp ${SRC}/render/phong_uniforms.cpp
-  ${SRC}/render/renderer.cpp
-  ${SRC}/slide/slide.cpp ${SRC}/slide/slide_layout.cpp ${SRC}/slide/lesson_slides.cpp
-  ${SRC}/viewer/camera_control.cpp ${SRC}/viewer/commands.cpp ${SRC}/viewer/key_bindings.cpp
-  ${SRC}/viewer/scene_edit.cpp ${SRC}/viewer/viewer_state.cpp ${SRC}/viewer/scene_history.cpp
-  ${SRC}/viewer/gizmo_geometry.cpp ${SRC}/viewer/view_regions.cpp ${SRC}/viewer/frame_capture.cpp
-  ${SRC}/viewer/scene_view.cpp ${SRC}/viewer/document.cpp
-  ${SRC}/viewer/viewer_options.cpp
-  ${SRC}/web/web_app.cpp ${SRC}/web/web_keys.cpp ${SRC}/web/web_api.cpp
-  ${SRC}/web/third_party_implementations.cpp)
+  ${PHONG_UTIL_SOURCES} ${PHONG_SCENE_SOURCES} ${PHONG_IMAGE_SOURCES} image/image_decode_web.cpp
+  ${PHONG_GLTF_SOURCES} ${PHONG_SHADING_SOURCES} ${PHONG_TEXT_SOURCES} ${PHONG_LOAD_SOURCES}
+  ${PHONG_GLSL_SOURCES} ${PHONG_GL_SOURCES} ${PHONG_RENDER_SOURCES} ${PHONG_SLIDE_SOURCES}
+  ${PHONG_VIEWER_CORE_SOURCES}
+  web/web_app.cpp web/web_keys.cpp web/web_api.cpp web/third_party_implementations.cpp)
+list(TRANSFORM PHONG_WEB_SOURCES PREPEND ${SRC}/)
 
 add_executable(phong-web ${PHONG_WEB_SOURCES})
 target_include_directories(phong-web PRIVATE ${SRC})

@@ -22,19 +22,14 @@ set_source_files_properties(${PHONG_IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp P
 target_compile_options(phong_imgui_backends PRIVATE -w)  # third-party code: not ours to warn on
 
 add_library(phong_viewer STATIC
-  camera_control.cpp
+  # viewer/ itself; the window-free part, shared with the web edition, from src/sources.cmake
   curves.cpp
-  frame_capture.cpp
   frame_stats.cpp
-  gizmo_geometry.cpp
   gizmos.cpp
   imgui_layer.cpp
-  commands.cpp
-  key_bindings.cpp
   overlay_cache.cpp
   panel.cpp
   panel_sections.cpp
-  scene_edit.cpp
   shader_watch.cpp
   shader_trial.cpp
   viewer_app.cpp
@@ -42,20 +37,16 @@ add_library(phong_viewer STATIC
   viewer_frame.cpp
   slide_chrome.cpp
   viewer_main.cpp
-  viewer_options.cpp
-  viewer_state.cpp
   lobe_plot.cpp
-  view_regions.cpp
   lesson_overlay.cpp
   pixel_inspector.cpp
   pixel_panel.cpp
-  scene_history.cpp
   plot.cpp
   redraw_schedule.cpp
-  scene_view.cpp
   inspector_view.cpp
-  document.cpp
   viewer_benchmark.cpp)
+list(TRANSFORM PHONG_VIEWER_CORE_SOURCES PREPEND ${CMAKE_SOURCE_DIR}/src/ OUTPUT_VARIABLE viewer_core)
+target_sources(phong_viewer PRIVATE ${viewer_core})
 target_link_libraries(phong_viewer
   PUBLIC phong_slide phong_render phong_platform phong_load phong_text phong_shading phong_process
          phong_imgui_backends)
