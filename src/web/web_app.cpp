@@ -45,7 +45,7 @@ WebApp::WebApp(const std::string& path) : opened_path_(path) {
   if (!loaded) throw std::runtime_error(message);  // "not opened: <file>: <what is wrong>"
   adopt(std::move(*loaded));
   state_.show_panel = false;  // the page's panel is HTML
-  state_.show_code = false;   // the step's code is the page's too
+  state_.show_code = false;   // the step's code is the page's too (stateJson's "code")
   state_.show_gizmos = false;
 }
 
@@ -175,11 +175,20 @@ std::string WebApp::stateJson(int width, int height) const {
   if (words_) {
     const Lesson& lesson = words_->lesson;
     const LessonStep& step = lesson.steps.at(std::size_t(state_.step));
-    out["lesson"] = {{"title", lesson.title},
-                     {"step", state_.step},
-                     {"steps", lesson.steps.size()},
-                     {"step_title", step.title},
-                     {"caption", step.caption}};
+    // The step's code, as the desktop's column shows it: the corrected lines beside the
+    // report's, each excerpt with its title, first line number and highlighted lines.
+    nlohmann::json code = nlohmann::json::array();
+    for (const CodeExcerpt& excerpt : words_->slides.at(std::size_t(state_.step)).code) {
+      nlohmann::json highlighted = nlohmann::json::array();
+      for (bool marked : excerpt.highlighted) highlighted.push_back(marked);
+      code.push_back({{"title", excerpt.title},
+                      {"first_line", excerpt.first_line},
+                      {"lines", excerpt.lines},
+                      {"highlighted", std::move(highlighted)}});
+    }
+    out["lesson"] = {{"title", lesson.title},        {"step", state_.step},
+                     {"steps", lesson.steps.size()}, {"step_title", step.title},
+                     {"caption", step.caption},      {"code", std::move(code)}};
   }
   nlohmann::json tiles = nlohmann::json::array();
   for (const ViewRegion& region : viewRegions(state_, PixelSize{width, height})) {

@@ -7,7 +7,8 @@ served over HTTP as a static host serves it, driven by the browser's own input e
   since SwiftShader and llvmpipe rasterise edges and round their last bits differently;
 - a key (D, through the desktop viewer's own bindings) moves the selected light, and the frame
   changes with it;
-- a lesson steps forward and back (Ctrl+Right, Ctrl+Left, the Next button), its caption with it;
+- a lesson steps forward and back (Ctrl+Right, Ctrl+Left, the Next button), its caption and its
+  code (the corrected lines beside the report's) with it;
 - a broken edit of shade() names its line (phong.frag:LINE:) and the last good frame stays; the
   edit mended, the frame is drawn by it;
 - a file the site does not hold is said by its path, and a value the ranges refuse (c0 = 0) is
@@ -179,6 +180,15 @@ def check_lesson_steps(page, base):
     check("Ctrl+Right goes to the next step", second["step"] == 1, str(second))
     check("its caption follows",
           page.eval("document.getElementById('caption').textContent") == second["caption"])
+    shown = page.eval("Array.from(document.querySelectorAll('#code figure')).map(f => ["
+                      "f.querySelector('figcaption').textContent,"
+                      " f.querySelectorAll('.line').length,"
+                      " f.querySelectorAll('.line.highlighted').length])")
+    check("its code is shown, the corrected lines beside the report's, the lines it is about "
+          "marked", len(second["code"]) == 2 and
+          [s[0] for s in shown] == [c["title"] for c in second["code"]] and
+          all(n == len(c["lines"]) and marked > 0 for (_, n, marked), c in zip(shown, second["code"])),
+          json.dumps(shown))
     page.key("ArrowLeft", "ArrowLeft", 37, modifiers=2)
     check("Ctrl+Left goes back", state(page)["lesson"]["step"] == 0)
     box = page.eval("(() => { const b = document.getElementById('next')"

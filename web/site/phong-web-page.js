@@ -68,10 +68,34 @@ function showState() {
         `${state.lesson.title}: step ${state.lesson.step + 1} of ${state.lesson.steps}`;
     document.getElementById("step-title").textContent = state.lesson.step_title;
     document.getElementById("caption").textContent = state.lesson.caption;
+    showCode(state.lesson.code);
     document.getElementById("previous").disabled = state.lesson.step === 0;
     document.getElementById("next").disabled = state.lesson.step + 1 >= state.lesson.steps;
   }
   showFields(state.scene, state.selected_light);
+}
+
+// The step's code: each excerpt with its title and line numbers, its highlighted lines marked.
+function showCode(excerpts) {
+  const shown = JSON.stringify(excerpts);
+  const box = document.getElementById("code");
+  if (box.dataset.shown === shown) return;
+  box.dataset.shown = shown;
+  box.replaceChildren(...excerpts.map(excerpt => {
+    const figure = document.createElement("figure");
+    const title = document.createElement("figcaption");
+    title.textContent = excerpt.title;
+    const pre = document.createElement("pre");
+    excerpt.lines.forEach((text, i) => {
+      const line = document.createElement("span");
+      line.className = excerpt.highlighted[i] ? "line highlighted" : "line";
+      line.dataset.number = String(excerpt.first_line + i);
+      line.textContent = text + "\n";
+      pre.append(line);
+    });
+    figure.append(title, pre);
+    return figure;
+  }));
 }
 
 function showLabels(tiles) {
