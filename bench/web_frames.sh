@@ -28,21 +28,16 @@ for _ in $(seq "$runs"); do
   size=$(echo "$line" | sed -E 's/.*the scene alone, ([0-9]+x[0-9]+).*/\1/')
 done
 python3 - "$site" "$runs" "$size" "${native[@]}" <<'PY'
-import functools, http.server, statistics, sys, threading, time
+import statistics, sys, time
 sys.path.insert(0, "tests/support")
 from chromium_page import ChromiumPage
+from static_site import serve
 
 site, runs = sys.argv[1], int(sys.argv[2])
 width, height = (int(v) for v in sys.argv[3].split("x"))
 native = [float(x) for x in sys.argv[4:] if x]
-class Quiet(http.server.SimpleHTTPRequestHandler):
-    extensions_map = {**http.server.SimpleHTTPRequestHandler.extensions_map,
-                      ".wasm": "application/wasm"}
-    def log_message(self, *args): pass
-server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), functools.partial(Quiet, directory=site))
-threading.Thread(target=server.serve_forever, daemon=True).start()
-url = (f"http://127.0.0.1:{server.server_address[1]}/?scene=scenes/report.json"
-       f"&width={width}&height={height}&frame=1")
+server, base = serve(site)
+url = f"{base}?scene=scenes/report.json&width={width}&height={height}&frame=1"
 first, frame = [], []
 with ChromiumPage(max(width, 320), max(height, 240)) as page:
     for _ in range(runs):

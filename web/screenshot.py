@@ -7,35 +7,23 @@ docs/images/web-lesson.png with it.
 usage: web/screenshot.py SITE_DIR ADDRESS STEPS OUT.png [WIDTH HEIGHT]
        (ADDRESS: the part after the site's root, e.g. "?lesson=lessons/report.json")
 """
-import functools
-import http.server
 import os
 import sys
-import threading
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests",
                                 "support"))
 from chromium_page import ChromiumPage  # noqa: E402
-
-
-class Quiet(http.server.SimpleHTTPRequestHandler):
-    extensions_map = {**http.server.SimpleHTTPRequestHandler.extensions_map,
-                      ".wasm": "application/wasm"}
-
-    def log_message(self, *args):
-        pass
+from static_site import serve  # noqa: E402
 
 
 def main():
     site, address, steps, out = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4]
     width, height = (int(sys.argv[5]), int(sys.argv[6])) if len(sys.argv) > 6 else (1366, 860)
-    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0),
-                                             functools.partial(Quiet, directory=site))
-    threading.Thread(target=server.serve_forever, daemon=True).start()
+    server, base = serve(site)
     try:
         with ChromiumPage(width, height) as page:
-            page.open(f"http://127.0.0.1:{server.server_address[1]}/{address}")
+            page.open(base + address)
             deadline = time.monotonic() + 60
             while not page.eval("document.body.dataset.ready || document.body.dataset.error"):
                 if time.monotonic() > deadline:

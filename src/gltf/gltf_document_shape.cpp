@@ -286,8 +286,8 @@ void checkRef(const json& index, const json& targets, const std::string& element
               const char* target, const std::string& path) {
   const std::size_t value = index.get<std::size_t>();
   if (value >= targets.size()) {
-    throw Error(path, element + ": " + field + " " + std::to_string(value) + " out of range (" +
-                          std::to_string(targets.size()) + " " + target + ")");
+    throw Error(path, element + ": " +
+                          outOfRange(field, static_cast<long long>(value), targets.size(), target));
   }
 }
 

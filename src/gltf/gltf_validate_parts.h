@@ -8,6 +8,7 @@
 
 #include <tiny_gltf.h>
 
+#include "gltf/gltf_element_names.h"
 #include "util/error.h"
 
 namespace phong::gltf {
@@ -35,8 +36,7 @@ class ModelChecker {
                 const char* target, bool optional = true) const {
     if (optional && value == -1) return;
     if (value < 0 || std::size_t(value) >= count) {
-      fail(element, field + " " + std::to_string(value) + " out of range (" +
-                        std::to_string(count) + " " + target + ")");
+      fail(element, outOfRange(field, value, count, target));
     }
   }
 

@@ -19,14 +19,11 @@ Exit 77 (skipped, the reason said) where the site was not built (no emscripten) 
 Chromium. PHONG_WEB_SHOTS=DIR keeps a screenshot of each page.
 """
 import base64
-import functools
-import http.server
 import json
 import os
 import subprocess
 import sys
 import tempfile
-import threading
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -34,23 +31,9 @@ sys.path.insert(0, os.path.join(HERE, "..", "support"))
 
 from chromium_page import ChromiumPage, find_chromium  # noqa: E402
 from script_checks import check, failures  # noqa: E402
+from static_site import serve  # noqa: E402
 
 TOLERANCE, MAX_BAD_PERCENT = 8, 2.0  # at least 98 % of pixels within 8/255
-
-
-class QuietHandler(http.server.SimpleHTTPRequestHandler):
-    extensions_map = {**http.server.SimpleHTTPRequestHandler.extensions_map,
-                      ".wasm": "application/wasm", ".js": "text/javascript"}
-
-    def log_message(self, *args):
-        pass
-
-
-def serve(site):
-    handler = functools.partial(QuietHandler, directory=site)
-    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
-    threading.Thread(target=server.serve_forever, daemon=True).start()
-    return server, f"http://127.0.0.1:{server.server_address[1]}/"
 
 
 def open_page(page, url, timeout=60):
